@@ -1,0 +1,7 @@
+"""Test-session setup: headless plotting, and modules that must not be imported by doctest."""
+
+import os
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+collect_ignore = ["motocontrol/__main__.py"]

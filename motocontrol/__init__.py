@@ -1,0 +1,58 @@
+"""motocontrol: a 10-DOF motorcycle ride model with tire-wheel nonuniformities
+as a first-class python-control system.
+
+>>> import motocontrol as mc
+>>> model = mc.build_model()                  # the paper's Pirelli motorcycle
+>>> sys = model.state_space()                 # named 20-state control.StateSpace
+>>> print(round(mc.modal_table(model)[0].frequency_hz, 2))
+1.87
+"""
+
+from .parameters import (
+    GRAVITY,
+    MEASURED_INFO,
+    PARAMETER_INFO,
+    MotorcycleParameters,
+    ParameterInfo,
+    parameter_table,
+)
+from .model import (
+    COORDINATES,
+    COUPLINGS,
+    FORCE_INPUTS,
+    GROUND_INPUTS,
+    INPUTS,
+    EnergyElement,
+    MotorcycleModel,
+    OutputMap,
+    build_model,
+    energy_elements,
+)
+from .modal import ModalTable, Mode, modal_table
+from .units import kmh
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "GRAVITY",
+    "MEASURED_INFO",
+    "PARAMETER_INFO",
+    "MotorcycleParameters",
+    "ParameterInfo",
+    "parameter_table",
+    "COORDINATES",
+    "COUPLINGS",
+    "FORCE_INPUTS",
+    "GROUND_INPUTS",
+    "INPUTS",
+    "EnergyElement",
+    "MotorcycleModel",
+    "OutputMap",
+    "build_model",
+    "energy_elements",
+    "ModalTable",
+    "Mode",
+    "modal_table",
+    "kmh",
+]
+

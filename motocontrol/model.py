@@ -1,0 +1,497 @@
+"""The 10-DOF motorcycle ride model: M, C, K from the energy terms, state space.
+
+The model is the paper's Eq 14, ``M q'' + C q' + K q = Q``, with the
+generalized coordinates of Eq 15 (see :data:`COORDINATES`)::
+
+    q = [phi_wr, phi_tr, z_wr, z_tr, phi_wf, phi_tf, z_wf, z_tf, z, mu]
+
+``w`` = wheel disc, ``t`` = tire rigid ring, ``r``/``f`` = rear/front, ``z``
+= sprung-mass bounce [m] (positive up), ``mu`` = pitch [rad] (positive
+nose-up; the front suspension is at ``+(p - b)`` from the centre of gravity,
+the rear at ``-b``).
+
+M, C and K are assembled from the paper's energy expressions one element at a
+time (:func:`energy_elements`): each kinetic term ``1/2 m (a.q')^2`` adds
+``m a a^T`` to M, each spring ``1/2 k (a.q - g.w)^2`` adds ``k a a^T`` to K and
+``k a g^T`` to the ground-input matrix, each damper likewise to C. Spin
+``Omega_0`` appears in Eqs 3-6 only as ``(Omega_0 - phi')^2`` with constant
+``Omega_0``; its Lagrange terms are constant, so the model does not depend on
+speed (speed enters through the excitations only).
+
+Suspension coupling (Eq 10)
+---------------------------
+``coupling="paper"`` uses Eq 10 as printed: the suspension spring and damper
+act on ``z - b mu - Z_Wr - Z_Tr`` (rear) and ``z + (p - b) mu - Z_Wf - Z_Tf``
+(front), although Eqs 5-8 treat Z_W and Z_T as absolute displacements. With
+the paper's data this reproduces Table 1 (1.87, 2.67, 15.80, 17.40, 22.85,
+23.28, 41.56, 41.72, 83.27, 98.81 Hz). ``coupling="absolute"`` uses the
+absolute wheel displacement, ``z - b mu - Z_Wr`` and ``z + (p - b) mu - Z_Wf``,
+which is what Fig 1 draws; it gives 1.91, 2.72, 15.80, 17.40, 22.54, 23.07,
+41.56, 41.72, 82.75, 98.41 Hz. The actuator forces ``u_r``, ``u_f`` act along
+the same suspension coordinate as the spring in either case.
+
+Inputs and the tread-damping rate term
+--------------------------------------
+Ground ``zg`` and run-out ``e`` enter through the tread spring and damper,
+``1/2 k_tv (Z_T - zg - e)^2`` and ``1/2 c_tv (Z_T' - zg' - e')^2`` (Eqs 17-18,
+25), so the generalized force holds ``c_tv (zg' + e')``. The state space
+realizes this exactly by a state shift: the rate states are
+``v = q' - M^-1 C_w w``. For every coordinate but ``z_tr``/``z_tf`` (and for
+all of them when ``c_tv = 0``, the paper's case) ``v`` is the plain rate; the
+outputs ``*_dot`` are always the true rates. Two kinds of output then respond
+to the input *rate* directly and have no proper state-space form when the
+tread damping is nonzero: the ring accelerations ``z_tr_ddot``, ``z_tf_ddot``
+and the tire contact forces ``F_tire_r``, ``F_tire_f``. :meth:`~MotorcycleModel.state_space`
+leaves them out in that case (asking for them raises); the frequency-domain
+functions evaluate them exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import control
+import numpy as np
+import scipy.linalg
+
+from .parameters import MotorcycleParameters
+
+__all__ = [
+    "COORDINATES",
+    "GROUND_INPUTS",
+    "FORCE_INPUTS",
+    "INPUTS",
+    "COUPLINGS",
+    "EnergyElement",
+    "OutputMap",
+    "MotorcycleModel",
+    "build_model",
+    "energy_elements",
+]
+
+#: Generalized coordinates in Eq 15 order.
+COORDINATES = ("phi_wr", "phi_tr", "z_wr", "z_tr", "phi_wf", "phi_tf", "z_wf", "z_tf", "z", "mu")
+#: Displacement inputs: ground under each tire, radial run-out of each tire [m].
+GROUND_INPUTS = ("zg_r", "zg_f", "e_r", "e_f")
+#: Force inputs: ring vertical force [N] and torque [N m], suspension actuator force [N].
+FORCE_INPUTS = ("F_tr", "T_tr", "F_tf", "T_tf", "u_r", "u_f")
+#: All inputs of :meth:`MotorcycleModel.state_space`, in order.
+INPUTS = GROUND_INPUTS + FORCE_INPUTS
+#: Accepted values of ``coupling``.
+COUPLINGS = ("paper", "absolute")
+
+_UNITS = {"phi": "rad", "z": "m", "mu": "rad"}
+
+_IDX = {name: i for i, name in enumerate(COORDINATES)}
+
+
+def _unit_of(coord: str) -> str:
+    return "rad" if coord.startswith("phi") or coord == "mu" else "m"
+
+
+@dataclass(frozen=True)
+class EnergyElement:
+    """One term of the paper's kinetic, potential or dissipation energy.
+
+    ``kind="inertia"``: ``T = 1/2 value (a . q')^2``;
+    ``kind="spring"``: ``V = 1/2 value (a . q - g . w)^2``;
+    ``kind="damper"``: ``F = 1/2 value (a . q' - g . w')^2``,
+    with ``w`` the ground inputs :data:`GROUND_INPUTS`.
+
+    Attributes
+    ----------
+    name : str
+        What the element is.
+    equation : int
+        The paper's equation number holding the term.
+    kind : str
+        ``"inertia"``, ``"spring"`` or ``"damper"``.
+    value : float
+        Mass [kg], inertia [kg m^2], stiffness or damping in the units of
+        the parameter ``parameter``.
+    parameter : str
+        Name of the :class:`~motocontrol.MotorcycleParameters` field.
+    a : numpy.ndarray
+        Coefficients over :data:`COORDINATES` (shape (10,)).
+    g : numpy.ndarray
+        Coefficients over :data:`GROUND_INPUTS` (shape (4,)).
+    """
+
+    name: str
+    equation: int
+    kind: str
+    value: float
+    parameter: str
+    a: np.ndarray
+    g: np.ndarray
+
+
+def _vec(**coeffs: float) -> np.ndarray:
+    v = np.zeros(len(COORDINATES))
+    for name, c in coeffs.items():
+        v[_IDX[name]] = c
+    return v
+
+
+def _gvec(**coeffs: float) -> np.ndarray:
+    v = np.zeros(len(GROUND_INPUTS))
+    for name, c in coeffs.items():
+        v[GROUND_INPUTS.index(name)] = c
+    return v
+
+
+def suspension_coefficients(params: MotorcycleParameters, coupling: str) -> dict[str, np.ndarray]:
+    """Coefficients over :data:`COORDINATES` of each suspension's deflection (Eq 10).
+
+    The deflection is positive in extension (sprung mass and wheel apart):
+    ``z - b mu - Z_Wr [- Z_Tr]`` (rear), ``z + (p - b) mu - Z_Wf [- Z_Tf]``
+    (front); the bracketed ring term is present for ``coupling="paper"``.
+    """
+    _check_coupling(coupling)
+    ring = 1.0 if coupling == "paper" else 0.0
+    b, p = params.b, params.p
+    return {
+        "r": _vec(z=1.0, mu=-b, z_wr=-1.0, z_tr=-ring),
+        "f": _vec(z=1.0, mu=p - b, z_wf=-1.0, z_tf=-ring),
+    }
+
+
+def energy_elements(params: MotorcycleParameters, coupling: str = "paper") -> list[EnergyElement]:
+    """Every inertia, spring and damper term of Eqs 3-13, one element each.
+
+    Parameters
+    ----------
+    params : MotorcycleParameters
+    coupling : {"paper", "absolute"}
+        Form of the suspension terms of Eqs 10 and 13 (see module notes).
+
+    Returns
+    -------
+    list of EnergyElement
+    """
+    P = params
+    nog = np.zeros(len(GROUND_INPUTS))
+    el: list[EnergyElement] = []
+
+    def add(name, eq, kind, par, a, g=nog, scale=1.0):
+        el.append(EnergyElement(name, eq, kind, getattr(P, par) * scale, par, a, g))
+
+    # Kinetic energy, Eqs 3-7. The spin Omega_0 drops out of Lagrange's
+    # equations (Omega_0 constant), leaving I phi'^2 for every spin term.
+    for s, side, eq_t, eq_w in (("r", "rear", 3, 5), ("f", "front", 4, 6)):
+        R = getattr(P, f"R_{s}")
+        add(f"{side} tire ring spin", eq_t, "inertia", f"I_t{s}", _vec(**{f"phi_t{s}": 1.0}))
+        add(f"{side} tire ring vertical", eq_t, "inertia", f"m_t{s}", _vec(**{f"z_t{s}": 1.0}))
+        add(f"{side} tire ring rolling (m_T (phi_T' R)^2)", eq_t, "inertia", f"m_t{s}",
+            _vec(**{f"phi_t{s}": R}))
+        add(f"{side} wheel disc spin", eq_w, "inertia", f"I_w{s}", _vec(**{f"phi_w{s}": 1.0}))
+        add(f"{side} wheel disc vertical", eq_w, "inertia", f"m_w{s}", _vec(**{f"z_w{s}": 1.0}))
+    add("sprung mass pitch", 7, "inertia", "I", _vec(mu=1.0))
+    add("sprung mass bounce", 7, "inertia", "m", _vec(z=1.0))
+
+    # Potential energy, Eqs 8-9 (tire-wheel), and dissipation, Eqs 11-12.
+    for s, side, eq_v, eq_f in (("r", "rear", 8, 11), ("f", "front", 9, 12)):
+        R = getattr(P, f"R_{s}")
+        tread_a = _vec(**{f"z_t{s}": 1.0})
+        tread_g = _gvec(**{f"zg_{s}": 1.0, f"e_{s}": 1.0})
+        vert = _vec(**{f"z_w{s}": 1.0, f"z_t{s}": -1.0})
+        longi = _vec(**{f"phi_t{s}": R})
+        tors = _vec(**{f"phi_w{s}": 1.0, f"phi_t{s}": -1.0})
+        for kind, eq, pre in (("spring", eq_v, "k"), ("damper", eq_f, "c")):
+            add(f"{side} tire tread (ring to road, with run-out)", eq, kind, f"{pre}_tv{s}",
+                tread_a, tread_g)
+            add(f"{side} tire vertical (disc to ring)", eq, kind, f"{pre}_v{s}", vert)
+            add(f"{side} tire longitudinal", eq, kind, f"{pre}_l{s}", longi)
+            add(f"{side} tire torsional (disc to ring)", eq, kind, f"{pre}_theta_{s}", tors)
+
+    # Suspension, Eq 10 (springs) and Eq 13 (dampers).
+    susp = suspension_coefficients(P, coupling)
+    for s, side in (("r", "rear"), ("f", "front")):
+        add(f"{side} suspension", 10, "spring", f"k_{s}", susp[s])
+        add(f"{side} suspension", 13, "damper", f"c_{s}", susp[s])
+    return el
+
+
+@dataclass(frozen=True)
+class OutputMap:
+    """Outputs in second-order form.
+
+    Each output is ``y = Cq q + Cv q' + Ca q'' + Dw w + Dwd w' + Df f`` with
+    ``w`` the ground inputs and ``f`` the force inputs. All arrays have one
+    row per name.
+    """
+
+    names: tuple[str, ...]
+    units: tuple[str, ...]
+    descriptions: tuple[str, ...]
+    Cq: np.ndarray
+    Cv: np.ndarray
+    Ca: np.ndarray
+    Dw: np.ndarray
+    Dwd: np.ndarray
+    Df: np.ndarray
+
+
+class MotorcycleModel:
+    """The linear 10-DOF model ``M q'' + C q' + K q = K_w w + C_w w' + B_f f``.
+
+    Build with :func:`build_model`.
+
+    Attributes
+    ----------
+    params : MotorcycleParameters
+    coupling : str
+        ``"paper"`` or ``"absolute"`` (Eq 10 form).
+    M, C, K : numpy.ndarray
+        Mass, damping and stiffness matrices (10 x 10, Eq 15 order).
+    K_w, C_w : numpy.ndarray
+        Ground-input stiffness and damping (10 x 4, columns
+        :data:`GROUND_INPUTS`); the paper's K' and C' (Eqs 17-18) with a run-out
+        column per tire added.
+    B_f : numpy.ndarray
+        Force-input map (10 x 6, columns :data:`FORCE_INPUTS`).
+    elements : list of EnergyElement
+        The energy terms M, C, K were assembled from.
+    outputs : OutputMap
+        Every named output in second-order form.
+
+    Notes
+    -----
+    State vector of :meth:`state_space` (20 states)::
+
+        x = [phi_wr, phi_tr, z_wr, z_tr, phi_wf, phi_tf, z_wf, z_tf, z, mu,
+             phi_wr_dot, ..., mu_dot]
+
+    where the rate states of ``z_tr``, ``z_tf`` are shifted by
+    ``-(c_tv/m_T)(zg + e)`` when the tread damping is nonzero (module notes).
+    """
+
+    def __init__(self, params: MotorcycleParameters, coupling: str = "paper"):
+        if not isinstance(params, MotorcycleParameters):
+            raise TypeError(
+                f"params must be a MotorcycleParameters, got {type(params).__name__}")
+        _check_coupling(coupling)
+        self.params = params
+        self.coupling = coupling
+        self.elements = energy_elements(params, coupling)
+        n, ng = len(COORDINATES), len(GROUND_INPUTS)
+        M, C, K = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        K_w, C_w = np.zeros((n, ng)), np.zeros((n, ng))
+        for e in self.elements:
+            if e.kind == "inertia":
+                M += e.value * np.outer(e.a, e.a)
+            elif e.kind == "spring":
+                K += e.value * np.outer(e.a, e.a)
+                K_w += e.value * np.outer(e.a, e.g)
+            else:
+                C += e.value * np.outer(e.a, e.a)
+                C_w += e.value * np.outer(e.a, e.g)
+        # Generalized forces of the force inputs (virtual work).
+        B_f = np.zeros((n, len(FORCE_INPUTS)))
+        susp = suspension_coefficients(params, coupling)
+        for s in ("r", "f"):
+            B_f[_IDX[f"z_t{s}"], FORCE_INPUTS.index(f"F_t{s}")] = 1.0  # Eqs 20, 24, 27
+            B_f[_IDX[f"phi_t{s}"], FORCE_INPUTS.index(f"T_t{s}")] = 1.0  # Eq 20
+            B_f[:, FORCE_INPUTS.index(f"u_{s}")] = susp[s]  # along the suspension, Eq 10
+        self.M, self.C, self.K = M, C, K
+        self.K_w, self.C_w, self.B_f = K_w, C_w, B_f
+        self._susp = susp
+        self.outputs = self._output_map()
+
+    # ----------------------------------------------------------------- outputs
+    def _output_map(self) -> OutputMap:
+        P = self.params
+        n, ng, nf = len(COORDINATES), len(GROUND_INPUTS), len(FORCE_INPUTS)
+        rows = []  # (name, unit, description, Cq, Cv, Ca, Dw, Dwd)
+        Z = np.zeros(n)
+        Zg = np.zeros(ng)
+        for c in COORDINATES:
+            e, u = _vec(**{c: 1.0}), _unit_of(c)
+            rows.append((c, u, f"coordinate {c}", e, Z, Z, Zg, Zg))
+        for c in COORDINATES:
+            e, u = _vec(**{c: 1.0}), _unit_of(c)
+            rows.append((f"{c}_dot", f"{u}/s", f"rate of {c}", Z, e, Z, Zg, Zg))
+        for c in COORDINATES:
+            e, u = _vec(**{c: 1.0}), _unit_of(c)
+            rows.append((f"{c}_ddot", f"{u}/s^2", f"acceleration of {c}", Z, Z, e, Zg, Zg))
+        points = {
+            "z_saddle": (P.x_saddle, "saddle (x_saddle forward of the CG)"),
+            "z_susp_r": (-P.b, "sprung mass above the rear suspension (-b from the CG)"),
+            "z_susp_f": (P.p - P.b, "sprung mass above the front suspension (Eq 33, linearized)"),
+        }
+        for name, (x, where) in points.items():
+            a = _vec(z=1.0, mu=x)
+            rows.append((name, "m", f"vertical displacement of the {where}", a, Z, Z, Zg, Zg))
+            rows.append((f"{name}_dot", "m/s", f"vertical velocity of the {where}",
+                         Z, a, Z, Zg, Zg))
+            rows.append((f"{name}_ddot", "m/s^2", f"vertical acceleration of the {where}",
+                         Z, Z, a, Zg, Zg))
+        for s, side in (("r", "rear"), ("f", "front")):
+            a = self._susp[s]
+            rows.append((f"defl_{s}", "m", f"{side} suspension deflection, positive in extension",
+                         a, Z, Z, Zg, Zg))
+            rows.append((f"defl_{s}_dot", "m/s", f"{side} suspension deflection rate",
+                         Z, a, Z, Zg, Zg))
+        for s, side in (("r", "rear"), ("f", "front")):
+            k, c = getattr(P, f"k_tv{s}"), getattr(P, f"c_tv{s}")
+            a = _vec(**{f"z_t{s}": 1.0})
+            g = _gvec(**{f"zg_{s}": 1.0, f"e_{s}": 1.0})
+            rows.append((f"F_tire_{s}", "N",
+                         f"{side} dynamic tire contact force (tread spring and damper), "
+                         f"positive in compression", -k * a, -c * a, Z, k * g, c * g))
+        names, units, desc, Cq, Cv, Ca, Dw, Dwd = zip(*rows)
+        return OutputMap(
+            names=tuple(names), units=tuple(units), descriptions=tuple(desc),
+            Cq=np.array(Cq), Cv=np.array(Cv), Ca=np.array(Ca), Dw=np.array(Dw),
+            Dwd=np.array(Dwd), Df=np.zeros((len(names), nf)),
+        )
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """Every output name, in order."""
+        return self.outputs.names
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """The 20 state names: coordinates, then rates with suffix ``_dot``."""
+        return COORDINATES + tuple(f"{c}_dot" for c in COORDINATES)
+
+    def _second_order(self):
+        """Outputs as ``y = Yq q + Yv q' + Yw w + Ywd w' + Yf f`` (q'' eliminated)."""
+        o = self.outputs
+        Minv = np.diag(1.0 / np.diag(self.M)) if _is_diagonal(self.M) else np.linalg.inv(self.M)
+        Yq = o.Cq - o.Ca @ Minv @ self.K
+        Yv = o.Cv - o.Ca @ Minv @ self.C
+        Yw = o.Dw + o.Ca @ Minv @ self.K_w
+        Ywd = o.Dwd + o.Ca @ Minv @ self.C_w
+        Yf = o.Df + o.Ca @ Minv @ self.B_f
+        return Minv, Yq, Yv, Yw, Ywd, Yf
+
+    @property
+    def improper_outputs(self) -> tuple[str, ...]:
+        """Outputs that respond directly to the ground-input rate (nonzero c_tv).
+
+        These have no proper state-space form; see the module notes.
+        """
+        _, _, _, _, Ywd, _ = self._second_order()
+        scale = np.abs(Ywd).max(axis=1)
+        return tuple(n for n, s in zip(self.outputs.names, scale) if s > 0.0)
+
+    # ------------------------------------------------------------ state space
+    def state_space(self, outputs: Sequence[str] | None = None,
+                    name: str = "motorcycle") -> control.StateSpace:
+        """The model as a named 20-state :class:`control.StateSpace`.
+
+        Parameters
+        ----------
+        outputs : sequence of str, optional
+            Output names to include, in this order (default: every output
+            with a proper realization, see :attr:`improper_outputs`).
+        name : str
+            System name for :func:`control.interconnect`.
+
+        Returns
+        -------
+        control.StateSpace
+            Inputs :data:`INPUTS`, states :attr:`state_names`, the chosen
+            outputs.
+
+        Raises
+        ------
+        ValueError
+            For an unknown output name, or an output that responds to the
+            ground-input rate (nonzero tread damping).
+
+        Examples
+        --------
+        >>> from motocontrol import build_model
+        >>> sys = build_model().state_space()
+        >>> sys.nstates, sys.ninputs
+        (20, 10)
+        >>> sys.input_labels[:4]
+        ['zg_r', 'zg_f', 'e_r', 'e_f']
+        """
+        improper = self.improper_outputs
+        if outputs is None:
+            outputs = [n for n in self.outputs.names if n not in improper]
+        else:
+            outputs = list(self._check_outputs(outputs))
+            bad = [n for n in outputs if n in improper]
+            if bad:
+                raise ValueError(
+                    f"output(s) {bad} respond directly to the rate of the ground/run-out input "
+                    f"through the tread damping c_tv [N s/m] > 0 and have no proper state-space "
+                    f"form; use the frequency-domain functions or set c_tvr = c_tvf = 0")
+        idx = [self.outputs.names.index(n) for n in outputs]
+        Minv, Yq, Yv, Yw, Ywd, Yf = self._second_order()
+        n = len(COORDINATES)
+        # State shift v = q' - S w with S = M^-1 C_w keeps the c_tv w' term exact.
+        S = Minv @ self.C_w
+        A = np.block([[np.zeros((n, n)), np.eye(n)],
+                      [-Minv @ self.K, -Minv @ self.C]])
+        Bw = np.vstack([S, Minv @ (self.K_w - self.C @ S)])
+        Bf = np.vstack([np.zeros((n, len(FORCE_INPUTS))), Minv @ self.B_f])
+        Cy = np.hstack([Yq, Yv])[idx]
+        Dw = (Yw + Yv @ S)[idx]
+        Dy = np.hstack([Dw, Yf[idx]])
+        return control.ss(A, np.hstack([Bw, Bf]), Cy, Dy, inputs=list(INPUTS),
+                          outputs=list(outputs), states=list(self.state_names), name=name)
+
+    def _check_outputs(self, outputs: Sequence[str]) -> tuple[str, ...]:
+        if isinstance(outputs, str):
+            outputs = [outputs]
+        outputs = tuple(outputs)
+        unknown = [n for n in outputs if n not in self.outputs.names]
+        if unknown:
+            raise ValueError(
+                f"unknown output name(s) {unknown}; known outputs are: "
+                f"{', '.join(self.outputs.names)}")
+        return outputs
+
+    def __repr__(self) -> str:
+        return (f"MotorcycleModel(coupling={self.coupling!r}, {len(COORDINATES)} coordinates, "
+                f"{len(INPUTS)} inputs, {len(self.outputs.names)} outputs)")
+
+
+def build_model(params: MotorcycleParameters | None = None, *,
+                coupling: str = "paper") -> MotorcycleModel:
+    """Build the 10-DOF model from a parameter set.
+
+    Parameters
+    ----------
+    params : MotorcycleParameters, optional
+        Default :meth:`MotorcycleParameters.paper`.
+    coupling : {"paper", "absolute"}
+        Form of Eq 10/13: ``"paper"`` as printed (reproduces Table 1),
+        ``"absolute"`` with the absolute wheel displacement (module notes).
+
+    Returns
+    -------
+    MotorcycleModel
+
+    Examples
+    --------
+    >>> from motocontrol import build_model
+    >>> model = build_model()
+    >>> model.M.shape, model.coupling
+    ((10, 10), 'paper')
+    """
+    if params is None:
+        params = MotorcycleParameters.paper()
+    return MotorcycleModel(params, coupling)
+
+
+def _check_coupling(coupling: str) -> None:
+    if coupling not in COUPLINGS:
+        raise ValueError(f"coupling must be one of {COUPLINGS}, got {coupling!r}")
+
+
+def _is_diagonal(a: np.ndarray) -> bool:
+    return np.count_nonzero(a - np.diag(np.diag(a))) == 0
+
+
+def generalized_eigen(model: MotorcycleModel):
+    """Undamped natural frequencies [rad/s] and M-normalised shapes of (K, M)."""
+    w2, vecs = scipy.linalg.eigh(model.K, model.M)
+    return np.sqrt(np.clip(w2, 0.0, None)), vecs

@@ -1,0 +1,517 @@
+"""Physical parameters of the 10-DOF motorcycle ride model.
+
+Every quantity is stored in SI units. The single table :data:`PARAMETER_INFO`
+holds each field's unit, description, paper symbol and validation rule; the
+dataclass, its validation, the TOML files and the documentation all read it.
+
+Two forms of a parameter set exist:
+
+* the *model* form (:class:`MotorcycleParameters`), the quantities that enter
+  Eqs 3-13 of the paper directly (``k_vr``, ``b``, ``m``, ``I`` ...);
+* the *measured* form (:data:`MEASURED_INFO`, :meth:`MotorcycleParameters.from_measured`),
+  what the paper's authors measured or estimated (equivalent radial stiffness
+  ``k_eq_r``, total mass ``M``, static wheel loads, rider mass and gyration
+  radii), from which Eqs 29-32 derive the model form.
+
+Examples
+--------
+>>> from motocontrol import MotorcycleParameters
+>>> par = MotorcycleParameters.paper()
+>>> par.k_r, par.c_r
+(24000.0, 750.0)
+>>> par.replace(c_r=900.0).c_r
+900.0
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import numbers
+import sys
+from dataclasses import dataclass, field, fields
+from importlib import resources
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any, Mapping
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - exercised on Python 3.10 only
+    import tomli as tomllib
+
+import tomli_w
+
+__all__ = [
+    "MotorcycleParameters",
+    "ParameterInfo",
+    "PARAMETER_INFO",
+    "MEASURED_INFO",
+    "GRAVITY",
+    "parameter_table",
+]
+
+#: Standard gravity [m/s^2] (used for static wheel loads given in kg).
+GRAVITY = 9.80665
+
+
+@dataclass(frozen=True)
+class ParameterInfo:
+    """Unit, description and validation rule of one parameter.
+
+    Attributes
+    ----------
+    unit : str
+        SI unit, as printed in errors and docs.
+    description : str
+        What the quantity is.
+    symbol : str
+        The paper's symbol (LaTeX-free).
+    rule : str
+        ``"positive"`` (finite, > 0), ``"nonnegative"`` (finite, >= 0),
+        ``"cg"`` (0 < b < p) or ``"saddle"`` (-b <= x <= p - b).
+    """
+
+    unit: str
+    description: str
+    symbol: str
+    rule: str
+
+
+def _wheel_info(side: str) -> dict[str, ParameterInfo]:
+    s = "r" if side == "rear" else "f"
+    P, N = "positive", "nonnegative"
+    return {
+        f"m_w{s}": ParameterInfo("kg", f"{side} wheel disc mass", f"m_W{s}", P),
+        f"I_w{s}": ParameterInfo("kg m^2", f"{side} wheel disc spin inertia", f"I_W{s}", P),
+        f"m_t{s}": ParameterInfo("kg", f"{side} tire rigid-ring mass", f"m_T{s}", P),
+        f"I_t{s}": ParameterInfo("kg m^2", f"{side} tire rigid-ring spin inertia", f"I_T{s}", P),
+        f"R_{s}": ParameterInfo("m", f"{side} tire rigid-ring radius", f"R_{s}", P),
+        f"k_theta_{s}": ParameterInfo(
+            "N m/rad", f"{side} tire torsional (sidewall) stiffness, disc to ring", f"k_theta{s}", P),
+        f"c_theta_{s}": ParameterInfo(
+            "N m s/rad", f"{side} tire torsional damping, disc to ring", f"c_theta{s}", N),
+        f"k_v{s}": ParameterInfo(
+            "N/m", f"{side} tire vertical (radial sidewall) stiffness, disc to ring", f"k_v{s}", P),
+        f"c_v{s}": ParameterInfo(
+            "N s/m", f"{side} tire vertical damping, disc to ring", f"c_v{s}", N),
+        f"k_l{s}": ParameterInfo(
+            "N/m", f"{side} tire longitudinal (horizontal) stiffness", f"k_l{s}", P),
+        f"c_l{s}": ParameterInfo(
+            "N s/m", f"{side} tire longitudinal (horizontal) damping", f"c_l{s}", N),
+        f"k_tv{s}": ParameterInfo(
+            "N/m", f"{side} tire vertical tread stiffness, ring to road", f"k_tv{s}", P),
+        f"c_tv{s}": ParameterInfo(
+            "N s/m", f"{side} tire vertical tread damping, ring to road", f"c_tv{s}", N),
+        f"k_{s}": ParameterInfo("N/m", f"{side} suspension stiffness", f"k_{s}", P),
+        f"c_{s}": ParameterInfo("N s/m", f"{side} suspension damping", f"c_{s}", N),
+    }
+
+
+_INFO: dict[str, ParameterInfo] = {}
+_INFO.update(_wheel_info("rear"))
+_INFO.update(_wheel_info("front"))
+_INFO.update(
+    {
+        "p": ParameterInfo("m", "wheelbase", "p", "positive"),
+        "b": ParameterInfo(
+            "m", "longitudinal distance from the rear tire contact point to the centre of gravity",
+            "b", "cg"),
+        "m": ParameterInfo("kg", "sprung mass (chassis, engine, rider)", "m", "positive"),
+        "I": ParameterInfo("kg m^2", "sprung-mass pitch inertia about the centre of gravity", "I",
+                           "positive"),
+        "x_saddle": ParameterInfo(
+            "m", "longitudinal position of the saddle, forward of the centre of gravity "
+            "(the paper evaluates comfort at the centre of gravity, 0)", "-", "saddle"),
+    }
+)
+
+#: Units, descriptions and rules of every :class:`MotorcycleParameters` field
+#: (read-only mapping, in field order).
+PARAMETER_INFO: Mapping[str, ParameterInfo] = MappingProxyType(_INFO)
+
+#: Units and descriptions of the measured form (Eqs 29-32), for
+#: :meth:`MotorcycleParameters.from_measured`. Everything that is not listed
+#: here is taken directly from the model form, except ``k_vr``/``k_vf``
+#: (from ``k_eq_*`` by Eq 29), ``b`` (Eq 30), ``m`` (Eq 31) and ``I`` (Eq 32).
+MEASURED_INFO: Mapping[str, ParameterInfo] = MappingProxyType(
+    {
+        "k_eq_r": ParameterInfo(
+            "N/m", "rear tire radial equivalent stiffness (k_vr and k_tvr in series, Eq 29)",
+            "k_eqr", "positive"),
+        "k_eq_f": ParameterInfo(
+            "N/m", "front tire radial equivalent stiffness (k_vf and k_tvf in series, Eq 29)",
+            "k_eqf", "positive"),
+        "M": ParameterInfo("kg", "total mass of motorcycle plus rider", "M", "positive"),
+        "N_Sr": ParameterInfo("kg", "static load on the rear wheel, rider on board", "N_Sr",
+                              "positive"),
+        "N_Sf": ParameterInfo("kg", "static load on the front wheel, rider on board", "N_Sf",
+                              "positive"),
+        "m_rd": ParameterInfo("kg", "rider mass", "m_rd", "nonnegative"),
+        "r_rd": ParameterInfo("m", "rider pitch gyration radius", "r_rd", "nonnegative"),
+        "r_m": ParameterInfo("m", "motorcycle pitch gyration radius", "r_m", "positive"),
+    }
+)
+
+# Model-form fields derived by Eqs 29-32 (not given in the measured form).
+_DERIVED = ("k_vr", "k_vf", "b", "m", "I")
+
+# Fields that default to zero: the paper considers no tire damping.
+_TIRE_DAMPING = ("c_theta_r", "c_vr", "c_lr", "c_tvr", "c_theta_f", "c_vf", "c_lf", "c_tvf")
+
+
+def _describe(name: str, info: ParameterInfo) -> str:
+    return f"parameter '{name}' ({info.description}) [{info.unit}]"
+
+
+def _as_float(name: str, value: Any, info: ParameterInfo) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(
+            f"{_describe(name, info)} must be a real number, got {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _check_rule(name: str, value: float, info: ParameterInfo) -> None:
+    if not math.isfinite(value):
+        raise ValueError(f"{_describe(name, info)} must be finite, got {value!r}")
+    if info.rule == "positive" and not value > 0:
+        raise ValueError(f"{_describe(name, info)} must be positive, got {value!r}")
+    if info.rule == "nonnegative" and not value >= 0:
+        raise ValueError(f"{_describe(name, info)} must not be negative, got {value!r}")
+
+
+def _unknown_keys_error(where: str, unknown, known) -> TypeError:
+    return TypeError(
+        f"unknown parameter(s) {sorted(unknown)} in {where}; known parameters are: "
+        f"{', '.join(known)}")
+
+
+@dataclass(frozen=True)
+class MotorcycleParameters:
+    """Parameter set of the 10-DOF motorcycle model, in SI units.
+
+    Suffix ``r``/``f`` is rear/front; ``w`` is the wheel disc, ``t`` the tire
+    rigid ring. The units and meaning of every field are in
+    :data:`PARAMETER_INFO` (also ``motocontrol params --show``). Tire
+    damping defaults to zero, as in the paper ("not considered"); with it
+    zero the tire ring and torsional modes are undamped up to the weak
+    coupling to the suspension dampers, so forced responses started from
+    rest ring for a long time. Give a small tire damping if transients must
+    decay. Every value is validated on construction: a non-real type raises
+    :class:`TypeError`, a non-finite, non-positive (or negative, for damping)
+    value, ``b`` outside ``(0, p)`` or a saddle outside the wheelbase raises
+    :class:`ValueError` naming the parameter and its unit.
+    """
+
+    # rear tire-wheel assembly
+    m_wr: float
+    I_wr: float
+    m_tr: float
+    I_tr: float
+    R_r: float
+    k_theta_r: float
+    k_vr: float
+    k_lr: float
+    k_tvr: float
+    k_r: float
+    c_r: float
+    # front tire-wheel assembly
+    m_wf: float
+    I_wf: float
+    m_tf: float
+    I_tf: float
+    R_f: float
+    k_theta_f: float
+    k_vf: float
+    k_lf: float
+    k_tvf: float
+    k_f: float
+    c_f: float
+    # sprung mass and geometry
+    p: float
+    b: float
+    m: float
+    I: float
+    # defaults
+    c_theta_r: float = 0.0
+    c_vr: float = 0.0
+    c_lr: float = 0.0
+    c_tvr: float = 0.0
+    c_theta_f: float = 0.0
+    c_vf: float = 0.0
+    c_lf: float = 0.0
+    c_tvf: float = 0.0
+    x_saddle: float = 0.0
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            info = PARAMETER_INFO[f.name]
+            value = _as_float(f.name, getattr(self, f.name), info)
+            _check_rule(f.name, value, info)
+            object.__setattr__(self, f.name, value)
+        p, b = self.p, self.b
+        if not 0.0 < b < p:
+            raise ValueError(
+                f"{_describe('b', PARAMETER_INFO['b'])} must lie strictly between 0 and the "
+                f"wheelbase p = {p!r} m, got {b!r}")
+        if not -b <= self.x_saddle <= p - b:
+            raise ValueError(
+                f"{_describe('x_saddle', PARAMETER_INFO['x_saddle'])} must lie within the "
+                f"wheelbase, between -b = {-b!r} and p - b = {p - b!r} m, got {self.x_saddle!r}")
+
+    # ------------------------------------------------------------------ derived
+    @property
+    def total_mass(self) -> float:
+        """Total mass M = m + unsprung masses [kg] (Eq 31 inverted)."""
+        return self.m + self.m_wr + self.m_tr + self.m_wf + self.m_tf
+
+    @property
+    def static_load_r(self) -> float:
+        """Static rear tire load M g (p - b)/p [N] (Eq 30 inverted)."""
+        return self.total_mass * GRAVITY * (self.p - self.b) / self.p
+
+    @property
+    def static_load_f(self) -> float:
+        """Static front tire load M g b/p [N] (Eq 30 inverted)."""
+        return self.total_mass * GRAVITY * self.b / self.p
+
+    def k_eq(self, wheel: str) -> float:
+        """Radial equivalent stiffness of a tire, k_v and k_tv in series [N/m] (Eq 29)."""
+        s = _wheel_suffix(wheel)
+        kv, ktv = getattr(self, f"k_v{s}"), getattr(self, f"k_tv{s}")
+        return kv * ktv / (kv + ktv)
+
+    def spin_rate(self, speed: float, wheel: str) -> float:
+        """Wheel spin Omega_0i = U/R_i [rad/s] at forward speed U [m/s]."""
+        s = _wheel_suffix(wheel)
+        speed = _check_speed(speed)
+        return speed / getattr(self, f"R_{s}")
+
+    # ------------------------------------------------------------- construction
+    @classmethod
+    def paper(cls) -> "MotorcycleParameters":
+        """The paper's Pirelli motorcycle (shipped ``data/pirelli_paper.toml``).
+
+        Values as printed in the paper's section "Motorcycle Physical
+        Properties"; suspension damping c_r = 750, c_f = 500 N s/m; no tire
+        damping.
+        """
+        ref = resources.files("motocontrol") / "data" / "pirelli_paper.toml"
+        with ref.open("rb") as fh:
+            return cls._from_document(tomllib.load(fh), where=str(ref))
+
+    @classmethod
+    def paper_measured(cls) -> "MotorcycleParameters":
+        """The paper's motorcycle derived from its measured form by Eqs 29-32.
+
+        Loads ``data/pirelli_measured.toml`` (k_eq, M, N_S, rider mass and
+        gyration radii). Differs from :meth:`paper` only by the paper's
+        rounding (e.g. k_vr = 138 747 instead of the printed 138 750 N/m).
+        """
+        ref = resources.files("motocontrol") / "data" / "pirelli_measured.toml"
+        with ref.open("rb") as fh:
+            return cls._from_document(tomllib.load(fh), where=str(ref))
+
+    @classmethod
+    def from_measured(cls, **values: float) -> "MotorcycleParameters":
+        """Build from measured values, deriving k_v, b, m, I by Eqs 29-32.
+
+        Parameters
+        ----------
+        **values : float
+            Every key of :data:`MEASURED_INFO` (``k_eq_r``, ``k_eq_f`` [N/m],
+            ``M``, ``N_Sr``, ``N_Sf``, ``m_rd`` [kg], ``r_rd``, ``r_m`` [m])
+            and every model-form field except the derived ``k_vr``, ``k_vf``,
+            ``b``, ``m``, ``I``. Tire damping and ``x_saddle`` default to 0.
+
+        Notes
+        -----
+        * Eq 29: k_eq = k_v k_tv/(k_v + k_tv), so k_v = k_eq k_tv/(k_tv - k_eq);
+          requires k_eq < k_tv.
+        * Eq 30: b = N_Sf p / M; requires N_Sr + N_Sf = M (checked to 0.1 %).
+        * Eq 31: m = M - (m_wr + m_tr + m_wf + m_tf).
+        * Eq 32: I = m_rd r_rd^2 + m r_m^2.
+
+        Examples
+        --------
+        >>> par = MotorcycleParameters.paper_measured()
+        >>> round(par.k_vr), round(par.b, 5), round(par.m, 2), round(par.I, 3)
+        (138747, 0.63245, 232.61, 62.653)
+        """
+        allowed = [n for n in PARAMETER_INFO if n not in _DERIVED] + list(MEASURED_INFO)
+        unknown = set(values) - set(allowed)
+        if unknown:
+            derived = unknown & set(_DERIVED)
+            if derived:
+                raise TypeError(
+                    f"parameter(s) {sorted(derived)} are derived by Eqs 29-32 in the measured "
+                    f"form and must not be given; give k_eq_r, k_eq_f, M, N_Sr, N_Sf, m_rd, "
+                    f"r_rd, r_m instead")
+            raise _unknown_keys_error("the measured form", unknown, allowed)
+        defaults = {n: 0.0 for n in _TIRE_DAMPING + ("x_saddle",)}
+        required = [n for n in allowed if n not in defaults]
+        missing = [n for n in required if n not in values]
+        if missing:
+            raise TypeError(f"missing measured-form parameter(s): {', '.join(missing)}")
+        meas = {}
+        for name, info in MEASURED_INFO.items():
+            v = _as_float(name, values[name], info)
+            _check_rule(name, v, info)
+            meas[name] = v
+        direct = {**defaults, **{k: v for k, v in values.items() if k not in MEASURED_INFO}}
+        # Validate the direct quantities used by Eqs 29-32 before using them.
+        for name in ("k_tvr", "k_tvf", "p", "m_wr", "m_tr", "m_wf", "m_tf"):
+            info = PARAMETER_INFO[name]
+            direct[name] = _as_float(name, direct[name], info)
+            _check_rule(name, direct[name], info)
+        derived: dict[str, float] = {}
+        for s in ("r", "f"):  # Eq 29
+            keq, ktv = meas[f"k_eq_{s}"], direct[f"k_tv{s}"]
+            if not keq < ktv:
+                raise ValueError(
+                    f"{_describe(f'k_eq_{s}', MEASURED_INFO[f'k_eq_{s}'])} must be smaller than "
+                    f"the tread stiffness k_tv{s} = {ktv!r} N/m (springs in series, Eq 29), "
+                    f"got {keq!r}")
+            derived[f"k_v{s}"] = keq * ktv / (ktv - keq)
+        M = meas["M"]
+        if abs(meas["N_Sr"] + meas["N_Sf"] - M) > 1e-3 * M:
+            raise ValueError(
+                f"static loads N_Sr + N_Sf = {meas['N_Sr'] + meas['N_Sf']!r} kg must equal the "
+                f"total mass M = {M!r} kg (Eq 30)")
+        derived["b"] = meas["N_Sf"] * direct["p"] / M  # Eq 30
+        unsprung = direct["m_wr"] + direct["m_tr"] + direct["m_wf"] + direct["m_tf"]
+        derived["m"] = M - unsprung  # Eq 31
+        if not derived["m"] > 0:
+            raise ValueError(
+                f"{_describe('M', MEASURED_INFO['M'])} = {M!r} must exceed the unsprung masses "
+                f"({unsprung!r} kg) so that the sprung mass m (Eq 31) is positive")
+        derived["I"] = meas["m_rd"] * meas["r_rd"] ** 2 + derived["m"] * meas["r_m"] ** 2  # Eq 32
+        return cls(**direct, **derived)
+
+    @classmethod
+    def from_toml(cls, path: str | Path) -> "MotorcycleParameters":
+        """Read a parameter file (model form or measured form).
+
+        The file has an optional ``[source]`` table (free text ``note``) and
+        exactly one of ``[parameters]`` (every model-form field) or
+        ``[measured]`` (the measured form of :meth:`from_measured`). Every
+        field must be present, tire damping included; an unknown or
+        missing key raises :class:`TypeError`.
+        """
+        path = Path(path)
+        try:
+            with path.open("rb") as fh:
+                doc = tomllib.load(fh)
+        except FileNotFoundError:
+            raise FileNotFoundError(f"parameter file {str(path)!r} does not exist") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise ValueError(f"parameter file {str(path)!r} is not valid TOML: {exc}") from None
+        return cls._from_document(doc, where=str(path))
+
+    @classmethod
+    def _from_document(cls, doc: Mapping[str, Any], where: str) -> "MotorcycleParameters":
+        top_unknown = set(doc) - {"source", "parameters", "measured"}
+        if top_unknown:
+            raise TypeError(
+                f"unknown table(s) {sorted(top_unknown)} in {where}; expected [source] and one "
+                f"of [parameters] or [measured]")
+        if ("parameters" in doc) == ("measured" in doc):
+            raise TypeError(
+                f"{where} must contain exactly one of the tables [parameters] (model form) or "
+                f"[measured] (measured form, Eqs 29-32)")
+        if "source" in doc:
+            src = doc["source"]
+            if not isinstance(src, dict) or set(src) - {"note", "reference"}:
+                raise TypeError(f"[source] in {where} may only hold 'note' and 'reference'")
+        if "parameters" in doc:
+            table = doc["parameters"]
+            known = list(PARAMETER_INFO)
+            unknown = set(table) - set(known)
+            if unknown:
+                raise _unknown_keys_error(f"[parameters] of {where}", unknown, known)
+            missing = [n for n in known if n not in table]
+            if missing:
+                raise TypeError(f"missing parameter(s) in [parameters] of {where}: "
+                                f"{', '.join(missing)}")
+            return cls(**table)
+        table = doc["measured"]
+        allowed = [n for n in PARAMETER_INFO if n not in _DERIVED] + list(MEASURED_INFO)
+        unknown = set(table) - set(allowed)
+        if unknown:
+            raise _unknown_keys_error(f"[measured] of {where}", unknown, allowed)
+        missing = [n for n in allowed if n not in table]
+        if missing:
+            raise TypeError(f"missing parameter(s) in [measured] of {where}: {', '.join(missing)}")
+        return cls.from_measured(**table)
+
+    def to_toml(self, path: str | Path, note: str | None = None) -> None:
+        """Write the model form to a TOML file that :meth:`from_toml` reads back.
+
+        The file is written completely or not at all (temporary file, then
+        rename). Each line carries the unit and description as a comment.
+        """
+        path = Path(path)
+        lines = []
+        if note is not None:
+            lines.append(tomli_w.dumps({"source": {"note": str(note)}}).rstrip())
+            lines.append("")
+        lines.append("[parameters]")
+        for name, info in PARAMETER_INFO.items():
+            entry = tomli_w.dumps({name: getattr(self, name)}).strip()
+            lines.append(f"{entry:<28} # [{info.unit}] {info.description}")
+        text = "\n".join(lines) + "\n"
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(path)
+
+    def replace(self, **changes: float) -> "MotorcycleParameters":
+        """Return a copy with some fields changed (validated like a new set).
+
+        An unknown name raises :class:`TypeError` listing the known ones.
+        """
+        unknown = set(changes) - set(PARAMETER_INFO)
+        if unknown:
+            raise _unknown_keys_error("replace()", unknown, list(PARAMETER_INFO))
+        return dataclasses.replace(self, **changes)
+
+    def as_dict(self) -> dict[str, float]:
+        """Field name -> value [SI], in :data:`PARAMETER_INFO` order."""
+        return {name: getattr(self, name) for name in PARAMETER_INFO}
+
+
+def parameter_table(params: MotorcycleParameters | None = None) -> str:
+    """Plain-text table of parameters with units and descriptions.
+
+    Parameters
+    ----------
+    params : MotorcycleParameters, optional
+        Values to list; default :meth:`MotorcycleParameters.paper`.
+    """
+    params = MotorcycleParameters.paper() if params is None else params
+    rows = [("name", "value", "unit", "description")]
+    for name, info in PARAMETER_INFO.items():
+        rows.append((name, f"{getattr(params, name):.6g}", info.unit, info.description))
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    out = []
+    for i, r in enumerate(rows):
+        out.append(f"{r[0]:<{widths[0]}}  {r[1]:>{widths[1]}}  {r[2]:<{widths[2]}}  {r[3]}")
+        if i == 0:
+            out.append("-" * (sum(widths) + 6 + max(len(r[3]) for r in rows)))
+    return "\n".join(out)
+
+
+def _wheel_suffix(wheel: str) -> str:
+    if wheel == "rear":
+        return "r"
+    if wheel == "front":
+        return "f"
+    raise ValueError(f"wheel must be 'rear' or 'front', got {wheel!r}")
+
+
+def _check_speed(speed: float) -> float:
+    if isinstance(speed, bool) or not isinstance(speed, numbers.Real):
+        raise TypeError(f"speed U [m/s] must be a real number, got {type(speed).__name__}")
+    speed = float(speed)
+    if not (math.isfinite(speed) and speed > 0):
+        raise ValueError(f"speed U [m/s] must be positive and finite, got {speed!r}")
+    return speed
