@@ -30,6 +30,27 @@ from .model import (
 )
 from .modal import ModalTable, Mode, modal_table
 from .units import kmh
+from .excitation import (
+    Eccentricity,
+    Excitation,
+    Harmonic,
+    InputSignals,
+    MassImbalance,
+    OutOfRoundness,
+    RoadProfile,
+    same_position_angles,
+)
+from .frequency import (
+    ROAD_INPUT,
+    PadeError,
+    frf,
+    frf_array,
+    pade_error,
+    select_pade_order,
+    wheelbase_frf,
+    wheelbase_system,
+)
+from .simulation import SteadyStateResponse, simulate, steady_state, steady_state_sweep
 
 __version__ = "0.1.0"
 
@@ -54,5 +75,25 @@ __all__ = [
     "Mode",
     "modal_table",
     "kmh",
+    "Eccentricity",
+    "Excitation",
+    "Harmonic",
+    "InputSignals",
+    "MassImbalance",
+    "OutOfRoundness",
+    "RoadProfile",
+    "same_position_angles",
+    "ROAD_INPUT",
+    "PadeError",
+    "frf",
+    "frf_array",
+    "pade_error",
+    "select_pade_order",
+    "wheelbase_frf",
+    "wheelbase_system",
+    "SteadyStateResponse",
+    "simulate",
+    "steady_state",
+    "steady_state_sweep",
 ]
 

@@ -48,6 +48,7 @@ functions evaluate them exactly.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -294,6 +295,8 @@ class MotorcycleModel:
             B_f[_IDX[f"z_t{s}"], FORCE_INPUTS.index(f"F_t{s}")] = 1.0  # Eqs 20, 24, 27
             B_f[_IDX[f"phi_t{s}"], FORCE_INPUTS.index(f"T_t{s}")] = 1.0  # Eq 20
             B_f[:, FORCE_INPUTS.index(f"u_{s}")] = susp[s]  # along the suspension, Eq 10
+        for arr in (M, C, K, K_w, C_w, B_f):
+            arr.setflags(write=False)  # the model is immutable (cached decompositions)
         self.M, self.C, self.K = M, C, K
         self.K_w, self.C_w, self.B_f = K_w, C_w, B_f
         self._susp = susp
@@ -379,6 +382,40 @@ class MotorcycleModel:
         return tuple(n for n, s in zip(self.outputs.names, scale) if s > 0.0)
 
     # ------------------------------------------------------------ state space
+    def realization(self, outputs: Sequence[str] | None = None):
+        """State-space matrices including the input-rate term, for any outputs.
+
+        ``x' = A x + B u``, ``y = C x + D u + E u'``, with ``E`` nonzero only
+        for the outputs in :attr:`improper_outputs` and only in the ground
+        and run-out columns. :meth:`state_space` is this with ``E = 0``
+        required; the frequency-domain functions use ``E`` exactly
+        (``H(s) = C (sI - A)^-1 B + D + s E``).
+
+        Parameters
+        ----------
+        outputs : sequence of str, optional
+            Output names (default: all, in :attr:`output_names` order).
+
+        Returns
+        -------
+        names : tuple of str
+        A, B, C, D, E : numpy.ndarray
+        """
+        outputs = self.outputs.names if outputs is None else self._check_outputs(outputs)
+        idx = [self.outputs.names.index(n) for n in outputs]
+        Minv, Yq, Yv, Yw, Ywd, Yf = self._second_order()
+        n, nf = len(COORDINATES), len(FORCE_INPUTS)
+        # State shift v = q' - S w with S = M^-1 C_w keeps the c_tv w' term exact.
+        S = Minv @ self.C_w
+        A = np.block([[np.zeros((n, n)), np.eye(n)],
+                      [-Minv @ self.K, -Minv @ self.C]])
+        Bw = np.vstack([S, Minv @ (self.K_w - self.C @ S)])
+        Bf = np.vstack([np.zeros((n, nf)), Minv @ self.B_f])
+        C = np.hstack([Yq, Yv])[idx]
+        D = np.hstack([(Yw + Yv @ S)[idx], Yf[idx]])
+        E = np.hstack([Ywd[idx], np.zeros((len(idx), nf))])
+        return tuple(outputs), A, np.hstack([Bw, Bf]), C, D, E
+
     def state_space(self, outputs: Sequence[str] | None = None,
                     name: str = "motorcycle") -> control.StateSpace:
         """The model as a named 20-state :class:`control.StateSpace`.
@@ -423,20 +460,39 @@ class MotorcycleModel:
                     f"output(s) {bad} respond directly to the rate of the ground/run-out input "
                     f"through the tread damping c_tv [N s/m] > 0 and have no proper state-space "
                     f"form; use the frequency-domain functions or set c_tvr = c_tvf = 0")
-        idx = [self.outputs.names.index(n) for n in outputs]
-        Minv, Yq, Yv, Yw, Ywd, Yf = self._second_order()
+        names, A, B, C, D, _ = self.realization(outputs)
+        return control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
+                          states=list(self.state_names), name=name)
+
+    @functools.cached_property
+    def modal_blocks(self) -> tuple:
+        """Eigen-decomposition of the state matrix per uncoupled block (cached).
+
+        The coordinates split into blocks that share no mass, damping or
+        stiffness term (with the paper's structure: the rear and front
+        torsional pairs and the vertical/pitch block). For each block the
+        first-order system of its coordinates is diagonalized,
+        ``A_b = V_b diag(lambda_b) V_b^-1``. Returns a tuple of
+        ``(coordinate indices, lambda_b, displacement rows of V_b,
+        V_b^-1 B_b, cond(V_b))``, with ``B_b`` the block's rows of the
+        input matrix of :meth:`realization` (all inputs).
+        """
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import connected_components
+
         n = len(COORDINATES)
-        # State shift v = q' - S w with S = M^-1 C_w keeps the c_tv w' term exact.
-        S = Minv @ self.C_w
-        A = np.block([[np.zeros((n, n)), np.eye(n)],
-                      [-Minv @ self.K, -Minv @ self.C]])
-        Bw = np.vstack([S, Minv @ (self.K_w - self.C @ S)])
-        Bf = np.vstack([np.zeros((n, len(FORCE_INPUTS))), Minv @ self.B_f])
-        Cy = np.hstack([Yq, Yv])[idx]
-        Dw = (Yw + Yv @ S)[idx]
-        Dy = np.hstack([Dw, Yf[idx]])
-        return control.ss(A, np.hstack([Bw, Bf]), Cy, Dy, inputs=list(INPUTS),
-                          outputs=list(outputs), states=list(self.state_names), name=name)
+        pattern = (self.M != 0) | (self.C != 0) | (self.K != 0)
+        ncomp, labels = connected_components(csr_matrix(pattern), directed=False)
+        _, A, B, _, _, _ = self.realization(self.outputs.names[:1])
+        blocks = []
+        for c in range(ncomp):
+            idx = np.flatnonzero(labels == c)
+            rows = np.concatenate([idx, idx + n])
+            Ab = A[np.ix_(rows, rows)]
+            lam, V = np.linalg.eig(Ab)
+            blocks.append((idx, lam, V[: len(idx)], np.linalg.solve(V, B[rows]),
+                           float(np.linalg.cond(V))))
+        return tuple(blocks)
 
     def _check_outputs(self, outputs: Sequence[str]) -> tuple[str, ...]:
         if isinstance(outputs, str):

@@ -8,9 +8,11 @@ reference data for comparisons, never inputs of the model.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
-__all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE"]
+__all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE", "PAPER_SPEEDS_KMH", "NonuniformityCase",
+           "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases"]
 
 
 @dataclass(frozen=True)
@@ -63,3 +65,93 @@ _ROWS = [
 #: The paper's Table 1 (natural frequencies and mode shapes).
 TABLE_1 = tuple(PaperMode(i, f, printed, corrected or printed)
                 for i, f, printed, corrected in _ROWS)
+
+
+# --------------------------------------------------------------------------
+# The paper's excitation studies (Figs 6-8, 9 and 11b)
+
+#: Forward speeds of the nonuniformity studies [km/h] (Figs 6-9).
+PAPER_SPEEDS_KMH = (50.0, 80.0, 120.0)
+
+
+@dataclass(frozen=True)
+class NonuniformityCase:
+    """One front-tire nonuniformity case of Figs 6-9.
+
+    Attributes
+    ----------
+    figure : str
+        The paper's figure (``"Fig 6"``, ``"Fig 7"``, ``"Fig 8"``).
+    kind : str
+        ``"imbalance"``, ``"eccentricity"`` or ``"out-of-roundness"``.
+    label : str
+        Short label as the paper states it (e.g. ``"m_imb 200 g"``).
+    excitations : tuple
+        The excitation objects.
+    """
+
+    figure: str
+    kind: str
+    label: str
+    excitations: tuple
+
+
+def nonuniformity_cases(params=None) -> tuple[NonuniformityCase, ...]:
+    """The six front-tire cases of Figs 6-8 (and Fig 9).
+
+    Mass imbalance 100 and 200 g (Fig 6), eccentricity 1 and 2 mm (Fig 7),
+    out-of-roundness a = 1.005 R_f and 1.01 R_f with b = R_f (Fig 8; the paper
+    prints a_f = 353.06 and 354.81 mm, b_f = 351.3 mm). Each is run at
+    :data:`PAPER_SPEEDS_KMH`.
+
+    Parameters
+    ----------
+    params : MotorcycleParameters, optional
+        Gives R_f (default: the paper's set).
+    """
+    from .excitation import Eccentricity, MassImbalance, OutOfRoundness
+    from .parameters import MotorcycleParameters
+
+    params = MotorcycleParameters.paper() if params is None else params
+    R = params.R_f
+    return (
+        NonuniformityCase("Fig 6", "imbalance", "m_imb 100 g", (MassImbalance(0.100, "front"),)),
+        NonuniformityCase("Fig 6", "imbalance", "m_imb 200 g", (MassImbalance(0.200, "front"),)),
+        NonuniformityCase("Fig 7", "eccentricity", "z_e 1 mm", (Eccentricity(0.001, "front"),)),
+        NonuniformityCase("Fig 7", "eccentricity", "z_e 2 mm", (Eccentricity(0.002, "front"),)),
+        NonuniformityCase("Fig 8", "out-of-roundness", "a_f 1.005 R_f",
+                          (OutOfRoundness(1.005 * R, R, "front"),)),
+        NonuniformityCase("Fig 8", "out-of-roundness", "a_f 1.01 R_f",
+                          (OutOfRoundness(1.01 * R, R, "front"),)),
+    )
+
+
+#: Speed of the Fig 11 study [km/h].
+FIG11_SPEED_KMH = 80.0
+
+
+def fig11_cases(params=None) -> dict[str, tuple]:
+    """The Fig 11b cases: front 2 mm eccentricity, alone and with 180 g imbalance.
+
+    "In phase" is ambiguous in the paper. Two readings are given:
+
+    * ``"2 mm + 180 g, same position"``: heavy spot and high spot at the same
+      place on the tire (theta = -alpha, :func:`~motocontrol.same_position_angles`);
+      their first-harmonic ring forces then oppose;
+    * ``"2 mm + 180 g, forces in phase"``: the imbalance force in phase with
+      the eccentricity's tread force (theta = pi with alpha = 0), so they add.
+
+    Returns
+    -------
+    dict of str to tuple of Excitation
+    """
+    from .excitation import Eccentricity, MassImbalance, same_position_angles
+
+    theta, alpha = same_position_angles(0.0)
+    return {
+        "2 mm": (Eccentricity(0.002, "front", alpha),),
+        "2 mm + 180 g, same position": (Eccentricity(0.002, "front", alpha),
+                                        MassImbalance(0.180, "front", theta)),
+        "2 mm + 180 g, forces in phase": (Eccentricity(0.002, "front", 0.0),
+                                          MassImbalance(0.180, "front", math.pi)),
+    }

@@ -1,0 +1,531 @@
+"""Excitations: tire-wheel nonuniformities (Eqs 20-28) and road profiles.
+
+Each excitation acts on one wheel (``"rear"`` or ``"front"``) and turns a
+forward speed U [m/s] and a time grid into the model's named input signals
+(:meth:`Excitation.signals`); a periodic one also gives its harmonic content
+(:meth:`Excitation.harmonics`), which the exact steady-state solver uses.
+Excitations compose in a list: their signals and harmonics add.
+
+The wheel spins at Omega_0i = U/R_i. Complex amplitudes follow the convention
+``x(t) = Re(A exp(j omega t))``.
+
+Angle conventions (the paper's, kept as printed)
+------------------------------------------------
+* :class:`MassImbalance` ``angle`` is the paper's theta of Eqs 21-22:
+  ``F = -m R Omega^2 cos(Omega t + theta)``. The vertical force is most
+  negative (downward) when the imbalance mass passes the contact patch, i.e.
+  the mass is at the bottom when ``Omega t + theta = 0`` (mod 2 pi).
+* :class:`Eccentricity` ``angle`` is the paper's alpha of Eq 23:
+  ``z_e = Z_e cos(Omega t - alpha)``; the high spot is at the contact patch
+  when ``Omega t - alpha = 0``.
+
+So a heavy spot and a high spot at the *same place on the tire* have
+``theta = -alpha``; their first-harmonic forces on the ring then oppose (the
+centrifugal force pulls the axle down towards the heavy spot while the high
+spot lifts it). :func:`same_position_angles` gives the pair of angles for a
+common tire position.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from .model import GROUND_INPUTS, INPUTS
+from .parameters import MotorcycleParameters, _check_speed, _wheel_suffix
+
+__all__ = [
+    "Harmonic",
+    "InputSignals",
+    "Excitation",
+    "MassImbalance",
+    "Eccentricity",
+    "OutOfRoundness",
+    "RoadProfile",
+    "as_excitation_list",
+    "input_signals",
+    "collect_harmonics",
+    "same_position_angles",
+    "check_time_grid",
+]
+
+
+@dataclass(frozen=True)
+class Harmonic:
+    """One spectral line of a periodic excitation.
+
+    Attributes
+    ----------
+    omega : float
+        Angular frequency [rad/s] (0 for a constant part).
+    amplitudes : dict of str to complex
+        Complex amplitude A per model input (``x(t) = Re(A e^{j omega t})``),
+        in the input's unit (m, N or N m).
+    source : str
+        Which excitation it comes from.
+    """
+
+    omega: float
+    amplitudes: Mapping[str, complex]
+    source: str = ""
+
+    @property
+    def frequency_hz(self) -> float:
+        """Frequency [Hz]."""
+        return self.omega / (2 * math.pi)
+
+
+@dataclass(frozen=True)
+class InputSignals:
+    """Sampled input signals of an excitation, with their time rates.
+
+    Attributes
+    ----------
+    time : numpy.ndarray
+        Time points [s].
+    values : dict of str to numpy.ndarray
+        Signal per model input name (m, N or N m).
+    rates : dict of str to numpy.ndarray
+        Time derivative per ground/run-out input (m/s), needed only for
+        outputs that respond to the input rate (nonzero tread damping).
+    """
+
+    time: np.ndarray
+    values: Mapping[str, np.ndarray]
+    rates: Mapping[str, np.ndarray] = field(default_factory=dict)
+
+    def matrix(self, names: Sequence[str] = INPUTS) -> np.ndarray:
+        """Signals stacked in rows in the order of ``names`` (zeros where absent)."""
+        out = np.zeros((len(names), len(self.time)))
+        for i, n in enumerate(names):
+            if n in self.values:
+                out[i] = self.values[n]
+        return out
+
+    def rate_matrix(self, names: Sequence[str] = GROUND_INPUTS) -> np.ndarray:
+        """Rates stacked in rows in the order of ``names`` (zeros where absent)."""
+        out = np.zeros((len(names), len(self.time)))
+        for i, n in enumerate(names):
+            if n in self.rates:
+                out[i] = self.rates[n]
+        return out
+
+
+def _positive(name: str, unit: str, value, *, allow_zero: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} [{unit}] must be a real number, got {type(value).__name__}")
+    value = float(value)
+    ok = value >= 0 if allow_zero else value > 0
+    if not (math.isfinite(value) and ok):
+        what = "non-negative" if allow_zero else "positive"
+        raise ValueError(f"{name} [{unit}] must be {what} and finite, got {value!r}")
+    return value
+
+
+def _angle(name: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} [rad] must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} [rad] must be finite, got {value!r}")
+    return value
+
+
+def check_time_grid(timepts) -> np.ndarray:
+    """Validate a time grid: 1-D, finite, at least 2 points, increasing, evenly spaced.
+
+    Returns the grid as a float array. Even spacing is checked to 1e-9 of
+    the step (what :func:`control.forced_response` needs).
+    """
+    t = np.asarray(timepts, dtype=float)
+    if t.ndim != 1 or t.size < 2:
+        raise ValueError(f"timepts [s] must be a 1-D array of at least 2 points, got shape "
+                         f"{t.shape}")
+    if not np.all(np.isfinite(t)):
+        raise ValueError("timepts [s] must be finite (found NaN or inf)")
+    dt = np.diff(t)
+    if np.any(dt <= 0):
+        i = int(np.argmax(dt <= 0))
+        raise ValueError(f"timepts [s] must be strictly increasing; t[{i + 1}] = {t[i + 1]!r} "
+                         f"<= t[{i}] = {t[i]!r}")
+    step = (t[-1] - t[0]) / (t.size - 1)
+    if np.max(np.abs(dt - step)) > 1e-9 * step + 1e-12 * max(abs(t[0]), abs(t[-1])):
+        raise ValueError(f"timepts [s] must be evenly spaced (step {step!r} s); the largest "
+                         f"deviation is {np.max(np.abs(dt - step))!r} s")
+    return t
+
+
+class Excitation(ABC):
+    """Base class of an excitation acting on one wheel."""
+
+    wheel: str
+
+    @property
+    def suffix(self) -> str:
+        """``"r"`` or ``"f"``."""
+        return _wheel_suffix(self.wheel)
+
+    @property
+    def periodic(self) -> bool:
+        """Whether :meth:`harmonics` is available."""
+        return True
+
+    @abstractmethod
+    def signals(self, params: MotorcycleParameters, speed: float, timepts) -> InputSignals:
+        """Input signals at forward speed U [m/s] on the time grid [s]."""
+
+    @abstractmethod
+    def harmonics(self, params: MotorcycleParameters, speed: float) -> list[Harmonic]:
+        """Spectral lines at forward speed U [m/s]."""
+
+    def spin(self, params: MotorcycleParameters, speed: float) -> float:
+        """Wheel spin Omega_0i = U/R_i [rad/s]."""
+        return params.spin_rate(speed, self.wheel)
+
+
+def _check_wheel(wheel) -> str:
+    if wheel not in ("rear", "front"):
+        raise ValueError(f"wheel must be 'rear' or 'front', got {wheel!r}")
+    return wheel
+
+
+@dataclass(frozen=True)
+class MassImbalance(Excitation):
+    """Lumped mass imbalance on a tire (Eqs 20-22).
+
+    ``T_m = m R^2 Omega^2 sin(Omega t + theta)`` on ``phi_t`` and
+    ``F_m = -m R Omega^2 cos(Omega t + theta)`` on ``Z_t``.
+
+    Parameters
+    ----------
+    mass : float
+        Imbalance mass m_imb [kg] (>= 0).
+    wheel : {"rear", "front"}
+    angle : float
+        Angular position theta [rad] (module notes).
+    """
+
+    mass: float
+    wheel: str
+    angle: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "mass", _positive("imbalance mass", "kg", self.mass,
+                                                   allow_zero=True))
+        object.__setattr__(self, "wheel", _check_wheel(self.wheel))
+        object.__setattr__(self, "angle", _angle("imbalance angle theta", self.angle))
+
+    def _amp(self, params, speed):
+        s = self.suffix
+        R = getattr(params, f"R_{s}")
+        W = self.spin(params, speed)
+        return s, R, W
+
+    def signals(self, params, speed, timepts):
+        s, R, W = self._amp(params, speed)
+        t = check_time_grid(timepts)
+        ph = W * t + self.angle
+        m = self.mass
+        return InputSignals(t, {
+            f"T_t{s}": m * R**2 * W**2 * np.sin(ph),  # Eq 21
+            f"F_t{s}": -m * R * W**2 * np.cos(ph),  # Eq 22
+        })
+
+    def harmonics(self, params, speed):
+        s, R, W = self._amp(params, speed)
+        e = np.exp(1j * self.angle)
+        m = self.mass
+        # sin(x) = Re(-j e^{jx}); -cos(x) = Re(-e^{jx})
+        return [Harmonic(W, {f"T_t{s}": -1j * m * R**2 * W**2 * e,
+                             f"F_t{s}": -m * R * W**2 * e}, source=repr(self))]
+
+
+@dataclass(frozen=True)
+class Eccentricity(Excitation):
+    """Tire eccentricity, a radial run-out (Eqs 23-25).
+
+    ``z_e = Z_e cos(Omega t - alpha)`` enters the run-out input ``e_r``/``e_f``,
+    which acts through the tread stiffness and damping exactly as the paper's
+    ``F = k_tv z_e + c_tv z_e'`` (Eq 25).
+
+    Parameters
+    ----------
+    amplitude : float
+        Eccentricity Z_e [m] (>= 0).
+    wheel : {"rear", "front"}
+    angle : float
+        Angular position alpha of the maximum [rad] (module notes).
+    """
+
+    amplitude: float
+    wheel: str
+    angle: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "amplitude", _positive("eccentricity amplitude", "m",
+                                                        self.amplitude, allow_zero=True))
+        object.__setattr__(self, "wheel", _check_wheel(self.wheel))
+        object.__setattr__(self, "angle", _angle("eccentricity angle alpha", self.angle))
+
+    def signals(self, params, speed, timepts):
+        W = self.spin(params, speed)
+        t = check_time_grid(timepts)
+        ph = W * t - self.angle
+        name = f"e_{self.suffix}"
+        return InputSignals(t, {name: self.amplitude * np.cos(ph)},  # Eq 23
+                            {name: -self.amplitude * W * np.sin(ph)})
+
+    def harmonics(self, params, speed):
+        W = self.spin(params, speed)
+        return [Harmonic(W, {f"e_{self.suffix}": self.amplitude * np.exp(-1j * self.angle)},
+                         source=repr(self))]
+
+
+@dataclass(frozen=True)
+class OutOfRoundness(Excitation):
+    """Elliptical tire (out-of-roundness), a twice-per-revolution run-out (Eqs 26-28).
+
+    ``Delta R(t) = sqrt(a^2 b^2/(b^2 cos^2(Omega t) + a^2 sin^2(Omega t))) - b``
+    (Eq 26) gives the vertical ring force
+    ``F = k_v Delta R + m_T Delta R Omega^2`` (Eq 28) on ``Z_t``. Time
+    responses use this exact waveform; the steady state uses its harmonics
+    (0, 2 Omega, 4 Omega, ...; :attr:`n_harmonics` of them), computed from
+    the exact waveform by FFT, which for this smooth periodic function
+    converges to machine precision.
+
+    Parameters
+    ----------
+    a : float
+        Semimajor axis [m].
+    b : float
+        Semiminor axis [m], 0 < b <= a.
+    wheel : {"rear", "front"}
+    n_harmonics : int
+        Number of harmonics of 2 Omega kept in :meth:`harmonics` (default 8;
+        for a = 1.01 b the 8th is 1e-14 of the first).
+    """
+
+    a: float
+    b: float
+    wheel: str
+    n_harmonics: int = 8
+
+    def __post_init__(self):
+        a = _positive("out-of-roundness semimajor axis a", "m", self.a)
+        b = _positive("out-of-roundness semiminor axis b", "m", self.b)
+        if a < b:
+            raise ValueError(f"out-of-roundness semimajor axis a = {a!r} m must not be smaller "
+                             f"than the semiminor axis b = {b!r} m")
+        object.__setattr__(self, "a", a)
+        object.__setattr__(self, "b", b)
+        object.__setattr__(self, "wheel", _check_wheel(self.wheel))
+        if (isinstance(self.n_harmonics, bool) or not isinstance(self.n_harmonics, numbers.Integral)
+                or self.n_harmonics < 1):
+            raise ValueError(f"n_harmonics must be a positive integer, got {self.n_harmonics!r}")
+
+    def delta_r(self, angle) -> np.ndarray:
+        """Radius variation Delta R [m] at spin angle Omega t [rad] (Eq 26).
+
+        Evaluated in the algebraically equal form
+        ``b (a - b)(a + b) cos^2 / (sqrt(D) (a + sqrt(D)))``,
+        ``D = b^2 cos^2 + a^2 sin^2``, which avoids the cancellation of
+        ``a b/sqrt(D) - b`` (exactly 0 for a round tire).
+        """
+        a, b = self.a, self.b
+        c, s = np.cos(angle), np.sin(angle)
+        root = np.sqrt(b * b * c * c + a * a * s * s)
+        return b * (a - b) * (a + b) * c * c / (root * (a + root))
+
+    def _gain(self, params, speed):
+        s = self.suffix
+        W = self.spin(params, speed)
+        return s, W, getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * W**2  # Eq 28
+
+    def signals(self, params, speed, timepts):
+        s, W, g = self._gain(params, speed)
+        t = check_time_grid(timepts)
+        return InputSignals(t, {f"F_t{s}": g * self.delta_r(W * t)})
+
+    def delta_r_harmonics(self) -> np.ndarray:
+        """Complex amplitudes c_0, c_1, ... of Delta R at 0, 2 Omega, 4 Omega, ... [m].
+
+        ``Delta R = Re(sum_k c_k e^{j 2 k Omega t})``; computed from the exact
+        waveform sampled at 64 points per half revolution per harmonic kept.
+        """
+        n = 64 * max(8, self.n_harmonics)
+        theta = np.pi * np.arange(n) / n  # one period of Delta R (pi in spin angle)
+        spec = np.fft.rfft(self.delta_r(theta)) / n
+        c = 2 * spec[: self.n_harmonics + 1]
+        c[0] = spec[0].real
+        return c
+
+    def harmonics(self, params, speed):
+        s, W, g = self._gain(params, speed)
+        c = self.delta_r_harmonics()
+        return [Harmonic(2 * k * W, {f"F_t{s}": g * ck}, source=repr(self))
+                for k, ck in enumerate(c)]
+
+
+@dataclass(frozen=True, eq=False)
+class RoadProfile(Excitation):
+    """A sampled road height along the path, under both tires.
+
+    The front tire is at distance ``s = U t`` along the profile at time t,
+    the rear at ``s - p``: the rear tire sees the front's road ``p/U``
+    later. Heights are interpolated linearly between samples; outside the
+    sampled range the road is held level at the first/last height
+    (``extend="hold"``) or the call raises (``extend="error"``).
+
+    Parameters
+    ----------
+    x : array_like
+        Strictly increasing positions along the path [m].
+    height : array_like
+        Road height at ``x`` [m], positive up.
+    extend : {"hold", "error"}
+        What to do outside ``[x[0], x[-1]]``.
+    """
+
+    x: np.ndarray
+    height: np.ndarray
+    extend: str = "hold"
+    wheel: str = field(default="both", init=False)
+
+    def __post_init__(self):
+        x = np.asarray(self.x, dtype=float)
+        h = np.asarray(self.height, dtype=float)
+        if x.ndim != 1 or x.size < 2 or h.shape != x.shape:
+            raise ValueError(f"road profile x [m] and height [m] must be 1-D arrays of equal "
+                             f"length >= 2, got shapes {x.shape} and {h.shape}")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(h))):
+            raise ValueError("road profile x [m] and height [m] must be finite")
+        if np.any(np.diff(x) <= 0):
+            raise ValueError("road profile positions x [m] must be strictly increasing")
+        if self.extend not in ("hold", "error"):
+            raise ValueError(f"extend must be 'hold' or 'error', got {self.extend!r}")
+        object.__setattr__(self, "x", x)
+        object.__setattr__(self, "height", h)
+
+    @property
+    def periodic(self) -> bool:
+        return False
+
+    @property
+    def suffix(self) -> str:  # acts on both wheels
+        return ""
+
+    def _at(self, s: np.ndarray, which: str) -> tuple[np.ndarray, np.ndarray]:
+        if self.extend == "error" and (s.min() < self.x[0] or s.max() > self.x[-1]):
+            raise ValueError(
+                f"the {which} tire travels over [{s.min():.6g}, {s.max():.6g}] m, outside the "
+                f"road profile [{self.x[0]:.6g}, {self.x[-1]:.6g}] m (extend='error')")
+        z = np.interp(s, self.x, self.height)
+        slope = np.diff(self.height) / np.diff(self.x)
+        i = np.clip(np.searchsorted(self.x, s, side="right") - 1, 0, len(slope) - 1)
+        dz = np.where((s < self.x[0]) | (s > self.x[-1]), 0.0, slope[i])
+        return z, dz
+
+    def signals(self, params, speed, timepts):
+        U = _check_speed(speed)
+        t = check_time_grid(timepts)
+        s = U * t
+        zf, df = self._at(s, "front")
+        zr, dr = self._at(s - params.p, "rear")
+        return InputSignals(t, {"zg_f": zf, "zg_r": zr}, {"zg_f": U * df, "zg_r": U * dr})
+
+    def harmonics(self, params, speed):
+        raise ValueError("a RoadProfile is not periodic and has no harmonic content; use "
+                         "simulate() for time responses or the random-road comfort functions")
+
+
+def same_position_angles(position: float = 0.0) -> tuple[float, float]:
+    """Imbalance theta and eccentricity alpha for features at one tire position.
+
+    Parameters
+    ----------
+    position : float
+        Spin angle Omega t [rad] at which both the heavy spot and the high
+        spot pass the contact patch.
+
+    Returns
+    -------
+    (theta, alpha) : tuple of float
+        ``theta = -position`` (Eq 22: mass at the bottom when
+        Omega t + theta = 0), ``alpha = position`` (Eq 23).
+    """
+    position = _angle("position", position)
+    return -position, position
+
+
+def as_excitation_list(excitations) -> list[Excitation]:
+    """Accept one excitation or an iterable of them; check their types."""
+    if isinstance(excitations, Excitation):
+        return [excitations]
+    try:
+        items = list(excitations)
+    except TypeError:
+        raise TypeError(f"excitations must be an Excitation or a list of them, got "
+                        f"{type(excitations).__name__}") from None
+    for e in items:
+        if not isinstance(e, Excitation):
+            raise TypeError(f"excitations must be Excitation objects, got {type(e).__name__}")
+    return items
+
+
+def input_signals(excitations, params: MotorcycleParameters, speed: float,
+                  timepts) -> InputSignals:
+    """Sum of the input signals (and rates) of several excitations."""
+    items = as_excitation_list(excitations)
+    t = check_time_grid(timepts)
+    _check_speed(speed)
+    values: dict[str, np.ndarray] = {}
+    rates: dict[str, np.ndarray] = {}
+    for e in items:
+        sig = e.signals(params, speed, t)
+        for k, v in sig.values.items():
+            values[k] = values.get(k, 0.0) + v
+        for k, v in sig.rates.items():
+            rates[k] = rates.get(k, 0.0) + v
+    return InputSignals(t, values, rates)
+
+
+def collect_harmonics(excitations, params: MotorcycleParameters,
+                      speed: float) -> tuple[np.ndarray, np.ndarray]:
+    """Spectral lines of several periodic excitations, merged by frequency.
+
+    Returns
+    -------
+    omega : numpy.ndarray
+        Distinct line frequencies [rad/s], ascending (0 for a constant part).
+    amplitudes : numpy.ndarray
+        Complex amplitudes, shape (len(INPUTS), len(omega)), rows in
+        :data:`~motocontrol.INPUTS` order. Lines closer than 1e-12 relative
+        are merged (e.g. an imbalance and an eccentricity on one wheel).
+    """
+    items = as_excitation_list(excitations)
+    _check_speed(speed)
+    lines: list[Harmonic] = []
+    for e in items:
+        if not e.periodic:
+            raise ValueError(f"{type(e).__name__} is not periodic: the steady state needs "
+                             f"periodic excitations (MassImbalance, Eccentricity, OutOfRoundness)")
+        lines.extend(e.harmonics(params, speed))
+    omegas: list[float] = []
+    amps: list[np.ndarray] = []
+    for h in sorted(lines, key=lambda h: h.omega):
+        if omegas and abs(h.omega - omegas[-1]) <= 1e-12 * max(h.omega, 1.0):
+            col = amps[-1]
+        else:
+            omegas.append(h.omega)
+            col = np.zeros(len(INPUTS), complex)
+            amps.append(col)
+        for name, a in h.amplitudes.items():
+            col[INPUTS.index(name)] += a
+    if not omegas:
+        return np.zeros(0), np.zeros((len(INPUTS), 0), complex)
+    return np.array(omegas), np.array(amps).T

@@ -1,0 +1,420 @@
+"""Frequency responses: Eq 16 for any output, Eq 19 wheelbase filtering, Pade delay.
+
+* :func:`frf` evaluates ``H(s) = C (sI - A)^-1 B + D + s E`` of the model for
+  any outputs and inputs (Eq 16 when the inputs are the ground displacements),
+  by modal superposition of the state matrix: with ``A = V diag(lambda) V^-1``,
+  ``H(j omega) = sum_m R_m/(j omega - lambda_m) + D + j omega E``, residues
+  ``R_m = (C V)_m (V^-1 B)_m``; one matrix product for all frequencies.
+  It is done on the coordinates, per uncoupled block of the model
+  (:attr:`~motocontrol.MotorcycleModel.modal_blocks`; inputs that cannot
+  reach a block give exact zeros), and the outputs follow from the
+  second-order output map ``Y = (Cq + s Cv + s^2 Ca) Q + Dw + s Dwd + Df``,
+  so accelerations are ``s^2`` times an accurate displacement response with
+  no low-frequency cancellation. When V is ill-conditioned (cond > 1e8,
+  near-defective modes) it falls back to batched solves of
+  ``(M s^2 + C s + K) Q = K_w + s C_w``. Either way the result is exact to
+  round-off and includes the input-rate term of the improper outputs.
+* :func:`wheelbase_frf` is Eq 19 for one road profile, exactly:
+  ``H = H_f + H_r exp(-j omega p/U)``, as a :class:`control.FrequencyResponseData`.
+* :func:`wheelbase_system` is the same as an LTI system, the rear ground input
+  fed through :func:`control.pade` (optionally as several equal sections),
+  composed with :func:`control.interconnect` so it keeps the plant's named
+  signals and composes with other python-control systems.
+* :func:`pade_error` and :func:`select_pade_order` report the Pade error
+  against the exact delay and pick the lowest order meeting a tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+from typing import Sequence
+
+import control
+import numpy as np
+
+from .model import FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleModel
+from .parameters import _check_speed
+
+__all__ = [
+    "frf",
+    "frf_array",
+    "wheelbase_frf",
+    "wheelbase_system",
+    "PadeError",
+    "pade_error",
+    "select_pade_order",
+    "ROAD_INPUT",
+]
+
+#: Name of the single road input of :func:`wheelbase_frf` and
+#: :func:`wheelbase_system`: the road height under the front tire [m].
+ROAD_INPUT = "zg"
+
+_COND_LIMIT = 1e8
+
+
+def _check_model(model) -> MotorcycleModel:
+    if not isinstance(model, MotorcycleModel):
+        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
+    return model
+
+
+def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
+    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0)."""
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    if w.ndim != 1 or w.size == 0:
+        raise ValueError(f"omega [rad/s] must be a non-empty 1-D array, got shape {w.shape}")
+    if not np.all(np.isfinite(w)):
+        raise ValueError("omega [rad/s] must be finite (found NaN or inf)")
+    bad = w < 0 if allow_zero else w <= 0
+    if np.any(bad):
+        raise ValueError(f"omega [rad/s] must be {'non-negative' if allow_zero else 'positive'}, "
+                         f"got {w[bad][0]!r}")
+    return w
+
+
+def _check_inputs(inputs) -> tuple[str, ...]:
+    if inputs is None:
+        return tuple(INPUTS)
+    if isinstance(inputs, str):
+        inputs = [inputs]
+    inputs = tuple(inputs)
+    unknown = [n for n in inputs if n not in INPUTS]
+    if unknown:
+        raise ValueError(f"unknown input name(s) {unknown}; known inputs are: {', '.join(INPUTS)}")
+    return inputs
+
+
+def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
+              inputs: Sequence[str] | None = None, *, method: str = "auto"):
+    """Frequency response as a plain complex array (fast path of :func:`frf`).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    omega : array_like
+        Angular frequencies [rad/s], >= 0 (0 gives the static gain).
+    outputs, inputs : sequence of str, optional
+        Default: every output, every input.
+    method : {"auto", "modal", "solve"}
+        Modal superposition, batched solves, or modal unless V is
+        ill-conditioned.
+
+    Returns
+    -------
+    H : numpy.ndarray
+        Shape (len(outputs), len(inputs), len(omega)).
+    outputs, inputs : tuple of str
+    """
+    model = _check_model(model)
+    w = check_omega(omega, allow_zero=True)
+    inputs = _check_inputs(inputs)
+    outputs = model.outputs.names if outputs is None else model._check_outputs(outputs)
+    if method not in ("auto", "modal", "solve"):
+        raise ValueError(f"method must be 'auto', 'modal' or 'solve', got {method!r}")
+    Q = _coordinate_frf(model, w, inputs, method)  # (10, n_in, nf)
+    o = model.outputs
+    oi = [o.names.index(n) for n in outputs]
+    gi = [GROUND_INPUTS.index(n) if n in GROUND_INPUTS else None for n in inputs]
+    fi = [FORCE_INPUTS.index(n) if n in FORCE_INPUTS else None for n in inputs]
+    nq, ni, nf = Q.shape
+    s = 1j * w
+    # Second-order output form: Y = (Cq + s Cv + s^2 Ca) Q + (Dw + s Dwd) + Df,
+    # as one matrix product [Cq Cv Ca] [Q; sQ; s^2 Q].
+    sQ = Q * s
+    stacked = np.concatenate([Q, sQ, sQ * s]).reshape(3 * nq, ni * nf)
+    Cy = np.hstack([o.Cq[oi], o.Cv[oi], o.Ca[oi]]).astype(complex)
+    H = (Cy @ stacked).reshape(len(oi), ni, nf)
+    zero = np.zeros(len(oi))
+    Dw = np.stack([o.Dw[oi, g] if g is not None else zero for g in gi], axis=1)
+    Dwd = np.stack([o.Dwd[oi, g] if g is not None else zero for g in gi], axis=1)
+    Df = np.stack([o.Df[oi, k] if k is not None else zero for k in fi], axis=1)
+    if np.any(Dw) or np.any(Df):
+        H += (Dw + Df)[:, :, None]
+    if np.any(Dwd):
+        H += Dwd[:, :, None] * s
+    return H, tuple(outputs), inputs
+
+
+def _coordinate_frf(model: MotorcycleModel, w: np.ndarray, inputs: tuple[str, ...],
+                    method: str) -> np.ndarray:
+    """Coordinate responses Q(j omega) = Z^-1 (K_w + s C_w | B_f), shape (10, n_in, nf)."""
+    jcol = [INPUTS.index(n) for n in inputs]
+    s = 1j * w
+    n = len(model.M)
+    blocks = model.modal_blocks
+    use_modal = method == "modal" or (
+        method == "auto" and max(b[4] for b in blocks) < _COND_LIMIT)
+    if use_modal:
+        Q = np.zeros((n, len(jcol), len(w)), complex)
+        for idx, lam, Vq, VinvB, _ in blocks:
+            WB = VinvB[:, jcol]
+            if not np.any(WB):
+                continue  # inputs do not reach this block: exactly zero
+            # Q[q, i, k] = sum_m Vq[q, m] WB[m, i] / (s_k - lam_m): one matrix product
+            G = 1.0 / (s[None, :] - lam[:, None])  # (modes, nf)
+            R = (Vq[:, :, None] * WB[None, :, :]).transpose(0, 2, 1)  # (q, i, modes)
+            Q[idx] = (R.reshape(-1, len(lam)) @ G).reshape(len(idx), len(jcol), len(w))
+        return Q
+    # Batched solves of the 10 x 10 dynamic stiffness Z(s) = M s^2 + C s + K.
+    Kin = np.hstack([model.K_w, model.B_f])[:, jcol]
+    Cin = np.hstack([model.C_w, np.zeros_like(model.B_f)])[:, jcol]
+    Z = s[:, None, None] ** 2 * model.M + s[:, None, None] * model.C + model.K
+    Q = np.linalg.solve(Z, Kin[None] + s[:, None, None] * Cin[None])
+    return np.ascontiguousarray(Q.transpose(1, 2, 0))
+
+
+def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
+        inputs: Sequence[str] | None = None, *, method: str = "auto",
+        name: str = "motorcycle") -> control.FrequencyResponseData:
+    """Frequency response of the model, exact, as named FrequencyResponseData.
+
+    Eq 16 generalized: any outputs (accelerations, deflections, tire forces,
+    the improper ones included) against any inputs.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    omega : array_like
+        Angular frequencies [rad/s], positive.
+    outputs, inputs : sequence of str, optional
+        Default: every output, every input.
+    method : {"auto", "modal", "solve"}
+        See :func:`frf_array`.
+    name : str
+        System name of the result.
+
+    Returns
+    -------
+    control.FrequencyResponseData
+        With the output and input names.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motocontrol import build_model, frf
+    >>> H = frf(build_model(), 2 * np.pi * np.array([1.0, 10.0]),
+    ...         outputs=["z_ddot"], inputs=["zg_f"])
+    >>> H.output_labels, H.input_labels
+    (['z_ddot'], ['zg_f'])
+    """
+    w = check_omega(omega)
+    H, outs, ins = frf_array(model, w, outputs, inputs, method=method)
+    return control.FrequencyResponseData(H, w, inputs=list(ins), outputs=list(outs), name=name)
+
+
+def _road_delay(model: MotorcycleModel, speed) -> float:
+    return model.params.p / _check_speed(speed)
+
+
+def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
+                  outputs: Sequence[str] | None = None) -> control.FrequencyResponseData:
+    """Eq 19: response to one road profile, front tire at t, rear at t - p/U.
+
+    ``H = H_f + H_r exp(-j omega p/U)``, with H_f, H_r the responses to
+    ``zg_f`` and ``zg_r``; exact (no delay approximation).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    omega : array_like
+        Angular frequencies [rad/s], positive.
+    speed : float
+        Forward speed U [m/s], positive.
+    outputs : sequence of str, optional
+        Default every output.
+
+    Returns
+    -------
+    control.FrequencyResponseData
+        One input, :data:`ROAD_INPUT` (``"zg"``, road height under the front
+        tire [m]), the chosen outputs.
+    """
+    w = check_omega(omega)
+    tau = _road_delay(model, speed)
+    H, outs, _ = frf_array(model, w, outputs, ["zg_r", "zg_f"])
+    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * tau)[None, :]
+    return control.FrequencyResponseData(Hs[:, None, :], w, inputs=[ROAD_INPUT],
+                                         outputs=list(outs), name="wheelbase")
+
+
+def _check_order(order, name="order") -> int:
+    if isinstance(order, bool) or not isinstance(order, numbers.Integral) or order < 1:
+        raise ValueError(f"Pade {name} must be an integer >= 1, got {order!r}")
+    return int(order)
+
+
+def _pade_ss(delay: float, order: int, sections: int) -> control.StateSpace:
+    num, den = control.pade(delay / sections, order)
+    part = control.ss(control.tf(num, den))
+    sys = part
+    for _ in range(sections - 1):
+        sys = control.series(sys, part)
+    return sys
+
+
+def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
+                     outputs: Sequence[str] | None = None, *, sections: int = 1,
+                     name: str | None = None) -> control.StateSpace:
+    """The model driven by one road profile, the wheelbase delay as a Pade system.
+
+    The road height ``zg`` (under the front tire) goes straight to ``zg_f``
+    and through ``sections`` equal Pade approximants of order ``order`` of
+    the delay p/U (:func:`control.pade`) to ``zg_r``. The other inputs
+    (``e_r``, ``e_f``, ``F_tr``, ``T_tr``, ``F_tf``, ``T_tf``, ``u_r``,
+    ``u_f``) stay, so the result composes with controllers by name.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    speed : float
+        Forward speed U [m/s], positive.
+    order : int
+        Pade order per section, >= 1.
+    outputs : sequence of str, optional
+        Default: every proper output.
+    sections : int
+        Number of cascaded sections (each approximates p/(U sections)); more
+        sections keep high delay-bandwidth products accurate.
+    name : str, optional
+        System name.
+
+    Returns
+    -------
+    control.StateSpace
+        Inputs ``["zg", "e_r", ...]``, the chosen outputs, 20 + order *
+        sections states.
+    """
+    model = _check_model(model)
+    order = _check_order(order)
+    sections = _check_order(sections, "sections")
+    tau = _road_delay(model, speed)
+    plant = model.state_space(outputs)
+    delay = _pade_ss(tau, order, sections)
+    delay = control.ss(delay.A, delay.B, delay.C, delay.D, inputs=[ROAD_INPUT],
+                       outputs=["zg_r"], name="wheelbase_delay")
+    front = control.ss([], [], [], [[1.0]], inputs=[ROAD_INPUT], outputs=["zg_f"],
+                       name="front_road")
+    others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
+    return control.interconnect(
+        [plant, delay, front], inputs=[ROAD_INPUT] + others, outputs=plant.output_labels,
+        name=name or "wheelbase_pade")
+
+
+@dataclass(frozen=True)
+class PadeError:
+    """Pade approximation error of a delay over a band.
+
+    Attributes
+    ----------
+    delay : float
+        The delay tau [s].
+    order : int
+        Pade order per section.
+    sections : int
+        Number of cascaded sections.
+    omega : numpy.ndarray
+        Angular frequencies evaluated [rad/s].
+    error : numpy.ndarray
+        ``|exp(-j omega tau) - P(j omega)|`` per frequency (absolute, equal
+        to relative since the exact delay has unit magnitude).
+    max_error : float
+        Largest error over the band.
+    """
+
+    delay: float
+    order: int
+    sections: int
+    omega: np.ndarray
+    error: np.ndarray
+    max_error: float
+
+
+def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeError:
+    """Error of the Pade delay approximation against the exact delay.
+
+    The error of an output FRF built with it is at most ``|H_r| * error``.
+
+    Parameters
+    ----------
+    delay : float
+        Delay [s], positive (p/U for the wheelbase).
+    order : int
+        Pade order per section, >= 1.
+    omega : array_like
+        Angular frequencies [rad/s], positive.
+    sections : int
+        Cascaded equal sections.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> e2 = pade_error(0.07, 2, 2 * np.pi * np.linspace(1, 20, 50)).max_error
+    >>> e6 = pade_error(0.07, 6, 2 * np.pi * np.linspace(1, 20, 50)).max_error
+    >>> bool(e6 < e2)
+    True
+    """
+    if isinstance(delay, bool) or not isinstance(delay, numbers.Real) or not (
+            math.isfinite(delay) and delay > 0):
+        raise ValueError(f"delay [s] must be positive and finite, got {delay!r}")
+    order = _check_order(order)
+    sections = _check_order(sections, "sections")
+    w = check_omega(omega)
+    num, den = control.pade(float(delay) / sections, order)
+    s = 1j * w
+    P = (np.polyval(num, s) / np.polyval(den, s)) ** sections
+    err = np.abs(np.exp(-s * delay) - P)
+    return PadeError(float(delay), order, sections, w, err, float(err.max()))
+
+
+def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *,
+                      max_order: int = 12, sections: int = 1) -> PadeError:
+    """Lowest Pade order whose wheelbase-delay error stays below ``tol`` over ``omega``.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        Gives the wheelbase p.
+    speed : float
+        Forward speed U [m/s], positive; the delay is p/U.
+    omega : array_like
+        The band [rad/s], positive.
+    tol : float
+        Largest allowed ``|exp(-j omega tau) - P(j omega)|``, in (0, 2).
+    max_order : int
+        Highest order tried per section (numerically, single Pade sections
+        above ~12 lose accuracy; use ``sections`` instead).
+    sections : int
+        Cascaded sections.
+
+    Returns
+    -------
+    PadeError
+        Of the selected order.
+
+    Raises
+    ------
+    ValueError
+        If no order up to ``max_order`` meets ``tol``: the message gives the
+        best error reached and suggests more sections or the exact
+        :func:`wheelbase_frf`.
+    """
+    model = _check_model(model)
+    tau = _road_delay(model, speed)
+    if isinstance(tol, bool) or not isinstance(tol, numbers.Real) or not (0 < tol < 2):
+        raise ValueError(f"tol must be a number in (0, 2), got {tol!r}")
+    max_order = _check_order(max_order, "max_order")
+    best = None
+    for n in range(1, max_order + 1):
+        res = pade_error(tau, n, omega, sections=sections)
+        if best is None or res.max_error < best.max_error:
+            best = res
+        if res.max_error <= tol:
+            return res
+    raise ValueError(
+        f"no Pade order up to {max_order} with {sections} section(s) approximates the "
+        f"wheelbase delay p/U = {tau:.4g} s within {tol:g} up to {best.omega.max():.4g} rad/s "
+        f"(best {best.max_error:.3g} at order {best.order}); use more sections or the exact "
+        f"wheelbase_frf()")

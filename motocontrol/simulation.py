@@ -1,0 +1,270 @@
+"""Forced time responses and exact steady-state harmonic responses.
+
+* :func:`simulate` runs :func:`control.forced_response` on the model's
+  :class:`control.StateSpace` for the summed input signals of a list of
+  excitations and returns a :class:`control.TimeResponseData` with named
+  signals. Outputs that respond to the input rate (nonzero tread damping)
+  get that term added exactly from the excitations' analytic rates.
+* :func:`steady_state` gives, without time stepping, each output's complex
+  amplitude at every excitation frequency and its RMS, by evaluating the
+  exact frequency response at the harmonics (:func:`~motocontrol.frequency.frf_array`).
+  :func:`steady_state_sweep` does it for many speeds in one evaluation.
+
+With the paper's zero tire damping the torsional and ring modes hardly decay,
+so a forced response started from rest keeps ringing at those frequencies
+on top of the steady state; the steady state needs no damping.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import control
+import numpy as np
+
+from .excitation import check_time_grid, collect_harmonics, input_signals
+from .frequency import frf_array
+from .model import GROUND_INPUTS, INPUTS, MotorcycleModel
+from .parameters import _check_speed
+
+__all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse"]
+
+
+def _check_model(model) -> MotorcycleModel:
+    if not isinstance(model, MotorcycleModel):
+        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
+    return model
+
+
+def _default_outputs(model: MotorcycleModel, outputs):
+    if outputs is None:
+        return model.outputs.names
+    return model._check_outputs(outputs)
+
+
+def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
+             outputs: Sequence[str] | None = None, x0=None) -> control.TimeResponseData:
+    """Forced time response to excitations at a forward speed.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    excitations : Excitation or list of Excitation
+        Nonuniformities and/or a road profile; their signals add.
+    speed : float
+        Forward speed U [m/s], positive.
+    timepts : array_like
+        Evenly spaced, increasing time points [s].
+    outputs : sequence of str, optional
+        Output names (default: every output of the model).
+    x0 : array_like, optional
+        Initial state (20 values, the state vector of
+        :meth:`~motocontrol.MotorcycleModel.state_space`); default rest.
+
+    Returns
+    -------
+    control.TimeResponseData
+        Named outputs, states and inputs, signals in rows and time in
+        columns (never squeezed: ``outputs`` is (n_outputs, n_time)).
+
+    Notes
+    -----
+    :func:`control.forced_response` holds the inputs linear between samples;
+    choose a step well below the period of the fastest excitation (for
+    the out-of-roundness, 2 U/R).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import motocontrol as mc
+    >>> res = mc.simulate(mc.build_model(), mc.MassImbalance(0.1, "front"), mc.kmh(80),
+    ...                   np.arange(0, 1, 1e-3), outputs=["z_ddot"])
+    >>> res.output_labels, res.outputs.shape
+    (['z_ddot'], (1, 1000))
+    """
+    model = _check_model(model)
+    U = _check_speed(speed)
+    t = check_time_grid(timepts)
+    outputs = _default_outputs(model, outputs)
+    sig = input_signals(excitations, model.params, U, t)
+    names, A, B, C, D, E = model.realization(outputs)
+    sys = control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
+                     states=list(model.state_names), name="motorcycle")
+    u = sig.matrix(INPUTS)
+    if x0 is None:
+        x0 = np.zeros(sys.nstates)
+    else:
+        x0 = np.asarray(x0, dtype=float)
+        if x0.shape != (sys.nstates,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"x0 must be {sys.nstates} finite state values "
+                             f"({', '.join(model.state_names)}), got shape {x0.shape}")
+    res = control.forced_response(sys, t, u, initial_state=x0, return_states=True)
+    y = np.atleast_2d(res.outputs).copy()
+    if np.any(E):
+        gcols = [INPUTS.index(n) for n in GROUND_INPUTS]
+        y += E[:, gcols] @ sig.rate_matrix(GROUND_INPUTS)
+    return control.TimeResponseData(
+        t, y, res.states, u, output_labels=list(names),
+        state_labels=list(model.state_names), input_labels=list(INPUTS),
+        sysname=f"motorcycle at U = {U:g} m/s", title=f"Forced response at U = {U:g} m/s",
+        issiso=False, squeeze=False, return_x=True)
+
+
+@dataclass(frozen=True)
+class SteadyStateResponse:
+    """Exact periodic steady state of the model under periodic excitations.
+
+    Every output is ``y(t) = Re(sum_k Y_k exp(j omega_k t))``.
+
+    Attributes
+    ----------
+    speed : float
+        Forward speed U [m/s].
+    outputs : tuple of str
+        Output names (rows).
+    omega : numpy.ndarray
+        Line frequencies [rad/s], ascending; 0 for a constant part.
+    amplitudes : numpy.ndarray
+        Complex amplitudes Y_k, shape (len(outputs), len(omega)).
+    """
+
+    speed: float
+    outputs: tuple[str, ...]
+    omega: np.ndarray
+    amplitudes: np.ndarray
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Line frequencies [Hz]."""
+        return self.omega / (2 * np.pi)
+
+    @property
+    def rms(self) -> np.ndarray:
+        """RMS of each output over a period, constant part included."""
+        return _rms(self.omega, self.amplitudes)
+
+    @property
+    def rms_ac(self) -> np.ndarray:
+        """RMS of each output without its constant part."""
+        a = self.amplitudes[:, self.omega > 0]
+        return np.sqrt(0.5 * np.sum(np.abs(a) ** 2, axis=1))
+
+    def __getitem__(self, output: str) -> np.ndarray:
+        """Complex amplitudes of one output."""
+        return self.amplitudes[self._row(output)]
+
+    def _row(self, output: str) -> int:
+        if output not in self.outputs:
+            raise ValueError(f"unknown output {output!r}; this response has: "
+                             f"{', '.join(self.outputs)}")
+        return self.outputs.index(output)
+
+    def rms_of(self, output: str) -> float:
+        """RMS of one output (constant part included)."""
+        return float(self.rms[self._row(output)])
+
+    def signal(self, timepts, outputs: Sequence[str] | None = None) -> np.ndarray:
+        """The steady-state waveform on a time grid [s]: shape (outputs, time)."""
+        t = np.asarray(timepts, dtype=float)
+        rows = range(len(self.outputs)) if outputs is None else [self._row(o) for o in outputs]
+        ph = np.exp(1j * self.omega[:, None] * t[None, :])
+        return np.real(self.amplitudes[list(rows)] @ ph)
+
+    def table(self) -> str:
+        """Text table: output, RMS and the amplitude of each line."""
+        head = ["output", "RMS"] + [f"|Y| @ {f:.2f} Hz" for f in self.frequencies_hz]
+        rows = [head] + [[o, f"{r:.4g}"] + [f"{abs(a):.4g}" for a in amp]
+                         for o, r, amp in zip(self.outputs, self.rms, self.amplitudes)]
+        w = [max(len(r[i]) for r in rows) for i in range(len(head))]
+        return "\n".join("  ".join(c.rjust(wi) if i else c.ljust(wi)
+                                   for i, (c, wi) in enumerate(zip(r, w))) for r in rows)
+
+
+def _rms(omega: np.ndarray, amplitudes: np.ndarray) -> np.ndarray:
+    power = np.where(omega > 0, 0.5, 1.0) * np.abs(amplitudes) ** 2
+    return np.sqrt(power.sum(axis=-1))
+
+
+def steady_state(model: MotorcycleModel, excitations, speed: float,
+                 outputs: Sequence[str] | None = None) -> SteadyStateResponse:
+    """Exact steady-state response to periodic excitations, without time stepping.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    excitations : Excitation or list of Excitation
+        Periodic ones (MassImbalance, Eccentricity, OutOfRoundness).
+    speed : float
+        Forward speed U [m/s], positive.
+    outputs : sequence of str, optional
+        Default: every output (the improper ones included, exactly).
+
+    Returns
+    -------
+    SteadyStateResponse
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> ss = mc.steady_state(mc.build_model(), mc.OutOfRoundness(1.01 * 0.3513, 0.3513, "front"),
+    ...                      mc.kmh(80), outputs=["z_ddot"])
+    >>> round(float(ss.frequencies_hz[1]), 2)   # twice the wheel spin
+    20.14
+    """
+    model = _check_model(model)
+    U = _check_speed(speed)
+    outputs = _default_outputs(model, outputs)
+    omega, amp_in = collect_harmonics(excitations, model.params, U)
+    if omega.size == 0:
+        return SteadyStateResponse(U, tuple(outputs), omega, np.zeros((len(outputs), 0), complex))
+    used = np.flatnonzero(np.any(amp_in != 0, axis=1))
+    ins = [INPUTS[i] for i in used]
+    H, _, _ = frf_array(model, omega, outputs, ins)  # (out, in, line)
+    Y = np.einsum("oik,ik->ok", H, amp_in[used])
+    return SteadyStateResponse(U, tuple(outputs), omega, Y)
+
+
+def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
+                       outputs: Sequence[str] | None = None) -> tuple[np.ndarray, list]:
+    """Steady states over many speeds, all lines in one frequency-response evaluation.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    excitations : Excitation or list of Excitation
+        Periodic ones.
+    speeds : array_like
+        Forward speeds U [m/s], positive.
+    outputs : sequence of str, optional
+
+    Returns
+    -------
+    rms : numpy.ndarray
+        RMS per speed and output, shape (len(speeds), len(outputs)).
+    responses : list of SteadyStateResponse
+        One per speed.
+    """
+    model = _check_model(model)
+    U = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if U.ndim != 1 or U.size == 0:
+        raise ValueError("speeds [m/s] must be a non-empty 1-D array")
+    outputs = _default_outputs(model, outputs)
+    per = [collect_harmonics(excitations, model.params, _check_speed(float(u))) for u in U]
+    counts = [p[0].size for p in per]
+    if sum(counts) == 0:
+        empty = np.zeros((len(outputs), 0), complex)
+        return np.zeros((U.size, len(outputs))), [
+            SteadyStateResponse(float(u), tuple(outputs), np.zeros(0), empty) for u in U]
+    omega = np.concatenate([p[0] for p in per])
+    amp_in = np.concatenate([p[1] for p in per], axis=1)
+    used = np.flatnonzero(np.any(amp_in != 0, axis=1))
+    H, _, _ = frf_array(model, omega, outputs, [INPUTS[i] for i in used])
+    Y = np.einsum("oik,ik->ok", H, amp_in[used])
+    out, start = [], 0
+    for u, c in zip(U, counts):
+        out.append(SteadyStateResponse(float(u), tuple(outputs), omega[start:start + c],
+                                       Y[:, start:start + c]))
+        start += c
+    rms = np.array([r.rms for r in out])
+    return rms, out

@@ -1,0 +1,183 @@
+"""Excitations: the paper's force laws (Eqs 20-28) and road profiles."""
+
+import math
+
+import numpy as np
+import pytest
+
+import motocontrol as mc
+from motocontrol import Eccentricity, MassImbalance, OutOfRoundness, RoadProfile
+from motocontrol.excitation import collect_harmonics, input_signals
+
+
+@pytest.fixture(scope="module")
+def par():
+    return mc.MotorcycleParameters.paper().replace(c_tvf=250.0, c_tvr=150.0)
+
+
+T = np.linspace(0.0, 0.37, 371)
+
+
+def _from_harmonics(h, name, t):
+    return sum(np.real(x.amplitudes.get(name, 0) * np.exp(1j * x.omega * t)) for x in h)
+
+
+@pytest.mark.parametrize("wheel,s", [("front", "f"), ("rear", "r")])
+def test_mass_imbalance_eqs_21_22(par, wheel, s):
+    # Reference: Eqs 21-22 written out here, Omega = U/R_i.
+    m, theta, U = 0.2, 0.7, 25.0
+    R = getattr(par, f"R_{s}")
+    W = U / R
+    sig = MassImbalance(m, wheel, theta).signals(par, U, T)
+    np.testing.assert_allclose(sig.values[f"T_t{s}"], m * R**2 * W**2 * np.sin(W * T + theta),
+                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(sig.values[f"F_t{s}"], -m * R * W**2 * np.cos(W * T + theta),
+                               rtol=1e-12, atol=1e-12)
+    h = MassImbalance(m, wheel, theta).harmonics(par, U)
+    assert len(h) == 1 and h[0].omega == pytest.approx(W, rel=1e-15)
+    for name in (f"T_t{s}", f"F_t{s}"):
+        np.testing.assert_allclose(_from_harmonics(h, name, T), sig.values[name], atol=1e-9)
+
+
+def test_eccentricity_eq_25_force(par):
+    # Reference: Eq 23 (z_e = Z_e cos(Omega t - alpha)) and Eq 25 (F = k_tv z_e +
+    # c_tv z_e'), both written out here; the model's generalized force on Z_Tf from
+    # the run-out input e_f is K_w e + C_w e'.
+    Ze, alpha, U = 0.002, 0.4, 30.0
+    W = U / par.R_f
+    ecc = Eccentricity(Ze, "front", alpha)
+    sig = ecc.signals(par, U, T)
+    z_e = Ze * np.cos(W * T - alpha)
+    np.testing.assert_allclose(sig.values["e_f"], z_e, rtol=1e-12, atol=1e-15)
+    model = mc.build_model(par)
+    i, j = mc.COORDINATES.index("z_tf"), mc.GROUND_INPUTS.index("e_f")
+    force = model.K_w[i, j] * sig.values["e_f"] + model.C_w[i, j] * sig.rates["e_f"]
+    z_e_dot = -Ze * W * np.sin(W * T - alpha)
+    np.testing.assert_allclose(force, par.k_tvf * z_e + par.c_tvf * z_e_dot, rtol=1e-12,
+                               atol=1e-9)
+    np.testing.assert_allclose(_from_harmonics(ecc.harmonics(par, U), "e_f", T), z_e, atol=1e-15)
+
+
+def test_out_of_roundness_eqs_26_28(par):
+    # Reference: Eq 26 and Eq 28 written out here.
+    R = par.R_f
+    a, b, U = 1.01 * R, R, 22.0
+    W = U / R
+    oor = OutOfRoundness(a, b, "front")
+    dR = np.sqrt(a**2 * b**2 / (b**2 * np.cos(W * T) ** 2 + a**2 * np.sin(W * T) ** 2)) - b
+    sig = oor.signals(par, U, T)
+    np.testing.assert_allclose(sig.values["F_tf"], par.k_vf * dR + par.m_tf * dR * W**2,
+                               rtol=1e-12, atol=1e-9)
+    # The harmonic series rebuilds the exact waveform (smooth periodic: spectral
+    # convergence; the 8 kept harmonics leave < 1e-12 of the peak).
+    h = oor.harmonics(par, U)
+    F = _from_harmonics(h, "F_tf", T)
+    assert np.max(np.abs(F - sig.values["F_tf"])) < 1e-12 * np.max(np.abs(sig.values["F_tf"]))
+    # Twice per revolution (Deodhar, and DESIGN notes): lines at 0, 2W, 4W, ...
+    np.testing.assert_allclose([x.omega for x in h], 2 * W * np.arange(len(h)), rtol=1e-14)
+    # Mean (a - b)/2 to first order in (a - b)/b (DESIGN notes): the second-order
+    # remainder is below (a - b)^2/b.
+    mean = oor.delta_r_harmonics()[0].real
+    assert abs(mean - (a - b) / 2) < (a - b) ** 2 / b
+
+
+def test_out_of_roundness_frequency_at_80_kmh():
+    # Reference: the paper, Fig 8 discussion: 20.14 Hz at 80 km/h on the front tire.
+    par = mc.MotorcycleParameters.paper()
+    h = OutOfRoundness(1.005 * par.R_f, par.R_f, "front").harmonics(par, mc.kmh(80))
+    assert h[1].frequency_hz == pytest.approx(20.14, abs=0.005)
+
+
+def test_round_tire_gives_nothing(par):
+    oor = OutOfRoundness(par.R_f, par.R_f, "front")
+    assert np.all(oor.signals(par, 20.0, T).values["F_tf"] == 0)
+
+
+def test_road_profile_step_reaches_rear_p_over_U_later():
+    # Reference: Eq 19 / wheelbase filtering: the rear tire sees the front's road
+    # p/U later. A step at x = 1 m reaches the front at 1/U and the rear at (1 + p)/U.
+    par = mc.MotorcycleParameters.paper()
+    U = 10.0
+    x = np.array([-5.0, 1.0, 1.0 + 1e-9, 50.0])
+    road = RoadProfile(x, np.array([0.0, 0.0, 0.01, 0.01]))
+    t = np.linspace(0, 1.0, 100001)
+    sig = road.signals(par, U, t)
+    t_front = t[np.argmax(sig.values["zg_f"] > 0.005)]
+    t_rear = t[np.argmax(sig.values["zg_r"] > 0.005)]
+    assert t_front == pytest.approx(1.0 / U, abs=2e-5)
+    assert t_rear - t_front == pytest.approx(par.p / U, abs=2e-5)
+
+
+def test_road_profile_extend_and_rates():
+    par = mc.MotorcycleParameters.paper()
+    road = RoadProfile([0.0, 10.0], [0.0, 0.1])  # 1 % slope
+    sig = road.signals(par, 5.0, np.linspace(0, 1, 11))
+    np.testing.assert_allclose(sig.rates["zg_f"], 0.01 * 5.0)
+    assert np.all(sig.values["zg_r"][:3] == 0.0)  # rear before x = 0: held level
+    with pytest.raises(ValueError, match="outside the road profile"):
+        RoadProfile([0.0, 10.0], [0.0, 0.1], extend="error").signals(par, 5.0, [0.0, 1.0])
+    with pytest.raises(ValueError, match="not periodic"):
+        road.harmonics(par, 5.0)
+
+
+def test_composition_adds(par):
+    ex = [MassImbalance(0.1, "front"), Eccentricity(0.001, "front"), MassImbalance(0.05, "rear")]
+    sig = input_signals(ex, par, 20.0, T)
+    one = MassImbalance(0.1, "front").signals(par, 20.0, T).values["F_tf"]
+    np.testing.assert_allclose(sig.values["F_tf"], one)
+    omega, amps = collect_harmonics(ex, par, 20.0)
+    # front lines (imbalance + eccentricity, same Omega) merge; the rear is separate
+    np.testing.assert_allclose(omega, sorted([20.0 / par.R_f, 20.0 / par.R_r]))
+
+
+def test_kmh():
+    assert mc.kmh(36.0) == 10.0
+
+
+# ------------------------------------------------------------------ bad input
+def test_bad_excitations(par):
+    with pytest.raises(ValueError, match=r"imbalance mass \[kg\]"):
+        MassImbalance(-0.1, "front")
+    with pytest.raises(ValueError, match=r"eccentricity amplitude \[m\]"):
+        Eccentricity(-1e-3, "rear")
+    with pytest.raises(ValueError, match=r"semimajor axis a \[m\]"):
+        OutOfRoundness(-0.3, 0.3, "front")
+    with pytest.raises(ValueError, match=r"semiminor axis b \[m\]"):
+        OutOfRoundness(0.3, 0.0, "front")
+    with pytest.raises(ValueError, match="must not be smaller than the semiminor"):
+        OutOfRoundness(0.30, 0.31, "front")
+    with pytest.raises(ValueError, match="wheel must be 'rear' or 'front'"):
+        MassImbalance(0.1, "middle")
+    with pytest.raises(ValueError, match=r"angle alpha \[rad\] must be finite"):
+        Eccentricity(1e-3, "front", math.nan)
+    with pytest.raises(TypeError, match=r"imbalance mass \[kg\] must be a real number"):
+        MassImbalance("heavy", "front")
+
+
+@pytest.mark.parametrize("speed", [0.0, -5.0, math.nan, math.inf])
+def test_bad_speed(par, speed):
+    with pytest.raises(ValueError, match=r"speed U \[m/s\]"):
+        MassImbalance(0.1, "front").signals(par, speed, T)
+    with pytest.raises(ValueError, match=r"speed U \[m/s\]"):
+        Eccentricity(0.1, "front").harmonics(par, speed)
+
+
+@pytest.mark.parametrize("t,match", [
+    ([0.0, 0.1, 0.1, 0.3], "strictly increasing"),
+    ([0.0, 0.2, 0.1], "strictly increasing"),
+    ([0.0, 0.1, 0.25, 0.3], "evenly spaced"),
+    ([0.0], "at least 2 points"),
+    ([0.0, math.nan], "finite"),
+])
+def test_bad_time_grid(par, t, match):
+    with pytest.raises(ValueError, match=rf"timepts \[s\].*{match}|{match}"):
+        MassImbalance(0.1, "front").signals(par, 10.0, t)
+
+
+def test_bad_road_profile():
+    with pytest.raises(ValueError, match="strictly increasing"):
+        RoadProfile([0.0, 0.0, 1.0], [0.0, 0.1, 0.2])
+    with pytest.raises(ValueError, match="equal length"):
+        RoadProfile([0.0, 1.0], [0.0])
+    with pytest.raises(ValueError, match="extend must be"):
+        RoadProfile([0.0, 1.0], [0.0, 0.0], extend="wrap")
