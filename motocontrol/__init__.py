@@ -51,6 +51,33 @@ from .frequency import (
     wheelbase_system,
 )
 from .simulation import SteadyStateResponse, simulate, steady_state, steady_state_sweep
+from . import comfort, road
+from .comfort import (
+    BandSpectrum,
+    ExposureVerdict,
+    OneThirdOctaveBands,
+    band_rms,
+    comfort_reaction,
+    iso2631_1978_boundary,
+    iso2631_1978_exposure,
+    line_spectrum_band_rms,
+    third_octave_bands,
+    weighted_rms,
+    weighted_vibration,
+    weighting_filter,
+    weighting_response,
+)
+from .road import road_psd, road_temporal_psd, synthetic_profile
+from .ride import (
+    ComfortMap,
+    NonuniformityComfort,
+    RandomRoadComfort,
+    RoadResponse,
+    comfort_map,
+    nonuniformity_comfort,
+    random_road_comfort,
+    road_response,
+)
 
 __version__ = "0.1.0"
 
@@ -95,5 +122,31 @@ __all__ = [
     "simulate",
     "steady_state",
     "steady_state_sweep",
+    "comfort",
+    "road",
+    "BandSpectrum",
+    "ExposureVerdict",
+    "OneThirdOctaveBands",
+    "band_rms",
+    "comfort_reaction",
+    "iso2631_1978_boundary",
+    "iso2631_1978_exposure",
+    "line_spectrum_band_rms",
+    "third_octave_bands",
+    "weighted_rms",
+    "weighted_vibration",
+    "weighting_filter",
+    "weighting_response",
+    "road_psd",
+    "road_temporal_psd",
+    "synthetic_profile",
+    "ComfortMap",
+    "NonuniformityComfort",
+    "RandomRoadComfort",
+    "RoadResponse",
+    "comfort_map",
+    "nonuniformity_comfort",
+    "random_road_comfort",
+    "road_response",
 ]
 

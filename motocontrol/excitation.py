@@ -411,6 +411,37 @@ class RoadProfile(Excitation):
         object.__setattr__(self, "x", x)
         object.__setattr__(self, "height", h)
 
+    @classmethod
+    def iso8608(cls, road_class: str, length: float, dx: float, seed: int, *, periods: int = 1,
+                **kwargs) -> "RoadProfile":
+        """A seeded synthetic ISO 8608 road (:func:`motocontrol.road.synthetic_profile`).
+
+        Parameters
+        ----------
+        road_class : str
+            "A" ... "H".
+        length : float
+            Profile length = period [m].
+        dx : float
+            Sample spacing [m].
+        seed : int
+            Seed of the random phases (same seed, same road).
+        periods : int
+            Repeat the periodic profile this many times (the first period
+            lets start-up transients decay; later ones are steady).
+        **kwargs
+            ``n_min``, ``n_max`` [cycles/m].
+        """
+        from .road import synthetic_profile
+
+        prof = synthetic_profile(road_class, length, dx, seed, **kwargs)
+        if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 1:
+            raise ValueError(f"periods must be a positive integer, got {periods!r}")
+        x, h = prof.x, prof.height
+        xs = [x] + [x[1:] + k * prof.length for k in range(1, periods)]
+        hs = [h] + [h[1:]] * (periods - 1)
+        return cls(np.concatenate(xs), np.concatenate(hs))
+
     @property
     def periodic(self) -> bool:
         return False

@@ -257,7 +257,7 @@ def _pade_ss(delay: float, order: int, sections: int) -> control.StateSpace:
 
 def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
                      outputs: Sequence[str] | None = None, *, sections: int = 1,
-                     name: str | None = None) -> control.StateSpace:
+                     minimal: bool = False, name: str | None = None) -> control.StateSpace:
     """The model driven by one road profile, the wheelbase delay as a Pade system.
 
     The road height ``zg`` (under the front tire) goes straight to ``zg_f``
@@ -278,26 +278,37 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     sections : int
         Number of cascaded sections (each approximates p/(U sections)); more
         sections keep high delay-bandwidth products accurate.
+    minimal : bool
+        Keep only the road input and reduce the plant to its part
+        reachable from the road and seen at the outputs
+        (:func:`control.minreal`): drops e.g. the undamped torsional modes,
+        which the road cannot excite (needed for H2 norms).
     name : str, optional
         System name.
 
     Returns
     -------
     control.StateSpace
-        Inputs ``["zg", "e_r", ...]``, the chosen outputs, 20 + order *
-        sections states.
+        Inputs ``["zg", "e_r", ...]`` (only ``["zg"]`` if ``minimal``), the
+        chosen outputs, 20 + order * sections states (fewer if ``minimal``).
     """
     model = _check_model(model)
     order = _check_order(order)
     sections = _check_order(sections, "sections")
     tau = _road_delay(model, speed)
     plant = model.state_space(outputs)
+    others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
+    if minimal:
+        road = plant[:, ["zg_r", "zg_f"]]
+        red = control.minreal(road, verbose=False)
+        plant = control.ss(red.A, red.B, red.C, red.D, inputs=["zg_r", "zg_f"],
+                           outputs=plant.output_labels, name="motorcycle_road")
+        others = []
     delay = _pade_ss(tau, order, sections)
     delay = control.ss(delay.A, delay.B, delay.C, delay.D, inputs=[ROAD_INPUT],
                        outputs=["zg_r"], name="wheelbase_delay")
     front = control.ss([], [], [], [[1.0]], inputs=[ROAD_INPUT], outputs=["zg_f"],
                        name="front_road")
-    others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
     return control.interconnect(
         [plant, delay, front], inputs=[ROAD_INPUT] + others, outputs=plant.output_labels,
         name=name or "wheelbase_pade")

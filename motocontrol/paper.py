@@ -12,7 +12,8 @@ import math
 from dataclasses import dataclass
 
 __all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE", "PAPER_SPEEDS_KMH", "NonuniformityCase",
-           "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases"]
+           "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases", "Fig9Claim", "FIG9_CLAIMS",
+           "Fig9Row", "Fig9Comparison", "Fig9Study", "fig9_study"]
 
 
 @dataclass(frozen=True)
@@ -155,3 +156,278 @@ def fig11_cases(params=None) -> dict[str, tuple]:
         "2 mm + 180 g, forces in phase": (Eccentricity(0.002, "front", 0.0),
                                           MassImbalance(0.180, "front", math.pi)),
     }
+
+
+# --------------------------------------------------------------------------
+# Fig 9: RMS of the sprung-mass acceleration over the ISO 2631 reduced
+# comfort boundaries, and the paper's claims about it
+
+
+@dataclass(frozen=True)
+class Fig9Claim:
+    """A statement of the paper about Fig 9, as a range of allowed exposure.
+
+    Attributes
+    ----------
+    label : str
+        Case label (see :func:`nonuniformity_cases`).
+    speed_kmh : float
+    text : str
+        The paper's words.
+    exposure_range_h : tuple of float
+        Allowed exposure under the reduced comfort boundary [h] that the
+        statement implies (lower, upper).
+    """
+
+    label: str
+    speed_kmh: float
+    text: str
+    exposure_range_h: tuple[float, float]
+
+
+#: The paper's text claims about Fig 9 ("Comfort Limits Analysis").
+FIG9_CLAIMS = (
+    Fig9Claim("z_e 2 mm", 50.0, "For 50 km/h, the front tire with an eccentricity of 2 mm is "
+              "between the 2.5 and 4 hour boundary comfort limit", (2.5, 4.0)),
+    Fig9Claim("z_e 2 mm", 80.0, "For 80 km/h, the 2 mm eccentricity and the tire out-of-roundness "
+              "... a_f of 354.8 mm have the highest levels of discomfort (between 2.5 and 4 hours "
+              "of exposure time)", (2.5, 4.0)),
+    Fig9Claim("a_f 1.01 R_f", 80.0, "For 80 km/h, the 2 mm eccentricity and the tire "
+              "out-of-roundness ... a_f of 354.8 mm have the highest levels of discomfort "
+              "(between 2.5 and 4 hours of exposure time)", (2.5, 4.0)),
+    Fig9Claim("m_imb 200 g", 120.0, "For 120 km/h, 200 g of mass imbalance has a significant "
+              "level of vibration, which becomes uncomfortable for a ride of 1 hour", (0.0, 1.0)),
+)
+
+
+@dataclass(frozen=True)
+class Fig9Row:
+    """One case at one speed of the Fig 9 study.
+
+    Attributes
+    ----------
+    label, kind : str
+        Case label and kind.
+    speed_kmh : float
+    frequency_hz : float
+        Fundamental excitation frequency [Hz] (twice the wheel's for the
+        out-of-roundness).
+    band_hz : float
+        Nominal one-third-octave band of that frequency [Hz].
+    band_rms : float
+        RMS acceleration in that band [m/s^2], exact steady state (the
+        paper's method: one band per nonuniformity).
+    exposure : ExposureVerdict
+        Under the ISO 2631:1978 reduced comfort boundary, that band only.
+    a_w : float
+        ISO 2631-1 Wk weighted RMS of the whole line spectrum [m/s^2].
+    band_rms_transient : float or None
+        The same band RMS from a forced response started from rest over
+        the first ``record_s`` seconds (transients included), if computed.
+    exposure_transient : ExposureVerdict or None
+    """
+
+    label: str
+    kind: str
+    speed_kmh: float
+    frequency_hz: float
+    band_hz: float
+    band_rms: float
+    exposure: object
+    a_w: float
+    band_rms_transient: float | None
+    exposure_transient: object
+
+
+@dataclass(frozen=True)
+class Fig9Comparison:
+    """One paper claim next to our result."""
+
+    claim: Fig9Claim
+    exposure_h: float
+    verdict: str
+    agrees: bool
+    exposure_transient_h: float | None
+    agrees_transient: bool | None
+    explanation: str
+
+
+@dataclass(frozen=True)
+class Fig9Study:
+    """The Fig 9 study: rows per case and speed, and the claims compared."""
+
+    point: object
+    record_s: float | None
+    rows: tuple[Fig9Row, ...]
+    comparisons: tuple[Fig9Comparison, ...]
+
+    def row(self, label: str, speed_kmh: float) -> Fig9Row:
+        """The row of one case at one speed."""
+        for r in self.rows:
+            if r.label == label and r.speed_kmh == speed_kmh:
+                return r
+        raise ValueError(f"no Fig 9 row for {label!r} at {speed_kmh} km/h")
+
+    def table(self) -> str:
+        """Text table of verdicts."""
+        head = ("case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
+                "a_w [m/s^2]", "exposure (RC)", "verdict")
+        rows = [head]
+        for r in self.rows:
+            rows.append((r.label, f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
+                         f"{r.band_rms:.4f}", f"{r.a_w:.4f}", r.exposure.exposure_text,
+                         r.exposure.verdict))
+        w = [max(len(x[i]) for x in rows) for i in range(len(head))]
+        lines = ["  ".join(c.ljust(wi) for c, wi in zip(x, w)).rstrip() for x in rows]
+        lines.insert(1, "  ".join("-" * wi for wi in w))
+        return "\n".join(lines)
+
+
+def _in_range(h: float, rng: tuple[float, float]) -> bool:
+    return rng[0] <= h <= rng[1]
+
+
+def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
+               dt: float = 2.0e-4) -> Fig9Study:
+    """Reproduce Fig 9 and compare with the paper's text claims.
+
+    Parameters
+    ----------
+    model : MotorcycleModel, optional
+        Default :func:`~motocontrol.build_model` on the paper's set.
+    point : str or float
+        Evaluation point on the sprung mass (see
+        :func:`~motocontrol.nonuniformity_comfort`); the paper uses the
+        sprung-mass acceleration z'' (``"z_ddot"``).
+    record_s : float or None
+        Length [s] of a forced response from rest used for a second,
+        transient-including band RMS (what a time-domain evaluation of a
+        short record gives); None skips it.
+    dt : float
+        Time step [s] of that forced response.
+
+    Returns
+    -------
+    Fig9Study
+    """
+    import numpy as np
+
+    from . import comfort
+    from .model import build_model
+    from .ride import _point_outputs, nonuniformity_comfort
+    from .simulation import simulate
+    from .units import kmh
+
+    model = build_model() if model is None else model
+    rows = []
+    names, combo = _point_outputs(point)
+    for case in nonuniformity_cases(model.params):
+        for v in PAPER_SPEEDS_KMH:
+            U = kmh(v)
+            res = nonuniformity_comfort(model, case.excitations, U, point=point)
+            f0 = float(res.frequencies_hz[np.argmax(np.abs(res.amplitudes))])
+            bands = comfort.third_octave_bands(1.0, 80.0)
+            k = int(bands.find(f0))
+            one = comfort.third_octave_bands(bands.nominal[k], bands.nominal[k])
+            spec = comfort.line_spectrum_band_rms(res.frequencies_hz, res.amplitudes, one)
+            exposure = comfort.iso2631_1978_exposure(spec, "reduced_comfort")
+            band_tr = exp_tr = None
+            if record_s is not None:
+                t = np.arange(0.0, record_s, dt)
+                sim = simulate(model, case.excitations, U, t, outputs=names)
+                y = sim.outputs[0] if combo is None else combo @ sim.outputs
+                spec_t = comfort.band_rms(y, 1.0 / dt, one, window="boxcar")
+                band_tr = float(spec_t.rms[0])
+                exp_tr = comfort.iso2631_1978_exposure(spec_t, "reduced_comfort")
+            rows.append(Fig9Row(case.label, case.kind, v, f0, float(bands.nominal[k]),
+                                float(spec.rms[0]), exposure, res.a_w, band_tr, exp_tr))
+    study_rows = tuple(rows)
+    cases = {c.label: c for c in nonuniformity_cases(model.params)}
+    bands = comfort.third_octave_bands(1.0, 80.0)
+    comparisons = []
+    for claim in FIG9_CLAIMS:
+        r = next(x for x in study_rows if x.label == claim.label and x.speed_kmh == claim.speed_kmh)
+        ok = _in_range(r.exposure.exposure_h, claim.exposure_range_h)
+        ok_t = None if r.exposure_transient is None else _in_range(
+            r.exposure_transient.exposure_h, claim.exposure_range_h)
+        one = comfort.third_octave_bands(r.band_hz, r.band_hz)
+        U = kmh(claim.speed_kmh)
+        if r.kind == "eccentricity":
+            other = "absolute" if model.coupling == "paper" else "paper"
+            alt_res = nonuniformity_comfort(build_model(model.params, coupling=other),
+                                            cases[claim.label].excitations, U, point=point)
+            spec = comfort.line_spectrum_band_rms(alt_res.frequencies_hz, alt_res.amplitudes, one)
+            alt = (float(spec.rms[0]), comfort.iso2631_1978_exposure(spec, "reduced_comfort"),
+                   f'coupling="{other}"')
+        else:
+            alt = _force_on_wheel_band_rms(model, cases[claim.label].excitations, U, point,
+                                           one) + ("applied to the wheel disc Z_W instead,",)
+        comparisons.append(Fig9Comparison(
+            claim, r.exposure.exposure_h, r.exposure.verdict, ok,
+            None if r.exposure_transient is None else r.exposure_transient.exposure_h, ok_t,
+            _explain(claim, r, ok, alt)))
+    return Fig9Study(point, record_s, study_rows, tuple(comparisons))
+
+
+def _force_on_wheel_band_rms(model, excitations, speed, point, bands_one):
+    """Band RMS if the ring forces (F_t) of the excitations acted on the wheel disc instead.
+
+    A diagnostic for the comparison with the paper (direct solve of Eq 14
+    with the generalized force moved from Z_T to Z_W); not a model option.
+    """
+    import numpy as np
+
+    from . import comfort
+    from .excitation import collect_harmonics
+    from .model import COORDINATES, INPUTS
+    from .ride import _point_outputs
+
+    omega, amp = collect_harmonics(excitations, model.params, speed)
+    idx = {c: i for i, c in enumerate(COORDINATES)}
+    names, combo = _point_outputs(point)
+    if combo is None:  # a named sprung output: z'' + x mu''
+        x = {"z_ddot": 0.0, "z_saddle_ddot": model.params.x_saddle,
+             "z_susp_r_ddot": -model.params.b, "z_susp_f_ddot": model.params.p - model.params.b}
+        combo = np.array([1.0, x[point]])
+    f_out, a_out = [], []
+    for w, col in zip(omega, amp.T):
+        if w == 0:
+            continue
+        q = np.zeros(len(COORDINATES), complex)
+        for s in ("r", "f"):
+            q[idx[f"z_w{s}"]] += col[INPUTS.index(f"F_t{s}")]
+            q[idx[f"phi_t{s}"]] += col[INPUTS.index(f"T_t{s}")]
+        X = np.linalg.solve(-w**2 * model.M + 1j * w * model.C + model.K, q)
+        a_out.append(-w**2 * (combo[0] * X[idx["z"]] + combo[1] * X[idx["mu"]]))
+        f_out.append(w / (2 * np.pi))
+    spec = comfort.line_spectrum_band_rms(np.array(f_out), np.array(a_out), bands_one)
+    return float(spec.rms[0]), comfort.iso2631_1978_exposure(spec, "reduced_comfort")
+
+
+def _explain(claim: Fig9Claim, row: Fig9Row, ok: bool, alt) -> str:
+    lo, hi = claim.exposure_range_h
+    if ok:
+        return "agrees"
+    ours = row.exposure.exposure_h
+    direction = "more" if ours < lo else "less"
+    text = (f"Ours is {direction} severe ({row.exposure.exposure_text} vs the paper's "
+            f"{lo:g}-{hi:g} h). ")
+    alt_rms, alt_exp, alt_what = alt
+    if _in_range(alt_exp.exposure_h, claim.exposure_range_h):
+        where = "inside the paper's range"
+    elif abs(math.log(alt_exp.exposure_h / (lo + hi) * 2)) < abs(math.log(ours / (lo + hi) * 2)):
+        where = "closer to the paper's range than ours"
+    else:
+        where = "not closer to the paper's range"
+    if row.kind in ("out-of-roundness", "imbalance"):
+        text += ("The force acts on the tire ring (Eqs 20 and 27), which the stiff tread spring "
+                 f"holds, so little reaches the sprung mass; {alt_what} it would give "
+                 f"{alt_rms:.3g} m/s^2 in the band ({alt_exp.exposure_text}), {where}. ")
+    else:
+        text += (f"The level is sensitive to the Eq 10 coupling: {alt_what} gives "
+                 f"{alt_rms:.3g} m/s^2 in the band ({alt_exp.exposure_text}), {where}. ")
+    if row.band_rms_transient is not None:
+        text += (f"Transients do not explain it: a record from rest gives "
+                 f"{row.band_rms_transient:.3g} m/s^2 in the band (steady state "
+                 f"{row.band_rms:.3g}).")
+    return text.strip()

@@ -1,0 +1,519 @@
+"""Ride comfort of the model: random roads in closed form, nonuniformity verdicts, comfort maps.
+
+This module joins the model (:mod:`motocontrol.frequency`,
+:mod:`motocontrol.simulation`) with the model-independent comfort tools
+(:mod:`motocontrol.comfort`, :mod:`motocontrol.road`).
+
+Random road (ISO 8608), closed form
+-----------------------------------
+With the road height a stationary random process of one-sided temporal PSD
+``G(f) = Gd(f/U)/U`` under the front tire and the same road ``p/U`` later
+under the rear one, an output's mean square is
+
+    y_rms^2 = integral |W(j 2 pi f)|^2 |H_f(f) + H_r(f) exp(-j 2 pi f p/U)|^2 G(f) df
+
+with W the ISO 2631-1 weighting (or 1). :func:`road_response` evaluates this
+integral exactly in the delay (Eq 19) on a frequency grid refined around
+every lightly damped mode (trapezoidal rule in log f). The H2 route
+(:func:`random_road_comfort`, ``h2=True``) writes the ``Gd ~ n^-2`` road as
+integrated white noise of the road *velocity* (one-sided PSD
+``4 pi^2 n0^2 Gd(n0) U``), puts the weighting, the integrator and the
+model with a Pade wheelbase delay in series and takes the H2 norm by
+:func:`control.norm` (a Lyapunov solve); the difference between the two
+routes is the Pade error and the quadrature error.
+
+Nonuniformities (ISO 2631:1978)
+-------------------------------
+A periodic nonuniformity gives lines at the wheel harmonics;
+:func:`nonuniformity_comfort` puts them into one-third-octave bands and finds
+the longest exposure under a boundary of ISO 2631:1978, and the ISO
+2631-1:1997 weighted a_w of the line spectrum. The evaluation point on the
+sprung mass is selectable: ``z_ddot`` (centre of gravity, the paper's),
+``z_saddle_ddot``, ``z_susp_r_ddot``, ``z_susp_f_ddot`` or any position
+``x`` [m] forward of the centre of gravity (``z'' + x mu''``).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import control
+import numpy as np
+
+from . import comfort, road
+from .frequency import frf_array, wheelbase_system
+from .model import MotorcycleModel
+from .parameters import _check_speed
+from .simulation import steady_state_sweep
+
+__all__ = [
+    "road_response",
+    "RoadResponse",
+    "random_road_comfort",
+    "RandomRoadComfort",
+    "sprung_point_lines",
+    "nonuniformity_comfort",
+    "NonuniformityComfort",
+    "comfort_map",
+    "ComfortMap",
+]
+
+_ISO_N_RANGE = (0.011, 2.83)  # ISO 8608 spatial band [cycles/m]
+
+
+def _check_model(model) -> MotorcycleModel:
+    if not isinstance(model, MotorcycleModel):
+        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
+    return model
+
+
+def _check_weighting(weighting):
+    if weighting is None:
+        return None
+    if weighting not in comfort.WEIGHTING_NAMES:
+        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES} or None, got "
+                         f"{weighting!r}")
+    return weighting
+
+
+def _check_n_range(n_range):
+    if n_range is None:
+        return None
+    try:
+        n_min, n_max = (float(v) for v in n_range)
+    except (TypeError, ValueError):
+        raise ValueError(f"n_range [cycles/m] must be a pair (n_min, n_max) or None, got "
+                         f"{n_range!r}") from None
+    if not (math.isfinite(n_min) and math.isfinite(n_max) and 0 < n_min < n_max):
+        raise ValueError(f"n_range [cycles/m] must satisfy 0 < n_min < n_max, got {n_range!r}")
+    return n_min, n_max
+
+
+def _frequency_grid(model: MotorcycleModel, f_lo: float, f_hi: float,
+                    points_per_decade: int = 400) -> np.ndarray:
+    """Log grid [Hz] on [f_lo, f_hi], refined around each lightly damped mode."""
+    decades = math.log10(f_hi / f_lo)
+    grids = [np.logspace(math.log10(f_lo), math.log10(f_hi),
+                         max(int(points_per_decade * decades), 200))]
+    for _, lam, _, _, _ in model.modal_blocks:
+        for ev in lam[lam.imag > 0]:
+            fn = abs(ev) / (2 * np.pi)
+            zeta = max(-ev.real / abs(ev), 1e-5)
+            if f_lo < fn < f_hi:
+                half = 12 * zeta * fn  # +-12 half-power bandwidths, 25 points each
+                lo, hi = max(f_lo, fn - half), min(f_hi, fn + half)
+                grids.append(np.linspace(lo, hi, 601))
+    return np.unique(np.concatenate(grids))
+
+
+def _trapz(y: np.ndarray, x: np.ndarray) -> np.ndarray:
+    return np.sum(0.5 * (y[..., 1:] + y[..., :-1]) * np.diff(x), axis=-1)
+
+
+@dataclass(frozen=True)
+class RoadResponse:
+    """RMS responses of outputs to a random ISO 8608 road (closed form).
+
+    Attributes
+    ----------
+    road_class : str
+    speed : float
+        Forward speed U [m/s].
+    outputs : tuple of str
+    weighting : str or None
+        ISO 2631-1 weighting applied ("Wk", "Wd") or None.
+    n_range : tuple of float or None
+        Spatial band of the road [cycles/m] (None: unlimited).
+    rms : numpy.ndarray
+        RMS of each output (weighted if ``weighting``), in the output's unit.
+    frequencies_hz : numpy.ndarray
+        Integration grid [Hz].
+    psd : numpy.ndarray
+        One-sided PSD of each (weighted) output on the grid, shape
+        (outputs, frequencies) [unit^2/Hz].
+    """
+
+    road_class: str
+    speed: float
+    outputs: tuple[str, ...]
+    weighting: str | None
+    n_range: tuple[float, float] | None
+    rms: np.ndarray
+    frequencies_hz: np.ndarray
+    psd: np.ndarray
+
+    def __getitem__(self, output: str) -> float:
+        if output not in self.outputs:
+            raise ValueError(f"unknown output {output!r}; this result has {self.outputs}")
+        return float(self.rms[self.outputs.index(output)])
+
+
+def road_response(model: MotorcycleModel, road_class: str, speed: float,
+                  outputs: Sequence[str] = ("z_saddle_ddot",), *, weighting: str | None = None,
+                  n_range=_ISO_N_RANGE, frequencies_hz=None) -> RoadResponse:
+    """RMS of model outputs on an ISO 8608 random road, exactly in the wheelbase delay.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    road_class : str
+        ISO 8608 class "A" ... "H".
+    speed : float
+        Forward speed U [m/s], positive.
+    outputs : sequence of str
+        Model outputs (any, the improper ones included).
+    weighting : {"Wk", "Wd", None}
+        ISO 2631-1 frequency weighting applied to every output (for
+        accelerations in m/s^2).
+    n_range : (float, float) or None
+        Spatial frequency band of the road [cycles/m]; default the ISO 8608
+        range (0.011, 2.83). None integrates over all frequencies (finite
+        only for weighted accelerations).
+    frequencies_hz : array_like, optional
+        Integration grid [Hz] (default: log grid 0.001-1000 Hz cut to the band,
+        refined around every mode).
+
+    Returns
+    -------
+    RoadResponse
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> r = mc.road_response(mc.build_model(), "C", mc.kmh(80), ["z_saddle_ddot"],
+    ...                      weighting="Wk")
+    >>> 0.1 < r["z_saddle_ddot"] < 3.0
+    True
+    """
+    model = _check_model(model)
+    U = _check_speed(speed)
+    weighting = _check_weighting(weighting)
+    n_range = _check_n_range(n_range)
+    road._gd_n0(road_class)  # validates the class
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    if frequencies_hz is None:
+        lo, hi = (1e-3, 1e3) if n_range is None else (n_range[0] * U, n_range[1] * U)
+        f = _frequency_grid(model, lo, hi)
+    else:
+        f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
+        if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(
+                np.diff(f) <= 0):
+            raise ValueError("frequencies_hz [Hz] must be a 1-D, positive, finite, strictly "
+                             "increasing grid of at least 2 points")
+        if n_range is not None:
+            f = f[(f >= n_range[0] * U) & (f <= n_range[1] * U)]
+    w = 2 * np.pi * f
+    H, names, _ = frf_array(model, w, outputs, ["zg_r", "zg_f"])
+    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * model.params.p / U)[None, :]
+    if weighting is not None:
+        Hs = Hs * comfort.weighting_response(weighting, w)[None, :]
+    G = road.road_temporal_psd(f, road_class, U)
+    psd = np.abs(Hs) ** 2 * G[None, :]
+    rms = np.sqrt(_trapz(psd, f))
+    return RoadResponse(road_class, U, tuple(names), weighting, n_range, rms, f, psd)
+
+
+@dataclass(frozen=True)
+class RandomRoadComfort:
+    """Frequency-weighted a_w of one output on an ISO 8608 road, by two routes.
+
+    Attributes
+    ----------
+    road_class : str
+    speed : float
+        [m/s].
+    output : str
+    weighting : str
+    a_w : float
+        Weighted RMS [m/s^2] over the ISO 8608 band (exact delay).
+    a_w_unlimited : float
+        The same over all frequencies (exact delay), the H2 route's target.
+    a_w_h2 : float or None
+        Lyapunov/H2 route with a Pade delay of ``pade_order`` (x
+        ``pade_sections``), over all frequencies.
+    pade_order, pade_sections : int or None
+    reaction : comfort.ComfortReaction
+        ISO 2631-1 Annex C comfort reaction to ``a_w``.
+    """
+
+    road_class: str
+    speed: float
+    output: str
+    weighting: str
+    a_w: float
+    a_w_unlimited: float
+    a_w_h2: float | None
+    pade_order: int | None
+    pade_sections: int | None
+    reaction: comfort.ComfortReaction
+
+    @property
+    def h2_difference(self) -> float | None:
+        """Relative difference (a_w_h2 - a_w_unlimited)/a_w_unlimited."""
+        if self.a_w_h2 is None:
+            return None
+        return (self.a_w_h2 - self.a_w_unlimited) / self.a_w_unlimited
+
+
+def _weighting_over_s(name: str) -> control.TransferFunction:
+    """W(s)/s with the origin zero of the high-pass cancelled exactly (stable, proper)."""
+    W = comfort.weighting_filter(name)
+    num = np.atleast_1d(np.squeeze(W.num[0][0]))
+    den = np.atleast_1d(np.squeeze(W.den[0][0]))
+    if num[-1] != 0:
+        raise ValueError(f"weighting {name} has no zero at the origin to absorb the integrator")
+    return control.tf(num[:-1], den)
+
+
+def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
+                        output: str = "z_saddle_ddot", *, weighting: str = "Wk",
+                        n_range=_ISO_N_RANGE, h2: bool = True, pade_order: int = 8,
+                        pade_sections: int | None = None) -> RandomRoadComfort:
+    """ISO 2631-1 weighted a_w of an acceleration output on an ISO 8608 road.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    road_class : str
+        "A" ... "H".
+    speed : float
+        Forward speed U [m/s].
+    output : str
+        An acceleration output [m/s^2] (default the saddle).
+    weighting : {"Wk", "Wd"}
+    n_range : (float, float)
+        Road band [cycles/m] of the headline ``a_w``.
+    h2 : bool
+        Also compute the Lyapunov/H2 route with a Pade delay.
+    pade_order : int
+        Pade order per section for the H2 route.
+    pade_sections : int, optional
+        Sections for the H2 route; default enough that each section's delay
+        times the top of the weighting band (100 Hz) stays below 4 rad.
+
+    Returns
+    -------
+    RandomRoadComfort
+    """
+    model = _check_model(model)
+    U = _check_speed(speed)
+    if weighting not in comfort.WEIGHTING_NAMES:
+        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
+    banded = road_response(model, road_class, U, [output], weighting=weighting, n_range=n_range)
+    full = road_response(model, road_class, U, [output], weighting=weighting, n_range=None)
+    a_w, a_w_full = float(banded.rms[0]), float(full.rms[0])
+    a_h2 = None
+    sections = None
+    if h2:
+        tau = model.params.p / U
+        sections = pade_sections or max(1, math.ceil(tau * 2 * np.pi * 100.0 / 4.0))
+        plant = wheelbase_system(model, U, pade_order, [output], sections=sections,
+                                 minimal=True)
+        shaped = control.series(plant, control.ss(_weighting_over_s(weighting)))
+        phi0 = 4 * np.pi**2 * road.ISO8608_N0**2 * road.ISO8608_GD_N0[road_class] * U
+        # unit-intensity white noise has a one-sided PSD of 2 per Hz
+        a_h2 = math.sqrt(phi0 / 2.0) * float(control.norm(shaped, p=2))
+    return RandomRoadComfort(road_class, U, output, weighting, a_w, a_w_full, a_h2,
+                             pade_order if h2 else None, sections,
+                             comfort.comfort_reaction(a_w))
+
+
+# --------------------------------------------------------------------------
+# nonuniformities
+
+_SPRUNG_POINTS = ("z_ddot", "z_saddle_ddot", "z_susp_r_ddot", "z_susp_f_ddot")
+
+
+def _point_outputs(point) -> tuple[list[str], np.ndarray | None]:
+    """Outputs needed for an evaluation point and the combination weights."""
+    if isinstance(point, str):
+        return [point], None
+    if isinstance(point, bool) or not isinstance(point, numbers.Real) or not math.isfinite(point):
+        raise ValueError(f"point must be an output name or a position x [m] forward of the "
+                         f"centre of gravity, got {point!r}")
+    return ["z_ddot", "mu_ddot"], np.array([1.0, float(point)])
+
+
+def sprung_point_lines(responses, point) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Line spectra (frequency [Hz], complex amplitude) of a point from steady states."""
+    names, combo = _point_outputs(point)
+    out = []
+    for r in responses:
+        a = np.array([r[n] for n in names])
+        amp = a[0] if combo is None else combo @ a
+        out.append((r.frequencies_hz, amp))
+    return out
+
+
+@dataclass(frozen=True)
+class NonuniformityComfort:
+    """Comfort of a periodic nonuniformity at one speed.
+
+    Attributes
+    ----------
+    speed : float
+        [m/s].
+    point : str or float
+        Evaluation point (output name or x [m] forward of the CG).
+    frequencies_hz : numpy.ndarray
+        Line frequencies (constant part excluded) [Hz].
+    amplitudes : numpy.ndarray
+        Complex acceleration amplitudes [m/s^2].
+    spectrum : comfort.BandSpectrum
+        One-third-octave band RMS, 1-80 Hz.
+    exposure : comfort.ExposureVerdict
+        Under the ISO 2631:1978 boundary ``kind``.
+    a_w : float
+        ISO 2631-1 weighted RMS [m/s^2] of the line spectrum.
+    weighting : str
+    reaction : comfort.ComfortReaction
+    """
+
+    speed: float
+    point: object
+    frequencies_hz: np.ndarray
+    amplitudes: np.ndarray
+    spectrum: comfort.BandSpectrum
+    exposure: comfort.ExposureVerdict
+    a_w: float
+    weighting: str
+    reaction: comfort.ComfortReaction
+
+    @property
+    def rms(self) -> float:
+        """Overall RMS of the point's acceleration [m/s^2]."""
+        return float(np.sqrt(0.5 * np.sum(np.abs(self.amplitudes) ** 2)))
+
+
+def _lines_comfort(U, point, f, a, bands, kind, weighting) -> NonuniformityComfort:
+    keep = f > 0
+    f, a = f[keep], a[keep]
+    spec = comfort.line_spectrum_band_rms(f, a, bands)
+    verdict = comfort.iso2631_1978_exposure(spec, kind)
+    wr = comfort.weighting_response(weighting, 2 * np.pi * f) if f.size else np.zeros(0)
+    a_w = float(np.sqrt(0.5 * np.sum(np.abs(wr * a) ** 2)))
+    return NonuniformityComfort(U, point, f, a, spec, verdict, a_w, weighting,
+                                comfort.comfort_reaction(a_w))
+
+
+def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
+                          point="z_ddot", kind: str = "reduced_comfort",
+                          weighting: str = "Wk") -> NonuniformityComfort:
+    """ISO 2631 comfort of periodic nonuniformities at one speed (exact steady state).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    excitations : Excitation or list
+        Periodic excitations.
+    speed : float
+        Forward speed U [m/s].
+    point : str or float
+        ``"z_ddot"`` (centre of gravity, the paper's choice), another sprung
+        acceleration output, or a position x [m] forward of the CG.
+    kind : str
+        ISO 2631:1978 boundary, default ``"reduced_comfort"``.
+    weighting : {"Wk", "Wd"}
+        For ``a_w``.
+
+    Returns
+    -------
+    NonuniformityComfort
+    """
+    return comfort_map(model, {"case": excitations}, [speed], point=point, kind=kind,
+                       weighting=weighting).results[0][0]
+
+
+@dataclass(frozen=True)
+class ComfortMap:
+    """Allowed exposure and a_w over speed for a set of nonuniformities.
+
+    Attributes
+    ----------
+    labels : tuple of str
+        One per nonuniformity set (rows).
+    speeds : numpy.ndarray
+        Forward speeds [m/s] (columns).
+    exposure_h : numpy.ndarray
+        Longest exposure [h] under the boundary ``kind`` (clipped to the
+        standard's 1 min ... 24 h; see ``relation``).
+    relation : numpy.ndarray
+        ``"="``, ``"<"`` (above the 1 min boundary) or ``">="`` (below 24 h).
+    a_w : numpy.ndarray
+        ISO 2631-1 weighted RMS [m/s^2].
+    limiting_band_hz : numpy.ndarray
+        Nominal band [Hz] that limits the exposure (nan when no content).
+    kind : str
+    weighting : str
+    point : str or float
+    results : tuple of tuple of NonuniformityComfort
+        The full result per (label, speed).
+    """
+
+    labels: tuple[str, ...]
+    speeds: np.ndarray
+    exposure_h: np.ndarray
+    relation: np.ndarray
+    a_w: np.ndarray
+    limiting_band_hz: np.ndarray
+    kind: str
+    weighting: str
+    point: object
+    results: tuple
+
+
+def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
+                point="z_ddot", kind: str = "reduced_comfort",
+                weighting: str = "Wk") -> ComfortMap:
+    """Allowed exposure time and a_w over speed, all in closed form.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    cases : mapping of str to Excitation or list of Excitation
+        Nonuniformity sets by label.
+    speeds : array_like
+        Forward speeds U [m/s], positive.
+    point, kind, weighting
+        As in :func:`nonuniformity_comfort`.
+
+    Returns
+    -------
+    ComfortMap
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> cmap = mc.comfort_map(mc.build_model(), {"2 mm": mc.Eccentricity(0.002, "front")},
+    ...                       mc.kmh([50.0, 80.0]))
+    >>> cmap.exposure_h.shape
+    (1, 2)
+    """
+    model = _check_model(model)
+    if not isinstance(cases, Mapping) or not cases:
+        raise ValueError("cases must be a non-empty mapping of label -> excitation(s)")
+    if kind not in comfort.ISO2631_1978_KINDS:
+        raise ValueError(f"kind must be one of {comfort.ISO2631_1978_KINDS}, got {kind!r}")
+    if weighting not in comfort.WEIGHTING_NAMES:
+        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
+    names, _ = _point_outputs(point)
+    if isinstance(point, str) and point not in model.outputs.names:
+        model._check_outputs([point])
+    U = np.atleast_1d(np.asarray(speeds, dtype=float))
+    bands = comfort.third_octave_bands(1.0, 80.0)
+    rows = []
+    for label, ex in cases.items():
+        _, resp = steady_state_sweep(model, ex, U, names)
+        lines = sprung_point_lines(resp, point)
+        rows.append(tuple(_lines_comfort(u, point, f, a, bands, kind, weighting)
+                          for u, (f, a) in zip(U, lines)))
+    exp = np.array([[r.exposure.exposure_h for r in row] for row in rows])
+    rel = np.array([[r.exposure.relation for r in row] for row in rows])
+    aw = np.array([[r.a_w for r in row] for row in rows])
+    band = np.array([[np.nan if r.exposure.limiting_band_hz is None
+                      else r.exposure.limiting_band_hz for r in row] for row in rows])
+    return ComfortMap(tuple(cases), U, exp, rel, aw, band, kind, weighting, point, tuple(rows))
