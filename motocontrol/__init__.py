@@ -20,6 +20,7 @@ from .model import (
     COORDINATES,
     COUPLINGS,
     FORCE_INPUTS,
+    INPUT_UNITS,
     GROUND_INPUTS,
     INPUTS,
     EnergyElement,
@@ -68,6 +69,14 @@ from .comfort import (
     weighting_response,
 )
 from .road import road_psd, road_temporal_psd, synthetic_profile
+from .plotting import (
+    bode_plot,
+    fig2_plot,
+    fig11b_plot,
+    line_spectrum_plot,
+    pole_zero_plot,
+    time_response_plot,
+)
 from .ride import (
     ComfortMap,
     NonuniformityComfort,
@@ -91,6 +100,7 @@ __all__ = [
     "COORDINATES",
     "COUPLINGS",
     "FORCE_INPUTS",
+    "INPUT_UNITS",
     "GROUND_INPUTS",
     "INPUTS",
     "EnergyElement",
@@ -148,5 +158,11 @@ __all__ = [
     "nonuniformity_comfort",
     "random_road_comfort",
     "road_response",
+    "bode_plot",
+    "fig2_plot",
+    "fig11b_plot",
+    "line_spectrum_plot",
+    "pole_zero_plot",
+    "time_response_plot",
 ]
 

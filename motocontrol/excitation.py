@@ -28,6 +28,7 @@ common tire position.
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 from abc import ABC, abstractmethod
@@ -242,7 +243,7 @@ class MassImbalance(Excitation):
         m = self.mass
         # sin(x) = Re(-j e^{jx}); -cos(x) = Re(-e^{jx})
         return [Harmonic(W, {f"T_t{s}": -1j * m * R**2 * W**2 * e,
-                             f"F_t{s}": -m * R * W**2 * e}, source=repr(self))]
+                             f"F_t{s}": -m * R * W**2 * e}, source=type(self).__name__)]
 
 
 @dataclass(frozen=True)
@@ -283,7 +284,7 @@ class Eccentricity(Excitation):
     def harmonics(self, params, speed):
         W = self.spin(params, speed)
         return [Harmonic(W, {f"e_{self.suffix}": self.amplitude * np.exp(-1j * self.angle)},
-                         source=repr(self))]
+                         source=type(self).__name__)]
 
 
 @dataclass(frozen=True)
@@ -351,23 +352,29 @@ class OutOfRoundness(Excitation):
         t = check_time_grid(timepts)
         return InputSignals(t, {f"F_t{s}": g * self.delta_r(W * t)})
 
-    def delta_r_harmonics(self) -> np.ndarray:
-        """Complex amplitudes c_0, c_1, ... of Delta R at 0, 2 Omega, 4 Omega, ... [m].
-
-        ``Delta R = Re(sum_k c_k e^{j 2 k Omega t})``; computed from the exact
-        waveform sampled at 64 points per half revolution per harmonic kept.
-        """
+    @functools.cached_property
+    def _delta_r_lines(self) -> np.ndarray:
         n = 64 * max(8, self.n_harmonics)
         theta = np.pi * np.arange(n) / n  # one period of Delta R (pi in spin angle)
         spec = np.fft.rfft(self.delta_r(theta)) / n
         c = 2 * spec[: self.n_harmonics + 1]
         c[0] = spec[0].real
+        c.setflags(write=False)
         return c
+
+    def delta_r_harmonics(self) -> np.ndarray:
+        """Complex amplitudes c_0, c_1, ... of Delta R at 0, 2 Omega, 4 Omega, ... [m].
+
+        ``Delta R = Re(sum_k c_k e^{j 2 k Omega t})``; computed from the exact
+        waveform sampled at 64 points per half revolution per harmonic kept
+        (computed once per object).
+        """
+        return self._delta_r_lines.copy()
 
     def harmonics(self, params, speed):
         s, W, g = self._gain(params, speed)
-        c = self.delta_r_harmonics()
-        return [Harmonic(2 * k * W, {f"F_t{s}": g * ck}, source=repr(self))
+        c = self._delta_r_lines
+        return [Harmonic(2 * k * W, {f"F_t{s}": g * ck}, source=type(self).__name__)
                 for k, ck in enumerate(c)]
 
 

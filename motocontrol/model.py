@@ -64,6 +64,7 @@ __all__ = [
     "FORCE_INPUTS",
     "INPUTS",
     "COUPLINGS",
+    "INPUT_UNITS",
     "EnergyElement",
     "OutputMap",
     "MotorcycleModel",
@@ -81,8 +82,9 @@ FORCE_INPUTS = ("F_tr", "T_tr", "F_tf", "T_tf", "u_r", "u_f")
 INPUTS = GROUND_INPUTS + FORCE_INPUTS
 #: Accepted values of ``coupling``.
 COUPLINGS = ("paper", "absolute")
-
-_UNITS = {"phi": "rad", "z": "m", "mu": "rad"}
+#: Unit of each input of :meth:`MotorcycleModel.state_space`.
+INPUT_UNITS = {"zg_r": "m", "zg_f": "m", "e_r": "m", "e_f": "m", "F_tr": "N", "T_tr": "N m",
+               "F_tf": "N", "T_tf": "N m", "u_r": "N", "u_f": "N"}
 
 _IDX = {name: i for i, name in enumerate(COORDINATES)}
 
@@ -463,6 +465,55 @@ class MotorcycleModel:
         names, A, B, C, D, _ = self.realization(outputs)
         return control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
                           states=list(self.state_names), name=name)
+
+    def ride_state_space(self, outputs: Sequence[str] | None = None,
+                         name: str = "motorcycle_ride") -> control.StateSpace:
+        """The vertical/pitch subsystem: the model without its torsional blocks.
+
+        The torsional pairs (phi_w, phi_t) of each wheel share no mass,
+        damping or stiffness term with the rest (:attr:`modal_blocks`); only
+        the ring torques T_tr, T_tf drive them and they drive no vertical
+        output. This is the exact 12-state ride model (z_wr, z_tr, z_wf,
+        z_tf, z, mu and their rates) with the inputs that reach it
+        (``zg_r, zg_f, e_r, e_f, F_tr, F_tf, u_r, u_f``). With the paper's
+        zero tire damping the torsional modes are undamped, so controller
+        design and stability checks use this subsystem.
+
+        Parameters
+        ----------
+        outputs : sequence of str, optional
+            Outputs that do not involve a torsional coordinate (default:
+            all such proper outputs).
+        name : str
+            System name.
+
+        Returns
+        -------
+        control.StateSpace
+        """
+        n = len(COORDINATES)
+        block = next(b for b in self.modal_blocks if _IDX["z"] in b[0])[0]
+        keep = np.concatenate([block, block + n])
+        improper = self.improper_outputs
+        _, A, B, C, D, E = self.realization(None)
+        drop = np.setdiff1d(np.arange(2 * n), keep)
+        ok = np.all(C[:, drop] == 0, axis=1)
+        allowed = [o for o, k in zip(self.outputs.names, ok) if k and o not in improper]
+        if outputs is None:
+            outputs = allowed
+        else:
+            outputs = list(self._check_outputs(outputs))
+            bad = [o for o in outputs if o not in allowed]
+            if bad:
+                raise ValueError(f"output(s) {bad} involve the torsional coordinates or respond "
+                                 f"to the input rate and are not outputs of the ride subsystem")
+        inputs = [u for j, u in enumerate(INPUTS) if np.any(B[keep, j])]
+        cols = [INPUTS.index(u) for u in inputs]
+        rows = [self.outputs.names.index(o) for o in outputs]
+        states = [self.state_names[i] for i in keep]
+        return control.ss(A[np.ix_(keep, keep)], B[np.ix_(keep, cols)],
+                          C[np.ix_(rows, keep)], D[np.ix_(rows, cols)], inputs=inputs,
+                          outputs=list(outputs), states=states, name=name)
 
     @functools.cached_property
     def modal_blocks(self) -> tuple:

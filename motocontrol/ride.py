@@ -92,20 +92,20 @@ def _check_n_range(n_range):
     return n_min, n_max
 
 
-def _frequency_grid(model: MotorcycleModel, f_lo: float, f_hi: float,
+def _frequency_grid(eigenvalues: np.ndarray, f_lo: float, f_hi: float,
                     points_per_decade: int = 400) -> np.ndarray:
     """Log grid [Hz] on [f_lo, f_hi], refined around each lightly damped mode."""
     decades = math.log10(f_hi / f_lo)
     grids = [np.logspace(math.log10(f_lo), math.log10(f_hi),
                          max(int(points_per_decade * decades), 200))]
-    for _, lam, _, _, _ in model.modal_blocks:
-        for ev in lam[lam.imag > 0]:
-            fn = abs(ev) / (2 * np.pi)
-            zeta = max(-ev.real / abs(ev), 1e-5)
-            if f_lo < fn < f_hi:
-                half = 12 * zeta * fn  # +-12 half-power bandwidths, 25 points each
-                lo, hi = max(f_lo, fn - half), min(f_hi, fn + half)
-                grids.append(np.linspace(lo, hi, 601))
+    lam = np.asarray(eigenvalues)
+    for ev in lam[lam.imag > 0]:
+        fn = abs(ev) / (2 * np.pi)
+        zeta = max(-ev.real / abs(ev), 1e-5)
+        if f_lo < fn < f_hi:
+            half = 12 * zeta * fn  # +-12 half-power bandwidths, 25 points each
+            lo, hi = max(f_lo, fn - half), min(f_hi, fn + half)
+            grids.append(np.linspace(lo, hi, 601))
     return np.unique(np.concatenate(grids))
 
 
@@ -151,20 +151,56 @@ class RoadResponse:
         return float(self.rms[self.outputs.index(output)])
 
 
-def road_response(model: MotorcycleModel, road_class: str, speed: float,
+def _road_frf(system, w: np.ndarray, outputs):
+    """(H over [zg_r, zg_f], output names, wheelbase [m], eigenvalues) of a model or a loop."""
+    from .control_design import ClosedLoop
+
+    if isinstance(system, MotorcycleModel):
+        H, names, _ = frf_array(system, w, outputs, ["zg_r", "zg_f"])
+        return H, names, system.params.p
+    if isinstance(system, ClosedLoop):
+        if not system.linear:
+            raise ValueError(f"closed loop {system.name!r} is nonlinear: its random-road "
+                             f"response has no closed form; simulate it instead")
+        sys = system.system
+        missing = [o for o in outputs if o not in sys.output_labels]
+        if missing:
+            raise ValueError(f"unknown output name(s) {missing}; the loop has "
+                             f"{', '.join(sys.output_labels)}")
+        rows = [sys.output_labels.index(o) for o in outputs]
+        cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
+        A, B = sys.A, sys.B[:, cols]
+        C, D = sys.C[rows], sys.D[np.ix_(rows, cols)]
+        s = 1j * w
+        X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
+                            np.broadcast_to(B, (len(w),) + B.shape))
+        H = np.moveaxis(C @ X + D, 0, -1)
+        return H, tuple(outputs), system.model.params.p
+    raise TypeError(f"system must be a MotorcycleModel or a linear ClosedLoop, got "
+                    f"{type(system).__name__}")
+
+
+def _eigenvalues(system) -> np.ndarray:
+    if isinstance(system, MotorcycleModel):
+        return np.concatenate([b[1] for b in system.modal_blocks])
+    return system.poles()
+
+
+def road_response(model, road_class: str, speed: float,
                   outputs: Sequence[str] = ("z_saddle_ddot",), *, weighting: str | None = None,
                   n_range=_ISO_N_RANGE, frequencies_hz=None) -> RoadResponse:
     """RMS of model outputs on an ISO 8608 random road, exactly in the wheelbase delay.
 
     Parameters
     ----------
-    model : MotorcycleModel
+    model : MotorcycleModel or ClosedLoop
+        The model, or a linear closed loop (:mod:`motocontrol.control_design`).
     road_class : str
         ISO 8608 class "A" ... "H".
     speed : float
         Forward speed U [m/s], positive.
     outputs : sequence of str
-        Model outputs (any, the improper ones included).
+        Outputs (for a model any, the improper ones included).
     weighting : {"Wk", "Wd", None}
         ISO 2631-1 frequency weighting applied to every output (for
         accelerations in m/s^2).
@@ -188,7 +224,6 @@ def road_response(model: MotorcycleModel, road_class: str, speed: float,
     >>> 0.1 < r["z_saddle_ddot"] < 3.0
     True
     """
-    model = _check_model(model)
     U = _check_speed(speed)
     weighting = _check_weighting(weighting)
     n_range = _check_n_range(n_range)
@@ -197,7 +232,7 @@ def road_response(model: MotorcycleModel, road_class: str, speed: float,
         outputs = [outputs]
     if frequencies_hz is None:
         lo, hi = (1e-3, 1e3) if n_range is None else (n_range[0] * U, n_range[1] * U)
-        f = _frequency_grid(model, lo, hi)
+        f = _frequency_grid(_eigenvalues(model), lo, hi)
     else:
         f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
         if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(
@@ -207,8 +242,8 @@ def road_response(model: MotorcycleModel, road_class: str, speed: float,
         if n_range is not None:
             f = f[(f >= n_range[0] * U) & (f <= n_range[1] * U)]
     w = 2 * np.pi * f
-    H, names, _ = frf_array(model, w, outputs, ["zg_r", "zg_f"])
-    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * model.params.p / U)[None, :]
+    H, names, wheelbase = _road_frf(model, w, list(outputs))
+    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * wheelbase / U)[None, :]
     if weighting is not None:
         Hs = Hs * comfort.weighting_response(weighting, w)[None, :]
     G = road.road_temporal_psd(f, road_class, U)

@@ -107,7 +107,8 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     return control.TimeResponseData(
         t, y, res.states, u, output_labels=list(names),
         state_labels=list(model.state_names), input_labels=list(INPUTS),
-        sysname=f"motorcycle at U = {U:g} m/s", title=f"Forced response at U = {U:g} m/s",
+        sysname=f"motorcycle at {U * 3.6:.4g} km/h",
+        title=f"Forced response at U = {U * 3.6:.4g} km/h ({U:.4g} m/s)",
         issiso=False, squeeze=False, return_x=True)
 
 

@@ -1,0 +1,757 @@
+"""Figures: Bode/FRF, the paper's Fig 2, pole-zero maps, time responses, line spectra.
+
+Every function draws data it is given (or computes it with a thin call to the
+library and then draws) and returns the :class:`matplotlib.figure.Figure`;
+the axes are ``fig.axes`` in the order each docstring states. Nothing here
+calls ``plt.show()`` or chooses a backend: call ``fig.savefig(...)`` or
+``plt.show()`` yourself. New figures are made with :func:`matplotlib.pyplot.figure`
+(so ``plt.show()`` and notebooks display them; close them with
+``plt.close(fig)``); pass ``fig=`` to draw into a figure of your own instead.
+
+Conventions
+-----------
+* Frequency axes are in Hz (the library's ``omega`` arguments stay in rad/s,
+  as in python-control).
+* Magnitudes are plotted on a logarithmic axis in the channel's own unit
+  (output unit over input unit, e.g. ``(m/s^2)/m``) by default;
+  ``magnitude="dB"`` plots ``20 log10 |H|`` in dB re 1 of that unit.
+* Phases are in degrees, wrapped to (-180, 180] unless ``unwrap_phase=True``
+  (the exact wheelbase delay turns an unwrapped phase into thousands of degrees).
+* Units are written in brackets, ASCII style: ``[Hz]``, ``[m/s^2]``, ``[deg]``.
+* A signal's unit comes from the model's output table
+  (:attr:`motocontrol.MotorcycleModel.outputs`) and the input table below; a
+  signal of your own (e.g. from :func:`control.interconnect`) can be given a
+  unit with ``units={"name": "unit"}``, and is labelled ``[?]`` otherwise.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import numbers
+from typing import Mapping, Sequence
+
+import control
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .frequency import ROAD_INPUT, check_omega, frf, wheelbase_frf, wheelbase_system
+from .model import INPUTS, MotorcycleModel
+from .model import INPUT_UNITS as MODEL_INPUT_UNITS
+from .simulation import SteadyStateResponse
+
+__all__ = [
+    "bode_plot",
+    "fig2_plot",
+    "pole_zero_plot",
+    "time_response_plot",
+    "line_spectrum_plot",
+    "fig11b_plot",
+    "INPUT_UNITS",
+]
+
+#: Unit of each model input (and of the single road input of the wheelbase functions).
+INPUT_UNITS = {**MODEL_INPUT_UNITS, ROAD_INPUT: "m"}
+
+#: Default frequency band of the FRF plots [Hz] (the paper's Fig 2 range).
+DEFAULT_FREQ_RANGE_HZ = (0.5, 100.0)
+
+_MAX_CHANNELS = 16
+_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+
+
+# --------------------------------------------------------------------- helpers
+@functools.lru_cache(maxsize=None)
+def _default_output_units() -> dict:
+    # Output names and units do not depend on the parameter values.
+    from .model import build_model
+
+    out = build_model().outputs
+    return dict(zip(out.names, out.units))
+
+
+def _unit(name: str, units: Mapping[str, str] | None = None) -> str:
+    if units and name in units:
+        return units[name]
+    if name in INPUT_UNITS:
+        return INPUT_UNITS[name]
+    return _default_output_units().get(name, "?")
+
+
+def _ratio_unit(out_unit: str, in_unit: str) -> str:
+    def wrap(u: str) -> str:
+        return f"({u})" if ("/" in u or " " in u) else u
+
+    return f"{wrap(out_unit)}/{wrap(in_unit)}"
+
+
+def _new_figure(fig, figsize):
+    if fig is None:
+        return plt.figure(figsize=figsize, layout="constrained")
+    if not hasattr(fig, "subplots") or not hasattr(fig, "axes"):
+        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
+    if fig.axes:
+        raise ValueError("fig must be an empty Figure (it already has axes)")
+    return fig
+
+
+def _names(value, what: str) -> tuple[str, ...] | None:
+    if value is None:
+        return None
+    if isinstance(value, str):
+        return (value,)
+    value = tuple(value)
+    if not value or not all(isinstance(v, str) for v in value):
+        raise TypeError(f"{what} must be a signal name or a non-empty sequence of names, "
+                        f"got {value!r}")
+    return value
+
+
+def _frdata(frd: control.FrequencyResponseData) -> np.ndarray:
+    data = getattr(frd, "frdata", None)  # python-control >= 0.10.2
+    if data is None:  # pragma: no cover - older python-control
+        data = frd.fresp
+    return np.asarray(data)
+
+
+def _omega_grid(omega, freq_range_hz, n_points) -> np.ndarray:
+    if omega is not None:
+        if freq_range_hz is not None:
+            raise TypeError("give either omega [rad/s] or freq_range_hz [Hz], not both")
+        return check_omega(omega)
+    lo, hi = DEFAULT_FREQ_RANGE_HZ if freq_range_hz is None else freq_range_hz
+    if not (isinstance(lo, numbers.Real) and isinstance(hi, numbers.Real)
+            and math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
+        raise ValueError(f"freq_range_hz [Hz] must be (low, high) with 0 < low < high, "
+                         f"got {freq_range_hz!r}")
+    if isinstance(n_points, bool) or not isinstance(n_points, numbers.Integral) or n_points < 2:
+        raise ValueError(f"n_points must be an integer >= 2, got {n_points!r}")
+    return 2 * np.pi * np.logspace(np.log10(lo), np.log10(hi), int(n_points))
+
+
+def _check_magnitude(magnitude: str) -> str:
+    if magnitude not in ("log", "dB"):
+        raise ValueError(f"magnitude must be 'log' or 'dB', got {magnitude!r}")
+    return magnitude
+
+
+def _index(labels: Sequence[str], name: str, kind: str, where: str) -> int:
+    labels = list(labels)
+    if name not in labels:
+        raise ValueError(f"unknown {kind} name {name!r} in {where}; it has: {', '.join(labels)}")
+    return labels.index(name)
+
+
+def _channels(system, outputs, inputs, omega) -> tuple[np.ndarray, dict, tuple, tuple]:
+    """Frequencies [rad/s] and {(output, input): complex response} of one system."""
+    if isinstance(system, control.FrequencyResponseData):
+        if omega is not None:
+            raise ValueError("a FrequencyResponseData carries its own frequencies: give "
+                             "omega/freq_range_hz only for models and LTI systems")
+        w = np.asarray(system.omega, dtype=float)
+        data = _frdata(system)
+        outs = outputs or tuple(system.output_labels)
+        ins = inputs or tuple(system.input_labels)
+        res = {}
+        for o in outs:
+            i_o = _index(system.output_labels, o, "output", "the frequency response")
+            for i in ins:
+                i_i = _index(system.input_labels, i, "input", "the frequency response")
+                res[(o, i)] = data[i_o, i_i]
+        return w, res, outs, ins
+    if isinstance(system, MotorcycleModel):
+        if outputs is None or inputs is None:
+            raise ValueError("choose outputs and inputs to plot for a MotorcycleModel "
+                             f"(e.g. outputs=['z_saddle_ddot'], inputs=['zg_r', 'zg_f'])")
+        # frf raises ValueError for an unknown output or input name.
+        return _channels(frf(system, omega, outputs, inputs), outputs, inputs, None)
+    if isinstance(system, control.LTI):
+        outs = outputs or tuple(system.output_labels)
+        ins = inputs or tuple(system.input_labels)
+        oi = [_index(system.output_labels, o, "output", f"system {system.name!r}") for o in outs]
+        ii = [_index(system.input_labels, i, "input", f"system {system.name!r}") for i in ins]
+        if isinstance(system, control.StateSpace):
+            sub = control.ss(system.A, system.B[:, ii], system.C[oi], system.D[np.ix_(oi, ii)],
+                             inputs=list(ins), outputs=list(outs))
+        else:
+            sub = system
+        resp = control.frequency_response(sub, omega, squeeze=False)
+        return _channels(resp, outs, ins, None)
+    raise TypeError("system must be a MotorcycleModel, a control.FrequencyResponseData or a "
+                    f"control LTI system, got {type(system).__name__}")
+
+
+def _as_list(value) -> list:
+    if isinstance(value, (list, tuple)):
+        return list(value)
+    return [value]
+
+
+def _labels(labels, n: int, default) -> list[str]:
+    if labels is None:
+        return [default(i) for i in range(n)]
+    labels = [labels] if isinstance(labels, str) else list(labels)
+    if len(labels) != n:
+        raise ValueError(f"labels must have one entry per curve ({n}), got {len(labels)}")
+    return [str(x) for x in labels]
+
+
+# ------------------------------------------------------------------ Bode plot
+def bode_plot(systems, outputs: Sequence[str] | str | None = None,
+              inputs: Sequence[str] | str | None = None, omega=None, *,
+              freq_range_hz: tuple[float, float] | None = None, n_points: int = 1000,
+              labels: Sequence[str] | None = None, magnitude: str = "log",
+              phase: bool = True, unwrap_phase: bool = False,
+              units: Mapping[str, str] | None = None, title: str | None = None, fig=None):
+    """Bode plot of chosen channels: magnitude and phase [deg] against frequency [Hz].
+
+    Parameters
+    ----------
+    systems : MotorcycleModel, control.FrequencyResponseData, control LTI, or a list of them
+        What to plot. A model is evaluated exactly with :func:`~motocontrol.frf`;
+        a FrequencyResponseData (e.g. from :func:`~motocontrol.frf` or the
+        exact-delay :func:`~motocontrol.wheelbase_frf`) is drawn at its own
+        frequencies; an LTI system (e.g. the Pade :func:`~motocontrol.wheelbase_system`
+        or a closed loop) with :func:`control.frequency_response`. Several
+        systems are overlaid, one line each per axes; they must all have the
+        chosen channels.
+    outputs, inputs : str or sequence of str, optional
+        Channels to plot: one magnitude (and phase) row per output, one
+        column per input. Default: every channel of the first system
+        (required for a model). At most 16 channels.
+    omega : array_like, optional
+        Angular frequencies [rad/s], positive, for models and LTI systems.
+    freq_range_hz : (float, float), optional
+        Instead of ``omega``: band [Hz], sampled log-evenly with ``n_points``
+        points (default 0.5-100 Hz, the paper's Fig 2 range).
+    n_points : int
+        Points of the ``freq_range_hz`` grid.
+    labels : sequence of str, optional
+        Legend entry per system (a legend is drawn for more than one).
+    magnitude : {"log", "dB"}
+        ``"log"``: |H| on a log axis in the channel's unit; ``"dB"``:
+        ``20 log10 |H|`` [dB re 1 channel unit].
+    phase : bool
+        Draw the phase rows.
+    unwrap_phase : bool
+        Unwrap the phase along frequency instead of wrapping to (-180, 180].
+    units : dict of str to str, optional
+        Units of signals the library does not know.
+    title : str, optional
+        Figure title (default names the channels).
+    fig : matplotlib.figure.Figure, optional
+        Empty figure to draw into.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Axes in ``fig.axes`` row by row: for each output a magnitude row and
+        (with ``phase``) a phase row, one column per input. Zero response
+        (a channel the input cannot reach) is left blank on the log axis.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import motocontrol as mc
+    >>> fig = mc.plotting.bode_plot(mc.build_model(), ["z_ddot"], ["zg_r", "zg_f"])
+    >>> len(fig.axes)        # magnitude and phase for each of the two channels
+    4
+    >>> plt.close(fig)
+    """
+    magnitude = _check_magnitude(magnitude)
+    outputs, inputs = _names(outputs, "outputs"), _names(inputs, "inputs")
+    systems = _as_list(systems)
+    if not systems:
+        raise ValueError("systems must not be empty")
+    needs_grid = any(not isinstance(s, control.FrequencyResponseData) for s in systems)
+    w_grid = _omega_grid(omega, freq_range_hz, n_points) if needs_grid else None
+    if not needs_grid and (omega is not None or freq_range_hz is not None):
+        raise ValueError("a FrequencyResponseData carries its own frequencies: give "
+                         "omega/freq_range_hz only for models and LTI systems")
+    data = []
+    for k, s in enumerate(systems):
+        is_frd = isinstance(s, control.FrequencyResponseData)
+        w, ch, outs, ins = _channels(s, outputs, inputs, None if is_frd else w_grid)
+        if k == 0:
+            outputs, inputs = outs, ins
+        data.append((w, ch))
+    if len(outputs) * len(inputs) > _MAX_CHANNELS:
+        raise ValueError(f"{len(outputs)} outputs x {len(inputs)} inputs is too many channels "
+                         f"for one figure (at most {_MAX_CHANNELS}); choose outputs and inputs")
+    labels = _labels(labels, len(systems), lambda i: getattr(systems[i], "name", None)
+                     or f"system {i}")
+    rows_per = 2 if phase else 1
+    nrows, ncols = rows_per * len(outputs), len(inputs)
+    fig = _new_figure(fig, (max(8.0, 4.6 * ncols + 1.0), 2.6 * nrows + 1.0))
+    axes = np.atleast_2d(fig.subplots(nrows, ncols, sharex=True, squeeze=False))
+    for r, o in enumerate(outputs):
+        for c, i in enumerate(inputs):
+            ax_m = axes[rows_per * r, c]
+            ax_p = axes[rows_per * r + 1, c] if phase else None
+            unit = _ratio_unit(_unit(o, units), _unit(i, units))
+            for (w, ch), lab in zip(data, labels):
+                f = w / (2 * np.pi)
+                H = ch[(o, i)]
+                mag = np.abs(H).astype(float)
+                mag[mag == 0] = np.nan
+                if magnitude == "dB":
+                    ax_m.semilogx(f, 20 * np.log10(mag), label=lab)
+                else:
+                    ax_m.loglog(f, mag, label=lab)
+                if phase:
+                    ph = np.angle(H)
+                    if unwrap_phase:
+                        ph = np.unwrap(ph)
+                    ph = np.degrees(ph)
+                    ph[np.abs(H) == 0] = np.nan
+                    ax_p.semilogx(f, ph, label=lab)
+            ylab = f"|{o}/{i}| [dB re 1 {unit}]" if magnitude == "dB" else f"|{o}/{i}| [{unit}]"
+            ax_m.set_ylabel(ylab)
+            ax_m.set_title(f"{o} / {i}", fontsize="medium")
+            below = [ax_m]
+            if phase:
+                ax_p.set_ylabel(f"phase {o}/{i} [deg]")
+                if not unwrap_phase:
+                    ax_p.set_ylim(-185, 185)
+                    ax_p.set_yticks([-180, -90, 0, 90, 180])
+                below.append(ax_p)
+            for ax in below:
+                ax.set_xlabel("frequency [Hz]")
+                ax.grid(True, which="both", alpha=0.3)
+                if len(systems) > 1:
+                    ax.legend(fontsize="small")
+    fig.suptitle(title or f"Bode plot of {', '.join(outputs)} from {', '.join(inputs)}")
+    return fig
+
+
+# -------------------------------------------------------------------- Fig 2
+def fig2_plot(model: MotorcycleModel, speed: float, omega=None, *,
+              freq_range_hz: tuple[float, float] | None = None, n_points: int = 1000,
+              output: str = "z_saddle_ddot", without: str = "both",
+              pade_order: int | None = None, pade_sections: int = 1,
+              phase: bool = False, magnitude: str = "log", title: str | None = None, fig=None):
+    """The paper's Fig 2: saddle vertical acceleration FRF with and without wheelbase filtering.
+
+    One road profile drives both tires, the rear p/U after the front (Eq 19):
+    ``H = H_f + H_r exp(-j omega p/U)``, exact, from
+    :func:`~motocontrol.wheelbase_frf`. "Without wheelbase filtering" is drawn
+    as ``without`` says:
+
+    * ``"front"``: front input only, ``H_f`` (the rear tire on a smooth road);
+    * ``"no delay"``: ``H_f + H_r``, both tires excited in phase (zero wheelbase delay);
+    * ``"both"``: both of these curves.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    speed : float
+        Forward speed U [m/s], positive (sets the delay p/U).
+    omega : array_like, optional
+        Angular frequencies [rad/s], positive.
+    freq_range_hz : (float, float), optional
+        Instead of ``omega``: band [Hz] (default 0.5-100 Hz), ``n_points``
+        log-spaced points.
+    n_points : int
+    output : str
+        The acceleration output (default ``"z_saddle_ddot"``, Eq 19 at the saddle).
+    without : {"both", "front", "no delay", "none"}
+        Which "without wheelbase filtering" curves to draw (``"none"``: only
+        the filtered one).
+    pade_order : int, optional
+        Also draw the LTI version of :func:`~motocontrol.wheelbase_system`
+        with this Pade order (dashed).
+    pade_sections : int
+        Pade sections of that version.
+    phase : bool
+        Add a phase panel.
+    magnitude : {"log", "dB"}
+        See :func:`bode_plot`.
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig.axes[0]`` the magnitude ``|output/zg|`` [(m/s^2)/m] against
+        frequency [Hz] (log-log), ``fig.axes[1]`` the phase [deg] if asked.
+        Lines in this order: with wheelbase filtering (exact), front only,
+        no delay, Pade.
+    """
+    if without not in ("both", "front", "no delay", "none"):
+        raise ValueError(f"without must be 'both', 'front', 'no delay' or 'none', got {without!r}")
+    if not isinstance(output, str):
+        raise TypeError(f"output must be one output name, got {output!r}")
+    w = _omega_grid(omega, freq_range_hz, n_points)
+    exact = wheelbase_frf(model, w, speed, outputs=[output])
+    curves = [exact]
+    labels = [f"with wheelbase filtering (Eq 19, exact delay p/U = {model.params.p / speed:.4f} s)"]
+    if without != "none":
+        parts, _, _ = _split_frf(model, w, output)
+        H_r, H_f = parts
+        if without in ("both", "front"):
+            curves.append(_siso_frd(H_f, w, output, "front_only"))
+            labels.append("without: front input only (H_f)")
+        if without in ("both", "no delay"):
+            curves.append(_siso_frd(H_f + H_r, w, output, "no_delay"))
+            labels.append("without: no delay (H_f + H_r)")
+    if pade_order is not None:
+        pade = wheelbase_system(model, speed, pade_order, outputs=[output],
+                                sections=pade_sections)
+        curves.append(pade)
+        labels.append(f"Pade LTI, order {pade_order} x {pade_sections} section(s)")
+    kmh = speed * 3.6
+    fig = bode_plot(curves, [output], [ROAD_INPUT], w if pade_order is not None else None,
+                    labels=labels, phase=phase, magnitude=magnitude,
+                    title=title or f"Saddle vertical acceleration FRF |{output}/zg| with and "
+                                   f"without wheelbase filtering\n(one road profile, "
+                                   f"U = {kmh:.0f} km/h)",
+                    fig=fig)
+    if pade_order is not None:
+        for ax in fig.axes:
+            ax.lines[-1].set_linestyle("--")
+            ax.legend(fontsize="small")
+    return fig
+
+
+def _split_frf(model, w, output):
+    F = frf(model, w, [output], ["zg_r", "zg_f"])
+    d = _frdata(F)
+    return (d[0, 0], d[0, 1]), F.output_labels, F.input_labels
+
+
+def _siso_frd(H, w, output, name):
+    return control.FrequencyResponseData(np.asarray(H)[None, None, :], w, inputs=[ROAD_INPUT],
+                                         outputs=[output], name=name)
+
+
+# ------------------------------------------------------------ pole-zero map
+def _cancel(zeros: np.ndarray, poles: np.ndarray, rtol: float) -> tuple[np.ndarray, int]:
+    """Drop zeros that coincide with a pole (decoupling zeros); return kept, count dropped."""
+    free = list(poles)
+    kept, dropped = [], 0
+    for z in zeros:
+        if free:
+            d = np.abs(np.asarray(free) - z)
+            k = int(np.argmin(d))
+            if d[k] <= rtol * max(abs(free[k]), 1.0):
+                free.pop(k)
+                dropped += 1
+                continue
+        kept.append(z)
+    return np.asarray(kept, dtype=complex), dropped
+
+
+def pole_zero_plot(system, output: str | None = None, input: str | None = None, *,
+                   cancel_rtol: float | None = 1e-6, damping_panel: bool = True,
+                   title: str | None = None, fig=None):
+    """Poles of the system and the transmission zeros of one SISO channel.
+
+    Parameters
+    ----------
+    system : MotorcycleModel or control.StateSpace
+        A model gives its 20-state :meth:`~motocontrol.MotorcycleModel.state_space`.
+    output, input : str, optional
+        The channel whose zeros are drawn (both or neither; neither draws
+        the poles only).
+    cancel_rtol : float or None
+        Zeros within ``cancel_rtol * max(|p|, 1)`` of a pole are decoupling
+        zeros: modes the channel cannot excite or see (e.g. the torsional
+        modes from a ground input), which cancel in the transfer function.
+        They are left out (the legend says how many). ``None`` keeps every
+        invariant zero of :func:`control.zeros`.
+    damping_panel : bool
+        Add a second panel: natural frequency ``|s|/(2 pi)`` [Hz] against
+        damping ratio ``-Re(s)/|s|`` [-] of each pole (and zero) in the
+        upper half plane.
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig.axes[0]``: Re [1/s] against Im [rad/s], poles ``x``, zeros
+        ``o``; ``fig.axes[1]``: the damping panel.
+    """
+    if (output is None) != (input is None):
+        raise ValueError("give both output and input for the zeros of a channel, or neither")
+    if isinstance(system, MotorcycleModel):
+        full = system.state_space()
+        siso = None
+        if output is not None:
+            sys_o = system.state_space([output])
+            siso = sys_o[:, _index(INPUTS, input, "input", "the model")]
+    elif isinstance(system, control.StateSpace):
+        full = system
+        siso = None
+        if output is not None:
+            oi = _index(system.output_labels, output, "output", f"system {system.name!r}")
+            ii = _index(system.input_labels, input, "input", f"system {system.name!r}")
+            siso = system[oi, ii]
+    else:
+        raise TypeError(f"system must be a MotorcycleModel or a control.StateSpace, got "
+                        f"{type(system).__name__}")
+    if cancel_rtol is not None and not (isinstance(cancel_rtol, numbers.Real)
+                                        and cancel_rtol >= 0):
+        raise ValueError(f"cancel_rtol must be a non-negative number or None, got {cancel_rtol!r}")
+    poles = np.asarray(control.poles(full), dtype=complex)
+    zeros, dropped = np.zeros(0, complex), 0
+    if siso is not None:
+        zeros = np.asarray(control.zeros(siso), dtype=complex)
+        if cancel_rtol is not None:
+            zeros, dropped = _cancel(zeros, np.asarray(control.poles(siso)), cancel_rtol)
+    fig = _new_figure(fig, (11.0 if damping_panel else 6.0, 5.5))
+    axes = fig.subplots(1, 2 if damping_panel else 1, squeeze=False)[0]
+    ax = axes[0]
+    ax.axhline(0, color="0.6", lw=0.8)
+    ax.axvline(0, color="0.6", lw=0.8)
+    ax.plot(poles.real, poles.imag, "x", ms=9, mew=2, color="C3",
+            label=f"poles ({poles.size})", linestyle="none")
+    zlabel = None
+    if siso is not None:
+        zlabel = f"zeros of {output}/{input} ({zeros.size}"
+        zlabel += f"; {dropped} pole-cancelling omitted)" if dropped else ")"
+        ax.plot(zeros.real, zeros.imag, "o", ms=8, mfc="none", mew=1.5, color="C0",
+                label=zlabel, linestyle="none")
+    ax.set_xlabel("Re s [1/s]")
+    ax.set_ylabel("Im s [rad/s]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small", loc="best")
+    ax.set_title("s-plane", fontsize="medium")
+    if damping_panel:
+        ax2 = axes[1]
+        for vals, mk, col, lab in ((poles, "x", "C3", "poles"), (zeros, "o", "C0", "zeros")):
+            v = vals[(vals.imag >= 0) & (np.abs(vals) > 1e-9)]
+            if v.size == 0:
+                continue
+            ax2.plot(np.abs(v) / (2 * np.pi), -v.real / np.abs(v), mk, color=col,
+                     mfc="none" if mk == "o" else col, ms=8, label=lab, linestyle="none")
+        ax2.set_xscale("log")
+        ax2.set_xlabel("natural frequency |s|/(2 pi) [Hz]")
+        ax2.set_ylabel("damping ratio -Re(s)/|s| [-]")
+        ax2.grid(True, which="both", alpha=0.3)
+        ax2.set_title("frequency and damping (upper half plane)", fontsize="medium")
+        if len(ax2.lines) > 1:
+            ax2.legend(fontsize="small")
+    what = f"and zeros of {output}/{input}" if siso is not None else ""
+    fig.suptitle(title or f"Poles of the {full.nstates}-state system {what}".strip())
+    return fig
+
+
+# ----------------------------------------------------------- time responses
+def _time_signal(res, output: str) -> tuple[np.ndarray, np.ndarray]:
+    if not isinstance(res, control.TimeResponseData):
+        raise TypeError(f"responses must be control.TimeResponseData (from mc.simulate), got "
+                        f"{type(res).__name__}")
+    y = np.asarray(res.y)
+    if y.ndim == 3:
+        raise ValueError("multi-trace TimeResponseData is not supported; pass one response "
+                         "per trace")
+    y = np.atleast_2d(y)
+    labels = res.output_labels
+    row = _index(labels, output, "output", f"the time response {res.title!r}")
+    return np.asarray(res.time, dtype=float), y[row]
+
+
+def time_response_plot(responses, output: str = "z_ddot", *,
+                       labels: Sequence[str] | None = None,
+                       panels: Sequence[str] | None = None,
+                       time_range: tuple[float, float] | None = None,
+                       units: Mapping[str, str] | None = None,
+                       title: str | None = None, fig=None):
+    """Time history of one output (Figs 6-8: sprung-mass acceleration) for one or more responses.
+
+    Parameters
+    ----------
+    responses : control.TimeResponseData or sequence of them
+        From :func:`~motocontrol.simulate` (or :func:`control.forced_response`
+        with named outputs).
+    output : str
+        Output to draw (default ``"z_ddot"``, the sprung-mass acceleration [m/s^2]).
+    labels : sequence of str, optional
+        Legend entry per response (default the response's title).
+    panels : sequence of str, optional
+        Panel per response: responses with the same entry share a panel,
+        titled with it (e.g. ``"U = 80 km/h"``), panels stacked in order of
+        first appearance. Default: all in one panel.
+    time_range : (float, float), optional
+        Window [s] to draw (e.g. the last half second, after transients);
+        only samples with ``t0 <= t <= t1`` are drawn.
+    units : dict of str to str, optional
+        Unit of an output the library does not know.
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes per panel, ``output [unit]`` against time [s].
+    """
+    responses = _as_list(responses)
+    if not responses:
+        raise ValueError("responses must not be empty")
+    if not isinstance(output, str):
+        raise TypeError(f"output must be one output name, got {output!r}")
+    labels = _labels(labels, len(responses),
+                     lambda i: getattr(responses[i], "title", None) or f"response {i}")
+    if panels is None:
+        keys = [None] * len(responses)
+    else:
+        keys = [panels] if isinstance(panels, str) else list(panels)
+        if len(keys) != len(responses):
+            raise ValueError(f"panels must have one entry per response ({len(responses)}), "
+                             f"got {len(keys)}")
+    if time_range is not None:
+        t0, t1 = time_range
+        if not (math.isfinite(t0) and math.isfinite(t1) and t0 < t1):
+            raise ValueError(f"time_range [s] must be (t0, t1) with t0 < t1, got {time_range!r}")
+    order = list(dict.fromkeys(keys))
+    fig = _new_figure(fig, (9.0, 2.6 * len(order) + 0.8))
+    axes = fig.subplots(len(order), 1, sharex=True, squeeze=False)[:, 0]
+    unit = _unit(output, units)
+    for res, lab, key in zip(responses, labels, keys):
+        t, y = _time_signal(res, output)
+        if time_range is not None:
+            sel = (t >= time_range[0]) & (t <= time_range[1])
+            if not np.any(sel):
+                raise ValueError(f"time_range {time_range!r} [s] holds no sample of "
+                                 f"{res.title!r} ({t[0]:g} to {t[-1]:g} s)")
+            t, y = t[sel], y[sel]
+        axes[order.index(key)].plot(t, y, label=lab, lw=1.0)
+    for key, ax in zip(order, axes):
+        ax.set_ylabel(f"{output} [{unit}]")
+        ax.set_xlabel("time [s]")
+        ax.grid(True, alpha=0.3)
+        if key is not None:
+            ax.set_title(str(key), fontsize="medium")
+        if len(ax.lines) > 1:
+            ax.legend(fontsize="small", loc="upper right")
+    fig.suptitle(title or f"Time response of {output}")
+    return fig
+
+
+# ------------------------------------------------------------ line spectra
+def line_spectrum_plot(responses, outputs: Sequence[str] | str, *,
+                       labels: Sequence[str] | None = None,
+                       freq_max_hz: float | None = None,
+                       units: Mapping[str, str] | None = None,
+                       title: str | None = None, fig=None):
+    """Amplitude line spectra of exact steady states, as stems (one panel per output).
+
+    Each line is the peak amplitude ``|Y_k|`` of ``y(t) = Re(sum_k Y_k exp(j omega_k t))``
+    (:class:`~motocontrol.SteadyStateResponse`), drawn at ``omega_k/(2 pi)``
+    [Hz]; the constant part, if any, at 0 Hz.
+
+    Parameters
+    ----------
+    responses : SteadyStateResponse, sequence of them, or dict of label to them
+        A dict's keys are the legend labels.
+    outputs : str or sequence of str
+        Output names, one panel each.
+    labels : sequence of str, optional
+        Legend entry per response (not with a dict).
+    freq_max_hz : float, optional
+        Upper end of the frequency axis [Hz] (default a little above the
+        highest line).
+    units : dict of str to str, optional
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes per output, ``|Y_k| [unit]`` against frequency [Hz]; each
+        response is a stem container (``ax.containers``), its marker line
+        holding the amplitudes.
+    """
+    if isinstance(responses, Mapping):
+        if labels is not None:
+            raise TypeError("labels come from the dict keys; do not give both")
+        labels = [str(k) for k in responses]
+        responses = list(responses.values())
+    responses = _as_list(responses)
+    if not responses:
+        raise ValueError("responses must not be empty")
+    for r in responses:
+        if not isinstance(r, SteadyStateResponse):
+            raise TypeError(f"responses must be SteadyStateResponse (from mc.steady_state), "
+                            f"got {type(r).__name__}")
+    outputs = _names(outputs, "outputs")
+    labels = _labels(labels, len(responses), lambda i: f"U = {responses[i].speed:g} m/s")
+    fmax = max((float(r.frequencies_hz.max()) for r in responses if r.omega.size), default=1.0)
+    if freq_max_hz is None:
+        freq_max_hz = 1.1 * fmax if fmax > 0 else 1.0
+    elif not (isinstance(freq_max_hz, numbers.Real) and freq_max_hz > 0):
+        raise ValueError(f"freq_max_hz [Hz] must be positive, got {freq_max_hz!r}")
+    fig = _new_figure(fig, (8.0, 2.8 * len(outputs) + 0.8))
+    axes = fig.subplots(len(outputs), 1, sharex=True, squeeze=False)[:, 0]
+    for ax, o in zip(axes, outputs):
+        for k, (r, lab) in enumerate(zip(responses, labels)):
+            amp = np.abs(r[o])  # raises ValueError for an unknown output
+            f = r.frequencies_hz
+            if f.size == 0:
+                continue  # no periodic excitation: nothing to draw
+            # Later cases drawn narrower, so coinciding lines stay visible.
+            cont = ax.stem(f, amp, linefmt=f"C{k}-", markerfmt=f"C{k}{_MARKERS[k % 8]}",
+                           basefmt=" ", label=lab)
+            cont.stemlines.set_linewidth(max(3.0 - 1.0 * k, 1.0))
+            cont.markerline.set_markerfacecolor("none")
+        ax.set_xlim(0, freq_max_hz)
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylabel(f"|{o}| [{_unit(o, units)}]")
+        ax.set_title(f"{o} (peak amplitude per line)", fontsize="medium")
+        ax.grid(True, alpha=0.3)
+        if len(responses) > 1:
+            ax.legend(fontsize="small")
+    fig.suptitle(title or f"Steady-state line spectra of {', '.join(outputs)}")
+    return fig
+
+
+def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_ddot"),
+                freq_max_hz: float | None = 50.0, title: str | None = None, fig=None):
+    """The paper's Fig 11b: front-suspension and front-wheel acceleration spectra.
+
+    Parameters
+    ----------
+    responses : dict of str to SteadyStateResponse
+        Case label to exact steady state, e.g. for the cases of
+        :func:`motocontrol.paper.fig11_cases` at 80 km/h, with the outputs
+        ``z_susp_f_ddot`` (Eq 33, linearized) and ``z_wf_ddot``.
+    outputs : sequence of str
+        Default the two of Fig 11b.
+    freq_max_hz : float or None
+        Upper end of the frequency axis [Hz] (default 50 Hz; ``None``: just
+        above the highest line).
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        As :func:`line_spectrum_plot`: one panel per output, amplitudes [m/s^2]
+        against frequency [Hz].
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import motocontrol as mc
+    >>> from motocontrol.paper import fig11_cases
+    >>> model = mc.build_model()
+    >>> ss = {k: mc.steady_state(model, ex, mc.kmh(80), outputs=["z_susp_f_ddot", "z_wf_ddot"])
+    ...       for k, ex in fig11_cases().items()}
+    >>> fig = mc.plotting.fig11b_plot(ss)
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['|z_susp_f_ddot| [m/s^2]', '|z_wf_ddot| [m/s^2]']
+    >>> plt.close(fig)
+    """
+    if isinstance(responses, Mapping):
+        speeds = {round(r.speed, 9) for r in responses.values()
+                  if isinstance(r, SteadyStateResponse)}
+    else:
+        speeds = {round(r.speed, 9) for r in _as_list(responses)
+                  if isinstance(r, SteadyStateResponse)}
+    at = f" at U = {3.6 * speeds.pop():.0f} km/h" if len(speeds) == 1 else ""
+    return line_spectrum_plot(
+        responses, list(outputs), freq_max_hz=freq_max_hz, fig=fig,
+        title=title or f"Fig 11b: front suspension and front wheel acceleration spectra{at}\n"
+                       f"(exact steady state, one stem per harmonic)")
