@@ -69,6 +69,21 @@ from .comfort import (
     weighting_response,
 )
 from .road import road_psd, road_temporal_psd, synthetic_profile
+from . import control_design
+from .control_design import (
+    ClosedLoop,
+    ControlDesignError,
+    close_loop,
+    compare_controllers,
+    groundhook,
+    hinf_design,
+    hybrid_hook,
+    lqr_design,
+    passive_loop,
+    semi_active_skyhook,
+    simulate_closed_loop,
+    skyhook,
+)
 from .plotting import (
     bode_plot,
     fig2_plot,
@@ -158,6 +173,19 @@ __all__ = [
     "nonuniformity_comfort",
     "random_road_comfort",
     "road_response",
+    "control_design",
+    "ClosedLoop",
+    "ControlDesignError",
+    "close_loop",
+    "compare_controllers",
+    "groundhook",
+    "hinf_design",
+    "hybrid_hook",
+    "lqr_design",
+    "passive_loop",
+    "semi_active_skyhook",
+    "simulate_closed_loop",
+    "skyhook",
     "bode_plot",
     "fig2_plot",
     "fig11b_plot",

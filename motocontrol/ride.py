@@ -171,13 +171,25 @@ def _road_frf(system, w: np.ndarray, outputs):
         cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
         A, B = sys.A, sys.B[:, cols]
         C, D = sys.C[rows], sys.D[np.ix_(rows, cols)]
-        s = 1j * w
-        X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
-                            np.broadcast_to(B, (len(w),) + B.shape))
-        H = np.moveaxis(C @ X + D, 0, -1)
-        return H, tuple(outputs), system.model.params.p
+        return _lti_frf(A, B, C, D, w), tuple(outputs), system.model.params.p
     raise TypeError(f"system must be a MotorcycleModel or a linear ClosedLoop, got "
                     f"{type(system).__name__}")
+
+
+def _lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
+    """C (j w I - A)^-1 B + D, shape (out, in, w): modal superposition when the
+    eigenvector matrix is well conditioned, batched solves otherwise."""
+    s = 1j * w
+    lam, V = np.linalg.eig(A)
+    if np.linalg.cond(V) < 1e8:
+        CV = C @ V
+        WB = np.linalg.solve(V, B)
+        G = 1.0 / (s[None, :] - lam[:, None])  # (modes, w)
+        R = np.einsum("om,mi->oim", CV, WB)  # residues
+        return (R.reshape(-1, len(lam)) @ G).reshape(C.shape[0], B.shape[1], len(w)) + D[..., None]
+    X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
+                        np.broadcast_to(B, (len(w),) + B.shape))
+    return np.moveaxis(C @ X + D, 0, -1)
 
 
 def _eigenvalues(system) -> np.ndarray:

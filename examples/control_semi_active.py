@@ -1,0 +1,74 @@
+"""Semi-active (clipped skyhook) damper as a control.nlsys, on a random road.
+
+The controllable damper can only dissipate: its force ``u = -c(t) defl'``
+with ``c`` in ``[c_min, c_max]``. The loop is nonlinear, so it is simulated
+with :func:`control.input_output_response` on a seeded ISO 8608 class C road
+at 80 km/h and compared with the passive suspension and the ideal skyhook.
+Writes the force against the deflection rate (all points in the dissipative
+quadrants) and the saddle acceleration::
+
+    python examples/control_semi_active.py --out /tmp/figures
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+import motocontrol as mc
+from motocontrol import control_design as cd
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parent / "output")
+    ap.add_argument("--duration", type=float, default=3.0, help="simulated time [s]")
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    model = mc.build_model()
+    U = mc.kmh(80)
+    road = mc.RoadProfile.iso8608("C", 200.0, 0.05, seed=11)
+    dt = 1e-3
+    t = np.arange(0.0, args.duration, dt)
+    outs = ["z_saddle_ddot", "defl_f_dot", "u_f", "defl_r_dot", "u_r"]
+    loops = [cd.passive_loop(model), cd.close_loop(model, cd.skyhook(2500.0)),
+             cd.semi_active_skyhook(model, c_sky=2500.0, c_min=100.0, c_max=3000.0)]
+    res = {lp.name: cd.simulate_closed_loop(lp, road, U, t, outputs=outs) for lp in loops}
+    late = t >= 1.0
+    print(f"class C road, 80 km/h, {args.duration:g} s simulated (first 1 s discarded)")
+    for name, r in res.items():
+        a = r.outputs[0][late]
+        a_w = mc.weighted_rms(a, 1 / dt, "Wk", periodic=False)
+        power = r.outputs[2] * r.outputs[1] + r.outputs[4] * r.outputs[3]
+        print(f"  {name:<12} a_w = {a_w:.3f} m/s^2, largest power into the suspension "
+              f"{power.max() + 0.0:9.3g} W")
+
+    sa = res["semi_active"].outputs
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    ax[0].plot(sa[1], sa[2], ".", ms=2, label="front")
+    ax[0].plot(sa[3], sa[4], ".", ms=2, label="rear")
+    ax[0].axhline(0, color="k", lw=0.5)
+    ax[0].axvline(0, color="k", lw=0.5)
+    ax[0].set_xlabel("suspension deflection rate [m/s]")
+    ax[0].set_ylabel("semi-active force u [N]")
+    ax[0].set_title("Clipped skyhook: force opposes the deflection rate")
+    ax[0].legend()
+    for name, r in res.items():
+        ax[1].plot(t, r.outputs[0], lw=0.8, label=name)
+    ax[1].set_xlabel("time [s]")
+    ax[1].set_ylabel("saddle vertical acceleration [m/s^2]")
+    ax[1].set_title("ISO 8608 class C road at 80 km/h")
+    ax[1].legend()
+    fig.tight_layout()
+    path = args.out / "control_semi_active.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,60 @@
+"""Skyhook, groundhook and hybrid suspension control composed with the model by name.
+
+Each controller is a static python-control system reading plant signals
+(``z_susp_r_dot``, ``defl_r_dot`` ...) and driving the actuators ``u_r``,
+``u_f``; :func:`motocontrol.control_design.close_loop` joins it to the ride
+model with :func:`control.interconnect`. Prints closed-form comfort, travel
+and tire-load figures on an ISO 8608 class C road at 80 km/h and writes a
+Bode plot of the saddle acceleration and a pole-zero map::
+
+    python examples/control_sky_groundhook.py --out /tmp/figures
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+
+import motocontrol as mc
+from motocontrol import control_design as cd
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parent / "output")
+    args = ap.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    model = mc.build_model()
+    loops = [cd.passive_loop(model),
+             cd.close_loop(model, cd.skyhook(2000.0)),
+             cd.close_loop(model, cd.groundhook(1000.0)),
+             cd.close_loop(model, cd.hybrid_hook(2000.0, 0.7))]
+    U = mc.kmh(80)
+    print("ISO 8608 class C road at 80 km/h, closed form (exact wheelbase delay)")
+    print(f"{'controller':<12} {'a_w [m/s^2]':>12} {'travel r/f [mm]':>16} {'force r/f [N]':>14}")
+    for loop in loops:
+        a_w = mc.road_response(loop, "C", U, ["z_saddle_ddot"], weighting="Wk").rms[0]
+        r = mc.road_response(loop, "C", U, ["defl_r", "defl_f", "u_r", "u_f"]).rms
+        print(f"{loop.name:<12} {a_w:12.3f} {1e3 * r[0]:7.1f}/{1e3 * r[1]:<8.1f} "
+              f"{r[2]:6.0f}/{r[3]:<6.0f}")
+
+    fig = mc.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
+                       freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
+                       title="Saddle acceleration per unit front road displacement")
+    path = args.out / "control_hooks_bode.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+    fig = mc.pole_zero_plot(loops[1].system, "z_saddle_ddot", "zg_f",
+                            title="Skyhook closed loop: poles and zeros of z_saddle_ddot/zg_f")
+    path = args.out / "control_skyhook_pzmap.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()
