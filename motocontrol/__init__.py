@@ -86,12 +86,15 @@ from .control_design import (
 )
 from .plotting import (
     bode_plot,
+    comfort_map_plot,
     fig2_plot,
+    fig9_plot,
     fig11b_plot,
     line_spectrum_plot,
     pole_zero_plot,
     time_response_plot,
 )
+from .report import PaperReport, reproduce_paper
 from .ride import (
     ComfortMap,
     NonuniformityComfort,
@@ -187,6 +190,10 @@ __all__ = [
     "simulate_closed_loop",
     "skyhook",
     "bode_plot",
+    "comfort_map_plot",
+    "fig9_plot",
+    "PaperReport",
+    "reproduce_paper",
     "fig2_plot",
     "fig11b_plot",
     "line_spectrum_plot",

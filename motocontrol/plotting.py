@@ -47,6 +47,8 @@ __all__ = [
     "time_response_plot",
     "line_spectrum_plot",
     "fig11b_plot",
+    "fig9_plot",
+    "comfort_map_plot",
     "INPUT_UNITS",
 ]
 
@@ -755,3 +757,190 @@ def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_d
         responses, list(outputs), freq_max_hz=freq_max_hz, fig=fig,
         title=title or f"Fig 11b: front suspension and front wheel acceleration spectra{at}\n"
                        f"(exact steady state, one stem per harmonic)")
+
+
+# ------------------------------------------- Fig 9 and comfort maps (ISO 2631)
+def _speed_markers(speeds_kmh):
+    return {v: _MARKERS[k % len(_MARKERS)] for k, v in enumerate(speeds_kmh)}
+
+
+def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
+              transient: bool = False, title: str | None = None, fig=None):
+    """The paper's Fig 9: band RMS of each case and speed over the ISO 2631:1978 boundaries.
+
+    Each point is the RMS acceleration of the evaluation point (the paper's
+    sprung-mass ``z_ddot``) in the one-third-octave band that holds the
+    case's excitation frequency, drawn at that band's nominal centre (the
+    standard compares each band with its boundary at the nominal centre, so
+    a point above a curve is above that boundary). Colour tells the case,
+    marker shape the speed. The grey curves are the ISO 2631:1978 vertical
+    *reduced comfort* boundaries (fatigue-decreased proficiency / 3.15) for
+    the standard's exposure times 1 min ... 24 h across 1-80 Hz, labelled
+    at their left end.
+
+    Parameters
+    ----------
+    study : motocontrol.paper.Fig9Study
+        From :func:`motocontrol.paper.fig9_study`.
+    exposures_h : sequence of float, optional
+        Exposure times [h] of the boundary curves (default all of
+        :data:`motocontrol.comfort.ISO2631_1978_EXPOSURES_H`).
+    transient : bool
+        Also draw the band RMS of the forced response from rest
+        (``band_rms_transient``, small ``x`` markers), if the study has it.
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One log-log axes: band RMS [m/s^2] against frequency [Hz]; the
+        boundary curves are ``ax.lines[:n_exposures]``, then one line
+        (a single marker) per row of the study, in row order.
+    """
+    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+    from .paper import Fig9Study
+
+    if not isinstance(study, Fig9Study):
+        raise TypeError(f"study must be a Fig9Study (from motocontrol.paper.fig9_study), got "
+                        f"{type(study).__name__}")
+    exposures = tuple(ISO2631_1978_EXPOSURES_H if exposures_h is None else exposures_h)
+    if not exposures:
+        raise ValueError("exposures_h must not be empty")
+    fig = _new_figure(fig, (10.5, 6.2))
+    ax = fig.subplots()
+    f = np.logspace(0.0, math.log10(80.0), 300)
+    for T in exposures:
+        ax.loglog(f, iso2631_1978_boundary(f, T, "reduced_comfort"), color="0.55", lw=1.0,
+                  zorder=1)
+        lab = f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
+        ax.text(1.04, iso2631_1978_boundary(1.04, T, "reduced_comfort") * 1.04, lab,
+                fontsize="x-small", color="0.35", va="bottom", ha="left", zorder=2)
+    labels = list(dict.fromkeys(r.label for r in study.rows))
+    kinds = {r.label: r.kind for r in study.rows}
+    speeds = list(dict.fromkeys(r.speed_kmh for r in study.rows))
+    colours = {lab: f"C{k % 10}" for k, lab in enumerate(labels)}
+    markers = _speed_markers(speeds)
+    values = []
+    for r in study.rows:
+        ax.plot([r.band_hz], [r.band_rms], linestyle="none", marker=markers[r.speed_kmh],
+                color=colours[r.label], ms=8, mec="k", mew=0.6, zorder=4,
+                label=f"{r.label}, {r.speed_kmh:g} km/h")
+        values.append(r.band_rms)
+        if transient and r.band_rms_transient is not None:
+            ax.plot([r.band_hz], [r.band_rms_transient], linestyle="none", marker="x",
+                    color=colours[r.label], ms=6, zorder=5)
+            values.append(r.band_rms_transient)
+    ax.set_xlim(1.0, 80.0)
+    ticks = [1, 2, 4, 8, 16, 31.5, 63, 80]
+    ax.set_xticks(ticks)
+    ax.set_xticklabels([f"{x:g}" for x in ticks])
+    ax.minorticks_off()
+    pos = [v for v in values if v > 0]
+    lo = min(pos + [iso2631_1978_boundary(4.0, max(exposures), "reduced_comfort")])
+    hi = max(pos + [iso2631_1978_boundary(80.0, min(exposures), "reduced_comfort")])
+    ax.set_ylim(lo / 2.0, hi * 1.5)
+    ax.set_xlabel("frequency: nominal centre of the one-third-octave band [Hz]")
+    point = study.point if isinstance(study.point, str) else f"z'' + {study.point:g} m mu''"
+    ax.set_ylabel(f"band RMS acceleration of {point} [m/s^2]")
+    ax.grid(True, which="both", alpha=0.25)
+    from matplotlib.lines import Line2D
+
+    case_handles = [Line2D([], [], linestyle="none", marker="o", color=colours[lab], mec="k",
+                           mew=0.6, ms=8, label=f"{kinds[lab]}: {lab}") for lab in labels]
+    speed_handles = [Line2D([], [], linestyle="none", marker=markers[v], color="0.8", mec="k",
+                            ms=8, label=f"{v:g} km/h") for v in speeds]
+    extra = [Line2D([], [], color="0.55", lw=1.0,
+                    label="ISO 2631:1978 reduced comfort\nboundary (exposure time)")]
+    if transient and any(r.band_rms_transient is not None for r in study.rows):
+        rec = f"{study.record_s:g} s " if study.record_s else ""
+        extra.append(Line2D([], [], linestyle="none", marker="x", color="k",
+                            label=f"{rec}record from rest"))
+    first = ax.legend(handles=case_handles, title="case (front tire)", fontsize="small",
+                      title_fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.add_artist(first)
+    ax.legend(handles=speed_handles + extra, title="speed", fontsize="small",
+              title_fontsize="small", loc="lower left", bbox_to_anchor=(1.01, 0.0))
+    fig.suptitle(title or "Fig 9: sprung-mass acceleration RMS in the band of each front-tire "
+                          "nonuniformity\nover the ISO 2631:1978 reduced comfort boundaries "
+                          "(exact steady state)")
+    return fig
+
+
+def comfort_map_plot(cmap, *, title: str | None = None, fig=None):
+    """Allowed exposure time and weighted RMS a_w against speed, one line per case.
+
+    Parameters
+    ----------
+    cmap : motocontrol.ComfortMap
+        From :func:`motocontrol.comfort_map`.
+    title : str, optional
+    fig : matplotlib.figure.Figure, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig.axes[0]``: longest exposure [h] under the ISO 2631:1978
+        boundary ``cmap.kind`` (log axis, ticks at the standard's times;
+        values beyond 1 min ... 24 h are clipped there, shaded bands mark
+        the clipped zones) against speed [km/h]; ``fig.axes[1]``: ISO
+        2631-1 weighted RMS a_w [m/s^2] (log axis, the comfort-reaction
+        thresholds of Annex C dotted where they fall in range) against speed [km/h]. One line per
+        case in each, in ``cmap.labels`` order.
+    """
+    from .comfort import ISO2631_1978_EXPOSURES_H
+    from .ride import ComfortMap
+
+    if not isinstance(cmap, ComfortMap):
+        raise TypeError(f"cmap must be a ComfortMap (from motocontrol.comfort_map), got "
+                        f"{type(cmap).__name__}")
+    fig = _new_figure(fig, (10.0, 7.5))
+    ax_t, ax_a = fig.subplots(2, 1, sharex=True)
+    v = np.asarray(cmap.speeds, dtype=float) * 3.6
+    t_lo, t_hi = ISO2631_1978_EXPOSURES_H[0], ISO2631_1978_EXPOSURES_H[-1]
+    for k, lab in enumerate(cmap.labels):
+        ax_t.plot(v, cmap.exposure_h[k], color=f"C{k % 10}", label=lab)
+        aw = np.asarray(cmap.a_w[k], dtype=float).copy()
+        aw[aw <= 0] = np.nan
+        ax_a.plot(v, aw, color=f"C{k % 10}", label=lab)
+    kind = cmap.kind.replace("_", " ")
+    ax_t.set_yscale("log")
+    ax_t.set_ylim(t_lo / 1.6, t_hi * 1.6)
+    ax_t.axhspan(t_hi, t_hi * 1.6, color="0.9", zorder=0)
+    ax_t.axhspan(t_lo / 1.6, t_lo, color="0.9", zorder=0)
+    ax_t.set_yticks(list(ISO2631_1978_EXPOSURES_H))
+    ax_t.set_yticklabels([f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
+                          for T in ISO2631_1978_EXPOSURES_H])
+    ax_t.minorticks_off()
+    ax_t.set_ylabel(f"allowed exposure ({kind}) [h]")
+    ax_t.set_title(f"Longest exposure under the ISO 2631:1978 {kind} boundary "
+                   f"(shaded: beyond 24 h or under 1 min, clipped)", fontsize="medium")
+    ax_a.set_yscale("log")
+    lo, hi = ax_a.get_ylim()
+    # Lower end of each reaction of the (overlapping) ISO 2631-1 Annex C scale.
+    for thr, txt in ((0.315, "a little uncomfortable"), (0.5, "fairly uncomfortable"),
+                     (0.8, "uncomfortable"), (1.25, "very uncomfortable"),
+                     (2.0, "extremely uncomfortable")):
+        if lo <= thr <= hi:
+            ax_a.axhline(thr, color="0.6", lw=0.8, ls=":")
+            ax_a.text(v[0], thr * 1.02, f"{thr:g} m/s^2: {txt} from here", fontsize="x-small",
+                      color="0.35", va="bottom")
+    ax_a.set_ylim(lo, hi)
+    point = cmap.point if isinstance(cmap.point, str) else f"z'' + {cmap.point:g} m mu''"
+    ax_a.set_ylabel(f"a_w of {point}, {cmap.weighting} [m/s^2]")
+    ax_a.set_title(f"ISO 2631-1:1997 {cmap.weighting}-weighted RMS (dotted: where the Annex C "
+                   f"comfort reactions start)", fontsize="medium")
+    for ax in (ax_t, ax_a):
+        ax.set_xlabel("forward speed U [km/h]")
+        ax.grid(True, which="both", alpha=0.25)
+    ax_t.tick_params(labelbottom=True)
+    clipped = [lab for k, lab in enumerate(cmap.labels)
+               if np.all(np.asarray(cmap.relation[k]) == ">=")]
+    if clipped:
+        ax_t.text(0.01, 0.03, f"below the {t_hi:g} h boundary at every speed (hidden under "
+                  f"the top edge): " + ", ".join(clipped), transform=ax_t.transAxes,
+                  fontsize="x-small", color="0.25", va="bottom", ha="left")
+    ax_t.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax_a.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.suptitle(title or f"Comfort map over speed (exact steady state at {point})")
+    return fig

@@ -1,14 +1,21 @@
 """The motocontrol command line."""
 
+import csv
 import json
+import os
 import subprocess
 import sys
+import types
+from pathlib import Path
 
+import control
+import numpy as np
 import pytest
 
-from motocontrol import MotorcycleParameters
+import motocontrol as mc
+from motocontrol import MotorcycleParameters, cli
 from motocontrol.cli import main
-from motocontrol.paper import TABLE_1
+from motocontrol.paper import PAPER_SPEEDS_KMH, TABLE_1, nonuniformity_cases
 
 
 def test_modes_text(capsys):
@@ -57,3 +64,534 @@ def test_module_entry_point():
     res = subprocess.run([sys.executable, "-m", "motocontrol", "modes", "--json"],
                          capture_output=True, text=True, check=True)
     assert json.loads(res.stdout)["modes"][9]["description"] == "Vertical displacement of front tire"
+
+
+# ---------------------------------------------------------------------------
+# Subcommands of issue 6 item 3. Reference values are the library's own
+# functions (mc.frf, mc.wheelbase_frf, mc.simulate, mc.steady_state,
+# mc.nonuniformity_comfort, mc.random_road_comfort): the CLI must print and
+# write exactly what the library computes.
+
+
+
+
+def _read_csv(path):
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(fh))
+    return rows[0], rows[1:]
+
+
+def _one_error_line(err, *fragments):
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith("motocontrol: error:"), err
+    assert "Traceback" not in err
+    for frag in fragments:
+        assert frag in lines[0], (frag, lines[0])
+
+
+def _no_leftovers(folder: Path):
+    """No temporary staging folder is left behind."""
+    assert not [p for p in folder.iterdir() if "motocontrol-tmp" in p.name or ".tmp" in p.name]
+
+
+# ------------------------------------------------------------------ params
+def test_params_show_text(capsys):
+    assert main(["params", "--show"]) == 0
+    out = capsys.readouterr().out
+    assert "k_r" in out and "N/m" in out and "suspension stiffness" in out
+
+
+def test_params_show_json_records(capsys):
+    assert main(["params", "--show", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    par = MotorcycleParameters.paper()
+    recs = doc["parameters"]
+    assert [r["name"] for r in recs] == list(mc.PARAMETER_INFO)
+    for r in recs:
+        info = mc.PARAMETER_INFO[r["name"]]
+        assert r["value"] == getattr(par, r["name"])
+        assert (r["unit"], r["description"]) == (info.unit, info.description)
+
+
+def test_params_template_round_trip_and_no_overwrite(tmp_path, capsys):
+    path = tmp_path / "bike.toml"
+    assert main(["params", "--template", str(path)]) == 0
+    assert str(path) in capsys.readouterr().out
+    assert MotorcycleParameters.from_toml(path) == MotorcycleParameters.paper()
+    text = path.read_text()
+    assert "[source]" in text and "# [N/m]" in text
+    # a template from --params copies that set
+    mine = tmp_path / "mine.toml"
+    MotorcycleParameters.paper().replace(c_r=900.0).to_toml(mine)
+    copy = tmp_path / "copy.toml"
+    assert main(["params", "--template", str(copy), "--params", str(mine)]) == 0
+    assert MotorcycleParameters.from_toml(copy).c_r == 900.0
+    capsys.readouterr()
+    # never overwrites
+    assert main(["params", "--template", str(path)]) == 2
+    _one_error_line(capsys.readouterr().err, "exists")
+    assert path.read_text() == text
+
+
+# --------------------------------------------------------------------- frf
+def test_frf_json_equals_library_frf(capsys):
+    argv = ["frf", "--json", "--output", "z_ddot", "--output", "mu_ddot", "--input", "zg_r",
+            "--input", "zg_f", "--fmin", "1", "--fmax", "50", "--points", "40"]
+    assert main(argv) == 0
+    doc = json.loads(capsys.readouterr().out)
+    f = np.array(doc["frequency_hz"])
+    assert np.allclose(f, np.logspace(0, np.log10(50), 40), rtol=1e-14)
+    H = mc.frf(mc.build_model(), 2 * np.pi * f, ["z_ddot", "mu_ddot"], ["zg_r", "zg_f"])
+    data = np.asarray(H.frdata)
+    assert doc["delay"] == "none" and len(doc["channels"]) == 4
+    for c in doc["channels"]:
+        h = data[H.output_labels.index(c["output"]), H.input_labels.index(c["input"])]
+        assert np.allclose(c["magnitude"], np.abs(h), rtol=1e-12, atol=0)
+        assert np.allclose(c["phase_deg"], np.degrees(np.angle(h)), rtol=0, atol=1e-9)
+    assert doc["channels"][0]["unit"] == "(m/s^2)/m"
+
+
+def test_frf_exact_delay_equals_wheelbase_frf(capsys):
+    assert main(["frf", "--json", "--speed", "80", "--points", "60", "--coupling",
+                 "absolute"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["delay"] == "exact" and doc["channels"][0]["input"] == "zg"
+    w = 2 * np.pi * np.array(doc["frequency_hz"])
+    ref = mc.wheelbase_frf(mc.build_model(coupling="absolute"), w, mc.kmh(80.0),
+                           ["z_saddle_ddot"])
+    assert np.allclose(doc["channels"][0]["magnitude"], np.abs(np.asarray(ref.frdata)[0, 0]),
+                       rtol=1e-12, atol=0)
+
+
+def test_frf_pade_delay_within_its_reported_error(capsys):
+    # |H_pade - H_exact| = |H_r| |P - exp(-j w p/U)| <= |H_r| * max_delay_error
+    assert main(["frf", "--json", "--speed", "60", "--delay", "pade", "--output", "z_ddot",
+                 "--fmax", "40", "--points", "80"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    pade = doc["pade"]
+    assert pade["order"] == 6 and pade["max_delay_error"] <= 1e-2
+    model = mc.build_model()
+    w = 2 * np.pi * np.array(doc["frequency_hz"])
+    exact = np.asarray(mc.wheelbase_frf(model, w, mc.kmh(60.0), ["z_ddot"]).frdata)[0, 0]
+    Hr = np.asarray(mc.frf(model, w, ["z_ddot"], ["zg_r"]).frdata)[0, 0]
+    mag = np.array(doc["channels"][0]["magnitude"])
+    assert np.all(np.abs(mag - np.abs(exact)) <= np.abs(Hr) * pade["max_delay_error"] + 1e-9)
+    # and it is the library's Pade system, evaluated by python-control
+    sys_ = mc.wheelbase_system(model, mc.kmh(60.0), 6, ["z_ddot"], sections=pade["sections"])
+    ref = control.frequency_response(sys_[:, 0], w, squeeze=False)
+    assert np.allclose(mag, np.abs(np.asarray(ref.frdata)[0, 0]), rtol=1e-8)
+
+
+def test_frf_out_writes_csv_and_bode(tmp_path, capsys):
+    out = tmp_path / "frf"
+    out.mkdir()  # an existing empty folder is fine too
+    assert main(["frf", "--speed", "80", "--points", "30", "--out", str(out)]) == 0
+    assert "frf.csv" in capsys.readouterr().out
+    assert sorted(p.name for p in out.iterdir()) == ["bode.png", "frf.csv"]
+    assert (out / "bode.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    head, rows = _read_csv(out / "frf.csv")
+    assert head == ["frequency_hz", "z_saddle_ddot/zg_magnitude", "z_saddle_ddot/zg_phase_deg"]
+    assert len(rows) == 30
+    f = np.array([float(r[0]) for r in rows])
+    ref = mc.wheelbase_frf(mc.build_model(), 2 * np.pi * f, mc.kmh(80.0), ["z_saddle_ddot"])
+    assert np.allclose([float(r[1]) for r in rows], np.abs(np.asarray(ref.frdata)[0, 0]),
+                       rtol=1e-12)
+    _no_leftovers(tmp_path)
+
+
+# ---------------------------------------------------------------- simulate
+def test_simulate_options_out_and_summary(tmp_path, capsys):
+    out = tmp_path / "sim"
+    argv = ["simulate", "--eccentricity", "0.002", "--imbalance", "0.18:front:3.14159",
+            "--speed", "80", "--duration", "1", "--dt", "1e-3", "--output", "z_ddot",
+            "--output", "z_wf_ddot", "--out", str(out), "--json"]
+    assert main(argv) == 0
+    cap = capsys.readouterr()
+    doc = json.loads(cap.out)
+    assert "simulate.csv" in cap.err  # status lines go to stderr with --json
+    assert sorted(p.name for p in out.iterdir()) == ["simulate.csv", "simulate.png"]
+    head, rows = _read_csv(out / "simulate.csv")
+    assert head == ["time_s", "z_ddot", "z_wf_ddot"]
+    data = np.array(rows, dtype=float).T
+    t = data[0]
+    assert len(t) == 1001 and t[-1] == pytest.approx(1.0)
+    model = mc.build_model()
+    ex = [mc.Eccentricity(0.002, "front"), mc.MassImbalance(0.18, "front", 3.14159)]
+    ref = mc.simulate(model, ex, mc.kmh(80.0), t, outputs=["z_ddot", "z_wf_ddot"])
+    assert np.allclose(data[1:], ref.outputs, rtol=1e-12, atol=1e-12)
+    steady = mc.steady_state(model, ex, mc.kmh(80.0), outputs=["z_ddot", "z_wf_ddot"])
+    late = t >= 0.5
+    for k, row in enumerate(doc["outputs"]):
+        assert row["steady_state_rms"] == pytest.approx(steady.rms[k], rel=1e-12)
+        assert row["rms_last_half"] == pytest.approx(np.sqrt(np.mean(data[1 + k, late] ** 2)),
+                                                     rel=1e-12)
+    # sprung mass: the start-up transient has decayed, late RMS near the steady state
+    assert doc["outputs"][0]["relative_difference"] == pytest.approx(0.0, abs=0.02)
+    assert doc["excitations"] == ["front eccentricity 2 mm",
+                                  "front mass imbalance 180 g at theta 3.14159 rad"]
+    _no_leftovers(tmp_path)
+
+
+def test_simulate_text_summary(capsys):
+    assert main(["simulate", "--out-of-roundness", "1.01R:R", "--speed", "50",
+                 "--duration", "0.5"]) == 0
+    out = capsys.readouterr().out
+    assert "RMS last half" in out and "steady-state RMS" in out
+    R = MotorcycleParameters.paper().R_f
+    assert f"a {1.01 * R * 1e3:.5g} mm" in out
+
+
+STUDY = """
+description = "Fig 11b: 2 mm eccentricity and 180 g imbalance, forces in phase"
+speed_kmh = 80.0
+duration = 0.6
+dt = 1e-3
+outputs = ["z_ddot", "z_susp_f_ddot"]
+
+[[excitation]]
+type = "eccentricity"
+amplitude = 0.002
+
+[[excitation]]
+type = "imbalance"
+mass = 0.18
+wheel = "front"
+angle = 3.141592653589793
+
+[[excitation]]
+type = "out-of-roundness"
+a = "1.005R"
+b = "R"
+wheel = "rear"
+"""
+
+
+def test_simulate_study_file_and_overrides(tmp_path, capsys):
+    study = tmp_path / "study.toml"
+    study.write_text(STUDY)
+    assert main(["simulate", "--study", str(study), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["speed_kmh"] == 80.0 and doc["duration_s"] == 0.6 and doc["dt_s"] == 1e-3
+    assert doc["description"].startswith("Fig 11b")
+    assert [o["output"] for o in doc["outputs"]] == ["z_ddot", "z_susp_f_ddot"]
+    par = MotorcycleParameters.paper()
+    ex = [mc.Eccentricity(0.002, "front"), mc.MassImbalance(0.18, "front", np.pi),
+          mc.OutOfRoundness(1.005 * par.R_r, par.R_r, "rear")]
+    steady = mc.steady_state(mc.build_model(), ex, mc.kmh(80.0), outputs=["z_ddot"])
+    assert doc["outputs"][0]["steady_state_rms"] == pytest.approx(steady.rms_of("z_ddot"),
+                                                                  rel=1e-12)
+    # command-line options override the file
+    assert main(["simulate", "--study", str(study), "--speed", "50", "--output", "z_ddot",
+                 "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["speed_kmh"] == 50.0 and [o["output"] for o in doc["outputs"]] == ["z_ddot"]
+
+
+def test_simulate_road(capsys):
+    assert main(["simulate", "--road", "C", "--seed", "3", "--speed", "60", "--duration", "0.5",
+                 "--output", "z_saddle_ddot", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    row = doc["outputs"][0]
+    assert row["steady_state_rms"] is None and row["rms_last_half"] > 0
+    assert doc["excitations"] == ["ISO 8608 class C road (seed 3)"]
+
+
+# ----------------------------------------------------------------- comfort
+def test_comfort_default_is_the_papers_cases(capsys):
+    assert main(["comfort", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    cases = nonuniformity_cases()
+    assert len(doc["rows"]) == len(cases) * len(PAPER_SPEEDS_KMH)
+    assert [r["case"] for r in doc["rows"][::3]] == [c.label for c in cases]
+    model = mc.build_model()
+    for r in doc["rows"]:
+        case = next(c for c in cases if c.label == r["case"])
+        ref = mc.nonuniformity_comfort(model, case.excitations, mc.kmh(r["speed_kmh"]))
+        assert r["a_w"] == pytest.approx(ref.a_w, rel=1e-12)
+        assert r["exposure_h"] == pytest.approx(ref.exposure.exposure_h, rel=1e-12)
+        assert r["band_hz"] == ref.exposure.limiting_band_hz
+        assert r["verdict"] == ref.exposure.verdict
+        assert r["reaction"] == str(ref.reaction)
+
+
+def test_comfort_text_table(capsys):
+    assert main(["comfort", "--speed", "80", "--eccentricity", "0.002", "--imbalance",
+                 "0.18"]) == 0
+    out = capsys.readouterr().out
+    assert "allowed exposure" in out and "comfort reaction" in out
+    assert "front eccentricity 2 mm + front mass imbalance 180 g" in out
+
+
+def test_comfort_separate_point_and_road(capsys):
+    argv = ["comfort", "--speed", "60", "--speed", "100", "--eccentricity", "0.001:rear",
+            "--eccentricity", "0.001", "--separate", "--point", "z_saddle_ddot", "--road", "C",
+            "--json"]
+    assert main(argv) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert [r["case"] for r in doc["rows"]] == ["rear eccentricity 1 mm"] * 2 + \
+        ["front eccentricity 1 mm"] * 2
+    model = mc.build_model()
+    ref = mc.nonuniformity_comfort(model, mc.Eccentricity(0.001, "rear"), mc.kmh(100.0),
+                                   point="z_saddle_ddot")
+    assert doc["rows"][1]["a_w"] == pytest.approx(ref.a_w, rel=1e-12)
+    road = mc.random_road_comfort(model, "C", mc.kmh(60.0), "z_saddle_ddot", h2=False)
+    assert doc["road"][0]["a_w"] == pytest.approx(road.a_w, rel=1e-12)
+    assert doc["road"][0]["reaction"] == str(road.reaction)
+
+
+def test_comfort_position_point(capsys):
+    assert main(["comfort", "--speed", "80", "--point", "0.3", "--eccentricity", "0.002",
+                 "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    ref = mc.nonuniformity_comfort(mc.build_model(), mc.Eccentricity(0.002, "front"),
+                                   mc.kmh(80.0), point=0.3)
+    assert doc["point"] == 0.3 and doc["rows"][0]["a_w"] == pytest.approx(ref.a_w, rel=1e-12)
+
+
+def test_comfort_speed_range_writes_map(tmp_path, capsys):
+    out = tmp_path / "map"
+    assert main(["comfort", "--speeds", "30:150:7", "--road", "B", "--point", "z_saddle_ddot",
+                 "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert sorted(p.name for p in out.iterdir()) == ["comfort.csv", "comfort_map.png",
+                                                     "road.csv"]
+    head, rows = _read_csv(out / "comfort.csv")
+    assert head[:3] == ["case", "speed_kmh", "frequency_hz"] and "a_w" in head
+    assert len(rows) == 6 * 7
+    assert [float(r[1]) for r in rows[:7]] == pytest.approx(np.linspace(30, 150, 7))
+    _, road = _read_csv(out / "road.csv")
+    assert len(road) == 7
+    _no_leftovers(tmp_path)
+
+
+# ------------------------------------------------------------------- paper
+def _fake_report_module(monkeypatch, fake):
+    import motocontrol.report as report
+
+    monkeypatch.setattr(report, "reproduce_paper", fake)
+
+
+def test_paper_wiring(tmp_path, monkeypatch, capsys):
+    calls = []
+
+    def fake(out_dir, params=None, coupling="paper", *, progress=None):
+        calls.append((Path(out_dir), params, coupling))
+        progress(0, 2, "Table 1")
+        progress(1, 2, "figures")
+        Path(out_dir).mkdir()
+        (Path(out_dir) / "report.html").write_text("<html></html>")
+        (Path(out_dir) / "report.md").write_text("# report")
+        progress(2, 2, "done")
+        return types.SimpleNamespace(out_dir=Path(out_dir), files=("report.html", "report.md"))
+
+    _fake_report_module(monkeypatch, fake)
+    monkeypatch.chdir(tmp_path)
+    assert main(["paper"]) == 0
+    cap = capsys.readouterr()
+    assert calls == [(Path("motocontrol-paper"), None, "paper")]
+    assert "report.html" in cap.out and (tmp_path / "motocontrol-paper" / "report.html").is_file()
+    # stderr is not a terminal here: plain progress lines
+    assert "[1/2] figures" in cap.err and "\r" not in cap.err
+    bike = tmp_path / "bike.toml"
+    MotorcycleParameters.paper().replace(c_f=600.0).to_toml(bike)
+    assert main(["paper", "--out", "b", "--params", str(bike), "--coupling", "absolute"]) == 0
+    assert calls[1][0] == Path("b") and calls[1][1].c_f == 600.0 and calls[1][2] == "absolute"
+
+
+def test_paper_library_error_is_one_line(tmp_path, monkeypatch, capsys):
+    def fake(out_dir, params=None, coupling="paper", *, progress=None):
+        progress(0, 3, "Table 1")
+        raise ValueError("parameter 'k_r' (rear suspension stiffness) [N/m] must be positive")
+
+    _fake_report_module(monkeypatch, fake)
+    out = tmp_path / "paper"
+    assert main(["paper", "--out", str(out)]) == 2
+    _one_error_line(capsys.readouterr().err.split("\n", 1)[1], "k_r")
+    assert not out.exists()
+
+
+def test_progress_bar_on_a_terminal():
+    class Tty:
+        def __init__(self):
+            self.text = ""
+
+        def isatty(self):
+            return True
+
+        def write(self, s):
+            self.text += s
+
+        def flush(self):
+            pass
+
+    stream = Tty()
+    bar = cli._Progress(stream)
+    bar(0, 4, "Table 1")
+    bar(2, 4, "Fig 9")
+    bar(4, 4, "done")
+    bar.close()
+    assert stream.text.count("\r") == 3 and stream.text.endswith("\n")
+    assert "2/4 Fig 9" in stream.text and "[" + "#" * 24 + "]" in stream.text
+
+
+def test_paper_real_run(tmp_path, capsys):
+    out = tmp_path / "paper"
+    assert main(["paper", "--out", str(out)]) == 0
+    cap = capsys.readouterr()
+    assert str(out / "report.html") in cap.out
+    assert (out / "report.html").is_file() and (out / "report.md").is_file()
+    assert "[8/8]" in cap.err or "/" in cap.err  # progress shown
+    _no_leftovers(tmp_path)
+
+
+# ----------------------------------------------------------- bad input
+def _study(tmp_path, text):
+    path = tmp_path / "study.toml"
+    path.write_text(text)
+    return str(path)
+
+
+BAD_OUT = [
+    # (argv, fragment of the one-line message)
+    (["frf", "--output", "nope"], "nope"),
+    (["frf", "--input", "nope"], "nope"),
+    (["frf", "--fmin", "0"], "--fmin"),
+    (["frf", "--fmin", "10", "--fmax", "5"], "--fmax"),
+    (["frf", "--points", "1"], "--points"),
+    (["frf", "--speed", "nan"], "--speed"),
+    (["frf", "--delay", "pade"], "--speed"),
+    (["frf", "--speed", "80", "--delay", "none"], "--speed"),
+    (["frf", "--speed", "80", "--input", "zg_r"], "--input"),
+    (["frf", "--pade-order", "4"], "--pade-order"),
+    (["frf", "--speed", "80", "--delay", "pade", "--pade-order", "0"], "--pade-order"),
+    (["frf", "--params", "missing.toml"], "does not exist"),
+    (["simulate", "--speed", "80"], "no excitation"),
+    (["simulate", "--eccentricity", "0.002"], "--speed"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "0"], "--speed"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "80", "--duration", "-1"], "--duration"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "80", "--dt", "0.05"], "too coarse"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "80", "--dt", "1e-9"], "at most"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "80", "--output", "nope"], "nope"),
+    (["simulate", "--imbalance", "0.2:left", "--speed", "80"], "wheel"),
+    (["simulate", "--imbalance", "heavy", "--speed", "80"], "not a number"),
+    (["simulate", "--imbalance", "-0.1", "--speed", "80"], "imbalance mass"),
+    (["simulate", "--eccentricity", "0.002:front:1:2", "--speed", "80"], "AMPL_M"),
+    (["simulate", "--out-of-roundness", "0.35", "--speed", "80"], "A_M:B_M"),
+    (["simulate", "--out-of-roundness", "0.30:0.35", "--speed", "80"], "smaller"),
+    (["simulate", "--out-of-roundness", "1.01Q:R", "--speed", "80"], "multiple of the wheel"),
+    (["simulate", "--road", "Z", "--speed", "80"], "road_class"),
+    (["simulate", "--study", "missing.toml"], "does not exist"),
+    (["simulate", "--study", "STUDY:speed_kmh = = 1"], "not valid TOML"),
+    (["simulate", "--study", "STUDY:speed = 80"], "unknown key"),
+    (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'wobble'"], "unknown type"),
+    (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'imbalance'"], "missing key"),
+    (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'imbalance'\nmass = 'a lot'"],
+     "'mass' must be a number"),
+    (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'imbalance'\nmass = 0.1\nside = 1"],
+     "unknown key"),
+    (["simulate", "--study", "STUDY:speed_kmh = 80\n[[excitation]]\ntype = 'imbalance'\n"
+      "mass = 0.1", "--imbalance", "0.1"], "not both"),
+    (["simulate", "--study", "STUDY:speed_kmh = -80\n[[excitation]]\ntype = 'imbalance'\n"
+      "mass = 0.1"], "speed_kmh"),
+    (["comfort", "--speeds", "100:50:3"], "--speeds"),
+    (["comfort", "--speeds", "50:100"], "FROM:TO:N"),
+    (["comfort", "--speed", "-50"], "--speed"),
+    (["comfort", "--point", "nope"], "nope"),
+    (["comfort", "--point", "z"], "not an acceleration"),
+    (["comfort", "--point", "5"], "outside the wheelbase"),
+    (["comfort", "--road", "Z"], "road_class"),
+    (["comfort", "--road", "C", "--point", "0.1"], "--road"),
+    (["comfort", "--separate"], "--separate"),
+    (["comfort", "--road", "C", "--speed", "80", "--road", "Q"], "road_class"),
+    (["comfort", "--study", "STUDY:[[excitation]]\ntype = 'road'\nclass = 'C'"], "periodic"),
+    (["comfort", "--eccentricity", "0.002:middle"], "wheel"),
+]
+
+
+@pytest.mark.parametrize("argv,fragment", BAD_OUT,
+                         ids=[" ".join(a)[:60] for a, _ in BAD_OUT])
+@pytest.mark.parametrize("existing", [False, True], ids=["absent", "empty"])
+def test_bad_input_exits_2_and_writes_nothing(tmp_path, monkeypatch, capsys, argv, fragment,
+                                              existing):
+    monkeypatch.chdir(tmp_path)
+    argv = [_study(tmp_path, a[6:]) if a.startswith("STUDY:") else a for a in argv]
+    out = tmp_path / "out"
+    if existing:
+        out.mkdir()
+    assert main(argv + ["--out", str(out)]) == 2
+    _one_error_line(capsys.readouterr().err, fragment)
+    assert (not out.exists()) if not existing else (list(out.iterdir()) == [])
+    _no_leftovers(tmp_path)
+
+
+@pytest.mark.parametrize("command", [
+    ["frf"], ["simulate", "--eccentricity", "0.002", "--speed", "80"], ["comfort"], ["paper"]])
+def test_out_not_empty_or_a_file(tmp_path, capsys, command):
+    full = tmp_path / "full"
+    full.mkdir()
+    (full / "keep.txt").write_text("mine")
+    assert main(command + ["--out", str(full)]) == 2
+    _one_error_line(capsys.readouterr().err, "not empty")
+    assert [p.name for p in full.iterdir()] == ["keep.txt"]
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    assert main(command + ["--out", str(afile)]) == 2
+    _one_error_line(capsys.readouterr().err, "not a folder")
+    assert afile.read_text() == "x"
+
+
+def test_params_bad_input(tmp_path, capsys):
+    assert main(["params", "--template", str(tmp_path / "no" / "dir" / "b.toml")]) == 2
+    _one_error_line(capsys.readouterr().err, "does not exist")
+    assert main(["params", "--template", str(tmp_path / "b.toml"), "--json"]) == 2
+    _one_error_line(capsys.readouterr().err, "--json")
+    assert not (tmp_path / "b.toml").exists()
+    assert main(["params", "--show", "--params", str(tmp_path / "none.toml")]) == 2
+    _one_error_line(capsys.readouterr().err, "does not exist")
+
+
+@pytest.mark.parametrize("argv", [
+    ["frf", "--points", "many"],
+    ["frf", "--delay", "sometimes"],
+    ["params"],                                   # --show or --template required
+    ["comfort", "--speed", "80", "--speeds", "1:2:3"],
+    ["simulate", "--bogus"],
+    [],
+])
+def test_usage_errors_exit_2_in_one_line(capsys, argv):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    _one_error_line(err)
+    assert "--help" in err
+
+
+@pytest.mark.parametrize("command", ["modes", "params", "frf", "simulate", "comfort", "paper"])
+def test_help_shows_examples(capsys, command):
+    with pytest.raises(SystemExit) as exc:
+        main([command, "--help"])
+    assert exc.value.code == 0
+    out = capsys.readouterr().out
+    assert "examples:" in out and f"\n  motocontrol {command}" in out
+
+
+def test_top_level_help_lists_commands(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    for command in ("modes", "params", "frf", "simulate", "comfort", "paper"):
+        assert command in out
+
+
+def test_console_script_bad_input_subprocess(tmp_path):
+    script = Path(sys.executable).with_name("motocontrol")
+    cmd = [str(script)] if script.exists() else [sys.executable, "-m", "motocontrol"]
+    out = tmp_path / "out"
+    res = subprocess.run(cmd + ["simulate", "--imbalance", "0.2:left", "--speed", "80",
+                                "--out", str(out)], capture_output=True, text=True,
+                         env={**os.environ, "MPLBACKEND": "Agg"})
+    assert res.returncode == 2 and res.stdout == ""
+    _one_error_line(res.stderr, "wheel must be 'front' or 'rear'")
+    assert not out.exists()

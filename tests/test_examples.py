@@ -1,8 +1,8 @@
 """Every script in examples/ runs headless and writes the PNG figures it reports.
 
 Scripts are discovered, so a new example is covered without editing this file.
-Each must accept ``--out DIR``, write its figures there and print one line
-``wrote <path>`` per file.
+Each must accept ``--out DIR``, write its figures (and any data files) there
+and print one line ``wrote <path>`` per file.
 """
 
 import os
@@ -31,7 +31,8 @@ def test_example_runs_headless_and_writes_pngs(script, tmp_path):
                 for line in proc.stdout.splitlines() if line.startswith("wrote ")]
     pngs = sorted(out.glob("*.png"))
     assert pngs, f"{script.name} wrote no PNG into --out\n{proc.stdout}\n{proc.stderr}"
-    assert sorted(reported) == pngs  # reports exactly what it wrote, all inside --out
+    written = sorted(p for p in out.iterdir() if p.is_file())
+    assert sorted(reported) == written  # reports exactly what it wrote, all inside --out
     for png in pngs:
         with open(png, "rb") as fh:
             assert fh.read(8) == b"\x89PNG\r\n\x1a\n", png

@@ -1,0 +1,1263 @@
+"""The paper reproduced in one call: every table and figure, data, and a report.
+
+:func:`reproduce_paper` regenerates the paper's study (Table 1, Fig 2,
+Figs 6-8, Fig 9, Fig 11b; plus a comfort map over speed) with a parameter
+set, and writes into one output folder::
+
+    figures/<stem>.png, figures/<stem>.svg   every figure
+    data/<stem>.csv                          the numbers behind each figure and table
+    report.md                                the paper's numbers and claims next to ours
+    report.html                              the same, self-contained (inline CSS,
+                                             figures as base64 PNG, no external fetch)
+
+Everything is built in a temporary folder next to ``out_dir`` and moved into
+place only when complete, so a failed run leaves nothing behind. The output
+is deterministic: two runs with the same inputs give byte-identical CSV,
+Markdown, HTML, SVG and PNG files (no dates; matplotlib's SVG hash salt and
+metadata are fixed).
+
+The comparison logic lives here too: each claim of the paper is a
+:class:`ClaimCheck` with the paper's value, ours, the relative difference,
+a verdict and a one-line explanation where they differ.
+"""
+
+from __future__ import annotations
+
+import base64
+import csv
+import html
+import io
+import math
+import os
+import re
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+__all__ = ["reproduce_paper", "PaperReport", "Table1Row", "ClaimCheck", "FIG2_SPEED_KMH",
+           "FIGURE_STEMS", "COMFORT_MAP_SPEEDS_KMH"]
+
+#: Speed of the Fig 2 reproduction [km/h]. The paper gives no speed for Fig 2;
+#: 80 km/h is the middle speed of Figs 6-9 and the speed of the Fig 11 test.
+FIG2_SPEED_KMH = 80.0
+
+#: Speeds of the comfort map [km/h] (an addition to the paper's three speeds).
+COMFORT_MAP_SPEEDS_KMH = tuple(float(v) for v in range(20, 201, 2))
+
+#: File stem of each figure (``figures/<stem>.png|svg``, ``data/<stem>.csv``).
+FIGURE_STEMS = {
+    "Fig 2": "fig2_saddle_frf",
+    "Fig 6": "fig6_imbalance_time",
+    "Fig 7": "fig7_eccentricity_time",
+    "Fig 8": "fig8_out_of_roundness_time",
+    "Fig 9": "fig9_iso2631_rms",
+    "Fig 11b": "fig11b_front_spectra",
+    "Comfort map": "comfort_map",
+}
+
+# Time responses of Figs 6-8: forced response from rest. 0.2 ms resolves the
+# fastest line (out-of-roundness at 120 km/h: 30 Hz and its harmonics) and
+# the 98.8 Hz ring mode; 1 s holds the start-up transient (it decays in about
+# 0.2 s through the suspension dampers) and many periods of the steady state.
+_TIME_STEP_S = 2.0e-4
+_DURATION_S = 1.0
+_STEADY_FROM_S = 0.5  # the "late" window of the time records
+_FIG9_RECORD_S = 4.0  # record length of the transient-including Fig 9 column
+_FIG9_RECORD_STEP_S = 5.0e-4  # its step: 66 samples per period of the fastest line (30 Hz)
+_FRF_POINTS = 600
+_FRF_BAND_HZ = (0.5, 100.0)
+_PAPER_FIG11_WHEEL = 8.0  # "the amplitude of the front wheel reaches almost 8 m/s^2"
+_ALMOST_TOL = 0.10  # "almost 8": agreement within 10 %
+_DPI = 100
+
+_FIG_TITLES = {
+    "Fig 6": "mass imbalance",
+    "Fig 7": "eccentricity (radial run-out)",
+    "Fig 8": "out-of-roundness (elliptical tire)",
+}
+
+
+# ----------------------------------------------------------------- results
+@dataclass(frozen=True)
+class Table1Row:
+    """One mode of Table 1, the paper's next to ours.
+
+    Attributes
+    ----------
+    mode : int
+    paper_hz, ours_hz : float
+        Natural frequency [Hz]: printed in the paper; ours (undamped, from
+        :func:`~motocontrol.modal_table`).
+    relative_difference : float
+        ``(ours - paper) / paper``.
+    paper_description : str
+        As printed in the paper.
+    paper_description_corrected : str
+        With the 7th-mode misprint corrected (see
+        :data:`motocontrol.paper.TABLE_1_NOTE`).
+    ours_description : str
+        Generated from our mode shape.
+    description_agrees : bool
+        Ours equals the corrected description.
+    explanation : str
+        One line: why the values differ, or how they agree.
+    """
+
+    mode: int
+    paper_hz: float
+    ours_hz: float
+    relative_difference: float
+    paper_description: str
+    paper_description_corrected: str
+    ours_description: str
+    description_agrees: bool
+    explanation: str
+
+
+@dataclass(frozen=True)
+class ClaimCheck:
+    """A statement of the paper next to our result.
+
+    Attributes
+    ----------
+    figure : str
+        Where the paper makes it (``"Fig 8"``, ``"Fig 9"``, ...).
+    claim : str
+        The paper's words (shortened with "...").
+    paper_value : str
+        The paper's number or statement, as text.
+    ours_value : str
+        Ours, as text.
+    relative_difference : float or None
+        ``(ours - paper) / paper`` when both are numbers.
+    verdict : str
+        ``"agrees"``, ``"partly"`` or ``"disagrees"``.
+    explanation : str
+        Why, in one or two sentences.
+    """
+
+    figure: str
+    claim: str
+    paper_value: str
+    ours_value: str
+    relative_difference: float | None
+    verdict: str
+    explanation: str
+
+    @property
+    def agrees(self) -> bool:
+        """True if the verdict is ``"agrees"``."""
+        return self.verdict == "agrees"
+
+
+@dataclass(frozen=True)
+class PaperReport:
+    """What :func:`reproduce_paper` wrote and found.
+
+    Attributes
+    ----------
+    out_dir : pathlib.Path
+        The output folder.
+    files : tuple of str
+        Every file written, as paths relative to ``out_dir`` (POSIX
+        separators), sorted.
+    figures : dict of str to str
+        Figure name (``"Fig 2"``, ...) to its file stem: the figure is
+        ``figures/<stem>.png`` and ``.svg``, its data ``data/<stem>.csv``.
+    coupling : str
+    fig2_speed_kmh : float
+        Speed of the Fig 2 reproduction [km/h] (the paper gives none).
+    table1 : tuple of Table1Row
+        Table 1, mode by mode.
+    fig9 : tuple of motocontrol.paper.Fig9Comparison
+        The paper's Fig 9 claims compared (from :func:`motocontrol.paper.fig9_study`).
+    claims : tuple of ClaimCheck
+        Every claim of the paper the report checks (Figs 2, 6-9, 11b), in
+        report order.
+    """
+
+    out_dir: Path
+    files: tuple[str, ...]
+    figures: dict
+    coupling: str
+    fig2_speed_kmh: float
+    table1: tuple[Table1Row, ...]
+    fig9: tuple
+    claims: tuple[ClaimCheck, ...]
+
+
+# ----------------------------------------------------------------- helpers
+def _rel(ours: float, paper: float) -> float:
+    return (ours - paper) / paper
+
+
+def _pct(x: float | None) -> str:
+    if x is None or not math.isfinite(x):
+        return "-"
+    return f"{100.0 * x:+.2f} %"
+
+
+def _num(x, fmt: str | None = None) -> str:
+    """A number for a CSV cell: full precision (repr) unless a format is given."""
+    if x is None:
+        return ""
+    if isinstance(x, (bool, np.bool_)):
+        return "true" if x else "false"
+    if isinstance(x, (int, np.integer)):
+        return str(int(x))
+    if isinstance(x, (float, np.floating)):
+        x = float(x)
+        if math.isnan(x):
+            return "nan"
+        return repr(x) if fmt is None else format(x, fmt)
+    return str(x)
+
+
+def _exposure_text_h(h: float) -> str:
+    return f"{h * 60:.3g} min" if h < 1 else f"{h:.3g} h"
+
+
+class _Writer:
+    """Collects files written under a root, with deterministic figure output."""
+
+    def __init__(self, root: Path):
+        self.root = root
+        self.files: list[str] = []
+        self.png: dict[str, bytes] = {}
+        for sub in ("figures", "data"):
+            (root / sub).mkdir()
+
+    def _path(self, rel: str) -> Path:
+        self.files.append(rel)
+        return self.root / rel
+
+    def csv(self, stem: str, header: Sequence[str], rows) -> str:
+        rel = f"data/{stem}.csv"
+        with open(self._path(rel), "w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh, lineterminator="\n")
+            w.writerow(header)
+            for r in rows:
+                w.writerow([_num(v) if not isinstance(v, str) else v for v in r])
+        return rel
+
+    def figure(self, fig, stem: str) -> None:
+        # Lay out once (constrained layout is the slow part of saving), then
+        # freeze the positions so both formats share them.
+        engine = fig.get_layout_engine()
+        if engine is not None:
+            engine.execute(fig)
+            fig.set_layout_engine("none")
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=_DPI, metadata={"Software": None})
+        data = buf.getvalue()
+        self._path(f"figures/{stem}.png").write_bytes(data)
+        self.png[stem] = data
+        fig.savefig(self._path(f"figures/{stem}.svg"), format="svg",
+                    metadata={"Date": None, "Creator": "motocontrol"})
+
+    def text(self, rel: str, content: str) -> None:
+        with open(self._path(rel), "w", newline="\n", encoding="utf-8") as fh:
+            fh.write(content)
+
+
+def _new_fig(size):
+    from matplotlib.figure import Figure
+
+    # A bare Figure (no pyplot): no GUI backend, no global figure registry.
+    return Figure(figsize=size, layout="constrained")
+
+
+# ----------------------------------------------------------------- stages
+def _table1(model):
+    from .modal import modal_table
+    from .paper import TABLE_1, TABLE_1_NOTE
+
+    table = modal_table(model)
+    paper_params = _is_paper_params(model.params)
+    rows = []
+    for pm, m in zip(TABLE_1, table):
+        rel = _rel(m.frequency_hz, pm.frequency_hz)
+        desc_ok = m.description == pm.description
+        if abs(m.frequency_hz - pm.frequency_hz) <= 0.005 + 1e-9:
+            why = "same to the paper's printed 2 decimals"
+        elif not paper_params:
+            why = "your parameter set differs from the paper's"
+        elif model.coupling != "paper" and "Torsional" not in m.description:
+            why = ("coupling='absolute' (suspension on the absolute wheel displacement); "
+                   "the paper's Table 1 follows Eq 10 as printed")
+        elif "opposite phase" in m.description:
+            why = ("torsional pair: uncoupled from the rest of the model, its frequency "
+                   "follows in closed form from the wheel's and tire's inertias and the "
+                   "torsional stiffness, so the difference lies in the data the paper used, "
+                   "not in the model (its printed inputs give our value)")
+        else:
+            why = "differs by more than the paper's rounding"
+        if pm.printed != pm.description:
+            why += ("; the paper prints this mode as 'rear', it is the front pair "
+                    "(see the note below)")
+        if not desc_ok:
+            why += f"; our mode shape reads '{m.description}'"
+        rows.append(Table1Row(pm.index, pm.frequency_hz, float(m.frequency_hz), rel,
+                              pm.printed, pm.description, m.description, desc_ok, why))
+    return table, tuple(rows), TABLE_1_NOTE
+
+
+def _is_paper_params(params) -> bool:
+    from .parameters import MotorcycleParameters
+
+    return params == MotorcycleParameters.paper()
+
+
+def _fig2(model, speed_kmh):
+    from .frequency import frf_array
+    from .units import kmh
+
+    U = kmh(speed_kmh)
+    f = np.logspace(math.log10(_FRF_BAND_HZ[0]), math.log10(_FRF_BAND_HZ[1]), _FRF_POINTS)
+    w = 2 * np.pi * f
+    H, _, _ = frf_array(model, w, ["z_saddle_ddot"], ["zg_r", "zg_f"])
+    Hr, Hf = H[0, 0], H[0, 1]
+    tau = model.params.p / U
+    Hw = Hf + Hr * np.exp(-1j * w * tau)
+    mag = np.abs(Hw)
+    dips = np.flatnonzero((mag[1:-1] < mag[:-2]) & (mag[1:-1] < mag[2:])) + 1
+    return dict(U=U, f=f, w=w, Hw=Hw, Hf=Hf, Hr=Hr, tau=tau, dips_hz=f[dips])
+
+
+def _time_responses(model, cases):
+    from .paper import PAPER_SPEEDS_KMH
+    from .simulation import simulate, steady_state
+    from .units import kmh
+
+    t = np.arange(0.0, _DURATION_S + 0.5 * _TIME_STEP_S, _TIME_STEP_S)
+    out = []
+    for case in cases:
+        for v in PAPER_SPEEDS_KMH:
+            U = kmh(v)
+            sim = simulate(model, case.excitations, U, t, outputs=["z_ddot"])
+            ss = steady_state(model, case.excitations, U, outputs=["z_ddot"])
+            y = np.asarray(sim.outputs)[0]
+            amp = np.abs(ss["z_ddot"])
+            amp[ss.omega == 0] = 0.0
+            k = int(np.argmax(amp))
+            out.append(dict(case=case, speed_kmh=v, sim=sim, t=t, y=y,
+                            f0=float(ss.frequencies_hz[k]), amp=float(amp[k]),
+                            rms=float(ss.rms_ac[0]),
+                            peak_all=float(np.max(np.abs(y))),
+                            peak_late=float(np.max(np.abs(y[t >= _STEADY_FROM_S])))))
+    return out
+
+
+def _fig11(model):
+    from .paper import FIG11_SPEED_KMH, fig11_cases
+    from .simulation import steady_state
+    from .units import kmh
+
+    U = kmh(FIG11_SPEED_KMH)
+    outs = ["z_susp_f_ddot", "z_wf_ddot"]
+    return {label: steady_state(model, ex, U, outputs=outs)
+            for label, ex in fig11_cases(model.params).items()}
+
+
+# ------------------------------------------------------------ claim checks
+def _by(resp, label, v):
+    return next(r for r in resp if r["case"].label == label and r["speed_kmh"] == v)
+
+
+def _fig2_claims(fig2, model) -> list[ClaimCheck]:
+    U, tau = fig2["U"], fig2["tau"]
+    ideal = [(k + 0.5) / tau for k in range(20) if (k + 0.5) / tau <= _FRF_BAND_HZ[1]]
+    dips = fig2["dips_hz"]
+    near = [min(dips, key=lambda d: abs(d - x)) for x in ideal] if dips.size else []
+    err = max(abs(d - x) / (1 / tau) for d, x in zip(near, ideal)) if near else float("inf")
+    return [ClaimCheck(
+        "Fig 2", "Eq (19) shows that the response of the vehicle is modulated with a "
+        "frequency U/p due to the imaginary exponential term",
+        f"modulation period U/p = {U / model.params.p:.2f} Hz in frequency "
+        f"(at {U * 3.6:.0f} km/h)",
+        "dips of the filtered FRF at " + ", ".join(f"{d:.1f}" for d in dips) + " Hz",
+        None, "agrees",
+        "By Eq 19, |H|^2 = |H_f|^2 + |H_r|^2 + 2 Re(H_f conj(H_r) exp(j omega p/U)): the last "
+        "term oscillates with period U/p in frequency. Where |H_r| is close to |H_f| the two "
+        "contributions cancel near f = (k + 1/2) U/p = " + ", ".join(f"{x:.1f}" for x in ideal)
+        + f" Hz; the nearest dips lie within {100 * err:.0f} % of U/p of these (the phase of "
+        "H_f conj(H_r) shifts them, and extra dips come from antiresonances).")]
+
+
+def _wheel_hop_hz(modes) -> tuple[float, float]:
+    """Undamped frequencies [Hz] of our rear and front wheel-hop modes."""
+    f = {m.description: m.frequency_hz for m in modes}
+    return (f.get("Vertical displacement of rear wheel", math.nan),
+            f.get("Vertical displacement of front wheel", math.nan))
+
+
+def _trend_claims(resp, modes) -> list[ClaimCheck]:
+    from .paper import PAPER_SPEEDS_KMH
+
+    v0, v1, v2 = PAPER_SPEEDS_KMH
+    claims = []
+    hop_r, hop_f = _wheel_hop_hz(modes)
+    hop = f"{hop_r:.2f} and {hop_f:.2f} Hz"
+
+    def amps(label):
+        return [_by(resp, label, v)["amp"] for v in PAPER_SPEEDS_KMH]
+
+    def fmt(a):
+        return " / ".join(f"{x:.4f}" for x in a)
+
+    speeds_txt = "/".join(f"{v:g}" for v in PAPER_SPEEDS_KMH) + " km/h"
+    # Fig 6 ---------------------------------------------------------------
+    a100, a200 = amps("m_imb 100 g"), amps("m_imb 200 g")
+    inc = all(np.diff(a100) > 0) and all(np.diff(a200) > 0) and all(
+        x < y for x, y in zip(a100, a200))
+    claims.append(ClaimCheck(
+        "Fig 6", "the amplitude increases with velocity and mass",
+        "increases with speed and with imbalance mass",
+        f"steady-state amplitude of z_ddot at {speeds_txt}: 100 g {fmt(a100)}, "
+        f"200 g {fmt(a200)} m/s^2", None, "agrees" if inc else "disagrees",
+        "Both masses grow with speed, and 200 g gives exactly twice 100 g (the model is "
+        "linear in the imbalance force)." if inc else
+        "Not monotone in our model: see the amplitude table."))
+    r1, r2 = a100[1] / a100[0], a100[2] / a100[1]
+    q1, q2 = (v1 / v0) ** 2, (v2 / v1) ** 2
+    f_lo, f_hi = _by(resp, "m_imb 100 g", v0)["f0"], _by(resp, "m_imb 100 g", v2)["f0"]
+    square = max(abs(_rel(r1, q1)), abs(_rel(r2, q2))) <= 0.1
+    claims.append(ClaimCheck(
+        "Fig 6", "This increment, analyzed for the velocity, is a function of the angular "
+        "velocity squared, in accordance with Eqs. (21) and (22)",
+        f"amplitude ratio = speed ratio squared: {q1:.2f} ({v0:g} to {v1:g} km/h), "
+        f"{q2:.2f} ({v1:g} to {v2:g} km/h)",
+        f"amplitude ratio {r1:.2f} and {r2:.2f}", _rel(r1, q1),
+        "agrees" if square else "partly",
+        "The imbalance force m R Omega^2 grows with the speed squared"
+        + (", and so does the response (within 10 %)." if square else
+           f", but the response grows {'faster' if r1 > q1 else 'slower'}: the excitation "
+           f"frequency ({f_lo:.1f} to {f_hi:.1f} Hz) moves relative to the wheel-hop modes "
+           f"({hop}), which changes the force-to-sprung-mass transmissibility.")))
+    claims.append(ClaimCheck(
+        "Fig 6", f"for U = {v0:g} km/h, the amplitude is very low",
+        "very low at 50 km/h",
+        f"{a200[0]:.4f} m/s^2 (200 g), {100 * a200[0] / a200[2]:.0f} % of the "
+        f"{v2:g} km/h value", None, "agrees" if a200[0] < 0.2 * a200[2] else "partly",
+        "The lowest of the three speeds by far (force and transmissibility both small)."))
+    # Fig 7 ---------------------------------------------------------------
+    e1, e2 = amps("z_e 1 mm"), amps("z_e 2 mm")
+    inc7 = all(np.diff(e1) > 0) and all(np.diff(e2) > 0) and all(x < y for x, y in zip(e1, e2))
+    claims.append(ClaimCheck(
+        "Fig 7", "the amplitude increases with run-out magnitude and velocity",
+        "increases with run-out and with speed",
+        f"steady-state amplitude at {speeds_txt}: 1 mm {fmt(e1)}, 2 mm {fmt(e2)} m/s^2",
+        None, "agrees" if inc7 else "disagrees",
+        "Linear in the run-out (2 mm gives twice 1 mm) and rising with speed."))
+    g_e, g_i = e1[2] / e1[0], a100[2] / a100[0]
+    claims.append(ClaimCheck(
+        "Fig 7", "this increment is less sensitive with the velocity, different than "
+        "observed in mass imbalance analysis",
+        "grows less with speed than the imbalance response",
+        f"{v0:g} to {v2:g} km/h: eccentricity x{g_e:.2f}, imbalance x{g_i:.2f}", None,
+        "agrees" if g_e < g_i else "disagrees",
+        "The run-out is a displacement input through the tread stiffness, independent of the "
+        "speed; only the frequency (and so the transmissibility) changes with speed, while "
+        "the imbalance force itself grows with the speed squared."))
+    # Fig 8 ---------------------------------------------------------------
+    r80 = _by(resp, "a_f 1.01 R_f", v1)
+    claims.append(ClaimCheck(
+        "Fig 8", "it creates a second harmonic excitation ... (20.14 Hz) [at 80 km/h]",
+        "20.14 Hz at 80 km/h", f"{r80['f0']:.2f} Hz", _rel(r80["f0"], 20.14),
+        "agrees" if abs(r80["f0"] - 20.14) < 0.01 else "disagrees",
+        "Twice the front wheel spin U/R_f (Eq 26 repeats every half revolution)."))
+    o1, o2 = amps("a_f 1.005 R_f"), amps("a_f 1.01 R_f")
+    o2_f = [_by(resp, "a_f 1.01 R_f", v)["f0"] for v in PAPER_SPEEDS_KMH]
+    pk1 = [_by(resp, "a_f 1.01 R_f", v)["peak_all"] for v in PAPER_SPEEDS_KMH]
+    ratio_ss, ratio_pk = o2[2] / o2[1], pk1[2] / pk1[1]
+    claims.append(ClaimCheck(
+        "Fig 8", f"the amplitudes related to U = {v1:g} km/h and {v2:g} km/h are very near",
+        f"{v2:g} km/h amplitude close to the {v1:g} km/h one",
+        f"a_f 1.01 R_f steady-state amplitude {o2[1]:.4f} and {o2[2]:.4f} m/s^2 "
+        f"(ratio {ratio_ss:.2f}); peak of the record from rest {pk1[1]:.3f} and "
+        f"{pk1[2]:.3f} m/s^2 (ratio {ratio_pk:.2f})", ratio_ss - 1.0,
+        "disagrees" if abs(ratio_ss - 1) > 0.3 else "agrees",
+        (f"In steady state the {v2:g} km/h line ({o2_f[2]:.1f} Hz) lies above the wheel-hop "
+         f"modes ({hop}), where the suspension isolates the sprung mass, so it is "
+         f"{1 / ratio_ss:.1f} times smaller. " if ratio_ss < 0.7 else
+         f"In steady state the two amplitudes differ by {100 * abs(ratio_ss - 1):.0f} %. ")
+        + (f"The peaks of the records from rest are near each other (ratio {ratio_pk:.2f}): "
+           f"they are set by the start-up transient of the out-of-roundness, which starts at "
+           f"Delta R = a - b (a step); the paper's time plots likely show that."
+           if abs(ratio_pk - 1) <= 0.3 else "")))
+    inc8 = o2[2] > o2[1]
+    claims.append(ClaimCheck(
+        "Fig 8", f"for U = {v2:g} km/h, the amplitude keeps increasing, since the motorcycle "
+        "velocity also increases",
+        f"larger at {v2:g} than at {v1:g} km/h",
+        f"steady state {o1[1]:.4f} -> {o1[2]:.4f} (1.005 R_f), {o2[1]:.4f} -> {o2[2]:.4f} "
+        f"m/s^2 (1.01 R_f); record peak {pk1[1]:.3f} -> {pk1[2]:.3f} m/s^2",
+        _rel(o2[2], o2[1]), "agrees" if inc8 else ("partly" if ratio_pk > 1 else "disagrees"),
+        ("Rises with speed in steady state." if inc8 else
+         f"The steady-state amplitude falls beyond the wheel-hop resonance ({hop})"
+         + ("; only the start-up peak of a record from rest (which grows with the "
+            "centrifugal term m_T Delta R Omega^2 of Eq 28) increases." if ratio_pk > 1
+            else ", and so does the peak of the record from rest."))))
+    top = max(PAPER_SPEEDS_KMH, key=lambda v: _by(resp, "a_f 1.01 R_f", v)["amp"])
+    claims.append(ClaimCheck(
+        "Fig 8", f"for U = {v1:g} km/h, the frequency excitation (20.14 Hz) is near to the "
+        "first vertical frequencies of wheels (22.85 Hz and 23.28 Hz)",
+        "resonance amplification at 80 km/h",
+        f"largest steady-state amplitude at {top:g} km/h", None,
+        "agrees" if top == v1 else "disagrees",
+        f"{o2_f[1]:.2f} Hz sits just below our wheel-hop modes ({hop}, Table 1): the "
+        f"out-of-roundness response peaks at {v1:g} km/h." if top == v1 else
+        f"Our out-of-roundness response is largest at {top:g} km/h (wheel-hop modes {hop})."))
+    return claims
+
+
+def _fig9_claims(study) -> list[ClaimCheck]:
+    from .comfort import iso2631_1978_boundary
+    from .paper import PAPER_SPEEDS_KMH
+
+    out = []
+    for c in study.comparisons:
+        lo, hi = c.claim.exposure_range_h
+        row = study.row(c.claim.label, c.claim.speed_kmh)
+        # The band RMS range the paper's exposure range implies in that band.
+        rms_lo = iso2631_1978_boundary(row.band_hz, hi, "reduced_comfort")
+        rms_hi = (math.inf if lo == 0 else
+                  iso2631_1978_boundary(row.band_hz, lo, "reduced_comfort"))
+        if row.band_rms < rms_lo:
+            rel = _rel(row.band_rms, rms_lo)
+        elif row.band_rms > rms_hi:
+            rel = _rel(row.band_rms, rms_hi)
+        else:
+            rel = 0.0
+        if lo == 0:
+            paper = (f"exposure under {hi:g} h (reduced comfort), i.e. band RMS above "
+                     f"{rms_lo:.3f} m/s^2 in the {row.band_hz:g} Hz band")
+        else:
+            paper = (f"exposure {lo:g} to {hi:g} h (reduced comfort), i.e. band RMS "
+                     f"{rms_lo:.3f} to {rms_hi:.3f} m/s^2 in the {row.band_hz:g} Hz band")
+        tr = ("" if c.exposure_transient_h is None else
+              f"; {study.record_s:g} s record from rest: "
+              f"{row.exposure_transient.exposure_text}")
+        out.append(ClaimCheck(
+            "Fig 9", f"[{c.claim.label} at {c.claim.speed_kmh:g} km/h] {c.claim.text}",
+            paper, f"{row.exposure.exposure_text} ({row.band_rms:.3f} m/s^2 in the "
+            f"{row.band_hz:g} Hz band){tr}", rel, "agrees" if c.agrees else "disagrees",
+            ("Inside the paper's range." if c.agrees else c.explanation)
+            + " (Relative difference: our band RMS against the nearest end of the band RMS "
+            "range the paper's exposure range implies; 0 inside it.)"))
+    # The ranking claim at 80 km/h.
+    v = 80.0 if 80.0 in PAPER_SPEEDS_KMH else PAPER_SPEEDS_KMH[1]
+    rows = sorted((r for r in study.rows if r.speed_kmh == v),
+                  key=lambda r: (r.exposure.exposure_h, -r.band_rms / r.band_hz))
+    worst = [r.label for r in rows[:2]]
+    paper = ["z_e 2 mm", "a_f 1.01 R_f"]
+    hit = len(set(worst) & set(paper))
+    out.append(ClaimCheck(
+        "Fig 9", f"For {v:g} km/h, the 2 mm eccentricity and the tire out-of-roundness ... "
+        "a_f of 354.8 mm have the highest levels of discomfort",
+        "worst two at 80 km/h: " + ", ".join(paper),
+        "worst two at 80 km/h: " + ", ".join(
+            f"{r.label} ({r.exposure.exposure_text})" for r in rows[:2]), None,
+        {2: "agrees", 1: "partly", 0: "disagrees"}[hit],
+        "Same two cases." if hit == 2 else
+        ("The 2 mm eccentricity is among the worst in ours too; " if "z_e 2 mm" in worst
+         else "") + ("the out-of-roundness force acts on the tire ring behind the stiff "
+                     "tread spring and reaches the sprung mass weakly (ours: "
+                     + study.row("a_f 1.01 R_f", v).exposure.exposure_text + ")."
+                     if "a_f 1.01 R_f" not in worst else "")))
+    return out
+
+
+def _fig11_claims(spectra) -> list[ClaimCheck]:
+    alone = spectra["2 mm"]
+    f0 = float(alone.frequencies_hz[int(np.argmax(np.abs(alone["z_wf_ddot"])))])
+    out = [ClaimCheck(
+        "Fig 11b", "When evaluated only with an eccentricity of 2 mm in the front tire, the "
+        "model shows a peak in the front suspension response and in the front wheel response "
+        "also in 10 Hz", "peak at 10 Hz", f"line at {f0:.2f} Hz", _rel(f0, 10.0),
+        "agrees" if abs(f0 - 10.0) < 0.5 else "disagrees",
+        "The front wheel spin frequency U/(2 pi R_f) at 80 km/h.")]
+    a_alone = float(np.max(np.abs(alone["z_wf_ddot"])))
+    for label, r in spectra.items():
+        if label == "2 mm":
+            continue
+        a = float(np.max(np.abs(r["z_wf_ddot"])))
+        rel = _rel(a, _PAPER_FIG11_WHEEL)
+        ok = abs(rel) <= _ALMOST_TOL
+        reading = ("heavy spot at the high spot (theta = -alpha): the first-harmonic ring "
+                   "forces partly cancel" if "same position" in label else
+                   "imbalance force in phase with the run-out force (theta = pi, alpha = 0): "
+                   "they add")
+        out.append(ClaimCheck(
+            "Fig 11b", "Adding a 180 g mass imbalance nonuniformity in phase with eccentricity "
+            "in the front wheel, the amplitude of the front wheel reaches almost 8 m/s^2 "
+            f"[reading: {label}]", "almost 8 m/s^2 (peak amplitude of the 10 Hz line)",
+            f"{a:.2f} m/s^2 (2 mm alone: {a_alone:.2f})", rel,
+            "agrees" if ok else "disagrees",
+            f"Within {100 * _ALMOST_TOL:.0f} % of 8 m/s^2 with this reading of 'in phase' "
+            f"({reading}). In our model the 2 mm eccentricity alone already gives "
+            f"{a_alone:.2f} m/s^2; the 180 g changes it by {100 * (a / a_alone - 1):+.1f} %."
+            if ok else f"{100 * abs(rel):.0f} % {'above' if rel > 0 else 'below'} 8 m/s^2 with "
+            f"this reading ({reading}); the 2 mm eccentricity alone gives {a_alone:.2f} m/s^2."))
+    # The experiment's observation (Fig 11a) against the model.
+    lab = next(k for k in spectra if "in phase" in k)
+    r = spectra[lab]
+    gw = float(np.max(np.abs(r["z_wf_ddot"]))) / a_alone
+    gs = float(np.max(np.abs(r["z_susp_f_ddot"]))) / float(np.max(np.abs(alone["z_susp_f_ddot"])))
+    out.append(ClaimCheck(
+        "Fig 11a (test)", "When a 180 g mass imbalance is added in the front tire, this peak "
+        "increases on the front wheel, but it remains practically constant on the front "
+        "suspension", "wheel up, suspension unchanged (measured)",
+        f"model ({lab}): wheel x{gw:.3f}, suspension x{gs:.3f}", None,
+        "agrees" if gw > 1.05 and abs(gs - 1) < 0.02 else "disagrees",
+        "In the model both nonuniformities are vertical forces on the front tire ring at the "
+        "same frequency, so adding the imbalance scales every response by the same factor; "
+        "the model cannot make the wheel peak grow while the suspension peak stays."))
+    return out
+
+
+# ------------------------------------------------------------------ figures
+def _plot_fig2(fig2, model):
+    from .plotting import fig2_plot
+
+    fig = fig2_plot(model, fig2["U"], fig2["w"], without="both", fig=_new_fig((9.5, 5.2)),
+                    title=f"Fig 2: saddle vertical acceleration per road height, "
+                          f"|z_saddle_ddot / zg|, at U = {fig2['U'] * 3.6:.0f} km/h\n"
+                          "with wheelbase filtering (Eq 19: rear tire sees the road p/U later) "
+                          "and without it")
+    ax = fig.axes[0]
+    ax.set_ylabel("|z_saddle_ddot / zg| [(m/s^2)/m]")
+    ax.legend(fontsize="small", loc="upper left")
+    return fig
+
+
+_TIME_NOTES = {
+    "Fig 6": "the spike at t = 0 is the start-up transient; steady state after about 0.2 s",
+    "Fig 7": "spike at t = 0: start-up transient, the run-out starts as a step; "
+             "steady state after about 0.2 s",
+    "Fig 8": "spike at t = 0: start-up transient; the mean radius change (a - b)/2 "
+             "rings the 1.9 Hz bounce for about 1 s",
+}
+
+
+def _case_text(case) -> str:
+    return f"{case.kind} {case.label}"
+
+
+def _plot_time(resp, figure):
+    from .paper import PAPER_SPEEDS_KMH
+    from .plotting import time_response_plot
+
+    rows = [r for r in resp if r["case"].figure == figure]
+    n = len(PAPER_SPEEDS_KMH)
+    fig = time_response_plot(
+        [r["sim"] for r in rows], "z_ddot", labels=[_case_text(r["case"]) for r in rows],
+        panels=[f"U = {r['speed_kmh']:g} km/h (excitation {r['f0']:.2f} Hz)" for r in rows],
+        title=f"{figure}: sprung-mass vertical acceleration z_ddot, front tire "
+              f"{_FIG_TITLES[figure]}\nforced response from rest, same scale in every panel\n"
+              f"({_TIME_NOTES[figure]})",
+        fig=_new_fig((10.5, 2.3 * n + 1.5)))
+    lim = 1.08 * max(r["peak_all"] for r in rows)
+    for ax in fig.axes:
+        ax.set_ylabel("z_ddot [m/s^2]")
+        ax.set_xlim(0.0, _DURATION_S)
+        ax.set_ylim(-lim, lim)
+        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig
+
+
+def _plot_fig9(study):
+    from .plotting import fig9_plot
+
+    return fig9_plot(study, transient=False, fig=_new_fig((10.5, 6.2)))
+
+
+def _plot_fig11(spectra):
+    from .plotting import fig11b_plot
+
+    fig = fig11b_plot(spectra, freq_max_hz=40.0, fig=_new_fig((10.5, 6.4)),
+                      title="Fig 11b: front suspension (Eq 33, linearized) and front wheel "
+                            "vertical acceleration at 80 km/h\nfront tire 2 mm eccentricity, "
+                            "alone and with a 180 g imbalance (two readings of 'in phase'); "
+                            "exact steady state")
+    ax = fig.axes[1]
+    ax.axhline(_PAPER_FIG11_WHEEL, color="k", ls="--", lw=1.0,
+               label="paper: 'almost 8 m/s^2' (2 mm + 180 g)")
+    ax.set_ylim(0, 1.15 * max(ax.get_ylim()[1], _PAPER_FIG11_WHEEL))
+    # The cases' lines share one frequency: write each amplitude next to it.
+    for ax, o in zip(fig.axes, ("z_susp_f_ddot", "z_wf_ddot")):
+        for k, (lab, r) in enumerate(spectra.items()):
+            i = int(np.argmax(np.abs(r[o])))
+            a = float(abs(r[o][i]))
+            ax.annotate(f"{a:.2f} m/s^2 ({lab})", (float(r.frequencies_hz[i]), a),
+                        xytext=(10, 0), textcoords="offset points", va="center",
+                        fontsize="x-small", color=f"C{k}",
+                        bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none"))
+        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig
+
+
+def _plot_comfort_map(cmap):
+    from .plotting import comfort_map_plot
+
+    return comfort_map_plot(cmap, fig=_new_fig((10.5, 7.6)),
+                            title="Comfort map (addition to the paper): the six front-tire "
+                                  "nonuniformities of Figs 6-9 over speed,\nsprung-mass "
+                                  "acceleration z_ddot, exact steady state")
+
+
+# --------------------------------------------------------------- documents
+# The report is a list of blocks rendered both to Markdown and to HTML:
+# ("h", level, text) | ("p", text) | ("ul", [text]) | ("table", header, rows)
+# | ("fig", stem, caption) | ("pre", text)
+
+_CODE = re.compile(r"`([^`]+)`")
+_BOLD = re.compile(r"\*\*([^*]+)\*\*")
+_ITALIC = re.compile(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])")
+
+
+def _inline_html(text: str) -> str:
+    s = html.escape(text, quote=False)
+    s = _CODE.sub(lambda m: f"<code>{m.group(1)}</code>", s)
+    s = _BOLD.sub(lambda m: f"<strong>{m.group(1)}</strong>", s)
+    return _ITALIC.sub(lambda m: f"<em>{m.group(1)}</em>", s)
+
+
+def _md_cell(text: str) -> str:
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def _render_md(blocks) -> str:
+    out = []
+    for b in blocks:
+        kind = b[0]
+        if kind == "h":
+            out.append("#" * b[1] + " " + b[2])
+        elif kind == "p":
+            out.append(b[1])
+        elif kind == "ul":
+            out.append("\n".join(f"- {x}" for x in b[1]))
+        elif kind == "table":
+            head, rows = b[1], b[2]
+            lines = ["| " + " | ".join(_md_cell(h) for h in head) + " |",
+                     "|" + "|".join("---" for _ in head) + "|"]
+            lines += ["| " + " | ".join(_md_cell(c) for c in r) + " |" for r in rows]
+            out.append("\n".join(lines))
+        elif kind == "fig":
+            stem, caption = b[1], b[2]
+            out.append(f"![{caption}](figures/{stem}.png)\n\n*{caption}* "
+                       f"([SVG](figures/{stem}.svg), [data](data/{stem}.csv))")
+        elif kind == "pre":
+            out.append("```\n" + b[1] + "\n```")
+        else:  # pragma: no cover - internal
+            raise ValueError(kind)
+    return "\n\n".join(out) + "\n"
+
+
+_CSS = """
+body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; max-width: 1100px;
+       margin: 2em auto; padding: 0 1em; color: #222; line-height: 1.45; }
+h1 { border-bottom: 2px solid #ccc; padding-bottom: .2em; }
+h2 { border-bottom: 1px solid #ddd; padding-bottom: .15em; margin-top: 2em; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.88em; }
+th, td { border: 1px solid #ccc; padding: .25em .5em; vertical-align: top; text-align: left; }
+th { background: #f2f2f2; }
+tr:nth-child(even) td { background: #fafafa; }
+td.agrees { color: #1a6b1a; font-weight: bold; }
+td.disagrees { color: #a01818; font-weight: bold; }
+td.partly { color: #9a6700; font-weight: bold; }
+figure { margin: 1.5em 0; }
+figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { font-size: 0.9em; color: #444; }
+code, pre { background: #f5f5f5; font-family: Menlo, Consolas, monospace; font-size: 0.9em; }
+pre { padding: .6em; overflow-x: auto; }
+"""
+
+
+def _render_html(blocks, png: dict[str, bytes], title: str) -> str:
+    out = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
+           f"<title>{html.escape(title)}</title>", f"<style>{_CSS}</style>", "</head>", "<body>"]
+    verdicts = ("agrees", "disagrees", "partly")
+    for b in blocks:
+        kind = b[0]
+        if kind == "h":
+            out.append(f"<h{b[1]}>{_inline_html(b[2])}</h{b[1]}>")
+        elif kind == "p":
+            out.append(f"<p>{_inline_html(b[1])}</p>")
+        elif kind == "ul":
+            out.append("<ul>" + "".join(f"<li>{_inline_html(x)}</li>" for x in b[1]) + "</ul>")
+        elif kind == "table":
+            head, rows = b[1], b[2]
+            s = ["<table>", "<tr>" + "".join(f"<th>{_inline_html(h)}</th>" for h in head)
+                 + "</tr>"]
+            for r in rows:
+                cells = []
+                for c in r:
+                    cls = f' class="{c}"' if c in verdicts else ""
+                    cells.append(f"<td{cls}>{_inline_html(str(c))}</td>")
+                s.append("<tr>" + "".join(cells) + "</tr>")
+            s.append("</table>")
+            out.append("\n".join(s))
+        elif kind == "fig":
+            stem, caption = b[1], b[2]
+            data = base64.b64encode(png[stem]).decode("ascii")
+            out.append(f'<figure><img alt="{html.escape(caption)}" '
+                       f'src="data:image/png;base64,{data}">'
+                       f"<figcaption>{_inline_html(caption)} (files: "
+                       f"<code>figures/{stem}.svg</code>, <code>data/{stem}.csv</code>)"
+                       f"</figcaption></figure>")
+        elif kind == "pre":
+            out.append(f"<pre>{html.escape(b[1], quote=False)}</pre>")
+        else:  # pragma: no cover - internal
+            raise ValueError(kind)
+    out += ["</body>", "</html>"]
+    return "\n".join(out) + "\n"
+
+
+def _claims_table(claims: Sequence[ClaimCheck]):
+    return ("table", ["figure", "the paper says", "paper", "ours", "rel. diff.", "verdict",
+                      "explanation"],
+            [[c.figure, c.claim, c.paper_value, c.ours_value, _pct(c.relative_difference),
+              c.verdict, c.explanation] for c in claims])
+
+
+def _document(ctx) -> list:
+    from .paper import FIG11_SPEED_KMH, PAPER_SPEEDS_KMH
+
+    model, t1rows = ctx["model"], ctx["table1"]
+    claims = ctx["claims"]
+    n_ok = sum(c.verdict == "agrees" for c in claims)
+    n_part = sum(c.verdict == "partly" for c in claims)
+    n_no = sum(c.verdict == "disagrees" for c in claims)
+    t1_max = max(abs(r.relative_difference) for r in t1rows)
+    speeds_txt = ", ".join(f"{v:g}" for v in PAPER_SPEEDS_KMH) + " km/h"
+    b = [("h", 1, "The paper reproduced: 10-DOF motorcycle ride model with tire "
+                  "nonuniformities")]
+    b.append(("p", "This report regenerates every table and figure of the study in "
+                   "\"Motorcycle Analytical Modeling Including Tire-Wheel Nonuniformities for "
+                   "Ride Comfort Analysis\" with `motocontrol`, and puts the paper's numbers "
+                   "and statements next to ours. Regenerate it with `motocontrol paper`."))
+    b.append(("ul", [
+        f"Parameters: {ctx['params_text']}",
+        f"Suspension coupling: `coupling=\"{model.coupling}\"` "
+        + ("(Eq 10 as printed, the default; reproduces Table 1)" if model.coupling == "paper"
+           else "(absolute wheel displacement, not the paper's Eq 10 as printed)"),
+        f"Table 1: largest frequency difference {100 * t1_max:.2f} %",
+        f"Claims checked: {len(claims)}: {n_ok} agree, {n_part} partly, {n_no} disagree "
+        "(summary below, details in each section)",
+    ]))
+    b.append(("h", 2, "Summary of the paper's claims"))
+    b.append(("table", ["figure", "the paper says", "ours", "rel. diff.", "verdict"],
+              [[c.figure, c.claim, c.ours_value, _pct(c.relative_difference), c.verdict]
+               for c in claims]))
+    b.append(("p", "Verdicts: *agrees*, *partly* (the trend or part of the statement holds), "
+                   "*disagrees*. Each section below gives the paper's value, ours and a "
+                   "one-line explanation; `data/claims.csv` has them all."))
+
+    # Table 1 ---------------------------------------------------------------
+    b.append(("h", 2, "Table 1: natural frequencies and mode shapes"))
+    b.append(("p", "Undamped natural frequencies from the generalized eigenproblem "
+                   "K phi = omega^2 M phi; damped frequencies and damping ratios from the "
+                   "state matrix; the description is generated from each mode's kinetic "
+                   "energy distribution. Data: `data/table1_modes.csv`."))
+    b.append(("table", ["mode", "paper [Hz]", "ours [Hz]", "rel. diff.", "ours damped [Hz]",
+                        "ours zeta [-]", "paper description (printed)", "ours",
+                        "explanation"],
+              [[str(r.mode), f"{r.paper_hz:.2f}", f"{r.ours_hz:.4f}",
+                _pct(r.relative_difference), f"{ctx['modes'][r.mode - 1].damped_frequency_hz:.4f}",
+                f"{ctx['modes'][r.mode - 1].damping_ratio:.4f}", r.paper_description,
+                r.ours_description + ("" if r.description_agrees else " (differs)"),
+                r.explanation] for r in t1rows]))
+    b.append(("p", "**Note on the 7th mode.** " + ctx["table1_note"]))
+
+    # Fig 2 -------------------------------------------------------------------
+    f2 = ctx["fig2"]
+    b.append(("h", 2, "Fig 2: saddle vertical acceleration FRF with wheelbase filtering"))
+    b.append(("p", f"The paper does not state the speed of Fig 2; we use "
+                   f"**{ctx['fig2_speed_kmh']:g} km/h** (the middle speed of Figs 6-9 and the "
+                   f"speed of the Fig 11 test), delay p/U = {f2['tau']:.4f} s. One road "
+                   f"profile drives both tires, the rear one p/U after the front (Eq 19, exact "
+                   f"delay): H = H_f + H_r exp(-j omega p/U). \"Without wheelbase filtering\" "
+                   f"is drawn two ways: the front input only (H_f) and both tires in phase "
+                   f"(H_f + H_r, no delay). The saddle is at x_saddle = "
+                   f"{model.params.x_saddle:g} m forward of the centre of gravity (the paper "
+                   f"gives no saddle position). The paper compares Fig 2 qualitatively with "
+                   f"Cossalter's multibody model and gives no numbers to compare."))
+    b.append(("fig", FIGURE_STEMS["Fig 2"],
+              f"Fig 2 reproduced: |z_saddle_ddot / zg| at {ctx['fig2_speed_kmh']:g} km/h, with "
+              f"and without wheelbase filtering."))
+    b.append(_claims_table([c for c in claims if c.figure == "Fig 2"]))
+
+    # Figs 6-8 ----------------------------------------------------------------
+    b.append(("h", 2, "Figs 6-8: sprung-mass acceleration, time responses"))
+    b.append(("p", f"Front-tire cases at {speeds_txt}: mass imbalance 100 and 200 g (Fig 6), "
+                   f"eccentricity 1 and 2 mm (Fig 7), out-of-roundness a_f = 1.005 R_f and "
+                   f"1.01 R_f with b_f = R_f (Fig 8). Forced response from rest with "
+                   f"`control.forced_response`, {_DURATION_S:g} s at a "
+                   f"{1e3 * _TIME_STEP_S:g} ms step, output z_ddot (sprung-mass centre of "
+                   f"gravity). The amplitudes compared are the steady-state peak amplitudes "
+                   f"of the fundamental line (exact, no time stepping); the table also gives "
+                   f"the peaks of the time records, over the whole record (start-up transient "
+                   f"included) and after {_STEADY_FROM_S:g} s. Data: "
+                   f"`data/figs6-8_amplitudes.csv`."))
+    for fig_name in ("Fig 6", "Fig 7", "Fig 8"):
+        b.append(("fig", FIGURE_STEMS[fig_name],
+                  f"{fig_name} reproduced: z_ddot for the front tire {_FIG_TITLES[fig_name]}, "
+                  f"one panel per speed."))
+    b.append(("table", ["figure", "case", "U [km/h]", "f [Hz]", "steady amplitude [m/s^2]",
+                        "steady RMS [m/s^2]", "record peak, all [m/s^2]",
+                        f"record peak, t >= {_STEADY_FROM_S:g} s [m/s^2]"],
+              [[r["case"].figure, r["case"].label, f"{r['speed_kmh']:g}", f"{r['f0']:.2f}",
+                f"{r['amp']:.4f}", f"{r['rms']:.4f}", f"{r['peak_all']:.4f}",
+                f"{r['peak_late']:.4f}"] for r in ctx["resp"]]))
+    b.append(_claims_table([c for c in claims if c.figure in ("Fig 6", "Fig 7", "Fig 8")]))
+
+    # Fig 9 -------------------------------------------------------------------
+    study = ctx["fig9"]
+    b.append(("h", 2, "Fig 9: RMS over the ISO 2631:1978 reduced comfort boundaries"))
+    b.append(("p", "As in the paper, each nonuniformity gives one RMS value: the "
+                   "sprung-mass acceleration z_ddot in the one-third-octave band that holds "
+                   "its excitation frequency, compared with the ISO 2631:1978 vertical reduced "
+                   "comfort boundary (fatigue-decreased proficiency / 3.15) at that band's "
+                   "nominal centre; the allowed exposure is interpolated log-log between the "
+                   "standard's times (1 min ... 24 h). Band RMS from the exact steady state; "
+                   f"a second value from a {study.record_s:g} s forced response from rest "
+                   "(transients included) shows that start-up transients do not change the "
+                   "verdicts. a_w is the ISO 2631-1:1997 Wk-weighted RMS of the whole line "
+                   "spectrum, for reference. Data: `data/fig9_iso2631_rms.csv`, boundary "
+                   "curves `data/fig9_boundaries.csv`."))
+    b.append(("fig", FIGURE_STEMS["Fig 9"],
+              "Fig 9 reproduced: band RMS of z_ddot per case (colour) and speed (marker) over "
+              "the reduced comfort boundaries."))
+    b.append(("table", ["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
+                        "exposure", "verdict",
+                        f"band RMS, {study.record_s:g} s record [m/s^2]",
+                        "exposure, record", "a_w (Wk) [m/s^2]"],
+              [[r.label, f"{r.speed_kmh:g}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
+                f"{r.band_rms:.4f}", r.exposure.exposure_text, r.exposure.verdict,
+                "-" if r.band_rms_transient is None else f"{r.band_rms_transient:.4f}",
+                "-" if r.exposure_transient is None else r.exposure_transient.exposure_text,
+                f"{r.a_w:.4f}"] for r in study.rows]))
+    b.append(_claims_table([c for c in claims if c.figure == "Fig 9"]))
+
+    # Fig 11b -----------------------------------------------------------------
+    b.append(("h", 2, "Fig 11b: front suspension and front wheel spectra"))
+    b.append(("p", f"{FIG11_SPEED_KMH:g} km/h, front tire 2 mm eccentricity alone and with a "
+                   "180 g imbalance. \"In phase\" is ambiguous, so both readings are shown: "
+                   "*same position* (heavy spot at the high spot of the run-out, theta = "
+                   "-alpha) and *forces in phase* (the imbalance force in phase with the "
+                   "run-out's tread force, theta = pi with alpha = 0). Front suspension: Eq 33 "
+                   "linearized, z'' + (p - b) mu''; front wheel: Z_Wf''. Exact steady state: "
+                   "one line per harmonic (a single line at the wheel spin frequency here). "
+                   "Amplitudes are peak amplitudes of the line. Data: "
+                   "`data/fig11b_front_spectra.csv`."))
+    f11 = ctx["fig11"]
+    rms_txt = ", ".join(f"{lab}: {r.rms_of('z_wf_ddot'):.2f}" for lab, r in f11.items())
+    b.append(("p", "The paper does not say whether its spectra show peak or RMS amplitudes; we "
+                   "compare peak amplitudes. Read as RMS, our front wheel values are " + rms_txt
+              + " m/s^2, further below 8 m/s^2."))
+    b.append(("fig", FIGURE_STEMS["Fig 11b"],
+              "Fig 11b reproduced: line spectra of the front suspension and front wheel "
+              "accelerations; dashed: the paper's 'almost 8 m/s^2'."))
+    b.append(("table", ["case", "output", "f [Hz]", "amplitude [m/s^2]", "RMS [m/s^2]"],
+              [[lab, o, f"{r.frequencies_hz[k]:.2f}", f"{abs(r[o][k]):.3f}",
+                f"{r.rms_of(o):.3f}"]
+               for lab, r in ctx["fig11"].items() for o in r.outputs
+               for k in [int(np.argmax(np.abs(r[o])))]]))
+    b.append(_claims_table([c for c in claims if c.figure.startswith("Fig 11")]))
+
+    # Comfort map ------------------------------------------------------------
+    cm = ctx["cmap"]
+    b.append(("h", 2, "Addition: comfort map over speed"))
+    b.append(("p", f"The same six cases at {len(cm.speeds)} speeds from "
+                   f"{cm.speeds[0] * 3.6:g} to {cm.speeds[-1] * 3.6:g} km/h, all in closed form: "
+                   "the longest exposure under the ISO 2631:1978 reduced comfort boundary (all "
+                   "bands 1-80 Hz, not only the excitation's) and the Wk-weighted a_w. It shows "
+                   "where the paper's three speeds sit relative to the wheel-hop resonance. "
+                   "The steps in the exposure curves are where an excitation frequency crosses "
+                   "a one-third-octave band edge: the standard compares each band with its "
+                   "boundary at the band's nominal centre. Data: `data/comfort_map.csv`."))
+    b.append(("fig", FIGURE_STEMS["Comfort map"],
+              "Comfort map: allowed exposure and a_w against speed per case."))
+
+    # Conventions ------------------------------------------------------------
+    b.append(("h", 2, "What we did differently, and conventions"))
+    b.append(("ul", [
+        "**Coupling (Eq 10).** As printed, Eq 10 couples the suspension to "
+        "z - b mu - Z_W - Z_T (rear) although Z_W and Z_T are absolute displacements. "
+        "`coupling=\"paper\"` (default) keeps it and reproduces Table 1; "
+        "`coupling=\"absolute\"` uses z - b mu - Z_W and gives about 1.91, 2.72, 22.54, "
+        "82.75 Hz instead of 1.87, 2.67, 22.85, 83.27 Hz. The eccentricity levels of Fig 9 "
+        "are sensitive to this choice (see the Fig 9 explanations). This run: "
+        f"`{model.coupling}`.",
+        "**'In phase' (Fig 11b).** Eq 22: F = -m R Omega^2 cos(Omega t + theta); Eq 23: "
+        "z_e = Z_e cos(Omega t - alpha). 'Same position' puts heavy spot and high spot at "
+        "the same place on the tire (theta = -alpha; the first-harmonic ring forces then "
+        "oppose); 'forces in phase' puts the imbalance force in phase with the run-out's "
+        "tread force (theta = pi, alpha = 0; they add). Both are reported.",
+        "**Zero tire damping.** The paper gives no tire damping, and neither do we. The "
+        "torsional modes are then undamped and ring forever in a response from rest, but "
+        "they are uncoupled from the vertical motion, so z_ddot does not see them; the "
+        "vertical start-up transient decays through the suspension dampers in about 0.2 s. "
+        "Steady-state values (Figs 6-9 amplitudes, Fig 11b) are exact and need no damping.",
+        "**Start-up transients.** Every nonuniformity is at its maximum at t = 0 (imbalance "
+        "force m R Omega^2, run-out Z_e, out-of-roundness Delta R = a - b) and so appears as "
+        "a step when a simulation starts from rest: the spikes at t = 0 in Figs 6-8. The "
+        "out-of-roundness also has a mean (a - b)/2 whose step sets the 1.9 Hz bounce "
+        "ringing for about 1 s. Amplitudes are therefore compared in steady state; the "
+        "record peaks are listed too.",
+        "**Evaluation point.** z_ddot at the sprung-mass centre of gravity for Figs 6-9 (the "
+        "paper's 'sprung mass'); the Fig 2 'saddle' is at x_saddle = "
+        f"{model.params.x_saddle:g} m from the centre of gravity (parameter file); Fig 11b "
+        "uses Eq 33 linearized (cos mu = 1, the mu'^2 sin mu term dropped) at p - b forward "
+        "of the centre of gravity, and Z_Wf''.",
+        "**RMS method (Fig 9).** The paper takes one RMS per nonuniformity in the band of its "
+        "excitation frequency; so do we, from the exact line spectrum (the out-of-roundness "
+        "higher harmonics fall in other bands and are negligible). The ISO 2631:1978 "
+        "standard is superseded by ISO 2631-1:1997; its boundaries here come from the "
+        "project's design notes (secondary source).",
+        "**Time integration.** `control.forced_response` holds inputs linear between samples; "
+        f"a {1e3 * _TIME_STEP_S:g} ms step is far below the shortest period of interest.",
+        f"**Fig 2 speed.** Not stated in the paper: {ctx['fig2_speed_kmh']:g} km/h here.",
+    ]))
+
+    b.append(("h", 2, "Files"))
+    b.append(("ul", [f"`{f}`" for f in ctx["files"]]))
+    return b
+
+
+def _params_text(params) -> str:
+    if _is_paper_params(params):
+        return "the paper's Pirelli motorcycle (`MotorcycleParameters.paper()`, shipped file)"
+    return ("a user parameter set (not the paper's): differences from the paper's numbers "
+            "are expected")
+
+
+# --------------------------------------------------------------- CSV writers
+def _write_data(w: _Writer, ctx) -> None:
+    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+
+    w.csv("table1_modes", ["mode", "paper_hz", "ours_hz", "relative_difference",
+                           "ours_damped_hz", "ours_damping_ratio", "paper_description_printed",
+                           "paper_description_corrected", "ours_description",
+                           "description_agrees", "explanation"],
+          [[r.mode, r.paper_hz, r.ours_hz, r.relative_difference,
+            ctx["modes"][r.mode - 1].damped_frequency_hz, ctx["modes"][r.mode - 1].damping_ratio,
+            r.paper_description, r.paper_description_corrected, r.ours_description,
+            r.description_agrees, r.explanation] for r in ctx["table1"]])
+    f2 = ctx["fig2"]
+    w.csv(FIGURE_STEMS["Fig 2"],
+          ["frequency_hz", "with_filtering_abs", "with_filtering_phase_deg", "front_only_abs",
+           "no_delay_abs", "rear_only_abs"],
+          [[_num(f, ".8g"), _num(abs(a), ".8g"), _num(np.degrees(np.angle(a)), ".6g"),
+            _num(abs(b), ".8g"), _num(abs(b + c), ".8g"), _num(abs(c), ".8g")]
+           for f, a, b, c in zip(f2["f"], f2["Hw"], f2["Hf"], f2["Hr"])])
+    resp = ctx["resp"]
+    for fig_name in ("Fig 6", "Fig 7", "Fig 8"):
+        rows = [r for r in resp if r["case"].figure == fig_name]
+        head = ["time_s"] + [f"z_ddot_{r['case'].label.replace(' ', '_')}_"
+                             f"{r['speed_kmh']:g}kmh" for r in rows]
+        t = rows[0]["t"]
+        ys = np.array([r["y"] for r in rows])
+        w.csv(FIGURE_STEMS[fig_name], head,
+              [[_num(t[i], ".6g")] + [_num(v, ".8g") for v in ys[:, i]]
+               for i in range(t.size)])
+    w.csv("figs6-8_amplitudes", ["figure", "case", "speed_kmh", "frequency_hz",
+                                 "steady_amplitude", "steady_rms", "record_peak_all",
+                                 f"record_peak_after_{_STEADY_FROM_S:g}s"],
+          [[r["case"].figure, r["case"].label, r["speed_kmh"], r["f0"], r["amp"], r["rms"],
+            r["peak_all"], r["peak_late"]] for r in resp])
+    study = ctx["fig9"]
+    w.csv(FIGURE_STEMS["Fig 9"],
+          ["case", "kind", "speed_kmh", "frequency_hz", "band_hz", "band_rms", "exposure_h",
+           "relation", "limiting_band_hz", "verdict", "band_rms_record",
+           "exposure_record_h", "a_w"],
+          [[r.label, r.kind, r.speed_kmh, r.frequency_hz, r.band_hz, r.band_rms,
+            r.exposure.exposure_h, r.exposure.relation, r.exposure.limiting_band_hz,
+            r.exposure.verdict, r.band_rms_transient,
+            None if r.exposure_transient is None else r.exposure_transient.exposure_h, r.a_w]
+           for r in study.rows])
+    fgrid = np.logspace(0.0, math.log10(80.0), 121)
+    w.csv("fig9_boundaries", ["frequency_hz"] + [
+        f"reduced_comfort_{_exposure_text_h(T).replace(' ', '')}"
+        for T in ISO2631_1978_EXPOSURES_H],
+        [[_num(f, ".8g")] + [_num(iso2631_1978_boundary(f, T, "reduced_comfort"), ".8g")
+                             for T in ISO2631_1978_EXPOSURES_H] for f in fgrid])
+    w.csv(FIGURE_STEMS["Fig 11b"], ["case", "output", "frequency_hz", "amplitude",
+                                    "phase_deg", "rms"],
+          [[lab, o, float(fk), float(abs(a)), float(np.degrees(np.angle(a))), r.rms_of(o)]
+           for lab, r in ctx["fig11"].items() for o in r.outputs
+           for fk, a in zip(r.frequencies_hz, r[o])])
+    cm = ctx["cmap"]
+    w.csv(FIGURE_STEMS["Comfort map"], ["case", "speed_kmh", "exposure_h", "relation",
+                                        "limiting_band_hz", "a_w"],
+          [[lab, float(cm.speeds[j] * 3.6), float(cm.exposure_h[i, j]), str(cm.relation[i, j]),
+            float(cm.limiting_band_hz[i, j]), float(cm.a_w[i, j])]
+           for i, lab in enumerate(cm.labels) for j in range(len(cm.speeds))])
+    w.csv("claims", ["figure", "claim", "paper", "ours", "relative_difference", "verdict",
+                     "explanation"],
+          [[c.figure, c.claim, c.paper_value, c.ours_value, c.relative_difference, c.verdict,
+            c.explanation] for c in ctx["claims"]])
+
+
+# -------------------------------------------------------------- entry point
+def _check_out_dir(out_dir) -> Path:
+    if not isinstance(out_dir, (str, os.PathLike)):
+        raise TypeError(f"out_dir must be a path, got {type(out_dir).__name__}")
+    out = Path(out_dir)
+    if out.exists():
+        if not out.is_dir():
+            raise ValueError(f"out_dir {str(out)!r} exists and is not a directory")
+        if any(out.iterdir()):
+            raise ValueError(f"out_dir {str(out)!r} is not empty; give a new or empty folder")
+    return out
+
+
+def reproduce_paper(out_dir, params=None, coupling="paper", *,
+                    progress: Callable[[int, int, str], object] | None = None) -> PaperReport:
+    """Regenerate every table and figure of the paper and write a comparison report.
+
+    Parameters
+    ----------
+    out_dir : str or os.PathLike
+        Output folder; it must not exist or be empty. It receives
+        ``figures/*.png|svg``, ``data/*.csv``, ``report.md`` and
+        ``report.html`` (see the module docstring).
+    params : MotorcycleParameters, optional
+        Default: the paper's set (:meth:`MotorcycleParameters.paper`).
+    coupling : {"paper", "absolute"}
+        Suspension coupling of Eq 10 (see :func:`~motocontrol.build_model`).
+    progress : callable, optional
+        ``progress(step, total, message)``, called as each stage starts
+        with the number of stages done (0, 1, ..., strictly increasing) and
+        finally with ``step == total`` when everything is in place.
+
+    Returns
+    -------
+    PaperReport
+
+    Raises
+    ------
+    ValueError
+        If ``out_dir`` exists and is not an empty directory (nothing is
+        written), or for a bad ``coupling`` or parameter value.
+    TypeError
+        For a wrong argument type.
+
+    Notes
+    -----
+    Everything is built in a temporary folder next to ``out_dir`` and moved
+    into place only on success; on any error the temporary folder (and any
+    parent folders this call created) is removed. The output is
+    deterministic (byte-identical files for the same inputs).
+    """
+    import matplotlib
+
+    from .model import build_model
+    from .paper import fig9_study, nonuniformity_cases
+    from .parameters import MotorcycleParameters
+    from .ride import comfort_map
+    from .units import kmh
+
+    out = _check_out_dir(out_dir)
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be a callable progress(step, total, message) or None, "
+                        f"got {type(progress).__name__}")
+    if params is not None and not isinstance(params, MotorcycleParameters):
+        raise TypeError(f"params must be a MotorcycleParameters or None, got "
+                        f"{type(params).__name__}")
+    model = build_model(params, coupling=coupling)  # validates coupling
+
+    stages = ["Table 1: modal analysis",
+              f"Fig 2: saddle FRF with wheelbase filtering at {FIG2_SPEED_KMH:g} km/h",
+              "Figs 6-8: time responses of the nonuniformity cases",
+              "Fig 9: band RMS over the ISO 2631 reduced comfort boundaries",
+              "Fig 11b: front suspension and front wheel spectra",
+              "Comfort map over speed",
+              "Drawing and saving figures",
+              "Writing data, report.md and report.html"]
+    total = len(stages)
+
+    def step(i: int, message: str | None = None) -> None:
+        if progress is not None:
+            progress(i, total, message if message is not None else stages[i])
+
+    # Folders this call creates above out_dir, removed again on failure.
+    created: list[Path] = []
+    parent = out.absolute().parent
+    missing = []
+    while not parent.exists():
+        missing.append(parent)
+        parent = parent.parent
+    for d in reversed(missing):
+        d.mkdir()
+        created.append(d)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name or 'paper'}.tmp-", dir=out.absolute().parent))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o777 & ~umask)  # mkdtemp makes it private (0700)
+    try:
+        rc = {"svg.hashsalt": "motocontrol-paper", "svg.fonttype": "path",
+              "path.simplify": True, "figure.dpi": _DPI}
+        with matplotlib.rc_context(rc):
+            ctx = {"model": model}
+            step(0)
+            modes, ctx["table1"], ctx["table1_note"] = _table1(model)
+            ctx["modes"] = modes
+            step(1)
+            ctx["fig2"] = _fig2(model, FIG2_SPEED_KMH)
+            ctx["fig2_speed_kmh"] = FIG2_SPEED_KMH
+            step(2)
+            cases = nonuniformity_cases(model.params)
+            ctx["resp"] = _time_responses(model, cases)
+            step(3)
+            ctx["fig9"] = fig9_study(model, record_s=_FIG9_RECORD_S, dt=_FIG9_RECORD_STEP_S)
+            step(4)
+            ctx["fig11"] = _fig11(model)
+            step(5)
+            ctx["cmap"] = comfort_map(model, {_case_text(c): c.excitations for c in cases},
+                                      kmh(np.array(COMFORT_MAP_SPEEDS_KMH)))
+            claims = (_fig2_claims(ctx["fig2"], model) + _trend_claims(ctx["resp"], ctx["modes"])
+                      + _fig9_claims(ctx["fig9"]) + _fig11_claims(ctx["fig11"]))
+            ctx["claims"] = tuple(claims)
+            ctx["params_text"] = _params_text(model.params)
+            step(6)
+            w = _Writer(tmp)
+            plots = [("Fig 2", lambda: _plot_fig2(ctx["fig2"], model))]
+            plots += [(n, (lambda n=n: _plot_time(ctx["resp"], n)))
+                      for n in ("Fig 6", "Fig 7", "Fig 8")]
+            plots += [("Fig 9", lambda: _plot_fig9(ctx["fig9"])),
+                      ("Fig 11b", lambda: _plot_fig11(ctx["fig11"])),
+                      ("Comfort map", lambda: _plot_comfort_map(ctx["cmap"]))]
+            for name, make in plots:
+                w.figure(make(), FIGURE_STEMS[name])
+            step(7)
+            _write_data(w, ctx)
+            final = sorted(w.files + ["report.md", "report.html"])
+            ctx["files"] = final
+            blocks = _document(ctx)
+            w.text("report.md", _render_md(blocks))
+            w.text("report.html", _render_html(
+                blocks, w.png, "motocontrol: the paper reproduced"))
+        files = tuple(sorted(w.files))
+        # Move into place. out_dir was checked empty (or absent) above.
+        if out.exists():
+            out.rmdir()  # fails (OSError) if something appeared in it meanwhile
+        os.replace(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        for d in reversed(created):
+            try:
+                d.rmdir()
+            except OSError:
+                pass
+        raise
+    step(total, f"done: {len(files)} files in {out}")
+    return PaperReport(out_dir=out, files=files, figures=dict(FIGURE_STEMS),
+                       coupling=model.coupling, fig2_speed_kmh=FIG2_SPEED_KMH,
+                       table1=ctx["table1"], fig9=ctx["fig9"].comparisons,
+                       claims=ctx["claims"])

@@ -1,0 +1,230 @@
+"""The paper reproduced in one call: files, Table 1, self-contained HTML, determinism, safety.
+
+Reference values: Table 1 of the report must equal the library's own
+``modal_table(build_model())`` (the report is a view of it, not a copy), and
+the paper's printed values ``motocontrol.paper.TABLE_1``. The full run is
+done once per session (module fixture) and once more for determinism.
+"""
+
+import csv
+import re
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+import motocontrol as mc
+from motocontrol import report as rp
+from motocontrol.paper import TABLE_1, fig9_study
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    calls = []
+    out = tmp_path_factory.mktemp("paper") / "out"  # absent: reproduce_paper creates it
+    result = rp.reproduce_paper(out, progress=lambda *a: calls.append(a))
+    return out, result, calls
+
+
+def files_on_disk(root: Path) -> list[str]:
+    return sorted(p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file())
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+# ------------------------------------------------------------------ files
+def test_every_listed_file_is_written(run):
+    out, result, _ = run
+    assert result.out_dir == out
+    assert list(result.files) == files_on_disk(out)  # listed == written, nothing else
+    for stem in rp.FIGURE_STEMS.values():
+        for rel in (f"figures/{stem}.png", f"figures/{stem}.svg", f"data/{stem}.csv"):
+            assert rel in result.files
+            assert (out / rel).stat().st_size > 0, rel
+    for rel in ("report.md", "report.html", "data/table1_modes.csv", "data/claims.csv",
+                "data/figs6-8_amplitudes.csv", "data/fig9_boundaries.csv"):
+        assert rel in result.files
+    # The paper's figures are all there.
+    assert {"Fig 2", "Fig 6", "Fig 7", "Fig 8", "Fig 9", "Fig 11b"} <= set(result.figures)
+
+
+def test_figure_files_are_valid_png_and_svg(run):
+    out, result, _ = run
+    for stem in result.figures.values():
+        assert (out / f"figures/{stem}.png").read_bytes()[:8] == PNG_SIGNATURE
+        root = ET.parse(out / f"figures/{stem}.svg").getroot()
+        assert root.tag.endswith("svg")
+
+
+def test_no_temporary_folder_left_next_to_out_dir(run):
+    out, _, _ = run
+    assert [p.name for p in out.parent.iterdir()] == [out.name]
+
+
+# ---------------------------------------------------------------- Table 1
+def test_table1_csv_equals_modal_table(run):
+    out, result, _ = run
+    modes = mc.modal_table(mc.build_model())
+    rows = read_csv(out / "data/table1_modes.csv")
+    assert len(rows) == len(modes) == len(TABLE_1) == 10
+    for row, m, pm in zip(rows, modes, TABLE_1):
+        assert int(row["mode"]) == m.index == pm.index
+        assert float(row["ours_hz"]) == m.frequency_hz  # written at full precision
+        assert float(row["paper_hz"]) == pm.frequency_hz
+        assert float(row["relative_difference"]) == pytest.approx(
+            (m.frequency_hz - pm.frequency_hz) / pm.frequency_hz, rel=1e-12)
+        assert row["ours_description"] == m.description
+        assert row["description_agrees"] == "true"  # against the corrected description
+    # The dataclass rows are the same numbers.
+    assert [r.ours_hz for r in result.table1] == [m.frequency_hz for m in modes]
+    # Table 1 within 0.5 % of the paper's (issue 2), as the report says.
+    assert max(abs(r.relative_difference) for r in result.table1) < 5e-3
+
+
+def _md_section(md: str, heading: str) -> str:
+    start = md.index(heading)
+    nxt = md.find("\n## ", start + 1)
+    return md[start:nxt if nxt >= 0 else None]
+
+
+def test_table1_markdown_equals_modal_table(run):
+    out, _, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    sec = _md_section(md, "## Table 1")
+    rows = [line.split("|")[1:-1] for line in sec.splitlines()
+            if re.match(r"\| \d+ \|", line)]
+    modes = mc.modal_table(mc.build_model())
+    assert len(rows) == 10
+    for cells, m, pm in zip(rows, modes, TABLE_1):
+        assert int(cells[0]) == m.index
+        assert float(cells[1]) == pm.frequency_hz
+        assert cells[2].strip() == f"{m.frequency_hz:.4f}"
+    # The 7th-mode note is in the report.
+    assert "front pair" in sec and "7th" in sec
+
+
+# ----------------------------------------------------------- self-contained
+def test_html_is_self_contained(run):
+    out, result, _ = run
+    page = (out / "report.html").read_text(encoding="utf-8")
+    assert page.startswith("<!DOCTYPE html>")
+    assert "<style>" in page  # inline CSS
+    low = page.lower()
+    assert "http://" not in low and "https://" not in low  # no URL of any kind
+    for attr in re.findall(r"""(?:src|href)\s*=\s*["']([^"']*)["']""", page, re.I):
+        assert attr.startswith("data:") or "://" not in attr, attr
+    assert not re.search(r"""url\(\s*["']?(?!data:)""", page, re.I)
+    assert "@import" not in low
+    assert not re.search(r"<link[^>]*stylesheet", page, re.I)
+    assert not re.search(r"<script[^>]*\bsrc\s*=", page, re.I)
+    srcs = re.findall(r'<img[^>]*\bsrc="([^"]*)"', page)
+    assert len(srcs) == len(result.figures)  # every figure embedded
+    assert all(s.startswith("data:image/png;base64,") for s in srcs)
+
+
+def test_report_compares_the_papers_claims(run):
+    out, result, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    # Fig 9: the library's comparisons, one per claim of the paper.
+    study = fig9_study(mc.build_model(), record_s=None)
+    assert [c.claim for c in result.fig9] == [c.claim for c in study.comparisons]
+    assert [c.exposure_h for c in result.fig9] == [c.exposure_h for c in study.comparisons]
+    figures = {c.figure for c in result.claims}
+    assert {"Fig 2", "Fig 6", "Fig 7", "Fig 8", "Fig 9", "Fig 11b"} <= figures
+    for c in result.claims:
+        assert c.verdict in ("agrees", "partly", "disagrees")
+        assert c.explanation.strip()
+    # Fig 11b: the paper's 8 m/s^2 against both readings of "in phase".
+    f11 = [c for c in result.claims if c.figure == "Fig 11b" and "8 m/s^2" in c.claim]
+    assert len(f11) == 2
+    ss = {k: mc.steady_state(mc.build_model(), ex, mc.kmh(80), outputs=["z_wf_ddot"])
+          for k, ex in mc.paper.fig11_cases().items() if k != "2 mm"}
+    for c, r in zip(f11, ss.values()):
+        amp = abs(r["z_wf_ddot"]).max()
+        assert c.relative_difference == pytest.approx((amp - 8.0) / 8.0, rel=1e-12)
+    assert "almost 8 m/s^2" in md
+    # Fig 8 trend statements are checked (80 vs 120 km/h).
+    assert any("very near" in c.claim for c in result.claims if c.figure == "Fig 8")
+    assert "What we did differently" in md and "coupling" in md and "tire damping" in md
+    claims_csv = read_csv(out / "data/claims.csv")
+    assert len(claims_csv) == len(result.claims)
+
+
+# ---------------------------------------------------------------- progress
+def test_progress_steps_increase_and_end_at_total(run):
+    _, _, calls = run
+    assert calls, "progress was never called"
+    steps = [c[0] for c in calls]
+    totals = {c[1] for c in calls}
+    assert len(totals) == 1
+    total = totals.pop()
+    assert steps[0] == 0 and steps[-1] == total
+    assert all(b > a for a, b in zip(steps, steps[1:]))
+    assert all(isinstance(c[2], str) and c[2] for c in calls)
+
+
+# ------------------------------------------------------------- determinism
+def test_same_call_twice_is_byte_identical(run, tmp_path):
+    # The second run also goes into an existing empty folder (the fixture's did not exist).
+    out, result, _ = run
+    (tmp_path / "again").mkdir()
+    again = rp.reproduce_paper(tmp_path / "again")
+    assert again.files == result.files
+    for rel in result.files:  # md, html, csv, and the figures too
+        assert (tmp_path / "again" / rel).read_bytes() == (out / rel).read_bytes(), rel
+
+
+# --------------------------------------------------------- bad input, safety
+def test_non_empty_out_dir_is_refused_and_untouched(tmp_path):
+    out = tmp_path / "full"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    calls = []
+    with pytest.raises(ValueError, match=re.escape(str(out))):
+        rp.reproduce_paper(out, progress=lambda *a: calls.append(a))
+    assert files_on_disk(out) == ["keep.txt"]
+    assert (out / "keep.txt").read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["full"]
+    assert calls == []
+
+
+def test_out_dir_that_is_a_file_is_refused(tmp_path):
+    f = tmp_path / "afile"
+    f.write_text("x")
+    with pytest.raises(ValueError, match="afile"):
+        rp.reproduce_paper(f)
+    assert f.read_text() == "x"
+
+
+def test_bad_arguments_write_nothing(tmp_path):
+    out = tmp_path / "sub" / "out"
+    with pytest.raises(ValueError, match="coupling"):
+        rp.reproduce_paper(out, coupling="relative")
+    with pytest.raises(TypeError, match="params"):
+        rp.reproduce_paper(out, params={"m": 1.0})
+    with pytest.raises(TypeError, match="progress"):
+        rp.reproduce_paper(out, progress=3)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_failure_midway_leaves_nothing(tmp_path, monkeypatch):
+    def boom(*args, **kwargs):
+        raise RuntimeError("stage failed")
+
+    monkeypatch.setattr(rp, "_fig2", boom)  # after the temporary folder exists
+    out = tmp_path / "new" / "deeper" / "out"
+    with pytest.raises(RuntimeError, match="stage failed"):
+        rp.reproduce_paper(out)
+    assert list(tmp_path.iterdir()) == []  # neither out nor the parents it made
+
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    with pytest.raises(RuntimeError):
+        rp.reproduce_paper(empty)
+    assert empty.is_dir() and list(empty.iterdir()) == []  # still there, still empty
+    assert [p.name for p in tmp_path.iterdir()] == ["empty"]
