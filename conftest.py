@@ -4,4 +4,4 @@ import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-collect_ignore = ["motocontrol/__main__.py"]
+collect_ignore = ["motocontrol/__main__.py", "docs"]  # docs/conf.py is no test module

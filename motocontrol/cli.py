@@ -239,7 +239,7 @@ def _output_unit(model, name: str) -> str:
 
 def _check_outputs(model, outputs, option="--output") -> tuple[str, ...]:
     try:
-        return model._check_outputs(outputs)
+        return model.check_outputs(outputs)
     except ValueError as exc:
         raise _UsageError(f"{option}: {exc}") from None
 

@@ -1073,7 +1073,7 @@ def crest_factor(signal, fs, weighting, *, periodic=True):
     Returns
     -------
     float
-        max |a_w(t)| / a_w (sqrt(2) for a sinusoid).
+        ``max |a_w(t)| / a_w`` (sqrt(2) for a sinusoid).
     """
     y = frequency_weighted_signal(signal, fs, weighting, periodic=periodic)
     return float(np.max(np.abs(y)) / np.sqrt(np.mean(y ** 2)))

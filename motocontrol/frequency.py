@@ -111,7 +111,7 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
     model = _check_model(model)
     w = check_omega(omega, allow_zero=True)
     inputs = _check_inputs(inputs)
-    outputs = model.outputs.names if outputs is None else model._check_outputs(outputs)
+    outputs = model.outputs.names if outputs is None else model.check_outputs(outputs)
     if method not in ("auto", "modal", "solve"):
         raise ValueError(f"method must be 'auto', 'modal' or 'solve', got {method!r}")
     Q = _coordinate_frf(model, w, inputs, method)  # (10, n_in, nf)

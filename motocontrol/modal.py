@@ -56,7 +56,7 @@ class Mode:
         Damped frequency Im(lambda)/(2 pi) of the matched state-matrix
         eigenvalue [Hz]; 0 for an overdamped mode.
     damping_ratio : float
-        -Re(lambda)/|lambda| (for an overdamped mode, from its two real
+        ``-Re(lambda)/|lambda|`` (for an overdamped mode, from its two real
         eigenvalues, >= 1).
     shape : numpy.ndarray
         Undamped mode shape over :data:`~motocontrol.COORDINATES` (rad or m),

@@ -403,7 +403,7 @@ class MotorcycleModel:
         names : tuple of str
         A, B, C, D, E : numpy.ndarray
         """
-        outputs = self.outputs.names if outputs is None else self._check_outputs(outputs)
+        outputs = self.outputs.names if outputs is None else self.check_outputs(outputs)
         idx = [self.outputs.names.index(n) for n in outputs]
         Minv, Yq, Yv, Yw, Ywd, Yf = self._second_order()
         n, nf = len(COORDINATES), len(FORCE_INPUTS)
@@ -455,7 +455,7 @@ class MotorcycleModel:
         if outputs is None:
             outputs = [n for n in self.outputs.names if n not in improper]
         else:
-            outputs = list(self._check_outputs(outputs))
+            outputs = list(self.check_outputs(outputs))
             bad = [n for n in outputs if n in improper]
             if bad:
                 raise ValueError(
@@ -502,7 +502,7 @@ class MotorcycleModel:
         if outputs is None:
             outputs = allowed
         else:
-            outputs = list(self._check_outputs(outputs))
+            outputs = list(self.check_outputs(outputs))
             bad = [o for o in outputs if o not in allowed]
             if bad:
                 raise ValueError(f"output(s) {bad} involve the torsional coordinates or respond "
@@ -545,7 +545,14 @@ class MotorcycleModel:
                            float(np.linalg.cond(V))))
         return tuple(blocks)
 
-    def _check_outputs(self, outputs: Sequence[str]) -> tuple[str, ...]:
+    def check_outputs(self, outputs: Sequence[str]) -> tuple[str, ...]:
+        """Validate output names (one name or a sequence) and return them as a tuple.
+
+        Raises
+        ------
+        ValueError
+            Naming the unknown outputs and listing the known ones.
+        """
         if isinstance(outputs, str):
             outputs = [outputs]
         outputs = tuple(outputs)

@@ -319,6 +319,9 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
     from .units import kmh
 
     model = build_model() if model is None else model
+    if record_s is not None and (isinstance(record_s, bool) or not isinstance(
+            record_s, (int, float)) or not record_s > 0):
+        raise ValueError(f"record_s [s] must be a positive number or None, got {record_s!r}")
     rows = []
     names, combo = _point_outputs(point)
     for case in nonuniformity_cases(model.params):
@@ -333,6 +336,12 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
             exposure = comfort.iso2631_1978_exposure(spec, "reduced_comfort")
             band_tr = exp_tr = None
             if record_s is not None:
+                need = 4.0 / float(one.upper[0] - one.lower[0])  # comfort.band_rms's rule
+                if record_s < need:
+                    raise ValueError(
+                        f"record_s [s] = {record_s!r} is too short for the {one.nominal[0]:g} Hz "
+                        f"band of {case.label} at {v:g} km/h: at least {need:.3g} s (four "
+                        f"frequency bins in the band), or None to skip the records")
                 t = np.arange(0.0, record_s, dt)
                 sim = simulate(model, case.excitations, U, t, outputs=names)
                 y = sim.outputs[0] if combo is None else combo @ sim.outputs

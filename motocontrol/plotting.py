@@ -231,7 +231,7 @@ def bode_plot(systems, outputs: Sequence[str] | str | None = None,
     labels : sequence of str, optional
         Legend entry per system (a legend is drawn for more than one).
     magnitude : {"log", "dB"}
-        ``"log"``: |H| on a log axis in the channel's unit; ``"dB"``:
+        ``"log"``: ``|H|`` on a log axis in the channel's unit; ``"dB"``:
         ``20 log10 |H|`` [dB re 1 channel unit].
     phase : bool
         Draw the phase rows.

@@ -8,7 +8,7 @@ Random road (ISO 8608), closed form
 -----------------------------------
 With the road height a stationary random process of one-sided temporal PSD
 ``G(f) = Gd(f/U)/U`` under the front tire and the same road ``p/U`` later
-under the rear one, an output's mean square is
+under the rear one, an output's mean square is::
 
     y_rms^2 = integral |W(j 2 pi f)|^2 |H_f(f) + H_r(f) exp(-j 2 pi f p/U)|^2 G(f) df
 
@@ -549,7 +549,7 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
         raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
     names, _ = _point_outputs(point)
     if isinstance(point, str) and point not in model.outputs.names:
-        model._check_outputs([point])
+        model.check_outputs([point])
     U = np.atleast_1d(np.asarray(speeds, dtype=float))
     bands = comfort.third_octave_bands(1.0, 80.0)
     rows = []

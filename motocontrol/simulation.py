@@ -40,7 +40,7 @@ def _check_model(model) -> MotorcycleModel:
 def _default_outputs(model: MotorcycleModel, outputs):
     if outputs is None:
         return model.outputs.names
-    return model._check_outputs(outputs)
+    return model.check_outputs(outputs)
 
 
 def simulate(model: MotorcycleModel, excitations, speed: float, timepts,

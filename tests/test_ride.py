@@ -151,3 +151,10 @@ def test_bad_comfort_input(model):
         mc.comfort_map(model, {"a": mc.Eccentricity(0.001, "front")}, [20.0], kind="comfy")
     with pytest.raises(ValueError, match="point must be an output name or a position"):
         mc.nonuniformity_comfort(model, mc.Eccentricity(0.001, "front"), 20.0, point=math.nan)
+
+
+def test_fig9_bad_record_length(model):
+    with pytest.raises(ValueError, match=r"record_s \[s\] = 1.0 is too short for the 6.3 Hz band"):
+        fig9_study(model, record_s=1.0)
+    with pytest.raises(ValueError, match=r"record_s \[s\] must be a positive number"):
+        fig9_study(model, record_s=-2.0)

@@ -1,0 +1,430 @@
+"""Sphinx directives that generate documentation from the library itself.
+
+Every table here is computed from motocontrol at build time, so the docs
+cannot drift from the code (one source of truth):
+
+``.. motocontrol-readme-setup::``
+    the README's two set-up commands (its first ``bash`` block), verbatim.
+``.. motocontrol-parameter-table::``  (option ``:measured:``)
+    every field of :data:`motocontrol.PARAMETER_INFO` (or ``MEASURED_INFO``)
+    with unit, paper symbol, description and the shipped value.
+``.. motocontrol-energy-elements::``
+    every inertia, spring and damper term of Eqs 3-13 as assembled.
+``.. motocontrol-outputs::``
+    every named output of the model with unit and description.
+``.. motocontrol-table1::``
+    the paper's Table 1 next to ``modal_table`` for both couplings.
+``.. motocontrol-fig9::``
+    the Fig 9 verdicts and the comparison with the paper's claims (closed
+    form, no time stepping).
+``.. motocontrol-cli::``
+    ``--help`` of the command and of every subcommand, from ``build_parser()``.
+``.. motocontrol-examples::``
+    every ``examples/*.py``: its docstring and its code.
+``.. motocontrol-api:: MODULE``
+    a summary table and the autodoc entries of a module's ``__all__``;
+    ``motocontrol`` gives the table of the package namespace.
+
+A ``missing-reference`` handler resolves ``motocontrol.NAME`` (the
+re-exported name) to the module where ``NAME`` is documented, and the other
+way round, so both spellings used in docstrings link.
+"""
+
+from __future__ import annotations
+
+import ast
+import os
+import importlib
+import inspect
+import sys
+import textwrap
+from pathlib import Path
+
+from docutils import nodes
+from docutils.parsers.rst import directives
+from sphinx.util.docutils import SphinxDirective
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+#: Modules of the API reference, in reading order.
+MODULES = ("parameters", "model", "modal", "units", "excitation", "frequency", "simulation",
+           "comfort", "road", "ride", "control_design", "plotting", "paper", "report",
+           "studyfile", "cli")
+
+
+def _cell(text: str) -> str:
+    """Text for one list-table cell (no line breaks, escaped backslashes)."""
+    text = " ".join(str(text).split()).replace("\\", "\\\\")
+    if text and text[0] in "-*+#":  # would start a list or a title: escape
+        text = "\\" + text
+    return text or " "
+
+
+def _list_table(head, rows, *, widths=None, title=None) -> str:
+    lines = [f".. list-table:: {title or ''}".rstrip(), "   :header-rows: 1"]
+    if widths:
+        lines.append("   :widths: " + " ".join(str(w) for w in widths))
+    lines.append("")
+    for row in [head] + list(rows):
+        for i, c in enumerate(row):
+            lines.append(("   * - " if i == 0 else "     - ") + c)
+    return "\n".join(lines) + "\n"
+
+
+class _Generated(SphinxDirective):
+    """Base: render generated reStructuredText."""
+
+    has_content = False
+
+    def rst(self) -> str:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def run(self):
+        self.env.note_dependency(__file__)
+        return self.parse_text_to_nodes(self.rst(), allow_section_headings=True)
+
+
+# ------------------------------------------------------------------ README
+class ReadmeSetup(_Generated):
+    """The README's set-up commands: its first ``bash`` code block, verbatim."""
+
+    def rst(self):
+        readme = ROOT / "README.md"
+        self.env.note_dependency(str(readme))
+        lines = readme.read_text(encoding="utf-8").splitlines()
+        start = lines.index("```bash") + 1
+        block = lines[start:lines.index("```", start)]
+        return "\n".join([".. code-block:: bash", ""] + ["   " + ln for ln in block]) + "\n"
+
+
+# --------------------------------------------------------------- parameters
+class ParameterTable(_Generated):
+    option_spec = {"measured": directives.flag}
+
+    def rst(self):
+        import motocontrol as mc
+        from motocontrol.parameters import tomllib
+
+        if "measured" in self.options:
+            info = mc.MEASURED_INFO
+            ref = ROOT / "motocontrol" / "data" / "pirelli_measured.toml"
+            self.env.note_dependency(str(ref))
+            values = tomllib.loads(ref.read_text(encoding="utf-8"))["measured"]
+            col = "pirelli_measured.toml"
+        else:
+            info = mc.PARAMETER_INFO
+            values = mc.MotorcycleParameters.paper().as_dict()
+            col = "pirelli_paper.toml"
+        rows = []
+        for name, i in info.items():
+            rule = {"positive": "> 0", "nonnegative": ">= 0", "cg": "0 < b < p",
+                    "saddle": "-b <= x_saddle <= p - b"}[i.rule]
+            rows.append([f"``{name}``", _cell(i.unit), _cell(i.symbol), _cell(i.description),
+                         f"``{rule}``", f"{float(values[name])!r}"])
+        return _list_table(["field", "unit", "paper symbol", "description", "valid",
+                            f"value in {col}"], rows, widths=[14, 10, 10, 46, 12, 12])
+
+
+# ------------------------------------------------------------------- model
+def _term(a, names, dot: str) -> str:
+    """``a . names`` as text, the sprung-mass coordinates z, mu first."""
+    order = sorted(range(len(names)), key=lambda i: (names[i] not in ("z", "mu"), i))
+    parts = []
+    for c, n in ((a[i], names[i]) for i in order):
+        if c == 0:
+            continue
+        mag = abs(c)
+        coef = "" if mag == 1 else f"{mag:.6g} "
+        sign = "-" if c < 0 else "+"
+        parts.append(f"{sign} {coef}{n}{dot}")
+    text = " ".join(parts)
+    return text[2:] if text.startswith("+ ") else text
+
+
+class EnergyElements(_Generated):
+    option_spec = {"coupling": directives.unchanged}
+
+    def rst(self):
+        import motocontrol as mc
+
+        coupling = self.options.get("coupling", "paper")
+        rows = []
+        elements = mc.energy_elements(mc.MotorcycleParameters.paper(), coupling)
+        for e in sorted(elements, key=lambda e: e.equation):  # stable: code order within an Eq
+            dot = {"inertia": "'", "spring": "", "damper": "'"}[e.kind]
+            expr = _term(e.a, mc.COORDINATES, dot)
+            ground = _term(-e.g, mc.GROUND_INPUTS, dot)
+            if ground:
+                expr = f"{expr} {ground if ground.startswith('-') else '+ ' + ground}"
+            half = {"inertia": "T", "spring": "V", "damper": "F"}[e.kind]
+            rows.append([f"{e.equation}", half, f"``{e.parameter}``",
+                         f"``1/2 {e.parameter} ({expr})^2``", _cell(e.name)])
+        return _list_table(["Eq", "energy", "parameter", "term", "element"], rows,
+                           widths=[5, 7, 12, 46, 30])
+
+
+class Outputs(_Generated):
+    def rst(self):
+        import motocontrol as mc
+
+        o = mc.build_model().outputs
+        rows = [[f"``{n}``", _cell(u), _cell(d)]
+                for n, u, d in zip(o.names, o.units, o.descriptions)]
+        return _list_table(["output", "unit", "description"], rows, widths=[22, 12, 66])
+
+
+class Table1(_Generated):
+    def rst(self):
+        import motocontrol as mc
+        from motocontrol.paper import TABLE_1
+
+        paper = mc.modal_table(mc.build_model(coupling="paper"))
+        absolute = mc.modal_table(mc.build_model(coupling="absolute"))
+        rows = []
+        for t1, mp, ma in zip(TABLE_1, paper, absolute):
+            diff = 100 * (mp.frequency_hz - t1.frequency_hz) / t1.frequency_hz
+            rows.append([str(t1.index), f"{t1.frequency_hz:.2f}", f"{mp.frequency_hz:.2f}",
+                         f"{diff:+.2f} %".replace("-0.00", "0.00").replace("+0.00", "0.00"),
+                         f"{mp.damping_ratio:.4f}", f"{ma.frequency_hz:.2f}",
+                         f"{ma.damping_ratio:.4f}", _cell(mp.description)])
+        return _list_table(
+            ["mode", "Table 1 [Hz]", '"paper" f_n [Hz]', "vs Table 1", '"paper" zeta [-]',
+             '"absolute" f_n [Hz]', '"absolute" zeta [-]', "description (generated)"],
+            rows, widths=[6, 10, 10, 10, 10, 10, 10, 34])
+
+
+# ------------------------------------------------------------------- Fig 9
+class Fig9(_Generated):
+    def rst(self):
+        from motocontrol.paper import fig9_study
+
+        study = fig9_study(record_s=None)
+        rows = [[_cell(r.label), f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}",
+                 f"{r.band_hz:g}", f"{r.band_rms:.4f}", f"{r.a_w:.4f}",
+                 _cell(r.exposure.exposure_text)] for r in study.rows]
+        out = _list_table(["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
+                           "a_w (Wk) [m/s^2]", "exposure (reduced comfort)"], rows,
+                          title="Fig 9 study, evaluation point z_ddot (closed form)")
+        rows = [[_cell(f"{c.claim.label} at {c.claim.speed_kmh:.0f} km/h"),
+                 _cell(c.claim.text), _cell(c.verdict),
+                 "yes" if c.agrees else "no", _cell(c.explanation)] for c in study.comparisons]
+        out += "\n" + _list_table(["case", "the paper says", "ours", "agrees", "why"], rows,
+                                  widths=[12, 26, 18, 6, 38],
+                                  title="The paper's Fig 9 claims against ours")
+        return out
+
+
+# --------------------------------------------------------------------- CLI
+class CommandLine(_Generated):
+    def rst(self):
+        import argparse
+
+        from motocontrol.cli import build_parser
+
+        self.env.note_dependency(str(ROOT / "motocontrol" / "cli.py"))
+        parser = build_parser()
+        old = os.environ.get("COLUMNS")
+        os.environ["COLUMNS"] = "100"  # argparse wraps help text to $COLUMNS
+        try:
+            blocks = [("motocontrol", parser.format_help())]
+            for action in parser._actions:
+                if isinstance(action, argparse._SubParsersAction):
+                    for name, sub in action.choices.items():
+                        blocks.append((f"motocontrol {name}", sub.format_help()))
+        finally:
+            if old is None:
+                os.environ.pop("COLUMNS", None)
+            else:
+                os.environ["COLUMNS"] = old
+        rows = []
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for choice in action._choices_actions:
+                    rows.append([f":ref:`motocontrol {choice.dest} <cli-{choice.dest}>`",
+                                 _cell(choice.help)])
+        out = [_list_table(["command", "what it does"], rows, widths=[25, 75]), ""]
+        for title, text in blocks:
+            out += [f".. _cli-{title.split()[-1]}:", ""]
+            out += [f"``{title}``", "-" * (len(title) + 4), "", ".. code-block:: text", ""]
+            out += ["   " + line if line.strip() else "" for line in text.splitlines()]
+            out.append("")
+        return "\n".join(out)
+
+
+# ---------------------------------------------------------------- examples
+class Examples(_Generated):
+    def rst(self):
+        out = []
+        docdir = Path(self.env.doc2path(self.env.docname)).parent
+        for path in sorted(p for p in EXAMPLES.glob("*.py") if not p.name.startswith("_")):
+            self.env.note_dependency(str(path))
+            tree = ast.parse(path.read_text(encoding="utf-8"))
+            doc = ast.get_docstring(tree) or ""
+            # the code listing starts after the docstring, which is shown as prose
+            start = tree.body[0].end_lineno + 1 if doc else 1
+            first, _, rest = doc.partition("\n")
+            title = f"``{path.name}``"
+            rel = Path(os.path.relpath(path, docdir)).as_posix()
+            out += [f".. _example-{path.stem}:", "", title, "-" * len(title), "",
+                    f"**{first.strip()}**", "", textwrap.dedent(rest).strip(), "",
+                    f".. literalinclude:: {rel}", "   :language: python", "   :linenos:",
+                    f"   :lines: {start}-", f"   :lineno-start: {start}",
+                    f"   :caption: examples/{path.name}", ""]
+        return "\n".join(out)
+
+
+# --------------------------------------------------------------------- API
+def _kind(obj) -> str:
+    if inspect.ismodule(obj):
+        return "module"
+    if inspect.isclass(obj):
+        return "exception" if issubclass(obj, BaseException) else "class"
+    if inspect.isfunction(obj) or inspect.isbuiltin(obj):
+        return "function"
+    return "data"
+
+
+def _attr_docs(module) -> dict[str, str]:
+    from sphinx.pycode import ModuleAnalyzer
+
+    try:
+        docs = ModuleAnalyzer.for_module(module.__name__).find_attr_docs()
+    except Exception:  # noqa: BLE001 - no source: no comments
+        return {}
+    return {name: " ".join(lines).strip() for (cls, name), lines in docs.items() if not cls}
+
+
+def _summary(obj, module, name) -> str:
+    if _kind(obj) == "data":
+        text = _attr_docs(module).get(name, "")
+    else:
+        text = inspect.getdoc(obj) or ""
+    # numpydoc: the first paragraph is the one-line summary (a #: comment
+    # is short and taken whole).
+    return " ".join(text.strip().split("\n\n")[0].split())
+
+
+def defining_module(name: str):
+    """The motocontrol submodule whose ``__all__`` defines a re-exported name."""
+    import motocontrol as mc
+
+    obj = getattr(mc, name)
+    if _kind(obj) in ("class", "exception", "function"):
+        return importlib.import_module(obj.__module__)
+    for m in MODULES:
+        mod = importlib.import_module(f"motocontrol.{m}")
+        if name in getattr(mod, "__all__", ()) and getattr(mod, name) is obj:
+            return mod
+    raise LookupError(name)
+
+
+class Api(_Generated):
+    required_arguments = 1
+
+    def rst(self):
+        modname = self.arguments[0]
+        module = importlib.import_module(modname)
+        self.env.note_dependency(inspect.getsourcefile(module))
+        if modname == "motocontrol":
+            return self._package(module)
+        names = list(module.__all__)
+        rows, body = [], []
+        for name in names:
+            obj = getattr(module, name)
+            kind = _kind(obj)
+            full = f"{modname}.{name}"
+            rows.append([f":py:obj:`{name} <{full}>`", kind, _cell(_summary(obj, module, name))])
+            if kind == "class":
+                body += [f".. autoclass:: {full}", "   :members:", ""]
+            elif kind == "exception":
+                body += [f".. autoexception:: {full}", ""]
+            elif kind == "function":
+                body += [f".. autofunction:: {full}", ""]
+            elif kind == "data":
+                body += [f".. autodata:: {full}"]
+                if len(repr(obj)) > 70:
+                    body += ["   :no-value:"]
+                body += [""]
+        table = _list_table(["name", "kind", "summary"], rows, widths=[28, 10, 62])
+        return table + "\n" + "\n".join(body)
+
+    def _package(self, module):
+        rows = []
+        for name in module.__all__:
+            obj = getattr(module, name)
+            if _kind(obj) == "module":
+                rows.append([f":py:mod:`{name} <{obj.__name__}>`", "module",
+                             f":py:mod:`{obj.__name__}`",
+                             _cell(_summary(obj, obj, name))])
+                continue
+            mod = defining_module(name)
+            rows.append([f":py:obj:`{name} <{mod.__name__}.{name}>`", _kind(obj),
+                         f":py:mod:`{mod.__name__}`", _cell(_summary(obj, mod, name))])
+        return _list_table(["``motocontrol.`` name", "kind", "documented in", "summary"], rows,
+                           widths=[24, 8, 24, 44])
+
+
+# ----------------------------------------------------- reference resolution
+def _alternatives(target: str):
+    """Other documented spellings of a motocontrol target."""
+    import motocontrol as mc
+
+    parts = target.split(".")
+    if parts[0] != "motocontrol" or len(parts) < 2:
+        return
+    # motocontrol.NAME[.attr] -> motocontrol.module.NAME[.attr]
+    if hasattr(mc, parts[1]) and parts[1] in mc.__all__:
+        try:
+            mod = defining_module(parts[1])
+        except LookupError:
+            mod = None
+        if mod is not None and mod.__name__ != "motocontrol":
+            yield ".".join([mod.__name__] + parts[1:])
+    # motocontrol.module.NAME[.attr] -> the module that defines NAME
+    if len(parts) >= 3 and parts[1] in MODULES:
+        try:
+            mod = importlib.import_module(f"motocontrol.{parts[1]}")
+            obj = getattr(mod, parts[2])
+        except (ImportError, AttributeError):
+            return
+        if _kind(obj) in ("class", "exception", "function") and obj.__module__ != mod.__name__:
+            yield ".".join([obj.__module__] + parts[2:])
+
+
+def _missing_reference(app, env, node, contnode):
+    if node.get("refdomain") != "py":
+        return None
+    target = node.get("reftarget", "")
+    domain = env.domains["py"]
+    candidates = list(_alternatives(target))
+    if not target.startswith("motocontrol"):
+        # A name relative to the current module that lives in another one
+        # (e.g. ``MotorcycleParameters.paper`` in a model.py docstring).
+        candidates += [f"motocontrol.{target}"] + list(_alternatives(f"motocontrol.{target}"))
+    for alt in candidates:
+        new = node.deepcopy()
+        new["reftarget"] = alt
+        res = domain.resolve_xref(env, node.get("refdoc", ""), app.builder,
+                                  node.get("reftype", "obj"), alt, new, contnode)
+        if res is None and node.get("reftype") != "obj":
+            res = domain.resolve_xref(env, node.get("refdoc", ""), app.builder, "obj", alt,
+                                      new, contnode)
+        if res is not None:
+            return res
+    return None
+
+
+def setup(app):
+    for name, cls in (("motocontrol-readme-setup", ReadmeSetup),
+                      ("motocontrol-parameter-table", ParameterTable),
+                      ("motocontrol-energy-elements", EnergyElements),
+                      ("motocontrol-outputs", Outputs),
+                      ("motocontrol-table1", Table1),
+                      ("motocontrol-fig9", Fig9),
+                      ("motocontrol-cli", CommandLine),
+                      ("motocontrol-examples", Examples),
+                      ("motocontrol-api", Api)):
+        app.add_directive(name, cls)
+    app.connect("missing-reference", _missing_reference)
+    return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}
