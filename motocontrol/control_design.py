@@ -42,7 +42,7 @@ import control
 import numpy as np
 
 from . import comfort
-from .model import MotorcycleModel
+from .model import MotorcycleModel, check_model as _check_model
 
 __all__ = [
     "ControlDesignError",
@@ -95,12 +95,6 @@ def _pair(name: str, unit: str, value) -> tuple[float, float]:
         return _gain(f"{name} (rear)", unit, value[0]), _gain(f"{name} (front)", unit, value[1])
     v = _gain(name, unit, value)
     return v, v
-
-
-def _check_model(model) -> MotorcycleModel:
-    if not isinstance(model, MotorcycleModel):
-        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
-    return model
 
 
 # ----------------------------------------------------------------- sky/ground
@@ -723,6 +717,7 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     """
     from .excitation import collect_harmonics
     from .model import INPUTS
+    from .ride import _lti_frf
 
     if not loop.linear:
         raise ValueError(f"closed loop {loop.name!r} is nonlinear: no exact steady state")
@@ -733,11 +728,8 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     omega, amp = collect_harmonics(excitations, loop.model.params, speed)
     cols = [INPUTS.index(u) for u in sys.input_labels]
     rows = [sys.output_labels.index(o) for o in outputs]
-    s = 1j * omega
-    X = np.linalg.solve(s[:, None, None] * np.eye(sys.nstates) - sys.A,
-                        np.broadcast_to(sys.B, (len(omega),) + sys.B.shape))
-    H = sys.C[rows] @ X + sys.D[rows]  # (lines, out, in)
-    Y = np.einsum("koi,ik->ok", H, amp[cols])
+    H = _lti_frf(sys.A, sys.B, sys.C[rows], sys.D[rows], omega)  # (out, in, lines)
+    Y = np.einsum("oik,ik->ok", H, amp[cols])
     return omega, Y
 
 

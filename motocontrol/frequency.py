@@ -35,6 +35,7 @@ import control
 import numpy as np
 
 from .model import FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleModel
+from .model import check_model as _check_model
 from .parameters import _check_speed
 
 __all__ = [
@@ -53,12 +54,6 @@ __all__ = [
 ROAD_INPUT = "zg"
 
 _COND_LIMIT = 1e8
-
-
-def _check_model(model) -> MotorcycleModel:
-    if not isinstance(model, MotorcycleModel):
-        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
-    return model
 
 
 def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:

@@ -69,6 +69,7 @@ __all__ = [
     "OutputMap",
     "MotorcycleModel",
     "build_model",
+    "check_model",
     "energy_elements",
 ]
 
@@ -594,6 +595,13 @@ def build_model(params: MotorcycleParameters | None = None, *,
     if params is None:
         params = MotorcycleParameters.paper()
     return MotorcycleModel(params, coupling)
+
+
+def check_model(model) -> "MotorcycleModel":
+    """Return ``model`` if it is a :class:`MotorcycleModel`, else raise TypeError."""
+    if not isinstance(model, MotorcycleModel):
+        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
+    return model
 
 
 def _check_coupling(coupling: str) -> None:

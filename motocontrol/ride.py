@@ -45,7 +45,7 @@ import numpy as np
 
 from . import comfort, road
 from .frequency import frf_array, wheelbase_system
-from .model import MotorcycleModel
+from .model import MotorcycleModel, check_model as _check_model
 from .parameters import _check_speed
 from .simulation import steady_state_sweep
 
@@ -62,12 +62,6 @@ __all__ = [
 ]
 
 _ISO_N_RANGE = (0.011, 2.83)  # ISO 8608 spatial band [cycles/m]
-
-
-def _check_model(model) -> MotorcycleModel:
-    if not isinstance(model, MotorcycleModel):
-        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
-    return model
 
 
 def _check_weighting(weighting):

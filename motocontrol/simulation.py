@@ -26,15 +26,10 @@ import numpy as np
 from .excitation import check_time_grid, collect_harmonics, input_signals
 from .frequency import frf_array
 from .model import GROUND_INPUTS, INPUTS, MotorcycleModel
+from .model import check_model as _check_model
 from .parameters import _check_speed
 
 __all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse"]
-
-
-def _check_model(model) -> MotorcycleModel:
-    if not isinstance(model, MotorcycleModel):
-        raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
-    return model
 
 
 def _default_outputs(model: MotorcycleModel, outputs):
