@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .comfort import _positive_finite
+
 __all__ = [
     "ISO8608_N0",
     "ISO8608_WAVINESS",
@@ -61,15 +63,6 @@ def _gd_n0(road_class):
             f"road_class must be one of {', '.join(ROAD_CLASSES)} (ISO 8608), "
             f"got {road_class!r}")
     return ISO8608_GD_N0[road_class]
-
-
-def _positive_finite(value, name, unit):
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} [{unit}] must be a real number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise ValueError(f"{name} [{unit}] must be positive and finite, got {value!r}")
-    return value
 
 
 def _positive_array(values, name, unit):
