@@ -1,11 +1,13 @@
 """LQR (full state, Wk-weighted comfort) and output-feedback H-infinity designs.
 
 * :func:`motocontrol.control_design.lqr_design`: ``control.lqr`` on the ride
-  states, the road heights and an ISO 2631-1 Wk filter on the saddle
-  acceleration, weights on comfort, suspension travel, tire load and force;
+  states (taken relative to the road, so a road grade needs no force) and an
+  ISO 2631-1 Wk filter on the saddle acceleration, weights on comfort,
+  suspension travel, tire load and force;
 * :func:`motocontrol.control_design.hinf_design`: ``control.hinfsyn``
   (slycot) from suspension deflections and sprung-mass accelerations, with a
-  Wk comfort objective.
+  Wk comfort objective; the delivered controller is the sub-optimal one at
+  1.05 times the optimal gamma (the optimal one is near-singular).
 
 Prints the designs' figures on a class C road at 80 km/h and writes the
 saddle-acceleration Bode plot and the closed-loop pole maps::
@@ -35,12 +37,15 @@ def main(argv=None):
     model = mc.build_model()
     lqr = cd.lqr_design(model)
     hinf = cd.hinf_design(model)
-    w = np.logspace(-2, 4, 4000)
+    w = np.concatenate(([0.0], np.logspace(-4, 4, 4000)))
     sv = np.linalg.svd(np.moveaxis(control.frequency_response(
         hinf.weighted_closed_loop, w).complex, -1, 0), compute_uv=False)[:, 0]
-    print(f"H-infinity: gamma = {hinf.gamma:.4f} (hinfsyn), {sv.max():.4f} on a frequency grid; "
-          f"controller of order {hinf.controller.nstates}")
-    print(f"LQR: gain {lqr.K.shape}, design-model poles slowest {lqr.closed_loop_poles.real.max():.3f} 1/s")
+    print(f"H-infinity: optimal gamma {hinf.gamma_optimal:.4f} (hinfsyn); delivered controller "
+          f"for gamma = {hinf.gamma:.4f} achieves {sv.max():.4f} on a frequency grid; order "
+          f"{hinf.controller.nstates}, {'stable' if hinf.controller_stable else 'UNSTABLE'}, "
+          f"fastest controller pole {np.abs(hinf.controller.poles()).max():.3g} rad/s")
+    print(f"LQR: gain {lqr.K.shape}, design-model poles slowest "
+          f"{lqr.closed_loop_poles.real.max():.3f} 1/s")
     loops = [cd.passive_loop(model), cd.close_loop(model, lqr.controller),
              cd.close_loop(model, hinf.controller)]
     U = mc.kmh(80)

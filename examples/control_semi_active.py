@@ -5,7 +5,8 @@ with ``c`` in ``[c_min, c_max]``. The loop is nonlinear, so it is simulated
 with :func:`control.input_output_response` on a seeded ISO 8608 class C road
 at 80 km/h and compared with the passive suspension and the ideal skyhook.
 Writes the force against the deflection rate (all points in the dissipative
-quadrants) and the saddle acceleration::
+quadrants), the saddle acceleration and its power spectral density (Welch;
+a nonlinear loop has no transfer function to draw a Bode plot of)::
 
     python examples/control_semi_active.py --out /tmp/figures
 """
@@ -17,6 +18,7 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from scipy import signal
 
 import motocontrol as mc
 from motocontrol import control_design as cd
@@ -48,7 +50,7 @@ def main(argv=None):
               f"{power.max() + 0.0:9.3g} W")
 
     sa = res["semi_active"].outputs
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
     ax[0].plot(sa[1], sa[2], ".", ms=2, label="front")
     ax[0].plot(sa[3], sa[4], ".", ms=2, label="rear")
     ax[0].axhline(0, color="k", lw=0.5)
@@ -63,6 +65,18 @@ def main(argv=None):
     ax[1].set_ylabel("saddle vertical acceleration [m/s^2]")
     ax[1].set_title("ISO 8608 class C road at 80 km/h")
     ax[1].legend()
+    shown = []
+    for name, r in res.items():
+        f, psd = signal.welch(r.outputs[0][late], fs=1 / dt, nperseg=min(1024, int(late.sum())))
+        ax[2].semilogy(f, psd, lw=1.0, label=name)
+        shown.append(psd[(f > 0) & (f <= 40.0)])
+    ax[2].set_xlim(0.0, 40.0)
+    ax[2].set_ylim(0.5 * min(p.min() for p in shown), 2.0 * max(p.max() for p in shown))
+    ax[2].set_xlabel("frequency [Hz]")
+    ax[2].set_ylabel("PSD of saddle acceleration [(m/s^2)^2/Hz]")
+    ax[2].set_title("Welch estimate, first 1 s discarded")
+    ax[2].grid(True, which="both", alpha=0.3)
+    ax[2].legend()
     fig.tight_layout()
     path = args.out / "control_semi_active.png"
     fig.savefig(path, dpi=100)

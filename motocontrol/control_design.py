@@ -21,14 +21,19 @@ suspension is ``z_susp_dot - defl_dot``.
   :func:`control.nlsys` that can only dissipate (``u defl' <= 0``), simulated
   with :func:`control.input_output_response` (:func:`simulate_closed_loop`).
 * :func:`lqr_design`: full-state LQR (:func:`control.lqr`) on the ride
-  states plus an ISO 2631-1 Wk filter on the saddle acceleration, with
-  weights on weighted comfort, suspension travel, dynamic tire load and
-  actuator force.
+  states, taken relative to the road, plus an ISO 2631-1 Wk filter on the
+  saddle acceleration, with weights on weighted comfort, suspension travel,
+  dynamic tire load and actuator force.
 * :func:`hinf_design`: output-feedback H-infinity (:func:`control.hinfsyn`,
   slycot) from suspension deflections and sprung-mass accelerations at the
-  suspensions, with a Wk-weighted comfort objective.
+  suspensions, with a Wk-weighted comfort objective; the delivered
+  controller is the sub-optimal central one (the optimal one is
+  near-singular).
+* :func:`compare_controllers`: passive vs closed loops on comfort, travel,
+  road holding (with the share of time a tire would lift off) and force.
 
-Designs that do not stabilize the loop raise :class:`ControlDesignError`.
+Designs that do not stabilize the loop raise :class:`ControlDesignError`;
+linear controllers in any LTI form are checked.
 """
 
 from __future__ import annotations
@@ -236,6 +241,12 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         an input other than ``u_r``, ``u_f``.
     """
     model = _check_model(model)
+    if not isinstance(controller, control.InputOutputSystem):
+        raise TypeError(f"controller must be a python-control system, got "
+                        f"{type(controller).__name__}")
+    if isinstance(controller, control.LTI) and not isinstance(controller, control.StateSpace):
+        # e.g. a TransferFunction: realize it (names kept) so it is checked as linear
+        controller = control.ss(controller, name=controller.name)
     plant = _plant(model, outputs, controller.input_labels)
     name = name or controller.name
     unknown = [s for s in controller.input_labels if s not in plant.output_labels]
@@ -412,19 +423,10 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
 
 
 # --------------------------------------------------------------------- LQR
-def _ride_realization(model: MotorcycleModel, outputs: Sequence[str]):
-    """Rows of the realization on the ride states, the road columns and the actuator columns."""
-    from .model import COORDINATES, INPUTS
-
-    n = len(COORDINATES)
-    block = next(b for b in model.modal_blocks if COORDINATES.index("z") in b[0])[0]
-    keep = np.concatenate([block, block + n])
-    _, A, B, C, D, _ = model.realization(outputs)
-    ucol = [INPUTS.index("u_r"), INPUTS.index("u_f")]
-    gcol = [INPUTS.index("zg_r"), INPUTS.index("zg_f")]
-    states = [model.state_names[i] for i in keep]
-    return (A[np.ix_(keep, keep)], B[np.ix_(keep, ucol)], B[np.ix_(keep, gcol)], C[:, keep],
-            D[:, ucol], D[:, gcol], states)
+def _ride_coordinates(model: MotorcycleModel) -> list[str]:
+    """The ride subsystem's coordinates (its position states), in state order."""
+    plant = model.ride_state_space([])
+    return [s for s in plant.state_labels if not s.endswith("_dot")]
 
 
 @dataclass(frozen=True)
@@ -436,22 +438,29 @@ class LQRDesign:
     controller : control.StateSpace
         Inputs: the 12 ride state signals (coordinates and rates, read from
         the plant outputs of the same names) and the tire forces
-        ``F_tire_r``, ``F_tire_f`` (which give the tire deflections); states:
-        the comfort filter's, driven by the model's saddle acceleration;
-        outputs ``u_r, u_f``.
+        ``F_tire_r``, ``F_tire_f``; states: the comfort filter's, driven by
+        the saddle acceleration of the model's output equation; outputs
+        ``u_r, u_f``.
     K : numpy.ndarray
-        Gain on [ride states; road heights zg_r, zg_f; filter states].
+        State-feedback gain on [ride states relative to the road; filter
+        states] (2 x (12 + filter order)).
+    design_model : control.StateSpace
+        The model the gain is designed on: the ride subsystem in series
+        with the comfort filter (:func:`control.interconnect`), inputs
+        ``u_r, u_f``, outputs the weighted saddle acceleration, the
+        deflections and the tire forces.
     weights : dict
         The weights used (dimensionless multipliers of the normalized terms).
     scales : dict
         Normalizations: travel [m], tire load [N], force [N].
     closed_loop_poles : numpy.ndarray
-        Poles of the design model in closed loop [1/s] (the road states'
-        ``-2 pi road_corner_hz`` included).
+        Eigenvalues of the design model under ``u = -K x`` [1/s]; the
+        implemented loop has exactly these poles.
     """
 
     controller: control.StateSpace
     K: np.ndarray
+    design_model: control.StateSpace
     weights: Mapping
     scales: Mapping
     closed_loop_poles: np.ndarray
@@ -461,20 +470,32 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
                travel_weight: float = 1.0, tire_weight: float = 1.0,
                force_weight: float = 1.0, weighting: str = "Wk",
                travel_scale: float = 0.02, force_scale: float = 1000.0,
-               road_corner_hz: float = 0.05, name: str = "lqr") -> LQRDesign:
+               name: str = "lqr") -> LQRDesign:
     """Full-state LQR with a frequency-weighted comfort objective.
 
     Minimizes the expected value of
     ``q_a a_w^2 + q_d (defl_r^2 + defl_f^2)/d0^2 + q_t (F_tire_r^2/N_r^2 +
     F_tire_f^2/N_f^2) + r (u_r^2 + u_f^2)/u0^2`` with ``a_w`` the saddle
     acceleration through the ISO 2631-1 weighting [m/s^2], ``N_i`` the static
-    tire loads, ``d0 = travel_scale``, ``u0 = force_scale``, for a road whose
-    height under each tire is white-noise velocity integrated (the ISO 8608
-    ``n^-2`` law), with the integrator's pole moved to ``-2 pi
-    road_corner_hz`` so that the design model is stabilizable. The state is
-    the 12 ride states, the two road heights and the weighting filter's; the
-    road heights are known to the controller through the tire deflections,
-    ``zg + e = F_tire/k_tv + Z_T``.
+    tire loads, ``d0 = travel_scale``, ``u0 = force_scale``.
+
+    The design model is the model's ride subsystem in series with the
+    weighting filter (:func:`control.interconnect`); :func:`control.lqr`
+    gives ``u = -K x``. The state is taken *relative to the road*: the
+    positions minus their static response to the road heights under the
+    tires, ``q - T (zg + e)`` with ``T`` the ride subsystem's DC gain. Every
+    penalized output is translation-invariant, so the cost is exactly that
+    of the relative state, whose disturbance is the road *velocity* (white
+    noise for the ISO 8608 ``n^-2`` road): no road model and no shaping
+    states are needed, and a constant or slowly varying road height (a
+    grade, a ramp) leaves the suspension at its static position with zero
+    actuator force, as the passive suspension does. The controller reads
+    the ride coordinates and rates and the tire forces (the road height under
+    each tire follows from the model's own tire-force output equation) and
+    runs its copy of the weighting filter on the saddle acceleration of the
+    model's output equation.
+    Full-state feedback: on a vehicle the coordinates would come from an
+    estimator; :func:`hinf_design` uses measurable signals only.
 
     Parameters
     ----------
@@ -487,8 +508,6 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
         Suspension travel normalization [m].
     force_scale : float
         Actuator force normalization [N].
-    road_corner_hz : float
-        Corner of the road model [Hz], positive.
     name : str
 
     Returns
@@ -500,6 +519,13 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     ControlDesignError
         If the Riccati equation has no stabilizing solution or the tread
         damping is nonzero.
+
+    Notes
+    -----
+    With the default weights on an ISO 8608 class C road at 80 km/h the
+    design lowers the Wk-weighted saddle ``a_w`` to less than 0.7 times the
+    passive value while keeping the RMS suspension travel at each wheel
+    within 1.10 times the passive one (the bound the tests check).
     """
     model = _check_model(model)
     qa = _gain("comfort_weight", "-", comfort_weight)
@@ -510,58 +536,68 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
         raise ValueError("force_weight [-] must be positive (the LQR needs R > 0)")
     d0 = _gain("travel_scale", "m", travel_scale)
     u0 = _gain("force_scale", "N", force_scale)
-    eps = 2 * np.pi * _gain("road_corner_hz", "Hz", road_corner_hz)
-    if d0 == 0 or u0 == 0 or eps == 0:
-        raise ValueError("travel_scale [m], force_scale [N] and road_corner_hz [Hz] must be "
-                         "positive")
+    if d0 == 0 or u0 == 0:
+        raise ValueError("travel_scale [m] and force_scale [N] must be positive")
     if weighting not in comfort.WEIGHTING_NAMES:
         raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
     if "F_tire_r" in model.improper_outputs:
         raise ControlDesignError("lqr_design reads the tire forces, which need zero tread "
                                  "damping c_tvr = c_tvf = 0 [N s/m]")
     P = model.params
-    outs = ["z_saddle_ddot", "defl_r", "defl_f", "F_tire_r", "F_tire_f"]
-    A, Bu, Bg, C, Du, Dg, states = _ride_realization(model, outs)
-    Wf = control.ss(comfort.weighting_filter(weighting))
-    nf, n = Wf.nstates, A.shape[0]
-    # augmented state x = [x_p; zg; x_f]: zg' = -eps zg + w, x_f' = Af x_f + Bf a_s
-    Aa = np.block([[A, Bg, np.zeros((n, nf))],
-                   [np.zeros((2, n)), -eps * np.eye(2), np.zeros((2, nf))],
-                   [Wf.B @ C[:1], Wf.B @ Dg[:1], Wf.A]])
-    Ba = np.vstack([Bu, np.zeros((2, 2)), Wf.B @ Du[:1]])
-    Cx = np.hstack([C, Dg, np.zeros((len(outs), nf))])  # outputs on the augmented state
+    coords = _ride_coordinates(model)
+    rates = [f"{c}_dot" for c in coords]
+    tire = ["F_tire_r", "F_tire_f"]
+    plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f"] + tire + coords + rates)
+    states = list(plant.state_labels)
+    if states != coords + rates:  # the controller reads the state through these outputs
+        raise ControlDesignError(f"unexpected ride state order {states}")
+    Wf = control.ss(comfort.weighting_filter(weighting), inputs=["z_saddle_ddot"],
+                    outputs=["a_w"], name=weighting)
+    perf = ["a_w", "defl_r", "defl_f"] + tire
+    G = control.interconnect([plant, Wf], inputs=["u_r", "u_f"], outputs=perf,
+                             name=f"{name}_design", check_unused=False)
+    G = control.ss(G)
     loads = np.array([P.static_load_r, P.static_load_f])
-    Cz = np.vstack([math.sqrt(qa) * np.hstack([np.zeros((1, n + 2)), Wf.C]),
-                    math.sqrt(qd) / d0 * Cx[1:3],
-                    math.sqrt(qt) * Cx[3:5] / loads[:, None]])
-    Dz = np.vstack([np.zeros((1, 2)), math.sqrt(qd) / d0 * Du[1:3],
-                    math.sqrt(qt) * Du[3:5] / loads[:, None]])
-    Q = Cz.T @ Cz
-    N = Cz.T @ Dz
+    scale = np.diag(np.concatenate(([math.sqrt(qa)], [math.sqrt(qd) / d0] * 2,
+                                    math.sqrt(qt) / loads)))
+    Cz, Dz = scale @ G.C, scale @ G.D
+    Q, N = Cz.T @ Cz, Cz.T @ Dz
     R = Dz.T @ Dz + (r / u0**2) * np.eye(2)
     try:
-        K, _, E = control.lqr(Aa, Ba, Q, R, N)
+        K, _, E = control.lqr(G.A, G.B, Q, R, N)
     except Exception as exc:  # slycot/scipy raise several types
         raise ControlDesignError(f"LQR design failed: {exc}") from None
     E = np.asarray(E)
     _check_stable(name, E)
-    Kp, Kg, Kf = K[:, :n], K[:, n:n + 2], K[:, n + 2:]
-    # Controller inputs x_in = [x_p; F_tire_r; F_tire_f]; road heights from the
-    # tire deflections: zg = G x_in with zg_i = F_tire_i/k_tv_i + Z_Ti.
-    G = np.zeros((2, n + 2))
-    for k, s in enumerate(_WHEELS):
-        G[k, states.index(f"z_t{s}")] = 1.0
-        G[k, n + k] = 1.0 / getattr(P, f"k_tv{s}")
-    Kin = np.hstack([Kp, np.zeros((2, 2))]) + Kg @ G  # u = -Kin x_in - Kf x_f
-    # Filter driven by a_s = Ca x_p + Dg_a zg + Da u, with u substituted:
-    Ca = np.hstack([C[:1], np.zeros((1, 2))]) + Dg[:1] @ G
-    Da = Du[:1]
-    ctrl = control.ss(Wf.A - Wf.B @ Da @ Kf, Wf.B @ (Ca - Da @ Kin), -Kf, -Kin,
-                      inputs=states + ["F_tire_r", "F_tire_f"], outputs=["u_r", "u_f"],
-                      states=[f"{weighting}_{i}" for i in range(nf)], name=name)
-    return LQRDesign(ctrl, K, {"comfort": qa, "travel": qd, "tire": qt, "force": r},
-                     {"travel": d0, "tire": tuple(loads), "force": u0,
-                      "road_corner_hz": road_corner_hz}, E)
+    n = len(states)
+    ix = [G.state_labels.index(f"{plant.name}_{s}") for s in states]  # interconnect's names
+    fx = [i for i in range(G.nstates) if i not in ix]
+    Kx, Kf = K[:, ix], K[:, fx]
+    # Road height under each tire from the model's tire-force output equation
+    # F = C_F x + D_F w (w = zg + e): w = D_F^-1 (F - C_F x); static response
+    # of the positions to it: T = DC gain of the coordinates w.r.t. zg.
+    road = ["zg_r", "zg_f"]
+    iF = [plant.output_labels.index(o) for o in tire]
+    ir = [plant.input_labels.index(u) for u in road]
+    DF_inv = np.linalg.inv(plant.D[np.ix_(iF, ir)])
+    T = np.asarray(plant[coords, road].dcgain()).reshape(len(coords), 2)
+    X_road = np.vstack([T, np.zeros((len(rates), 2))]) @ DF_inv   # x_road = X_road (F - C_F x)
+    # u = -Kx (x - x_road) - Kf x_f on inputs x_in = [x; F_tire]
+    Kin = np.hstack([Kx + Kx @ X_road @ plant.C[iF], -Kx @ X_road])
+    # The controller's copy of the filter is driven by the saddle
+    # acceleration of the model's output equation a = C_a x + D_aw w + D_au u,
+    # with w from the tire forces and u the controller's own output (reading
+    # z_saddle_ddot itself would close an algebraic loop through D_au).
+    ia = plant.output_labels.index("z_saddle_ddot")
+    iu = [plant.input_labels.index(u) for u in ("u_r", "u_f")]
+    Daw, Dau = plant.D[ia, ir], plant.D[[ia]][:, iu]
+    Ca_in = np.concatenate([plant.C[ia] - Daw @ DF_inv @ plant.C[iF], Daw @ DF_inv])[None, :]
+    ctrl = control.ss(Wf.A - Wf.B @ Dau @ Kf, Wf.B @ (Ca_in - Dau @ Kin), -Kf, -Kin,
+                      inputs=states + tire, outputs=["u_r", "u_f"],
+                      states=[f"{weighting}_{i}" for i in range(Wf.nstates)], name=name)
+    return LQRDesign(ctrl, np.hstack([Kx, Kf]), G,
+                     {"comfort": qa, "travel": qd, "tire": qt, "force": r},
+                     {"travel": d0, "tire": tuple(loads), "force": u0}, E)
 
 
 # --------------------------------------------------------------- H-infinity
@@ -573,33 +609,48 @@ class HinfDesign:
     ----------
     controller : control.StateSpace
         Inputs ``defl_r, defl_f, z_susp_r_ddot, z_susp_f_ddot``; outputs
-        ``u_r, u_f``.
+        ``u_r, u_f``. The sub-optimal central controller for ``gamma``.
     gamma : float
-        Closed-loop H-infinity norm reported by :func:`control.hinfsyn`.
+        The H-infinity bound the controller meets: ``suboptimality *
+        gamma_optimal``.
+    gamma_optimal : float
+        The optimal closed-loop norm reported by :func:`control.hinfsyn`.
+    optimal_controller : control.StateSpace
+        hinfsyn's controller for ``gamma_optimal`` (near-singular: poles
+        far out and huge gains; kept for reference).
     generalized_plant : control.StateSpace
         The weighted plant P (inputs: road and noise disturbances, then
         ``u_r, u_f``; outputs: weighted performance, then measurements).
     weighted_closed_loop : control.StateSpace
-        The lower LFT of P and the controller (hinfsyn's CL).
+        P closed with ``controller`` by :func:`control.interconnect`
+        (named disturbance inputs and performance outputs).
     weights : dict
     """
 
     controller: control.StateSpace
     gamma: float
+    gamma_optimal: float
+    optimal_controller: control.StateSpace
     generalized_plant: control.StateSpace
     weighted_closed_loop: control.StateSpace
     weights: Mapping
+
+    @property
+    def controller_stable(self) -> bool:
+        """Whether the controller itself is asymptotically stable."""
+        return bool(np.all(np.linalg.eigvals(self.controller.A).real < 0))
 
 
 HINF_MEASUREMENTS = ("defl_r", "defl_f", "z_susp_r_ddot", "z_susp_f_ddot")
 
 
-def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 10.0,
+def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
                 travel_weight: float = 0.5, tire_weight: float = 0.5,
                 force_weight: float = 1.0, road_scale: float = 0.01,
                 road_corner_hz: float = 0.1, travel_scale: float = 0.02,
-                force_scale: float = 1000.0, noise_deflection: float = 1e-4,
-                noise_acceleration: float = 1e-2, name: str = "hinf") -> HinfDesign:
+                force_scale: float = 1000.0, noise_deflection: float = 1e-3,
+                noise_acceleration: float = 0.1, suboptimality: float = 1.05,
+                name: str = "hinf") -> HinfDesign:
     """Output-feedback H-infinity design with an ISO 2631-1 Wk comfort objective.
 
     Generalized plant (all built by :func:`control.interconnect` on named
@@ -614,6 +665,15 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 10.0,
       ``travel_weight * defl / travel_scale``,
       ``tire_weight * F_tire / N_static``, ``force_weight * u / force_scale``;
     * measurements: :data:`HINF_MEASUREMENTS` plus noise.
+
+    :func:`control.hinfsyn` gives the optimal norm ``gamma_optimal``. The
+    optimal controller is near-singular (the Glover-Doyle formulas
+    degenerate as gamma approaches the optimum: with these weights a pole
+    near -1e10 rad/s and gains near 1e12), so the delivered controller is
+    the central sub-optimal one for ``gamma = suboptimality *
+    gamma_optimal``, from the same SLICOT routine (``slycot.sb10ad``, the
+    one hinfsyn calls, in its sub-optimal mode). With the default weights it
+    is itself stable; :attr:`HinfDesign.controller_stable` says whether it is.
 
     Parameters
     ----------
@@ -632,6 +692,9 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 10.0,
         Deflection sensor noise scale [m].
     noise_acceleration : float
         Accelerometer noise scale [m/s^2].
+    suboptimality : float
+        ``gamma / gamma_optimal`` [-], at least 1 (1 returns hinfsyn's
+        optimal controller).
     name : str
 
     Returns
@@ -641,7 +704,8 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 10.0,
     Raises
     ------
     ControlDesignError
-        If hinfsyn fails or the loop with the full model is not stable.
+        If the synthesis fails or the weighted closed loop (plant, weights
+        and controller) is not asymptotically stable.
     """
     model = _check_model(model)
     qa = _gain("comfort_weight", "-", comfort_weight)
@@ -656,6 +720,9 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 10.0,
                         ("noise_acceleration", "m/s^2", noise_acceleration)):
         if _gain(nm, unit, v) == 0:
             raise ValueError(f"{nm} [{unit}] must be positive")
+    if _gain("suboptimality", "-", suboptimality) < 1:
+        raise ValueError(f"suboptimality [-] must be at least 1 (gamma below the optimum has "
+                         f"no controller), got {suboptimality!r}")
     if "F_tire_r" in model.improper_outputs:
         raise ControlDesignError("hinf_design needs proper tire-force outputs: set the tread "
                                  "damping c_tvr = c_tvf = 0 [N s/m] in the design model")
@@ -688,14 +755,30 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 10.0,
     Pg = control.ss(control.interconnect(blocks, inputs=w_in + ["u_r", "u_f"],
                                          outputs=perf + meas, check_unused=False))
     try:
-        K, CL, gam, _ = control.hinfsyn(Pg, len(meas), 2)
-    except Exception as exc:
+        K0, _, gam0, _ = control.hinfsyn(Pg, len(meas), 2)
+        gam = float(gam0) * float(suboptimality)
+        if suboptimality == 1:
+            Ak, Bk, Ck, Dk = K0.A, K0.B, K0.C, K0.D
+        else:
+            from slycot import sb10ad
+            Ak, Bk, Ck, Dk = sb10ad(Pg.nstates, Pg.ninputs, Pg.noutputs, 2, len(meas), gam,
+                                    Pg.A, Pg.B, Pg.C, Pg.D, job=4)[1:5]
+    except Exception as exc:  # slycot raises several types
         raise ControlDesignError(f"H-infinity synthesis failed: {exc}") from None
-    ctrl = control.ss(K.A, K.B, K.C, K.D, inputs=list(HINF_MEASUREMENTS),
-                      outputs=["u_r", "u_f"], name=name)
-    return HinfDesign(ctrl, float(gam), Pg, CL,
+    ctrl = control.ss(Ak, Bk, Ck, Dk, inputs=list(HINF_MEASUREMENTS), outputs=["u_r", "u_f"],
+                      name=name)
+    opt = control.ss(K0.A, K0.B, K0.C, K0.D, inputs=list(HINF_MEASUREMENTS),
+                     outputs=["u_r", "u_f"], name=f"{name}_optimal")
+    k_y = control.ss(Ak, Bk, Ck, Dk, inputs=meas, outputs=["u_r", "u_f"], name=name)
+    CL = control.ss(control.interconnect([Pg, k_y], inputs=w_in, outputs=perf,
+                                         name=f"{name}_weighted", check_unused=False))
+    _check_stable(name, np.linalg.eigvals(CL.A))
+    return HinfDesign(ctrl, gam, float(gam0), opt, Pg, CL,
                       {"comfort": qa, "travel": qd, "tire": qt, "force": qu,
-                       "road_scale": road_scale, "road_corner_hz": road_corner_hz})
+                       "road_scale": road_scale, "road_corner_hz": road_corner_hz,
+                       "noise_deflection": noise_deflection,
+                       "noise_acceleration": noise_acceleration,
+                       "suboptimality": float(suboptimality)})
 
 
 # --------------------------------------------------------------- comparison
@@ -753,6 +836,13 @@ class ComparisonRow:
         RMS actuator force (rear, front) [N].
     method : str
         ``"closed form"`` or ``"simulation"``.
+    contact_loss : tuple of float
+        Fraction of the time the dynamic tire load is below minus the static
+        load (rear, front) [-]: the tire would leave the road, where the
+        linear tire (which can pull) and so every figure of the row stop
+        being physical. Random road in closed form: the Gaussian tail
+        ``P(F < -N) = erfc(N/(sqrt(2) sigma))/2``; nonuniformities: the
+        periodic steady-state waveform; simulations: the samples.
     """
 
     controller: str
@@ -763,6 +853,7 @@ class ComparisonRow:
     tire_load_rms: tuple
     force_rms: tuple
     method: str
+    contact_loss: tuple = (0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -773,33 +864,71 @@ class Comparison:
     poles: Mapping[str, np.ndarray]
 
     def table(self) -> str:
-        """Text table."""
+        """Text table of the rows."""
         head = ("controller", "condition", "U [km/h]", "a_w [m/s^2]", "travel r/f [mm]",
-                "tire load r/f [-]", "force r/f [N]", "method")
+                "tire load r/f [-]", "lift-off r/f [%]", "force r/f [N]", "method")
         rows = [head]
         for r in self.rows:
             rows.append((r.controller, r.condition, f"{r.speed_kmh:.0f}", f"{r.a_w:.3f}",
                          "/".join(f"{1e3 * v:.1f}" for v in r.travel_rms),
                          "/".join(f"{v:.3f}" for v in r.tire_load_rms),
+                         "/".join(f"{100 * v:.1f}" for v in r.contact_loss),
                          "/".join(f"{v:.0f}" for v in r.force_rms), r.method))
-        w = [max(len(x[i]) for x in rows) for i in range(len(head))]
-        lines = ["  ".join(c.ljust(wi) for c, wi in zip(x, w)).rstrip() for x in rows]
-        lines.insert(1, "  ".join("-" * wi for wi in w))
-        return "\n".join(lines)
+        return _text_table(rows)
+
+    def poles_table(self) -> str:
+        """Text table of the closed-loop poles of each linear loop."""
+        rows = [("controller", "poles", "slowest Re [1/s]", "least damping [-]",
+                 "at [Hz]", "fastest |s| [1/s]")]
+        for name, p in self.poles.items():
+            p = np.asarray(p, complex)
+            mag = np.abs(p)
+            zeta = np.where(mag > 0, -p.real / np.where(mag > 0, mag, 1.0), 1.0)
+            k = int(np.argmin(zeta))
+            rows.append((name, str(p.size), f"{p.real.max():.3f}", f"{zeta[k]:.3f}",
+                         f"{mag[k] / (2 * np.pi):.2f}", f"{mag.max():.4g}"))
+        return _text_table(rows)
 
     def select(self, controller: str | None = None, condition: str | None = None,
-               speed_kmh: float | None = None) -> list[ComparisonRow]:
+               speed_kmh: float | None = None, method: str | None = None) -> list[ComparisonRow]:
         """Rows matching the given fields."""
         return [r for r in self.rows if (controller is None or r.controller == controller)
                 and (condition is None or r.condition == condition)
-                and (speed_kmh is None or r.speed_kmh == speed_kmh)]
+                and (speed_kmh is None or r.speed_kmh == speed_kmh)
+                and (method is None or r.method == method)]
 
 
-_WARM_UP_S = 1.0  # start-up transient discarded from simulated loops [s]
+def _text_table(rows) -> str:
+    w = [max(len(x[i]) for x in rows) for i in range(len(rows[0]))]
+    lines = ["  ".join(c.ljust(wi) for c, wi in zip(x, w)).rstrip() for x in rows]
+    lines.insert(1, "  ".join("-" * wi for wi in w))
+    return "\n".join(lines)
+
+
+_SIM_DT = 1e-3          # sample spacing of simulated comparisons [s]
+_WARM_UP_S = 1.0        # start-up transient discarded from simulated records [s]
+_PERIODIC_SIM_S = 2.0   # length of a simulated nonuniformity record [s]
 
 
 def _rms_lines(omega, Y):
     return np.sqrt(np.sum(np.where(omega > 0, 0.5, 1.0) * np.abs(Y) ** 2, axis=-1))
+
+
+def _lines_waveform(omega, Y) -> np.ndarray:
+    """Samples of line spectra (rows of Y, the mean left out) for time fractions.
+
+    One period of the lowest line when every line is a multiple of it (the
+    fraction of time is then exact up to the sampling), else 50 of them.
+    """
+    keep = omega > 0
+    w = omega[keep]
+    if w.size == 0:
+        return np.zeros((Y.shape[0], 1))
+    ratio = w / np.min(w)
+    periods = 1 if np.allclose(ratio, np.round(ratio), rtol=0, atol=1e-9) else 50
+    n = periods * max(256, 16 * int(np.ceil(ratio.max())))
+    t = np.arange(n) * (2 * np.pi / np.min(w) * periods / n)
+    return np.real(Y[:, keep] @ np.exp(1j * np.outer(w, t)))
 
 
 def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
@@ -811,10 +940,14 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
 
     Linear loops are evaluated in closed form (random road: exact-delay
     frequency-domain integral over the ISO 8608 band; nonuniformities:
-    exact steady state). Nonlinear loops (semi-active) are simulated on a
-    seeded synthetic road of ``road_length_m`` (the first second discarded)
-    and on the nonuniformities for 3 s (last 1.5 s evaluated), reported with
-    ``method="simulation"``: sampling estimates, not expectations.
+    exact steady state). Nonlinear loops (semi-active) are simulated, on a
+    seeded synthetic road of ``road_length_m`` and on each nonuniformity for
+    2 s, the first second discarded, sampled at 1 kHz (``method =
+    "simulation"``: sampling estimates, not expectations, and with the
+    nonuniformities not fully settled). When there is a nonlinear loop the
+    passive suspension is simulated too, on the same road, records and
+    estimator, so that the two are compared like for like; the passive
+    closed-form rows stay as the reference.
 
     Parameters
     ----------
@@ -828,7 +961,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     nonuniformities : mapping of str to excitation(s), optional
         Default: the paper's six front cases.
     road_length_m : float
-        Synthetic road length for nonlinear loops [m].
+        Synthetic road length for simulated loops [m].
     seed : int
         Seed of that road.
 
@@ -836,6 +969,8 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     -------
     Comparison
     """
+    from math import erfc, sqrt
+
     from . import comfort as cf
     from .excitation import RoadProfile
     from .paper import nonuniformity_cases
@@ -845,11 +980,35 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     model = _check_model(model)
     if nonuniformities is None:
         nonuniformities = {c.label: c.excitations for c in nonuniformity_cases(model.params)}
-    all_loops = [passive_loop(model)] + [lp for lp in loops if lp.name != "passive"]
+    for lp in loops:
+        if not isinstance(lp, ClosedLoop):
+            raise TypeError(f"loops must hold ClosedLoop objects (close_loop, "
+                            f"semi_active_skyhook), got {type(lp).__name__}")
+    passive = passive_loop(model)
+    all_loops = [passive] + [lp for lp in loops if lp.name != "passive"]
+    simulated = [lp for lp in all_loops if not lp.linear]
+    if simulated:
+        simulated = [passive] + simulated
+    road_len = _gain("road_length_m", "m", road_length_m)
     P = model.params
     loads = np.array([P.static_load_r, P.static_load_f])
     outs = ["defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f"]
     rows: list[ComparisonRow] = []
+
+    def sim_row(loop, excitation, U, t_end):
+        t = np.arange(0.0, t_end, _SIM_DT)
+        if t[-1] <= _WARM_UP_S + 0.5:
+            raise ValueError(f"road_length_m [m] = {road_len:g} is too short at "
+                             f"{U * 3.6:g} km/h: the simulated record must outlast the "
+                             f"{_WARM_UP_S:g} s warm-up by 0.5 s at least")
+        res = simulate_closed_loop(loop, excitation, U, t, outputs=["z_saddle_ddot"] + outs)
+        y = res.outputs[:, t >= _WARM_UP_S]
+        a_w = cf.weighted_rms(y[0], 1 / _SIM_DT, "Wk", periodic=False)
+        dyn = y[1:] - y[1:].mean(axis=1, keepdims=True)
+        r = np.sqrt(np.mean(dyn ** 2, axis=1))
+        lift = np.mean(y[3:5] < -loads[:, None], axis=1)
+        return a_w, r, lift
+
     for loop in all_loops:
         for v in speeds_kmh:
             U = kmh(v)
@@ -858,18 +1017,17 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                 if loop.linear:
                     a_w = road_response(loop, rc, U, ["z_saddle_ddot"], weighting="Wk").rms[0]
                     r = road_response(loop, rc, U, outs).rms
-                    method = "closed form"
-                else:
-                    road = RoadProfile.iso8608(rc, road_length_m, 0.05, seed)
-                    dt = 1e-3
-                    t = np.arange(0.0, road_length_m / U, dt)
-                    res = simulate_closed_loop(loop, road, U, t, outputs=["z_saddle_ddot"] + outs)
-                    y = res.outputs[:, t >= _WARM_UP_S]
-                    a_w = cf.weighted_rms(y[0], 1 / dt, "Wk", periodic=False)
-                    r = np.sqrt(np.mean((y[1:] - y[1:].mean(axis=1, keepdims=True)) ** 2, axis=1))
-                    method = "simulation"
-                rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w), tuple(r[:2]),
-                                          tuple(r[2:4] / loads), tuple(r[4:6]), method))
+                    lift = np.array([0.5 * erfc(n / (sqrt(2) * s)) if s > 0 else 0.0
+                                     for n, s in zip(loads, r[2:4])])
+                    rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w),
+                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
+                                              "closed form", tuple(lift)))
+                if loop in simulated:
+                    road = RoadProfile.iso8608(rc, road_len, 0.05, seed)
+                    a_w, r, lift = sim_row(loop, road, U, road_len / U)
+                    rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w),
+                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
+                                              "simulation", tuple(lift)))
             for label, ex in nonuniformities.items():
                 if loop.linear:
                     om, Y = loop_steady_state(loop, ex, U, ["z_saddle_ddot"] + outs)
@@ -878,17 +1036,15 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                     a_w = float(np.sqrt(np.sum(0.5 * (wr * np.abs(Y[0])) ** 2)))
                     ac = np.where(om > 0, 1.0, 0.0)
                     r = _rms_lines(om, Y[1:] * ac)
-                    method = "closed form"
-                else:
-                    dt = 2e-4
-                    t = np.arange(0.0, 3.0, dt)
-                    res = simulate_closed_loop(loop, ex, U, t, outputs=["z_saddle_ddot"] + outs)
-                    late = t >= 1.5
-                    y = res.outputs[:, late]
-                    a_w = cf.weighted_rms(y[0], 1 / dt, "Wk", periodic=False)
-                    r = np.sqrt(np.mean((y[1:] - y[1:].mean(axis=1, keepdims=True)) ** 2, axis=1))
-                    method = "simulation"
-                rows.append(ComparisonRow(loop.name, label, float(v), float(a_w), tuple(r[:2]),
-                                          tuple(r[2:4] / loads), tuple(r[4:6]), method))
+                    wave = _lines_waveform(om, Y[3:5])
+                    lift = np.mean(wave < -loads[:, None], axis=1)
+                    rows.append(ComparisonRow(loop.name, label, float(v), float(a_w),
+                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
+                                              "closed form", tuple(lift)))
+                if loop in simulated:
+                    a_w, r, lift = sim_row(loop, ex, U, _PERIODIC_SIM_S)
+                    rows.append(ComparisonRow(loop.name, label, float(v), float(a_w),
+                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
+                                              "simulation", tuple(lift)))
     poles = {lp.name: lp.poles() for lp in all_loops if lp.linear}
     return Comparison(tuple(rows), poles)

@@ -39,7 +39,7 @@ def loops(model, lqr, hinf):
     }
 
 
-def test_every_closed_loop_is_stable_and_keeps_names(loops):
+def test_every_closed_loop_is_stable_and_keeps_names(model, loops):
     plant = cd._plant(loops["passive"].model)
     for name, loop in loops.items():
         assert np.all(loop.poles().real < 0), name
@@ -48,6 +48,10 @@ def test_every_closed_loop_is_stable_and_keeps_names(loops):
         assert sys.input_labels == ["zg_r", "zg_f", "e_r", "e_f", "F_tr", "F_tf"], name
         for o in plant.output_labels + ["u_r", "u_f"]:
             assert o in sys.output_labels, (name, o)
+    semi = cd.semi_active_skyhook(model)
+    assert semi.system.input_labels == ["zg_r", "zg_f", "e_r", "e_f", "F_tr", "F_tf"]
+    for o in plant.output_labels + ["u_r", "u_f"]:
+        assert o in semi.system.output_labels, ("semi_active", o)
 
 
 def _peak(loop, f_lo, f_hi):
@@ -88,21 +92,66 @@ def test_lqr_lowers_aw_within_travel_bound(loops):
     assert np.all(travel["lqr"] <= LQR_TRAVEL_BOUND * travel["passive"])
 
 
-def test_lqr_design_is_optimal_for_its_model(model, lqr):
-    # The design-model closed-loop poles returned by control.lqr are stable and
-    # the implemented loop contains the plant part of them.
-    assert np.all(lqr.closed_loop_poles.real < 0)
+def test_lqr_loop_has_the_design_poles(model, lqr, loops):
+    # LQR theory: the loop's poles are the eigenvalues of A - B K of the
+    # design model (control.lqr's E). The implemented controller adds only a
+    # feedforward of the road height, which moves no pole.
+    design = np.linalg.eigvals(lqr.design_model.A - lqr.design_model.B @ lqr.K)
+    implemented = loops["lqr"].poles()
+    assert len(implemented) == len(design) == len(lqr.closed_loop_poles)
+    key = lambda p: (round(p.real, 3), round(p.imag, 3))  # noqa: E731
+    for a, b, c in zip(sorted(implemented, key=key), sorted(design, key=key),
+                       sorted(lqr.closed_loop_poles, key=key)):
+        assert abs(a - b) <= 1e-6 * max(1.0, abs(b))
+        assert abs(b - c) <= 1e-6 * max(1.0, abs(b))
+
+
+@pytest.mark.parametrize("loop_name", ["passive", "lqr", "hinf", "skyhook"])
+def test_a_constant_road_height_needs_no_force(loops, loop_name):
+    # Closed form: a rigid lift and tilt of the whole vehicle (constant road
+    # heights under the tires, or a constant run-out) stretches no spring, so
+    # in steady state the deflections, the dynamic tire loads and the
+    # actuator forces are zero. Compared with the 1 Hz gain of the same
+    # channel (the tolerance is numerical round-off of the DC solve).
+    sys = control.ss(loops[loop_name].system)
+    outs = ["defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f"]
+    ins = ["zg_r", "zg_f", "e_f"]
+    dc = np.abs(np.asarray(sys[outs, ins].dcgain()))
+    one_hz = np.abs(sys[outs, ins](2j * np.pi))
+    assert np.all(dc <= 1e-6 * one_hz.max(axis=1, keepdims=True) + 1e-12), (loop_name, dc)
 
 
 def test_hinf_norm_matches_frequency_grid(hinf):
-    # Reference: the H-infinity norm of hinfsyn's closed loop evaluated on a
-    # dense frequency grid (max singular value), within 2 %.
-    CL = hinf.weighted_closed_loop
-    w = np.logspace(-2, 4, 3000)
-    fr = control.frequency_response(CL, w).complex  # (out, in, w)
-    sv = np.linalg.svd(np.moveaxis(fr, -1, 0), compute_uv=False)[:, 0]
-    assert sv.max() == pytest.approx(hinf.gamma, rel=0.02)
+    # Reference: the H-infinity norm evaluated independently, as the peak
+    # over a dense frequency grid (DC included) of the largest singular value
+    # of the lower LFT of the generalized plant and the controller
+    # (StateSpace.lft, not hinfsyn's own closed loop). hinfsyn's optimal
+    # controller attains its reported gamma within 2 %; the delivered
+    # sub-optimal one stays under its bound and above the optimum.
+    w = np.concatenate(([0.0], np.logspace(-4, 4, 4000)))
+    P = hinf.generalized_plant
+
+    def grid_norm(K):
+        CL = P.lft(control.ss(K.A, K.B, K.C, K.D))
+        fr = control.frequency_response(CL, w).complex  # (out, in, w)
+        return np.linalg.svd(np.moveaxis(fr, -1, 0), compute_uv=False)[:, 0].max()
+
+    assert grid_norm(hinf.optimal_controller) == pytest.approx(hinf.gamma_optimal, rel=0.02)
+    achieved = grid_norm(hinf.controller)
+    assert hinf.gamma_optimal * 0.98 <= achieved <= hinf.gamma * (1 + 1e-6)
+    assert hinf.gamma == pytest.approx(1.05 * hinf.gamma_optimal, rel=1e-12)
     assert hinf.controller.input_labels == list(cd.HINF_MEASUREMENTS)
+
+
+def test_hinf_controller_is_stable_and_well_conditioned(hinf):
+    # The delivered controller is itself stable (with the default weights)
+    # and has no near-singular pole (hinfsyn's optimal one has one near
+    # -1e10 rad/s); 1e4 rad/s is 30 times the fastest plant pole (612 1/s).
+    assert hinf.controller_stable
+    assert np.abs(hinf.controller.poles()).max() < 1e4
+    CL = hinf.weighted_closed_loop
+    assert CL.input_labels == ["w_r", "w_f", "n_0", "n_1", "n_2", "n_3"]
+    assert CL.output_labels[0] == "p_comfort"
 
 
 def test_hinf_improves_comfort(loops):
@@ -163,7 +212,7 @@ def test_loop_steady_state_passive_equals_model(model, loops):
     om, Y = cd.loop_steady_state(loops["passive"], ex, U80, ["z_saddle_ddot", "defl_f"])
     ss = mc.steady_state(model, ex, U80, ["z_saddle_ddot", "defl_f"])
     np.testing.assert_allclose(om, ss.omega)
-    np.testing.assert_allclose(Y, ss.amplitudes, rtol=1e-7)  # interconnect: finite differences
+    np.testing.assert_allclose(Y, ss.amplitudes, rtol=1e-7)  # two routes: round-off
 
 
 def test_comparison_table(model, loops):
@@ -172,12 +221,61 @@ def test_comparison_table(model, loops):
                                   nonuniformities={"z_e 2 mm": mc.Eccentricity(0.002, "front")})
     assert {r.controller for r in comp.rows} == {"passive", "skyhook", "lqr"}
     p = comp.select("passive", "ISO 8608 class C", 80.0)[0]
+    # Reference: the model's own road response (not the closed-loop route).
     direct = mc.road_response(model, "C", U80, ["z_saddle_ddot"], weighting="Wk").rms[0]
-    # control.interconnect linearizes the loop by finite differences: ~1e-8.
-    assert p.a_w == pytest.approx(direct, rel=1e-7)
+    tire = mc.road_response(model, "C", U80, ["F_tire_r", "F_tire_f"]).rms
+    assert p.a_w == pytest.approx(direct, rel=1e-7)  # two routes: round-off
+    loads = (model.params.static_load_r, model.params.static_load_f)
+    np.testing.assert_allclose(np.array(p.tire_load_rms) * loads, tire, rtol=1e-7)
+    # Gaussian tail of the dynamic tire load below minus the static load
+    # (closed form, math.erfc): the fraction of time a tire would lift off.
+    lift = [0.5 * math.erfc(n / (math.sqrt(2) * s)) for n, s in zip(loads, tire)]
+    # (1e-7 on the RMS grows by (N/sigma)^2 ~ 2-5 in the tail probability)
+    np.testing.assert_allclose(p.contact_loss, lift, rtol=1e-6)
     assert p.force_rms == (0.0, 0.0)
     assert "closed form" in comp.table()
     assert set(comp.poles) == {"passive", "skyhook", "lqr"}
+    assert "skyhook" in comp.poles_table()
+
+
+def test_comparison_default_grid(model, loops):
+    # The grid: classes B and C at 50, 80 and 120 km/h and the
+    # paper's six front nonuniformities, for every loop.
+    comp = cd.compare_controllers(model, [loops["groundhook"], loops["hinf"]])
+    from motocontrol.paper import nonuniformity_cases
+    labels = [c.label for c in nonuniformity_cases()]
+    for name in ("passive", "groundhook", "hinf"):
+        for v in (50.0, 80.0, 120.0):
+            conds = [r.condition for r in comp.select(name, speed_kmh=v)]
+            assert conds == ["ISO 8608 class B", "ISO 8608 class C"] + labels
+    # a class C road has 4 times the PSD of class B: RMS values double (linear)
+    for name in ("passive", "hinf"):
+        b = comp.select(name, "ISO 8608 class B", 80.0)[0]
+        c = comp.select(name, "ISO 8608 class C", 80.0)[0]
+        assert c.a_w == pytest.approx(2 * b.a_w, rel=1e-9)
+        np.testing.assert_allclose(c.travel_rms, 2 * np.array(b.travel_rms), rtol=1e-9)
+
+
+def test_periodic_lift_off_fraction():
+    # Closed form: F = A cos(w t) is below -N for the fraction arccos(N/A)/pi
+    # of the time.
+    A, N = 3.0, 1.5
+    wave = cd._lines_waveform(np.array([0.0, 7.0]), np.array([[0.0, A]]))
+    frac = np.mean(wave < -N)
+    assert frac == pytest.approx(math.acos(N / A) / math.pi, abs=2.0 / wave.size)
+
+
+def test_semi_active_comparison_has_a_simulated_passive_baseline(model):
+    comp = cd.compare_controllers(model, [cd.semi_active_skyhook(model)], road_classes=(),
+                                  speeds_kmh=(80.0,),
+                                  nonuniformities={"z_e 2 mm": mc.Eccentricity(0.002, "front")})
+    sim = comp.select(method="simulation")
+    assert [r.controller for r in sim] == ["passive", "semi_active"]
+    exact = comp.select("passive", method="closed form")[0]
+    # Reference: the passive loop's exact steady state. The simulated record
+    # (1 s after a start from rest) is within 3 % of it: the transient left.
+    assert sim[0].a_w == pytest.approx(exact.a_w, rel=0.03)
+    assert sim[1].force_rms[1] > 1.0
 
 
 # ------------------------------------------------------------------ bad input
@@ -198,10 +296,28 @@ def test_controller_with_unknown_signal(model):
     lambda: cd.lqr_design(mc.build_model(), travel_weight=-1.0),
     lambda: cd.lqr_design(mc.build_model(), force_weight=0.0),
     lambda: cd.hinf_design(mc.build_model(), comfort_weight=-2.0),
+    lambda: cd.hinf_design(mc.build_model(), suboptimality=0.9),
+    lambda: cd.compare_controllers(mc.build_model(), [], road_length_m=-5.0),
 ])
 def test_negative_gains_and_weights(make):
-    with pytest.raises(ValueError, match=r"must be (non-negative|positive|a number in)"):
+    with pytest.raises(ValueError, match=r"must be (non-negative|positive|a number in|at least 1)"):
         make()
+
+
+def test_groundhook_damps_wheel_hop_with_absolute_coupling():
+    # Karnopp's groundhook is a damper from the wheel to the ground: it damps
+    # the wheel-hop resonance of the dynamic tire load. With the absolute
+    # coupling (suspension on the wheel disc) the peak of |F_tire_f/zg_f|
+    # near the wheel-hop mode (22.5 Hz there) drops. With Eq 10 as printed
+    # the "wheel side" of the suspension is Z_W + Z_T and it does not (see
+    # docs/control.rst).
+    m = mc.build_model(coupling="absolute")
+    w = 2 * np.pi * np.linspace(10.0, 35.0, 500)
+    peak = {}
+    for name, loop in (("passive", cd.passive_loop(m)),
+                       ("groundhook", cd.close_loop(m, cd.groundhook(500.0)))):
+        peak[name] = control.frequency_response(loop.system["F_tire_f", "zg_f"], w).magnitude.max()
+    assert peak["groundhook"] < 0.7 * peak["passive"]
 
 
 def test_non_stabilising_design_is_reported(model):
@@ -212,6 +328,12 @@ def test_non_stabilising_design_is_reported(model):
                       name="pump")
     with pytest.raises(cd.ControlDesignError, match="does not stabilize"):
         cd.close_loop(model, pump)
+    # the same as a transfer function (or any other LTI form) is checked too
+    tf = control.tf([8000.0], [1.0], inputs=["z_susp_f_dot"], outputs=["u_f"], name="pump_tf")
+    with pytest.raises(cd.ControlDesignError, match="does not stabilize"):
+        cd.close_loop(model, tf)
+    with pytest.raises(TypeError, match="controller must be a python-control system"):
+        cd.close_loop(model, np.eye(2))
 
 
 def test_semi_active_asked_to_add_energy(model):

@@ -18,7 +18,8 @@ SCRIPTS = sorted(p for p in EXAMPLES.glob("*.py") if not p.name.startswith("_"))
 
 def test_examples_exist():
     names = {p.name for p in SCRIPTS}
-    assert {"frequency_response.py", "nonuniformity_time_responses.py"} <= names
+    assert {"frequency_response.py", "nonuniformity_time_responses.py", "control_sky_groundhook.py",
+            "control_semi_active.py", "control_lqr_hinf.py", "control_comparison.py"} <= names
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=[p.stem for p in SCRIPTS])
