@@ -59,6 +59,7 @@ __all__ = [
     "ExposureVerdict",
     "iso2631_1978_exposure",
     "WEIGHTING_NAMES",
+    "ISO2631_1_RANGE_HZ",
     "weighting_filter",
     "weighting_response",
     "frequency_weighted_signal",
@@ -783,9 +784,43 @@ WEIGHTING_NAMES = tuple(_WEIGHTINGS)
 
 
 def _check_weighting(name):
+    if not isinstance(name, str):
+        raise TypeError(f"weighting must be a weighting name (str), one of {WEIGHTING_NAMES}, "
+                        f"got {type(name).__name__} {name!r}")
     if name not in _WEIGHTINGS:
         raise ValueError(f"weighting must be one of {WEIGHTING_NAMES}, got {name!r}")
     return _WEIGHTINGS[name]
+
+
+#: Frequency range of ISO 2631-1:1997 for health, comfort and perception [Hz]
+#: (clause 1, Scope); the weighted measures need fs/2 at or above its top.
+ISO2631_1_RANGE_HZ = (0.5, 80.0)
+#: Shortest record [s] the weighted measures accept: the standard's running
+#: r.m.s. integration time (ISO 2631-1:1997, 6.3.1, tau = 1 s recommended),
+#: the shortest averaging it uses. One period of the 0.5 Hz lower limit (2 s)
+#: would also resolve content down there, but would reject legitimate
+#: evaluations of records whose content lies well above it (e.g. 1.5 s of a
+#: wheel nonuniformity at 6 Hz or more, as compare_controllers uses).
+_MIN_WEIGHTED_RECORD_S = 1.0
+
+
+def _weighted_record(signal, fs):
+    """Validate a record for the weighted measures: (samples, fs)."""
+    x = _signal_array(signal)
+    fs = _positive_finite(fs, "fs", "Hz")
+    top = ISO2631_1_RANGE_HZ[1]
+    if fs / 2.0 < top:
+        raise ValueError(
+            f"fs [Hz] = {fs:g} is too low for the ISO 2631-1 frequency range "
+            f"{ISO2631_1_RANGE_HZ[0]:g}-{top:g} Hz: the Nyquist frequency fs/2 = {fs / 2:g} Hz "
+            f"must be at least {top:g} Hz, i.e. fs >= {2 * top:g} Hz")
+    duration = x.size / fs
+    if duration < _MIN_WEIGHTED_RECORD_S * (1.0 - 1e-9):
+        raise ValueError(
+            f"signal: the record of {x.size} samples at fs = {fs:g} Hz lasts {duration:.4g} s, "
+            f"shorter than the {_MIN_WEIGHTED_RECORD_S:g} s minimum of the weighted measures "
+            f"(the ISO 2631-1 running r.m.s. integration time, its shortest averaging)")
+    return x, fs
 
 
 def weighting_filter(name):
@@ -819,6 +854,8 @@ def weighting_filter(name):
     ------
     ValueError
         If ``name`` is not a known weighting (the message lists them).
+    TypeError
+        If ``name`` is not a string.
 
     Examples
     --------
@@ -870,6 +907,8 @@ def weighting_response(name, omega):
     ------
     ValueError
         On an unknown weighting or non-finite ``omega``.
+    TypeError
+        If ``name`` is not a string.
 
     Examples
     --------
@@ -927,12 +966,24 @@ def frequency_weighted_signal(signal, fs, weighting, *, periodic=True):
     Raises
     ------
     ValueError
-        On an empty, constant or non-finite signal, ``fs`` [Hz] not positive,
-        or an unknown weighting.
+        On an empty, constant or non-finite signal; ``fs`` [Hz] not
+        positive or below 160 Hz (the Nyquist frequency fs/2 must reach
+        the top of the ISO 2631-1 range, 80 Hz, clause 1); a record
+        shorter than 1 s (the standard's running r.m.s. integration time,
+        its shortest averaging; records of content near the 0.5 Hz lower
+        limit need at least one period, 2 s, to resolve it); an unknown
+        weighting.
+    TypeError
+        If ``weighting`` is not a string.
+
+    Notes
+    -----
+    These checks apply to every weighted measure (:func:`weighted_rms`,
+    :func:`vibration_dose_value`, :func:`mtvv`, :func:`crest_factor`,
+    :func:`weighted_vibration`), which all weight through this function.
     """
-    x = _signal_array(signal)
-    fs = _positive_finite(fs, "fs", "Hz")
     _check_weighting(weighting)
+    x, fs = _weighted_record(signal, fs)
     n = x.size
     m = n if periodic else scipy.fft.next_fast_len(
         n + int(math.ceil(_settling_time(weighting) * fs)), real=True)
@@ -961,6 +1012,12 @@ def weighted_rms(signal, fs, weighting, *, periodic=True):
     -------
     float
         a_w [m/s^2].
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`frequency_weighted_signal`: a bad signal, ``fs`` [Hz]
+        below 160 Hz, a record shorter than 1 s, an unknown weighting.
 
     Examples
     --------
@@ -998,6 +1055,12 @@ def vibration_dose_value(signal, fs, weighting, *, periodic=True):
     -------
     float
         VDV [m/s^1.75].
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`frequency_weighted_signal`: a bad signal, ``fs`` [Hz]
+        below 160 Hz, a record shorter than 1 s, an unknown weighting.
     """
     fs = _positive_finite(fs, "fs", "Hz")
     y = frequency_weighted_signal(signal, fs, weighting, periodic=periodic)
@@ -1048,8 +1111,10 @@ def mtvv(signal, fs, weighting, *, integration_time=1.0, periodic=True):
 
     Raises
     ------
-    ValueError
-        Also if the record is shorter than ``integration_time`` [s].
+    ValueError, TypeError
+        As :func:`frequency_weighted_signal` (a bad signal, ``fs`` [Hz]
+        below 160 Hz, a record shorter than 1 s, an unknown weighting), and
+        if the record is shorter than ``integration_time`` [s].
     """
     fs = _positive_finite(fs, "fs", "Hz")
     y = frequency_weighted_signal(signal, fs, weighting, periodic=periodic)
@@ -1074,6 +1139,12 @@ def crest_factor(signal, fs, weighting, *, periodic=True):
     -------
     float
         ``max |a_w(t)| / a_w`` (sqrt(2) for a sinusoid).
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`frequency_weighted_signal`: a bad signal, ``fs`` [Hz]
+        below 160 Hz, a record shorter than 1 s, an unknown weighting.
     """
     y = frequency_weighted_signal(signal, fs, weighting, periodic=periodic)
     return float(np.max(np.abs(y)) / np.sqrt(np.mean(y ** 2)))
@@ -1142,6 +1213,13 @@ def weighted_vibration(signal, fs, weighting, *, integration_time=1.0, periodic=
     Returns
     -------
     WeightedVibration
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`frequency_weighted_signal`: a bad signal, ``fs`` [Hz]
+        below 160 Hz, a record shorter than 1 s or than
+        ``integration_time``, an unknown weighting.
     """
     fs = _positive_finite(fs, "fs", "Hz")
     y = frequency_weighted_signal(signal, fs, weighting, periodic=periodic)

@@ -13,7 +13,9 @@ from dataclasses import dataclass
 
 __all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE", "PAPER_SPEEDS_KMH", "NonuniformityCase",
            "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases", "Fig9Claim", "FIG9_CLAIMS",
-           "Fig9Row", "Fig9Comparison", "Fig9Study", "fig9_study"]
+           "Fig9RankingClaim", "FIG9_RANKING_CLAIM", "Fig9Row", "Fig9Diagnostic",
+           "Fig9Comparison", "Fig9Ranking", "Fig9Study", "fig9_study", "whole_period_timepts",
+           "record_band_rms"]
 
 
 @dataclass(frozen=True)
@@ -201,6 +203,40 @@ FIG9_CLAIMS = (
 
 
 @dataclass(frozen=True)
+class Fig9RankingClaim:
+    """The paper's statement about which Fig 9 cases are the most severe at one speed.
+
+    Attributes
+    ----------
+    speed_kmh : float
+    text : str
+        The paper's words.
+    top : tuple of str
+        The case labels it names as the most severe (see
+        :func:`nonuniformity_cases`).
+    """
+
+    speed_kmh: float
+    text: str
+    top: tuple[str, ...]
+
+
+#: The paper's ranking claim about Fig 9: at 80 km/h the 2 mm eccentricity and
+#: the out-of-roundness a_f = 354.8 mm (1.01 R_f) are the worst cases.
+FIG9_RANKING_CLAIM = Fig9RankingClaim(
+    80.0, "For 80 km/h, the 2 mm eccentricity and the tire out-of-roundness nonuniformity with "
+    "a semimajor axis a_f of 354.8 mm have the highest levels of discomfort",
+    ("z_e 2 mm", "a_f 1.01 R_f"))
+
+#: ISO 2631:1978 boundary of the paper's Fig 9.
+_RC = "reduced_comfort"
+#: Time steps required per period of the upper edge of a band in the records
+#: from rest: control.forced_response holds the input linear between samples,
+#: which attenuates a line by about (omega dt)^2/12, under 1 % at 20 steps.
+_STEPS_PER_PERIOD = 20
+
+
+@dataclass(frozen=True)
 class Fig9Row:
     """One case at one speed of the Fig 9 study.
 
@@ -222,9 +258,14 @@ class Fig9Row:
     a_w : float
         ISO 2631-1 Wk weighted RMS of the whole line spectrum [m/s^2].
     band_rms_transient : float or None
-        The same band RMS from a forced response started from rest over
-        the first ``record_s`` seconds (transients included), if computed.
+        The same band RMS from a forced response started from rest
+        (transients included), if computed: the record is trimmed to a whole
+        number of front-wheel periods (:func:`whole_period_timepts`), so the
+        boxcar periodogram is exact for its steady-state part and any
+        difference from ``band_rms`` is the transient.
     exposure_transient : ExposureVerdict or None
+    record_used_s : float or None
+        Length of that record [s] (at most ``record_s``).
     """
 
     label: str
@@ -237,11 +278,69 @@ class Fig9Row:
     a_w: float
     band_rms_transient: float | None
     exposure_transient: object
+    record_used_s: float | None
+
+
+@dataclass(frozen=True)
+class Fig9Diagnostic:
+    """One alternative evaluation of a claim's case, to explain a difference from the paper.
+
+    Every value is compared with the reduced comfort boundary of the claim's
+    band (the band of the excitation frequency), as the paper does.
+
+    Attributes
+    ----------
+    topic : str
+        ``"evaluation point"``, ``"RMS method"``, ``"transients"``,
+        ``"coupling"`` or ``"force on wheel"``.
+    what : str
+        What is changed from our evaluation, e.g.
+        ``"evaluation point z_susp_f_ddot"``.
+    band_rms : float
+        The value compared with the boundary [m/s^2].
+    exposure_h : float
+        Allowed exposure under the reduced comfort boundary of the band [h].
+    exposure_text : str
+        The same as text (``"2.06 h"``, ``">= 24 h"``).
+    inside_range : bool
+        Whether ``exposure_h`` lies in the paper's range for the claim.
+    """
+
+    topic: str
+    what: str
+    band_rms: float
+    exposure_h: float
+    exposure_text: str
+    inside_range: bool
 
 
 @dataclass(frozen=True)
 class Fig9Comparison:
-    """One paper claim next to our result."""
+    """One paper claim next to our result.
+
+    Attributes
+    ----------
+    claim : Fig9Claim
+    exposure_h : float
+        Our allowed exposure (steady state) [h].
+    verdict : str
+        Our verdict, e.g. ``"between the 1 h and 2.5 h reduced comfort boundaries"``.
+    agrees : bool
+        Whether ``exposure_h`` lies in the claim's range.
+    exposure_transient_h : float or None
+        Allowed exposure of the record from rest [h], if computed.
+    agrees_transient : bool or None
+    explanation : str
+        One or two sentences, written from the numbers: agreement, or which
+        diagnostic (if any) brings ours into the paper's range, and whether
+        transients could explain the difference.
+    diagnostics : tuple of Fig9Diagnostic
+        The alternatives: the other sprung-mass evaluation points, the RMS
+        method (overall RMS of all lines; peak amplitude read as RMS), the
+        record from rest (if computed), the other Eq 10 coupling, and for
+        ring forces (imbalance, out-of-roundness) the forces applied to the
+        wheel disc instead.
+    """
 
     claim: Fig9Claim
     exposure_h: float
@@ -250,23 +349,77 @@ class Fig9Comparison:
     exposure_transient_h: float | None
     agrees_transient: bool | None
     explanation: str
+    diagnostics: tuple[Fig9Diagnostic, ...]
+
+
+@dataclass(frozen=True)
+class Fig9Ranking:
+    """Our ordering of the cases at the speed of the paper's ranking claim.
+
+    Severity of a case is its band RMS over the reduced comfort boundary of
+    its band at 24 h, ``band_rms / RC(band, 24 h)`` [-]. All ISO 2631:1978
+    boundaries share one time dependence, so this orders the cases exactly as
+    their allowed exposure does (more severe, shorter exposure), and it stays
+    defined past 24 h, where the exposure is clipped.
+
+    Attributes
+    ----------
+    claim : Fig9RankingClaim
+    order : tuple of str
+        Case labels, most severe first.
+    severity : tuple of float
+        Severity of each, same order [-] (above 1: over the 24 h boundary).
+    exposure_text : tuple of str
+        Allowed exposure of each, same order.
+    hits : int
+        How many of the paper's cases are among our ``len(claim.top)`` most
+        severe.
+    agrees : bool
+        Our most severe cases are the paper's (``hits == len(claim.top)``).
+    explanation : str
+        Our top cases and, if they differ, where the paper's rank in ours.
+    """
+
+    claim: Fig9RankingClaim
+    order: tuple[str, ...]
+    severity: tuple[float, ...]
+    exposure_text: tuple[str, ...]
+    hits: int
+    agrees: bool
+    explanation: str
+
+    @property
+    def top(self) -> tuple[str, ...]:
+        """Our most severe cases, as many as the paper names."""
+        return self.order[:len(self.claim.top)]
 
 
 @dataclass(frozen=True)
 class Fig9Study:
-    """The Fig 9 study: rows per case and speed, and the claims compared."""
+    """The Fig 9 study: rows per case and speed, the claims compared, the ranking.
+
+    Attributes
+    ----------
+    point : str or float
+        Evaluation point on the sprung mass.
+    record_s : float or None
+        Requested length of the records from rest [s] (None: not computed).
+    rows : tuple of Fig9Row
+    comparisons : tuple of Fig9Comparison
+        One per entry of :data:`FIG9_CLAIMS`.
+    ranking : Fig9Ranking
+        Against :data:`FIG9_RANKING_CLAIM`.
+    """
 
     point: object
     record_s: float | None
     rows: tuple[Fig9Row, ...]
     comparisons: tuple[Fig9Comparison, ...]
+    ranking: Fig9Ranking
 
     def row(self, label: str, speed_kmh: float) -> Fig9Row:
         """The row of one case at one speed."""
-        for r in self.rows:
-            if r.label == label and r.speed_kmh == speed_kmh:
-                return r
-        raise ValueError(f"no Fig 9 row for {label!r} at {speed_kmh} km/h")
+        return _find_row(self.rows, label, speed_kmh)
 
     def table(self) -> str:
         """Text table of verdicts."""
@@ -283,121 +436,332 @@ class Fig9Study:
         return "\n".join(lines)
 
 
+def _find_row(rows, label, speed_kmh):
+    for r in rows:
+        if r.label == label and r.speed_kmh == speed_kmh:
+            return r
+    raise ValueError(f"no Fig 9 row for {label!r} at {speed_kmh} km/h")
+
+
 def _in_range(h: float, rng: tuple[float, float]) -> bool:
     return rng[0] <= h <= rng[1]
+
+
+def whole_period_timepts(frequency_hz: float, record_s: float, dt: float):
+    """Time points from 0 spanning a whole number of periods of a frequency.
+
+    The step is the largest value not above ``dt`` that divides the period
+    ``1/frequency_hz`` exactly, and the record holds as many whole periods as
+    fit in ``record_s``: N samples with N x step = k / frequency_hz. A signal
+    whose lines are all integer multiples of ``frequency_hz`` then has every
+    line on a bin of the N-point DFT, so the boxcar periodogram
+    (:func:`~motocontrol.band_rms` with ``window="boxcar"``) gives its band
+    RMS exactly, with no leakage.
+
+    Parameters
+    ----------
+    frequency_hz : float
+        Fundamental frequency [Hz] (e.g. the wheel spin U/(2 pi R)).
+    record_s : float
+        Longest record [s]; at least one period.
+    dt : float
+        Largest time step [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The N time points [s], ``arange(N) * step`` (the end point k/f is
+        not included).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If a value is not a positive finite number (the message names it
+        and its unit), or ``record_s`` is shorter than one period.
+
+    Examples
+    --------
+    >>> t = whole_period_timepts(6.29, 4.0, 2e-4)    # 25 periods of 795 steps
+    >>> t.size, bool(t[1] - t[0] <= 2e-4)
+    (19875, True)
+    >>> print(f"{t.size * (t[1] - t[0]) * 6.29:.9f} periods")
+    25.000000000 periods
+    """
+    import numpy as np
+
+    from .comfort import _positive_finite
+
+    f = _positive_finite(frequency_hz, "frequency_hz", "Hz")
+    record_s = _positive_finite(record_s, "record_s", "s")
+    dt = _positive_finite(dt, "dt", "s")
+    periods = math.floor(record_s * f * (1 + 1e-12))
+    if periods < 1:
+        raise ValueError(f"record_s [s] = {record_s!r} is shorter than one period "
+                         f"({1 / f:.4g} s) of {f:g} Hz")
+    per_period = math.ceil(1.0 / (f * dt) * (1 - 1e-12))
+    return np.arange(periods * per_period) * (1.0 / (f * per_period))
+
+
+def record_band_rms(model, excitations, speed: float, timepts, bands, *, point="z_ddot"):
+    """Band RMS at a sprung-mass point of a forced response from rest.
+
+    The model is simulated from rest (:func:`~motocontrol.simulate`) on
+    ``timepts`` and the whole record goes through the boxcar periodogram
+    (:func:`~motocontrol.band_rms`, ``window="boxcar"``). With ``timepts``
+    from :func:`whole_period_timepts` of a frequency whose integer multiples
+    hold every line of the excitations, the steady-state part is evaluated
+    exactly, so the result differs from the steady-state band RMS by the
+    transient only.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+    excitations : Excitation or list of Excitation
+    speed : float
+        Forward speed U [m/s].
+    timepts : array_like
+        Evenly spaced time points from 0 [s].
+    bands : OneThirdOctaveBands
+    point : str or float
+        Evaluation point on the sprung mass (see
+        :func:`~motocontrol.nonuniformity_comfort`).
+
+    Returns
+    -------
+    BandSpectrum
+        ``method`` ``"periodogram, boxcar window"``.
+    """
+    import numpy as np
+
+    from . import comfort
+    from .ride import _point_outputs
+    from .simulation import simulate
+
+    names, combo = _point_outputs(point, model)
+    t = np.asarray(timepts, dtype=float)
+    sim = simulate(model, excitations, speed, t, outputs=names)
+    y = sim.outputs[0] if combo is None else combo @ sim.outputs
+    return comfort.band_rms(y, 1.0 / (t[1] - t[0]), bands, window="boxcar")
+
+
+def _one_band(band_hz: float):
+    from .comfort import third_octave_bands
+
+    return third_octave_bands(band_hz, band_hz)
+
+
+def _line_band_rms(res, band_hz: float) -> float:
+    """Band RMS [m/s^2] of a NonuniformityComfort's lines in one band."""
+    from .comfort import line_spectrum_band_rms
+
+    return float(line_spectrum_band_rms(res.frequencies_hz, res.amplitudes,
+                                        _one_band(band_hz)).rms[0])
+
+
+def _band_exposure(rms: float, band_hz: float):
+    """Reduced comfort exposure of an RMS value [m/s^2] in one band."""
+    from .comfort import iso2631_1978_exposure, line_spectrum_band_rms
+
+    one = _one_band(band_hz)
+    spec = line_spectrum_band_rms(one.centre, [math.sqrt(2.0) * rms], one)
+    return iso2631_1978_exposure(spec, _RC)
+
+
+def _point_text(point) -> str:
+    return point if isinstance(point, str) else f"x = {point:g} m"
 
 
 def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
                dt: float = 2.0e-4) -> Fig9Study:
     """Reproduce Fig 9 and compare with the paper's text claims.
 
+    Each case at each speed is evaluated in the one-third-octave band of its
+    excitation frequency (the paper's method) from the exact steady state,
+    against the ISO 2631:1978 reduced comfort boundary. Each of
+    :data:`FIG9_CLAIMS` is compared, with diagnostics for the three topics
+    that could explain a difference (evaluation point, RMS method,
+    transients) and the model's own sensitivities (Eq 10 coupling, ring
+    force moved to the wheel disc); see :class:`Fig9Comparison`. The ranking
+    claim :data:`FIG9_RANKING_CLAIM` is checked by severity (band RMS over
+    the band's 24 h reduced comfort boundary, see :class:`Fig9Ranking`).
+
     Parameters
     ----------
     model : MotorcycleModel, optional
         Default :func:`~motocontrol.build_model` on the paper's set.
     point : str or float
-        Evaluation point on the sprung mass (see
-        :func:`~motocontrol.nonuniformity_comfort`); the paper uses the
-        sprung-mass acceleration z'' (``"z_ddot"``).
+        Evaluation point on the sprung mass: ``"z_ddot"`` (the paper's,
+        the centre of gravity), ``"z_saddle_ddot"``, ``"z_susp_r_ddot"``,
+        ``"z_susp_f_ddot"``, or a position x [m] forward of the centre of
+        gravity within the wheelbase.
     record_s : float or None
-        Length [s] of a forced response from rest used for a second,
-        transient-including band RMS (what a time-domain evaluation of a
-        short record gives); None skips it.
+        Longest forced response from rest [s] for a second, transient-
+        including band RMS; it is trimmed to a whole number of front-wheel
+        periods U/(2 pi R_f) (every line of the six front cases is a
+        multiple of it) so that the boxcar periodogram is exact for the
+        steady-state part. None skips the records.
     dt : float
-        Time step [s] of that forced response.
+        Largest time step [s] of those records; the step used divides the
+        wheel period (:func:`whole_period_timepts`). It must give at least
+        20 steps per period of the upper edge of every case's band
+        (control.forced_response holds the input linear between samples:
+        the line's error is about (omega dt)^2/12, under 1 %).
 
     Returns
     -------
     Fig9Study
+
+    Raises
+    ------
+    TypeError
+        If ``model`` is not a MotorcycleModel, ``point`` is neither a name
+        nor a number, or ``dt`` [s] is not a number.
+    ValueError
+        If ``point`` is not on the sprung mass (see
+        :func:`~motocontrol.nonuniformity_comfort`); ``dt`` [s] is not
+        positive and finite, or (with records) too coarse for a band;
+        ``record_s`` [s] is neither None nor a positive finite number, or,
+        trimmed to whole wheel periods, shorter than a band needs (four
+        frequency bins, :func:`~motocontrol.band_rms`).
     """
     import numpy as np
 
     from . import comfort
-    from .model import build_model
+    from .model import build_model, check_model
     from .ride import _point_outputs, nonuniformity_comfort
-    from .simulation import simulate
     from .units import kmh
 
-    model = build_model() if model is None else model
+    model = build_model() if model is None else check_model(model)
+    _point_outputs(point, model)  # a sprung-mass point, with a clear error otherwise
     if record_s is not None and (isinstance(record_s, bool) or not isinstance(
-            record_s, (int, float)) or not record_s > 0):
+            record_s, (int, float)) or not record_s > 0 or not math.isfinite(record_s)):
         raise ValueError(f"record_s [s] must be a positive number or None, got {record_s!r}")
-    rows = []
-    names, combo = _point_outputs(point)
-    for case in nonuniformity_cases(model.params):
-        for v in PAPER_SPEEDS_KMH:
-            U = kmh(v)
-            res = nonuniformity_comfort(model, case.excitations, U, point=point)
-            f0 = float(res.frequencies_hz[np.argmax(np.abs(res.amplitudes))])
-            bands = comfort.third_octave_bands(1.0, 80.0)
-            k = int(bands.find(f0))
-            one = comfort.third_octave_bands(bands.nominal[k], bands.nominal[k])
-            spec = comfort.line_spectrum_band_rms(res.frequencies_hz, res.amplitudes, one)
-            exposure = comfort.iso2631_1978_exposure(spec, "reduced_comfort")
-            band_tr = exp_tr = None
-            if record_s is not None:
-                need = 4.0 / float(one.upper[0] - one.lower[0])  # comfort.band_rms's rule
-                if record_s < need:
-                    raise ValueError(
-                        f"record_s [s] = {record_s!r} is too short for the {one.nominal[0]:g} Hz "
-                        f"band of {case.label} at {v:g} km/h: at least {need:.3g} s (four "
-                        f"frequency bins in the band), or None to skip the records")
-                t = np.arange(0.0, record_s, dt)
-                sim = simulate(model, case.excitations, U, t, outputs=names)
-                y = sim.outputs[0] if combo is None else combo @ sim.outputs
-                spec_t = comfort.band_rms(y, 1.0 / dt, one, window="boxcar")
-                band_tr = float(spec_t.rms[0])
-                exp_tr = comfort.iso2631_1978_exposure(spec_t, "reduced_comfort")
-            rows.append(Fig9Row(case.label, case.kind, v, f0, float(bands.nominal[k]),
-                                float(spec.rms[0]), exposure, res.a_w, band_tr, exp_tr))
-    study_rows = tuple(rows)
-    cases = {c.label: c for c in nonuniformity_cases(model.params)}
+    dt = comfort._positive_finite(dt, "dt", "s")
+    cases = nonuniformity_cases(model.params)
     bands = comfort.third_octave_bands(1.0, 80.0)
+    rows = []
+    for case in cases:
+        for v in PAPER_SPEEDS_KMH:
+            res = nonuniformity_comfort(model, case.excitations, kmh(v), point=point)
+            f0 = float(res.frequencies_hz[np.argmax(np.abs(res.amplitudes))])
+            band_hz = float(bands.nominal[bands.find(f0)])
+            rms = _line_band_rms(res, band_hz)
+            rows.append(Fig9Row(case.label, case.kind, v, f0, band_hz, rms,
+                                _band_exposure(rms, band_hz), res.a_w, None, None, None))
+    if record_s is not None:
+        rows = _with_records(model, cases, rows, point, float(record_s), dt)
+    by_label = {c.label: c for c in cases}
     comparisons = []
     for claim in FIG9_CLAIMS:
-        r = next(x for x in study_rows if x.label == claim.label and x.speed_kmh == claim.speed_kmh)
+        r = _find_row(rows, claim.label, claim.speed_kmh)
+        diagnostics = _diagnostics(model, by_label[claim.label], r, point, claim)
         ok = _in_range(r.exposure.exposure_h, claim.exposure_range_h)
-        ok_t = None if r.exposure_transient is None else _in_range(
-            r.exposure_transient.exposure_h, claim.exposure_range_h)
-        one = comfort.third_octave_bands(r.band_hz, r.band_hz)
-        U = kmh(claim.speed_kmh)
-        if r.kind == "eccentricity":
-            other = "absolute" if model.coupling == "paper" else "paper"
-            alt_res = nonuniformity_comfort(build_model(model.params, coupling=other),
-                                            cases[claim.label].excitations, U, point=point)
-            spec = comfort.line_spectrum_band_rms(alt_res.frequencies_hz, alt_res.amplitudes, one)
-            alt = (float(spec.rms[0]), comfort.iso2631_1978_exposure(spec, "reduced_comfort"),
-                   f'coupling="{other}"')
-        else:
-            alt = _force_on_wheel_band_rms(model, cases[claim.label].excitations, U, point,
-                                           one) + ("applied to the wheel disc Z_W instead,",)
+        tr = r.exposure_transient
         comparisons.append(Fig9Comparison(
             claim, r.exposure.exposure_h, r.exposure.verdict, ok,
-            None if r.exposure_transient is None else r.exposure_transient.exposure_h, ok_t,
-            _explain(claim, r, ok, alt)))
-    return Fig9Study(point, record_s, study_rows, tuple(comparisons))
+            None if tr is None else tr.exposure_h,
+            None if tr is None else _in_range(tr.exposure_h, claim.exposure_range_h),
+            _explain(claim, r, ok, diagnostics, point), diagnostics))
+    return Fig9Study(point, record_s, tuple(rows), tuple(comparisons),
+                     _ranking(rows, FIG9_RANKING_CLAIM, point))
 
 
-def _force_on_wheel_band_rms(model, excitations, speed, point, bands_one):
-    """Band RMS if the ring forces (F_t) of the excitations acted on the wheel disc instead.
+def _with_records(model, cases, rows, point, record_s, dt):
+    """The rows with the band RMS of records from rest, trimmed to whole wheel periods."""
+    from dataclasses import replace
+
+    from . import comfort
+    from .units import kmh
+
+    def wheel_hz(r):
+        return kmh(r.speed_kmh) / (2 * math.pi * model.params.R_f)
+
+    top = max(rows, key=lambda r: _one_band(r.band_hz).upper[0])
+    upper = float(_one_band(top.band_hz).upper[0])
+    if dt > 1.0 / (_STEPS_PER_PERIOD * upper):
+        raise ValueError(
+            f"dt [s] = {dt!r} is too coarse for the {top.band_hz:g} Hz band of {top.label} at "
+            f"{top.speed_kmh:g} km/h: at least {_STEPS_PER_PERIOD} steps per period of its "
+            f"upper edge {upper:.4g} Hz are needed, dt <= {1 / (_STEPS_PER_PERIOD * upper):.3g} s")
+    for r in rows:
+        one = _one_band(r.band_hz)
+        need = comfort._BINS_PER_BAND / float(one.upper[0] - one.lower[0])
+        f_w = wheel_hz(r)
+        have = math.floor(record_s * f_w * (1 + 1e-12)) / f_w
+        if have < need:
+            raise ValueError(
+                f"record_s [s] = {record_s!r} is too short for the {r.band_hz:g} Hz band of "
+                f"{r.label} at {r.speed_kmh:g} km/h: trimmed to whole wheel periods "
+                f"({1 / f_w:.4g} s) it lasts {have:.4g} s, and the band needs at least "
+                f"{need:.3g} s (four frequency bins in the band); give record_s >= "
+                f"{math.ceil(need * f_w) / f_w:.3g} s, or None to skip the records")
+    by_label = {c.label: c for c in cases}
+    out = []
+    for r in rows:
+        t = whole_period_timepts(wheel_hz(r), record_s, dt)
+        spec = record_band_rms(model, by_label[r.label].excitations, kmh(r.speed_kmh), t,
+                               _one_band(r.band_hz), point=point)
+        out.append(replace(r, band_rms_transient=float(spec.rms[0]),
+                           exposure_transient=comfort.iso2631_1978_exposure(spec, _RC),
+                           record_used_s=float(t.size * (t[1] - t[0]))))
+    return out
+
+
+def _diagnostics(model, case, row, point, claim) -> tuple[Fig9Diagnostic, ...]:
+    """Alternative evaluations of one claim's case (see Fig9Comparison.diagnostics)."""
+    from .model import build_model
+    from .ride import _SPRUNG_POINTS, nonuniformity_comfort
+    from .units import kmh
+
+    U = kmh(row.speed_kmh)
+
+    def diag(topic, what, rms):
+        e = _band_exposure(rms, row.band_hz)
+        return Fig9Diagnostic(topic, what, float(rms), e.exposure_h, e.exposure_text,
+                              _in_range(e.exposure_h, claim.exposure_range_h))
+
+    def band_rms_at(m, p):
+        return _line_band_rms(nonuniformity_comfort(m, case.excitations, U, point=p),
+                              row.band_hz)
+
+    out = [diag("evaluation point", f"evaluation point {p}", band_rms_at(model, p))
+           for p in _SPRUNG_POINTS if p != point]
+    ours = nonuniformity_comfort(model, case.excitations, U, point=point)
+    out.append(diag("RMS method", "overall RMS of all lines (unweighted)", ours.rms))
+    out.append(diag("RMS method", "peak amplitude read as RMS (sqrt(2) x band RMS)",
+                    math.sqrt(2.0) * row.band_rms))
+    if row.band_rms_transient is not None:
+        out.append(diag("transients", f"{row.record_used_s:.3g} s record from rest",
+                        row.band_rms_transient))
+    other = "absolute" if model.coupling == "paper" else "paper"
+    out.append(diag("coupling", f'coupling="{other}"',
+                    band_rms_at(build_model(model.params, coupling=other), point)))
+    wheel = _force_on_wheel_band_rms(model, case.excitations, U, point, row.band_hz)
+    if wheel is not None:
+        out.append(diag("force on wheel", "ring forces applied to the wheel disc Z_W", wheel))
+    return tuple(out)
+
+
+def _force_on_wheel_band_rms(model, excitations, speed, point, band_hz):
+    """Band RMS [m/s^2] if the ring forces (F_t, T_t) acted on the wheel disc instead.
 
     A diagnostic for the comparison with the paper (direct solve of Eq 14
-    with the generalized force moved from Z_T to Z_W); not a model option.
+    with the generalized force moved from Z_T, phi_T to Z_W, phi_W); not a
+    model option. None if the excitations have no ring force.
     """
     import numpy as np
 
-    from . import comfort
+    from .comfort import line_spectrum_band_rms
     from .excitation import collect_harmonics
     from .model import COORDINATES, INPUTS
-    from .ride import _point_outputs
+    from .ride import _point_position
 
     omega, amp = collect_harmonics(excitations, model.params, speed)
+    force_rows = [INPUTS.index(f"{n}{s}") for n in ("F_t", "T_t") for s in ("r", "f")]
+    if not np.any(amp[force_rows] != 0):
+        return None
+    x = _point_position(model, point)
     idx = {c: i for i, c in enumerate(COORDINATES)}
-    names, combo = _point_outputs(point)
-    if combo is None:  # a named sprung output: z'' + x mu''
-        x = {"z_ddot": 0.0, "z_saddle_ddot": model.params.x_saddle,
-             "z_susp_r_ddot": -model.params.b, "z_susp_f_ddot": model.params.p - model.params.b}
-        combo = np.array([1.0, x[point]])
     f_out, a_out = [], []
     for w, col in zip(omega, amp.T):
         if w == 0:
@@ -405,38 +769,93 @@ def _force_on_wheel_band_rms(model, excitations, speed, point, bands_one):
         q = np.zeros(len(COORDINATES), complex)
         for s in ("r", "f"):
             q[idx[f"z_w{s}"]] += col[INPUTS.index(f"F_t{s}")]
-            q[idx[f"phi_t{s}"]] += col[INPUTS.index(f"T_t{s}")]
+            q[idx[f"phi_w{s}"]] += col[INPUTS.index(f"T_t{s}")]
         X = np.linalg.solve(-w**2 * model.M + 1j * w * model.C + model.K, q)
-        a_out.append(-w**2 * (combo[0] * X[idx["z"]] + combo[1] * X[idx["mu"]]))
+        a_out.append(-w**2 * (X[idx["z"]] + x * X[idx["mu"]]))
         f_out.append(w / (2 * np.pi))
-    spec = comfort.line_spectrum_band_rms(np.array(f_out), np.array(a_out), bands_one)
-    return float(spec.rms[0]), comfort.iso2631_1978_exposure(spec, "reduced_comfort")
+    return float(line_spectrum_band_rms(np.array(f_out), np.array(a_out),
+                                        _one_band(band_hz)).rms[0])
 
 
-def _explain(claim: Fig9Claim, row: Fig9Row, ok: bool, alt) -> str:
-    lo, hi = claim.exposure_range_h
+def _range_text(rng: tuple[float, float]) -> str:
+    lo, hi = rng
+    return f"under {hi:g} h" if lo == 0 else f"{lo:g}-{hi:g} h"
+
+
+def _rms_distance(rms: float, band_hz: float, rng: tuple[float, float]) -> float:
+    """|log| distance of a band RMS from the band RMS range a claim implies (0 inside).
+
+    Measured on the band RMS, not the exposure, so that it stays defined past
+    the standard's 1 min ... 24 h.
+    """
+    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+
+    lo, hi = rng
+    low = iso2631_1978_boundary(band_hz, hi, _RC)  # longest exposure, lowest level
+    high = (math.inf if lo < ISO2631_1978_EXPOSURES_H[0]
+            else iso2631_1978_boundary(band_hz, lo, _RC))
+    if rms < low:
+        return math.log(low / rms)
+    if rms > high:
+        return math.log(rms / high)
+    return 0.0
+
+
+def _explain(claim: Fig9Claim, row: Fig9Row, ok: bool, diagnostics, point) -> str:
+    """One or two sentences from the numbers: agreement or what could explain the difference."""
+    rng = claim.exposure_range_h
+    where = _point_text(point)
+    ours = row.exposure.exposure_text
     if ok:
-        return "agrees"
-    ours = row.exposure.exposure_h
-    direction = "more" if ours < lo else "less"
-    text = (f"Ours is {direction} severe ({row.exposure.exposure_text} vs the paper's "
-            f"{lo:g}-{hi:g} h). ")
-    alt_rms, alt_exp, alt_what = alt
-    if _in_range(alt_exp.exposure_h, claim.exposure_range_h):
-        where = "inside the paper's range"
-    elif abs(math.log(alt_exp.exposure_h / (lo + hi) * 2)) < abs(math.log(ours / (lo + hi) * 2)):
-        where = "closer to the paper's range than ours"
+        text = f"Inside the paper's {_range_text(rng)}: {ours} at {where}."
     else:
-        where = "not closer to the paper's range"
-    if row.kind in ("out-of-roundness", "imbalance"):
-        text += ("The force acts on the tire ring (Eqs 20 and 27), which the stiff tread spring "
-                 f"holds, so little reaches the sprung mass; {alt_what} it would give "
-                 f"{alt_rms:.3g} m/s^2 in the band ({alt_exp.exposure_text}), {where}. ")
+        direction = "more" if row.exposure.exposure_h < rng[0] else "less"
+        text = f"Ours at {where} is {direction} severe ({ours}; paper {_range_text(rng)})"
+        others = [d for d in diagnostics if d.topic != "transients"]
+        inside = [d for d in others if d.inside_range]
+        if inside:
+            text += ("; into the paper's range with " + ", ".join(
+                f"{d.what} ({d.exposure_text})" for d in inside) + ".")
+        else:
+            near = min(others, key=lambda d: _rms_distance(d.band_rms, row.band_hz, rng))
+            topics = ", ".join(dict.fromkeys(d.topic for d in others))
+            text += (f"; none of the alternatives ({topics}) brings it into the paper's "
+                     f"range (closest: {near.what}, {near.exposure_text}).")
+    tr = next((d for d in diagnostics if d.topic == "transients"), None)
+    if tr is not None:
+        change = 100.0 * (tr.band_rms / row.band_rms - 1.0)
+        numbers = (f"a {tr.what} gives {tr.band_rms:.4g} m/s^2 ({tr.exposure_text}) against "
+                   f"{row.band_rms:.4g} m/s^2 in steady state ({change:+.2f} %)")
+        if ok:
+            text += (f" With transients, {numbers}, "
+                     f"{'also inside' if tr.inside_range else 'outside'} the range.")
+        else:
+            d_ours = _rms_distance(row.band_rms, row.band_hz, rng)
+            d_tr = _rms_distance(tr.band_rms, row.band_hz, rng)
+            could = tr.inside_range or d_tr <= 0.5 * d_ours
+            text += f" Transients {'could explain' if could else 'do not explain'} it: {numbers}."
+    return text
+
+
+def _ranking(rows, claim: Fig9RankingClaim, point) -> Fig9Ranking:
+    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+
+    at = [r for r in rows if r.speed_kmh == claim.speed_kmh]
+    longest = ISO2631_1978_EXPOSURES_H[-1]
+    severity = {r.label: r.band_rms / iso2631_1978_boundary(r.band_hz, longest, _RC) for r in at}
+    order = sorted(at, key=lambda r: -severity[r.label])  # stable: case order on a tie
+    labels = tuple(r.label for r in order)
+    n = len(claim.top)
+    hits = len(set(labels[:n]) & set(claim.top))
+    text = (f"Our {n} most severe at {claim.speed_kmh:g} km/h ({_point_text(point)}): "
+            + ", ".join(f"{r.label} ({r.exposure.exposure_text})" for r in order[:n]))
+    missed = [lab for lab in claim.top if lab not in labels[:n]]
+    if not missed:
+        text += ", the paper's."
     else:
-        text += (f"The level is sensitive to the Eq 10 coupling: {alt_what} gives "
-                 f"{alt_rms:.3g} m/s^2 in the band ({alt_exp.exposure_text}), {where}. ")
-    if row.band_rms_transient is not None:
-        text += (f"Transients do not explain it: a record from rest gives "
-                 f"{row.band_rms_transient:.3g} m/s^2 in the band (steady state "
-                 f"{row.band_rms:.3g}).")
-    return text.strip()
+        text += "; " + "; ".join(
+            f"the paper's {lab} ranks {labels.index(lab) + 1} of {len(labels)} "
+            f"({severity[lab]:.2g} x the {longest:g} h boundary)" for lab in missed) + "."
+    return Fig9Ranking(claim, labels, tuple(severity[lab] for lab in labels),
+                       tuple(r.exposure.exposure_text for r in order), hits,
+                       hits == n, text)

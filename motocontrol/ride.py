@@ -30,7 +30,9 @@ the longest exposure under a boundary of ISO 2631:1978, and the ISO
 2631-1:1997 weighted a_w of the line spectrum. The evaluation point on the
 sprung mass is selectable: ``z_ddot`` (centre of gravity, the paper's),
 ``z_saddle_ddot``, ``z_susp_r_ddot``, ``z_susp_f_ddot`` or any position
-``x`` [m] forward of the centre of gravity (``z'' + x mu''``).
+``x`` [m] forward of the centre of gravity within the wheelbase [-b, p - b]
+(``z'' + x mu''``); anything else (a displacement, an unsprung output, a
+position beyond an axle) raises ValueError.
 """
 
 from __future__ import annotations
@@ -45,7 +47,7 @@ import numpy as np
 
 from . import comfort, road
 from .frequency import frf_array, wheelbase_system
-from .model import MotorcycleModel, check_model as _check_model
+from .model import COORDINATES, MotorcycleModel, check_model as _check_model
 from .parameters import _check_speed
 from .simulation import steady_state_sweep
 
@@ -67,9 +69,7 @@ _ISO_N_RANGE = (0.011, 2.83)  # ISO 8608 spatial band [cycles/m]
 def _check_weighting(weighting):
     if weighting is None:
         return None
-    if weighting not in comfort.WEIGHTING_NAMES:
-        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES} or None, got "
-                         f"{weighting!r}")
+    comfort._check_weighting(weighting)
     return weighting
 
 
@@ -324,7 +324,9 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
     speed : float
         Forward speed U [m/s].
     output : str
-        An acceleration output [m/s^2] (default the saddle).
+        An acceleration output [m/s^2] of the model (default the saddle):
+        the ISO 2631-1 weightings and ``a_w`` are defined for
+        accelerations.
     weighting : {"Wk", "Wd"}
     n_range : (float, float)
         Road band [cycles/m] of the headline ``a_w``.
@@ -339,11 +341,18 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
     Returns
     -------
     RandomRoadComfort
+
+    Raises
+    ------
+    ValueError
+        If ``output`` is unknown or not an acceleration (unit m/s^2 in the
+        model's output table, e.g. ``defl_f`` [m] or ``mu_ddot``
+        [rad/s^2]), or on a bad road class, speed, weighting or band.
     """
     model = _check_model(model)
     U = _check_speed(speed)
-    if weighting not in comfort.WEIGHTING_NAMES:
-        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
+    comfort._check_weighting(weighting)
+    _check_acceleration_output(model, output)
     banded = road_response(model, road_class, U, [output], weighting=weighting, n_range=n_range)
     full = road_response(model, road_class, U, [output], weighting=weighting, n_range=None)
     a_w, a_w_full = float(banded.rms[0]), float(full.rms[0])
@@ -363,25 +372,98 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
                              comfort.comfort_reaction(a_w))
 
 
+def _check_acceleration_output(model: MotorcycleModel, output) -> str:
+    """Return ``output`` if it is an acceleration output [m/s^2] of the model."""
+    if not isinstance(output, str):
+        raise TypeError(f"output must be an output name (str), got {type(output).__name__}")
+    model.check_outputs([output])
+    k = model.outputs.names.index(output)
+    unit = model.outputs.units[k]
+    if unit != "m/s^2":
+        raise ValueError(
+            f"output {output!r} is the {model.outputs.descriptions[k]} [{unit}], not an "
+            f"acceleration [m/s^2]: the ISO 2631-1 weighting and a_w apply to accelerations "
+            f"(e.g. {', '.join(_SPRUNG_POINTS)})")
+    return output
+
+
 # --------------------------------------------------------------------------
 # nonuniformities
 
+#: Named evaluation points on the sprung mass (vertical accelerations [m/s^2]).
 _SPRUNG_POINTS = ("z_ddot", "z_saddle_ddot", "z_susp_r_ddot", "z_susp_f_ddot")
 
 
-def _point_outputs(point) -> tuple[list[str], np.ndarray | None]:
-    """Outputs needed for an evaluation point and the combination weights."""
+def _point_error(point, model, reason: str) -> ValueError:
+    where = ("" if model is None else
+             f" within the wheelbase, {-model.params.b:.4g} to "
+             f"{model.params.p - model.params.b:.4g} m (rear to front axle)")
+    return ValueError(
+        f"point {point!r} {reason}; point must be a sprung-mass vertical acceleration "
+        f"[m/s^2], one of {', '.join(_SPRUNG_POINTS)}, or a position x [m] forward of the "
+        f"centre of gravity{where}")
+
+
+def _point_outputs(point, model: MotorcycleModel | None = None
+                   ) -> tuple[list[str], np.ndarray | None]:
+    """Outputs needed for an evaluation point on the sprung mass and the combination weights.
+
+    ``point`` is one of :data:`_SPRUNG_POINTS` or a finite position x [m]
+    forward of the centre of gravity (``z'' + x mu''``); with a model, x
+    must lie within its wheelbase [-b, p - b].
+    """
     if isinstance(point, str):
-        return [point], None
-    if isinstance(point, bool) or not isinstance(point, numbers.Real) or not math.isfinite(point):
-        raise ValueError(f"point must be an output name or a position x [m] forward of the "
-                         f"centre of gravity, got {point!r}")
-    return ["z_ddot", "mu_ddot"], np.array([1.0, float(point)])
+        if point in _SPRUNG_POINTS:
+            return [point], None
+        if model is not None and point in model.outputs.names:
+            k = model.outputs.names.index(point)
+            reason = (f"is the {model.outputs.descriptions[k]} [{model.outputs.units[k]}], "
+                      f"not a sprung-mass acceleration")
+        else:
+            reason = "is not a sprung-mass acceleration output"
+        raise _point_error(point, model, reason)
+    if isinstance(point, bool) or not isinstance(point, numbers.Real):
+        raise TypeError(f"point must be an output name (str) or a position x [m] (a real "
+                        f"number), got {type(point).__name__}")
+    if not math.isfinite(point):
+        raise _point_error(point, model, "is not finite")
+    x = float(point)
+    if model is not None and not -model.params.b <= x <= model.params.p - model.params.b:
+        raise _point_error(point, model, "[m] lies outside the wheelbase")
+    return ["z_ddot", "mu_ddot"], np.array([1.0, x])
 
 
-def sprung_point_lines(responses, point) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Line spectra (frequency [Hz], complex amplitude) of a point from steady states."""
-    names, combo = _point_outputs(point)
+def _point_position(model: MotorcycleModel, point) -> float:
+    """Position x [m] forward of the centre of gravity of an evaluation point."""
+    names, combo = _point_outputs(point, model)
+    if combo is not None:
+        return float(combo[1])
+    row = model.outputs.Ca[model.outputs.names.index(names[0])]
+    return float(row[COORDINATES.index("mu")] / row[COORDINATES.index("z")])
+
+
+def sprung_point_lines(responses, point, *, model: MotorcycleModel | None = None
+                       ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Line spectra (frequency [Hz], complex amplitude) of a point from steady states.
+
+    Parameters
+    ----------
+    responses : sequence of SteadyStateResponse
+        Holding the outputs the point needs (the point's own output, or
+        ``z_ddot`` and ``mu_ddot`` for a position).
+    point : str or float
+        A sprung-mass acceleration output (``z_ddot``, ``z_saddle_ddot``,
+        ``z_susp_r_ddot``, ``z_susp_f_ddot``) or a position x [m] forward of
+        the centre of gravity.
+    model : MotorcycleModel, optional
+        If given, a position is checked against its wheelbase [-b, p - b].
+
+    Returns
+    -------
+    list of (numpy.ndarray, numpy.ndarray)
+        Per response: line frequencies [Hz] and complex accelerations [m/s^2].
+    """
+    names, combo = _point_outputs(point, model)
     out = []
     for r in responses:
         a = np.array([r[n] for n in names])
@@ -454,8 +536,10 @@ def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
     speed : float
         Forward speed U [m/s].
     point : str or float
-        ``"z_ddot"`` (centre of gravity, the paper's choice), another sprung
-        acceleration output, or a position x [m] forward of the CG.
+        Evaluation point on the sprung mass: ``"z_ddot"`` (centre of
+        gravity, the paper's choice), ``"z_saddle_ddot"``,
+        ``"z_susp_r_ddot"``, ``"z_susp_f_ddot"``, or a position x [m]
+        forward of the CG within the wheelbase [-b, p - b].
     kind : str
         ISO 2631:1978 boundary, default ``"reduced_comfort"``.
     weighting : {"Wk", "Wd"}
@@ -464,6 +548,13 @@ def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
     Returns
     -------
     NonuniformityComfort
+
+    Raises
+    ------
+    ValueError
+        If ``point`` is not a sprung-mass acceleration (e.g. ``"z"``, a
+        displacement, or ``"z_wf_ddot"``, the unsprung wheel) or a position
+        outside the wheelbase; on a bad kind or weighting.
     """
     return comfort_map(model, {"case": excitations}, [speed], point=point, kind=kind,
                        weighting=weighting).results[0][0]
@@ -526,6 +617,12 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     -------
     ComfortMap
 
+    Raises
+    ------
+    ValueError
+        As :func:`nonuniformity_comfort` (evaluation point, kind,
+        weighting), and on an empty ``cases`` mapping.
+
     Examples
     --------
     >>> import motocontrol as mc
@@ -539,17 +636,14 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
         raise ValueError("cases must be a non-empty mapping of label -> excitation(s)")
     if kind not in comfort.ISO2631_1978_KINDS:
         raise ValueError(f"kind must be one of {comfort.ISO2631_1978_KINDS}, got {kind!r}")
-    if weighting not in comfort.WEIGHTING_NAMES:
-        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
-    names, _ = _point_outputs(point)
-    if isinstance(point, str) and point not in model.outputs.names:
-        model.check_outputs([point])
+    comfort._check_weighting(weighting)
+    names, _ = _point_outputs(point, model)
     U = np.atleast_1d(np.asarray(speeds, dtype=float))
     bands = comfort.third_octave_bands(1.0, 80.0)
     rows = []
     for label, ex in cases.items():
         _, resp = steady_state_sweep(model, ex, U, names)
-        lines = sprung_point_lines(resp, point)
+        lines = sprung_point_lines(resp, point, model=model)
         rows.append(tuple(_lines_comfort(u, point, f, a, bands, kind, weighting)
                           for u, (f, a) in zip(U, lines)))
     exp = np.array([[r.exposure.exposure_h for r in row] for row in rows])

@@ -219,11 +219,15 @@ def test_1978_boundary_frequency_law(exposure_h, plateau):
 
 
 def test_1978_boundary_spot_values_of_the_standard_table():
-    # DESIGN.md: the standard's 1 h FDP table gives 2.36 at 1 Hz, 1.5 at 10 Hz,
-    # 11.8 at 80 Hz; the tolerance is half a unit of the table's last digit.
-    assert cf.iso2631_1978_boundary(1.0, 1.0, FDP) == pytest.approx(2.36, abs=0.005)
-    assert cf.iso2631_1978_boundary(10.0, 1.0, FDP) == pytest.approx(1.5, abs=0.05)
-    assert cf.iso2631_1978_boundary(80.0, 1.0, FDP) == pytest.approx(11.8, abs=0.05)
+    # DESIGN.md quotes the standard's 1 h FDP table: 2.36 at 1 Hz, 1.50 at
+    # 10 Hz, 11.8 at 80 Hz. The table prints the frequency law rounded to
+    # preferred numbers: at 10 Hz the law gives 1.18 * 10/8 = 1.475, printed
+    # 1.50 (1.7 % high); at 1 and 80 Hz the law's 2.36 and 11.8 are printed
+    # as they are. A 2 % relative tolerance admits that rounding and nothing
+    # more: a wrong law would miss by far more (a slope f^1/2 above 8 Hz
+    # gives 1.32 at 10 Hz, 12 % low; f^-1 below 4 Hz gives 4.72 at 1 Hz).
+    for f, table in ((1.0, 2.36), (10.0, 1.50), (80.0, 11.8)):
+        assert cf.iso2631_1978_boundary(f, 1.0, FDP) == pytest.approx(table, rel=0.02), f
 
 
 def test_1978_interpolation_is_log_log_between_exposure_times():
@@ -379,12 +383,44 @@ def test_weighting_iso8041_four_digit_values_at_exact_centres():
     gain = np.abs(cf.weighting_response("Wk", 2 * np.pi * bands.centre))
     assert gain[0] == pytest.approx(0.4825, abs=5e-5)
     assert gain[-1] == pytest.approx(0.1339, abs=5e-5)
-    # the peak value 1.054 belongs to the 6.3 Hz band, not the 8 Hz band
-    assert gain[bands.find(6.3)] == pytest.approx(1.054, abs=5e-4)
-    assert gain[bands.find(8.0)] == pytest.approx(1.037, abs=5e-4)
     # the 3-digit table is at nominal frequencies: at the exact 79.43 Hz the
     # 80 Hz entry 0.132 is missed by 1.4 %, at nominal 80 Hz it is met
     assert abs(gain[-1] / 0.132 - 1) > 0.01
+
+
+def test_wk_peak_values_of_table3_at_nominal_6p3_and_8hz():
+    # ISO 2631-1:1997 Table 3: Wk 1.054 at nominal 6.3 Hz (the peak) and
+    # 1.036 at nominal 8 Hz. The table is at the nominal frequencies, so the
+    # filter is evaluated there; tolerance half a unit of the table's third
+    # decimal (its rounding).
+    for f, table in ((6.3, 1.054), (8.0, 1.036)):
+        gain = abs(cf.weighting_response("Wk", 2 * np.pi * f))
+        assert gain == pytest.approx(table, abs=5e-4), f
+
+
+@pytest.mark.parametrize("name, table", [("Wk", TABLE3_WK), ("Wd", TABLE3_WD)])
+def test_weighting_at_exact_centres_against_table3_interpolated(name, table):
+    # Reference: ISO 2631-1:1997 Table 3 (nominal frequencies), interpolated
+    # linearly in log(factor) against log(f) to the exact band centres
+    # 1000 G^(x/3) - an independent derivation from the table alone. The exact
+    # centres lie up to 0.94 % (in frequency) from the nominal ones, which
+    # moves the factor by up to 1.4 % (Wk at 79.43 Hz): comparing exact-centre
+    # values with the table directly would need that much tolerance.
+    # Tolerance per entry: half a unit of its last printed digit (0.0005 for
+    # the entries >= 0.05, 0.00005 for the four-decimal ones below), relative,
+    # plus 0.2 % for the interpolation (curvature of log W times
+    # delta (spacing - delta)/2 <= 0.1 % over a third octave).
+    nominal = np.array(TABLE3_NOMINAL)
+    t = np.array(table)
+    bands = cf.third_octave_bands(0.5, 80.0)
+    assert bands.nominal.tolist() == TABLE3_NOMINAL
+    ref = np.exp(np.interp(np.log(bands.centre), np.log(nominal), np.log(t)))
+    tol = np.where(t >= 0.05, 5e-4, 5e-5) / t + 2e-3
+    gain = np.abs(cf.weighting_response(name, 2 * np.pi * bands.centre))
+    # Wd at 10 Hz: the table entry 0.212 is a misprint (see the test above);
+    # the exact 8 and 12.5 Hz centres (7.94, 12.59 Hz) interpolate away from it.
+    keep = ~((nominal == 10) & (name == "Wd"))
+    np.testing.assert_array_less(np.abs(gain / ref - 1)[keep], tol[keep])
 
 
 def test_weighting_unknown_name():
@@ -394,6 +430,18 @@ def test_weighting_unknown_name():
         cf.weighting_response("wk", [1.0])
     with pytest.raises(ValueError, match=r"omega \[rad/s\]"):
         cf.weighting_response("Wk", [1.0, np.nan])
+
+
+@pytest.mark.parametrize("call", [
+    lambda: cf.weighting_filter(["Wk"]),
+    lambda: cf.weighting_response(("Wk",), [1.0]),
+    lambda: cf.weighted_rms(_long_sine(), 400.0, ["Wk"]),
+    lambda: cf.weighted_vibration(_long_sine(), 400.0, None),
+])
+def test_weighting_name_that_is_not_a_string(call):
+    with pytest.raises(TypeError, match=r"weighting must be a weighting name \(str\), one of "
+                                        r"\('Wk', 'Wd'\)"):
+        call()
 
 
 # ---------------------------------------------------------------------------
@@ -467,13 +515,41 @@ def test_mtvv_of_a_burst():
     (lambda: cf.weighted_rms(_long_sine(), 0.0, "Wk"), r"fs \[Hz\]"),
     (lambda: cf.weighted_rms(_long_sine(), 400.0, "W_k"), "weighting must be one of"),
     (lambda: cf.vibration_dose_value([np.nan, 1.0], 400.0, "Wk"), "signal contains NaN"),
-    (lambda: cf.mtvv(_long_sine(duration=0.5), 400.0, "Wk"), r"shorter than the MTVV integration_time \[s\]"),
+    (lambda: cf.mtvv(_long_sine(duration=1.5), 400.0, "Wk", integration_time=2.0),
+     r"shorter than the MTVV integration_time \[s\]"),
     (lambda: cf.mtvv(_long_sine(), 400.0, "Wk", integration_time=0.0), r"integration_time \[s\]"),
     (lambda: cf.crest_factor([], 400.0, "Wd"), "signal is empty"),
 ])
 def test_weighted_measures_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+_MEASURES = [cf.weighted_rms, cf.vibration_dose_value, cf.mtvv, cf.crest_factor,
+             cf.weighted_vibration, cf.frequency_weighted_signal]
+
+
+@pytest.mark.parametrize("measure", _MEASURES, ids=lambda m: m.__name__)
+def test_weighted_measures_need_fs_for_the_iso2631_range(measure):
+    # ISO 2631-1:1997 clause 1: 0.5-80 Hz for health, comfort and perception,
+    # so the Nyquist frequency fs/2 must reach 80 Hz: fs >= 160 Hz.
+    with pytest.raises(ValueError, match=r"fs \[Hz\] = 50 is too low for the ISO 2631-1 "
+                                         r"frequency range 0.5-80 Hz.*fs >= 160 Hz"):
+        measure(_long_sine(fs=50.0), 50.0, "Wk")
+    with pytest.raises(ValueError, match=r"fs \[Hz\] = 159 is too low"):
+        measure(_long_sine(fs=159.0), 159.0, "Wk")
+    measure(_long_sine(fs=160.0), 160.0, "Wk")  # Nyquist exactly 80 Hz is enough
+
+
+@pytest.mark.parametrize("measure", _MEASURES, ids=lambda m: m.__name__)
+def test_weighted_measures_need_a_one_second_record(measure):
+    # Rule: at least 1 s, the standard's running r.m.s. integration time
+    # (ISO 2631-1:1997 6.3.1), its shortest averaging.
+    fs = 400.0
+    with pytest.raises(ValueError, match=r"signal: the record of 399 samples at fs = 400 Hz "
+                                         r"lasts 0.9975 s, shorter than the 1 s minimum"):
+        measure(_long_sine(fs=fs)[:399], fs, "Wk")
+    measure(_long_sine(fs=fs)[:400], fs, "Wk")  # exactly 1 s is accepted
 
 
 @pytest.mark.parametrize("a_w, labels", [

@@ -1,4 +1,7 @@
-"""Ride comfort of the model: random-road a_w in closed form, nonuniformity verdicts, Fig 9."""
+"""Ride comfort of the model: random-road a_w in closed form, nonuniformity verdicts.
+
+The paper's Fig 9 study is tested in test_fig9.py.
+"""
 
 import math
 
@@ -7,7 +10,8 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import comfort
-from motocontrol.paper import FIG9_CLAIMS, PAPER_SPEEDS_KMH, fig9_study, nonuniformity_cases
+from motocontrol.paper import PAPER_SPEEDS_KMH, nonuniformity_cases
+from motocontrol.ride import sprung_point_lines
 
 
 @pytest.fixture(scope="module")
@@ -67,39 +71,6 @@ def test_road_response_low_frequency_limit():
     assert r["z_tf"] == pytest.approx(ref, rel=0.02)
 
 
-def test_fig9_study_structure_and_closed_form(model):
-    study = fig9_study(model, record_s=None)
-    assert len(study.rows) == 6 * 3
-    # Reference: closed form of one row - a 2 mm front eccentricity at 50 km/h
-    # excites f = U/(2 pi R_f) = 6.29 Hz (6.3 Hz band), band RMS = |H(jW)| Z_e/sqrt(2).
-    row = study.row("z_e 2 mm", 50.0)
-    U = mc.kmh(50)
-    W = U / model.params.R_f
-    assert row.frequency_hz == pytest.approx(W / (2 * np.pi), rel=1e-12)
-    assert row.band_hz == 6.3
-    H = mc.frf(model, [W], outputs=["z_ddot"], inputs=["e_f"]).frdata[0, 0, 0]
-    assert row.band_rms == pytest.approx(abs(H) * 0.002 / math.sqrt(2), rel=1e-12)
-    # the verdict against the reduced comfort boundary at the band's nominal frequency
-    rc = [mc.iso2631_1978_boundary(6.3, h, "reduced_comfort") for h in (1.0, 2.5)]
-    assert rc[1] < row.band_rms < rc[0]
-    assert row.exposure.verdict == "between the 1 h and 2.5 h reduced comfort boundaries"
-    # out-of-roundness: twice the wheel frequency
-    assert study.row("a_f 1.01 R_f", 80.0).frequency_hz == pytest.approx(20.14, abs=0.005)
-    text = study.table()
-    assert "reduced comfort" in text and "z_e 2 mm" in text
-    assert len(study.comparisons) == len(FIG9_CLAIMS)
-    for c in study.comparisons:
-        assert c.explanation  # every claim gets an agreement or an explanation
-
-
-def test_fig9_transient_record(model):
-    # A forced response from rest (zero tire damping, 4 s) gives nearly the
-    # steady-state band RMS: the transients are not what separates us from the paper.
-    study = fig9_study(model, record_s=4.0)
-    row = study.row("z_e 2 mm", 80.0)
-    assert row.band_rms_transient == pytest.approx(row.band_rms, rel=0.05)
-
-
 def test_evaluation_point_selectable(model):
     # z'' + x mu'' at x = x_saddle equals the model's z_saddle_ddot output.
     par = model.params.replace(x_saddle=-0.3)
@@ -149,12 +120,74 @@ def test_bad_comfort_input(model):
         mc.road_response(model, "C", 20.0, ["nope"])
     with pytest.raises(ValueError, match="kind must be one of"):
         mc.comfort_map(model, {"a": mc.Eccentricity(0.001, "front")}, [20.0], kind="comfy")
-    with pytest.raises(ValueError, match="point must be an output name or a position"):
+    with pytest.raises(ValueError, match=r"point nan is not finite; point must be a "
+                                         r"sprung-mass vertical acceleration \[m/s\^2\]"):
         mc.nonuniformity_comfort(model, mc.Eccentricity(0.001, "front"), 20.0, point=math.nan)
 
 
-def test_fig9_bad_record_length(model):
-    with pytest.raises(ValueError, match=r"record_s \[s\] = 1.0 is too short for the 6.3 Hz band"):
-        fig9_study(model, record_s=1.0)
-    with pytest.raises(ValueError, match=r"record_s \[s\] must be a positive number"):
-        fig9_study(model, record_s=-2.0)
+# The allowed points and the wheelbase (-b to p - b from the CG, the axles).
+_ALLOWED = r"one of z_ddot, z_saddle_ddot, z_susp_r_ddot, z_susp_f_ddot, or a position x \[m\]"
+
+
+@pytest.mark.parametrize("point, reason", [
+    ("z", r"point 'z' is the coordinate z \[m\], not a sprung-mass acceleration"),
+    ("z_wf_ddot", r"point 'z_wf_ddot' is the acceleration of z_wf \[m/s\^2\], not a "
+                  r"sprung-mass acceleration"),
+    ("mu_ddot", r"point 'mu_ddot' is the acceleration of mu \[rad/s\^2\]"),
+    ("nope", r"point 'nope' is not a sprung-mass acceleration output"),
+    (5.0, r"point 5.0 \[m\] lies outside the wheelbase"),
+    (-0.7, r"point -0.7 \[m\] lies outside the wheelbase"),
+])
+def test_evaluation_point_must_be_on_the_sprung_mass(model, point, reason):
+    ex = mc.Eccentricity(0.001, "front")
+    P = model.params
+    wheelbase = rf"within the wheelbase, {-P.b:.4g} to {P.p - P.b:.4g} m \(rear to front axle\)"
+    for call in (lambda: mc.nonuniformity_comfort(model, ex, 20.0, point=point),
+                 lambda: mc.comfort_map(model, {"a": ex}, [20.0, 30.0], point=point)):
+        with pytest.raises(ValueError, match=reason + ".*" + _ALLOWED + ".*" + wheelbase):
+            call()
+
+
+def test_evaluation_point_limits_and_types(model):
+    ex = mc.Eccentricity(0.001, "front")
+    P = model.params
+    # the axles themselves are allowed and equal the suspension points (x = -b, p - b)
+    rear = mc.nonuniformity_comfort(model, ex, 20.0, point=-P.b)
+    ref = mc.nonuniformity_comfort(model, ex, 20.0, point="z_susp_r_ddot")
+    np.testing.assert_allclose(rear.amplitudes, ref.amplitudes, rtol=1e-12)
+    mc.nonuniformity_comfort(model, ex, 20.0, point=P.p - P.b)
+    with pytest.raises(TypeError, match=r"point must be an output name \(str\) or a position "
+                                        r"x \[m\] \(a real number\), got list"):
+        mc.nonuniformity_comfort(model, ex, 20.0, point=["z_ddot"])
+    with pytest.raises(TypeError, match="point must be"):
+        mc.nonuniformity_comfort(model, ex, 20.0, point=True)
+    # without a model, sprung_point_lines checks the name (no wheelbase known)
+    _, resp = mc.steady_state_sweep(model, ex, [20.0], ["z_wf_ddot"])
+    with pytest.raises(ValueError, match="point 'z_wf_ddot' is not a sprung-mass acceleration"):
+        sprung_point_lines(resp, "z_wf_ddot")
+    _, resp = mc.steady_state_sweep(model, ex, [20.0], ["z_ddot", "mu_ddot"])
+    with pytest.raises(ValueError, match="lies outside the wheelbase"):
+        sprung_point_lines(resp, 5.0, model=model)
+
+
+@pytest.mark.parametrize("output, match", [
+    ("defl_f", r"output 'defl_f' is the front suspension deflection, positive in extension "
+               r"\[m\], not an acceleration \[m/s\^2\]"),
+    ("mu_ddot", r"output 'mu_ddot' is the acceleration of mu \[rad/s\^2\], not an "
+                r"acceleration \[m/s\^2\]"),
+    ("F_tire_r", r"\[N\], not an acceleration"),
+    ("nope", "unknown output name"),
+])
+def test_random_road_comfort_needs_an_acceleration(model, output, match):
+    with pytest.raises(ValueError, match=match):
+        mc.random_road_comfort(model, "C", 20.0, output, h2=False)
+
+
+def test_random_road_comfort_accepts_every_acceleration_output(model):
+    # any [m/s^2] output is weighted, the unsprung ones included
+    r = mc.random_road_comfort(model, "C", 20.0, "z_wf_ddot", h2=False)
+    assert r.a_w > 0
+    with pytest.raises(TypeError, match=r"output must be an output name \(str\)"):
+        mc.random_road_comfort(model, "C", 20.0, ["z_ddot"], h2=False)
+    with pytest.raises(TypeError, match=r"weighting must be a weighting name \(str\)"):
+        mc.random_road_comfort(model, "C", 20.0, weighting=["Wk"], h2=False)
