@@ -5,12 +5,14 @@ time on two cores)::
 
     python -m sphinx -W --keep-going -b html docs docs/_build/html
 
-Nothing heavy runs at build time: the generated tables (README set-up
-commands, parameters, energy terms, outputs, Table 1, Fig 9 verdicts,
-command-line help, examples) come from the directives in
-docs/_ext/motodocs.py, which read the library; the examples are shown, not
-executed (tests/test_examples.py runs them). Nothing is written into the
-source tree.
+The generated tables (README set-up commands, parameters, energy terms,
+outputs, Table 1, Fig 9 verdicts, command-line help) come from the directives
+in docs/_ext/motodocs.py, which read the library. The example gallery runs
+every ``examples/*.py`` headless when the builder starts (in parallel, about
+half a minute on two cores; motodocs.run_examples) into the build side of the
+tree (``<doctreedir>/gallery``) and shows the PNGs each writes; outputs are
+reused while the scripts and the library are unchanged. Nothing is written
+into the source tree.
 """
 
 import os

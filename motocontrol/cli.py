@@ -36,6 +36,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -44,7 +45,7 @@ from typing import Sequence
 
 from .model import COUPLINGS, INPUTS, build_model
 from .modal import modal_table
-from .parameters import PARAMETER_INFO, MotorcycleParameters, parameter_table
+from .parameters import PARAMETER_INFO, MotorcycleParameters
 
 __all__ = ["main", "build_parser"]
 
@@ -80,9 +81,19 @@ class _Parser(argparse.ArgumentParser):
 def _load_params(path: str | None) -> MotorcycleParameters:
     if path is None:
         return MotorcycleParameters.paper()
+    if Path(path).is_dir():
+        raise _UsageError(f"--params {path}: is a folder; give a parameter file (TOML, e.g. "
+                          f"from 'motocontrol params --template my_bike.toml')")
     try:
         return MotorcycleParameters.from_toml(path)
-    except (ValueError, TypeError, FileNotFoundError, OSError) as exc:
+    except FileNotFoundError as exc:
+        if exc.strerror:  # the operating system's error, not the library's own message
+            raise _UsageError(f"--params {path}: parameter file does not exist") from None
+        raise _UsageError(f"--params {path}: {exc}") from None
+    except OSError as exc:
+        raise _UsageError(f"--params {path}: cannot read it: "
+                          f"{exc.strerror or exc}") from None
+    except (ValueError, TypeError) as exc:
         raise _UsageError(f"--params {path}: {exc}") from None
 
 
@@ -109,7 +120,7 @@ def _positive(option: str, value: float | None, unit: str) -> float | None:
     if value is None:
         return None
     if not (math.isfinite(value) and value > 0):
-        raise _UsageError(f"{option} must be a positive number [{unit}], got {value!r}")
+        raise _UsageError(f"{option} must be a positive number [{unit}], got {value:g}")
     return float(value)
 
 
@@ -133,9 +144,11 @@ def _finite_or_none(x):
 
 def _check_out(out: Path) -> None:
     if out.exists() and not out.is_dir():
-        raise _UsageError(f"--out {out}: exists and is not a folder")
+        raise _UsageError(f"--out {out}: exists and is not a folder; pass --out DIR with a new "
+                          f"or empty folder")
     if out.is_dir() and any(out.iterdir()):
-        raise _UsageError(f"--out {out}: folder is not empty; give a new or empty folder")
+        raise _UsageError(f"--out {out}: folder is not empty (results are never overwritten); "
+                          f"delete it or pass --out DIR with a new or empty folder")
 
 
 class _Staged:
@@ -280,11 +293,41 @@ def _cmd_params(args: argparse.Namespace) -> int:
     if args.json:
         records = [{"name": n, "value": getattr(params, n), "unit": i.unit,
                     "description": i.description} for n, i in PARAMETER_INFO.items()]
-        print(_json({"source": args.params, "parameters": records}))
+        print(_json({"source": source, "file": args.params or _SHIPPED_PARAMS,
+                     "parameters": records}))
     else:
         print(f"Parameters of {source} (SI units)")
-        print(parameter_table(params))
+        print(_parameter_text(params))
     return 0
+
+
+#: The shipped default parameter file (package-relative).
+_SHIPPED_PARAMS = "motocontrol/data/pirelli_paper.toml"
+#: Widest line of the ``params --show`` table [characters].
+_TABLE_WIDTH = 100
+
+
+def _parameter_text(params) -> str:
+    """The parameter table, descriptions wrapped so no line exceeds _TABLE_WIDTH."""
+    import textwrap
+
+    rows = [(n, f"{getattr(params, n):.6g}", i.unit, i.description)
+            for n, i in PARAMETER_INFO.items()]
+    head = ("name", "value", "unit", "description")
+    w = [max(len(r[k]) for r in rows + [head]) for k in range(3)]
+    indent = sum(w) + 6
+    wrap = max(_TABLE_WIDTH - indent, 30)
+    desc_w = min(wrap, max(len(r[3]) for r in rows))
+
+    def line(r, desc):
+        return f"{r[0]:<{w[0]}}  {r[1]:>{w[1]}}  {r[2]:<{w[2]}}  {desc}".rstrip()
+
+    out = [line(head, head[3]), "-" * (indent + desc_w)]
+    for r in rows:
+        parts = textwrap.wrap(r[3], wrap) or [""]
+        out.append(line(r, parts[0]))
+        out += [" " * indent + p for p in parts[1:]]
+    return "\n".join(out)
 
 
 # -------------------------------------------------------------------- frf
@@ -376,7 +419,9 @@ def _cmd_frf(args: argparse.Namespace) -> int:
         if out.path is not None:
             header, cols = ["frequency_hz"], [f]
             for c in channels:
-                header += [f"{c['output']}/{c['input']}_magnitude",
+                per = (f"{_unit_suffix(_output_unit(model, c['output']))}_per_"
+                       f"{_unit_suffix(units[c['input']])}")
+                header += [f"{c['output']}/{c['input']}_magnitude_{per}",
                            f"{c['output']}/{c['input']}_phase_deg"]
                 cols += [c["magnitude"], c["phase_deg"]]
             _write_csv(out.file("frf.csv"), header, cols)
@@ -405,6 +450,19 @@ def _cmd_frf(args: argparse.Namespace) -> int:
 
 def _paren(u: str) -> str:
     return f"({u})" if ("/" in u or " " in u) else u
+
+
+def _unit_suffix(unit: str) -> str:
+    """A unit for a CSV column name: m/s^2 -> m_s2, N m -> N_m; "" for dimensionless."""
+    if unit in ("", "-", "1"):
+        return ""
+    return unit.replace("(", "").replace(")", "").replace("^", "").replace("/", "_") \
+        .replace(" ", "_")
+
+
+def _with_unit(name: str, unit: str) -> str:
+    suffix = _unit_suffix(unit)
+    return f"{name}_{suffix}" if suffix else name
 
 
 # --------------------------------------------------------- excitations
@@ -514,7 +572,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
            "excitations": descriptions, "outputs": rows}
     with _Staged(args.out) as out:
         if out.path is not None:
-            _write_csv(out.file("simulate.csv"), ["time_s"] + list(outputs),
+            _write_csv(out.file("simulate.csv"),
+                       ["time_s"] + [_with_unit(o, _output_unit(model, o)) for o in outputs],
                        [t] + [y[k] for k in range(len(outputs))])
             _time_plot(model, t, y, outputs, descriptions, speed_kmh, args.coupling,
                        out.file("simulate.png"))
@@ -568,6 +627,7 @@ def _time_plot(model, t, y, outputs, descriptions, speed_kmh, coupling, path):
 
 # ----------------------------------------------------------------- comfort
 def _parse_speeds(text: str):
+    """``FROM:TO:N``: N evenly spaced speeds [km/h] from FROM to TO, both included."""
     import numpy as np
 
     parts = text.split(":")
@@ -576,31 +636,55 @@ def _parse_speeds(text: str):
             raise ValueError
         lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
     except ValueError:
-        raise _UsageError(f"--speeds {text!r}: expected FROM:TO:N (km/h, km/h, integer)"
-                          ) from None
+        raise _UsageError(f"--speeds {text!r}: expected FROM:TO:N, N evenly spaced speeds from "
+                          f"FROM to TO km/h (both included, N an integer), e.g. 20:160:15 for "
+                          f"20, 30, ..., 160 km/h") from None
     if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
         raise _UsageError(f"--speeds {text!r}: need 0 < FROM < TO [km/h]")
     if not 2 <= n <= 10_000:
-        raise _UsageError(f"--speeds {text!r}: N must be between 2 and 10000, got {n}")
+        raise _UsageError(f"--speeds {text!r}: N (the number of speeds) must be between 2 and "
+                          f"10000, got {n}")
     return np.linspace(lo, hi, n)
+
+
+def _speed_texts(speeds) -> list[str]:
+    """Speeds [km/h] as text with the fewest decimals (at most 3) that show them exactly,
+    or else the fewest that tell them apart (22.9, 25.7 for a step of 2.857 km/h)."""
+    values = [float(v) for v in speeds]
+    for d in range(4):
+        if all(abs(round(v, d) - v) <= 1e-9 * max(1.0, abs(v)) for v in values):
+            return [f"{v:.{d}f}" for v in values]
+    for d in range(1, 7):
+        texts = [f"{v:.{d}f}" for v in values]
+        if len(set(texts)) == len(texts):
+            return texts
+    return [f"{v:g}" for v in values]
 
 
 def _parse_point(model, text: str):
     try:
         x = float(text)
     except ValueError:
+        from .ride import _SPRUNG_POINTS
+
         name = _check_outputs(model, [text], "--point")[0]
         if _output_unit(model, name) != "m/s^2":
-            raise _UsageError(f"--point {text}: not an acceleration output [m/s^2] (e.g. "
-                              f"z_ddot, z_saddle_ddot, z_susp_f_ddot)") from None
+            raise _UsageError(f"--point {text}: not an acceleration output [m/s^2]; give a "
+                              f"sprung-mass acceleration ({', '.join(_SPRUNG_POINTS)}) or a "
+                              f"position x [m] forward of the centre of gravity") from None
+        if name not in _SPRUNG_POINTS:
+            raise _UsageError(f"--point {text}: not a sprung-mass acceleration (comfort is "
+                              f"evaluated on the sprung mass); give one of "
+                              f"{', '.join(_SPRUNG_POINTS)} or a position x [m] forward of the "
+                              f"centre of gravity") from None
         return name
     if not math.isfinite(x):
         raise _UsageError(f"--point {text!r}: must be an output name or a finite position x "
                           f"[m] forward of the centre of gravity")
     lo, hi = -model.params.b, model.params.p - model.params.b
     if not lo <= x <= hi:
-        raise _UsageError(f"--point {x:g} m lies outside the wheelbase ({lo:.4g} to {hi:.4g} m "
-                          f"from the centre of gravity)")
+        raise _UsageError(f"--point {x:g} m lies outside the wheelbase ({lo:.4g} m, rear axle, "
+                          f"to {hi:.4g} m, front axle, from the centre of gravity)")
     return x
 
 
@@ -651,18 +735,22 @@ def _cmd_comfort(args: argparse.Namespace) -> int:
                 k = int(np.flatnonzero(r.spectrum.bands.nominal == band)[0])
                 band_rms = float(r.spectrum.rms[k])
             rows.append({"case": label, "speed_kmh": float(v), "frequency_hz": f0,
-                         "band_hz": band, "band_rms": band_rms,
+                         "band_hz": band, "band_rms_m_s2": band_rms,
                          "exposure_h": r.exposure.exposure_h,
                          "exposure_relation": r.exposure.relation,
                          "exposure": r.exposure.exposure_text, "verdict": r.exposure.verdict,
-                         "rms": r.rms, "a_w": r.a_w, "reaction": str(r.reaction)})
+                         "rms_m_s2": r.rms, "a_w_m_s2": r.a_w, "reaction": str(r.reaction)})
     road_rows = []
     if args.road is not None:
         for v in speeds:
             rc = random_road_comfort(model, args.road, float(v) / 3.6, output=point,
-                                     weighting=args.weighting, h2=False)
+                                     weighting=args.weighting, h2=True)
             road_rows.append({"road_class": args.road, "speed_kmh": float(v), "output": point,
-                              "weighting": args.weighting, "a_w": rc.a_w,
+                              "weighting": args.weighting, "a_w_m_s2": rc.a_w,
+                              "a_w_all_frequencies_m_s2": rc.a_w_unlimited,
+                              "a_w_h2_pade_m_s2": rc.a_w_h2,
+                              "h2_relative_difference": rc.h2_difference,
+                              "pade_order": rc.pade_order, "pade_sections": rc.pade_sections,
                               "reaction": str(rc.reaction)})
     boundary_text = args.boundary.replace("_", " ")
     doc = {"coupling": args.coupling, "point": point, "boundary": args.boundary,
@@ -690,11 +778,17 @@ def _cmd_comfort(args: argparse.Namespace) -> int:
         print(f"ISO 2631 comfort of {case_source} at {where}; exact steady state; exposure under "
               f"the ISO 2631:1978 {boundary_text} boundary over the 1-80 Hz one-third-octave "
               f"bands, a_w with the ISO 2631-1 {args.weighting} weighting")
-        table = [[r["case"], f"{r['speed_kmh']:g}",
+        texts = _speed_texts(speeds)
+        vtext = dict(zip([float(v) for v in speeds], texts))
+        if args.speeds is not None:
+            step = f"{speeds[1] - speeds[0]:.4g}"
+            print(f"{len(speeds)} speeds from {texts[0]} to {texts[-1]} km/h, every {step} km/h "
+                  f"(--speeds {args.speeds}: FROM:TO:N)")
+        table = [[r["case"], vtext[r["speed_kmh"]],
                   "-" if r["frequency_hz"] is None else f"{r['frequency_hz']:.2f}",
                   "-" if r["band_hz"] is None else f"{r['band_hz']:g}",
-                  "-" if r["band_rms"] is None else f"{r['band_rms']:.4f}",
-                  r["exposure"], f"{r['a_w']:.4f}", r["reaction"]] for r in rows]
+                  "-" if r["band_rms_m_s2"] is None else f"{r['band_rms_m_s2']:.4f}",
+                  r["exposure"], f"{r['a_w_m_s2']:.4f}", r["reaction"]] for r in rows]
         print(_text_table(["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
                            "allowed exposure", "a_w [m/s^2]", "comfort reaction"], table,
                           right=(1, 2, 3, 4, 6)))
@@ -702,63 +796,39 @@ def _cmd_comfort(args: argparse.Namespace) -> int:
               "band RMS: the RMS in that band")
         if road_rows:
             print()
-            print(f"Random road, ISO 8608 class {args.road} (closed form, exact wheelbase delay), "
-                  f"{args.weighting}-weighted a_w of {point}")
-            print(_text_table(["U [km/h]", "a_w [m/s^2]", "comfort reaction"],
-                              [[f"{r['speed_kmh']:g}", f"{r['a_w']:.4f}", r["reaction"]]
-                               for r in road_rows], right=(0, 1)))
+            print(f"Random road, ISO 8608 class {args.road}, {args.weighting}-weighted a_w of "
+                  f"{point} in closed form, two routes: exact wheelbase delay (frequency "
+                  f"integral) and H2 norm of an LTI model with a Pade delay")
+            print(_text_table(
+                ["U [km/h]", "a_w exact, ISO 8608 band", "exact, all frequencies",
+                 "H2 / Pade, all frequencies", "H2 vs exact", "Pade", "comfort reaction"],
+                [[vtext[r["speed_kmh"]], f"{r['a_w_m_s2']:.4f}",
+                  f"{r['a_w_all_frequencies_m_s2']:.4f}", f"{r['a_w_h2_pade_m_s2']:.4f}",
+                  f"{100 * r['h2_relative_difference']:+.2g} %",
+                  f"{r['pade_order']} x {r['pade_sections']}", r["reaction"]]
+                 for r in road_rows], right=(0, 1, 2, 3, 4)))
+            print("a_w [m/s^2]; the comfort reaction is that of the exact a_w over the ISO 8608 "
+                  "band; 'H2 vs exact' compares the two all-frequency values (Pade order x "
+                  "sections)")
     out.written(args, written)
     return 0
 
 
 def _comfort_map_png(cmap, speeds, road_rows, boundary_text, args, path):
-    from . import plotting
+    from .plotting import comfort_map_plot
 
-    library_plot = getattr(plotting, "comfort_map_plot", None)
-    if library_plot is None:
-        _simple_comfort_map(cmap, speeds, road_rows, boundary_text, args, path)
-        return
-    fig = library_plot(cmap, fig=_new_figure((10.0, 7.5)))
-    if road_rows:
-        ax = fig.axes[1]
-        road_aw = [r["a_w"] for r in road_rows]
-        lo, hi = ax.get_ylim()
-        ax.plot(speeds, road_aw, "k--", label=f"ISO 8608 class {args.road} road")
-        ax.set_ylim(min(lo, min(road_aw) / 1.3), max(hi, max(road_aw) * 1.3))
-        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    extra = ({f"ISO 8608 class {args.road} road": [r["a_w_m_s2"] for r in road_rows]}
+             if road_rows else None)
+    fig = comfort_map_plot(cmap, extra_a_w=extra, fig=_new_figure((10.5, 7.5)),
+                           title=f"Comfort map over speed at {_point_words(cmap.point)} "
+                                 f"[{args.coupling} coupling], exact steady state\nexposure "
+                                 f"under the ISO 2631:1978 {boundary_text} boundary, "
+                                 f"{args.weighting}-weighted a_w")
     fig.savefig(path, dpi=100)
 
 
-def _simple_comfort_map(cmap, speeds, road_rows, boundary_text, args, path):
-    # Fallback while plotting.comfort_map_plot is not available.
-    import numpy as np
-
-    fig = _new_figure((9.0, 7.0))
-    ax_t, ax_a = fig.subplots(2, 1, sharex=True)
-    for k, label in enumerate(cmap.labels):
-        line, = ax_t.semilogy(speeds, cmap.exposure_h[k], label=label)
-        ax_a.semilogy(speeds, cmap.a_w[k], color=line.get_color(), label=label)
-    if road_rows:
-        ax_a.semilogy(speeds, [r["a_w"] for r in road_rows], "k--",
-                  label=f"ISO 8608 class {args.road} road")
-    ticks = [1 / 60, 16 / 60, 25 / 60, 1, 2.5, 4, 8, 16, 24]
-    ax_t.set_yticks(ticks, ["1 min", "16 min", "25 min", "1 h", "2.5 h", "4 h", "8 h", "16 h",
-                            "24 h"])
-    ax_t.minorticks_off()
-    ax_t.set_ylim(1 / 60 * 0.8, 24 * 1.25)
-    ax_t.set_ylabel(f"allowed exposure ({boundary_text}) [h]")
-    ax_t.set_title("Allowed exposure under the ISO 2631:1978 boundary (clipped to 1 min-24 h)",
-                   fontsize="medium")
-    ax_a.set_ylabel(f"a_w ({args.weighting}) [m/s^2]")
-    ax_a.set_xlabel("speed [km/h]")
-    ax_a.set_title("ISO 2631-1 weighted RMS acceleration", fontsize="medium")
-    for ax in (ax_t, ax_a):
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize="small")
-    ax_a.set_xlim(float(np.min(speeds)), float(np.max(speeds)))
-    point = cmap.point if isinstance(cmap.point, str) else f"x = {cmap.point:g} m"
-    fig.suptitle(f"Comfort map at {point} [{args.coupling} coupling]")
-    fig.savefig(path, dpi=100)
+def _point_words(point) -> str:
+    return point if isinstance(point, str) else f"x = {point:g} m forward of the CG"
 
 
 # ------------------------------------------------------------------- paper
@@ -805,11 +875,19 @@ def _cmd_paper(args: argparse.Namespace) -> int:
             raise
         raise _UsageError("this installation has no paper report (module motocontrol.report "
                           "is missing)") from None
+    import shlex
+
+    command = "motocontrol paper"  # quoted in the report: how to regenerate it
+    if args.params is not None:
+        command += f" --params {shlex.quote(args.params)}"
+    if args.coupling != "paper":
+        command += f" --coupling {args.coupling}"
     progress = _Progress()
     try:
         # reproduce_paper builds everything in a temporary folder next to
         # out and moves it into place only on success (nothing partial).
-        report = reproduce_paper(out, params, args.coupling, progress=progress)
+        report = reproduce_paper(out, params, args.coupling, progress=progress,
+                                 command=command)
     finally:
         progress.close()
     out = Path(getattr(report, "out_dir", out))
@@ -901,7 +979,7 @@ def build_parser() -> argparse.ArgumentParser:
                "  motocontrol modes\n  motocontrol params --template my_bike.toml\n"
                "  motocontrol frf --speed 80 --out frf80\n"
                "  motocontrol simulate --eccentricity 0.002 --speed 80 --out ecc\n"
-               "  motocontrol comfort --speeds 20:160:50 --out map\n\n"
+               "  motocontrol comfort --speeds 20:160:15 --out map\n\n"
                "'motocontrol COMMAND --help' shows each command's options.",
         formatter_class=_FORMATTER,
     )
@@ -963,8 +1041,9 @@ def build_parser() -> argparse.ArgumentParser:
                "  motocontrol frf --speed 80 --delay pade --pade-order 8 --json\n"
                "  motocontrol frf --output z_ddot --output mu_ddot --input zg_r --input zg_f\n"
                "  motocontrol frf --fmin 1 --fmax 30 --points 200 --output defl_f\n\n"
-               "files in --out: frf.csv (frequency_hz, then <output>/<input>_magnitude and "
-               "_phase_deg per channel), bode.png",
+               "files in --out: frf.csv (frequency_hz, then per channel\n"
+               "  <output>/<input>_magnitude_<unit>, e.g. z_saddle_ddot/zg_magnitude_m_s2_per_m, "
+               "and\n  <output>/<input>_phase_deg), bode.png",
     )
     _add_model_options(p)
     p.add_argument("--output", action="append", metavar="NAME",
@@ -1010,8 +1089,8 @@ def build_parser() -> argparse.ArgumentParser:
                "  motocontrol simulate --out-of-roundness 1.01R:R --speed 50 --duration 4\n"
                "  motocontrol simulate --road C --seed 1 --speed 80 --output z_saddle_ddot\n"
                "  motocontrol simulate --study my_study.toml --out run1\n\n"
-               "files in --out: simulate.csv (time_s, then one column per output), "
-               "simulate.png\n" + _STUDY_EPILOG,
+               "files in --out: simulate.csv (time_s, then one column per output named with "
+               "its unit,\n  e.g. z_ddot_m_s2), simulate.png\n" + _STUDY_EPILOG,
     )
     _add_model_options(p)
     _add_excitation_options(p, road=True)
@@ -1037,7 +1116,8 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="examples:\n"
                "  motocontrol comfort                               # the paper's Fig 9 cases\n"
                "  motocontrol comfort --speed 80 --eccentricity 0.002 --imbalance 0.18\n"
-               "  motocontrol comfort --speeds 20:160:50 --out map  # comfort map (CSV + PNG)\n"
+               "  motocontrol comfort --speeds 20:160:15 --out map  # 20, 30, ..., 160 km/h: "
+               "CSV + PNG\n"
                "  motocontrol comfort --speed 80 --point z_saddle_ddot --road C --json\n"
                "  motocontrol comfort --speed 100 --point 0.3 --eccentricity 0.001:rear "
                "--eccentricity 0.001 --separate\n\n"
@@ -1049,7 +1129,9 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--speed", type=float, action="append", metavar="KMH",
                    help="forward speed [km/h], repeatable")
     g.add_argument("--speeds", metavar="FROM:TO:N",
-                   help="N evenly spaced speeds from FROM to TO [km/h] (a comfort map)")
+                   help="a comfort map over N evenly spaced speeds from FROM to TO km/h, both "
+                        "included (N is a count, not a step): 20:160:15 gives 20, 30, ..., "
+                        "160 km/h")
     _add_excitation_options(p, road=False)
     p.add_argument("--separate", action="store_true",
                    help="evaluate each given nonuniformity as its own case")
@@ -1083,29 +1165,46 @@ def build_parser() -> argparse.ArgumentParser:
     _add_model_options(p)
     p.add_argument("--out", metavar="DIR", default="motocontrol-paper",
                    help="folder for the report (default ./motocontrol-paper; must not exist or "
-                        "be empty)")
+                        "be empty: to run again, delete it or pass another --out DIR)")
     p.set_defaults(func=_cmd_paper)
     return parser
 
 
+_LONG_FLOAT = re.compile(r"(?<![\w.])-?\d+\.\d{7,}(?:e[-+]?\d+)?(?![\w.])")
+
+
+def _tidy_numbers(text: str) -> str:
+    """Round float noise in a message (0.8725499999999999 -> 0.87255): 6 significant digits."""
+    return _LONG_FLOAT.sub(lambda m: f"{float(m.group(0)):.6g}", text)
+
+
 def _one_line(exc: BaseException) -> str:
     text = "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
-    return text or type(exc).__name__
+    return _tidy_numbers(text or type(exc).__name__)
+
+
+def _interrupted() -> int:
+    print("motocontrol: interrupted; nothing was written to --out", file=sys.stderr)
+    return 130
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    """Run the command line; returns the exit status.
+
+    Ctrl-C prints one line and returns 130 (nothing partial is left in
+    ``--out``). The console script imports the package before this runs, so
+    an interrupt during those first imports is outside its reach.
+    """
     try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
         return args.func(args)
     except BrokenPipeError:  # e.g. piped into 'head': stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 1
     except KeyboardInterrupt:
-        print("motocontrol: interrupted; nothing was written to --out", file=sys.stderr)
-        return 130
+        return _interrupted()
     except (_UsageError, ValueError, TypeError, OSError) as exc:
         if os.environ.get("MOTOCONTROL_TRACEBACK"):
             raise

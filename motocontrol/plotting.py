@@ -250,6 +250,7 @@ def bode_plot(systems, outputs: Sequence[str] | str | None = None,
         Axes in ``fig.axes`` row by row: for each output a magnitude row and
         (with ``phase``) a phase row, one column per input. Zero response
         (a channel the input cannot reach) is left blank on the log axis.
+        The rows share the frequency axis, labelled on the bottom row.
 
     Examples
     --------
@@ -318,10 +319,11 @@ def bode_plot(systems, outputs: Sequence[str] | str | None = None,
                     ax_p.set_yticks([-180, -90, 0, 90, 180])
                 below.append(ax_p)
             for ax in below:
-                ax.set_xlabel("frequency [Hz]")
                 ax.grid(True, which="both", alpha=0.3)
                 if len(systems) > 1:
                     ax.legend(fontsize="small")
+    for ax in axes[-1]:  # the panels share the frequency axis: one label, at the bottom
+        ax.set_xlabel("frequency [Hz]")
     fig.suptitle(title or f"Bode plot of {', '.join(outputs)} from {', '.join(inputs)}")
     return fig
 
@@ -404,15 +406,29 @@ def fig2_plot(model: MotorcycleModel, speed: float, omega=None, *,
     kmh = speed * 3.6
     fig = bode_plot(curves, [output], [ROAD_INPUT], w if pade_order is not None else None,
                     labels=labels, phase=phase, magnitude=magnitude,
-                    title=title or f"Saddle vertical acceleration FRF |{output}/zg| with and "
+                    title=title or f"{_point_text(model, output).capitalize()}: vertical "
+                                   f"acceleration per road height |{output}/zg|, with and "
                                    f"without wheelbase filtering\n(one road profile, "
                                    f"U = {kmh:.0f} km/h)",
                     fig=fig)
+    for ax in fig.axes:  # one channel: the figure title names it
+        ax.set_title("")
     if pade_order is not None:
         for ax in fig.axes:
             ax.lines[-1].set_linestyle("--")
             ax.legend(fontsize="small")
     return fig
+
+
+def _point_text(model: MotorcycleModel, output: str) -> str:
+    """Where an output is measured, in words (the saddle's position from the parameters)."""
+    if output.startswith("z_saddle"):
+        x = model.params.x_saddle
+        where = ("x_saddle = 0 m, i.e. at the centre of gravity" if x == 0 else
+                 f"x_saddle = {x:g} m, {abs(x):g} m {'forward of' if x > 0 else 'behind'} the "
+                 f"centre of gravity")
+        return f"saddle ({where})"
+    return output
 
 
 def _split_frf(model, w, output):
@@ -586,7 +602,8 @@ def time_response_plot(responses, output: str = "z_ddot", *,
     Returns
     -------
     matplotlib.figure.Figure
-        One axes per panel, ``output [unit]`` against time [s].
+        One axes per panel, ``output [unit]`` against time [s]; the panels
+        share the time axis, labelled on the bottom one.
     """
     responses = _as_list(responses)
     if not responses:
@@ -619,9 +636,9 @@ def time_response_plot(responses, output: str = "z_ddot", *,
                                  f"{res.title!r} ({t[0]:g} to {t[-1]:g} s)")
             t, y = t[sel], y[sel]
         axes[order.index(key)].plot(t, y, label=lab, lw=1.0)
+    axes[-1].set_xlabel("time [s]")  # shared time axis: labelled once, at the bottom
     for key, ax in zip(order, axes):
         ax.set_ylabel(f"{output} [{unit}]")
-        ax.set_xlabel("time [s]")
         ax.grid(True, alpha=0.3)
         if key is not None:
             ax.set_title(str(key), fontsize="medium")
@@ -636,6 +653,8 @@ def line_spectrum_plot(responses, outputs: Sequence[str] | str, *,
                        labels: Sequence[str] | None = None,
                        freq_max_hz: float | None = None,
                        units: Mapping[str, str] | None = None,
+                       ylabels: Sequence[str] | None = None,
+                       side_by_side: bool = True,
                        title: str | None = None, fig=None):
     """Amplitude line spectra of exact steady states, as stems (one panel per output).
 
@@ -655,15 +674,26 @@ def line_spectrum_plot(responses, outputs: Sequence[str] | str, *,
         Upper end of the frequency axis [Hz] (default a little above the
         highest line).
     units : dict of str to str, optional
+    ylabels : sequence of str, optional
+        Y-axis label per output, in words, without the unit (the unit is
+        appended in brackets); default ``|output|``.
+    side_by_side : bool
+        When lines of different responses share a frequency, draw the
+        stems side by side around it (like grouped bars: 1.2 % of the axis
+        width apart, centred on the true frequency; the x label says so),
+        so they do not hide each other. ``False`` draws each at its exact
+        frequency.
     title : str, optional
     fig : matplotlib.figure.Figure, optional
 
     Returns
     -------
     matplotlib.figure.Figure
-        One axes per output, ``|Y_k| [unit]`` against frequency [Hz]; each
+        One axes per output, ``|Y_k| [unit]`` against frequency [Hz] (the
+        panels share the frequency axis, labelled on the bottom one); each
         response is a stem container (``ax.containers``), its marker line
-        holding the amplitudes.
+        holding the amplitudes (and, with ``side_by_side``, the shifted
+        frequencies ``f + offset``; ``cont.offset_hz`` is that offset).
     """
     if isinstance(responses, Mapping):
         if labels is not None:
@@ -678,39 +708,61 @@ def line_spectrum_plot(responses, outputs: Sequence[str] | str, *,
             raise TypeError(f"responses must be SteadyStateResponse (from mc.steady_state), "
                             f"got {type(r).__name__}")
     outputs = _names(outputs, "outputs")
+    if ylabels is not None:
+        ylabels = [ylabels] if isinstance(ylabels, str) else [str(y) for y in ylabels]
+        if len(ylabels) != len(outputs):
+            raise ValueError(f"ylabels must have one entry per output ({len(outputs)}), got "
+                             f"{len(ylabels)}")
     labels = _labels(labels, len(responses), lambda i: f"U = {responses[i].speed:g} m/s")
     fmax = max((float(r.frequencies_hz.max()) for r in responses if r.omega.size), default=1.0)
     if freq_max_hz is None:
         freq_max_hz = 1.1 * fmax if fmax > 0 else 1.0
     elif not (isinstance(freq_max_hz, numbers.Real) and freq_max_hz > 0):
         raise ValueError(f"freq_max_hz [Hz] must be positive, got {freq_max_hz!r}")
+    from matplotlib.lines import Line2D
+
+    n = len(responses)
+    # Side by side only where lines of different responses coincide.
+    freqs = [np.round(r.frequencies_hz, 9) for r in responses]
+    shared = any(np.intersect1d(freqs[i], freqs[j]).size
+                 for i in range(n) for j in range(i + 1, n))
+    step = 0.012 * freq_max_hz if (side_by_side and shared) else 0.0
     fig = _new_figure(fig, (8.0, 2.8 * len(outputs) + 0.8))
     axes = fig.subplots(len(outputs), 1, sharex=True, squeeze=False)[:, 0]
-    for ax, o in zip(axes, outputs):
+    for row, (ax, o) in enumerate(zip(axes, outputs)):
+        handles = []
         for k, (r, lab) in enumerate(zip(responses, labels)):
             amp = np.abs(r[o])  # raises ValueError for an unknown output
             f = r.frequencies_hz
             if f.size == 0:
                 continue  # no periodic excitation: nothing to draw
-            # Later cases drawn narrower, so coinciding lines stay visible.
-            cont = ax.stem(f, amp, linefmt=f"C{k}-", markerfmt=f"C{k}{_MARKERS[k % 8]}",
+            offset = (k - (n - 1) / 2) * step
+            marker = _MARKERS[k % len(_MARKERS)]
+            cont = ax.stem(f + offset, amp, linefmt=f"C{k}-", markerfmt=f"C{k}{marker}",
                            basefmt=" ", label=lab)
-            cont.stemlines.set_linewidth(max(3.0 - 1.0 * k, 1.0))
-            cont.markerline.set_markerfacecolor("none")
+            cont.stemlines.set_linewidth(2.0)
+            cont.markerline.set_markersize(7)
+            cont.offset_hz = offset
+            # A plain key (marker on a short line): the default stem key draws oddly.
+            handles.append(Line2D([], [], color=f"C{k}", marker=marker, lw=2.0, ms=7,
+                                  label=lab))
         ax.set_xlim(0, freq_max_hz)
         ax.set_ylim(bottom=0)
-        ax.set_xlabel("frequency [Hz]")
-        ax.set_ylabel(f"|{o}| [{_unit(o, units)}]")
+        what = f"|{o}|" if ylabels is None else ylabels[row]
+        ax.set_ylabel(f"{what} [{_unit(o, units)}]")
         ax.set_title(f"{o} (peak amplitude per line)", fontsize="medium")
         ax.grid(True, alpha=0.3)
-        if len(responses) > 1:
-            ax.legend(fontsize="small")
+        if len(handles) > 1:
+            ax.legend(handles=handles, fontsize="small")
+    axes[-1].set_xlabel("frequency [Hz]" + (
+        f"  (stems at one frequency drawn side by side, {step:.2g} Hz apart, centred on it)"
+        if step else ""))
     fig.suptitle(title or f"Steady-state line spectra of {', '.join(outputs)}")
     return fig
 
 
 def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_ddot"),
-                freq_max_hz: float | None = 50.0, title: str | None = None, fig=None):
+                freq_max_hz: float | None = None, title: str | None = None, fig=None):
     """The paper's Fig 11b: front-suspension and front-wheel acceleration spectra.
 
     Parameters
@@ -722,8 +774,8 @@ def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_d
     outputs : sequence of str
         Default the two of Fig 11b.
     freq_max_hz : float or None
-        Upper end of the frequency axis [Hz] (default 50 Hz; ``None``: just
-        above the highest line).
+        Upper end of the frequency axis [Hz] (default twice the highest
+        line, so the lines sit mid-axis).
     title : str, optional
     fig : matplotlib.figure.Figure, optional
 
@@ -731,7 +783,8 @@ def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_d
     -------
     matplotlib.figure.Figure
         As :func:`line_spectrum_plot`: one panel per output, amplitudes [m/s^2]
-        against frequency [Hz].
+        against frequency [Hz], y labels in words; cases sharing a line are
+        drawn side by side.
 
     Examples
     --------
@@ -742,26 +795,70 @@ def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_d
     >>> ss = {k: mc.steady_state(model, ex, mc.kmh(80), outputs=["z_susp_f_ddot", "z_wf_ddot"])
     ...       for k, ex in fig11_cases().items()}
     >>> fig = mc.plotting.fig11b_plot(ss)
-    >>> [ax.get_ylabel() for ax in fig.axes]
-    ['|z_susp_f_ddot| [m/s^2]', '|z_wf_ddot| [m/s^2]']
+    >>> [ax.get_ylabel().replace("\\n", " ") for ax in fig.axes]
+    ['front suspension acceleration [m/s^2]', 'front wheel acceleration [m/s^2]']
     >>> plt.close(fig)
     """
     if isinstance(responses, Mapping):
-        speeds = {round(r.speed, 9) for r in responses.values()
-                  if isinstance(r, SteadyStateResponse)}
+        values = list(responses.values())
     else:
-        speeds = {round(r.speed, 9) for r in _as_list(responses)
-                  if isinstance(r, SteadyStateResponse)}
+        values = _as_list(responses)
+    steady = [r for r in values if isinstance(r, SteadyStateResponse)]
+    speeds = {round(r.speed, 9) for r in steady}
     at = f" at U = {3.6 * speeds.pop():.0f} km/h" if len(speeds) == 1 else ""
+    if freq_max_hz is None:
+        top = max((float(r.frequencies_hz.max()) for r in steady if r.omega.size), default=0.0)
+        freq_max_hz = 2.0 * top if top > 0 else None
     return line_spectrum_plot(
         responses, list(outputs), freq_max_hz=freq_max_hz, fig=fig,
+        ylabels=[_SPECTRUM_WORDS.get(o, f"|{o}|") for o in outputs],
         title=title or f"Fig 11b: front suspension and front wheel acceleration spectra{at}\n"
                        f"(exact steady state, one stem per harmonic)")
+
+
+#: Y labels of the Fig 11b panels, in words.
+_SPECTRUM_WORDS = {
+    "z_susp_f_ddot": "front suspension\nacceleration",
+    "z_susp_r_ddot": "rear suspension\nacceleration",
+    "z_wf_ddot": "front wheel\nacceleration",
+    "z_wr_ddot": "rear wheel\nacceleration",
+    "z_ddot": "sprung-mass\nacceleration",
+    "z_saddle_ddot": "saddle\nacceleration",
+}
 
 
 # ------------------------------------------- Fig 9 and comfort maps (ISO 2631)
 def _speed_markers(speeds_kmh):
     return {v: _MARKERS[k % len(_MARKERS)] for k, v in enumerate(speeds_kmh)}
+
+
+def _text_decades(ax, fontsize_pt: float = 7.0) -> float:
+    """Height of one line of text, in decades of a log y axis (from its current size)."""
+    lo, hi = ax.get_ylim()
+    height_px = max(ax.get_position().height * ax.figure.get_figheight() * ax.figure.dpi, 1.0)
+    return 1.3 * fontsize_pt / 72.0 * ax.figure.dpi / height_px * math.log10(hi / lo)
+
+
+def _label_boundaries(ax, exposures) -> None:
+    """Label each boundary curve with its exposure time, clear of its neighbours.
+
+    A label sits just above its curve at 1.04 Hz; where the next curve above
+    is closer than a line of text (16 and 25 min), it goes just below its
+    own curve, further right (1.5 Hz), so no curve runs through a label.
+    """
+    from .comfort import iso2631_1978_boundary
+
+    need = _text_decades(ax)
+    level = {T: math.log10(iso2631_1978_boundary(1.0, T, "reduced_comfort")) for T in exposures}
+    order = sorted(exposures, key=lambda T: level[T])  # bottom curve first
+    for k, T in enumerate(order):
+        above = level[order[k + 1]] - level[T] if k + 1 < len(order) else math.inf
+        lab = f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
+        if above >= need:
+            x, y, va = 1.04, iso2631_1978_boundary(1.04, T, "reduced_comfort") * 1.04, "bottom"
+        else:
+            x, y, va = 1.5, iso2631_1978_boundary(1.5, T, "reduced_comfort") / 1.04, "top"
+        ax.text(x, y, lab, fontsize="x-small", color="0.35", va=va, ha="left", zorder=2)
 
 
 def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
@@ -813,9 +910,6 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     for T in exposures:
         ax.loglog(f, iso2631_1978_boundary(f, T, "reduced_comfort"), color="0.55", lw=1.0,
                   zorder=1)
-        lab = f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
-        ax.text(1.04, iso2631_1978_boundary(1.04, T, "reduced_comfort") * 1.04, lab,
-                fontsize="x-small", color="0.35", va="bottom", ha="left", zorder=2)
     labels = list(dict.fromkeys(r.label for r in study.rows))
     kinds = {r.label: r.kind for r in study.rows}
     speeds = list(dict.fromkeys(r.speed_kmh for r in study.rows))
@@ -840,6 +934,7 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     lo = min(pos + [iso2631_1978_boundary(4.0, max(exposures), "reduced_comfort")])
     hi = max(pos + [iso2631_1978_boundary(80.0, min(exposures), "reduced_comfort")])
     ax.set_ylim(lo / 2.0, hi * 1.5)
+    _label_boundaries(ax, exposures)
     ax.set_xlabel("frequency: nominal centre of the one-third-octave band [Hz]")
     point = study.point if isinstance(study.point, str) else f"z'' + {study.point:g} m mu''"
     ax.set_ylabel(f"band RMS acceleration of {point} [m/s^2]")
@@ -867,13 +962,32 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     return fig
 
 
-def comfort_map_plot(cmap, *, title: str | None = None, fig=None):
+def _notches(v, curves) -> list[tuple[int, int]]:
+    """Deep minima of the curves as (curve, index): at least 5x below both sides (8 points)."""
+    found = []
+    for k, c in enumerate(curves):
+        c = np.asarray(c, dtype=float)
+        for j in range(1, c.size - 1):
+            if not (np.isfinite(c[j]) and c[j] < c[j - 1] and c[j] <= c[j + 1]):
+                continue
+            left, right = c[max(0, j - 8):j], c[j + 1:j + 9]
+            if np.nanmax(left) > 5 * c[j] and np.nanmax(right) > 5 * c[j]:
+                found.append((k, j))
+    return found
+
+
+def comfort_map_plot(cmap, *, extra_a_w: Mapping[str, Sequence[float]] | None = None,
+                     title: str | None = None, fig=None):
     """Allowed exposure time and weighted RMS a_w against speed, one line per case.
 
     Parameters
     ----------
     cmap : motocontrol.ComfortMap
         From :func:`motocontrol.comfort_map`.
+    extra_a_w : dict of str to array_like, optional
+        Further a_w curves [m/s^2] at ``cmap.speeds`` for the a_w panel only
+        (e.g. a random road from :func:`~motocontrol.random_road_comfort`),
+        label to values, drawn dashed and keyed in the legend.
     title : str, optional
     fig : matplotlib.figure.Figure, optional
 
@@ -883,10 +997,16 @@ def comfort_map_plot(cmap, *, title: str | None = None, fig=None):
         ``fig.axes[0]``: longest exposure [h] under the ISO 2631:1978
         boundary ``cmap.kind`` (log axis, ticks at the standard's times;
         values beyond 1 min ... 24 h are clipped there, shaded bands mark
-        the clipped zones) against speed [km/h]; ``fig.axes[1]``: ISO
+        the clipped zones, and the cases at the 24 h line at every speed are
+        named in the upper band) against speed [km/h]; ``fig.axes[1]``: ISO
         2631-1 weighted RMS a_w [m/s^2] (log axis, the comfort-reaction
-        thresholds of Annex C dotted where they fall in range) against speed [km/h]. One line per
-        case in each, in ``cmap.labels`` order.
+        thresholds of Annex C dotted where they fall in range and named on a
+        right-hand axis) against speed [km/h], with deep
+        notches (an excitation line crossing an antiresonance of the
+        response) annotated with their speed and frequency. One line per
+        case in each, in ``cmap.labels`` order, one legend (on the first
+        axes) for both; the panels share the speed axis, labelled on the
+        bottom one.
     """
     from .comfort import ISO2631_1978_EXPOSURES_H
     from .ride import ComfortMap
@@ -898,49 +1018,95 @@ def comfort_map_plot(cmap, *, title: str | None = None, fig=None):
     ax_t, ax_a = fig.subplots(2, 1, sharex=True)
     v = np.asarray(cmap.speeds, dtype=float) * 3.6
     t_lo, t_hi = ISO2631_1978_EXPOSURES_H[0], ISO2631_1978_EXPOSURES_H[-1]
+    aws = []
     for k, lab in enumerate(cmap.labels):
         ax_t.plot(v, cmap.exposure_h[k], color=f"C{k % 10}", label=lab)
         aw = np.asarray(cmap.a_w[k], dtype=float).copy()
         aw[aw <= 0] = np.nan
         ax_a.plot(v, aw, color=f"C{k % 10}", label=lab)
+        aws.append(aw)
+    extra_lines = []
+    for k, (lab, vals) in enumerate((extra_a_w or {}).items()):
+        vals = np.asarray(vals, dtype=float)
+        if vals.shape != v.shape:
+            raise ValueError(f"extra_a_w[{lab!r}] must have one a_w [m/s^2] per speed "
+                             f"({v.size}), got shape {vals.shape}")
+        line, = ax_a.plot(v, vals, color="k" if k == 0 else f"C{(len(aws) + k) % 10}",
+                          ls="--", label=f"{lab} (a_w panel)")
+        extra_lines.append(line)
+        aws.append(vals)
     kind = cmap.kind.replace("_", " ")
+    pad = 2.2  # height of the shaded bands (factor on the log axis)
     ax_t.set_yscale("log")
-    ax_t.set_ylim(t_lo / 1.6, t_hi * 1.6)
-    ax_t.axhspan(t_hi, t_hi * 1.6, color="0.9", zorder=0)
-    ax_t.axhspan(t_lo / 1.6, t_lo, color="0.9", zorder=0)
+    ax_t.set_ylim(t_lo / pad, t_hi * pad)
+    ax_t.axhspan(t_hi, t_hi * pad, color="0.9", zorder=0)
+    ax_t.axhspan(t_lo / pad, t_lo, color="0.9", zorder=0)
     ax_t.set_yticks(list(ISO2631_1978_EXPOSURES_H))
     ax_t.set_yticklabels([f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
                           for T in ISO2631_1978_EXPOSURES_H])
     ax_t.minorticks_off()
     ax_t.set_ylabel(f"allowed exposure ({kind}) [h]")
-    ax_t.set_title(f"Longest exposure under the ISO 2631:1978 {kind} boundary "
-                   f"(shaded: beyond 24 h or under 1 min, clipped)", fontsize="medium")
+    ax_t.set_title(f"Longest allowed exposure, ISO 2631:1978 {kind} boundary "
+                   f"(shaded: clipped to 24 h or 1 min)", fontsize="medium")
+    at_top = [lab for k, lab in enumerate(cmap.labels)
+              if np.all(np.asarray(cmap.relation[k]) == ">=")]
+    if at_top:
+        # Named in the shaded band just above the line they are drawn on.
+        first = at_top[0].split(" ", 1)[0]  # a shared kind ("out-of-roundness") said once
+        if (len(at_top) > 1 and first in ("imbalance", "eccentricity", "out-of-roundness")
+                and all(lab.startswith(first + " ") for lab in at_top)):
+            names = first + " " + ", ".join(lab[len(first) + 1:] for lab in at_top)
+        else:
+            names = ", ".join(at_top)
+        ax_t.text(0.01, math.sqrt(t_hi * t_hi * pad),
+                  f"on the {t_hi:g} h line at every speed (lines overlap): {names}",
+                  transform=ax_t.get_yaxis_transform(), fontsize="x-small", color="0.2",
+                  va="center", ha="left")
     ax_a.set_yscale("log")
     lo, hi = ax_a.get_ylim()
-    # Lower end of each reaction of the (overlapping) ISO 2631-1 Annex C scale.
-    for thr, txt in ((0.315, "a little uncomfortable"), (0.5, "fairly uncomfortable"),
-                     (0.8, "uncomfortable"), (1.25, "very uncomfortable"),
-                     (2.0, "extremely uncomfortable")):
-        if lo <= thr <= hi:
-            ax_a.axhline(thr, color="0.6", lw=0.8, ls=":")
-            ax_a.text(v[0], thr * 1.02, f"{thr:g} m/s^2: {txt} from here", fontsize="x-small",
-                      color="0.35", va="bottom")
     ax_a.set_ylim(lo, hi)
+    # Lower end of each reaction of the (overlapping) ISO 2631-1 Annex C scale:
+    # dotted lines, named on a right-hand axis (no curve can run through them).
+    reactions = [(thr, txt) for thr, txt in (
+        (0.315, "a little uncomfortable"), (0.5, "fairly uncomfortable"),
+        (0.8, "uncomfortable"), (1.25, "very uncomfortable"),
+        (2.0, "extremely uncomfortable")) if lo <= thr <= hi]
+    for thr, _ in reactions:
+        ax_a.axhline(thr, color="0.6", lw=0.8, ls=":")
+    if reactions:
+        sec = ax_a.secondary_yaxis("right")
+        sec.set_yscale("log")
+        sec.set_yticks([thr for thr, _ in reactions],
+                       [f"{thr:g}: {txt}" for thr, txt in reactions])
+        sec.minorticks_off()
+        sec.tick_params(labelsize="x-small", colors="0.3")
+    # Deep notches: an excitation line at an antiresonance (zero) of the response.
+    marked = []
+    for k, j in sorted(_notches(v, aws[:len(cmap.labels)]), key=lambda kj: aws[kj[0]][kj[1]]):
+        if any(abs(j - m) <= 3 for m in marked):
+            continue
+        marked.append(j)
+        res = cmap.results[k][j]
+        lines = np.asarray(res.frequencies_hz, dtype=float)
+        lines = lines[lines > 0]
+        f0 = f" the {lines.min():.1f} Hz excitation line meets" if lines.size else ""
+        right = v[j] > v[0] + 0.5 * (v[-1] - v[0])  # keep the text inside the axes
+        ax_a.annotate(f"notch at {v[j]:.0f} km/h:{f0} an antiresonance\n(a zero of the "
+                      f"response; the sprung mass hardly moves there)", (v[j], aws[k][j]),
+                      xytext=(-12 if right else 12, 4), textcoords="offset points",
+                      fontsize="x-small", color="0.2", va="bottom",
+                      ha="right" if right else "left",
+                      bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none", alpha=0.8),
+                      arrowprops=dict(arrowstyle="->", color="0.4", lw=0.8))
     point = cmap.point if isinstance(cmap.point, str) else f"z'' + {cmap.point:g} m mu''"
     ax_a.set_ylabel(f"a_w of {point}, {cmap.weighting} [m/s^2]")
-    ax_a.set_title(f"ISO 2631-1:1997 {cmap.weighting}-weighted RMS (dotted: where the Annex C "
-                   f"comfort reactions start)", fontsize="medium")
+    ax_a.set_title(f"ISO 2631-1:1997 {cmap.weighting}-weighted RMS a_w (colours as above; "
+                   f"dotted: Annex C comfort reactions)", fontsize="medium")
+    ax_a.set_xlabel("forward speed U [km/h]")
     for ax in (ax_t, ax_a):
-        ax.set_xlabel("forward speed U [km/h]")
         ax.grid(True, which="both", alpha=0.25)
-    ax_t.tick_params(labelbottom=True)
-    clipped = [lab for k, lab in enumerate(cmap.labels)
-               if np.all(np.asarray(cmap.relation[k]) == ">=")]
-    if clipped:
-        ax_t.text(0.01, 0.03, f"below the {t_hi:g} h boundary at every speed (hidden under "
-                  f"the top edge): " + ", ".join(clipped), transform=ax_t.transAxes,
-                  fontsize="x-small", color="0.25", va="bottom", ha="left")
-    ax_t.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax_a.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    # One legend for both panels (same colours); the lower right holds the reactions.
+    handles = ax_t.get_lines()[:len(cmap.labels)] + extra_lines
+    ax_t.legend(handles=handles, fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.suptitle(title or f"Comfort map over speed (exact steady state at {point})")
     return fig

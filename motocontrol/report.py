@@ -68,6 +68,8 @@ _DURATION_S = 1.0
 _STEADY_FROM_S = 0.5  # the "late" window of the time records
 _FIG9_RECORD_S = 4.0  # record length of the transient-including Fig 9 column
 _FIG9_RECORD_STEP_S = 5.0e-4  # its step: 66 samples per period of the fastest line (30 Hz)
+_RING_FROM_S = 0.2  # the start-up spike has passed by then (suspension damping)
+_ROAD_CLASS = "C"  # ISO 8608 road of the coupling comparison
 _FRF_POINTS = 600
 _FRF_BAND_HZ = (0.5, 100.0)
 _PAPER_FIG11_WHEEL = 8.0  # "the amplitude of the front wheel reaches almost 8 m/s^2"
@@ -137,7 +139,10 @@ class ClaimCheck:
     verdict : str
         ``"agrees"``, ``"partly"`` or ``"disagrees"``.
     explanation : str
-        Why, in one or two sentences.
+        Why, in one line (one short sentence).
+    detail : str
+        Longer reasoning behind the explanation ("" if none); the report
+        prints it below the comparison table.
     """
 
     figure: str
@@ -147,6 +152,7 @@ class ClaimCheck:
     relative_difference: float | None
     verdict: str
     explanation: str
+    detail: str = ""
 
     @property
     def agrees(self) -> bool:
@@ -290,15 +296,11 @@ def _table1(model):
             why = ("coupling='absolute' (suspension on the absolute wheel displacement); "
                    "the paper's Table 1 follows Eq 10 as printed")
         elif "opposite phase" in m.description:
-            why = ("torsional pair: uncoupled from the rest of the model, its frequency "
-                   "follows in closed form from the wheel's and tire's inertias and the "
-                   "torsional stiffness, so the difference lies in the data the paper used, "
-                   "not in the model (its printed inputs give our value)")
+            why = "torsional pair, uncoupled: closed form from the printed inputs gives ours"
         else:
             why = "differs by more than the paper's rounding"
         if pm.printed != pm.description:
-            why += ("; the paper prints this mode as 'rear', it is the front pair "
-                    "(see the note below)")
+            why += "; printed 'rear', it is the front pair (note)"
         if not desc_ok:
             why += f"; our mode shape reads '{m.description}'"
         rows.append(Table1Row(pm.index, pm.frequency_hz, float(m.frequency_hz), rel,
@@ -328,6 +330,102 @@ def _fig2(model, speed_kmh):
     return dict(U=U, f=f, w=w, Hw=Hw, Hf=Hf, Hr=Hr, tau=tau, dips_hz=f[dips])
 
 
+def _coupling_effect(model) -> dict:
+    """What the Eq 10 coupling does at low frequency, for both couplings, computed.
+
+    ``dc[c]``: low-frequency limit of |H_f + H_r| / omega^2 of the saddle
+    acceleration, i.e. the static saddle rise per metre of road rise under
+    both tires [m/m]; ``a_w[c]``: Wk-weighted a_w [m/s^2] of the saddle on an
+    ISO 8608 class C road at the Fig 2 speed (exact delay, ISO 8608 band).
+    """
+    from .frequency import frf_array
+    from .model import build_model
+    from .ride import random_road_comfort
+    from .units import kmh
+
+    from .modal import modal_table
+
+    w = np.array([2 * np.pi * 1e-4])  # rad/s: quasi-static
+    dc, aw, modes = {}, {}, {}
+    for coupling in ("paper", "absolute"):
+        m = model if model.coupling == coupling else build_model(model.params, coupling=coupling)
+        H, _, _ = frf_array(m, w, ["z_saddle"], ["zg_r", "zg_f"])
+        dc[coupling] = float(abs(H[0, 0, 0] + H[0, 1, 0]))
+        aw[coupling] = float(random_road_comfort(m, _ROAD_CLASS, kmh(FIG2_SPEED_KMH),
+                                                 h2=False).a_w)
+        f = {md.description: md.frequency_hz for md in modal_table(m)}
+        modes[coupling] = [f.get(d, math.nan) for d in _COUPLING_MODES]
+    return dict(dc=dc, a_w=aw, modes=modes, road_class=_ROAD_CLASS, speed_kmh=FIG2_SPEED_KMH)
+
+
+#: The modes the coupling moves most (compared in the conventions).
+_COUPLING_MODES = ("Motorcycle bounce", "Motorcycle pitch", "Vertical displacement of rear wheel",
+                   "Vertical displacement of rear tire")
+
+
+def _coupling_sentence(ce, current: str, *, why: bool = True) -> str:
+    """One or two sentences on the DC doubling, with the computed numbers."""
+    p, a = ce["dc"]["paper"], ce["dc"]["absolute"]
+    because = (" (Eq 10 as printed: the suspension acts on z - b mu - Z_W - Z_T although Z_W "
+               "and Z_T are absolute displacements)" if why else "")
+    return (f"With `coupling=\"paper\"`{because} raising the "
+            f"road by 1 m under both tires raises the saddle by {p:.2f} m at DC, so "
+            f"|H| -> {p:.2f} omega^2 at low frequency; `coupling=\"absolute\"` gives "
+            f"{a:.2f} omega^2, the rigid-body value. This also scales road-excited comfort: "
+            f"on an ISO 8608 class {ce['road_class']} road at {ce['speed_kmh']:g} km/h the "
+            f"saddle a_w is {ce['a_w']['paper']:.2f} m/s^2 (\"paper\") against "
+            f"{ce['a_w']['absolute']:.2f} m/s^2 (\"absolute\"); this run uses "
+            f"`\"{current}\"`.")
+
+
+def _axis_zeros_hz(model, output: str, input_: str, band=(25.0, 40.0)) -> list[float]:
+    """Undamped transmission zeros [Hz] of one channel in a band (antiresonances).
+
+    Zeros that coincide with a pole (decoupling zeros, e.g. the torsional
+    modes a ground input cannot reach) are left out.
+    """
+    import control
+
+    from .model import INPUTS
+
+    sys_ = model.state_space([output])[0, INPUTS.index(input_)]
+    poles = np.asarray(control.poles(sys_))
+    out = []
+    for z in np.asarray(control.zeros(sys_), dtype=complex):
+        if z.imag <= 0 or abs(z.real) > 1e-6 * abs(z):
+            continue
+        if poles.size and np.min(np.abs(poles - z)) <= 1e-6 * abs(z):
+            continue
+        f = abs(z) / (2 * np.pi)
+        if band[0] <= f <= band[1]:
+            out.append(float(f))
+    return sorted(out)
+
+
+def _antiresonance(model, cmap) -> dict:
+    """The ~32 Hz antiresonance behind the Fig 2 dip and the comfort-map notch, computed."""
+    from .model import build_model
+
+    other = "absolute" if model.coupling == "paper" else "paper"
+    m2 = build_model(model.params, coupling=other)
+    res = dict(coupling=model.coupling, other=other,
+               fig2={i: _axis_zeros_hz(model, "z_saddle_ddot", i) for i in ("zg_f", "zg_r")},
+               fig2_other=[z for i in ("zg_f", "zg_r")
+                           for z in _axis_zeros_hz(m2, "z_saddle_ddot", i)],
+               force=_axis_zeros_hz(model, "z_ddot", "F_tf"),
+               force_other=_axis_zeros_hz(m2, "z_ddot", "F_tf"), notch=None)
+    rows = [k for k, lab in enumerate(cmap.labels) if lab.startswith("out-of-roundness")]
+    if rows and res["force"]:
+        k = rows[0]
+        j = int(np.nanargmin(np.where(cmap.a_w[k] > 0, cmap.a_w[k], np.nan)))
+        f = np.asarray(cmap.results[k][j].frequencies_hz, dtype=float)
+        f = f[f > 0]
+        if f.size and 0 < j < len(cmap.speeds) - 1:  # a notch inside the range, not an end
+            res["notch"] = dict(speed_kmh=float(cmap.speeds[j] * 3.6), line_hz=float(f.min()),
+                                zero_hz=min(res["force"], key=lambda z: abs(z - f.min())))
+    return res
+
+
 def _time_responses(model, cases):
     from .paper import PAPER_SPEEDS_KMH
     from .simulation import simulate, steady_state
@@ -344,9 +442,14 @@ def _time_responses(model, cases):
             amp = np.abs(ss["z_ddot"])
             amp[ss.omega == 0] = 0.0
             k = int(np.argmax(amp))
+            # What is left of the start-up transient: the record minus the exact
+            # steady state, after the first spike has passed.
+            resid = np.abs(y - np.asarray(ss.signal(t))[0])
             out.append(dict(case=case, speed_kmh=v, sim=sim, t=t, y=y,
                             f0=float(ss.frequencies_hz[k]), amp=float(amp[k]),
                             rms=float(ss.rms_ac[0]),
+                            ring=float(np.max(resid[t >= _RING_FROM_S])),
+                            ring_end=float(np.max(resid[t >= _DURATION_S - 0.2])),
                             peak_all=float(np.max(np.abs(y))),
                             peak_late=float(np.max(np.abs(y[t >= _STEADY_FROM_S])))))
     return out
@@ -381,11 +484,12 @@ def _fig2_claims(fig2, model) -> list[ClaimCheck]:
         f"(at {U * 3.6:.0f} km/h)",
         "dips of the filtered FRF at " + ", ".join(f"{d:.1f}" for d in dips) + " Hz",
         None, "agrees",
+        f"The dips follow the (k + 1/2) U/p comb of Eq 19, within {100 * err:.0f} % of U/p.",
         "By Eq 19, |H|^2 = |H_f|^2 + |H_r|^2 + 2 Re(H_f conj(H_r) exp(j omega p/U)): the last "
         "term oscillates with period U/p in frequency. Where |H_r| is close to |H_f| the two "
         "contributions cancel near f = (k + 1/2) U/p = " + ", ".join(f"{x:.1f}" for x in ideal)
-        + f" Hz; the nearest dips lie within {100 * err:.0f} % of U/p of these (the phase of "
-        "H_f conj(H_r) shifts them, and extra dips come from antiresonances).")]
+        + " Hz; the phase of H_f conj(H_r) shifts the dips, and extra dips come from "
+        "antiresonances (transmission zeros).")]
 
 
 def _wheel_hop_hz(modes) -> tuple[float, float]:
@@ -419,9 +523,8 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         "increases with speed and with imbalance mass",
         f"steady-state amplitude of z_ddot at {speeds_txt}: 100 g {fmt(a100)}, "
         f"200 g {fmt(a200)} m/s^2", None, "agrees" if inc else "disagrees",
-        "Both masses grow with speed, and 200 g gives exactly twice 100 g (the model is "
-        "linear in the imbalance force)." if inc else
-        "Not monotone in our model: see the amplitude table."))
+        "Both masses grow with speed; 200 g gives exactly twice 100 g (linear model)."
+        if inc else "Not monotone in our model: see the amplitude table."))
     r1, r2 = a100[1] / a100[0], a100[2] / a100[1]
     q1, q2 = (v1 / v0) ** 2, (v2 / v1) ** 2
     f_lo, f_hi = _by(resp, "m_imb 100 g", v0)["f0"], _by(resp, "m_imb 100 g", v2)["f0"]
@@ -433,11 +536,13 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         f"{q2:.2f} ({v1:g} to {v2:g} km/h)",
         f"amplitude ratio {r1:.2f} and {r2:.2f}", _rel(r1, q1),
         "agrees" if square else "partly",
-        "The imbalance force m R Omega^2 grows with the speed squared"
-        + (", and so does the response (within 10 %)." if square else
-           f", but the response grows {'faster' if r1 > q1 else 'slower'}: the excitation "
-           f"frequency ({f_lo:.1f} to {f_hi:.1f} Hz) moves relative to the wheel-hop modes "
-           f"({hop}), which changes the force-to-sprung-mass transmissibility.")))
+        "The force m R Omega^2 grows with the speed squared, and so does the response."
+        if square else
+        f"The force grows with the speed squared; the response grows "
+        f"{'faster' if r1 > q1 else 'slower'}, as its line nears the wheel-hop modes.",
+        "" if square else
+        f"The excitation frequency ({f_lo:.1f} to {f_hi:.1f} Hz) moves relative to the "
+        f"wheel-hop modes ({hop}), which changes the force-to-sprung-mass transmissibility."))
     claims.append(ClaimCheck(
         "Fig 6", f"for U = {v0:g} km/h, the amplitude is very low",
         "very low at 50 km/h",
@@ -452,7 +557,8 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         "increases with run-out and with speed",
         f"steady-state amplitude at {speeds_txt}: 1 mm {fmt(e1)}, 2 mm {fmt(e2)} m/s^2",
         None, "agrees" if inc7 else "disagrees",
-        "Linear in the run-out (2 mm gives twice 1 mm) and rising with speed."))
+        "Linear in the run-out (2 mm gives twice 1 mm) and rising with speed." if inc7 else
+        "Not monotone in our model: see the amplitude table."))
     g_e, g_i = e1[2] / e1[0], a100[2] / a100[0]
     claims.append(ClaimCheck(
         "Fig 7", "this increment is less sensitive with the velocity, different than "
@@ -460,9 +566,10 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         "grows less with speed than the imbalance response",
         f"{v0:g} to {v2:g} km/h: eccentricity x{g_e:.2f}, imbalance x{g_i:.2f}", None,
         "agrees" if g_e < g_i else "disagrees",
-        "The run-out is a displacement input through the tread stiffness, independent of the "
-        "speed; only the frequency (and so the transmissibility) changes with speed, while "
-        "the imbalance force itself grows with the speed squared."))
+        "The run-out is a displacement input, not a force that grows with the speed squared.",
+        "The run-out acts through the tread stiffness and does not depend on the speed; only "
+        "its frequency (and so the transmissibility) changes with speed, while the imbalance "
+        "force itself grows with the speed squared."))
     # Fig 8 ---------------------------------------------------------------
     r80 = _by(resp, "a_f 1.01 R_f", v1)
     claims.append(ClaimCheck(
@@ -474,21 +581,27 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
     o2_f = [_by(resp, "a_f 1.01 R_f", v)["f0"] for v in PAPER_SPEEDS_KMH]
     pk1 = [_by(resp, "a_f 1.01 R_f", v)["peak_all"] for v in PAPER_SPEEDS_KMH]
     ratio_ss, ratio_pk = o2[2] / o2[1], pk1[2] / pk1[1]
+    # Amplitudes are compared in steady state (see the conventions); the peaks of
+    # the records from rest, set by the start-up transient, are reported beside.
+    peaks = (f"The peaks of the records from rest are {pk1[1]:.3f} and {pk1[2]:.3f} m/s^2 "
+             f"(ratio {ratio_pk:.2f}): they are set by the start-up transient (the "
+             f"out-of-roundness starts at Delta R = a - b, a step, and its centrifugal term "
+             f"m_T Delta R Omega^2 of Eq 28 grows with speed); the paper's time plots may show "
+             f"those. The verdict follows the steady state, as for every amplitude claim.")
+    near = abs(ratio_ss - 1) <= 0.3
     claims.append(ClaimCheck(
         "Fig 8", f"the amplitudes related to U = {v1:g} km/h and {v2:g} km/h are very near",
         f"{v2:g} km/h amplitude close to the {v1:g} km/h one",
         f"a_f 1.01 R_f steady-state amplitude {o2[1]:.4f} and {o2[2]:.4f} m/s^2 "
         f"(ratio {ratio_ss:.2f}); peak of the record from rest {pk1[1]:.3f} and "
         f"{pk1[2]:.3f} m/s^2 (ratio {ratio_pk:.2f})", ratio_ss - 1.0,
-        "disagrees" if abs(ratio_ss - 1) > 0.3 else "agrees",
-        (f"In steady state the {v2:g} km/h line ({o2_f[2]:.1f} Hz) lies above the wheel-hop "
-         f"modes ({hop}), where the suspension isolates the sprung mass, so it is "
-         f"{1 / ratio_ss:.1f} times smaller. " if ratio_ss < 0.7 else
-         f"In steady state the two amplitudes differ by {100 * abs(ratio_ss - 1):.0f} %. ")
-        + (f"The peaks of the records from rest are near each other (ratio {ratio_pk:.2f}): "
-           f"they are set by the start-up transient of the out-of-roundness, which starts at "
-           f"Delta R = a - b (a step); the paper's time plots likely show that."
-           if abs(ratio_pk - 1) <= 0.3 else "")))
+        "agrees" if near else "disagrees",
+        (f"In steady state the two differ by {100 * abs(ratio_ss - 1):.0f} %." if near else
+         f"In steady state the {v2:g} km/h line ({o2_f[2]:.1f} Hz) is "
+         f"{max(ratio_ss, 1 / ratio_ss):.1f}x {'smaller' if ratio_ss < 1 else 'larger'}"
+         + (": it lies above the wheel-hop modes." if o2_f[2] > max(hop_r, hop_f) else ".")),
+        (f"Above the wheel-hop modes ({hop}) the suspension isolates the sprung mass. "
+         if o2_f[2] > max(hop_r, hop_f) else "") + peaks))
     inc8 = o2[2] > o2[1]
     claims.append(ClaimCheck(
         "Fig 8", f"for U = {v2:g} km/h, the amplitude keeps increasing, since the motorcycle "
@@ -496,12 +609,11 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         f"larger at {v2:g} than at {v1:g} km/h",
         f"steady state {o1[1]:.4f} -> {o1[2]:.4f} (1.005 R_f), {o2[1]:.4f} -> {o2[2]:.4f} "
         f"m/s^2 (1.01 R_f); record peak {pk1[1]:.3f} -> {pk1[2]:.3f} m/s^2",
-        _rel(o2[2], o2[1]), "agrees" if inc8 else ("partly" if ratio_pk > 1 else "disagrees"),
-        ("Rises with speed in steady state." if inc8 else
-         f"The steady-state amplitude falls beyond the wheel-hop resonance ({hop})"
-         + ("; only the start-up peak of a record from rest (which grows with the "
-            "centrifugal term m_T Delta R Omega^2 of Eq 28) increases." if ratio_pk > 1
-            else ", and so does the peak of the record from rest."))))
+        _rel(o2[2], o2[1]), "agrees" if inc8 else "disagrees",
+        "Rises with speed in steady state." if inc8 else
+        f"The steady-state amplitude falls by {100 * (1 - o2[2] / o2[1]):.0f} % beyond the "
+        f"wheel-hop resonance ({hop}).",
+        peaks if not inc8 and ratio_pk > 1 else ""))
     top = max(PAPER_SPEEDS_KMH, key=lambda v: _by(resp, "a_f 1.01 R_f", v)["amp"])
     claims.append(ClaimCheck(
         "Fig 8", f"for U = {v1:g} km/h, the frequency excitation (20.14 Hz) is near to the "
@@ -509,15 +621,14 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         "resonance amplification at 80 km/h",
         f"largest steady-state amplitude at {top:g} km/h", None,
         "agrees" if top == v1 else "disagrees",
-        f"{o2_f[1]:.2f} Hz sits just below our wheel-hop modes ({hop}, Table 1): the "
-        f"out-of-roundness response peaks at {v1:g} km/h." if top == v1 else
+        f"{o2_f[1]:.2f} Hz sits just below our wheel-hop modes ({hop}): the response peaks "
+        f"at {v1:g} km/h." if top == v1 else
         f"Our out-of-roundness response is largest at {top:g} km/h (wheel-hop modes {hop})."))
     return claims
 
 
 def _fig9_claims(study) -> list[ClaimCheck]:
     from .comfort import iso2631_1978_boundary
-    from .paper import PAPER_SPEEDS_KMH
 
     out = []
     for c in study.comparisons:
@@ -536,39 +647,45 @@ def _fig9_claims(study) -> list[ClaimCheck]:
         if lo == 0:
             paper = (f"exposure under {hi:g} h (reduced comfort), i.e. band RMS above "
                      f"{rms_lo:.3f} m/s^2 in the {row.band_hz:g} Hz band")
+            span = f"under {hi:g} h"
         else:
             paper = (f"exposure {lo:g} to {hi:g} h (reduced comfort), i.e. band RMS "
                      f"{rms_lo:.3f} to {rms_hi:.3f} m/s^2 in the {row.band_hz:g} Hz band")
+            span = f"{lo:g} to {hi:g} h"
         tr = ("" if c.exposure_transient_h is None else
-              f"; {study.record_s:g} s record from rest: "
+              f"; {row.record_used_s:.3g} s record from rest: "
               f"{row.exposure_transient.exposure_text}")
+        if c.agrees:
+            line = f"Inside the paper's range: {row.exposure.exposure_text} ({span})."
+        else:
+            into = next((d for d in c.diagnostics if d.inside_range), None)
+            line = (f"Ours: {row.exposure.exposure_text}, "
+                    f"{'more' if rel > 0 else 'less'} severe than {span}; "
+                    + (f"in range with {into.what} ({into.exposure_text})." if into else
+                       "no alternative evaluation brings it into range."))
         out.append(ClaimCheck(
             "Fig 9", f"[{c.claim.label} at {c.claim.speed_kmh:g} km/h] {c.claim.text}",
             paper, f"{row.exposure.exposure_text} ({row.band_rms:.3f} m/s^2 in the "
             f"{row.band_hz:g} Hz band){tr}", rel, "agrees" if c.agrees else "disagrees",
-            ("Inside the paper's range." if c.agrees else c.explanation)
-            + " (Relative difference: our band RMS against the nearest end of the band RMS "
-            "range the paper's exposure range implies; 0 inside it.)"))
-    # The ranking claim at 80 km/h.
-    v = 80.0 if 80.0 in PAPER_SPEEDS_KMH else PAPER_SPEEDS_KMH[1]
-    rows = sorted((r for r in study.rows if r.speed_kmh == v),
-                  key=lambda r: (r.exposure.exposure_h, -r.band_rms / r.band_hz))
-    worst = [r.label for r in rows[:2]]
-    paper = ["z_e 2 mm", "a_f 1.01 R_f"]
-    hit = len(set(worst) & set(paper))
+            line, c.explanation.strip() + " (Relative difference: our band RMS against the "
+            "nearest end of the band RMS range the paper's exposure range implies; 0 inside "
+            "it. Every alternative evaluation is in the diagnostics table below.)"))
+    # The ranking claim (80 km/h): the study's own ranking.
+    rk = study.ranking
+    v = rk.claim.speed_kmh
+    missing = [lab for lab in rk.claim.top if lab not in rk.top]
     out.append(ClaimCheck(
-        "Fig 9", f"For {v:g} km/h, the 2 mm eccentricity and the tire out-of-roundness ... "
-        "a_f of 354.8 mm have the highest levels of discomfort",
-        "worst two at 80 km/h: " + ", ".join(paper),
-        "worst two at 80 km/h: " + ", ".join(
-            f"{r.label} ({r.exposure.exposure_text})" for r in rows[:2]), None,
-        {2: "agrees", 1: "partly", 0: "disagrees"}[hit],
-        "Same two cases." if hit == 2 else
-        ("The 2 mm eccentricity is among the worst in ours too; " if "z_e 2 mm" in worst
-         else "") + ("the out-of-roundness force acts on the tire ring behind the stiff "
-                     "tread spring and reaches the sprung mass weakly (ours: "
-                     + study.row("a_f 1.01 R_f", v).exposure.exposure_text + ")."
-                     if "a_f 1.01 R_f" not in worst else "")))
+        "Fig 9", rk.claim.text,
+        f"worst {len(rk.claim.top)} at {v:g} km/h: " + ", ".join(rk.claim.top),
+        f"worst {len(rk.top)} at {v:g} km/h: " + ", ".join(
+            f"{lab} ({ex})" for lab, ex in zip(rk.top, rk.exposure_text)), None,
+        "agrees" if rk.agrees else ("partly" if rk.hits else "disagrees"),
+        "Same cases, in our ranking by severity too." if rk.agrees else
+        f"Ours ranks {' and '.join(rk.top)} worst; "
+        + "; ".join(f"the paper's {lab} ranks {rk.order.index(lab) + 1} of {len(rk.order)}"
+                    for lab in missing) + ".",
+        rk.explanation + " (Severity: band RMS over the reduced comfort boundary of its band "
+        "at 24 h, which orders the cases as their allowed exposure does.)"))
     return out
 
 
@@ -598,22 +715,26 @@ def _fig11_claims(spectra) -> list[ClaimCheck]:
             f"[reading: {label}]", "almost 8 m/s^2 (peak amplitude of the 10 Hz line)",
             f"{a:.2f} m/s^2 (2 mm alone: {a_alone:.2f})", rel,
             "agrees" if ok else "disagrees",
-            f"Within {100 * _ALMOST_TOL:.0f} % of 8 m/s^2 with this reading of 'in phase' "
-            f"({reading}). In our model the 2 mm eccentricity alone already gives "
-            f"{a_alone:.2f} m/s^2; the 180 g changes it by {100 * (a / a_alone - 1):+.1f} %."
-            if ok else f"{100 * abs(rel):.0f} % {'above' if rel > 0 else 'below'} 8 m/s^2 with "
-            f"this reading ({reading}); the 2 mm eccentricity alone gives {a_alone:.2f} m/s^2."))
+            (f"Within {100 * _ALMOST_TOL:.0f} % of 8 m/s^2 with this reading of 'in phase'."
+             if ok else f"{100 * abs(rel):.0f} % {'above' if rel > 0 else 'below'} 8 m/s^2 "
+             f"with this reading of 'in phase'."),
+            f"Reading: {reading}. In our model the 2 mm eccentricity alone already gives "
+            f"{a_alone:.2f} m/s^2; the 180 g changes it by {100 * (a / a_alone - 1):+.1f} %."))
     # The experiment's observation (Fig 11a) against the model.
     lab = next(k for k in spectra if "in phase" in k)
     r = spectra[lab]
     gw = float(np.max(np.abs(r["z_wf_ddot"]))) / a_alone
     gs = float(np.max(np.abs(r["z_susp_f_ddot"]))) / float(np.max(np.abs(alone["z_susp_f_ddot"])))
+    ok = gw > 1.05 and abs(gs - 1) < 0.02
     out.append(ClaimCheck(
         "Fig 11a (test)", "When a 180 g mass imbalance is added in the front tire, this peak "
         "increases on the front wheel, but it remains practically constant on the front "
         "suspension", "wheel up, suspension unchanged (measured)",
         f"model ({lab}): wheel x{gw:.3f}, suspension x{gs:.3f}", None,
-        "agrees" if gw > 1.05 and abs(gs - 1) < 0.02 else "disagrees",
+        "agrees" if ok else "disagrees",
+        "As measured." if ok else
+        "Both are forces on the front tire ring at one frequency: every response scales alike.",
+        "" if ok else
         "In the model both nonuniformities are vertical forces on the front tire ring at the "
         "same frequency, so adding the imbalance scales every response by the same factor; "
         "the model cannot make the wheel peak grow while the suspension peak stays."))
@@ -621,27 +742,53 @@ def _fig11_claims(spectra) -> list[ClaimCheck]:
 
 
 # ------------------------------------------------------------------ figures
-def _plot_fig2(fig2, model):
+def _plot_fig2(fig2, model, ce, ar):
     from .plotting import fig2_plot
 
-    fig = fig2_plot(model, fig2["U"], fig2["w"], without="both", fig=_new_fig((9.5, 5.2)),
-                    title=f"Fig 2: saddle vertical acceleration per road height, "
-                          f"|z_saddle_ddot / zg|, at U = {fig2['U'] * 3.6:.0f} km/h\n"
-                          "with wheelbase filtering (Eq 19: rear tire sees the road p/U later) "
-                          "and without it")
+    x = model.params.x_saddle
+    where = ("saddle at x_saddle = 0 m, i.e. at the centre of gravity (the paper gives no "
+             "saddle position)" if x == 0 else
+             f"saddle at x_saddle = {x:g} m forward of the centre of gravity")
+    fig = fig2_plot(model, fig2["U"], fig2["w"], without="both", fig=_new_fig((9.5, 5.6)),
+                    title=f"Fig 2: saddle vertical acceleration per road height "
+                          f"|z_saddle_ddot / zg| at U = {fig2['U'] * 3.6:.0f} km/h,\n"
+                          "with wheelbase filtering (Eq 19: the rear tire sees the road p/U "
+                          f"later) and without it\n({where})")
     ax = fig.axes[0]
     ax.set_ylabel("|z_saddle_ddot / zg| [(m/s^2)/m]")
+    # The low-frequency asymptote: the static saddle rise per metre of road.
+    g = ce["dc"][model.coupling]
+    f = fig2["f"]
+    low = f <= 1.0
+    ax.loglog(f[low], g * (2 * np.pi * f[low]) ** 2, color="k", ls=":", lw=1.2,
+              label=f"low-frequency asymptote {g:.2f} omega^2: 1 m of road lifts the saddle "
+                    f"{g:.2f} m\n(coupling=\"{model.coupling}\"; "
+                    f"\"{'absolute' if model.coupling == 'paper' else 'paper'}\" gives "
+                    f"{ce['dc']['absolute' if model.coupling == 'paper' else 'paper']:.2f})")
     ax.legend(fontsize="small", loc="upper left")
+    zf = ar["fig2"].get("zg_f") or []
+    if zf:  # the deepest dip: an antiresonance, not a numerical glitch
+        z = zf[0]
+        y = float(np.min(np.abs(fig2["Hf"][np.abs(fig2["f"] - z) < 1.0])))
+        ax.annotate(f"antiresonance: transmission zero\nat {z:.2f} Hz (from zg_f)", (z, y),
+                    xytext=(-130, 10), textcoords="offset points", fontsize="x-small",
+                    color="0.2", arrowprops=dict(arrowstyle="->", color="0.4", lw=0.8))
     return fig
 
 
-_TIME_NOTES = {
-    "Fig 6": "the spike at t = 0 is the start-up transient; steady state after about 0.2 s",
-    "Fig 7": "spike at t = 0: start-up transient, the run-out starts as a step; "
-             "steady state after about 0.2 s",
-    "Fig 8": "spike at t = 0: start-up transient; the mean radius change (a - b)/2 "
-             "rings the 1.9 Hz bounce for about 1 s",
-}
+def _time_note(rows, figure) -> str:
+    """The subtitle of Figs 6-8: what the start-up transient leaves, in numbers."""
+    ring = max(r["ring"] for r in rows)
+    end = max(r["ring_end"] for r in rows)
+    what = {"Fig 6": "the imbalance force starts at its maximum",
+            "Fig 7": "the run-out starts as a step",
+            "Fig 8": "Delta R starts as a step, with a mean (a - b)/2"}[figure]
+    text = (f"spike at t = 0: start-up transient, {what};\nafter {_RING_FROM_S:g} s the record is "
+            f"within {ring:.2g} m/s^2 of the exact steady state ({end:.2g} after "
+            f"{_DURATION_S - 0.2:g} s)")
+    if ring < 0.05 * max(r["peak_all"] for r in rows):
+        text += ": too small to see here"
+    return text
 
 
 def _case_text(case) -> str:
@@ -658,9 +805,9 @@ def _plot_time(resp, figure):
         [r["sim"] for r in rows], "z_ddot", labels=[_case_text(r["case"]) for r in rows],
         panels=[f"U = {r['speed_kmh']:g} km/h (excitation {r['f0']:.2f} Hz)" for r in rows],
         title=f"{figure}: sprung-mass vertical acceleration z_ddot, front tire "
-              f"{_FIG_TITLES[figure]}\nforced response from rest, same scale in every panel\n"
-              f"({_TIME_NOTES[figure]})",
-        fig=_new_fig((10.5, 2.3 * n + 1.5)))
+              f"{_FIG_TITLES[figure]},\nforced response from rest, same scale in every panel\n"
+              f"({_time_note(rows, figure)})",
+        fig=_new_fig((10.5, 2.2 * n + 1.9)))
     lim = 1.08 * max(r["peak_all"] for r in rows)
     for ax in fig.axes:
         ax.set_ylabel("z_ddot [m/s^2]")
@@ -679,25 +826,36 @@ def _plot_fig9(study):
 def _plot_fig11(spectra):
     from .plotting import fig11b_plot
 
-    fig = fig11b_plot(spectra, freq_max_hz=40.0, fig=_new_fig((10.5, 6.4)),
+    fig = fig11b_plot(spectra, fig=_new_fig((10.5, 6.4)),
                       title="Fig 11b: front suspension (Eq 33, linearized) and front wheel "
                             "vertical acceleration at 80 km/h\nfront tire 2 mm eccentricity, "
                             "alone and with a 180 g imbalance (two readings of 'in phase'); "
                             "exact steady state")
     ax = fig.axes[1]
-    ax.axhline(_PAPER_FIG11_WHEEL, color="k", ls="--", lw=1.0,
+    ax.axhline(_PAPER_FIG11_WHEEL, color="k", ls="--", lw=1.0, zorder=0,
                label="paper: 'almost 8 m/s^2' (2 mm + 180 g)")
     ax.set_ylim(0, 1.15 * max(ax.get_ylim()[1], _PAPER_FIG11_WHEEL))
-    # The cases' lines share one frequency: write each amplitude next to it.
+    # The cases share one line: write each amplitude next to its (side-by-side) stem.
+    from matplotlib.lines import Line2D
+
     for ax, o in zip(fig.axes, ("z_susp_f_ddot", "z_wf_ddot")):
-        for k, (lab, r) in enumerate(spectra.items()):
+        right = (max(float(c.markerline.get_xdata().max()) for c in ax.containers)
+                 + 0.02 * ax.get_xlim()[1])
+        keys = []
+        for k, ((lab, r), cont) in enumerate(zip(spectra.items(), ax.containers)):
             i = int(np.argmax(np.abs(r[o])))
             a = float(abs(r[o][i]))
-            ax.annotate(f"{a:.2f} m/s^2 ({lab})", (float(r.frequencies_hz[i]), a),
-                        xytext=(10, 0), textcoords="offset points", va="center",
-                        fontsize="x-small", color=f"C{k}",
-                        bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none"))
-        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+            mk = cont.markerline
+            ax.annotate(f"{a:.2f} m/s^2 at {float(r.frequencies_hz[i]):.2f} Hz ({lab})",
+                        (float(mk.get_xdata()[i]), a), xytext=(right, a), textcoords="data",
+                        va="center", ha="left", fontsize="x-small", color=mk.get_color(),
+                        bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none"),
+                        arrowprops=dict(arrowstyle="-", color=mk.get_color(), lw=0.6,
+                                        ls=":", shrinkA=0, shrinkB=4))
+            keys.append(Line2D([], [], color=mk.get_color(), marker=mk.get_marker(), lw=2.0,
+                               ms=7, mfc=mk.get_markerfacecolor(), label=lab))
+        keys += [h for h in ax.get_lines() if h.get_label().startswith("paper")]
+        ax.legend(handles=keys, fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return fig
 
 
@@ -720,8 +878,17 @@ _BOLD = re.compile(r"\*\*([^*]+)\*\*")
 _ITALIC = re.compile(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])")
 
 
+# A file of the report written as `data/x.csv` in the text becomes a relative link.
+_FILE_REF = re.compile(r"`((?:data|figures)/[\w.-]+\.(?:csv|png|svg)|report\.(?:md|html))`")
+
+
+def _md_links(text: str) -> str:
+    return _FILE_REF.sub(lambda m: f"[`{m.group(1)}`]({m.group(1)})", text)
+
+
 def _inline_html(text: str) -> str:
     s = html.escape(text, quote=False)
+    s = _FILE_REF.sub(lambda m: f'<a href="{m.group(1)}"><code>{m.group(1)}</code></a>', s)
     s = _CODE.sub(lambda m: f"<code>{m.group(1)}</code>", s)
     s = _BOLD.sub(lambda m: f"<strong>{m.group(1)}</strong>", s)
     return _ITALIC.sub(lambda m: f"<em>{m.group(1)}</em>", s)
@@ -738,14 +905,15 @@ def _render_md(blocks) -> str:
         if kind == "h":
             out.append("#" * b[1] + " " + b[2])
         elif kind == "p":
-            out.append(b[1])
+            out.append(_md_links(b[1]))
         elif kind == "ul":
-            out.append("\n".join(f"- {x}" for x in b[1]))
+            out.append("\n".join(f"- {_md_links(x)}" for x in b[1]))
         elif kind == "table":
             head, rows = b[1], b[2]
             lines = ["| " + " | ".join(_md_cell(h) for h in head) + " |",
                      "|" + "|".join("---" for _ in head) + "|"]
-            lines += ["| " + " | ".join(_md_cell(c) for c in r) + " |" for r in rows]
+            lines += ["| " + " | ".join(_md_links(_md_cell(c)) for c in r) + " |"
+                      for r in rows]
             out.append("\n".join(lines))
         elif kind == "fig":
             stem, caption = b[1], b[2]
@@ -807,8 +975,9 @@ def _render_html(blocks, png: dict[str, bytes], title: str) -> str:
             data = base64.b64encode(png[stem]).decode("ascii")
             out.append(f'<figure><img alt="{html.escape(caption)}" '
                        f'src="data:image/png;base64,{data}">'
-                       f"<figcaption>{_inline_html(caption)} (files: "
-                       f"<code>figures/{stem}.svg</code>, <code>data/{stem}.csv</code>)"
+                       f"<figcaption>{_inline_html(caption)} "
+                       f'(<a href="figures/{stem}.svg">SVG</a>, '
+                       f'<a href="data/{stem}.csv">data</a>)'
                        f"</figcaption></figure>")
         elif kind == "pre":
             out.append(f"<pre>{html.escape(b[1], quote=False)}</pre>")
@@ -818,11 +987,22 @@ def _render_html(blocks, png: dict[str, bytes], title: str) -> str:
     return "\n".join(out) + "\n"
 
 
-def _claims_table(claims: Sequence[ClaimCheck]):
-    return ("table", ["figure", "the paper says", "paper", "ours", "rel. diff.", "verdict",
-                      "explanation"],
-            [[c.figure, c.claim, c.paper_value, c.ours_value, _pct(c.relative_difference),
-              c.verdict, c.explanation] for c in claims])
+def _short(text: str, n: int = 70) -> str:
+    return text if len(text) <= n else text[:n].rsplit(" ", 1)[0] + " ..."
+
+
+def _claims_blocks(number: dict, claims: Sequence[ClaimCheck]) -> list:
+    """The comparison table (one-line explanations), then the longer details below it."""
+    blocks = [("table", ["#", "figure", "the paper says", "paper", "ours", "rel. diff.",
+                         "verdict", "explanation"],
+               [[str(number[id(c)]), c.figure, c.claim, c.paper_value, c.ours_value,
+                 _pct(c.relative_difference), c.verdict, c.explanation] for c in claims])]
+    details = [f"**#{number[id(c)]}** ({c.figure}, \"{_short(c.claim)}\"): {c.detail}"
+               for c in claims if c.detail]
+    if details:
+        blocks.append(("p", "Details:"))
+        blocks.append(("ul", details))
+    return blocks
 
 
 def _document(ctx) -> list:
@@ -833,30 +1013,37 @@ def _document(ctx) -> list:
     n_ok = sum(c.verdict == "agrees" for c in claims)
     n_part = sum(c.verdict == "partly" for c in claims)
     n_no = sum(c.verdict == "disagrees" for c in claims)
-    t1_max = max(abs(r.relative_difference) for r in t1rows)
+    t1_worst = max(t1rows, key=lambda r: abs(r.relative_difference))
+    t1_max = abs(t1_worst.relative_difference)
     speeds_txt = ", ".join(f"{v:g}" for v in PAPER_SPEEDS_KMH) + " km/h"
     b = [("h", 1, "The paper reproduced: 10-DOF motorcycle ride model with tire "
                   "nonuniformities")]
     b.append(("p", "This report regenerates every table and figure of the study in "
                    "\"Motorcycle Analytical Modeling Including Tire-Wheel Nonuniformities for "
                    "Ride Comfort Analysis\" with `motocontrol`, and puts the paper's numbers "
-                   "and statements next to ours. Regenerate it with `motocontrol paper`."))
+                   f"and statements next to ours. Regenerate it with `{ctx['command']}` "
+                   "(into a new or empty folder: add `--out DIR`, or delete this one "
+                   "first)."))
     b.append(("ul", [
         f"Parameters: {ctx['params_text']}",
         f"Suspension coupling: `coupling=\"{model.coupling}\"` "
         + ("(Eq 10 as printed, the default; reproduces Table 1)" if model.coupling == "paper"
            else "(absolute wheel displacement, not the paper's Eq 10 as printed)"),
-        f"Table 1: largest frequency difference {100 * t1_max:.2f} %",
+        f"Table 1: largest frequency difference {100 * t1_max:.2f} % (mode {t1_worst.mode}, "
+        f"{t1_worst.ours_description.lower()}: {t1_worst.ours_hz:.4f} against "
+        f"{t1_worst.paper_hz:.2f} Hz)",
         f"Claims checked: {len(claims)}: {n_ok} agree, {n_part} partly, {n_no} disagree "
         "(summary below, details in each section)",
     ]))
     b.append(("h", 2, "Summary of the paper's claims"))
-    b.append(("table", ["figure", "the paper says", "ours", "rel. diff.", "verdict"],
-              [[c.figure, c.claim, c.ours_value, _pct(c.relative_difference), c.verdict]
-               for c in claims]))
+    number = {id(c): k for k, c in enumerate(claims, 1)}
+    b.append(("table", ["#", "figure", "the paper says", "ours", "rel. diff.", "verdict"],
+              [[str(k), c.figure, c.claim, c.ours_value, _pct(c.relative_difference),
+                c.verdict] for k, c in enumerate(claims, 1)]))
     b.append(("p", "Verdicts: *agrees*, *partly* (the trend or part of the statement holds), "
-                   "*disagrees*. Each section below gives the paper's value, ours and a "
-                   "one-line explanation; `data/claims.csv` has them all."))
+                   "*disagrees*; amplitudes are compared in steady state. Each section below "
+                   "gives the paper's value, ours and a one-line explanation, with longer "
+                   "details under its table; `data/claims.csv` has them all."))
 
     # Table 1 ---------------------------------------------------------------
     b.append(("h", 2, "Table 1: natural frequencies and mode shapes"))
@@ -873,6 +1060,13 @@ def _document(ctx) -> list:
                 r.ours_description + ("" if r.description_agrees else " (differs)"),
                 r.explanation] for r in t1rows]))
     b.append(("p", "**Note on the 7th mode.** " + ctx["table1_note"]))
+    if any("opposite phase" in r.ours_description and abs(r.ours_hz - r.paper_hz) > 0.005
+           for r in t1rows):
+        b.append(("p", "**Torsional pairs.** They are uncoupled from the rest of the model, so "
+                       "their frequencies follow in closed form from each wheel's and tire's "
+                       "inertias and the torsional stiffness; the paper's printed inputs give "
+                       "our values, so where Table 1 differs the difference lies in the data "
+                       "the paper used, not in the model."))
 
     # Fig 2 -------------------------------------------------------------------
     f2 = ctx["fig2"]
@@ -884,13 +1078,30 @@ def _document(ctx) -> list:
                    f"delay): H = H_f + H_r exp(-j omega p/U). \"Without wheelbase filtering\" "
                    f"is drawn two ways: the front input only (H_f) and both tires in phase "
                    f"(H_f + H_r, no delay). The saddle is at x_saddle = "
-                   f"{model.params.x_saddle:g} m forward of the centre of gravity (the paper "
+                   f"{model.params.x_saddle:g} m forward of the centre of gravity"
+                   + (", i.e. at the centre of gravity itself" if model.params.x_saddle == 0
+                      else "") + " (the paper "
                    f"gives no saddle position). The paper compares Fig 2 qualitatively with "
                    f"Cossalter's multibody model and gives no numbers to compare."))
+    b.append(("p", "**Low-frequency level.** " + _coupling_sentence(ctx["coupling_effect"],
+                                                                    model.coupling)))
+    ar = ctx["antiresonance"]
+    if ar["fig2"]["zg_f"] or ar["fig2"]["zg_r"]:
+        zs = "; ".join(f"from {i}: " + ", ".join(f"{z:.2f}" for z in zz) + " Hz"
+                       for i, zz in ar["fig2"].items() if zz)
+        allz = [z for zz in ar["fig2"].values() for z in zz]
+        span = (f"{min(allz):.0f}" if f"{min(allz):.0f}" == f"{max(allz):.0f}" else
+                f"{min(allz):.0f}-{max(allz):.0f}")
+        b.append(("p", f"**The deep dip near {span} Hz** in every curve is an antiresonance: "
+                       f"undamped transmission zeros of the saddle acceleration ({zs}; "
+                       "`control.zeros`)" + (
+                           f", which exist only with `coupling=\"paper\"` (the suspension "
+                           f"sees Z_W + Z_T); with `\"{ar['other']}\"` they are gone."
+                           if ar["coupling"] == "paper" and not ar["fig2_other"] else ".")))
     b.append(("fig", FIGURE_STEMS["Fig 2"],
               f"Fig 2 reproduced: |z_saddle_ddot / zg| at {ctx['fig2_speed_kmh']:g} km/h, with "
               f"and without wheelbase filtering."))
-    b.append(_claims_table([c for c in claims if c.figure == "Fig 2"]))
+    b.extend(_claims_blocks(number, [c for c in claims if c.figure == "Fig 2"]))
 
     # Figs 6-8 ----------------------------------------------------------------
     b.append(("h", 2, "Figs 6-8: sprung-mass acceleration, time responses"))
@@ -914,35 +1125,60 @@ def _document(ctx) -> list:
               [[r["case"].figure, r["case"].label, f"{r['speed_kmh']:g}", f"{r['f0']:.2f}",
                 f"{r['amp']:.4f}", f"{r['rms']:.4f}", f"{r['peak_all']:.4f}",
                 f"{r['peak_late']:.4f}"] for r in ctx["resp"]]))
-    b.append(_claims_table([c for c in claims if c.figure in ("Fig 6", "Fig 7", "Fig 8")]))
+    b.extend(_claims_blocks(number, [c for c in claims
+                                     if c.figure in ("Fig 6", "Fig 7", "Fig 8")]))
 
     # Fig 9 -------------------------------------------------------------------
     study = ctx["fig9"]
+    recorded = [r for r in study.rows if r.band_rms_transient is not None]
+    if recorded:
+        used = sorted({f"{r.record_used_s:.3g}" for r in recorded})
+        diff = max(abs(r.band_rms_transient - r.band_rms) / r.band_rms for r in recorded)
+        changed = sum(r.exposure_transient.verdict != r.exposure.verdict for r in recorded)
+        record_text = (f"A second value comes from a forced response from rest "
+                       f"({' / '.join(used)} s: {study.record_s:g} s trimmed to whole wheel "
+                       f"periods; transients included): it differs from the steady state by "
+                       f"at most {100 * diff:.2g} % in band RMS and changes {changed} of the "
+                       f"{len(recorded)} verdicts. ")
+    else:
+        record_text = ""
     b.append(("h", 2, "Fig 9: RMS over the ISO 2631:1978 reduced comfort boundaries"))
     b.append(("p", "As in the paper, each nonuniformity gives one RMS value: the "
                    "sprung-mass acceleration z_ddot in the one-third-octave band that holds "
                    "its excitation frequency, compared with the ISO 2631:1978 vertical reduced "
                    "comfort boundary (fatigue-decreased proficiency / 3.15) at that band's "
                    "nominal centre; the allowed exposure is interpolated log-log between the "
-                   "standard's times (1 min ... 24 h). Band RMS from the exact steady state; "
-                   f"a second value from a {study.record_s:g} s forced response from rest "
-                   "(transients included) shows that start-up transients do not change the "
-                   "verdicts. a_w is the ISO 2631-1:1997 Wk-weighted RMS of the whole line "
-                   "spectrum, for reference. Data: `data/fig9_iso2631_rms.csv`, boundary "
-                   "curves `data/fig9_boundaries.csv`."))
+                   "standard's times (1 min ... 24 h). Band RMS from the exact steady state. "
+                   + record_text + "a_w is the ISO 2631-1:1997 Wk-weighted RMS of the whole "
+                   "line spectrum, for reference. Data: `data/fig9_iso2631_rms.csv`, boundary "
+                   "curves `data/fig9_boundaries.csv`, alternative evaluations "
+                   "`data/fig9_diagnostics.csv`."))
     b.append(("fig", FIGURE_STEMS["Fig 9"],
               "Fig 9 reproduced: band RMS of z_ddot per case (colour) and speed (marker) over "
               "the reduced comfort boundaries."))
     b.append(("table", ["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
-                        "exposure", "verdict",
-                        f"band RMS, {study.record_s:g} s record [m/s^2]",
+                        "exposure", "verdict", "band RMS, record from rest [m/s^2]",
                         "exposure, record", "a_w (Wk) [m/s^2]"],
               [[r.label, f"{r.speed_kmh:g}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
                 f"{r.band_rms:.4f}", r.exposure.exposure_text, r.exposure.verdict,
                 "-" if r.band_rms_transient is None else f"{r.band_rms_transient:.4f}",
                 "-" if r.exposure_transient is None else r.exposure_transient.exposure_text,
                 f"{r.a_w:.4f}"] for r in study.rows]))
-    b.append(_claims_table([c for c in claims if c.figure == "Fig 9"]))
+    b.extend(_claims_blocks(number, [c for c in claims if c.figure == "Fig 9"]))
+    b.append(("p", "**Alternative evaluations of each claim's case** (from the study's "
+                   "diagnostics; each value against the reduced comfort boundary of the "
+                   "claim's band; *in range*: inside the paper's exposure range):"))
+    b.append(("table", ["claim", "topic", "evaluated as", "band RMS [m/s^2]", "exposure",
+                        "in range"],
+              [[f"{c.claim.label} at {c.claim.speed_kmh:g} km/h", d.topic, d.what,
+                f"{d.band_rms:.4f}", d.exposure_text, "yes" if d.inside_range else "no"]
+               for c in study.comparisons for d in c.diagnostics]))
+    rk = study.ranking
+    b.append(("p", f"**Ranking at {rk.claim.speed_kmh:g} km/h** (severity: band RMS over the "
+                   "reduced comfort boundary of its band at 24 h, most severe first): "
+                   + "; ".join(f"{k}. {lab} {sev:.2f} ({ex})" for k, (lab, sev, ex) in
+                               enumerate(zip(rk.order, rk.severity, rk.exposure_text), 1))
+                   + "."))
 
     # Fig 11b -----------------------------------------------------------------
     b.append(("h", 2, "Fig 11b: front suspension and front wheel spectra"))
@@ -968,7 +1204,7 @@ def _document(ctx) -> list:
                 f"{r.rms_of(o):.3f}"]
                for lab, r in ctx["fig11"].items() for o in r.outputs
                for k in [int(np.argmax(np.abs(r[o])))]]))
-    b.append(_claims_table([c for c in claims if c.figure.startswith("Fig 11")]))
+    b.extend(_claims_blocks(number, [c for c in claims if c.figure.startswith("Fig 11")]))
 
     # Comfort map ------------------------------------------------------------
     cm = ctx["cmap"]
@@ -981,19 +1217,34 @@ def _document(ctx) -> list:
                    "The steps in the exposure curves are where an excitation frequency crosses "
                    "a one-third-octave band edge: the standard compares each band with its "
                    "boundary at the band's nominal centre. Data: `data/comfort_map.csv`."))
+    nt = ctx["antiresonance"]["notch"]
+    if nt is not None:
+        ar = ctx["antiresonance"]
+        b.append(("p", f"**The notch near {nt['speed_kmh']:.0f} km/h** in the out-of-roundness "
+                       f"a_w curves is not a glitch: there their line (twice the wheel spin, "
+                       f"{nt['line_hz']:.1f} Hz) meets the undamped transmission zero of "
+                       f"z_ddot from the front tire-ring force at {nt['zero_hz']:.2f} Hz "
+                       f"(`control.zeros`), so the sprung mass hardly moves; it is the same "
+                       f"antiresonance as the ~{nt['zero_hz']:.0f} Hz dip of Fig 2"
+                       + (f". It exists only with `coupling=\"paper\"`; with "
+                          f"`\"{ar['other']}\"` there is no such zero and no notch."
+                          if ar["coupling"] == "paper" and not ar["force_other"] else ".")))
     b.append(("fig", FIGURE_STEMS["Comfort map"],
               "Comfort map: allowed exposure and a_w against speed per case."))
 
     # Conventions ------------------------------------------------------------
+    ce = ctx["coupling_effect"]
     b.append(("h", 2, "What we did differently, and conventions"))
     b.append(("ul", [
         "**Coupling (Eq 10).** As printed, Eq 10 couples the suspension to "
         "z - b mu - Z_W - Z_T (rear) although Z_W and Z_T are absolute displacements. "
         "`coupling=\"paper\"` (default) keeps it and reproduces Table 1; "
-        "`coupling=\"absolute\"` uses z - b mu - Z_W and gives about 1.91, 2.72, 22.54, "
-        "82.75 Hz instead of 1.87, 2.67, 22.85, 83.27 Hz. The eccentricity levels of Fig 9 "
-        "are sensitive to this choice (see the Fig 9 explanations). This run: "
-        f"`{model.coupling}`.",
+        "`coupling=\"absolute\"` uses z - b mu - Z_W and gives "
+        + ", ".join(f"{x:.2f}" for x in ce["modes"]["absolute"]) + " Hz instead of "
+        + ", ".join(f"{x:.2f}" for x in ce["modes"]["paper"]) + " Hz (bounce, pitch, rear "
+        "wheel, rear tire). " + _coupling_sentence(ce, model.coupling, why=False)
+        + " The eccentricity "
+        "levels of Fig 9 are sensitive to this choice too (see the Fig 9 explanations).",
         "**'In phase' (Fig 11b).** Eq 22: F = -m R Omega^2 cos(Omega t + theta); Eq 23: "
         "z_e = Z_e cos(Omega t - alpha). 'Same position' puts heavy spot and high spot at "
         "the same place on the tire (theta = -alpha; the first-harmonic ring forces then "
@@ -1007,9 +1258,12 @@ def _document(ctx) -> list:
         "**Start-up transients.** Every nonuniformity is at its maximum at t = 0 (imbalance "
         "force m R Omega^2, run-out Z_e, out-of-roundness Delta R = a - b) and so appears as "
         "a step when a simulation starts from rest: the spikes at t = 0 in Figs 6-8. The "
-        "out-of-roundness also has a mean (a - b)/2 whose step sets the 1.9 Hz bounce "
-        "ringing for about 1 s. Amplitudes are therefore compared in steady state; the "
-        "record peaks are listed too.",
+        "steps (and the out-of-roundness mean (a - b)/2) also start a slow bounce ringing: "
+        f"after {_RING_FROM_S:g} s the records differ from the exact steady state by at most "
+        + ", ".join(f"{max(r['ring'] for r in ctx['resp'] if r['case'].figure == n):.2g}"
+                    for n in ("Fig 6", "Fig 7", "Fig 8"))
+        + " m/s^2 (Figs 6, 7, 8), too little to see at the scale of the spikes. Amplitudes "
+        "are therefore compared in steady state; the record peaks are listed too.",
         "**Evaluation point.** z_ddot at the sprung-mass centre of gravity for Figs 6-9 (the "
         "paper's 'sprung mass'); the Fig 2 'saddle' is at x_saddle = "
         f"{model.params.x_saddle:g} m from the centre of gravity (parameter file); Fig 11b "
@@ -1051,15 +1305,15 @@ def _write_data(w: _Writer, ctx) -> None:
             r.description_agrees, r.explanation] for r in ctx["table1"]])
     f2 = ctx["fig2"]
     w.csv(FIGURE_STEMS["Fig 2"],
-          ["frequency_hz", "with_filtering_abs", "with_filtering_phase_deg", "front_only_abs",
-           "no_delay_abs", "rear_only_abs"],
+          ["frequency_hz", "with_filtering_abs_m_s2_per_m", "with_filtering_phase_deg",
+           "front_only_abs_m_s2_per_m", "no_delay_abs_m_s2_per_m", "rear_only_abs_m_s2_per_m"],
           [[_num(f, ".8g"), _num(abs(a), ".8g"), _num(np.degrees(np.angle(a)), ".6g"),
             _num(abs(b), ".8g"), _num(abs(b + c), ".8g"), _num(abs(c), ".8g")]
            for f, a, b, c in zip(f2["f"], f2["Hw"], f2["Hf"], f2["Hr"])])
     resp = ctx["resp"]
     for fig_name in ("Fig 6", "Fig 7", "Fig 8"):
         rows = [r for r in resp if r["case"].figure == fig_name]
-        head = ["time_s"] + [f"z_ddot_{r['case'].label.replace(' ', '_')}_"
+        head = ["time_s"] + [f"z_ddot_m_s2_{r['case'].label.replace(' ', '_')}_"
                              f"{r['speed_kmh']:g}kmh" for r in rows]
         t = rows[0]["t"]
         ys = np.array([r["y"] for r in rows])
@@ -1067,41 +1321,53 @@ def _write_data(w: _Writer, ctx) -> None:
               [[_num(t[i], ".6g")] + [_num(v, ".8g") for v in ys[:, i]]
                for i in range(t.size)])
     w.csv("figs6-8_amplitudes", ["figure", "case", "speed_kmh", "frequency_hz",
-                                 "steady_amplitude", "steady_rms", "record_peak_all",
-                                 f"record_peak_after_{_STEADY_FROM_S:g}s"],
+                                 "steady_amplitude_m_s2", "steady_rms_m_s2",
+                                 "record_peak_all_m_s2",
+                                 f"record_peak_after_{_STEADY_FROM_S:g}s_m_s2",
+                                 f"record_minus_steady_after_{_RING_FROM_S:g}s_max_m_s2"],
           [[r["case"].figure, r["case"].label, r["speed_kmh"], r["f0"], r["amp"], r["rms"],
-            r["peak_all"], r["peak_late"]] for r in resp])
+            r["peak_all"], r["peak_late"], r["ring"]] for r in resp])
     study = ctx["fig9"]
     w.csv(FIGURE_STEMS["Fig 9"],
-          ["case", "kind", "speed_kmh", "frequency_hz", "band_hz", "band_rms", "exposure_h",
-           "relation", "limiting_band_hz", "verdict", "band_rms_record",
-           "exposure_record_h", "a_w"],
+          ["case", "kind", "speed_kmh", "frequency_hz", "band_hz", "band_rms_m_s2",
+           "exposure_h", "relation", "limiting_band_hz", "verdict", "band_rms_record_m_s2",
+           "exposure_record_h", "record_used_s", "a_w_m_s2"],
           [[r.label, r.kind, r.speed_kmh, r.frequency_hz, r.band_hz, r.band_rms,
             r.exposure.exposure_h, r.exposure.relation, r.exposure.limiting_band_hz,
             r.exposure.verdict, r.band_rms_transient,
-            None if r.exposure_transient is None else r.exposure_transient.exposure_h, r.a_w]
+            None if r.exposure_transient is None else r.exposure_transient.exposure_h,
+            r.record_used_s, r.a_w]
            for r in study.rows])
+    w.csv("fig9_diagnostics", ["case", "speed_kmh", "topic", "what", "band_rms_m_s2",
+                               "exposure_h", "exposure_text", "inside_range"],
+          [[c.claim.label, c.claim.speed_kmh, d.topic, d.what, d.band_rms, d.exposure_h,
+            d.exposure_text, d.inside_range] for c in study.comparisons for d in c.diagnostics])
+    rk = study.ranking
+    w.csv("fig9_ranking", ["rank", "case", "speed_kmh", "severity", "exposure_text",
+                           "named_by_paper"],
+          [[k, lab, rk.claim.speed_kmh, sev, ex, lab in rk.claim.top]
+           for k, (lab, sev, ex) in enumerate(zip(rk.order, rk.severity, rk.exposure_text), 1)])
     fgrid = np.logspace(0.0, math.log10(80.0), 121)
     w.csv("fig9_boundaries", ["frequency_hz"] + [
-        f"reduced_comfort_{_exposure_text_h(T).replace(' ', '')}"
+        f"reduced_comfort_{_exposure_text_h(T).replace(' ', '')}_m_s2"
         for T in ISO2631_1978_EXPOSURES_H],
         [[_num(f, ".8g")] + [_num(iso2631_1978_boundary(f, T, "reduced_comfort"), ".8g")
                              for T in ISO2631_1978_EXPOSURES_H] for f in fgrid])
-    w.csv(FIGURE_STEMS["Fig 11b"], ["case", "output", "frequency_hz", "amplitude",
-                                    "phase_deg", "rms"],
+    w.csv(FIGURE_STEMS["Fig 11b"], ["case", "output", "frequency_hz", "amplitude_m_s2",
+                                    "phase_deg", "rms_m_s2"],
           [[lab, o, float(fk), float(abs(a)), float(np.degrees(np.angle(a))), r.rms_of(o)]
            for lab, r in ctx["fig11"].items() for o in r.outputs
            for fk, a in zip(r.frequencies_hz, r[o])])
     cm = ctx["cmap"]
     w.csv(FIGURE_STEMS["Comfort map"], ["case", "speed_kmh", "exposure_h", "relation",
-                                        "limiting_band_hz", "a_w"],
+                                        "limiting_band_hz", "a_w_m_s2"],
           [[lab, float(cm.speeds[j] * 3.6), float(cm.exposure_h[i, j]), str(cm.relation[i, j]),
             float(cm.limiting_band_hz[i, j]), float(cm.a_w[i, j])]
            for i, lab in enumerate(cm.labels) for j in range(len(cm.speeds))])
-    w.csv("claims", ["figure", "claim", "paper", "ours", "relative_difference", "verdict",
-                     "explanation"],
-          [[c.figure, c.claim, c.paper_value, c.ours_value, c.relative_difference, c.verdict,
-            c.explanation] for c in ctx["claims"]])
+    w.csv("claims", ["number", "figure", "claim", "paper", "ours", "relative_difference",
+                     "verdict", "explanation", "detail"],
+          [[k, c.figure, c.claim, c.paper_value, c.ours_value, c.relative_difference,
+            c.verdict, c.explanation, c.detail] for k, c in enumerate(ctx["claims"], 1)])
 
 
 # -------------------------------------------------------------- entry point
@@ -1113,12 +1379,14 @@ def _check_out_dir(out_dir) -> Path:
         if not out.is_dir():
             raise ValueError(f"out_dir {str(out)!r} exists and is not a directory")
         if any(out.iterdir()):
-            raise ValueError(f"out_dir {str(out)!r} is not empty; give a new or empty folder")
+            raise ValueError(f"out_dir {str(out)!r} is not empty (results are never overwritten); "
+                             f"delete it or give a new or empty folder")
     return out
 
 
 def reproduce_paper(out_dir, params=None, coupling="paper", *,
-                    progress: Callable[[int, int, str], object] | None = None) -> PaperReport:
+                    progress: Callable[[int, int, str], object] | None = None,
+                    command: str | None = None) -> PaperReport:
     """Regenerate every table and figure of the paper and write a comparison report.
 
     Parameters
@@ -1135,6 +1403,12 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
         ``progress(step, total, message)``, called as each stage starts
         with the number of stages done (0, 1, ..., strictly increasing) and
         finally with ``step == total`` when everything is in place.
+    command : str, optional
+        The command line that regenerates the report, quoted in it (the
+        ``motocontrol paper`` command passes its own options). Default:
+        ``motocontrol paper`` with the ``--coupling`` option if not
+        ``"paper"`` and a ``--params FILE`` placeholder for a parameter set
+        other than the paper's.
 
     Returns
     -------
@@ -1171,6 +1445,14 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
         raise TypeError(f"params must be a MotorcycleParameters or None, got "
                         f"{type(params).__name__}")
     model = build_model(params, coupling=coupling)  # validates coupling
+    if command is None:
+        command = "motocontrol paper"
+        if not _is_paper_params(model.params):
+            command += " --params FILE"
+        if model.coupling != "paper":
+            command += f" --coupling {model.coupling}"
+    elif not isinstance(command, str) or not command.strip():
+        raise TypeError(f"command must be a non-empty string or None, got {command!r}")
 
     stages = ["Table 1: modal analysis",
               f"Fig 2: saddle FRF with wheelbase filtering at {FIG2_SPEED_KMH:g} km/h",
@@ -1211,6 +1493,7 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
             step(1)
             ctx["fig2"] = _fig2(model, FIG2_SPEED_KMH)
             ctx["fig2_speed_kmh"] = FIG2_SPEED_KMH
+            ctx["coupling_effect"] = _coupling_effect(model)
             step(2)
             cases = nonuniformity_cases(model.params)
             ctx["resp"] = _time_responses(model, cases)
@@ -1221,13 +1504,16 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
             step(5)
             ctx["cmap"] = comfort_map(model, {_case_text(c): c.excitations for c in cases},
                                       kmh(np.array(COMFORT_MAP_SPEEDS_KMH)))
+            ctx["antiresonance"] = _antiresonance(model, ctx["cmap"])
+            ctx["command"] = command
             claims = (_fig2_claims(ctx["fig2"], model) + _trend_claims(ctx["resp"], ctx["modes"])
                       + _fig9_claims(ctx["fig9"]) + _fig11_claims(ctx["fig11"]))
             ctx["claims"] = tuple(claims)
             ctx["params_text"] = _params_text(model.params)
             step(6)
             w = _Writer(tmp)
-            plots = [("Fig 2", lambda: _plot_fig2(ctx["fig2"], model))]
+            plots = [("Fig 2", lambda: _plot_fig2(ctx["fig2"], model, ctx["coupling_effect"],
+                                                  ctx["antiresonance"]))]
             plots += [(n, (lambda n=n: _plot_time(ctx["resp"], n)))
                       for n in ("Fig 6", "Fig 7", "Fig 8")]
             plots += [("Fig 9", lambda: _plot_fig9(ctx["fig9"])),

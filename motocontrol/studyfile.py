@@ -155,12 +155,14 @@ class Study:
     excitations: tuple[ExcitationSpec, ...] = field(default_factory=tuple)
 
 
-def _number(where: str, key: str, value: Any) -> float:
+def _number(where: str, key: str, value: Any, meaning: str | None = None) -> float:
+    """A finite number; errors name the key, its meaning and unit, and what was wrong."""
+    what = f"'{key}'" + (f" ({meaning})" if meaning else "")
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{where}: '{key}' must be a number, got {value!r}")
+        raise TypeError(f"{where}: {what} must be a number, got {value!r}")
     value = float(value)
     if not math.isfinite(value):
-        raise ValueError(f"{where}: '{key}' must be finite, got {value!r}")
+        raise ValueError(f"{where}: {what} must be finite, got {value:g}")
     return value
 
 
@@ -211,7 +213,7 @@ def _check_values(type_: str, given: Mapping[str, Any], where: str) -> dict[str,
         elif key in ("a", "b"):
             value = _length(where, key, value)
         else:
-            value = _number(where, key, value)
+            value = _number(where, key, value, schema[key][2])
         out[key] = value
     return out
 
@@ -287,7 +289,7 @@ def read_study(path: str | Path) -> Study:
         raise TypeError(f"{where}: 'description' must be a string")
     values: dict[str, float | None] = {}
     for key in ("speed_kmh", "duration", "dt"):
-        values[key] = None if key not in doc else _number(where, key, doc[key])
+        values[key] = None if key not in doc else _number(where, key, doc[key], STUDY_KEYS[key])
     outputs = doc.get("outputs")
     if outputs is not None:
         if (not isinstance(outputs, list) or not outputs

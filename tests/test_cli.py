@@ -191,7 +191,9 @@ def test_frf_out_writes_csv_and_bode(tmp_path, capsys):
     assert sorted(p.name for p in out.iterdir()) == ["bode.png", "frf.csv"]
     assert (out / "bode.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     head, rows = _read_csv(out / "frf.csv")
-    assert head == ["frequency_hz", "z_saddle_ddot/zg_magnitude", "z_saddle_ddot/zg_phase_deg"]
+    # every column name carries its unit
+    assert head == ["frequency_hz", "z_saddle_ddot/zg_magnitude_m_s2_per_m",
+                    "z_saddle_ddot/zg_phase_deg"]
     assert len(rows) == 30
     f = np.array([float(r[0]) for r in rows])
     ref = mc.wheelbase_frf(mc.build_model(), 2 * np.pi * f, mc.kmh(80.0), ["z_saddle_ddot"])
@@ -212,7 +214,7 @@ def test_simulate_options_out_and_summary(tmp_path, capsys):
     assert "simulate.csv" in cap.err  # status lines go to stderr with --json
     assert sorted(p.name for p in out.iterdir()) == ["simulate.csv", "simulate.png"]
     head, rows = _read_csv(out / "simulate.csv")
-    assert head == ["time_s", "z_ddot", "z_wf_ddot"]
+    assert head == ["time_s", "z_ddot_m_s2", "z_wf_ddot_m_s2"]  # names with units
     data = np.array(rows, dtype=float).T
     t = data[0]
     assert len(t) == 1001 and t[-1] == pytest.approx(1.0)
@@ -308,7 +310,7 @@ def test_comfort_default_is_the_papers_cases(capsys):
     for r in doc["rows"]:
         case = next(c for c in cases if c.label == r["case"])
         ref = mc.nonuniformity_comfort(model, case.excitations, mc.kmh(r["speed_kmh"]))
-        assert r["a_w"] == pytest.approx(ref.a_w, rel=1e-12)
+        assert r["a_w_m_s2"] == pytest.approx(ref.a_w, rel=1e-12)
         assert r["exposure_h"] == pytest.approx(ref.exposure.exposure_h, rel=1e-12)
         assert r["band_hz"] == ref.exposure.limiting_band_hz
         assert r["verdict"] == ref.exposure.verdict
@@ -334,10 +336,16 @@ def test_comfort_separate_point_and_road(capsys):
     model = mc.build_model()
     ref = mc.nonuniformity_comfort(model, mc.Eccentricity(0.001, "rear"), mc.kmh(100.0),
                                    point="z_saddle_ddot")
-    assert doc["rows"][1]["a_w"] == pytest.approx(ref.a_w, rel=1e-12)
-    road = mc.random_road_comfort(model, "C", mc.kmh(60.0), "z_saddle_ddot", h2=False)
-    assert doc["road"][0]["a_w"] == pytest.approx(road.a_w, rel=1e-12)
-    assert doc["road"][0]["reaction"] == str(road.reaction)
+    assert doc["rows"][1]["a_w_m_s2"] == pytest.approx(ref.a_w, rel=1e-12)
+    # the random road by both routes: exact delay and H2 with a Pade delay
+    road = mc.random_road_comfort(model, "C", mc.kmh(60.0), "z_saddle_ddot")
+    r0 = doc["road"][0]
+    assert r0["a_w_m_s2"] == pytest.approx(road.a_w, rel=1e-12)
+    assert r0["a_w_all_frequencies_m_s2"] == pytest.approx(road.a_w_unlimited, rel=1e-12)
+    assert r0["a_w_h2_pade_m_s2"] == pytest.approx(road.a_w_h2, rel=1e-12)
+    assert r0["h2_relative_difference"] == pytest.approx(road.h2_difference, rel=1e-9)
+    assert (r0["pade_order"], r0["pade_sections"]) == (road.pade_order, road.pade_sections)
+    assert r0["reaction"] == str(road.reaction)
 
 
 def test_comfort_position_point(capsys):
@@ -346,7 +354,8 @@ def test_comfort_position_point(capsys):
     doc = json.loads(capsys.readouterr().out)
     ref = mc.nonuniformity_comfort(mc.build_model(), mc.Eccentricity(0.002, "front"),
                                    mc.kmh(80.0), point=0.3)
-    assert doc["point"] == 0.3 and doc["rows"][0]["a_w"] == pytest.approx(ref.a_w, rel=1e-12)
+    assert doc["point"] == 0.3 and doc["rows"][0]["a_w_m_s2"] == pytest.approx(ref.a_w,
+                                                                              rel=1e-12)
 
 
 def test_comfort_speed_range_writes_map(tmp_path, capsys):
@@ -357,11 +366,13 @@ def test_comfort_speed_range_writes_map(tmp_path, capsys):
     assert sorted(p.name for p in out.iterdir()) == ["comfort.csv", "comfort_map.png",
                                                      "road.csv"]
     head, rows = _read_csv(out / "comfort.csv")
-    assert head[:3] == ["case", "speed_kmh", "frequency_hz"] and "a_w" in head
+    assert head[:3] == ["case", "speed_kmh", "frequency_hz"]
+    assert {"band_rms_m_s2", "rms_m_s2", "a_w_m_s2", "exposure_h", "band_hz"} <= set(head)
     assert len(rows) == 6 * 7
     assert [float(r[1]) for r in rows[:7]] == pytest.approx(np.linspace(30, 150, 7))
-    _, road = _read_csv(out / "road.csv")
+    road_head, road = _read_csv(out / "road.csv")
     assert len(road) == 7
+    assert {"a_w_m_s2", "a_w_h2_pade_m_s2", "a_w_all_frequencies_m_s2"} <= set(road_head)
     _no_leftovers(tmp_path)
 
 
@@ -373,10 +384,11 @@ def _fake_report_module(monkeypatch, fake):
 
 
 def test_paper_wiring(tmp_path, monkeypatch, capsys):
-    calls = []
+    calls, commands = [], []
 
-    def fake(out_dir, params=None, coupling="paper", *, progress=None):
+    def fake(out_dir, params=None, coupling="paper", *, progress=None, command=None):
         calls.append((Path(out_dir), params, coupling))
+        commands.append(command)
         progress(0, 2, "Table 1")
         progress(1, 2, "figures")
         Path(out_dir).mkdir()
@@ -397,10 +409,13 @@ def test_paper_wiring(tmp_path, monkeypatch, capsys):
     MotorcycleParameters.paper().replace(c_f=600.0).to_toml(bike)
     assert main(["paper", "--out", "b", "--params", str(bike), "--coupling", "absolute"]) == 0
     assert calls[1][0] == Path("b") and calls[1][1].c_f == 600.0 and calls[1][2] == "absolute"
+    # the report quotes the command that regenerates it, with the options used
+    assert commands == ["motocontrol paper",
+                        f"motocontrol paper --params {bike} --coupling absolute"]
 
 
 def test_paper_library_error_is_one_line(tmp_path, monkeypatch, capsys):
-    def fake(out_dir, params=None, coupling="paper", *, progress=None):
+    def fake(out_dir, params=None, coupling="paper", *, progress=None, command=None):
         progress(0, 3, "Table 1")
         raise ValueError("parameter 'k_r' (rear suspension stiffness) [N/m] must be positive")
 
@@ -487,7 +502,7 @@ BAD_OUT = [
     (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'wobble'"], "unknown type"),
     (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'imbalance'"], "missing key"),
     (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'imbalance'\nmass = 'a lot'"],
-     "'mass' must be a number"),
+     "'mass' (imbalance mass [kg]) must be a number"),
     (["simulate", "--study", "STUDY:[[excitation]]\ntype = 'imbalance'\nmass = 0.1\nside = 1"],
      "unknown key"),
     (["simulate", "--study", "STUDY:speed_kmh = 80\n[[excitation]]\ntype = 'imbalance'\n"
@@ -499,6 +514,7 @@ BAD_OUT = [
     (["comfort", "--speed", "-50"], "--speed"),
     (["comfort", "--point", "nope"], "nope"),
     (["comfort", "--point", "z"], "not an acceleration"),
+    (["comfort", "--point", "z_wf_ddot"], "not a sprung-mass acceleration"),
     (["comfort", "--point", "5"], "outside the wheelbase"),
     (["comfort", "--road", "Z"], "road_class"),
     (["comfort", "--road", "C", "--point", "0.1"], "--road"),
@@ -595,3 +611,92 @@ def test_console_script_bad_input_subprocess(tmp_path):
     assert res.returncode == 2 and res.stdout == ""
     _one_error_line(res.stderr, "wheel must be 'front' or 'rear'")
     assert not out.exists()
+
+
+# ------------------------------------------------- new-user review (issue 6)
+def test_rerun_into_the_same_folder_says_what_to_do(tmp_path, monkeypatch, capsys):
+    """The README's first command run twice: refused (never overwritten), and told how."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "motocontrol-paper").mkdir()
+    (tmp_path / "motocontrol-paper" / "report.html").write_text("first run")
+    assert main(["paper"]) == 2
+    _one_error_line(capsys.readouterr().err, "motocontrol-paper", "not empty",
+                    "delete it", "--out DIR")
+    assert (tmp_path / "motocontrol-paper" / "report.html").read_text() == "first run"
+
+
+def test_params_that_is_a_folder_is_one_clear_line(tmp_path, capsys):
+    assert main(["modes", "--params", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    _one_error_line(err, "--params", "is a folder", "parameter file")
+    assert "Errno" not in err
+
+
+def test_error_messages_round_float_noise(tmp_path, capsys):
+    # x_saddle beyond the wheelbase: the limit p - b is 0.87255 m, not 0.8725499999999999
+    path = tmp_path / "bike.toml"
+    MotorcycleParameters.paper().to_toml(path)
+    path.write_text(path.read_text().replace("x_saddle = 0.0", "x_saddle = 5.0"))
+    assert main(["modes", "--params", str(path)]) == 2
+    err = capsys.readouterr().err
+    _one_error_line(err, "x_saddle", "[m]", "0.87255 m")
+    assert "99999" not in err
+    assert cli._tidy_numbers("p - b = 0.8725499999999999 m, got 5.0, k 1e-07") == \
+        "p - b = 0.87255 m, got 5.0, k 1e-07"
+
+
+def test_params_show_names_its_source_and_fits_100_columns(capsys):
+    assert main(["params", "--show", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["source"] and "Pirelli" in doc["source"]
+    assert doc["file"].endswith("pirelli_paper.toml")
+    assert main(["params", "--show"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert max(len(line) for line in lines) <= 100
+    rule = next(line for line in lines if set(line) == {"-"})
+    assert len(rule) == max(len(line) for line in lines[1:])  # as wide as the table
+    for name in mc.PARAMETER_INFO:  # every parameter still listed
+        assert any(line.split()[:1] == [name] for line in lines), name
+
+
+def test_ctrl_c_exits_130_in_one_line(monkeypatch, capsys):
+    def interrupted(args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "_cmd_modes", interrupted)
+    assert main(["modes"]) == 130
+    _one_line = capsys.readouterr().err.strip().splitlines()
+    assert _one_line == ["motocontrol: interrupted; nothing was written to --out"]
+
+    def interrupted_parse(*args, **kwargs):  # also while the parser is being built
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "build_parser", interrupted_parse)
+    assert main(["modes"]) == 130
+    assert "Traceback" not in capsys.readouterr().err
+
+
+def test_comfort_speeds_are_a_count_and_print_sensibly(capsys):
+    assert main(["comfort", "--speeds", "20:160:50"]) == 0
+    out = capsys.readouterr().out
+    assert "50 speeds from 20.0 to 160.0 km/h, every 2.857 km/h" in out
+    assert "22.9" in out and "22.8571" not in out and "102.857" not in out
+    assert main(["comfort", "--speeds", "20:160:15"]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()
+            if line.startswith("m_imb 100 g")]
+    assert [r[3] for r in rows] == [f"{v}" for v in range(20, 161, 10)]
+    assert cli._speed_texts([20, 22.5, 25]) == ["20.0", "22.5", "25.0"]
+    with pytest.raises(SystemExit):
+        main(["comfort", "--help"])
+    help_text = " ".join(capsys.readouterr().out.split())
+    assert "FROM:TO:N" in help_text and "N is a count, not a step" in help_text
+
+
+def test_comfort_road_text_shows_both_routes(capsys):
+    assert main(["comfort", "--speed", "80", "--road", "C", "--eccentricity", "0.002"]) == 0
+    out = capsys.readouterr().out
+    road = mc.random_road_comfort(mc.build_model(), "C", mc.kmh(80.0), "z_ddot")
+    assert "H2 / Pade" in out and "exact" in out
+    line = next(ln for ln in out.splitlines() if ln.strip().startswith("80 ") and "x" in ln)
+    assert f"{road.a_w:.4f}" in line and f"{road.a_w_h2:.4f}" in line
+    assert f"{road.pade_order} x {road.pade_sections}" in line

@@ -8,6 +8,13 @@
   needs the network.
 * Every ``>>>`` example on the guide pages runs and prints what the page says
   (:mod:`doctest`, in a temporary working directory).
+* The gallery shows every example's figures: the build runs each script
+  headless and embeds every PNG it wrote; nothing is written into the
+  source tree.
+* The numbers the README states (Table 1 agreement, the coupling table, the
+  low-frequency doubling of the printed Eq 10 coupling and its class C road
+  a_w) are what the library computes: reference values are modal_table,
+  frf_array and random_road_comfort.
 """
 
 import doctest
@@ -30,17 +37,27 @@ PAGES = sorted(DOCS.glob("*.rst"))
 EXAMPLES = sorted(p for p in (ROOT / "examples").glob("*.py") if not p.name.startswith("_"))
 
 
+def _source_files() -> set[str]:
+    return {p.relative_to(ROOT).as_posix() for folder in (DOCS, ROOT / "examples")
+            for p in folder.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+
+
 @pytest.fixture(scope="module")
 def site(tmp_path_factory):
     """Build the HTML site once; fail with Sphinx's own messages."""
     out = tmp_path_factory.mktemp("docs_html")
     env = dict(os.environ, MPLBACKEND="Agg")
+    before = _source_files()
     proc = subprocess.run(
         [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-j", "auto", "-q", "-b", "html",
          str(DOCS), str(out)],
-        cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+        cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, (
         f"sphinx-build -W failed (exit {proc.returncode}):\n{proc.stderr}\n{proc.stdout}")
+    # the gallery's example runs write into the build folder, not the source tree
+    # (files others add meanwhile are not ours: only new files under docs/ count)
+    new = {f for f in _source_files() - before if f.startswith("docs/")}
+    assert not new, new
     return out
 
 
@@ -114,6 +131,74 @@ def test_gallery_shows_every_example(site):
     for script in EXAMPLES:
         assert script.name in text, script.name
         assert "def main(" in text
+
+
+def test_gallery_shows_every_examples_figures(site):
+    """Each example's section embeds every PNG the script wrote into its --out folder."""
+    page = (site / "examples.html").read_text(encoding="utf-8")
+    gallery = site / ".doctrees" / "gallery"
+    for script in EXAMPLES:
+        written = sorted((gallery / script.stem / "out").glob("*.png"))
+        assert written, f"{script.name}: no figures in the gallery"
+        imgs = re.findall(rf'<img alt="([^"]+), written by examples/{re.escape(script.name)}" '
+                          rf'src="([^"]+)"', page)
+        assert [a for a, _ in imgs] == [p.name for p in written], script.name
+        for _, src in imgs:  # copied into the site, a real picture
+            path = site / src
+            assert path.is_file() and path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", src
+
+
+# ------------------------------------------------------------ README is true
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def test_readme_keeps_the_two_commands_verbatim_and_says_how_to_rerun():
+    lines = README.splitlines()
+    start = lines.index("```bash") + 1
+    assert lines[start:lines.index("```", start)] == [
+        'python3 -m pip install . && motocontrol paper',
+        'python3 -m pip install ".[test]" && python3 -m pytest']
+    flat = " ".join(README.split())
+    assert "python3 -m venv .venv && . .venv/bin/activate" in flat  # PEP 668 systems
+    assert "PEP 668" in flat
+    assert "delete the old one" in flat and "--out DIR" in flat  # running it twice
+
+
+def test_readme_table1_statement_is_what_the_code_computes():
+    modes = mc.modal_table(mc.build_model())
+    from motocontrol.paper import TABLE_1
+
+    rel = [(m.frequency_hz - t.frequency_hz) / t.frequency_hz for m, t in zip(modes, TABLE_1)]
+    k = max(range(len(rel)), key=lambda i: abs(rel[i]))
+    flat = " ".join(README.split())
+    m = re.search(r"agree with Table 1 within ([\d.]+) %", flat)
+    assert m and max(abs(r) for r in rel) <= float(m.group(1)) / 100
+    assert (f"{modes[k].frequency_hz:.4f} Hz against the printed {TABLE_1[k].frequency_hz:.2f} "
+            f"Hz ({100 * rel[k]:+.2f} %") in flat
+    assert modes[k].description.lower().endswith("bounce") and "largest difference is the " \
+        "bounce" in flat
+
+
+def test_readme_coupling_table_and_doubling_are_what_the_code_computes():
+    import numpy as np
+
+    rows = {re.match(r'\| `"(\w+)"`', r).group(1): r.split("|")[3:7]
+            for r in README.splitlines() if re.match(r'\| `"(paper|absolute)"`', r)}
+    assert set(rows) == {"paper", "absolute"}
+    flat = " ".join(README.split())
+    for coupling, cells in rows.items():
+        model = mc.build_model(coupling=coupling)
+        f = {m.description: m.frequency_hz for m in mc.modal_table(model)}
+        want = [f["Motorcycle bounce"], f["Motorcycle pitch"],
+                f["Vertical displacement of rear wheel"], f["Vertical displacement of rear tire"]]
+        assert [c.strip() for c in cells] == [f"{x:.2f} Hz" for x in want], coupling
+        H, _, _ = mc.frf_array(model, np.array([2 * np.pi * 1e-4]), ["z_saddle"],
+                               ["zg_r", "zg_f"])
+        rise = abs(H[0, 0, 0] + H[0, 1, 0])
+        aw = mc.random_road_comfort(model, "C", mc.kmh(80), h2=False).a_w
+        assert f"{round(rise):d} omega^2" in flat, coupling
+        assert f"{aw:.2f} m/s^2 with `\"{coupling}\"`" in flat, coupling
+    assert "raises the sprung mass 2 m at DC" in flat
 
 
 @pytest.mark.parametrize("page", PAGES, ids=[p.stem for p in PAGES])

@@ -37,11 +37,29 @@ def model():
     return mc.build_model()
 
 
+def _bottom_of_column(ax):
+    """The lowest axes sharing ``ax``'s x axis in its grid column (itself if none)."""
+    spec = ax.get_subplotspec()
+    if spec is None:
+        return ax
+    col = spec.colspan.start
+    same = [a for a in ax.figure.axes if a.get_subplotspec() is not None
+            and a.get_subplotspec().get_gridspec() is spec.get_gridspec()
+            and a.get_subplotspec().colspan.start == col
+            and (a is ax or a.get_shared_x_axes().joined(a, ax))]
+    return max(same, key=lambda a: a.get_subplotspec().rowspan.stop)
+
+
 def assert_labelled(fig):
-    """Every axes has x and y labels with a unit in brackets; the figure has a title."""
+    """Every axes has a y label with a unit in brackets; the x axis is labelled with its unit
+    on the bottom panel of each column, and only there when the panels share x (no repeated
+    x labels under stacked panels); the figure has a title."""
     assert fig.get_suptitle().strip()
     for ax in fig.axes:
-        assert UNIT.search(ax.get_xlabel()), ax.get_xlabel()
+        bottom = _bottom_of_column(ax)
+        assert UNIT.search(bottom.get_xlabel()), bottom.get_xlabel()
+        if bottom is not ax:
+            assert ax.get_xlabel() == "", ax.get_xlabel()
         assert UNIT.search(ax.get_ylabel()), ax.get_ylabel()
         handles, _ = ax.get_legend_handles_labels()
         if len(handles) > 1:  # more than one labelled curve: a legend
@@ -154,7 +172,13 @@ def test_fig2_lines_equal_exact_wheelbase_frf(model):
     assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
     assert "[(m/s^2)/m]" in ax.get_ylabel() and "[Hz]" in ax.get_xlabel()
     assert "wheelbase" in fig.get_suptitle() and "80 km/h" in fig.get_suptitle()
+    # The saddle's position is stated (x_saddle = 0: the centre of gravity); no panel
+    # title repeats the channel name of the figure title.
+    assert "x_saddle = 0 m, i.e. at the centre of gravity" in fig.get_suptitle()
+    assert ax.get_title() == ""
     assert_labelled(fig)
+    moved = mc.build_model(model.params.replace(x_saddle=-0.2))
+    assert "0.2 m behind the centre of gravity" in mp.fig2_plot(moved, U, W).get_suptitle()
 
 
 def test_fig2_variants_and_default_band(model):
@@ -240,7 +264,9 @@ def test_time_response_panels_per_speed(fig6_responses):
             r = res[2 * k + j]
             np.testing.assert_array_equal(line.get_xdata(), r.time)
             np.testing.assert_array_equal(line.get_ydata(), r.outputs[0])
-        assert ax.get_ylabel() == "z_ddot [m/s^2]" and ax.get_xlabel() == "time [s]"
+        assert ax.get_ylabel() == "z_ddot [m/s^2]"
+    # One shared time axis: labelled under the bottom panel only.
+    assert [ax.get_xlabel() for ax in fig.axes] == ["", "", "time [s]"]
     assert fig.get_suptitle() == "Fig 6"
     assert_labelled(fig)
 
@@ -274,19 +300,32 @@ def test_fig11b_stems_equal_steady_state_amplitudes(model):
           for k, ex in fig11_cases().items()}
     fig = mp.fig11b_plot(ss)
     assert len(fig.axes) == 2
-    for ax, o in zip(fig.axes, outs):
-        assert len(ax.containers) == len(ss)
-        for cont, r in zip(ax.containers, ss.values()):
-            np.testing.assert_allclose(cont.markerline.get_xdata(), r.frequencies_hz)
-            np.testing.assert_allclose(cont.markerline.get_ydata(), np.abs(r[o]))
-        assert legend_texts(ax) == list(ss)
-        assert ax.get_ylabel() == f"|{o}| [m/s^2]" and ax.get_xlabel() == "frequency [Hz]"
-        assert ax.get_xlim() == (0.0, 50.0)
     # Eccentricity and imbalance are once per revolution: one line at U/(2 pi R_f).
     f1 = mc.kmh(80) / (2 * np.pi * model.params.R_f)
-    np.testing.assert_allclose(fig.axes[0].containers[0].markerline.get_xdata(), [f1])
+    words = {"z_susp_f_ddot": "front suspension acceleration [m/s^2]",
+             "z_wf_ddot": "front wheel acceleration [m/s^2]"}
+    for ax, o in zip(fig.axes, outs):
+        assert len(ax.containers) == len(ss)
+        offsets = []
+        for cont, r in zip(ax.containers, ss.values()):
+            # the three cases share the line: drawn side by side, centred on it
+            offsets.append(cont.offset_hz)
+            np.testing.assert_allclose(cont.markerline.get_xdata() - cont.offset_hz,
+                                       r.frequencies_hz)
+            np.testing.assert_allclose(cont.markerline.get_ydata(), np.abs(r[o]))
+        assert len(set(offsets)) == len(ss) and sum(offsets) == pytest.approx(0.0, abs=1e-12)
+        assert min(np.diff(sorted(offsets))) > 0.005 * ax.get_xlim()[1]  # visibly apart
+        assert legend_texts(ax) == list(ss)
+        assert ax.get_ylabel().replace("\n", " ") == words[o]  # words with the unit
+        # axis tightened around the line (twice its frequency), not 0-50 Hz
+        assert ax.get_xlim() == pytest.approx((0.0, 2 * f1))
+    assert "side by side" in fig.axes[1].get_xlabel() and "[Hz]" in fig.axes[1].get_xlabel()
+    assert fig.axes[0].get_xlabel() == ""
     assert "Fig 11b" in fig.get_suptitle() and "80 km/h" in fig.get_suptitle()
     assert_labelled(fig)
+    # one case at its exact frequency when nothing coincides
+    single = mp.fig11b_plot({"2 mm": ss["2 mm"]})
+    np.testing.assert_allclose(single.axes[0].containers[0].markerline.get_xdata(), [f1])
 
 
 def test_line_spectrum_plot_lists_and_errors(model):
@@ -294,6 +333,10 @@ def test_line_spectrum_plot_lists_and_errors(model):
     r = mc.steady_state(model, oor, mc.kmh(80), outputs=["z_ddot", "defl_f"])
     fig = mp.line_spectrum_plot([r], ["z_ddot", "defl_f"], labels=["a_f 1.01 R_f"])
     assert [ax.get_ylabel() for ax in fig.axes] == ["|z_ddot| [m/s^2]", "|defl_f| [m]"]
+    words = mp.line_spectrum_plot(r, ["z_ddot"], ylabels=["sprung-mass acceleration"])
+    assert words.axes[0].get_ylabel() == "sprung-mass acceleration [m/s^2]"
+    with pytest.raises(ValueError, match="ylabels"):
+        mp.line_spectrum_plot(r, ["z_ddot"], ylabels=["a", "b"])
     np.testing.assert_allclose(fig.axes[1].containers[0].markerline.get_ydata(),
                                np.abs(r["defl_f"]))
     assert fig.axes[0].get_xlim()[1] == pytest.approx(1.1 * r.frequencies_hz.max())

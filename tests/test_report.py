@@ -2,8 +2,11 @@
 
 Reference values: Table 1 of the report must equal the library's own
 ``modal_table(build_model())`` (the report is a view of it, not a copy), and
-the paper's printed values ``motocontrol.paper.TABLE_1``. The full run is
-done once per session (module fixture) and once more for determinism.
+the paper's printed values ``motocontrol.paper.TABLE_1``; the numbers the
+report states about the Eq 10 coupling are recomputed here from
+``frf_array`` (the low-frequency limit) and ``random_road_comfort`` for both
+couplings. The full run is done once per session (module fixture), once more
+for determinism and once with a user parameter set and the absolute coupling.
 """
 
 import csv
@@ -228,3 +231,156 @@ def test_failure_midway_leaves_nothing(tmp_path, monkeypatch):
         rp.reproduce_paper(empty)
     assert empty.is_dir() and list(empty.iterdir()) == []  # still there, still empty
     assert [p.name for p in tmp_path.iterdir()] == ["empty"]
+
+
+# ------------------------------------------------- new-user review (issue 6)
+def _coupling_numbers(params=None):
+    """DC saddle rise per metre of road, and class C a_w at 80 km/h, per coupling."""
+    import numpy as np
+
+    out = {}
+    for coupling in ("paper", "absolute"):
+        m = mc.build_model(params, coupling=coupling)
+        H, _, _ = mc.frf_array(m, np.array([2 * np.pi * 1e-4]), ["z_saddle"], ["zg_r", "zg_f"])
+        aw = mc.random_road_comfort(m, "C", mc.kmh(rp.FIG2_SPEED_KMH), h2=False).a_w
+        out[coupling] = (abs(H[0, 0, 0] + H[0, 1, 0]), aw)
+    return out
+
+
+def test_report_explains_the_doubled_low_frequency_level(run):
+    out, _, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    num = _coupling_numbers()
+    assert num["paper"][0] == pytest.approx(2.0, rel=1e-3)  # Eq 10 as printed: 2 m per m
+    assert num["absolute"][0] == pytest.approx(1.0, rel=1e-3)
+    for heading in ("## Fig 2", "## What we did differently"):
+        sec = _md_section(md, heading)
+        assert f"raises the saddle by {num['paper'][0]:.2f} m at DC" in sec, heading
+        assert f"{num['absolute'][0]:.2f} omega^2" in sec
+        assert f"a_w is {num['paper'][1]:.2f} m/s^2 (\"paper\") against " \
+               f"{num['absolute'][1]:.2f} m/s^2 (\"absolute\")" in sec
+    # the ~32 Hz dip and the comfort-map notch are explained as an antiresonance
+    assert "antiresonance" in _md_section(md, "## Fig 2")
+    assert "not a glitch" in _md_section(md, "## Addition: comfort map")
+
+
+def test_comparison_table_explanations_are_one_line(run):
+    out, result, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    for c in result.claims:
+        assert "\n" not in c.explanation and len(c.explanation) <= 120, c.explanation
+        if c.detail:  # the longer reasoning is printed below the table
+            assert c.detail in md
+    for r in result.table1:
+        assert len(r.explanation) <= 120, r.explanation
+
+
+def test_fig8_verdicts_follow_the_numbers(run):
+    _, result, _ = run
+    fig8 = [c for c in result.claims if c.figure == "Fig 8" and c.relative_difference is not None
+            and ("very near" in c.claim or "keeps increasing" in c.claim)]
+    assert len(fig8) == 2
+    near, rising = fig8
+    # Same steady-state amplitudes (80 vs 120 km/h), so the same relative difference ...
+    assert near.relative_difference == pytest.approx(rising.relative_difference)
+    # ... and verdicts that follow its sign and size, not the start-up peaks.
+    assert (rising.verdict == "agrees") == (rising.relative_difference > 0)
+    assert (near.verdict == "agrees") == (abs(near.relative_difference) <= 0.3)
+    if rising.relative_difference < 0:
+        assert rising.verdict == near.verdict == "disagrees"
+
+
+def test_time_figure_ringing_is_stated_in_numbers(run):
+    out, _, _ = run
+    rows = read_csv(out / "data/figs6-8_amplitudes.csv")
+    conv = _md_section((out / "report.md").read_text(encoding="utf-8"),
+                       "## What we did differently")
+    col = "record_minus_steady_after_0.2s_max_m_s2"
+    for fig in ("Fig 6", "Fig 7", "Fig 8"):
+        ring = max(float(r[col]) for r in rows if r["figure"] == fig)
+        assert f"{ring:.2g}" in conv, fig
+    assert "for about 1 s" not in conv  # the old, unquantified claim
+
+
+def test_html_links_svg_and_csv_files(run):
+    out, result, _ = run
+    page = (out / "report.html").read_text(encoding="utf-8")
+    for stem in result.figures.values():
+        assert f'href="figures/{stem}.svg"' in page and f'href="data/{stem}.csv"' in page
+    assert '<a href="data/claims.csv"><code>data/claims.csv</code></a>' in page
+    hrefs = re.findall(r'<a href="([^"]+)"', page)
+    assert hrefs and all(h in result.files for h in hrefs), hrefs  # relative, all exist
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert "[`data/table1_modes.csv`](data/table1_modes.csv)" in md
+
+
+def test_csv_columns_carry_units(run):
+    out, result, _ = run
+    heads = {rel: next(csv.reader(open(out / rel, newline="", encoding="utf-8")))
+             for rel in result.files if rel.endswith(".csv")}
+    assert {"band_rms_m_s2", "band_rms_record_m_s2", "a_w_m_s2"} <= set(
+        heads["data/fig9_iso2631_rms.csv"])
+    assert "a_w_m_s2" in heads["data/comfort_map.csv"]
+    assert {"amplitude_m_s2", "rms_m_s2"} <= set(heads["data/fig11b_front_spectra.csv"])
+    assert "with_filtering_abs_m_s2_per_m" in heads["data/fig2_saddle_frf.csv"]
+    assert "steady_amplitude_m_s2" in heads["data/figs6-8_amplitudes.csv"]
+    assert all(h.endswith("_m_s2") for h in heads["data/fig9_boundaries.csv"][1:])
+    assert all(h.startswith("z_ddot_m_s2_") for h in heads["data/fig7_eccentricity_time.csv"][1:])
+    bare = {"a_w", "amplitude", "band_rms", "rms", "with_filtering_abs", "steady_amplitude"}
+    for rel, head in heads.items():
+        assert not bare & set(head), (rel, bare & set(head))
+
+
+def test_user_params_report_names_the_command_and_its_coupling(tmp_path):
+    params = mc.MotorcycleParameters.paper().replace(c_f=600.0)
+    with pytest.raises(TypeError, match="command"):
+        rp.reproduce_paper(tmp_path / "x", params, command=3)
+    assert list(tmp_path.iterdir()) == []
+    res = rp.reproduce_paper(tmp_path / "mine", params, "absolute")
+    md = (tmp_path / "mine" / "report.md").read_text(encoding="utf-8")
+    assert "Regenerate it with `motocontrol paper --params FILE --coupling absolute`" in md
+    num = _coupling_numbers(params)
+    sec = _md_section(md, "## Fig 2")
+    assert f"raises the saddle by {num['paper'][0]:.2f} m at DC" in sec
+    assert 'this run uses `"absolute"`' in sec
+    assert res.coupling == "absolute"
+    again = rp.reproduce_paper(tmp_path / "cli", command="motocontrol paper --out x")
+    assert "Regenerate it with `motocontrol paper --out x`" in (
+        tmp_path / "cli" / "report.md").read_text(encoding="utf-8")
+    assert again.coupling == "paper"
+
+
+def test_fig9_section_uses_the_studys_own_data(run):
+    """Ranking, diagnostics and the transient statement come from fig9_study, not the report."""
+    out, result, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    sec = _md_section(md, "## Fig 9")
+    assert "shows that start-up transients do not change the verdicts" not in md
+    study = fig9_study(mc.build_model(), record_s=4.0, dt=5e-4)  # the report's records
+    rows = [r for r in study.rows if r.band_rms_transient is not None]
+    diff = max(abs(r.band_rms_transient - r.band_rms) / r.band_rms for r in rows)
+    changed = sum(r.exposure_transient.verdict != r.exposure.verdict for r in rows)
+    assert (f"at most {100 * diff:.2g} % in band RMS and changes {changed} of the {len(rows)} "
+            f"verdicts") in sec
+    assert f"{rows[0].record_used_s:.3g} s" in sec  # the trimmed record length
+    # the ranking claim is the study's ranking
+    rk = study.ranking
+    (claim,) = [c for c in result.claims if c.claim == rk.claim.text]
+    assert claim.verdict == ("agrees" if rk.agrees else ("partly" if rk.hits else "disagrees"))
+    for lab, ex in zip(rk.top, rk.exposure_text):
+        assert f"{lab} ({ex})" in claim.ours_value
+    assert rk.explanation in claim.detail
+    assert "1. " + rk.order[0] in sec
+    # every diagnostic of every claim is tabulated and in the CSV
+    diag = read_csv(out / "data/fig9_diagnostics.csv")
+    assert len(diag) == sum(len(c.diagnostics) for c in study.comparisons)
+    for row, (c, d) in zip(diag, [(c, d) for c in study.comparisons for d in c.diagnostics]):
+        assert row["what"] == d.what and float(row["band_rms_m_s2"]) == pytest.approx(d.band_rms)
+        assert row["inside_range"] == ("true" if d.inside_range else "false")
+    # each per-claim detail is the study's own explanation
+    for c in study.comparisons:
+        (mine,) = [x for x in result.claims if x.claim.startswith(f"[{c.claim.label} at "
+                                                                  f"{c.claim.speed_kmh:g} km/h]")]
+        assert c.explanation.strip() in mine.detail
+    ranking = read_csv(out / "data/fig9_ranking.csv")
+    assert [r["case"] for r in ranking] == list(rk.order)

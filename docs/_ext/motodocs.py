@@ -20,7 +20,13 @@ cannot drift from the code (one source of truth):
 ``.. motocontrol-cli::``
     ``--help`` of the command and of every subcommand, from ``build_parser()``.
 ``.. motocontrol-examples::``
-    every ``examples/*.py``: its docstring and its code.
+    every ``examples/*.py``: its docstring, the figures it draws and its code.
+    The scripts run headless once per build (in parallel, when the builder
+    starts: :func:`run_examples`) into the build side of the tree
+    (``<doctreedir>/gallery/<script>/``, never the source tree); every PNG a
+    script writes into its ``--out`` folder is shown, whatever its name.
+    Outputs are reused only while the script and the library sources are
+    unchanged (a content hash), so a clean clone always runs them.
 ``.. motocontrol-api:: MODULE``
     a summary table and the autodoc entries of a module's ``__all__``;
     ``motocontrol`` gives the table of the package namespace.
@@ -33,19 +39,28 @@ way round, so both spellings used in docstrings link.
 from __future__ import annotations
 
 import ast
+import concurrent.futures
+import hashlib
 import os
 import importlib
 import inspect
+import shutil
+import subprocess
 import sys
 import textwrap
 from pathlib import Path
 
 from docutils import nodes
 from docutils.parsers.rst import directives
+from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
+#: Longest an example may run in the docs build [s].
+EXAMPLE_TIMEOUT_S = 600
+
+logger = logging.getLogger(__name__)
 
 #: Modules of the API reference, in reading order.
 MODULES = ("parameters", "model", "modal", "units", "excitation", "frequency", "simulation",
@@ -212,6 +227,16 @@ class Fig9(_Generated):
         out += "\n" + _list_table(["case", "the paper says", "ours", "agrees", "why"], rows,
                                   widths=[12, 26, 18, 6, 38],
                                   title="The paper's Fig 9 claims against ours")
+        rk = study.ranking
+        rows = [[str(k), _cell(lab), f"{sev:.2f}", _cell(ex),
+                 "yes" if lab in rk.claim.top else ""]
+                for k, (lab, sev, ex) in enumerate(zip(rk.order, rk.severity,
+                                                       rk.exposure_text), 1)]
+        out += "\n" + _list_table(
+            ["rank", "case", "severity [-]", "exposure", "named by the paper"], rows,
+            title=f"Ranking at {rk.claim.speed_kmh:g} km/h (severity: band RMS over the "
+                  f"24 h reduced comfort boundary of its band)")
+        out += "\n" + _cell(rk.explanation) + "\n"
         return out
 
 
@@ -253,11 +278,77 @@ class CommandLine(_Generated):
 
 
 # ---------------------------------------------------------------- examples
+def example_scripts() -> list[Path]:
+    """The gallery's scripts: every ``examples/*.py`` not starting with ``_``."""
+    return sorted(p for p in EXAMPLES.glob("*.py") if not p.name.startswith("_"))
+
+
+def gallery_dir(doctreedir) -> Path:
+    """Build-side folder of the example outputs (one subfolder per script)."""
+    return Path(doctreedir) / "gallery"
+
+
+def _source_key(script: Path) -> str:
+    """Hash of what an example's output depends on: the script and the library."""
+    h = hashlib.sha256(script.read_bytes())
+    for path in sorted((ROOT / "motocontrol").rglob("*")):
+        if path.suffix in (".py", ".toml") and path.is_file():
+            h.update(path.relative_to(ROOT).as_posix().encode())
+            h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def _run_one(script: Path, folder: Path) -> tuple[Path, str | None]:
+    """Run one example headless into ``folder/out``; (script, error text or None)."""
+    key = _source_key(script)
+    stamp = folder / "source.sha256"
+    out = folder / "out"
+    if stamp.is_file() and stamp.read_text() == key and any(out.glob("*.png")):
+        return script, None  # same script and library: the figures are still right
+    shutil.rmtree(folder, ignore_errors=True)
+    folder.mkdir(parents=True)
+    env = dict(os.environ, MPLBACKEND="Agg",
+               PYTHONPATH=os.pathsep.join([str(ROOT)] + [p for p in [
+                   os.environ.get("PYTHONPATH")] if p]))
+    try:
+        proc = subprocess.run([sys.executable, str(script), "--out", str(out)], cwd=ROOT,
+                              env=env, capture_output=True, text=True,
+                              timeout=EXAMPLE_TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        return script, f"took longer than {EXAMPLE_TIMEOUT_S} s"
+    if proc.returncode != 0:
+        tail = " | ".join(proc.stderr.strip().splitlines()[-5:])
+        return script, f"exit status {proc.returncode}: {tail}"
+    if not any(out.glob("*.png")):
+        return script, "wrote no PNG into --out"
+    stamp.write_text(key)
+    return script, None
+
+
+def run_examples(app) -> None:
+    """``builder-inited``: run every example headless, in parallel, into the gallery folder.
+
+    A failing script is a Sphinx warning (an error with ``-W``) naming the
+    script and the end of its stderr.
+    """
+    scripts = example_scripts()
+    root = gallery_dir(app.doctreedir)
+    root.mkdir(parents=True, exist_ok=True)
+    workers = max(1, min(len(scripts), os.cpu_count() or 1))
+    with concurrent.futures.ThreadPoolExecutor(workers) as pool:
+        jobs = [pool.submit(_run_one, s, root / s.stem) for s in scripts]
+        for job in jobs:
+            script, error = job.result()
+            if error:
+                logger.warning(f"gallery: examples/{script.name} failed: {error}")
+
+
 class Examples(_Generated):
     def rst(self):
         out = []
         docdir = Path(self.env.doc2path(self.env.docname)).parent
-        for path in sorted(p for p in EXAMPLES.glob("*.py") if not p.name.startswith("_")):
+        gallery = gallery_dir(self.env.doctreedir)
+        for path in example_scripts():
             self.env.note_dependency(str(path))
             tree = ast.parse(path.read_text(encoding="utf-8"))
             doc = ast.get_docstring(tree) or ""
@@ -267,8 +358,18 @@ class Examples(_Generated):
             title = f"``{path.name}``"
             rel = Path(os.path.relpath(path, docdir)).as_posix()
             out += [f".. _example-{path.stem}:", "", title, "-" * len(title), "",
-                    f"**{first.strip()}**", "", textwrap.dedent(rest).strip(), "",
-                    f".. literalinclude:: {rel}", "   :language: python", "   :linenos:",
+                    f"**{first.strip()}**", "", textwrap.dedent(rest).strip(), ""]
+            pngs = sorted((gallery / path.stem / "out").glob("*.png"))
+            if pngs:
+                out += [f"Figures written by ``python examples/{path.name} --out DIR`` "
+                        f"(run when these pages were built):", ""]
+            for png in pngs:
+                self.env.note_dependency(str(png))
+                img = Path(os.path.relpath(png, docdir)).as_posix()
+                out += [f".. figure:: {img}", "   :width: 100%",
+                        f"   :alt: {png.name}, written by examples/{path.name}", "",
+                        f"   ``{png.name}``", ""]
+            out += [f".. literalinclude:: {rel}", "   :language: python", "   :linenos:",
                     f"   :lines: {start}-", f"   :lineno-start: {start}",
                     f"   :caption: examples/{path.name}", ""]
         return "\n".join(out)
@@ -427,4 +528,5 @@ def setup(app):
                       ("motocontrol-api", Api)):
         app.add_directive(name, cls)
     app.connect("missing-reference", _missing_reference)
+    app.connect("builder-inited", run_examples)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}
