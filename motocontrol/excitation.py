@@ -39,6 +39,7 @@ import numpy as np
 
 from .model import GROUND_INPUTS, INPUTS
 from .parameters import MotorcycleParameters, _check_speed, _wheel_suffix
+from .units import _plain, _real_array
 
 __all__ = [
     "Harmonic",
@@ -128,6 +129,16 @@ def _positive(name: str, unit: str, value, *, allow_zero: bool = False) -> float
     return value
 
 
+def _count(name: str, value) -> int:
+    """A positive integer count: TypeError for a non-integer type, ValueError if < 1."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer (a count), got {type(value).__name__} "
+                        f"{_plain(value)}")
+    if value < 1:
+        raise ValueError(f"{name} must be a positive integer, got {int(value)}")
+    return int(value)
+
+
 def _angle(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} [rad] must be a real number, got {type(value).__name__}")
@@ -140,24 +151,60 @@ def _angle(name: str, value) -> float:
 def check_time_grid(timepts) -> np.ndarray:
     """Validate a time grid: 1-D, finite, at least 2 points, increasing, evenly spaced.
 
-    Returns the grid as a float array. Even spacing is checked to 1e-9 of
-    the step (what :func:`control.forced_response` needs).
+    Parameters
+    ----------
+    timepts : array_like
+        Time points [s], real numbers.
+
+    Returns
+    -------
+    numpy.ndarray
+        The grid as float64. A float64 (or integer) grid is returned with
+        its values unchanged. A grid of lower precision (float16, float32)
+        is returned as the evenly spaced float64 grid it rounds,
+        ``t[0] + k (t[-1] - t[0])/(n - 1)``: its own steps are uneven by up
+        to a unit in the last place, which :func:`control.forced_response`
+        would reject.
+
+    Raises
+    ------
+    TypeError
+        If the points are not real numbers (strings, None, complex, booleans).
+    ValueError
+        If the grid is not 1-D with at least 2 points, not finite, not
+        strictly increasing, or not evenly spaced: each step must equal the
+        mean step to ``1e-9`` of the step plus the resolution of the grid's
+        dtype, ``max(1e-12, 4 eps) max|t|`` (``eps`` of float64 or of the
+        lower-precision dtype; ``1e-12`` leaves room for grids accumulated
+        in float64).
     """
-    t = np.asarray(timepts, dtype=float)
+    raw = _real_array(timepts, "timepts [s]")
+    t = raw.astype(float)
     if t.ndim != 1 or t.size < 2:
         raise ValueError(f"timepts [s] must be a 1-D array of at least 2 points, got shape "
                          f"{t.shape}")
     if not np.all(np.isfinite(t)):
-        raise ValueError("timepts [s] must be finite (found NaN or inf)")
+        i = int(np.argmax(~np.isfinite(t)))
+        raise ValueError(f"timepts [s] must be finite, got t[{i}] = {float(t[i])!r}")
     dt = np.diff(t)
     if np.any(dt <= 0):
         i = int(np.argmax(dt <= 0))
-        raise ValueError(f"timepts [s] must be strictly increasing; t[{i + 1}] = {t[i + 1]!r} "
-                         f"<= t[{i}] = {t[i]!r}")
-    step = (t[-1] - t[0]) / (t.size - 1)
-    if np.max(np.abs(dt - step)) > 1e-9 * step + 1e-12 * max(abs(t[0]), abs(t[-1])):
-        raise ValueError(f"timepts [s] must be evenly spaced (step {step!r} s); the largest "
-                         f"deviation is {np.max(np.abs(dt - step))!r} s")
+        raise ValueError(f"timepts [s] must be strictly increasing; t[{i + 1}] = "
+                         f"{float(t[i + 1])!r} <= t[{i}] = {float(t[i])!r}")
+    n = t.size
+    step = (t[-1] - t[0]) / (n - 1)
+    eps = float(np.finfo(raw.dtype).eps) if raw.dtype.itemsize < 8 else 0.0
+    resolution = max(1e-12, 4.0 * eps) * max(abs(t[0]), abs(t[-1]))
+    dev = np.abs(dt - step)
+    if np.max(dev) > 1e-9 * step + resolution:
+        i = int(np.argmax(dev))
+        raise ValueError(
+            f"timepts [s] must be evenly spaced: the mean step is {step:.6g} s but "
+            f"t[{i + 1}] - t[{i}] = {dt[i]:.6g} s (deviation {dev[i]:.3g} s, allowed "
+            f"{1e-9 * step + resolution:.3g} s for a {raw.dtype} grid)")
+    if eps:
+        t = t[0] + step * np.arange(n)
+        t[-1] = float(raw[-1])
     return t
 
 
@@ -190,6 +237,9 @@ class Excitation(ABC):
 
 
 def _check_wheel(wheel) -> str:
+    if not isinstance(wheel, str):
+        raise TypeError(f"wheel must be the string 'rear' or 'front', got "
+                        f"{type(wheel).__name__} {_plain(wheel)}")
     if wheel not in ("rear", "front"):
         raise ValueError(f"wheel must be 'rear' or 'front', got {wheel!r}")
     return wheel
@@ -308,7 +358,8 @@ class OutOfRoundness(Excitation):
     wheel : {"rear", "front"}
     n_harmonics : int
         Number of harmonics of 2 Omega kept in :meth:`harmonics` (default 8;
-        for a = 1.01 b the 8th is 1e-14 of the first).
+        for a = 1.01 b the 8th is 1e-14 of the first); an integer >= 1
+        (a float such as 2.0 is a :class:`TypeError`).
     """
 
     a: float
@@ -325,9 +376,7 @@ class OutOfRoundness(Excitation):
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
         object.__setattr__(self, "wheel", _check_wheel(self.wheel))
-        if (isinstance(self.n_harmonics, bool) or not isinstance(self.n_harmonics, numbers.Integral)
-                or self.n_harmonics < 1):
-            raise ValueError(f"n_harmonics must be a positive integer, got {self.n_harmonics!r}")
+        object.__setattr__(self, "n_harmonics", _count("n_harmonics", self.n_harmonics))
 
     def delta_r(self, angle) -> np.ndarray:
         """Radius variation Delta R [m] at spin angle Omega t [rad] (Eq 26).
@@ -386,16 +435,26 @@ class RoadProfile(Excitation):
     the rear at ``s - p``: the rear tire sees the front's road ``p/U``
     later. Heights are interpolated linearly between samples; outside the
     sampled range the road is held level at the first/last height
-    (``extend="hold"``) or the call raises (``extend="error"``).
+    (``extend="hold"``) or the call raises (``extend="error"``). The profile
+    keeps its own read-only float64 copies of ``x`` and ``height``: changing
+    the arrays passed in afterwards does not change it.
 
     Parameters
     ----------
     x : array_like
-        Strictly increasing positions along the path [m].
+        Strictly increasing positions along the path [m], real numbers.
     height : array_like
         Road height at ``x`` [m], positive up.
     extend : {"hold", "error"}
         What to do outside ``[x[0], x[-1]]``.
+
+    Raises
+    ------
+    TypeError
+        If ``x`` or ``height`` holds something other than real numbers.
+    ValueError
+        If they are not 1-D of equal length >= 2, not finite, or ``x`` is
+        not strictly increasing; for an unknown ``extend``.
     """
 
     x: np.ndarray
@@ -404,8 +463,12 @@ class RoadProfile(Excitation):
     wheel: str = field(default="both", init=False)
 
     def __post_init__(self):
-        x = np.asarray(self.x, dtype=float)
-        h = np.asarray(self.height, dtype=float)
+        # Private read-only copies: the caller's arrays stay theirs, and the
+        # validated profile cannot change afterwards.
+        x = np.array(_real_array(self.x, "road profile x [m]"), dtype=float)
+        h = np.array(_real_array(self.height, "road profile height [m]"), dtype=float)
+        x.setflags(write=False)
+        h.setflags(write=False)
         if x.ndim != 1 or x.size < 2 or h.shape != x.shape:
             raise ValueError(f"road profile x [m] and height [m] must be 1-D arrays of equal "
                              f"length >= 2, got shapes {x.shape} and {h.shape}")
@@ -442,8 +505,7 @@ class RoadProfile(Excitation):
         from .road import synthetic_profile
 
         prof = synthetic_profile(road_class, length, dx, seed, **kwargs)
-        if isinstance(periods, bool) or not isinstance(periods, numbers.Integral) or periods < 1:
-            raise ValueError(f"periods must be a positive integer, got {periods!r}")
+        periods = _count("periods", periods)
         x, h = prof.x, prof.height
         xs = [x] + [x[1:] + k * prof.length for k in range(1, periods)]
         hs = [h] + [h[1:]] * (periods - 1)

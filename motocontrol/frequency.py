@@ -4,7 +4,7 @@
   any outputs and inputs (Eq 16 when the inputs are the ground displacements),
   by modal superposition of the state matrix: with ``A = V diag(lambda) V^-1``,
   ``H(j omega) = sum_m R_m/(j omega - lambda_m) + D + j omega E``, residues
-  ``R_m = (C V)_m (V^-1 B)_m``; one matrix product for all frequencies.
+  ``R_m = (C V)_m (V^-1 B)_m``; one product for all frequencies.
   It is done on the coordinates, per uncoupled block of the model
   (:attr:`~motocontrol.MotorcycleModel.modal_blocks`; inputs that cannot
   reach a block give exact zeros), and the outputs follow from the
@@ -14,6 +14,13 @@
   near-defective modes) it falls back to batched solves of
   ``(M s^2 + C s + K) Q = K_w + s C_w``. Either way the result is exact to
   round-off and includes the input-rate term of the improper outputs.
+  Both products (residues times ``1/(j omega - lambda)``, output map times
+  ``[Q; s Q; s^2 Q]``) are sparse products (:mod:`scipy.sparse`), not BLAS
+  calls: they are small and memory-bound, and a multithreaded BLAS runs such
+  products on several threads, which on a loaded machine wait for each other
+  (a 12 x 12 by 12 x 10 000 complex product was measured 20 times slower
+  threaded than on one thread with other jobs on a 2-core machine;
+  benchmarks/README.md).
 * :func:`wheelbase_frf` is Eq 19 for one road profile, exactly:
   ``H = H_f + H_r exp(-j omega p/U)``, as a :class:`control.FrequencyResponseData`.
 * :func:`wheelbase_system` is the same as an LTI system, the rear ground input
@@ -33,10 +40,12 @@ from typing import Sequence
 
 import control
 import numpy as np
+import scipy.sparse
 
-from .model import FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleModel
+from .model import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleModel
 from .model import check_model as _check_model
 from .parameters import _check_speed
+from .units import _plain, _real_array
 
 __all__ = [
     "frf",
@@ -57,16 +66,39 @@ _COND_LIMIT = 1e8
 
 
 def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
-    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0)."""
-    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0).
+
+    Parameters
+    ----------
+    omega : float or array_like
+        Angular frequencies [rad/s], real numbers.
+    allow_zero : bool
+        Accept 0 (the static gain).
+
+    Returns
+    -------
+    numpy.ndarray
+        1-D float64 array (a scalar becomes one element).
+
+    Raises
+    ------
+    TypeError
+        If the values are not real numbers (strings, None, complex, booleans).
+    ValueError
+        If the array is empty or not 1-D, or a value is not finite or not
+        positive (negative, with ``allow_zero``).
+    """
+    w = np.atleast_1d(_real_array(omega, "omega [rad/s]").astype(float))
     if w.ndim != 1 or w.size == 0:
         raise ValueError(f"omega [rad/s] must be a non-empty 1-D array, got shape {w.shape}")
     if not np.all(np.isfinite(w)):
-        raise ValueError("omega [rad/s] must be finite (found NaN or inf)")
+        i = int(np.argmax(~np.isfinite(w)))
+        raise ValueError(f"omega [rad/s] must be finite, got omega[{i}] = {float(w[i])!r}")
     bad = w < 0 if allow_zero else w <= 0
     if np.any(bad):
+        i = int(np.argmax(bad))
         raise ValueError(f"omega [rad/s] must be {'non-negative' if allow_zero else 'positive'}, "
-                         f"got {w[bad][0]!r}")
+                         f"got omega[{i}] = {float(w[i]):g}")
     return w
 
 
@@ -102,6 +134,17 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
     H : numpy.ndarray
         Shape (len(outputs), len(inputs), len(omega)).
     outputs, inputs : tuple of str
+
+    Notes
+    -----
+    The coordinate responses ``Q`` are formed only for the blocks that the
+    inputs reach, as one sparse product of the residues with
+    ``1/(j omega - lambda)`` per block; the outputs then follow from one
+    sparse product of the second-order output map ``[Cq Cv Ca]`` (each output
+    involves one to four coordinates) with ``[Q; s Q; s^2 Q]``, which skips
+    the zero entries and uses no multithreaded BLAS (module notes). The
+    residues and output map for given (outputs, inputs) are built once and
+    cached on the model.
     """
     model = _check_model(model)
     w = check_omega(omega, allow_zero=True)
@@ -109,56 +152,115 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
     outputs = model.outputs.names if outputs is None else model.check_outputs(outputs)
     if method not in ("auto", "modal", "solve"):
         raise ValueError(f"method must be 'auto', 'modal' or 'solve', got {method!r}")
-    Q = _coordinate_frf(model, w, inputs, method)  # (10, n_in, nf)
+    outputs = tuple(outputs)
+    blocks = model.modal_blocks
+    use_modal = method == "modal" or (
+        method == "auto" and max(b[4] for b in blocks) < _COND_LIMIT)
+    plan = _frf_plan(model, outputs, inputs, use_modal)
+    nf, ni, nl, npow = len(w), len(inputs), len(plan.live), plan.n_powers
+    s = 1j * w
+    # Qs[p] = s^p Q over the live coordinates, p = 0 .. n_powers - 1.
+    Qs = np.empty((npow, nl, ni, nf), complex)
+    if nl:
+        if use_modal:
+            _modal_coordinates(plan, w, Qs[0].reshape(nl * ni, nf))
+        else:
+            Qs[0] = _solved_coordinates(model, s, plan.jcol)
+        for k in range(1, npow):
+            np.multiply(Qs[k - 1], s, out=Qs[k])
+    # H = [Cq Cv Ca] [Q; sQ; s^2 Q]: a real sparse matrix times the real view
+    # of the complex stack (real and imaginary parts alike), one product.
+    flat = Qs.reshape(npow * nl, ni * nf).view(float)
+    H = (plan.output_map @ flat).view(complex).reshape(len(outputs), ni, nf)
+    if plan.const_rows.size:
+        H[plan.const_rows] += plan.const[:, :, None]
+    if plan.rate_rows.size:
+        H[plan.rate_rows] += plan.rate[:, :, None] * s
+    return H, outputs, inputs
+
+
+@dataclass(frozen=True)
+class _FrfPlan:
+    """What :func:`frf_array` needs for given outputs and inputs (cached per model)."""
+
+    jcol: tuple[int, ...]  # input columns
+    blocks: tuple  # (lambda, residues R (n_coords * n_in, n_modes), CSR) per block reached
+    live: np.ndarray  # coordinates reached by the inputs (all ten for "solve")
+    n_powers: int  # 1 + highest power of s in the output map (0: q, 1: q', 2: q'')
+    output_map: object  # scipy.sparse CSR (n_out, n_powers * n_live), real
+    const_rows: np.ndarray  # outputs with a direct feedthrough Dw + Df
+    const: np.ndarray  # (len(const_rows), n_in)
+    rate_rows: np.ndarray  # outputs with an input-rate term Dwd
+    rate: np.ndarray  # (len(rate_rows), n_in)
+
+
+_PLAN_CACHE_SIZE = 64
+
+
+def _frf_plan(model: MotorcycleModel, outputs: tuple[str, ...], inputs: tuple[str, ...],
+              use_modal: bool) -> _FrfPlan:
+    cache = model.__dict__.setdefault("_frf_plans", {})
+    key = (outputs, inputs, use_modal)
+    plan = cache.get(key)
+    if plan is not None:
+        return plan
+    jcol = tuple(INPUTS.index(n) for n in inputs)
+    ni = len(jcol)
+    blocks, live = [], []
+    if use_modal:
+        for idx, lam, Vq, VinvB, _ in model.modal_blocks:
+            WB = VinvB[:, list(jcol)]
+            if not np.any(WB):
+                continue  # the inputs do not reach this block: exactly zero, skipped
+            # R[q * ni + i, m] = Vq[q, m] WB[m, i]: Q_qi(s) = sum_m R[qi, m]/(s - lam_m)
+            R = (Vq[:, :, None] * WB[None, :, :]).transpose(0, 2, 1).reshape(-1, len(lam))
+            blocks.append((lam, scipy.sparse.csr_matrix(R)))
+            live.extend(idx)
+    else:
+        live = list(range(len(COORDINATES)))
+    live = np.array(live, dtype=int)
     o = model.outputs
     oi = [o.names.index(n) for n in outputs]
+    parts = [X[np.ix_(oi, live)] for X in (o.Cq, o.Cv, o.Ca)]
+    used = [k for k, X in enumerate(parts) if np.any(X)]
+    n_powers = used[-1] + 1 if used else 1
+    output_map = scipy.sparse.csr_matrix(np.hstack(parts[:n_powers]))
     gi = [GROUND_INPUTS.index(n) if n in GROUND_INPUTS else None for n in inputs]
     fi = [FORCE_INPUTS.index(n) if n in FORCE_INPUTS else None for n in inputs]
-    nq, ni, nf = Q.shape
-    s = 1j * w
-    # Second-order output form: Y = (Cq + s Cv + s^2 Ca) Q + (Dw + s Dwd) + Df,
-    # as one matrix product [Cq Cv Ca] [Q; sQ; s^2 Q].
-    sQ = Q * s
-    stacked = np.concatenate([Q, sQ, sQ * s]).reshape(3 * nq, ni * nf)
-    Cy = np.hstack([o.Cq[oi], o.Cv[oi], o.Ca[oi]]).astype(complex)
-    H = (Cy @ stacked).reshape(len(oi), ni, nf)
     zero = np.zeros(len(oi))
     Dw = np.stack([o.Dw[oi, g] if g is not None else zero for g in gi], axis=1)
     Dwd = np.stack([o.Dwd[oi, g] if g is not None else zero for g in gi], axis=1)
     Df = np.stack([o.Df[oi, k] if k is not None else zero for k in fi], axis=1)
-    if np.any(Dw) or np.any(Df):
-        H += (Dw + Df)[:, :, None]
-    if np.any(Dwd):
-        H += Dwd[:, :, None] * s
-    return H, tuple(outputs), inputs
+    const = Dw + Df
+    const_rows = np.flatnonzero(np.any(const != 0, axis=1))
+    rate_rows = np.flatnonzero(np.any(Dwd != 0, axis=1))
+    plan = _FrfPlan(jcol, tuple(blocks), live, n_powers, output_map, const_rows,
+                    const[const_rows], rate_rows, Dwd[rate_rows])
+    if len(cache) >= _PLAN_CACHE_SIZE:
+        cache.clear()
+    cache[key] = plan
+    return plan
 
 
-def _coordinate_frf(model: MotorcycleModel, w: np.ndarray, inputs: tuple[str, ...],
-                    method: str) -> np.ndarray:
-    """Coordinate responses Q(j omega) = Z^-1 (K_w + s C_w | B_f), shape (10, n_in, nf)."""
-    jcol = [INPUTS.index(n) for n in inputs]
+def _modal_coordinates(plan: _FrfPlan, w: np.ndarray, out: np.ndarray) -> None:
+    """Fill ``out`` (n_live * n_in, nf) with Q = R G, G = 1/(j w - lambda), block by block."""
+    row = 0
     s = 1j * w
-    n = len(model.M)
-    blocks = model.modal_blocks
-    use_modal = method == "modal" or (
-        method == "auto" and max(b[4] for b in blocks) < _COND_LIMIT)
-    if use_modal:
-        Q = np.zeros((n, len(jcol), len(w)), complex)
-        for idx, lam, Vq, VinvB, _ in blocks:
-            WB = VinvB[:, jcol]
-            if not np.any(WB):
-                continue  # inputs do not reach this block: exactly zero
-            # Q[q, i, k] = sum_m Vq[q, m] WB[m, i] / (s_k - lam_m): one matrix product
-            G = 1.0 / (s[None, :] - lam[:, None])  # (modes, nf)
-            R = (Vq[:, :, None] * WB[None, :, :]).transpose(0, 2, 1)  # (q, i, modes)
-            Q[idx] = (R.reshape(-1, len(lam)) @ G).reshape(len(idx), len(jcol), len(w))
-        return Q
-    # Batched solves of the 10 x 10 dynamic stiffness Z(s) = M s^2 + C s + K.
+    for lam, R in plan.blocks:
+        G = np.subtract.outer(-lam, -s)  # j w - lam, shape (modes, nf)
+        np.reciprocal(G, out=G)
+        out[row:row + R.shape[0]] = R @ G  # R: scipy.sparse CSR, no BLAS threads
+        row += R.shape[0]
+
+
+def _solved_coordinates(model: MotorcycleModel, s: np.ndarray, jcol) -> np.ndarray:
+    """Q by batched solves of Z(s) = M s^2 + C s + K, shape (10, n_in, nf)."""
+    jcol = list(jcol)
     Kin = np.hstack([model.K_w, model.B_f])[:, jcol]
     Cin = np.hstack([model.C_w, np.zeros_like(model.B_f)])[:, jcol]
     Z = s[:, None, None] ** 2 * model.M + s[:, None, None] * model.C + model.K
     Q = np.linalg.solve(Z, Kin[None] + s[:, None, None] * Cin[None])
-    return np.ascontiguousarray(Q.transpose(1, 2, 0))
+    return Q.transpose(1, 2, 0)
 
 
 def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
@@ -236,8 +338,11 @@ def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
 
 
 def _check_order(order, name="order") -> int:
-    if isinstance(order, bool) or not isinstance(order, numbers.Integral) or order < 1:
-        raise ValueError(f"Pade {name} must be an integer >= 1, got {order!r}")
+    if isinstance(order, bool) or not isinstance(order, numbers.Integral):
+        raise TypeError(f"Pade {name} must be an integer >= 1, got {type(order).__name__} "
+                        f"{_plain(order)}")
+    if order < 1:
+        raise ValueError(f"Pade {name} must be an integer >= 1, got {int(order)}")
     return int(order)
 
 
@@ -354,6 +459,19 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
     sections : int
         Cascaded equal sections.
 
+    Returns
+    -------
+    PadeError
+
+    Raises
+    ------
+    TypeError
+        If ``delay`` is not a real number, ``order`` or ``sections`` not an
+        integer, or ``omega`` not real numbers.
+    ValueError
+        If ``delay`` is not positive and finite, ``order`` or ``sections``
+        below 1, or ``omega`` not positive and finite.
+
     Examples
     --------
     >>> import numpy as np
@@ -362,9 +480,11 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
     >>> bool(e6 < e2)
     True
     """
-    if isinstance(delay, bool) or not isinstance(delay, numbers.Real) or not (
-            math.isfinite(delay) and delay > 0):
-        raise ValueError(f"delay [s] must be positive and finite, got {delay!r}")
+    if isinstance(delay, bool) or not isinstance(delay, numbers.Real):
+        raise TypeError(f"delay [s] must be a real number, got {type(delay).__name__} "
+                        f"{_plain(delay)}")
+    if not (math.isfinite(delay) and delay > 0):
+        raise ValueError(f"delay [s] must be positive and finite, got {float(delay):g}")
     order = _check_order(order)
     sections = _check_order(sections, "sections")
     w = check_omega(omega)
@@ -409,8 +529,11 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
     """
     model = _check_model(model)
     tau = _road_delay(model, speed)
-    if isinstance(tol, bool) or not isinstance(tol, numbers.Real) or not (0 < tol < 2):
-        raise ValueError(f"tol must be a number in (0, 2), got {tol!r}")
+    if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
+        raise TypeError(f"tol (largest delay error [-]) must be a real number, got "
+                        f"{type(tol).__name__} {_plain(tol)}")
+    if not 0 < tol < 2:
+        raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
     max_order = _check_order(max_order, "max_order")
     best = None
     for n in range(1, max_order + 1):

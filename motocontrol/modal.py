@@ -224,6 +224,13 @@ def modal_table(model: MotorcycleModel) -> ModalTable:
             if abs(zeta) < 1e-12:  # an undamped mode: round-off in Re(lambda)
                 zeta = 0.0
         else:  # overdamped: two real eigenvalues l1 l2 = wn^2, l1 + l2 = -2 zeta wn
+            if not (l1.real < 0 and l2.real < 0):
+                # A passive model (M > 0, C, K >= 0) has no such pair; build_model
+                # refuses parameter sets whose eigenvalues round-off would corrupt.
+                raise ValueError(
+                    f"mode {j + 1}: the state matrix gives the real eigenvalues "
+                    f"{l1.real:.6g} and {l2.real:.6g} 1/s, which a passive model cannot "
+                    f"have; the modes of this model are not resolved in double precision")
             w = np.sqrt(l1.real * l2.real)
             fd, zeta = 0.0, -(l1.real + l2.real) / (2 * w)
         order = np.argsort(-energy)

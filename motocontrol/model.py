@@ -89,6 +89,22 @@ INPUT_UNITS = {"zg_r": "m", "zg_f": "m", "e_r": "m", "e_f": "m", "F_tr": "N", "T
 
 _IDX = {name: i for i, name in enumerate(COORDINATES)}
 
+# Relative accuracy [-] to which the slowest eigenvalue of the model must be
+# resolved in double precision (MotorcycleModel._check_resolvable).
+_RESOLUTION = 1e-4
+
+
+def _outlier(values: np.ndarray) -> int:
+    """Index (0 or -1) of the end of ascending ``values`` farther from their median.
+
+    Tells whether the fastest or the slowest mode makes the spread too wide
+    (a non-positive slowest value is measured by its magnitude).
+    """
+    med = float(np.median(values))
+    hi = values[-1] / med
+    lo = med / max(abs(values[0]), np.finfo(float).tiny)
+    return -1 if hi >= lo else 0
+
 
 def _unit_of(coord: str) -> str:
     return "rad" if coord.startswith("phi") or coord == "mu" else "m"
@@ -303,7 +319,84 @@ class MotorcycleModel:
         self.M, self.C, self.K = M, C, K
         self.K_w, self.C_w, self.B_f = K_w, C_w, B_f
         self._susp = susp
+        self._check_resolvable()
         self.outputs = self._output_map()
+
+    def _check_resolvable(self) -> None:
+        """Reject a parameter set whose modes double precision cannot resolve.
+
+        Every eigen-solver on M, C, K (the modal table, the modal FRF, the
+        state matrix) makes round-off errors of about ``eps`` times the
+        largest eigenvalue. When masses, inertias, stiffnesses or dampings
+        span too many orders of magnitude (say a sprung mass of 1e-30 kg on
+        a 24 000 N/m spring, a 1e17 rad/s mode), the slow modes drown in that
+        round-off: ``K phi = w^2 M phi`` returns a negative ``w^2`` and the
+        state matrix of this passive system returns unstable eigenvalues.
+        Such a set is refused here, naming the spring or damper and the
+        inertia behind the outlying rate, instead of giving wrong modes or
+        NaNs later. The limit: the slowest eigenvalue (``w^2`` of the
+        undamped problem, ``|lambda|`` of the state matrix) must be at least
+        ``eps/1e-4`` of the fastest, i.e. resolved to about 1e-4 relative.
+        """
+        limit = _RESOLUTION / np.finfo(float).eps
+        M, C, K = self.M, self.C, self.K
+        w2 = scipy.linalg.eigh(K, M, eigvals_only=True)
+        if not (w2[0] > 0 and w2[-1] <= limit * w2[0]):
+            fast = _outlier(w2) == -1
+            slow = (f"the slowest comes out at w^2 = {w2[0]:.3g} (rad/s)^2, unresolved"
+                    if w2[0] <= 0 else f"the slowest {np.sqrt(w2[0]) / (2 * np.pi):.3g} Hz")
+            raise ValueError(
+                f"the parameter set gives a numerically degenerate model: its undamped "
+                f"natural frequencies span more than double precision resolves (the fastest "
+                f"{np.sqrt(w2[-1]) / (2 * np.pi):.3g} Hz, {slow}; the ratio of squared "
+                f"frequencies must stay below {limit:.2g}). {self._culprit(fast, ('spring',))}")
+        n = len(COORDINATES)
+        Minv = np.diag(1.0 / np.diag(M)) if _is_diagonal(M) else np.linalg.inv(M)
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+        mag = np.sort(np.abs(np.linalg.eigvals(A)))
+        if not (mag[0] > 0 and mag[-1] <= limit * mag[0]):
+            raise ValueError(
+                f"the parameter set gives a numerically degenerate model: the eigenvalues of "
+                f"its state matrix span more than double precision resolves (|lambda| from "
+                f"{mag[0]:.3g} to {mag[-1]:.3g} 1/s; the ratio must stay below {limit:.2g}). "
+                f"{self._culprit(True, ('spring', 'damper'))}")
+
+    def _culprit(self, fastest: bool, kinds: tuple[str, ...]) -> str:
+        """Name the spring or damper with the fastest (or slowest) rate and its inertia.
+
+        A spring k on the coordinate combination ``a`` has the rate
+        ``sqrt(k a^T M^-1 a)`` [rad/s], a damper c the rate ``c a^T M^-1 a``
+        [1/s]; the coordinate of ``a`` with the largest ``a_i^2/M_ii`` is
+        the inertia it mostly acts on.
+        """
+        from .parameters import PARAMETER_INFO
+
+        Minv = np.linalg.inv(self.M)
+        best = None
+        for e in self.elements:
+            if e.kind not in kinds or e.value == 0:
+                continue
+            g = float(e.a @ Minv @ e.a)
+            rate = np.sqrt(e.value * g) if e.kind == "spring" else e.value * g
+            if best is None or (rate > best[0] if fastest else rate < best[0]):
+                best = (rate, e)
+        rate, e = best
+        i = int(np.argmax(e.a**2 / np.diag(self.M)))
+        inertias = []
+        for el in self.elements:
+            if el.kind == "inertia" and el.a[i] != 0 and el.parameter not in inertias:
+                inertias.append(el.parameter)
+
+        def show(name):
+            return f"{name} = {getattr(self.params, name):g} {PARAMETER_INFO[name].unit}"
+
+        info = PARAMETER_INFO[e.parameter]
+        acting = (f" acting on coordinate '{COORDINATES[i]}' of inertia "
+                  f"{', '.join(show(n) for n in inertias)}" if fastest else "")
+        return (f"The {'fastest' if fastest else 'slowest'} rate, about {rate:.3g} "
+                f"{'rad/s' if e.kind == 'spring' else '1/s'}, comes from the {e.kind} "
+                f"{show(e.parameter)} ({info.description}){acting}; check these for a value "
+                f"off by orders of magnitude")
 
     # ----------------------------------------------------------------- outputs
     def _output_map(self) -> OutputMap:
@@ -584,6 +677,18 @@ def build_model(params: MotorcycleParameters | None = None, *,
     Returns
     -------
     MotorcycleModel
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a :class:`~motocontrol.MotorcycleParameters`.
+    ValueError
+        For an unknown ``coupling``, or a parameter set that double
+        precision cannot resolve: the slowest eigenvalue of the model (``w^2``
+        of ``K phi = w^2 M phi``, ``|lambda|`` of the state matrix) below
+        ``eps/1e-4`` (about 2e-12) of the fastest, e.g. a sprung mass of
+        1e-30 kg. The message names the spring or damper and the inertia
+        behind the outlying rate.
 
     Examples
     --------

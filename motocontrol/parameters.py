@@ -25,6 +25,7 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import numbers
@@ -395,8 +396,17 @@ class MotorcycleParameters:
         The file has an optional ``[source]`` table (free text ``note``) and
         exactly one of ``[parameters]`` (every model-form field) or
         ``[measured]`` (the measured form of :meth:`from_measured`). Every
-        field must be present, tire damping included; an unknown or
-        missing key raises :class:`TypeError`.
+        field must be present, tire damping included.
+
+        Raises
+        ------
+        FileNotFoundError
+            If ``path`` does not exist.
+        ValueError
+            If the file is not valid TOML, or a value is out of range.
+        TypeError
+            For an unknown or missing key or table, a section that is not a
+            table (e.g. ``parameters = 3``), or a value of the wrong type.
         """
         path = Path(path)
         try:
@@ -423,6 +433,13 @@ class MotorcycleParameters:
             src = doc["source"]
             if not isinstance(src, dict) or set(src) - {"note", "reference"}:
                 raise TypeError(f"[source] in {where} may only hold 'note' and 'reference'")
+        section = "parameters" if "parameters" in doc else "measured"
+        if not isinstance(doc[section], dict):
+            value = doc[section]
+            raise TypeError(
+                f"section [{section}] in {where} must be a table of 'name = value' lines, got "
+                f"{type(value).__name__} ({section} = {value!r}); write '[{section}]' on a line "
+                f"of its own, followed by the parameters")
         if "parameters" in doc:
             table = doc["parameters"]
             known = list(PARAMETER_INFO)
@@ -447,8 +464,25 @@ class MotorcycleParameters:
     def to_toml(self, path: str | Path, note: str | None = None) -> None:
         """Write the model form to a TOML file that :meth:`from_toml` reads back.
 
-        The file is written completely or not at all (temporary file, then
-        rename). Each line carries the unit and description as a comment.
+        The file is written completely or not at all: the text goes to
+        ``<path>.tmp`` in the same directory, which is then renamed to
+        ``path``; on any failure the temporary file is removed and ``path``
+        is left as it was. Each line carries the unit and description as a
+        comment.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            File to write (replaced if it exists).
+        note : str, optional
+            Free text stored as ``[source] note``.
+
+        Raises
+        ------
+        OSError
+            (e.g. :class:`IsADirectoryError`, :class:`PermissionError`,
+            :class:`FileNotFoundError` for a missing directory) naming
+            ``path``; nothing is left behind.
         """
         path = Path(path)
         lines = []
@@ -460,9 +494,23 @@ class MotorcycleParameters:
             entry = tomli_w.dumps({name: getattr(self, name)}).strip()
             lines.append(f"{entry:<28} # [{info.unit}] {info.description}")
         text = "\n".join(lines) + "\n"
+        if path.is_dir():
+            raise IsADirectoryError(
+                f"path {str(path)!r} is an existing directory; give a file name to write the "
+                f"parameters to")
         tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(path)
+        try:
+            tmp.write_text(text, encoding="utf-8")
+            tmp.replace(path)
+        except BaseException as exc:
+            with contextlib.suppress(OSError):
+                tmp.unlink(missing_ok=True)
+            if isinstance(exc, OSError):
+                why = exc.strerror or str(exc)
+                msg = f"cannot write the parameter file path {str(path)!r}: {why}"
+                raise (type(exc)(exc.errno, msg) if exc.errno is not None
+                       else type(exc)(msg)) from exc
+            raise
 
     def replace(self, **changes: float) -> "MotorcycleParameters":
         """Return a copy with some fields changed (validated like a new set).

@@ -28,6 +28,7 @@ from .frequency import frf_array
 from .model import GROUND_INPUTS, INPUTS, MotorcycleModel
 from .model import check_model as _check_model
 from .parameters import _check_speed
+from .units import _real_array
 
 __all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse"]
 
@@ -90,7 +91,7 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     if x0 is None:
         x0 = np.zeros(sys.nstates)
     else:
-        x0 = np.asarray(x0, dtype=float)
+        x0 = _real_array(x0, "x0 (initial state)").astype(float)
         if x0.shape != (sys.nstates,) or not np.all(np.isfinite(x0)):
             raise ValueError(f"x0 must be {sys.nstates} finite state values "
                              f"({', '.join(model.state_names)}), got shape {x0.shape}")
@@ -162,7 +163,7 @@ class SteadyStateResponse:
 
     def signal(self, timepts, outputs: Sequence[str] | None = None) -> np.ndarray:
         """The steady-state waveform on a time grid [s]: shape (outputs, time)."""
-        t = np.asarray(timepts, dtype=float)
+        t = _real_array(timepts, "timepts [s]").astype(float)
         rows = range(len(self.outputs)) if outputs is None else [self._row(o) for o in outputs]
         ph = np.exp(1j * self.omega[:, None] * t[None, :])
         return np.real(self.amplitudes[list(rows)] @ ph)
@@ -242,7 +243,7 @@ def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
         One per speed.
     """
     model = _check_model(model)
-    U = np.atleast_1d(np.asarray(speeds, dtype=float))
+    U = np.atleast_1d(_real_array(speeds, "speeds [m/s]").astype(float))
     if U.ndim != 1 or U.size == 0:
         raise ValueError("speeds [m/s] must be a non-empty 1-D array")
     outputs = _default_outputs(model, outputs)

@@ -7,7 +7,7 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import Eccentricity, MassImbalance, OutOfRoundness, RoadProfile
-from motocontrol.excitation import collect_harmonics, input_signals
+from motocontrol.excitation import check_time_grid, collect_harmonics, input_signals
 
 
 @pytest.fixture(scope="module")
@@ -131,7 +131,41 @@ def test_composition_adds(par):
 
 
 def test_kmh():
+    # Definition of the unit: 1 km/h = 1000 m / 3600 s, exact in floating point
+    # for these values (36/3.6 = 10 is exact; arrays give the same per element).
     assert mc.kmh(36.0) == 10.0
+    assert isinstance(mc.kmh(36), float) and mc.kmh(36) == 10.0
+    assert mc.kmh(np.float32(72.0)) == 20.0
+    assert mc.kmh(0.0) == 0.0  # a conversion: zero is allowed; spin/delay reject it later
+    np.testing.assert_array_equal(mc.kmh([36.0, 72.0]), [10.0, 20.0])
+    np.testing.assert_array_equal(mc.kmh(np.array([[36.0], [72.0]])), [[10.0], [20.0]])
+    assert mc.kmh([]).shape == (0,)
+
+
+@pytest.mark.parametrize("value", [None, "80", True, 1 + 2j, [80.0, None], ["80"],
+                                   np.array([True]), object()])
+def test_kmh_wrong_type(value):
+    with pytest.raises(TypeError, match=r"speed v \[km/h\] must be a real number"):
+        mc.kmh(value)
+
+
+@pytest.mark.parametrize("value,match", [
+    (-80.0, r"must be non-negative, got -80$"),
+    (math.nan, "must be finite, got nan"),
+    (math.inf, "must be finite, got inf"),
+    ([50.0, -1.0], r"must be non-negative, got -1 \(element 1\)"),
+    (np.array([50.0, np.nan]), r"must be finite, got nan \(element 1\)"),
+])
+def test_kmh_bad_value(value, match):
+    with pytest.raises(ValueError, match=r"speed v \[km/h\] " + match):
+        mc.kmh(value)
+    assert "np." not in _message(ValueError, mc.kmh, value)
+
+
+def _message(exc, fn, *args, **kwargs):
+    with pytest.raises(exc) as err:
+        fn(*args, **kwargs)
+    return str(err.value)
 
 
 # ------------------------------------------------------------------ bad input
@@ -152,6 +186,32 @@ def test_bad_excitations(par):
         Eccentricity(1e-3, "front", math.nan)
     with pytest.raises(TypeError, match=r"imbalance mass \[kg\] must be a real number"):
         MassImbalance("heavy", "front")
+    with pytest.raises(TypeError, match="wheel must be the string 'rear' or 'front'"):
+        MassImbalance(0.1, 1)
+
+
+@pytest.mark.parametrize("n", [2.0, np.float64(3.0), "8", None, True])
+def test_out_of_roundness_n_harmonics_wrong_type(n):
+    msg = _message(TypeError, OutOfRoundness, 0.31, 0.30, "front", n_harmonics=n)
+    assert msg.startswith("n_harmonics must be an integer") and "np." not in msg
+
+
+@pytest.mark.parametrize("n", [0, -2, np.int64(0)])
+def test_out_of_roundness_n_harmonics_bad_value(n):
+    with pytest.raises(ValueError, match=r"n_harmonics must be a positive integer, got -?\d+$"):
+        OutOfRoundness(0.31, 0.30, "front", n_harmonics=n)
+    assert OutOfRoundness(0.31, 0.30, "front", n_harmonics=np.int64(3)).n_harmonics == 3
+
+
+def test_road_profile_wrong_type():
+    with pytest.raises(TypeError, match=r"road profile x \[m\] must be a real number"):
+        RoadProfile(["a", "b"], [0.0, 0.0])
+    with pytest.raises(TypeError, match=r"road profile height \[m\] must be a real number"):
+        RoadProfile([0.0, 1.0], [0.0, None])
+    with pytest.raises(TypeError, match="periods must be an integer"):
+        RoadProfile.iso8608("C", 100.0, 0.1, 1, periods=2.0)
+    with pytest.raises(ValueError, match="periods must be a positive integer"):
+        RoadProfile.iso8608("C", 100.0, 0.1, 1, periods=0)
 
 
 @pytest.mark.parametrize("speed", [0.0, -5.0, math.nan, math.inf])
@@ -172,6 +232,66 @@ def test_bad_speed(par, speed):
 def test_bad_time_grid(par, t, match):
     with pytest.raises(ValueError, match=rf"timepts \[s\].*{match}|{match}"):
         MassImbalance(0.1, "front").signals(par, 10.0, t)
+
+
+def test_time_grid_messages_print_plain_numbers(par):
+    # Values print as plain numbers, not numpy reprs such as np.float64(0.1).
+    msg = _message(ValueError, check_time_grid, np.array([0.0, 0.1, 0.1, 0.3]))
+    assert msg.endswith("t[2] = 0.1 <= t[1] = 0.1") and "np." not in msg
+    msg = _message(ValueError, check_time_grid, np.array([0.0, 0.1, 0.25, 0.3]))
+    assert "np." not in msg and "t[2] - t[1] = 0.15 s" in msg
+
+
+@pytest.mark.parametrize("t", [["a", "b"], [0.0, None], [0.0, 1j], [False, True], "0 1",
+                               np.array(["0.0", "0.1"])])
+def test_time_grid_wrong_type(par, t):
+    with pytest.raises(TypeError, match=r"timepts \[s\] must be a real number or an array"):
+        check_time_grid(t)
+    with pytest.raises(TypeError, match=r"timepts \[s\]"):
+        MassImbalance(0.1, "front").signals(par, 10.0, t)
+
+
+def test_float32_time_grid_accepted():
+    # A float32 grid is evenly spaced only to its own resolution: at t = 10 s a
+    # float32 ulp is 9.5e-7 s, about 1 % of the 1e-4 s step. It is accepted and
+    # returned as the float64 grid it rounds, which differs from it by at most
+    # half a float32 ulp (reference: the float32 rounding of the exact grid).
+    t32 = np.linspace(0, 10, 100001).astype(np.float32)
+    t = check_time_grid(t32)
+    assert t.dtype == np.float64
+    exact = np.linspace(0, 10, 100001)
+    np.testing.assert_allclose(t, exact, rtol=0, atol=1e-13)
+    half_ulp = 0.5 * np.spacing(np.float32(10.0))
+    assert np.max(np.abs(t - t32.astype(float))) <= half_ulp
+    # still strict where the float32 grid really is uneven: one step 10 % long
+    bad = exact.copy()
+    bad[50000:] += 1e-5
+    with pytest.raises(ValueError, match="evenly spaced.*float32 grid"):
+        check_time_grid(bad.astype(np.float32))
+    # a float64 grid keeps its values exactly
+    assert check_time_grid(exact) is not exact
+    np.testing.assert_array_equal(check_time_grid(exact), exact)
+
+
+def test_road_profile_copies_and_freezes_its_arrays():
+    # The profile holds private read-only copies: changing the caller's arrays
+    # later cannot bypass the validation (it used to alias them: r.x is x).
+    par = mc.MotorcycleParameters.paper()
+    x = np.array([0.0, 1.0, 2.0])
+    h = np.array([0.0, 0.01, 0.0])
+    road = RoadProfile(x, h)
+    assert road.x is not x and road.height is not h
+    x[1] = 5.0  # now non-increasing in the caller's array
+    h[1] = np.nan
+    np.testing.assert_array_equal(road.x, [0.0, 1.0, 2.0])
+    np.testing.assert_array_equal(road.height, [0.0, 0.01, 0.0])
+    with pytest.raises(ValueError, match="read-only"):
+        road.x[1] = 5.0
+    with pytest.raises(ValueError, match="read-only"):
+        road.height[0] = 1.0
+    # Reference: linear interpolation between the samples, by hand.
+    sig = road.signals(par, 1.0, [0.5, 1.5])
+    np.testing.assert_allclose(sig.values["zg_f"], [0.005, 0.005], rtol=1e-15)
 
 
 def test_bad_road_profile():

@@ -155,10 +155,71 @@ def test_bad_frequency_arguments(model):
         mc.wheelbase_frf(model, [1.0], 0.0)
     with pytest.raises(ValueError, match=r"speed U \[m/s\]"):
         mc.wheelbase_system(model, math.nan)
-    for order in (0, -1, 2.5):
+    for order in (0, -1):
         with pytest.raises(ValueError, match="Pade order must be an integer >= 1"):
             mc.wheelbase_system(model, 20.0, order)
         with pytest.raises(ValueError, match="Pade order must be an integer >= 1"):
             mc.pade_error(0.1, order, [1.0])
-    with pytest.raises(ValueError, match=r"delay \[s\]"):
+    for order in (2.5, 2.0, "2", None):  # wrong type, not a bad value
+        with pytest.raises(TypeError, match="Pade order must be an integer >= 1"):
+            mc.wheelbase_system(model, 20.0, order)
+        with pytest.raises(TypeError, match="Pade order must be an integer >= 1"):
+            mc.pade_error(0.1, order, [1.0])
+    with pytest.raises(TypeError, match="Pade sections must be an integer"):
+        mc.pade_error(0.1, 2, [1.0], sections=1.0)
+    with pytest.raises(ValueError, match=r"delay \[s\] must be positive and finite, got 0$"):
         mc.pade_error(0.0, 2, [1.0])
+    for delay in ("0.1", None, True, 1j):
+        with pytest.raises(TypeError, match=r"delay \[s\] must be a real number"):
+            mc.pade_error(delay, 2, [1.0])
+    with pytest.raises(TypeError, match=r"tol .* must be a real number"):
+        mc.select_pade_order(model, 20.0, [1.0], "1e-3")
+    with pytest.raises(ValueError, match=r"tol .* must lie in \(0, 2\), got 2$"):
+        mc.select_pade_order(model, 20.0, [1.0], np.float64(2.0))
+
+
+@pytest.mark.parametrize("omega", [["a"], "10", [1.0, None], [1j], [True, False]])
+def test_non_numeric_frequencies(model, omega):
+    # Wrong types are a TypeError naming omega [rad/s] (they used to fail inside
+    # numpy with "could not convert string to float").
+    with pytest.raises(TypeError, match=r"omega \[rad/s\] must be a real number or an array"):
+        mc.frf(model, omega)
+    with pytest.raises(TypeError, match=r"omega \[rad/s\]"):
+        mc.frf_array(model, omega)
+    with pytest.raises(TypeError, match=r"omega \[rad/s\]"):
+        mc.pade_error(0.1, 2, omega)
+
+
+def test_frequency_messages_print_plain_numbers(model):
+    with pytest.raises(ValueError) as err:
+        mc.frf(model, np.array([1.0, 0.0]))
+    assert str(err.value) == "omega [rad/s] must be positive, got omega[1] = 0"
+    with pytest.raises(ValueError) as err:
+        mc.frf(model, np.array([1.0, np.inf]))
+    assert str(err.value) == "omega [rad/s] must be finite, got omega[1] = inf"
+    with pytest.raises(ValueError) as err:
+        mc.pade_error(np.float64(-0.5), 2, [1.0])
+    assert "np." not in str(err.value) and "got -0.5" in str(err.value)
+
+
+@pytest.mark.parametrize("method", ["modal", "solve"])
+def test_frf_subsets_are_slices_of_the_full_response(damped_model, method):
+    # Any choice and order of outputs and inputs gives the matching slice of the
+    # full response (each (outputs, inputs) pair has its own cached plan), and
+    # repeated calls give identical results. Reference: the full response of
+    # the same method; the sums are the same, so equal to round-off (1e-14).
+    omega = 2 * np.pi * np.logspace(-1, 2.5, 60)
+    full, outs, ins = mc.frf_array(damped_model, omega, method=method)
+    pick_o = ["F_tire_f", "z_ddot", "phi_tr_ddot", "defl_r_dot", "z_tf_ddot"]
+    pick_i = ["u_f", "T_tr", "zg_r"]
+    H, o, i = mc.frf_array(damped_model, omega, pick_o, pick_i, method=method)
+    assert o == tuple(pick_o) and i == tuple(pick_i)
+    ref = full[np.ix_([outs.index(n) for n in pick_o], [ins.index(n) for n in pick_i])]
+    peak = np.abs(ref).max(axis=2, keepdims=True)
+    assert np.all(np.abs(H - ref) <= 1e-14 * peak)
+    again, _, _ = mc.frf_array(damped_model, omega, pick_o, pick_i, method=method)
+    np.testing.assert_array_equal(again, H)
+    # torsion is unreachable from the road: exactly zero
+    road, _, _ = mc.frf_array(damped_model, omega, ["phi_tr_ddot"], ["zg_r"], method=method)
+    if method == "modal":
+        assert np.all(road == 0)

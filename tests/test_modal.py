@@ -6,7 +6,32 @@ import numpy as np
 import pytest
 
 from motocontrol import COORDINATES, MotorcycleParameters, build_model, modal_table
-from motocontrol.paper import TABLE_1
+from motocontrol import paper as paper_module
+
+# Reference: the paper's Table 1 ("Motorcycle model natural frequencies and mode
+# shapes"), copied literally from the paper text (../shared/paper, section
+# "Motorcycle Physical Properties"): mode, value [Hz], description as printed.
+# Kept here, not read from motocontrol.paper, so that the test reference does
+# not come from the code under test.
+TABLE_1_AS_PRINTED = (
+    (1, 1.87, "Motorcycle bounce"),
+    (2, 2.67, "Motorcycle pitch"),
+    (3, 15.80, "Torsional rear tire and wheel (in phase)"),
+    (4, 17.40, "Torsional front tire and wheel (in phase)"),
+    (5, 22.85, "Vertical displacement of rear wheel"),
+    (6, 23.28, "Vertical displacement of front wheel"),
+    (7, 41.64, "Torsional rear tire and wheel (in opposite phase)"),
+    (8, 41.70, "Torsional rear tire and wheel (in opposite phase)"),
+    (9, 83.27, "Vertical displacement of rear tire"),
+    (10, 98.81, "Vertical displacement of front tire"),
+)
+# The one correction: the paper prints the 7th and 8th modes both as the rear
+# pair. Each wheel's torsional pair (phi_w, phi_t) is a 2-DOF system of its own
+# (test_torsional_modes_closed_form): front 41.563 Hz, rear 41.723 Hz, so in
+# ascending order the 7th is the front pair.
+TABLE_1_CORRECTED = tuple(
+    (i, f, "Torsional front tire and wheel (in opposite phase)" if i == 7 else d)
+    for i, f, d in TABLE_1_AS_PRINTED)
 
 
 @pytest.fixture(scope="module")
@@ -19,17 +44,29 @@ def table(paper):
     return modal_table(build_model(paper))
 
 
+def test_library_table1_is_the_papers():
+    # motocontrol.paper.TABLE_1 (used by the report and the CLI) must hold the
+    # printed table exactly: frequencies as printed (exact float equality of the
+    # same decimal literals), printed wording, and the corrected description.
+    lib = paper_module.TABLE_1
+    assert [row.index for row in lib] == [i for i, _, _ in TABLE_1_AS_PRINTED]
+    assert [row.frequency_hz for row in lib] == [f for _, f, _ in TABLE_1_AS_PRINTED]
+    assert [row.printed for row in lib] == [d for _, _, d in TABLE_1_AS_PRINTED]
+    assert [row.description for row in lib] == [d for _, _, d in TABLE_1_CORRECTED]
+
+
 def test_table1_frequencies(table):
-    # Reference: the paper's Table 1; issue 2 asks for every frequency within 0.5 %.
-    want = np.array([row.frequency_hz for row in TABLE_1])
+    # Reference: the paper's Table 1 (literal copy above); issue 2 asks for every
+    # frequency within 0.5 % (the printed values have 3-4 significant digits).
+    want = np.array([f for _, f, _ in TABLE_1_AS_PRINTED])
     got = table.frequencies_hz
     assert np.all(np.abs(got / want - 1) < 0.005), np.round(got, 2)
 
 
 def test_table1_descriptions(table):
     # Reference: the paper's Table 1 wording, with the 7th mode corrected to the
-    # front pair (TABLE_1_NOTE; the closed-form test below shows why).
-    assert table.descriptions == tuple(row.description for row in TABLE_1)
+    # front pair (see TABLE_1_CORRECTED and the closed-form test below).
+    assert table.descriptions == tuple(d for _, _, d in TABLE_1_CORRECTED)
 
 
 def _torsional_closed_form(I_w, J_t, k_theta, k_l_R2):
@@ -59,6 +96,9 @@ def test_torsional_modes_closed_form(paper, table):
     assert by_desc["Torsional front tire and wheel (in opposite phase)"] == pytest.approx(
         front[1], rel=1e-10)
     assert front[1] < rear[1]  # why the paper's 7th mode is the front pair
+    # The closed forms as quoted in the correction above (printed to 3 decimals).
+    assert front[1] == pytest.approx(41.563, abs=5e-4)
+    assert rear[1] == pytest.approx(41.723, abs=5e-4)
 
 
 def test_absolute_coupling_frequencies(paper):
@@ -129,3 +169,28 @@ def test_text_and_json(table):
 def test_bad_model():
     with pytest.raises(TypeError, match="MotorcycleModel"):
         modal_table("bike")
+
+
+def test_wide_parameter_set_gives_modes_without_warnings(paper):
+    # A near-massless sprung mass (1e-9 kg) is still resolvable; the modal
+    # table must come out with no RuntimeWarning (project rule: never warn and
+    # carry on). Reference for the top mode: the closed form
+    # w^2 = (k_r + k_f)/m of the sprung mass alone on its springs (the coupling
+    # to the wheels changes it by O(m/m_w) ~ 1e-10 relative).
+    import warnings
+
+    par = paper.replace(m=1e-9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        t = modal_table(build_model(par))
+    assert len(t) == 10 and np.all(t.frequencies_hz > 0)
+    f_top = np.sqrt((par.k_r + par.k_f) / par.m) / (2 * np.pi)
+    assert t[9].frequency_hz == pytest.approx(f_top, rel=1e-6)
+    assert t[9].description == "Motorcycle bounce"
+
+
+def test_degenerate_parameter_set_has_no_model(paper):
+    # The reported file value m = 1e-30 kg: refused when the model is built
+    # (tests/test_model.py checks the message), so modal_table never sees it.
+    with pytest.raises(ValueError, match="numerically degenerate"):
+        modal_table(build_model(paper.replace(m=1e-30)))

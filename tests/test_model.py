@@ -207,3 +207,55 @@ def test_speed_independent():
     import inspect
 
     assert "speed" not in inspect.signature(build_model).parameters
+
+
+# ------------------------------------------------- numerically degenerate sets
+@pytest.mark.parametrize("change,match", [
+    # A 1e-30 kg sprung mass on the suspension springs: a 1e17 rad/s mode that
+    # drowns the others in round-off (the modal table used to take sqrt of a
+    # negative product and warn).
+    ({"m": 1e-30}, r"undamped natural frequencies.*spring k_r = 24000 N/m.*coordinate 'z' "
+                   r"of inertia m = 1e-30 kg"),
+    ({"I_wr": 1e-20}, r"coordinate 'phi_wr' of inertia I_wr = 1e-20 kg m\^2"),
+    ({"k_r": 1e-20}, r"slowest rate.*spring k_r = 1e-20 N/m"),
+    # A damper far stiffer than anything it acts on: state-matrix spread.
+    ({"c_tvr": 1e20}, r"state matrix.*damper c_tvr = 1e\+20 N s/m"),
+])
+def test_degenerate_parameter_set_rejected(paper, change, match):
+    import warnings
+
+    par = paper.replace(**change)  # each value is valid on its own
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no RuntimeWarning on the way
+        with pytest.raises(ValueError, match=r"numerically degenerate model") as err:
+            build_model(par)
+    assert err.match(match)
+
+
+def test_degenerate_parameter_file_rejected(tmp_path, paper):
+    # The reported case: a parameter file with m = 1e-30 kg loads (every value
+    # is positive and finite) but gives no model, with a message naming m.
+    path = tmp_path / "tiny.toml"
+    paper.replace(m=1e-30).to_toml(path)
+    par = MotorcycleParameters.from_toml(path)
+    with pytest.raises(ValueError, match=r"degenerate.*m = 1e-30 kg"):
+        build_model(par)
+
+
+def test_wide_but_resolvable_parameter_set_accepted(paper):
+    # m = 1e-9 kg still resolves (squared-frequency spread 1.4e11 < 4.5e11).
+    # Reference: closed form of the near-massless sprung mass, which moves
+    # alone on its two springs, w^2 = (k_r + k_f)/m (coupling terms are
+    # relatively O(m/m_w) ~ 1e-10); the generalized eigenproblem must give it
+    # to 1e-6 and the 9 other modes must stay positive.
+    import warnings
+
+    import scipy.linalg
+
+    par = paper.replace(m=1e-9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        model = build_model(par)
+    w2 = scipy.linalg.eigh(model.K, model.M, eigvals_only=True)
+    assert np.all(w2 > 0)
+    assert w2[-1] == pytest.approx((par.k_r + par.k_f) / par.m, rel=1e-6)

@@ -218,3 +218,50 @@ def test_spin_rate_and_speed_errors(paper):
         paper.spin_rate(math.nan, "rear")
     with pytest.raises(ValueError, match="wheel must be 'rear' or 'front'"):
         paper.spin_rate(10.0, "middle")
+
+
+@pytest.mark.parametrize("section", ["parameters", "measured"])
+@pytest.mark.parametrize("value", ["3", '"stiff"', "[1.0, 2.0]"])
+def test_toml_section_not_a_table(tmp_path, section, value):
+    # `parameters = 3` is valid TOML but not a table: a TypeError naming the
+    # section, the file and the expected type (it used to be "'int' object is
+    # not iterable").
+    path = _write(tmp_path / "flat.toml", f"{section} = {value}\n")
+    with pytest.raises(TypeError, match=rf"\[{section}\] in .*flat\.toml must be a table"):
+        MotorcycleParameters.from_toml(path)
+
+
+def test_to_toml_into_directory_leaves_nothing(tmp_path, paper):
+    # Writing to an existing directory fails with an error naming the path, and
+    # neither the directory nor its parent gets a stray '<dir>.tmp'.
+    target = tmp_path / "bikes"
+    target.mkdir()
+    before = sorted(p.name for p in tmp_path.iterdir())
+    with pytest.raises(IsADirectoryError, match=r"path '.*bikes' is an existing directory"):
+        paper.to_toml(target)
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+    assert list(target.iterdir()) == []
+
+
+def test_to_toml_failure_cleans_up_temporary_file(tmp_path, paper, monkeypatch):
+    # Any failure between writing the temporary file and renaming it removes the
+    # temporary file and leaves an existing target untouched.
+    from pathlib import Path
+
+    path = tmp_path / "bike.toml"
+    path.write_text("old contents\n")
+
+    def fail(self, target):
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr(Path, "replace", fail)
+    with pytest.raises(PermissionError, match=r"cannot write the parameter file path '.*bike\.toml'"):
+        paper.to_toml(path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bike.toml"]
+    assert path.read_text() == "old contents\n"
+
+
+def test_to_toml_missing_directory(tmp_path, paper):
+    with pytest.raises(FileNotFoundError, match=r"cannot write the parameter file path"):
+        paper.to_toml(tmp_path / "no" / "such" / "bike.toml")
+    assert list(tmp_path.iterdir()) == []

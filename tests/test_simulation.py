@@ -150,3 +150,29 @@ def test_bad_simulation_input(damped):
         mc.steady_state(damped, mc.RoadProfile([0, 1], [0, 0]), 10.0)
     with pytest.raises(ValueError, match=r"speed U \[m/s\]"):
         mc.steady_state(damped, mc.MassImbalance(0.1, "front"), math.nan)
+
+
+def test_non_numeric_time_grid_is_a_type_error(damped):
+    # It used to fail inside numpy with "could not convert string to float".
+    with pytest.raises(TypeError, match=r"timepts \[s\] must be a real number or an array"):
+        mc.simulate(damped, mc.MassImbalance(0.1, "front"), 10.0, ["a", "b"])
+    with pytest.raises(TypeError, match=r"x0 \(initial state\) must be a real number"):
+        mc.simulate(damped, mc.MassImbalance(0.1, "front"), 10.0, np.arange(0, 0.01, 1e-3),
+                    x0=["0"] * 20)
+    with pytest.raises(TypeError, match=r"speeds \[m/s\] must be a real number"):
+        mc.steady_state_sweep(damped, mc.MassImbalance(0.1, "front"), ["fast"])
+
+
+def test_float32_time_grid_simulates_like_float64():
+    # A float32 grid (uneven by up to a float32 ulp, which control.forced_response
+    # alone rejects) simulates as the evenly spaced float64 grid it rounds.
+    # Reference: the same simulation on np.linspace in float64; the grids agree
+    # to ~1e-16 s, so the responses agree to round-off (1e-9 of the peak).
+    model = mc.build_model()
+    t64 = np.linspace(0.0, 1.0, 10001)
+    ex = mc.MassImbalance(0.1, "front")
+    ref = mc.simulate(model, ex, mc.kmh(80), t64, outputs=["z_ddot"])
+    res = mc.simulate(model, ex, mc.kmh(80), t64.astype(np.float32), outputs=["z_ddot"])
+    np.testing.assert_allclose(res.time, t64, rtol=0, atol=1e-15)
+    peak = np.abs(ref.outputs).max()
+    np.testing.assert_allclose(res.outputs, ref.outputs, rtol=0, atol=1e-9 * peak)
