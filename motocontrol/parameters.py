@@ -258,7 +258,7 @@ class MotorcycleParameters:
         if not -b <= self.x_saddle <= p - b:
             raise ValueError(
                 f"{_describe('x_saddle', PARAMETER_INFO['x_saddle'])} must lie within the "
-                f"wheelbase, between -b = {-b!r} and p - b = {p - b!r} m, got {self.x_saddle!r}")
+                f"wheelbase, between -b = {-b:g} and p - b = {p - b:g} m, got {self.x_saddle:g}")
 
     # ------------------------------------------------------------------ derived
     @property
