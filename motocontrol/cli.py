@@ -43,6 +43,7 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
+from ._text import text_table as _text_table
 from .model import COUPLINGS, INPUTS, build_model
 from .modal import modal_table
 from .parameters import PARAMETER_INFO, MotorcycleParameters
@@ -233,17 +234,6 @@ def _new_figure(figsize):
     from matplotlib.figure import Figure
 
     return Figure(figsize=figsize, layout="constrained")
-
-
-def _text_table(head: Sequence[str], rows: Sequence[Sequence[str]], right=()) -> str:
-    rows = [list(map(str, r)) for r in rows]
-    w = [max(len(x) for x in col) for col in zip(head, *rows)]
-
-    def fmt(r):
-        return "  ".join(c.rjust(wi) if i in right else c.ljust(wi)
-                         for i, (c, wi) in enumerate(zip(r, w))).rstrip()
-
-    return "\n".join([fmt(head), "  ".join("-" * wi for wi in w)] + [fmt(r) for r in rows])
 
 
 def _output_unit(model, name: str) -> str:
