@@ -1,9 +1,9 @@
 """LQR (full state, Wk-weighted comfort) and output-feedback H-infinity designs.
 
 * :func:`motocontrol.control_design.lqr_design`: ``control.lqr`` on the ride
-  states (taken relative to the road, so a road grade needs no force) and an
-  ISO 2631-1 Wk filter on the saddle acceleration, weights on comfort,
-  suspension travel, tire load and force;
+  states (taken relative to the road, so a constant road height needs no
+  force) and an ISO 2631-1 Wk filter on the saddle acceleration, weights on
+  comfort, suspension travel, tire load and force;
 * :func:`motocontrol.control_design.hinf_design`: ``control.hinfsyn``
   (slycot) from suspension deflections and sprung-mass accelerations, with a
   Wk comfort objective; the delivered controller is the sub-optimal one at

@@ -170,8 +170,9 @@ class ClosedLoop:
     name : str
     system : control.InputOutputSystem
         The closed loop (a :class:`control.StateSpace` when linear). Inputs:
-        the plant's exogenous inputs (``zg_r, zg_f, e_r, e_f, F_tr, F_tf``);
-        outputs: the plant outputs and ``u_r, u_f``.
+        the plant's inputs the controller does not drive (``zg_r, zg_f, e_r,
+        e_f, F_tr, F_tf``, and an actuator input the controller leaves free);
+        outputs: the plant outputs and the controller's ``u_r``/``u_f``.
     model : MotorcycleModel
         The model the plant comes from (gives the wheelbase).
     controller : control.InputOutputSystem or None
@@ -228,7 +229,8 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         Extra plant outputs to expose (ride outputs only).
     check : bool
         Raise :class:`ControlDesignError` if a linear loop is not
-        asymptotically stable.
+        asymptotically stable, or a nonlinear one is not at rest (its
+        linearization about zero state and input).
 
     Returns
     -------
@@ -267,6 +269,11 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         sys = control.ss(sys)  # a plain StateSpace keeps the signal names
         if check:
             _check_stable(name, np.linalg.eigvals(sys.A))
+    elif check:
+        # A nonlinear controller: its loop must at least be stable at rest
+        # (the linearization about zero state and input).
+        lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
+        _check_stable(f"{name} (linearized at rest)", np.linalg.eigvals(lin.A))
     return ClosedLoop(name, sys, model, controller, linear)
 
 
@@ -305,8 +312,11 @@ class SemiActiveDamper:
     def __post_init__(self):
         for n in ("c_sky", "c_min", "c_max"):
             v = getattr(self, n)
-            if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
-                raise ValueError(f"{n} [N s/m] must be a finite number, got {v!r}")
+            if isinstance(v, bool) or not isinstance(v, numbers.Real):
+                raise TypeError(f"{n} [N s/m] must be a real number, got {type(v).__name__}")
+            if not math.isfinite(v):
+                raise ValueError(f"{n} [N s/m] must be finite, got {v!r}")
+            object.__setattr__(self, n, float(v))
         if self.c_min < 0 or self.c_max < 0:
             raise ControlDesignError(
                 f"a semi-active damper cannot add energy: c_min = {self.c_min!r} and c_max = "
@@ -361,7 +371,7 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     ClosedLoop
         Nonlinear (``linear=False``); simulate with :func:`simulate_closed_loop`.
     """
-    law = SemiActiveDamper(float(c_sky), float(c_min), float(c_max))
+    law = SemiActiveDamper(c_sky, c_min, c_max)
 
     def out(t, x, u, params):
         return np.array([law.scalar_force(u[0], u[1]), law.scalar_force(u[2], u[3])])
@@ -487,9 +497,15 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     penalized output is translation-invariant, so the cost is exactly that
     of the relative state, whose disturbance is the road *velocity* (white
     noise for the ISO 8608 ``n^-2`` road): no road model and no shaping
-    states are needed, and a constant or slowly varying road height (a
-    grade, a ramp) leaves the suspension at its static position with zero
-    actuator force, as the passive suspension does. The controller reads
+    states are needed, and a constant road height leaves the suspension at
+    its static position with zero actuator force, as the passive suspension
+    does. The rates stay absolute (that is what the optimum for a white
+    road velocity feeds back): like an ideal skyhook, the loop holds a
+    steady force on a steady climb (constant vertical speed), and like any
+    state regulator it holds a steady force against a static load on the
+    wheels (e.g. the mean ring force of an out-of-round tire); on a vehicle
+    the absolute velocities would come from high-pass filtered
+    accelerometers, which removes the climb force. The controller reads
     the ride coordinates and rates and the tire forces (the road height under
     each tire follows from the model's own tire-force output equation) and
     runs its copy of the weighting filter on the saddle acceleration of the
@@ -668,8 +684,9 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
 
     :func:`control.hinfsyn` gives the optimal norm ``gamma_optimal``. The
     optimal controller is near-singular (the Glover-Doyle formulas
-    degenerate as gamma approaches the optimum: with these weights a pole
-    near -1e10 rad/s and gains near 1e12), so the delivered controller is
+    degenerate as gamma approaches the optimum: with these weights poles
+    many decades beyond the plant's and gains of order 1e11 or more, which
+    vary from run to run), so the delivered controller is
     the central sub-optimal one for ``gamma = suboptimality *
     gamma_optimal``, from the same SLICOT routine (``slycot.sb10ad``, the
     one hinfsyn calls, in its sub-optimal mode). With the default weights it
@@ -915,20 +932,21 @@ def _rms_lines(omega, Y):
 
 
 def _lines_waveform(omega, Y) -> np.ndarray:
-    """Samples of line spectra (rows of Y, the mean left out) for time fractions.
+    """Samples of line spectra (rows of Y, their mean included) for time fractions.
 
     One period of the lowest line when every line is a multiple of it (the
     fraction of time is then exact up to the sampling), else 50 of them.
     """
     keep = omega > 0
     w = omega[keep]
+    mean = np.real(Y[:, ~keep].sum(axis=1))[:, None]
     if w.size == 0:
-        return np.zeros((Y.shape[0], 1))
+        return mean
     ratio = w / np.min(w)
     periods = 1 if np.allclose(ratio, np.round(ratio), rtol=0, atol=1e-9) else 50
     n = periods * max(256, 16 * int(np.ceil(ratio.max())))
     t = np.arange(n) * (2 * np.pi / np.min(w) * periods / n)
-    return np.real(Y[:, keep] @ np.exp(1j * np.outer(w, t)))
+    return mean + np.real(Y[:, keep] @ np.exp(1j * np.outer(w, t)))
 
 
 def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
@@ -949,11 +967,18 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     estimator, so that the two are compared like for like; the passive
     closed-form rows stay as the reference.
 
+    Travel and tire load are dynamic (about their mean); the actuator force
+    RMS includes any standing force (a controller holding a static load,
+    e.g. the mean ring force of an out-of-round tire, pays for it).
+
     Parameters
     ----------
     model : MotorcycleModel
+        Needs zero tread damping (the dynamic tire loads must be proper
+        outputs).
     loops : sequence of ClosedLoop
-        The passive loop is added first automatically.
+        Built on ``model``, with distinct names; the passive loop is added
+        first automatically (the name "passive" is reserved for it).
     road_classes : sequence of str
         ISO 8608 classes.
     speeds_kmh : sequence of float
@@ -971,21 +996,33 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     """
     from math import erfc, sqrt
 
-    from . import comfort as cf
     from .excitation import RoadProfile
     from .paper import nonuniformity_cases
     from .ride import road_response
     from .units import kmh
 
     model = _check_model(model)
-    if nonuniformities is None:
-        nonuniformities = {c.label: c.excitations for c in nonuniformity_cases(model.params)}
+    if "F_tire_r" in model.improper_outputs:
+        raise ControlDesignError("compare_controllers reports dynamic tire loads, which need "
+                                 "zero tread damping c_tvr = c_tvf = 0 [N s/m]")
+    names = []
     for lp in loops:
         if not isinstance(lp, ClosedLoop):
             raise TypeError(f"loops must hold ClosedLoop objects (close_loop, "
                             f"semi_active_skyhook), got {type(lp).__name__}")
+        if lp.name == "passive" or lp.name in names:
+            why = "reserved for the passive loop" if lp.name == "passive" else "used twice"
+            raise ValueError(f"loop name {lp.name!r} is {why}; give each loop its own name "
+                             f"(close_loop(..., name=...))")
+        if lp.model is not model and (lp.model.params != model.params
+                                      or lp.model.coupling != model.coupling):
+            raise ValueError(f"loop {lp.name!r} was built on a different model than the one "
+                             f"compared (other parameters or coupling)")
+        names.append(lp.name)
+    if nonuniformities is None:
+        nonuniformities = {c.label: c.excitations for c in nonuniformity_cases(model.params)}
     passive = passive_loop(model)
-    all_loops = [passive] + [lp for lp in loops if lp.name != "passive"]
+    all_loops = [passive] + list(loops)
     simulated = [lp for lp in all_loops if not lp.linear]
     if simulated:
         simulated = [passive] + simulated
@@ -995,19 +1032,24 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     outs = ["defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f"]
     rows: list[ComparisonRow] = []
 
-    def sim_row(loop, excitation, U, t_end):
+    def add(loop, cond, v, a_w, travel, tire, force, method, lift):
+        rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w), tuple(travel),
+                                  tuple(tire / loads), tuple(force), method, tuple(lift)))
+
+    def simulate_row(loop, cond, v, excitation, t_end):
+        U = kmh(v)
         t = np.arange(0.0, t_end, _SIM_DT)
         if t[-1] <= _WARM_UP_S + 0.5:
             raise ValueError(f"road_length_m [m] = {road_len:g} is too short at "
-                             f"{U * 3.6:g} km/h: the simulated record must outlast the "
+                             f"{v:g} km/h: the simulated record must outlast the "
                              f"{_WARM_UP_S:g} s warm-up by 0.5 s at least")
         res = simulate_closed_loop(loop, excitation, U, t, outputs=["z_saddle_ddot"] + outs)
         y = res.outputs[:, t >= _WARM_UP_S]
-        a_w = cf.weighted_rms(y[0], 1 / _SIM_DT, "Wk", periodic=False)
-        dyn = y[1:] - y[1:].mean(axis=1, keepdims=True)
-        r = np.sqrt(np.mean(dyn ** 2, axis=1))
+        a_w = comfort.weighted_rms(y[0], 1 / _SIM_DT, "Wk", periodic=False)
+        dyn = np.sqrt(np.mean((y[1:5] - y[1:5].mean(axis=1, keepdims=True)) ** 2, axis=1))
+        force = np.sqrt(np.mean(y[5:7] ** 2, axis=1))
         lift = np.mean(y[3:5] < -loads[:, None], axis=1)
-        return a_w, r, lift
+        add(loop, cond, v, a_w, dyn[:2], dyn[2:4], force, "simulation", lift)
 
     for loop in all_loops:
         for v in speeds_kmh:
@@ -1017,34 +1059,22 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                 if loop.linear:
                     a_w = road_response(loop, rc, U, ["z_saddle_ddot"], weighting="Wk").rms[0]
                     r = road_response(loop, rc, U, outs).rms
-                    lift = np.array([0.5 * erfc(n / (sqrt(2) * s)) if s > 0 else 0.0
-                                     for n, s in zip(loads, r[2:4])])
-                    rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w),
-                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
-                                              "closed form", tuple(lift)))
+                    lift = [0.5 * erfc(n / (sqrt(2) * sd)) if sd > 0 else 0.0
+                            for n, sd in zip(loads, r[2:4])]
+                    add(loop, cond, v, a_w, r[:2], r[2:4], r[4:6], "closed form", lift)
                 if loop in simulated:
-                    road = RoadProfile.iso8608(rc, road_len, 0.05, seed)
-                    a_w, r, lift = sim_row(loop, road, U, road_len / U)
-                    rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w),
-                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
-                                              "simulation", tuple(lift)))
+                    simulate_row(loop, cond, v, RoadProfile.iso8608(rc, road_len, 0.05, seed),
+                                 road_len / U)
             for label, ex in nonuniformities.items():
                 if loop.linear:
                     om, Y = loop_steady_state(loop, ex, U, ["z_saddle_ddot"] + outs)
-                    wr = np.abs(cf.weighting_response("Wk", np.where(om > 0, om, 1.0)))
-                    wr = np.where(om > 0, wr, 0.0)
-                    a_w = float(np.sqrt(np.sum(0.5 * (wr * np.abs(Y[0])) ** 2)))
-                    ac = np.where(om > 0, 1.0, 0.0)
-                    r = _rms_lines(om, Y[1:] * ac)
-                    wave = _lines_waveform(om, Y[3:5])
-                    lift = np.mean(wave < -loads[:, None], axis=1)
-                    rows.append(ComparisonRow(loop.name, label, float(v), float(a_w),
-                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
-                                              "closed form", tuple(lift)))
+                    wr = np.abs(comfort.weighting_response("Wk", np.where(om > 0, om, 1.0)))
+                    a_w = np.sqrt(np.sum(0.5 * (np.where(om > 0, wr, 0.0) * np.abs(Y[0])) ** 2))
+                    dyn = _rms_lines(om, Y[1:5] * np.where(om > 0, 1.0, 0.0))
+                    lift = np.mean(_lines_waveform(om, Y[3:5]) < -loads[:, None], axis=1)
+                    add(loop, label, v, a_w, dyn[:2], dyn[2:4], _rms_lines(om, Y[5:7]),
+                        "closed form", lift)
                 if loop in simulated:
-                    a_w, r, lift = sim_row(loop, ex, U, _PERIODIC_SIM_S)
-                    rows.append(ComparisonRow(loop.name, label, float(v), float(a_w),
-                                              tuple(r[:2]), tuple(r[2:4] / loads), tuple(r[4:6]),
-                                              "simulation", tuple(lift)))
+                    simulate_row(loop, label, v, ex, _PERIODIC_SIM_S)
     poles = {lp.name: lp.poles() for lp in all_loops if lp.linear}
     return Comparison(tuple(rows), poles)

@@ -170,12 +170,12 @@ class SteadyStateResponse:
 
     def table(self) -> str:
         """Text table: output, RMS and the amplitude of each line."""
+        from ._text import text_table
+
         head = ["output", "RMS"] + [f"|Y| @ {f:.2f} Hz" for f in self.frequencies_hz]
-        rows = [head] + [[o, f"{r:.4g}"] + [f"{abs(a):.4g}" for a in amp]
-                         for o, r, amp in zip(self.outputs, self.rms, self.amplitudes)]
-        w = [max(len(r[i]) for r in rows) for i in range(len(head))]
-        return "\n".join("  ".join(c.rjust(wi) if i else c.ljust(wi)
-                                   for i, (c, wi) in enumerate(zip(r, w))) for r in rows)
+        rows = [[o, f"{r:.4g}"] + [f"{abs(a):.4g}" for a in amp]
+                for o, r, amp in zip(self.outputs, self.rms, self.amplitudes)]
+        return text_table(head, rows, right=range(1, len(head)))
 
 
 def _rms(omega: np.ndarray, amplitudes: np.ndarray) -> np.ndarray:

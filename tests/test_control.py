@@ -62,11 +62,15 @@ def _peak(loop, f_lo, f_hi):
 
 
 def test_skyhook_lowers_bounce_peak(loops):
-    # The bounce resonance (1.87 Hz, Table 1) of the saddle acceleration per
-    # unit front road displacement: the skyhook damps it.
-    passive = _peak(loops["passive"], 1.0, 3.5)
-    sky = _peak(loops["skyhook"], 1.0, 3.5)
-    assert sky < 0.8 * passive
+    # The bounce resonance (1.87 Hz, Table 1; the window 1.3-2.4 Hz stops
+    # short of the 2.67 Hz pitch mode) of the saddle acceleration per unit
+    # front road displacement. The 2 x 2000 N s/m of sky damping more than
+    # quadruples the damping acting on the bounce (750 + 500 N s/m of
+    # suspension damping), and a resonance peak scales as 1/zeta: it must at
+    # least halve.
+    passive = _peak(loops["passive"], 1.3, 2.4)
+    sky = _peak(loops["skyhook"], 1.3, 2.4)
+    assert sky < 0.5 * passive
 
 
 def test_skyhook_is_a_damper_to_the_sky(model):
@@ -145,13 +149,86 @@ def test_hinf_norm_matches_frequency_grid(hinf):
 
 def test_hinf_controller_is_stable_and_well_conditioned(hinf):
     # The delivered controller is itself stable (with the default weights)
-    # and has no near-singular pole (hinfsyn's optimal one has one near
-    # -1e10 rad/s); 1e4 rad/s is 30 times the fastest plant pole (612 1/s).
+    # and has no near-singular pole (hinfsyn's optimal one has poles many
+    # decades out); 1e4 rad/s is 16 times the fastest plant pole (612 1/s).
     assert hinf.controller_stable
     assert np.abs(hinf.controller.poles()).max() < 1e4
     CL = hinf.weighted_closed_loop
     assert CL.input_labels == ["w_r", "w_f", "n_0", "n_1", "n_2", "n_3"]
     assert CL.output_labels[0] == "p_comfort"
+
+
+def test_lqr_gain_solves_the_documented_riccati_equation(model):
+    # Reference: scipy's CARE solver (independent of control.lqr/slycot) on
+    # the cost written out from the docstring, with non-default weights so
+    # that a weight applied as q instead of sqrt(q), or a wrong scale, shows:
+    # J = q_a a_w^2 + q_d sum(defl^2)/d0^2 + q_t sum(F^2/N^2) + r sum(u^2)/u0^2.
+    import scipy.linalg
+
+    qa, qd, qt, r, d0, u0 = 2.0, 0.5, 3.0, 0.7, 0.03, 800.0
+    d = cd.lqr_design(model, comfort_weight=qa, travel_weight=qd, tire_weight=qt,
+                      force_weight=r, travel_scale=d0, force_scale=u0)
+    G = d.design_model
+    P = model.params
+    row = {o: G.output_labels.index(o) for o in G.output_labels}
+    scale = {"a_w": math.sqrt(qa), "defl_r": math.sqrt(qd) / d0, "defl_f": math.sqrt(qd) / d0,
+             "F_tire_r": math.sqrt(qt) / P.static_load_r,
+             "F_tire_f": math.sqrt(qt) / P.static_load_f}
+    Cz = np.vstack([k * G.C[row[o]] for o, k in scale.items()])
+    Dz = np.vstack([k * G.D[row[o]] for o, k in scale.items()])
+    R = Dz.T @ Dz + r / u0**2 * np.eye(2)
+    X = scipy.linalg.solve_continuous_are(G.A, G.B, Cz.T @ Cz, R, s=Cz.T @ Dz)
+    K = np.linalg.solve(R, G.B.T @ X + Dz.T @ Cz)
+    np.testing.assert_allclose(d.K, K, rtol=1e-6, atol=1e-9 * np.abs(K).max())
+
+
+def test_lqr_weights_trade_comfort_against_travel(model, lqr):
+    # Monotonicity of the optimum: a heavier comfort weight lowers a_w, a
+    # heavier travel weight lowers the travel (class C, 80 km/h).
+    base = cd.close_loop(model, lqr.controller)
+    comfy = cd.close_loop(model, cd.lqr_design(model, comfort_weight=4.0).controller)
+    firm = cd.close_loop(model, cd.lqr_design(model, travel_weight=4.0).controller)
+    aw = {n: mc.road_response(lp, "C", U80, ["z_saddle_ddot"], weighting="Wk").rms[0]
+          for n, lp in (("base", base), ("comfy", comfy))}
+    tr = {n: mc.road_response(lp, "C", U80, ["defl_r", "defl_f"]).rms
+          for n, lp in (("base", base), ("firm", firm))}
+    assert aw["comfy"] < aw["base"]
+    assert np.all(tr["firm"] < tr["base"])
+
+
+def test_lqr_holds_a_standing_force_against_a_static_wheel_load(model, loops):
+    # A state regulator fights a static load: a constant ring force F_tf
+    # gives a steady actuator force (the passive and skyhook loops give
+    # none). The comparison's force RMS includes it: for the out-of-round
+    # tire, force_rms^2 = (mean force)^2 + (RMS of the lines)^2, the mean
+    # force being the loop's DC gain times the ring force's mean (Eq 28).
+    lqr_dc = control.ss(loops["lqr"].system)[["u_r", "u_f"], ["F_tf"]].dcgain()
+    sky_dc = control.ss(loops["skyhook"].system)[["u_r", "u_f"], ["F_tf"]].dcgain()
+    assert np.abs(lqr_dc).max() > 1e-3 and np.abs(sky_dc).max() < 1e-9
+    R = model.params.R_f
+    oor = mc.OutOfRoundness(1.01 * R, R, "front")
+    comp = cd.compare_controllers(model, [loops["lqr"]], road_classes=(), speeds_kmh=(80.0,),
+                                  nonuniformities={"oor": oor})
+    row = comp.select("lqr", "oor")[0]
+    om, Y = cd.loop_steady_state(loops["lqr"], oor, U80, ["u_r", "u_f"])
+    mean = np.real(Y[:, om == 0].sum(axis=1))
+    ac = np.sqrt(np.sum(0.5 * np.abs(Y[:, om > 0]) ** 2, axis=1))
+    np.testing.assert_allclose(row.force_rms, np.hypot(mean, ac), rtol=1e-12)
+    assert np.all(np.abs(mean) > 1.0)  # newtons: it is really there
+
+
+def test_hinf_comfort_channel_is_the_weighted_saddle_acceleration(model):
+    # Reference: the model's own FRF of z_saddle_ddot per u_f (mc.frf) times
+    # comfort_weight times the ISO 2631-1 Wk weighting (comfort module,
+    # checked against the standard's table) must be the generalized plant's
+    # u_f -> p_comfort channel; with a non-default comfort weight.
+    d = cd.hinf_design(model, comfort_weight=5.0)
+    w = 2 * np.pi * np.array([0.5, 2.0, 6.3, 20.0])
+    Pg = d.generalized_plant
+    got = Pg["p_comfort", "u_f"](1j * w)
+    ref = 5.0 * mc.weighting_response("Wk", w) * mc.frf(model, w, ["z_saddle_ddot"],
+                                                        ["u_f"]).frdata[0, 0]
+    np.testing.assert_allclose(got, ref, rtol=1e-8)
 
 
 def test_hinf_improves_comfort(loops):
@@ -334,6 +411,24 @@ def test_non_stabilising_design_is_reported(model):
         cd.close_loop(model, tf)
     with pytest.raises(TypeError, match="controller must be a python-control system"):
         cd.close_loop(model, np.eye(2))
+    # a nonlinear controller whose loop is unstable at rest
+    nl = control.nlsys(None, lambda t, x, u, p: np.array([8000.0 * u[0]]),
+                       inputs=["z_susp_f_dot"], outputs=["u_f"], name="pump_nl")
+    with pytest.raises(cd.ControlDesignError, match="linearized at rest"):
+        cd.close_loop(model, nl)
+
+
+def test_comparison_refuses_ambiguous_loops(model, loops):
+    with pytest.raises(ValueError, match="used twice"):
+        cd.compare_controllers(model, [loops["skyhook"], loops["skyhook"]], road_classes=())
+    with pytest.raises(ValueError, match="reserved for the passive loop"):
+        cd.compare_controllers(model, [loops["passive"]], road_classes=())
+    other = mc.build_model(coupling="absolute")
+    with pytest.raises(ValueError, match="different model"):
+        cd.compare_controllers(other, [loops["skyhook"]], road_classes=())
+    damped = mc.build_model(model.params.replace(c_tvr=10.0, c_tvf=10.0))
+    with pytest.raises(cd.ControlDesignError, match="tread damping"):
+        cd.compare_controllers(damped, [], road_classes=())
 
 
 def test_semi_active_asked_to_add_energy(model):
@@ -341,6 +436,8 @@ def test_semi_active_asked_to_add_energy(model):
         cd.semi_active_skyhook(model, c_min=-50.0)
     with pytest.raises(ValueError, match="must not exceed c_max"):
         cd.SemiActiveDamper(c_sky=100.0, c_min=500.0, c_max=100.0)
+    with pytest.raises(TypeError, match=r"c_sky \[N s/m\] must be a real number"):
+        cd.semi_active_skyhook(model, c_sky="2500")
 
 
 def test_nonlinear_loop_has_no_closed_form(model):
