@@ -74,8 +74,22 @@ class _UsageError(Exception):
 class _Parser(argparse.ArgumentParser):
     """ArgumentParser whose usage errors are one line (still exit status 2)."""
 
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.commands: dict[str, argparse.ArgumentParser] = {}  # subcommand parsers by name
+
     def error(self, message):  # noqa: D401 - argparse API
         self.exit(2, f"motocontrol: error: {message} (see '{self.prog} --help')\n")
+
+
+def _unknown(extra: Sequence[str]) -> str:
+    """The usage error for arguments no parser took: options named as options."""
+    options = [a for a in extra if a.startswith("-")]
+    if options:
+        return (f"unknown option{'s' if len(options) > 1 else ''} {' '.join(options)}"
+                + (f" (and unexpected {' '.join(a for a in extra if a not in options)})"
+                   if len(options) < len(extra) else ""))
+    return f"unexpected argument{'s' if len(extra) > 1 else ''} {' '.join(extra)}"
 
 
 # ---------------------------------------------------------------- helpers
@@ -144,6 +158,13 @@ def _finite_or_none(x):
 
 
 def _check_out(out: Path) -> None:
+    for parent in out.absolute().parents:  # the nearest existing folder above out
+        if parent.exists():
+            if not parent.is_dir():
+                raise _UsageError(f"--out {out}: {parent} is a file, not a folder, so nothing "
+                                  f"can be written under it; pass --out DIR with a new or "
+                                  f"empty folder")
+            break
     if out.exists() and not out.is_dir():
         raise _UsageError(f"--out {out}: exists and is not a folder; pass --out DIR with a new "
                           f"or empty folder")
@@ -657,7 +678,13 @@ def _parse_point(model, text: str):
     except ValueError:
         from .ride import _SPRUNG_POINTS
 
-        name = _check_outputs(model, [text], "--point")[0]
+        if text not in model.outputs.names:  # list what --point takes, not every output
+            lo, hi = -model.params.b, model.params.p - model.params.b
+            raise _UsageError(f"--point {text}: unknown evaluation point; give a sprung-mass "
+                              f"acceleration, one of {', '.join(_SPRUNG_POINTS)}, or a "
+                              f"position x [m] forward of the centre of gravity, from "
+                              f"{lo:.4g} m (rear axle) to {hi:.4g} m (front axle)") from None
+        name = text
         if _output_unit(model, name) != "m/s^2":
             raise _UsageError(f"--point {text}: not an acceleration output [m/s^2]; give a "
                               f"sprung-mass acceleration ({', '.join(_SPRUNG_POINTS)}) or a "
@@ -697,9 +724,16 @@ def _cmd_comfort(args: argparse.Namespace) -> int:
         speeds = np.array([_positive(f"speed_kmh in {args.study}", study.speed_kmh, "km/h")])
     else:
         speeds = np.array(PAPER_SPEEDS_KMH)
-    if args.road is not None and not isinstance(point, str):
-        raise _UsageError("--road needs --point to be an acceleration output name (e.g. "
-                          "z_saddle_ddot), not a position")
+    if args.road is not None:
+        from .road import _gd_n0
+
+        try:
+            _gd_n0(args.road)  # the road class, with the library's message
+        except (ValueError, TypeError) as exc:
+            raise _UsageError(f"--road {args.road}: {exc}") from None
+        if not isinstance(point, str):
+            raise _UsageError("--road needs --point to be an acceleration output name (e.g. "
+                              "z_saddle_ddot), not a position")
     if specs:
         built = _build(specs, model.params)
         if args.separate:
@@ -855,17 +889,13 @@ class _Progress:
 
 
 def _cmd_paper(args: argparse.Namespace) -> int:
+    import shlex
+
+    from .report import reproduce_paper
+
     params = None if args.params is None else _load_params(args.params)
     out = Path(args.out)
     _check_out(out)
-    try:
-        from .report import reproduce_paper
-    except ModuleNotFoundError as exc:
-        if exc.name != f"{__package__}.report":
-            raise
-        raise _UsageError("this installation has no paper report (module motocontrol.report "
-                          "is missing)") from None
-    import shlex
 
     command = "motocontrol paper"  # quoted in the report: how to regenerate it
     if args.params is not None:
@@ -880,14 +910,11 @@ def _cmd_paper(args: argparse.Namespace) -> int:
                                  command=command)
     finally:
         progress.close()
-    out = Path(getattr(report, "out_dir", out))
-    files = getattr(report, "files", ())
-    print(f"The paper reproduced: {len(files) or 'the'} files in {out}{os.sep}")
+    out = report.out_dir
+    print(f"The paper reproduced: {len(report.files)} files in {out}{os.sep}")
     html, md = out / "report.html", out / "report.md"
-    if html.is_file():
-        print(f"report: {html}  (open {html.absolute().as_uri()} in a browser)")
-    if md.is_file():
-        print(f"        {md}  (Markdown)")
+    print(f"report: {html}  (open {html.absolute().as_uri()} in a browser)")
+    print(f"        {md}  (Markdown)")
     return 0
 
 
@@ -946,15 +973,18 @@ study file (TOML; command-line options override its values):
 class _Subparsers:
     """Adds subcommands with wrapped descriptions and verbatim example epilogs."""
 
-    def __init__(self, action):
+    def __init__(self, parser, action):
+        self.parser = parser
         self.action = action
 
     def add(self, name: str, *, help: str, description: str, epilog: str):
         import textwrap
 
-        return self.action.add_parser(name, help=help,
-                                      description=textwrap.fill(description, width=88),
-                                      epilog=epilog, formatter_class=_FORMATTER)
+        p = self.action.add_parser(name, help=help,
+                                   description=textwrap.fill(description, width=88),
+                                   epilog=epilog, formatter_class=_FORMATTER)
+        self.parser.commands[name] = p
+        return p
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -974,9 +1004,9 @@ def build_parser() -> argparse.ArgumentParser:
         formatter_class=_FORMATTER,
     )
     parser.add_argument("--version", action="version", version=f"motocontrol {__version__}")
+    # Not required here: main() says which is missing, after unknown options are named.
     action = parser.add_subparsers(dest="command", metavar="COMMAND")
-    action.required = True
-    sub = _Subparsers(action)
+    sub = _Subparsers(parser, action)
 
     # modes
     p = sub.add(
@@ -1187,7 +1217,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     try:
         parser = build_parser()
-        args = parser.parse_args(argv)
+        argv = list(sys.argv[1:] if argv is None else argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:
+            # An unknown argument after the command is that command's to report.
+            try:
+                before = (args.command is None
+                          or argv.index(extra[0]) < argv.index(args.command))
+            except ValueError:  # not found verbatim: leave it to the command
+                before = False
+            (parser if before else parser.commands[args.command]).error(_unknown(extra))
+        if args.command is None:
+            parser.error(f"no COMMAND given; one of {', '.join(parser.commands)}")
         return args.func(args)
     except BrokenPipeError:  # e.g. piped into 'head': stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)

@@ -9,13 +9,16 @@ reference data for comparisons, never inputs of the model.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
+
+from .comfort import _F_RANGE_1978
 
 __all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE", "PAPER_SPEEDS_KMH", "NonuniformityCase",
            "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases", "Fig9Claim", "FIG9_CLAIMS",
            "Fig9RankingClaim", "FIG9_RANKING_CLAIM", "Fig9Row", "Fig9Diagnostic",
-           "Fig9Comparison", "Fig9Ranking", "Fig9Study", "fig9_study", "whole_period_timepts",
-           "record_band_rms"]
+           "Fig9Comparison", "Fig9Ranking", "Fig9Study", "fig9_study", "OUTSIDE_ISO_RANGE",
+           "whole_period_timepts", "record_band_rms"]
 
 
 @dataclass(frozen=True)
@@ -235,6 +238,18 @@ _RC = "reduced_comfort"
 #: which attenuates a line by about (omega dt)^2/12, under 1 % at 20 steps.
 _STEPS_PER_PERIOD = 20
 
+#: What a Fig 9 row says in place of an exposure when its excitation frequency
+#: lies outside the one-third-octave bands of ISO 2631:1978 (nominal 1-80 Hz):
+#: the standard has no boundary there, so there is no verdict.
+OUTSIDE_ISO_RANGE = "outside the {:g}-{:g} Hz range of ISO 2631:1978".format(*_F_RANGE_1978)
+
+#: The alternative evaluation that moves the ring forces to the wheel disc.
+_WHEEL_WHAT = "ring forces applied to the wheel disc Z_W"
+#: Topics of the alternatives under which the ranking is re-evaluated (the
+#: RMS-method alternatives scale every case alike or compare an all-line RMS
+#: with one band's boundary; a record from rest is the same model).
+_RANKING_TOPICS = ("evaluation point", "coupling", "force on wheel")
+
 
 @dataclass(frozen=True)
 class Fig9Row:
@@ -248,13 +263,16 @@ class Fig9Row:
     frequency_hz : float
         Fundamental excitation frequency [Hz] (twice the wheel's for the
         out-of-roundness).
-    band_hz : float
-        Nominal one-third-octave band of that frequency [Hz].
-    band_rms : float
+    band_hz : float or None
+        Nominal one-third-octave band of that frequency [Hz]; None if the
+        frequency lies outside the standard's bands (nominal 1-80 Hz, see
+        :data:`OUTSIDE_ISO_RANGE`).
+    band_rms : float or None
         RMS acceleration in that band [m/s^2], exact steady state (the
-        paper's method: one band per nonuniformity).
-    exposure : ExposureVerdict
-        Under the ISO 2631:1978 reduced comfort boundary, that band only.
+        paper's method: one band per nonuniformity); None without a band.
+    exposure : ExposureVerdict or None
+        Under the ISO 2631:1978 reduced comfort boundary, that band only;
+        None without a band (no verdict).
     a_w : float
         ISO 2631-1 Wk weighted RMS of the whole line spectrum [m/s^2].
     band_rms_transient : float or None
@@ -272,13 +290,28 @@ class Fig9Row:
     kind: str
     speed_kmh: float
     frequency_hz: float
-    band_hz: float
-    band_rms: float
+    band_hz: float | None
+    band_rms: float | None
     exposure: object
     a_w: float
     band_rms_transient: float | None
     exposure_transient: object
     record_used_s: float | None
+
+    @property
+    def in_iso_range(self) -> bool:
+        """Whether the excitation frequency lies in a band of ISO 2631:1978."""
+        return self.band_hz is not None
+
+    @property
+    def exposure_text(self) -> str:
+        """Allowed exposure as text (``"1.55 h"``), or :data:`OUTSIDE_ISO_RANGE`."""
+        return OUTSIDE_ISO_RANGE if self.exposure is None else self.exposure.exposure_text
+
+    @property
+    def verdict(self) -> str | None:
+        """The exposure verdict in words, None without a band."""
+        return None if self.exposure is None else self.exposure.verdict
 
 
 @dataclass(frozen=True)
@@ -303,7 +336,13 @@ class Fig9Diagnostic:
     exposure_text : str
         The same as text (``"2.06 h"``, ``">= 24 h"``).
     inside_range : bool
-        Whether ``exposure_h`` lies in the paper's range for the claim.
+        Whether ``band_rms`` lies in the band RMS range the paper's exposure
+        range implies (:attr:`Fig9Comparison.band_rms_range`).
+    same_as_ours : str
+        Why this alternative equals our own evaluation by construction for
+        this case (``"x_saddle = 0 m"``: the saddle is the centre of gravity;
+        ``"every line lies in the band"``: the overall RMS is the band RMS),
+        or ``""``. Such an alternative is listed but never counted as one.
     """
 
     topic: str
@@ -312,21 +351,29 @@ class Fig9Diagnostic:
     exposure_h: float
     exposure_text: str
     inside_range: bool
+    same_as_ours: str = ""
 
 
 @dataclass(frozen=True)
 class Fig9Comparison:
     """One paper claim next to our result.
 
+    The paper states an exposure range; in the claim's band it is a range of
+    band RMS (``band_rms_range``), and every comparison (ours, the record
+    from rest, each diagnostic) is made on that range, so that it stays
+    defined past the standard's 1 min ... 24 h.
+
     Attributes
     ----------
     claim : Fig9Claim
-    exposure_h : float
-        Our allowed exposure (steady state) [h].
+    exposure_h : float or None
+        Our allowed exposure (steady state) [h]; None if the excitation lies
+        outside the standard's bands.
     verdict : str
-        Our verdict, e.g. ``"between the 1 h and 2.5 h reduced comfort boundaries"``.
+        Our verdict, e.g. ``"between the 1 h and 2.5 h reduced comfort
+        boundaries"``, or :data:`OUTSIDE_ISO_RANGE`.
     agrees : bool
-        Whether ``exposure_h`` lies in the claim's range.
+        Whether our band RMS lies in ``band_rms_range`` (False without a band).
     exposure_transient_h : float or None
         Allowed exposure of the record from rest [h], if computed.
     agrees_transient : bool or None
@@ -339,22 +386,49 @@ class Fig9Comparison:
         method (overall RMS of all lines; peak amplitude read as RMS), the
         record from rest (if computed), the other Eq 10 coupling, and for
         ring forces (imbalance, out-of-roundness) the forces applied to the
-        wheel disc instead.
+        wheel disc instead. Empty without a band.
+    band_hz : float or None
+        The claim's band [Hz] (None: outside the standard's bands).
+    band_rms : float or None
+        Our band RMS [m/s^2].
+    band_rms_range : tuple of float or None
+        (low, high) band RMS [m/s^2] the paper's exposure range implies in
+        the band: the reduced comfort boundary at its longest and shortest
+        exposure; ``high`` is ``inf`` for an open range ("under 1 h").
+    relative_difference : float or None
+        Our band RMS against the nearest end of ``band_rms_range``,
+        ``ours / end - 1``; 0 inside the range.
+    direction : str
+        ``"inside"``, ``"more severe"`` (above the range), ``"less severe"``
+        (below it) or ``"no band"``.
+    into_range : tuple of str
+        The ``what`` of every diagnostic that lies inside the range (the
+        record from rest and alternatives identical to ours not counted).
+    summary : str
+        One line: ours against the paper's range and the first alternative
+        (if any) that brings it into range.
     """
 
     claim: Fig9Claim
-    exposure_h: float
+    exposure_h: float | None
     verdict: str
     agrees: bool
     exposure_transient_h: float | None
     agrees_transient: bool | None
     explanation: str
     diagnostics: tuple[Fig9Diagnostic, ...]
+    band_hz: float | None
+    band_rms: float | None
+    band_rms_range: tuple[float, float] | None
+    relative_difference: float | None
+    direction: str
+    into_range: tuple[str, ...]
+    summary: str
 
 
 @dataclass(frozen=True)
 class Fig9Ranking:
-    """Our ordering of the cases at the speed of the paper's ranking claim.
+    """An ordering of the cases at the speed of the paper's ranking claim.
 
     Severity of a case is its band RMS over the reduced comfort boundary of
     its band at 24 h, ``band_rms / RC(band, 24 h)`` [-]. All ISO 2631:1978
@@ -366,18 +440,24 @@ class Fig9Ranking:
     ----------
     claim : Fig9RankingClaim
     order : tuple of str
-        Case labels, most severe first.
+        Case labels, most severe first (cases with a band only).
     severity : tuple of float
         Severity of each, same order [-] (above 1: over the 24 h boundary).
     exposure_text : tuple of str
         Allowed exposure of each, same order.
     hits : int
-        How many of the paper's cases are among our ``len(claim.top)`` most
+        How many of the paper's cases are among the ``len(claim.top)`` most
         severe.
     agrees : bool
-        Our most severe cases are the paper's (``hits == len(claim.top)``).
+        The most severe cases are the paper's (``hits == len(claim.top)``).
     explanation : str
-        Our top cases and, if they differ, where the paper's rank in ours.
+        The top cases and, if they differ, where the paper's rank.
+    what : str
+        How the cases were evaluated: ``"our evaluation at z_ddot"`` for the
+        study's own, else the ``what`` of the alternative (see
+        :class:`Fig9Diagnostic`).
+    outside : tuple of str
+        Cases left out: their excitation lies outside the standard's bands.
     """
 
     claim: Fig9RankingClaim
@@ -387,10 +467,12 @@ class Fig9Ranking:
     hits: int
     agrees: bool
     explanation: str
+    what: str = "ours"
+    outside: tuple[str, ...] = ()
 
     @property
     def top(self) -> tuple[str, ...]:
-        """Our most severe cases, as many as the paper names."""
+        """The most severe cases, as many as the paper names."""
         return self.order[:len(self.claim.top)]
 
 
@@ -408,7 +490,16 @@ class Fig9Study:
     comparisons : tuple of Fig9Comparison
         One per entry of :data:`FIG9_CLAIMS`.
     ranking : Fig9Ranking
-        Against :data:`FIG9_RANKING_CLAIM`.
+        Ours, against :data:`FIG9_RANKING_CLAIM`.
+    ranking_alternatives : tuple of Fig9Ranking
+        The same ranking under each alternative evaluation that can change
+        it: the other sprung-mass points (except one identical to ours), the
+        other Eq 10 coupling, the ring forces on the wheel disc (cases
+        without a ring force keep their own value there).
+    ranking_finding : str
+        In words, from the numbers: whether our ranking is the paper's, which
+        alternatives reproduce it, and what those alternatives do to the
+        paper's other Fig 9 claims.
     """
 
     point: object
@@ -416,6 +507,13 @@ class Fig9Study:
     rows: tuple[Fig9Row, ...]
     comparisons: tuple[Fig9Comparison, ...]
     ranking: Fig9Ranking
+    ranking_alternatives: tuple[Fig9Ranking, ...] = ()
+    ranking_finding: str = ""
+
+    @property
+    def ranking_reproduced_by(self) -> tuple[str, ...]:
+        """The ``what`` of every alternative whose ranking is the paper's."""
+        return tuple(a.what for a in self.ranking_alternatives if a.agrees)
 
     def row(self, label: str, speed_kmh: float) -> Fig9Row:
         """The row of one case at one speed."""
@@ -423,17 +521,16 @@ class Fig9Study:
 
     def table(self) -> str:
         """Text table of verdicts."""
-        head = ("case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
-                "a_w [m/s^2]", "exposure (RC)", "verdict")
-        rows = [head]
-        for r in self.rows:
-            rows.append((r.label, f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
-                         f"{r.band_rms:.4f}", f"{r.a_w:.4f}", r.exposure.exposure_text,
-                         r.exposure.verdict))
-        w = [max(len(x[i]) for x in rows) for i in range(len(head))]
-        lines = ["  ".join(c.ljust(wi) for c, wi in zip(x, w)).rstrip() for x in rows]
-        lines.insert(1, "  ".join("-" * wi for wi in w))
-        return "\n".join(lines)
+        from ._text import text_table
+
+        return text_table(
+            ("case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]", "a_w [m/s^2]",
+             "exposure (RC)", "verdict"),
+            [(r.label, f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}",
+              "-" if r.band_hz is None else f"{r.band_hz:g}",
+              "-" if r.band_rms is None else f"{r.band_rms:.4f}", f"{r.a_w:.4f}",
+              r.exposure_text, r.verdict or "-") for r in self.rows],
+            right=(1, 2, 3, 4, 5))
 
 
 def _find_row(rows, label, speed_kmh):
@@ -441,10 +538,6 @@ def _find_row(rows, label, speed_kmh):
         if r.label == label and r.speed_kmh == speed_kmh:
             return r
     raise ValueError(f"no Fig 9 row for {label!r} at {speed_kmh} km/h")
-
-
-def _in_range(h: float, rng: tuple[float, float]) -> bool:
-    return rng[0] <= h <= rng[1]
 
 
 def whole_period_timepts(frequency_hz: float, record_s: float, dt: float):
@@ -577,13 +670,17 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
 
     Each case at each speed is evaluated in the one-third-octave band of its
     excitation frequency (the paper's method) from the exact steady state,
-    against the ISO 2631:1978 reduced comfort boundary. Each of
+    against the ISO 2631:1978 reduced comfort boundary. A case whose
+    excitation lies outside the standard's bands (nominal 1-80 Hz, e.g. the
+    out-of-roundness of a small wheel at speed) gets no band and no verdict
+    (:data:`OUTSIDE_ISO_RANGE`), and no place in the ranking. Each of
     :data:`FIG9_CLAIMS` is compared, with diagnostics for the three topics
     that could explain a difference (evaluation point, RMS method,
     transients) and the model's own sensitivities (Eq 10 coupling, ring
     force moved to the wheel disc); see :class:`Fig9Comparison`. The ranking
     claim :data:`FIG9_RANKING_CLAIM` is checked by severity (band RMS over
-    the band's 24 h reduced comfort boundary, see :class:`Fig9Ranking`).
+    the band's 24 h reduced comfort boundary, see :class:`Fig9Ranking`), for
+    our evaluation and again under each alternative that can change it.
 
     Parameters
     ----------
@@ -615,14 +712,23 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
     ------
     TypeError
         If ``model`` is not a MotorcycleModel, ``point`` is neither a name
-        nor a number, or ``dt`` [s] is not a number.
+        nor a number, ``record_s`` [s] is neither None nor a number, or
+        ``dt`` [s] is not a number.
     ValueError
         If ``point`` is not on the sprung mass (see
         :func:`~motocontrol.nonuniformity_comfort`); ``dt`` [s] is not
         positive and finite, or (with records) too coarse for a band;
-        ``record_s`` [s] is neither None nor a positive finite number, or,
-        trimmed to whole wheel periods, shorter than a band needs (four
-        frequency bins, :func:`~motocontrol.band_rms`).
+        ``record_s`` [s] is not positive and finite, or, trimmed to whole
+        wheel periods, shorter than a band needs (four frequency bins,
+        :func:`~motocontrol.band_rms`).
+
+    Examples
+    --------
+    >>> from motocontrol import build_model
+    >>> study = fig9_study(build_model(), record_s=None)
+    >>> row = study.row("z_e 2 mm", 50.0)
+    >>> row.band_hz, row.exposure_text
+    (6.3, '1.55 h')
     """
     import numpy as np
 
@@ -633,41 +739,60 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
 
     model = build_model() if model is None else check_model(model)
     _point_outputs(point, model)  # a sprung-mass point, with a clear error otherwise
-    if record_s is not None and (isinstance(record_s, bool) or not isinstance(
-            record_s, (int, float)) or not record_s > 0 or not math.isfinite(record_s)):
-        raise ValueError(f"record_s [s] must be a positive number or None, got {record_s!r}")
+    if record_s is not None:
+        if isinstance(record_s, bool) or not isinstance(record_s, numbers.Real):
+            raise TypeError(f"record_s [s] must be a real number or None, got "
+                            f"{type(record_s).__name__} {record_s!r}")
+        if not (record_s > 0 and math.isfinite(record_s)):
+            raise ValueError(f"record_s [s] must be a positive finite number or None, got "
+                             f"{record_s!r}")
+        record_s = float(record_s)
     dt = comfort._positive_finite(dt, "dt", "s")
     cases = nonuniformity_cases(model.params)
-    bands = comfort.third_octave_bands(1.0, 80.0)
-    rows = []
+    bands = comfort.third_octave_bands(*_F_RANGE_1978)
+    rows, lines = [], {}
     for case in cases:
         for v in PAPER_SPEEDS_KMH:
             res = nonuniformity_comfort(model, case.excitations, kmh(v), point=point)
+            lines[case.label, v] = res
             f0 = float(res.frequencies_hz[np.argmax(np.abs(res.amplitudes))])
-            band_hz = float(bands.nominal[bands.find(f0)])
+            k = bands.find(f0)
+            if k < 0:  # no band of the standard: no boundary, no verdict
+                rows.append(Fig9Row(case.label, case.kind, v, f0, None, None, None, res.a_w,
+                                    None, None, None))
+                continue
+            band_hz = float(bands.nominal[k])
             rms = _line_band_rms(res, band_hz)
             rows.append(Fig9Row(case.label, case.kind, v, f0, band_hz, rms,
                                 _band_exposure(rms, band_hz), res.a_w, None, None, None))
     if record_s is not None:
-        rows = _with_records(model, cases, rows, point, float(record_s), dt)
+        rows = _with_records(model, cases, rows, point, record_s, dt)
+    other = build_model(model.params,
+                        coupling="absolute" if model.coupling == "paper" else "paper")
     by_label = {c.label: c for c in cases}
+    memo = {}
+
+    def alternatives(row):
+        key = (row.label, row.speed_kmh)
+        if key not in memo:
+            memo[key] = _alternatives(model, other, by_label[row.label], row, lines[key], point)
+        return memo[key]
+
     comparisons = []
     for claim in FIG9_CLAIMS:
         r = _find_row(rows, claim.label, claim.speed_kmh)
-        diagnostics = _diagnostics(model, by_label[claim.label], r, point, claim)
-        ok = _in_range(r.exposure.exposure_h, claim.exposure_range_h)
-        tr = r.exposure_transient
-        comparisons.append(Fig9Comparison(
-            claim, r.exposure.exposure_h, r.exposure.verdict, ok,
-            None if tr is None else tr.exposure_h,
-            None if tr is None else _in_range(tr.exposure_h, claim.exposure_range_h),
-            _explain(claim, r, ok, diagnostics, point), diagnostics))
-    return Fig9Study(point, record_s, tuple(rows), tuple(comparisons),
-                     _ranking(rows, FIG9_RANKING_CLAIM, point))
+        comparisons.append(_compare(claim, r, alternatives(r), point))
+    ranking = _ranking(rows, FIG9_RANKING_CLAIM, point)
+    others = _ranking_alternatives(rows, FIG9_RANKING_CLAIM, point, alternatives)
+    return Fig9Study(point, record_s, tuple(rows), tuple(comparisons), ranking, others,
+                     _ranking_finding(ranking, others, comparisons))
 
 
 def _with_records(model, cases, rows, point, record_s, dt):
-    """The rows with the band RMS of records from rest, trimmed to whole wheel periods."""
+    """The rows with the band RMS of records from rest, trimmed to whole wheel periods.
+
+    Rows without a band (outside the standard's bands) are left as they are.
+    """
     from dataclasses import replace
 
     from . import comfort
@@ -676,14 +801,17 @@ def _with_records(model, cases, rows, point, record_s, dt):
     def wheel_hz(r):
         return kmh(r.speed_kmh) / (2 * math.pi * model.params.R_f)
 
-    top = max(rows, key=lambda r: _one_band(r.band_hz).upper[0])
+    banded = [r for r in rows if r.in_iso_range]
+    if not banded:
+        return rows
+    top = max(banded, key=lambda r: _one_band(r.band_hz).upper[0])
     upper = float(_one_band(top.band_hz).upper[0])
     if dt > 1.0 / (_STEPS_PER_PERIOD * upper):
         raise ValueError(
             f"dt [s] = {dt!r} is too coarse for the {top.band_hz:g} Hz band of {top.label} at "
             f"{top.speed_kmh:g} km/h: at least {_STEPS_PER_PERIOD} steps per period of its "
             f"upper edge {upper:.4g} Hz are needed, dt <= {1 / (_STEPS_PER_PERIOD * upper):.3g} s")
-    for r in rows:
+    for r in banded:
         one = _one_band(r.band_hz)
         need = comfort._BINS_PER_BAND / float(one.upper[0] - one.lower[0])
         f_w = wheel_hz(r)
@@ -698,6 +826,9 @@ def _with_records(model, cases, rows, point, record_s, dt):
     by_label = {c.label: c for c in cases}
     out = []
     for r in rows:
+        if not r.in_iso_range:
+            out.append(r)
+            continue
         t = whole_period_timepts(wheel_hz(r), record_s, dt)
         spec = record_band_rms(model, by_label[r.label].excitations, kmh(r.speed_kmh), t,
                                _one_band(r.band_hz), point=point)
@@ -707,39 +838,51 @@ def _with_records(model, cases, rows, point, record_s, dt):
     return out
 
 
-def _diagnostics(model, case, row, point, claim) -> tuple[Fig9Diagnostic, ...]:
-    """Alternative evaluations of one claim's case (see Fig9Comparison.diagnostics)."""
-    from .model import build_model
-    from .ride import _SPRUNG_POINTS, nonuniformity_comfort
+def _alternatives(model, other, case, row, res, point) -> list[tuple]:
+    """Every alternative evaluation of one row: (topic, what, band RMS [m/s^2], same_as_ours).
+
+    ``res`` is the row's NonuniformityComfort at ``point`` (from the study),
+    ``other`` the model with the other Eq 10 coupling. The order is that of
+    :attr:`Fig9Comparison.diagnostics`. Empty for a row without a band.
+    """
+    import numpy as np
+
+    from .ride import _SPRUNG_POINTS, _point_position, nonuniformity_comfort
     from .units import kmh
 
+    if not row.in_iso_range:
+        return []
     U = kmh(row.speed_kmh)
-
-    def diag(topic, what, rms):
-        e = _band_exposure(rms, row.band_hz)
-        return Fig9Diagnostic(topic, what, float(rms), e.exposure_h, e.exposure_text,
-                              _in_range(e.exposure_h, claim.exposure_range_h))
 
     def band_rms_at(m, p):
         return _line_band_rms(nonuniformity_comfort(m, case.excitations, U, point=p),
                               row.band_hz)
 
-    out = [diag("evaluation point", f"evaluation point {p}", band_rms_at(model, p))
-           for p in _SPRUNG_POINTS if p != point]
-    ours = nonuniformity_comfort(model, case.excitations, U, point=point)
-    out.append(diag("RMS method", "overall RMS of all lines (unweighted)", ours.rms))
-    out.append(diag("RMS method", "peak amplitude read as RMS (sqrt(2) x band RMS)",
-                    math.sqrt(2.0) * row.band_rms))
+    x = _point_position(model, point)
+    out = []
+    for p in _SPRUNG_POINTS:
+        if p == point:
+            continue
+        same = ""
+        if abs(_point_position(model, p) - x) <= 1e-9:  # [m]: the same point of the body
+            same = (f"x_saddle = {model.params.x_saddle:g} m" if "z_saddle_ddot" in (p, point)
+                    else f"x = {x:g} m")
+        out.append(("evaluation point", f"evaluation point {p}", band_rms_at(model, p), same))
+    one = _one_band(row.band_hz)
+    f = np.asarray(res.frequencies_hz)[np.abs(res.amplitudes) > 0]
+    all_in = bool(np.all((f >= one.lower[0]) & (f < one.upper[0])))
+    out.append(("RMS method", "overall RMS of all lines (unweighted)", float(res.rms),
+                "every line lies in the band" if all_in else ""))
+    out.append(("RMS method", "peak amplitude read as RMS (sqrt(2) x band RMS)",
+                math.sqrt(2.0) * row.band_rms, ""))
     if row.band_rms_transient is not None:
-        out.append(diag("transients", f"{row.record_used_s:.3g} s record from rest",
-                        row.band_rms_transient))
-    other = "absolute" if model.coupling == "paper" else "paper"
-    out.append(diag("coupling", f'coupling="{other}"',
-                    band_rms_at(build_model(model.params, coupling=other), point)))
+        out.append(("transients", f"{row.record_used_s:.3g} s record from rest",
+                    row.band_rms_transient, ""))
+    out.append(("coupling", f'coupling="{other.coupling}"', band_rms_at(other, point), ""))
     wheel = _force_on_wheel_band_rms(model, case.excitations, U, point, row.band_hz)
     if wheel is not None:
-        out.append(diag("force on wheel", "ring forces applied to the wheel disc Z_W", wheel))
-    return tuple(out)
+        out.append(("force on wheel", _WHEEL_WHAT, wheel, ""))
+    return out
 
 
 def _force_on_wheel_band_rms(model, excitations, speed, point, band_hz):
@@ -777,23 +920,43 @@ def _force_on_wheel_band_rms(model, excitations, speed, point, band_hz):
                                         _one_band(band_hz)).rms[0])
 
 
+def _open_below(rng: tuple[float, float]) -> bool:
+    """A claim range with no lower end within the standard's times ("under 1 h")."""
+    from .comfort import ISO2631_1978_EXPOSURES_H
+
+    return rng[0] < ISO2631_1978_EXPOSURES_H[0]
+
+
 def _range_text(rng: tuple[float, float]) -> str:
     lo, hi = rng
-    return f"under {hi:g} h" if lo == 0 else f"{lo:g}-{hi:g} h"
+    return f"under {hi:g} h" if _open_below(rng) else f"{lo:g}-{hi:g} h"
 
 
-def _rms_distance(rms: float, band_hz: float, rng: tuple[float, float]) -> float:
-    """|log| distance of a band RMS from the band RMS range a claim implies (0 inside).
-
-    Measured on the band RMS, not the exposure, so that it stays defined past
-    the standard's 1 min ... 24 h.
-    """
-    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+def _band_rms_range(band_hz: float, rng: tuple[float, float]) -> tuple[float, float]:
+    """(low, high) band RMS [m/s^2] a claim's exposure range implies in a band."""
+    from .comfort import iso2631_1978_boundary
 
     lo, hi = rng
     low = iso2631_1978_boundary(band_hz, hi, _RC)  # longest exposure, lowest level
-    high = (math.inf if lo < ISO2631_1978_EXPOSURES_H[0]
-            else iso2631_1978_boundary(band_hz, lo, _RC))
+    high = math.inf if _open_below(rng) else iso2631_1978_boundary(band_hz, lo, _RC)
+    return float(low), float(high)
+
+
+def _relative_to_range(rms: float, rms_range: tuple[float, float]) -> float:
+    """``rms / end - 1`` against the nearest end of the range; 0 inside."""
+    low, high = rms_range
+    if rms < low:
+        return rms / low - 1.0
+    if rms > high:
+        return rms / high - 1.0
+    return 0.0
+
+
+def _rms_distance(rms: float, rms_range: tuple[float, float]) -> float:
+    """|log| distance of a band RMS from a band RMS range (0 inside, inf for no content)."""
+    if not rms > 0:
+        return math.inf
+    low, high = rms_range
     if rms < low:
         return math.log(low / rms)
     if rms > high:
@@ -801,61 +964,177 @@ def _rms_distance(rms: float, band_hz: float, rng: tuple[float, float]) -> float
     return 0.0
 
 
-def _explain(claim: Fig9Claim, row: Fig9Row, ok: bool, diagnostics, point) -> str:
-    """One or two sentences from the numbers: agreement or what could explain the difference."""
+def _diagnostics(row, alternatives, rms_range) -> tuple[Fig9Diagnostic, ...]:
+    """The alternatives of one claim's row, each against the claim's band RMS range."""
+    out = []
+    for topic, what, rms, same in alternatives:
+        e = _band_exposure(rms, row.band_hz)
+        out.append(Fig9Diagnostic(topic, what, float(rms), e.exposure_h, e.exposure_text,
+                                  _relative_to_range(rms, rms_range) == 0.0, same))
+    return tuple(out)
+
+
+def _compare(claim: Fig9Claim, row: Fig9Row, alternatives, point) -> Fig9Comparison:
+    """One claim against its row: the range, the relative difference, the words."""
     rng = claim.exposure_range_h
-    where = _point_text(point)
-    ours = row.exposure.exposure_text
-    if ok:
-        text = f"Inside the paper's {_range_text(rng)}: {ours} at {where}."
+    span = _range_text(rng)
+    if not row.in_iso_range:
+        text = (f"Our excitation at {row.frequency_hz:.2f} Hz lies {OUTSIDE_ISO_RANGE}: the "
+                f"standard has no boundary there, so there is no exposure to compare with the "
+                f"paper's {span}.")
+        summary = f"Our line ({row.frequency_hz:.1f} Hz) lies {OUTSIDE_ISO_RANGE}: no exposure."
+        return Fig9Comparison(claim, None, OUTSIDE_ISO_RANGE, False, None, None, text, (),
+                              None, None, None, None, "no band", (), summary)
+    rms_range = _band_rms_range(row.band_hz, rng)
+    rel = _relative_to_range(row.band_rms, rms_range)
+    direction = "inside" if rel == 0 else ("more severe" if rel > 0 else "less severe")
+    diagnostics = _diagnostics(row, alternatives, rms_range)
+    counted = [d for d in diagnostics if d.topic != "transients" and not d.same_as_ours]
+    into = tuple(d.what for d in counted if d.inside_range)
+    ours = row.exposure_text
+    if direction == "inside":
+        summary = f"Inside the paper's range: {ours} ({span})."
+    elif into:
+        first = next(d for d in counted if d.inside_range)
+        more = f" and {len(into) - 1} more" if len(into) > 1 else ""
+        summary = (f"Ours: {ours}, {direction} than {span}; in range with {first.what} "
+                   f"({first.exposure_text}){more}.")
     else:
-        direction = "more" if row.exposure.exposure_h < rng[0] else "less"
-        text = f"Ours at {where} is {direction} severe ({ours}; paper {_range_text(rng)})"
-        others = [d for d in diagnostics if d.topic != "transients"]
-        inside = [d for d in others if d.inside_range]
+        summary = f"Ours: {ours}, {direction} than {span}; no alternative brings it into range."
+    tr = row.exposure_transient
+    return Fig9Comparison(
+        claim, row.exposure.exposure_h, row.exposure.verdict, direction == "inside",
+        None if tr is None else tr.exposure_h,
+        None if tr is None else _relative_to_range(row.band_rms_transient, rms_range) == 0,
+        _explain(claim, row, direction, rms_range, diagnostics, point), diagnostics,
+        row.band_hz, row.band_rms, rms_range, rel, direction, into, summary)
+
+
+def _explain(claim: Fig9Claim, row: Fig9Row, direction: str, rms_range, diagnostics,
+             point) -> str:
+    """One or two sentences from the numbers: agreement or what could explain the difference."""
+    span = _range_text(claim.exposure_range_h)
+    where = _point_text(point)
+    ours = row.exposure_text
+    counted = [d for d in diagnostics if d.topic != "transients" and not d.same_as_ours]
+    if direction == "inside":
+        text = f"Inside the paper's {span}: {ours} at {where}."
+    else:
+        text = f"Ours at {where} is {direction} ({ours}; paper {span})"
+        inside = [d for d in counted if d.inside_range]
         if inside:
             text += ("; into the paper's range with " + ", ".join(
                 f"{d.what} ({d.exposure_text})" for d in inside) + ".")
-        else:
-            near = min(others, key=lambda d: _rms_distance(d.band_rms, row.band_hz, rng))
-            topics = ", ".join(dict.fromkeys(d.topic for d in others))
+        elif counted:
+            near = min(counted, key=lambda d: _rms_distance(d.band_rms, rms_range))
+            topics = ", ".join(dict.fromkeys(d.topic for d in counted))
             text += (f"; none of the alternatives ({topics}) brings it into the paper's "
                      f"range (closest: {near.what}, {near.exposure_text}).")
+        else:
+            text += "."
+    same = [d for d in diagnostics if d.same_as_ours]
+    if same:
+        text += (" Identical to ours by construction here, so not counted: " + ", ".join(
+            f"{d.what} ({d.same_as_ours})" for d in same) + ".")
     tr = next((d for d in diagnostics if d.topic == "transients"), None)
     if tr is not None:
         change = 100.0 * (tr.band_rms / row.band_rms - 1.0)
         numbers = (f"a {tr.what} gives {tr.band_rms:.4g} m/s^2 ({tr.exposure_text}) against "
                    f"{row.band_rms:.4g} m/s^2 in steady state ({change:+.2f} %)")
-        if ok:
+        if direction == "inside":
             text += (f" With transients, {numbers}, "
                      f"{'also inside' if tr.inside_range else 'outside'} the range.")
         else:
-            d_ours = _rms_distance(row.band_rms, row.band_hz, rng)
-            d_tr = _rms_distance(tr.band_rms, row.band_hz, rng)
+            d_ours = _rms_distance(row.band_rms, rms_range)
+            d_tr = _rms_distance(tr.band_rms, rms_range)
             could = tr.inside_range or d_tr <= 0.5 * d_ours
             text += f" Transients {'could explain' if could else 'do not explain'} it: {numbers}."
     return text
 
 
-def _ranking(rows, claim: Fig9RankingClaim, point) -> Fig9Ranking:
+def _ranking(rows, claim: Fig9RankingClaim, point, *, what: str | None = None,
+             values: dict | None = None) -> Fig9Ranking:
+    """Cases at the claim's speed by severity: ours, or ``values`` (label -> band RMS)."""
     from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 
-    at = [r for r in rows if r.speed_kmh == claim.speed_kmh]
+    at = [r for r in rows if r.speed_kmh == claim.speed_kmh and r.in_iso_range]
+    outside = tuple(r.label for r in rows if r.speed_kmh == claim.speed_kmh
+                    and not r.in_iso_range)
+    rms = {r.label: r.band_rms if values is None else values[r.label] for r in at}
+    exposure = {r.label: r.exposure_text if values is None else
+                _band_exposure(rms[r.label], r.band_hz).exposure_text for r in at}
     longest = ISO2631_1978_EXPOSURES_H[-1]
-    severity = {r.label: r.band_rms / iso2631_1978_boundary(r.band_hz, longest, _RC) for r in at}
-    order = sorted(at, key=lambda r: -severity[r.label])  # stable: case order on a tie
-    labels = tuple(r.label for r in order)
+    severity = {r.label: rms[r.label] / iso2631_1978_boundary(r.band_hz, longest, _RC)
+                for r in at}
+    labels = tuple(sorted(severity, key=lambda lab: -severity[lab]))  # stable: case order
+    what = f"our evaluation at {_point_text(point)}" if what is None else what
     n = len(claim.top)
     hits = len(set(labels[:n]) & set(claim.top))
-    text = (f"Our {n} most severe at {claim.speed_kmh:g} km/h ({_point_text(point)}): "
-            + ", ".join(f"{r.label} ({r.exposure.exposure_text})" for r in order[:n]))
+    text = (f"Most severe {n} at {claim.speed_kmh:g} km/h, {what}: "
+            + ", ".join(f"{lab} ({exposure[lab]})" for lab in labels[:n]))
     missed = [lab for lab in claim.top if lab not in labels[:n]]
     if not missed:
         text += ", the paper's."
     else:
         text += "; " + "; ".join(
+            f"the paper's {lab} lies {OUTSIDE_ISO_RANGE}" if lab in outside else
             f"the paper's {lab} ranks {labels.index(lab) + 1} of {len(labels)} "
             f"({severity[lab]:.2g} x the {longest:g} h boundary)" for lab in missed) + "."
     return Fig9Ranking(claim, labels, tuple(severity[lab] for lab in labels),
-                       tuple(r.exposure.exposure_text for r in order), hits,
-                       hits == n, text)
+                       tuple(exposure[lab] for lab in labels), hits, hits == n, text, what,
+                       outside)
+
+
+def _ranking_alternatives(rows, claim, point, alternatives) -> tuple[Fig9Ranking, ...]:
+    """The ranking under each alternative of :data:`_RANKING_TOPICS`.
+
+    An alternative that does not apply to a case (the ring forces of a case
+    without one) leaves that case's value as it is; one identical to ours
+    by construction is left out.
+    """
+    at = [r for r in rows if r.speed_kmh == claim.speed_kmh and r.in_iso_range]
+    per_row = {r.label: {what: (rms, same) for topic, what, rms, same in alternatives(r)
+                         if topic in _RANKING_TOPICS} for r in at}
+    whats = list(dict.fromkeys(w for r in at for w in per_row[r.label]))
+    out = []
+    for what in whats:
+        if all(per_row[r.label][what][1] for r in at if what in per_row[r.label]):
+            continue  # the same as ours for every case
+        values = {r.label: per_row[r.label].get(what, (r.band_rms, ""))[0] for r in at}
+        out.append(_ranking(rows, claim, point, what=what, values=values))
+    return tuple(out)
+
+
+def _ranking_finding(ranking: Fig9Ranking, alternatives, comparisons) -> str:
+    """Our ranking against the paper's, which alternatives reproduce it, and their claims."""
+    claim = ranking.claim
+    v = claim.speed_kmh
+    paper = " and ".join(claim.top)
+    if ranking.agrees:
+        text = (f"At {v:g} km/h the paper names {paper} the most severe, and so does "
+                f"{ranking.what}.")
+    else:
+        text = (f"At {v:g} km/h the paper names {paper} the most severe; {ranking.what} has "
+                + " and ".join(ranking.top) + " on top.")
+    repro = [a for a in alternatives if a.agrees]
+    if not alternatives:
+        return text
+    if not repro:
+        return text + (" None of the alternative evaluations (" + ", ".join(
+            a.what for a in alternatives) + ") gives the paper's ranking.")
+    text += (" The paper's ranking is reproduced " + ("only " if len(repro) == 1 else "")
+             + "with " + "; ".join(f"{a.what} (" + ", ".join(
+                 f"{lab} {ex}" for lab, ex in zip(a.top, a.exposure_text)) + ")"
+                 for a in repro) + ".")
+    for a in repro:
+        seen = [(c, d) for c in comparisons for d in c.diagnostics if d.what == a.what]
+        if seen:
+            text += (f" With {a.what}, " + "; ".join(
+                f"{c.claim.label} at {c.claim.speed_kmh:g} km/h is {d.exposure_text} "
+                f"({'inside' if d.inside_range else 'outside'} the paper's "
+                f"{_range_text(c.claim.exposure_range_h)})" for c, d in seen) + ".")
+    if [a.what for a in repro] == [_WHEEL_WHAT] and not ranking.agrees:
+        text += (" The paper's Fig 9 thus behaves as if its imbalance and out-of-roundness "
+                 "forces acted on the wheel disc, not on the tire ring where its Eqs 20 and 27 "
+                 "put them (and where this model, following the paper, applies them).")
+    return text

@@ -840,25 +840,34 @@ def _text_decades(ax, fontsize_pt: float = 7.0) -> float:
 
 
 def _label_boundaries(ax, exposures) -> None:
-    """Label each boundary curve with its exposure time, clear of its neighbours.
+    """Label each boundary curve with its exposure time, on the curve itself.
 
-    A label sits just above its curve at 1.04 Hz; where the next curve above
-    is closer than a line of text (16 and 25 min), it goes just below its
-    own curve, further right (1.5 Hz), so no curve runs through a label.
+    A label sits centred on its own curve on the 1-4 Hz slope, on a white
+    box that interrupts the curve, so it cannot be read as belonging to a
+    neighbour. The curves are parallel on the log-log axes; where the next
+    curve below is closer than a line of text (16 and 25 min), the label
+    moves along its curve (further right) so the two labels do not touch.
     """
     from .comfort import iso2631_1978_boundary
 
     need = _text_decades(ax)
+    xs = _BOUNDARY_LABEL_HZ
     level = {T: math.log10(iso2631_1978_boundary(1.0, T, "reduced_comfort")) for T in exposures}
     order = sorted(exposures, key=lambda T: level[T])  # bottom curve first
+    slot = {}
     for k, T in enumerate(order):
-        above = level[order[k + 1]] - level[T] if k + 1 < len(order) else math.inf
+        below = level[T] - level[order[k - 1]] if k else math.inf
+        slot[T] = 0 if below >= need or slot[order[k - 1]] else 1
+        x = xs[slot[T]]
         lab = f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
-        if above >= need:
-            x, y, va = 1.04, iso2631_1978_boundary(1.04, T, "reduced_comfort") * 1.04, "bottom"
-        else:
-            x, y, va = 1.5, iso2631_1978_boundary(1.5, T, "reduced_comfort") / 1.04, "top"
-        ax.text(x, y, lab, fontsize="x-small", color="0.35", va=va, ha="left", zorder=2)
+        ax.text(x, iso2631_1978_boundary(x, T, "reduced_comfort"), lab, fontsize="x-small",
+                color="0.3", va="center", ha="center", zorder=3,
+                bbox=dict(boxstyle="square,pad=0.15", fc="white", ec="none"))
+
+
+#: Frequencies [Hz] at which the boundary labels sit on their curves: the first,
+#: and the second for a curve too close to the one below it.
+_BOUNDARY_LABEL_HZ = (1.2, 1.75)
 
 
 def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
@@ -872,8 +881,8 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     a point above a curve is above that boundary). Colour tells the case,
     marker shape the speed. The grey curves are the ISO 2631:1978 vertical
     *reduced comfort* boundaries (fatigue-decreased proficiency / 3.15) for
-    the standard's exposure times 1 min ... 24 h across 1-80 Hz, labelled
-    at their left end.
+    the standard's exposure times 1 min ... 24 h across 1-80 Hz, each
+    labelled on the curve itself.
 
     Parameters
     ----------
@@ -893,7 +902,10 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     matplotlib.figure.Figure
         One log-log axes: band RMS [m/s^2] against frequency [Hz]; the
         boundary curves are ``ax.lines[:n_exposures]``, then one line
-        (a single marker) per row of the study, in row order.
+        (a single marker) per row of the study with a band, in row order
+        (a row whose excitation lies outside the standard's 1-80 Hz has no
+        band: it is not drawn, and the legend lists it). Each boundary is
+        labelled with its exposure time on the curve itself.
     """
     from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
     from .paper import Fig9Study
@@ -916,9 +928,11 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     colours = {lab: f"C{k % 10}" for k, lab in enumerate(labels)}
     markers = _speed_markers(speeds)
     values = []
-    for r in study.rows:
+    shown = [r for r in study.rows if r.in_iso_range]
+    hidden = [r for r in study.rows if not r.in_iso_range]
+    for r in shown:
         ax.plot([r.band_hz], [r.band_rms], linestyle="none", marker=markers[r.speed_kmh],
-                color=colours[r.label], ms=8, mec="k", mew=0.6, zorder=4,
+                color=colours[r.label], ms=8, mec="k", mew=0.6, zorder=4, clip_on=False,
                 label=f"{r.label}, {r.speed_kmh:g} km/h")
         values.append(r.band_rms)
         if transient and r.band_rms_transient is not None:
@@ -951,6 +965,12 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
         rec = f"{study.record_s:g} s " if study.record_s else ""
         extra.append(Line2D([], [], linestyle="none", marker="x", color="k",
                             label=f"{rec}record from rest"))
+    if hidden:
+        from .paper import OUTSIDE_ISO_RANGE
+
+        extra.append(Line2D([], [], linestyle="none", label="not shown, " + OUTSIDE_ISO_RANGE
+                            + ":\n" + "\n".join(f"{r.label} at {r.speed_kmh:g} km/h "
+                                                 f"({r.frequency_hz:.0f} Hz)" for r in hidden)))
     first = ax.legend(handles=case_handles, title="case (front tire)", fontsize="small",
                       title_fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.add_artist(first)
@@ -977,7 +997,8 @@ def _notches(v, curves) -> list[tuple[int, int]]:
 
 
 def comfort_map_plot(cmap, *, extra_a_w: Mapping[str, Sequence[float]] | None = None,
-                     title: str | None = None, fig=None):
+                     names: Mapping[str, str] | None = None, title: str | None = None,
+                     fig=None):
     """Allowed exposure time and weighted RMS a_w against speed, one line per case.
 
     Parameters
@@ -988,6 +1009,9 @@ def comfort_map_plot(cmap, *, extra_a_w: Mapping[str, Sequence[float]] | None = 
         Further a_w curves [m/s^2] at ``cmap.speeds`` for the a_w panel only
         (e.g. a random road from :func:`~motocontrol.random_road_comfort`),
         label to values, drawn dashed and keyed in the legend.
+    names : dict of str to str, optional
+        Legend name of a case, by its label in ``cmap.labels`` (e.g.
+        ``{"z_e 2 mm": "eccentricity: z_e 2 mm"}``); default the label.
     title : str, optional
     fig : matplotlib.figure.Figure, optional
 
@@ -1014,12 +1038,18 @@ def comfort_map_plot(cmap, *, extra_a_w: Mapping[str, Sequence[float]] | None = 
     if not isinstance(cmap, ComfortMap):
         raise TypeError(f"cmap must be a ComfortMap (from motocontrol.comfort_map), got "
                         f"{type(cmap).__name__}")
+    names = dict(names or {})
+    unknown = [k for k in names if k not in cmap.labels]
+    if unknown:
+        raise ValueError(f"names: {unknown} are not case labels of the comfort map; its labels "
+                         f"are {list(cmap.labels)}")
+    shown = [str(names.get(lab, lab)) for lab in cmap.labels]
     fig = _new_figure(fig, (10.0, 7.5))
     ax_t, ax_a = fig.subplots(2, 1, sharex=True)
     v = np.asarray(cmap.speeds, dtype=float) * 3.6
     t_lo, t_hi = ISO2631_1978_EXPOSURES_H[0], ISO2631_1978_EXPOSURES_H[-1]
     aws = []
-    for k, lab in enumerate(cmap.labels):
+    for k, lab in enumerate(shown):
         ax_t.plot(v, cmap.exposure_h[k], color=f"C{k % 10}", label=lab)
         aw = np.asarray(cmap.a_w[k], dtype=float).copy()
         aw[aw <= 0] = np.nan
@@ -1048,12 +1078,13 @@ def comfort_map_plot(cmap, *, extra_a_w: Mapping[str, Sequence[float]] | None = 
     ax_t.set_ylabel(f"allowed exposure ({kind}) [h]")
     ax_t.set_title(f"Longest allowed exposure, ISO 2631:1978 {kind} boundary "
                    f"(shaded: clipped to 24 h or 1 min)", fontsize="medium")
-    at_top = [lab for k, lab in enumerate(cmap.labels)
+    at_top = [lab for k, lab in enumerate(shown)
               if np.all(np.asarray(cmap.relation[k]) == ">=")]
     if at_top:
         # Named in the shaded band just above the line they are drawn on.
         first = at_top[0].split(" ", 1)[0]  # a shared kind ("out-of-roundness") said once
-        if (len(at_top) > 1 and first in ("imbalance", "eccentricity", "out-of-roundness")
+        if (len(at_top) > 1 and first.rstrip(":") in ("imbalance", "eccentricity",
+                                                       "out-of-roundness")
                 and all(lab.startswith(first + " ") for lab in at_top)):
             names = first + " " + ", ".join(lab[len(first) + 1:] for lab in at_top)
         else:

@@ -61,19 +61,27 @@ FIGURE_STEMS = {
 
 # Time responses of Figs 6-8: forced response from rest. 0.2 ms resolves the
 # fastest line (out-of-roundness at 120 km/h: 30 Hz and its harmonics) and
-# the 98.8 Hz ring mode; 1 s holds the start-up transient (it decays in about
-# 0.2 s through the suspension dampers) and many periods of the steady state.
+# the 98.8 Hz ring mode; 1 s holds the start-up transient and many periods of
+# the steady state. How fast the transient decays is computed from the modal
+# table (the slowest damped sprung-mass mode, see _slowest_decay), and what
+# is left of it from the records (see _time_note).
 _TIME_STEP_S = 2.0e-4
 _DURATION_S = 1.0
 _STEADY_FROM_S = 0.5  # the "late" window of the time records
 _FIG9_RECORD_S = 4.0  # record length of the transient-including Fig 9 column
 _FIG9_RECORD_STEP_S = 5.0e-4  # its step: 66 samples per period of the fastest line (30 Hz)
-_RING_FROM_S = 0.2  # the start-up spike has passed by then (suspension damping)
+_RING_FROM_S = 0.2  # what is left of the start-up transient is measured from here ...
+_RING_TAIL_S = 0.2  # ... and over the last _RING_TAIL_S of the record
+_RING_TAIL_FROM_S = _DURATION_S - _RING_TAIL_S
+_VISIBLE = 0.05  # a residual under 5 % of the steady amplitude is "too small to see"
 _ROAD_CLASS = "C"  # ISO 8608 road of the coupling comparison
 _FRF_POINTS = 600
 _FRF_BAND_HZ = (0.5, 100.0)
 _PAPER_FIG11_WHEEL = 8.0  # "the amplitude of the front wheel reaches almost 8 m/s^2"
-_ALMOST_TOL = 0.10  # "almost 8": agreement within 10 %
+_PAPER_FIG8_HZ = 20.14  # "it creates a second harmonic excitation ... (20.14 Hz)" at 80 km/h
+_ALMOST_TOL = 0.10  # "almost 8": from 10 % under 8 m/s^2 up to 8 m/s^2
+_SQUARE_TOL = 0.10  # Fig 6: "a function of the angular velocity squared" within 10 %
+_FIG2_DIP_TOL = 0.25  # a comb dip counts within a quarter of U/p (nearer than the comb maxima)
 _DPI = 100
 
 _FIG_TITLES = {
@@ -134,8 +142,9 @@ class ClaimCheck:
         The paper's number or statement, as text.
     ours_value : str
         Ours, as text.
-    relative_difference : float or None
-        ``(ours - paper) / paper`` when both are numbers.
+    relative_difference : float, tuple of float, or None
+        ``(ours - paper) / paper`` when both are numbers; one per number
+        when the claim is checked on several (e.g. two speed ratios).
     verdict : str
         ``"agrees"``, ``"partly"`` or ``"disagrees"``.
     explanation : str
@@ -149,7 +158,7 @@ class ClaimCheck:
     claim: str
     paper_value: str
     ours_value: str
-    relative_difference: float | None
+    relative_difference: float | tuple[float, ...] | None
     verdict: str
     explanation: str
     detail: str = ""
@@ -201,7 +210,10 @@ def _rel(ours: float, paper: float) -> float:
     return (ours - paper) / paper
 
 
-def _pct(x: float | None) -> str:
+def _pct(x) -> str:
+    """A relative difference (or several, as a tuple) in percent; "-" for none."""
+    if isinstance(x, tuple):
+        return " / ".join(_pct(v) for v in x)
     if x is None or not math.isfinite(x):
         return "-"
     return f"{100.0 * x:+.2f} %"
@@ -221,6 +233,11 @@ def _num(x, fmt: str | None = None) -> str:
             return "nan"
         return repr(x) if fmt is None else format(x, fmt)
     return str(x)
+
+
+def _cap(text: str) -> str:
+    """First letter upper case, the rest as it is (str.capitalize lowers it)."""
+    return text[:1].upper() + text[1:]
 
 
 def _exposure_text_h(h: float) -> str:
@@ -402,7 +419,7 @@ def _axis_zeros_hz(model, output: str, input_: str, band=(25.0, 40.0)) -> list[f
     return sorted(out)
 
 
-def _antiresonance(model, cmap) -> dict:
+def _antiresonance(model, cmap, cases) -> dict:
     """The ~32 Hz antiresonance behind the Fig 2 dip and the comfort-map notch, computed."""
     from .model import build_model
 
@@ -414,7 +431,8 @@ def _antiresonance(model, cmap) -> dict:
                            for z in _axis_zeros_hz(m2, "z_saddle_ddot", i)],
                force=_axis_zeros_hz(model, "z_ddot", "F_tf"),
                force_other=_axis_zeros_hz(m2, "z_ddot", "F_tf"), notch=None)
-    rows = [k for k, lab in enumerate(cmap.labels) if lab.startswith("out-of-roundness")]
+    oor = {c.label for c in cases if c.kind == "out-of-roundness"}
+    rows = [k for k, lab in enumerate(cmap.labels) if lab in oor]
     if rows and res["force"]:
         k = rows[0]
         j = int(np.nanargmin(np.where(cmap.a_w[k] > 0, cmap.a_w[k], np.nan)))
@@ -443,27 +461,67 @@ def _time_responses(model, cases):
             amp[ss.omega == 0] = 0.0
             k = int(np.argmax(amp))
             # What is left of the start-up transient: the record minus the exact
-            # steady state, after the first spike has passed.
-            resid = np.abs(y - np.asarray(ss.signal(t))[0])
+            # steady state, after the first spike has passed; and the steady
+            # state's own peak (all its lines), the scale it is seen against.
+            steady = np.asarray(ss.signal(t))[0]
+            resid = np.abs(y - steady)
             out.append(dict(case=case, speed_kmh=v, sim=sim, t=t, y=y,
                             f0=float(ss.frequencies_hz[k]), amp=float(amp[k]),
-                            rms=float(ss.rms_ac[0]),
+                            rms=float(ss.rms_ac[0]), steady_peak=float(np.max(np.abs(steady))),
                             ring=float(np.max(resid[t >= _RING_FROM_S])),
-                            ring_end=float(np.max(resid[t >= _DURATION_S - 0.2])),
+                            ring_end=float(np.max(resid[t >= _RING_TAIL_FROM_S])),
                             peak_all=float(np.max(np.abs(y))),
                             peak_late=float(np.max(np.abs(y[t >= _STEADY_FROM_S])))))
     return out
 
 
-def _fig11(model):
-    from .paper import FIG11_SPEED_KMH, fig11_cases
+def _slowest_decay(modes) -> dict | None:
+    """The slowest-decaying damped mode the sprung mass takes part in, from the modal table.
+
+    Modes holding at least DOMINANT_ENERGY_FRACTION of their kinetic energy
+    in z and mu, with damping; the one with the longest time constant
+    1/(zeta omega_n) [s] of its envelope exp(-zeta omega_n t). None if there
+    is no such mode.
+    """
+    from .model import COORDINATES
+    from .modal import DOMINANT_ENERGY_FRACTION
+
+    sprung = [COORDINATES.index("z"), COORDINATES.index("mu")]
+    cand = [m for m in modes if m.damping_ratio > 0
+            and float(np.sum(m.energy_fraction[sprung])) >= DOMINANT_ENERGY_FRACTION]
+    if not cand:
+        return None
+    m = max(cand, key=lambda m: 1.0 / (m.damping_ratio * m.frequency_hz))
+    tau = 1.0 / (m.damping_ratio * 2 * np.pi * m.frequency_hz)
+    return dict(description=m.description, frequency_hz=float(m.frequency_hz),
+                damping_ratio=float(m.damping_ratio), tau_s=float(tau))
+
+
+def _decay_text(decay) -> str:
+    """The slowest sprung-mass decay in words, with its numbers."""
+    if decay is None:
+        return "no damped sprung-mass mode: the transient does not decay"
+    return (f"the slowest damped sprung-mass mode, {decay['description'].lower()} "
+            f"({decay['frequency_hz']:.2f} Hz, zeta {decay['damping_ratio']:.2f}), decays with "
+            f"time constant 1/(zeta omega_n) = {decay['tau_s']:.2f} s")
+
+
+def _residual(rows) -> dict:
+    """The largest residual after _RING_FROM_S against the record's steady amplitude."""
+    worst = max(rows, key=lambda r: r["ring"] / r["steady_peak"])
+    return dict(ring=max(r["ring"] for r in rows), end=max(r["ring_end"] for r in rows),
+                ratio=worst["ring"] / worst["steady_peak"], worst=worst,
+                visible=worst["ring"] / worst["steady_peak"] >= _VISIBLE)
+
+
+def _fig11(model, cases):
+    from .paper import FIG11_SPEED_KMH
     from .simulation import steady_state
     from .units import kmh
 
     U = kmh(FIG11_SPEED_KMH)
     outs = ["z_susp_f_ddot", "z_wf_ddot"]
-    return {label: steady_state(model, ex, U, outputs=outs)
-            for label, ex in fig11_cases(model.params).items()}
+    return {label: steady_state(model, ex, U, outputs=outs) for label, ex in cases.items()}
 
 
 # ------------------------------------------------------------ claim checks
@@ -475,21 +533,32 @@ def _fig2_claims(fig2, model) -> list[ClaimCheck]:
     U, tau = fig2["U"], fig2["tau"]
     ideal = [(k + 0.5) / tau for k in range(20) if (k + 0.5) / tau <= _FRF_BAND_HZ[1]]
     dips = fig2["dips_hz"]
-    near = [min(dips, key=lambda d: abs(d - x)) for x in ideal] if dips.size else []
-    err = max(abs(d - x) / (1 / tau) for d, x in zip(near, ideal)) if near else float("inf")
+    # Offset of the nearest dip from each (k + 1/2) U/p, in units of U/p.
+    off = [min(abs(d - x) for d in dips) * tau if dips.size else math.inf for x in ideal]
+    hit = sum(o <= _FIG2_DIP_TOL for o in off)
+    # Rule: every comb minimum has a dip within a quarter of U/p (nearer to it than
+    # to the comb maxima k U/p): agrees; at least half of them: partly.
+    verdict = ("agrees" if hit == len(ideal) else
+               "partly" if 2 * hit >= len(ideal) else "disagrees")
+    worst = max(range(len(ideal)), key=lambda i: off[i])
     return [ClaimCheck(
         "Fig 2", "Eq (19) shows that the response of the vehicle is modulated with a "
         "frequency U/p due to the imaginary exponential term",
         f"modulation period U/p = {U / model.params.p:.2f} Hz in frequency "
         f"(at {U * 3.6:.0f} km/h)",
         "dips of the filtered FRF at " + ", ".join(f"{d:.1f}" for d in dips) + " Hz",
-        None, "agrees",
-        f"The dips follow the (k + 1/2) U/p comb of Eq 19, within {100 * err:.0f} % of U/p.",
+        None, verdict,
+        f"{hit} of the {len(ideal)} minima (k + 1/2) U/p of Eq 19 have a dip within "
+        f"{100 * _FIG2_DIP_TOL:.0f} % of U/p (largest offset {100 * off[worst]:.1f} %).",
         "By Eq 19, |H|^2 = |H_f|^2 + |H_r|^2 + 2 Re(H_f conj(H_r) exp(j omega p/U)): the last "
         "term oscillates with period U/p in frequency. Where |H_r| is close to |H_f| the two "
         "contributions cancel near f = (k + 1/2) U/p = " + ", ".join(f"{x:.1f}" for x in ideal)
         + " Hz; the phase of H_f conj(H_r) shifts the dips, and extra dips come from "
-        "antiresonances (transmission zeros).")]
+        "antiresonances (transmission zeros). Rule: *agrees* if every such minimum in "
+        f"{_FRF_BAND_HZ[0]:g}-{_FRF_BAND_HZ[1]:g} Hz has a dip of the filtered FRF within a "
+        f"quarter of U/p (nearer to it than to the comb maxima k U/p), *partly* if at least "
+        f"half of them do. The largest offset is {100 * off[worst]:.1f} % of U/p, at "
+        f"{ideal[worst]:.1f} Hz.")]
 
 
 def _wheel_hop_hz(modes) -> tuple[float, float]:
@@ -523,29 +592,33 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         "increases with speed and with imbalance mass",
         f"steady-state amplitude of z_ddot at {speeds_txt}: 100 g {fmt(a100)}, "
         f"200 g {fmt(a200)} m/s^2", None, "agrees" if inc else "disagrees",
-        "Both masses grow with speed; 200 g gives exactly twice 100 g (linear model)."
-        if inc else "Not monotone in our model: see the amplitude table."))
+        f"Both masses grow with speed; 200 g gives {a200[0] / a100[0]:.2f} x 100 g (linear "
+        f"model)." if inc else "Not monotone in our model: see the amplitude table."))
     r1, r2 = a100[1] / a100[0], a100[2] / a100[1]
     q1, q2 = (v1 / v0) ** 2, (v2 / v1) ** 2
     f_lo, f_hi = _by(resp, "m_imb 100 g", v0)["f0"], _by(resp, "m_imb 100 g", v2)["f0"]
-    square = max(abs(_rel(r1, q1)), abs(_rel(r2, q2))) <= 0.1
+    square = max(abs(_rel(r1, q1)), abs(_rel(r2, q2))) <= _SQUARE_TOL
     claims.append(ClaimCheck(
         "Fig 6", "This increment, analyzed for the velocity, is a function of the angular "
         "velocity squared, in accordance with Eqs. (21) and (22)",
         f"amplitude ratio = speed ratio squared: {q1:.2f} ({v0:g} to {v1:g} km/h), "
         f"{q2:.2f} ({v1:g} to {v2:g} km/h)",
-        f"amplitude ratio {r1:.2f} and {r2:.2f}", _rel(r1, q1),
+        f"amplitude ratio {r1:.2f} ({v0:g} to {v1:g} km/h) and {r2:.2f} ({v1:g} to {v2:g} "
+        f"km/h)", (_rel(r1, q1), _rel(r2, q2)),
         "agrees" if square else "partly",
         "The force m R Omega^2 grows with the speed squared, and so does the response."
         if square else
         f"The force grows with the speed squared; the response grows "
         f"{'faster' if r1 > q1 else 'slower'}, as its line nears the wheel-hop modes.",
-        "" if square else
-        f"The excitation frequency ({f_lo:.1f} to {f_hi:.1f} Hz) moves relative to the "
-        f"wheel-hop modes ({hop}), which changes the force-to-sprung-mass transmissibility."))
+        ("" if square else
+         f"The excitation frequency ({f_lo:.1f} to {f_hi:.1f} Hz) moves relative to the "
+         f"wheel-hop modes ({hop}), which changes the force-to-sprung-mass transmissibility. ")
+        + f"Rule: *agrees* if both amplitude ratios are within {100 * _SQUARE_TOL:.0f} % of "
+        f"the speed ratio squared, else *partly* (the response grows, but not as the "
+        f"speed squared)."))
     claims.append(ClaimCheck(
         "Fig 6", f"for U = {v0:g} km/h, the amplitude is very low",
-        "very low at 50 km/h",
+        f"very low at {v0:g} km/h",
         f"{a200[0]:.4f} m/s^2 (200 g), {100 * a200[0] / a200[2]:.0f} % of the "
         f"{v2:g} km/h value", None, "agrees" if a200[0] < 0.2 * a200[2] else "partly",
         "The lowest of the three speeds by far (force and transmissibility both small)."))
@@ -557,8 +630,8 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
         "increases with run-out and with speed",
         f"steady-state amplitude at {speeds_txt}: 1 mm {fmt(e1)}, 2 mm {fmt(e2)} m/s^2",
         None, "agrees" if inc7 else "disagrees",
-        "Linear in the run-out (2 mm gives twice 1 mm) and rising with speed." if inc7 else
-        "Not monotone in our model: see the amplitude table."))
+        f"Linear in the run-out (2 mm gives {e2[0] / e1[0]:.2f} x 1 mm) and rising with speed."
+        if inc7 else "Not monotone in our model: see the amplitude table."))
     g_e, g_i = e1[2] / e1[0], a100[2] / a100[0]
     claims.append(ClaimCheck(
         "Fig 7", "this increment is less sensitive with the velocity, different than "
@@ -573,9 +646,11 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
     # Fig 8 ---------------------------------------------------------------
     r80 = _by(resp, "a_f 1.01 R_f", v1)
     claims.append(ClaimCheck(
-        "Fig 8", "it creates a second harmonic excitation ... (20.14 Hz) [at 80 km/h]",
-        "20.14 Hz at 80 km/h", f"{r80['f0']:.2f} Hz", _rel(r80["f0"], 20.14),
-        "agrees" if abs(r80["f0"] - 20.14) < 0.01 else "disagrees",
+        "Fig 8", f"it creates a second harmonic excitation ... ({_PAPER_FIG8_HZ:g} Hz) "
+        f"[at {v1:g} km/h]",
+        f"{_PAPER_FIG8_HZ:g} Hz at {v1:g} km/h", f"{r80['f0']:.2f} Hz",
+        _rel(r80["f0"], _PAPER_FIG8_HZ),
+        "agrees" if abs(r80["f0"] - _PAPER_FIG8_HZ) < 0.01 else "disagrees",
         "Twice the front wheel spin U/R_f (Eq 26 repeats every half revolution)."))
     o1, o2 = amps("a_f 1.005 R_f"), amps("a_f 1.01 R_f")
     o2_f = [_by(resp, "a_f 1.01 R_f", v)["f0"] for v in PAPER_SPEEDS_KMH]
@@ -618,78 +693,80 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
     claims.append(ClaimCheck(
         "Fig 8", f"for U = {v1:g} km/h, the frequency excitation (20.14 Hz) is near to the "
         "first vertical frequencies of wheels (22.85 Hz and 23.28 Hz)",
-        "resonance amplification at 80 km/h",
+        f"resonance amplification at {v1:g} km/h",
         f"largest steady-state amplitude at {top:g} km/h", None,
         "agrees" if top == v1 else "disagrees",
-        f"{o2_f[1]:.2f} Hz sits just below our wheel-hop modes ({hop}): the response peaks "
-        f"at {v1:g} km/h." if top == v1 else
+        f"{o2_f[1]:.2f} Hz sits "
+        f"{'just below' if o2_f[1] < min(hop_r, hop_f) else 'near'} our wheel-hop modes "
+        f"({hop}): the response peaks at {v1:g} km/h." if top == v1 else
         f"Our out-of-roundness response is largest at {top:g} km/h (wheel-hop modes {hop})."))
     return claims
 
 
 def _fig9_claims(study) -> list[ClaimCheck]:
-    from .comfort import iso2631_1978_boundary
+    """The Fig 9 claims as the study compared them (range, difference, words: Fig9Comparison)."""
+    from .paper import _range_text
 
     out = []
     for c in study.comparisons:
-        lo, hi = c.claim.exposure_range_h
         row = study.row(c.claim.label, c.claim.speed_kmh)
-        # The band RMS range the paper's exposure range implies in that band.
-        rms_lo = iso2631_1978_boundary(row.band_hz, hi, "reduced_comfort")
-        rms_hi = (math.inf if lo == 0 else
-                  iso2631_1978_boundary(row.band_hz, lo, "reduced_comfort"))
-        if row.band_rms < rms_lo:
-            rel = _rel(row.band_rms, rms_lo)
-        elif row.band_rms > rms_hi:
-            rel = _rel(row.band_rms, rms_hi)
+        span = _range_text(c.claim.exposure_range_h)
+        if c.band_rms_range is None:
+            paper = f"exposure {span} (reduced comfort)"
+            ours = f"{row.exposure_text} (line at {row.frequency_hz:.2f} Hz)"
         else:
-            rel = 0.0
-        if lo == 0:
-            paper = (f"exposure under {hi:g} h (reduced comfort), i.e. band RMS above "
-                     f"{rms_lo:.3f} m/s^2 in the {row.band_hz:g} Hz band")
-            span = f"under {hi:g} h"
-        else:
-            paper = (f"exposure {lo:g} to {hi:g} h (reduced comfort), i.e. band RMS "
-                     f"{rms_lo:.3f} to {rms_hi:.3f} m/s^2 in the {row.band_hz:g} Hz band")
-            span = f"{lo:g} to {hi:g} h"
-        tr = ("" if c.exposure_transient_h is None else
-              f"; {row.record_used_s:.3g} s record from rest: "
-              f"{row.exposure_transient.exposure_text}")
-        if c.agrees:
-            line = f"Inside the paper's range: {row.exposure.exposure_text} ({span})."
-        else:
-            into = next((d for d in c.diagnostics if d.inside_range), None)
-            line = (f"Ours: {row.exposure.exposure_text}, "
-                    f"{'more' if rel > 0 else 'less'} severe than {span}; "
-                    + (f"in range with {into.what} ({into.exposure_text})." if into else
-                       "no alternative evaluation brings it into range."))
+            low, high = c.band_rms_range
+            rms = (f"band RMS above {low:.3f} m/s^2" if math.isinf(high) else
+                   f"band RMS {low:.3f} to {high:.3f} m/s^2")
+            paper = (f"exposure {span} (reduced comfort), i.e. {rms} in the {c.band_hz:g} Hz "
+                     f"band")
+            tr = ("" if row.exposure_transient is None else
+                  f"; {row.record_used_s:.3g} s record from rest: "
+                  f"{row.exposure_transient.exposure_text}")
+            ours = (f"{row.exposure_text} ({c.band_rms:.3f} m/s^2 in the {c.band_hz:g} Hz "
+                    f"band){tr}")
+        note = ("" if c.band_rms_range is None else
+                " (Relative difference: our band RMS against the nearest end of the band RMS "
+                "range the paper's exposure range implies; 0 inside it. Every alternative "
+                "evaluation is in the diagnostics table below.)")
         out.append(ClaimCheck(
             "Fig 9", f"[{c.claim.label} at {c.claim.speed_kmh:g} km/h] {c.claim.text}",
-            paper, f"{row.exposure.exposure_text} ({row.band_rms:.3f} m/s^2 in the "
-            f"{row.band_hz:g} Hz band){tr}", rel, "agrees" if c.agrees else "disagrees",
-            line, c.explanation.strip() + " (Relative difference: our band RMS against the "
-            "nearest end of the band RMS range the paper's exposure range implies; 0 inside "
-            "it. Every alternative evaluation is in the diagnostics table below.)"))
-    # The ranking claim (80 km/h): the study's own ranking.
+            paper, ours, c.relative_difference, "agrees" if c.agrees else "disagrees",
+            c.summary, c.explanation.strip() + note))
+    # The ranking claim (80 km/h): the study's own ranking, and under its alternatives.
     rk = study.ranking
     v = rk.claim.speed_kmh
     missing = [lab for lab in rk.claim.top if lab not in rk.top]
+    repro = study.ranking_reproduced_by
+    if rk.agrees:
+        line = "Same cases, in our ranking by severity too."
+    else:
+        if len(repro) == 1:
+            line = (f"Ours: {', '.join(rk.top)} worst; the paper's holds only with "
+                    f"{repro[0]}.")
+        elif repro:
+            line = (f"Ours: {', '.join(rk.top)} worst; {len(repro)} alternative evaluations "
+                    f"give the paper's (see the Fig 9 section).")
+        else:
+            line = (f"Ours ranks {' and '.join(rk.top)} worst; " + "; ".join(
+                f"the paper's {lab} has no band" if lab in rk.outside else
+                f"the paper's {lab} ranks {rk.order.index(lab) + 1} of {len(rk.order)}"
+                for lab in missing) + ".")
     out.append(ClaimCheck(
         "Fig 9", rk.claim.text,
         f"worst {len(rk.claim.top)} at {v:g} km/h: " + ", ".join(rk.claim.top),
         f"worst {len(rk.top)} at {v:g} km/h: " + ", ".join(
             f"{lab} ({ex})" for lab, ex in zip(rk.top, rk.exposure_text)), None,
-        "agrees" if rk.agrees else ("partly" if rk.hits else "disagrees"),
-        "Same cases, in our ranking by severity too." if rk.agrees else
-        f"Ours ranks {' and '.join(rk.top)} worst; "
-        + "; ".join(f"the paper's {lab} ranks {rk.order.index(lab) + 1} of {len(rk.order)}"
-                    for lab in missing) + ".",
+        "agrees" if rk.agrees else ("partly" if rk.hits else "disagrees"), line,
         rk.explanation + " (Severity: band RMS over the reduced comfort boundary of its band "
-        "at 24 h, which orders the cases as their allowed exposure does.)"))
+        "at 24 h, which orders the cases as their allowed exposure does.) "
+        + study.ranking_finding))
     return out
 
 
 def _fig11_claims(spectra) -> list[ClaimCheck]:
+    from .paper import FIG11_SPEED_KMH
+
     alone = spectra["2 mm"]
     f0 = float(alone.frequencies_hz[int(np.argmax(np.abs(alone["z_wf_ddot"])))])
     out = [ClaimCheck(
@@ -697,29 +774,59 @@ def _fig11_claims(spectra) -> list[ClaimCheck]:
         "model shows a peak in the front suspension response and in the front wheel response "
         "also in 10 Hz", "peak at 10 Hz", f"line at {f0:.2f} Hz", _rel(f0, 10.0),
         "agrees" if abs(f0 - 10.0) < 0.5 else "disagrees",
-        "The front wheel spin frequency U/(2 pi R_f) at 80 km/h.")]
+        f"The front wheel spin frequency U/(2 pi R_f) at {FIG11_SPEED_KMH:g} km/h.")]
     a_alone = float(np.max(np.abs(alone["z_wf_ddot"])))
+    # "Adding 180 g ... the front wheel reaches almost 8 m/s^2": a direction (the
+    # amplitude rises when the imbalance is added) and a magnitude (almost 8: from
+    # _ALMOST_TOL under 8 up to 8). One claim; each reading of "in phase" is judged
+    # by both, the better one gives the verdict, the other is reported in the detail.
+    low, high = _PAPER_FIG11_WHEEL * (1 - _ALMOST_TOL), _PAPER_FIG11_WHEEL
+    rank = {"agrees": 0, "partly": 1, "disagrees": 2}
+    readings = []
     for label, r in spectra.items():
         if label == "2 mm":
             continue
         a = float(np.max(np.abs(r["z_wf_ddot"])))
-        rel = _rel(a, _PAPER_FIG11_WHEEL)
-        ok = abs(rel) <= _ALMOST_TOL
-        reading = ("heavy spot at the high spot (theta = -alpha): the first-harmonic ring "
-                   "forces partly cancel" if "same position" in label else
-                   "imbalance force in phase with the run-out force (theta = pi, alpha = 0): "
-                   "they add")
-        out.append(ClaimCheck(
-            "Fig 11b", "Adding a 180 g mass imbalance nonuniformity in phase with eccentricity "
-            "in the front wheel, the amplitude of the front wheel reaches almost 8 m/s^2 "
-            f"[reading: {label}]", "almost 8 m/s^2 (peak amplitude of the 10 Hz line)",
-            f"{a:.2f} m/s^2 (2 mm alone: {a_alone:.2f})", rel,
-            "agrees" if ok else "disagrees",
-            (f"Within {100 * _ALMOST_TOL:.0f} % of 8 m/s^2 with this reading of 'in phase'."
-             if ok else f"{100 * abs(rel):.0f} % {'above' if rel > 0 else 'below'} 8 m/s^2 "
-             f"with this reading of 'in phase'."),
-            f"Reading: {reading}. In our model the 2 mm eccentricity alone already gives "
-            f"{a_alone:.2f} m/s^2; the 180 g changes it by {100 * (a / a_alone - 1):+.1f} %."))
+        rises = a > a_alone
+        near = low <= a <= high
+        verdict = "agrees" if rises and near else ("partly" if rises else "disagrees")
+        mag = ("within 'almost 8'" if near else
+               "above 'almost 8'" if a > high else "below 'almost 8'")
+        how = ("heavy spot at the high spot (theta = -alpha): the first-harmonic ring forces "
+               "partly cancel" if "same position" in label else
+               "imbalance force in phase with the run-out force (theta = pi, alpha = 0): they "
+               "add")
+        readings.append(dict(label=label, short=label.split(", ")[-1], a=a, rel=_rel(a, high),
+                             verdict=verdict, mag=mag, rises=rises, how=how))
+    readings.sort(key=lambda x: (rank[x["verdict"]], abs(x["rel"])))
+    best = readings[0]
+
+    def clause(x, mag=True):
+        verb = "raises" if x["rises"] else "lowers"
+        return f"{verb} it to {x['a']:.2f} ({x['short']}" + (f", {x['mag']})" if mag else ")")
+
+    head = f"{next(iter(spectra))} alone already gives {a_alone:.2f} m/s^2; the imbalance "
+    line = head + ", or ".join([clause(best)] + [clause(x, False) for x in readings[1:]]) + "."
+    if len(line) > 120:
+        line = head + clause(best) + "."
+    out.append(ClaimCheck(
+        "Fig 11b", "Adding a 180 g mass imbalance nonuniformity in phase with eccentricity "
+        "in the front wheel, the amplitude of the front wheel reaches almost 8 m/s^2",
+        "rises to almost 8 m/s^2 (peak amplitude of the 10 Hz line)",
+        f"{best['short']}: {best['a']:.2f} m/s^2 (2 mm alone: {a_alone:.2f}); " + "; ".join(
+            f"{x['short']}: {x['a']:.2f}" for x in readings[1:]), best["rel"],
+        best["verdict"], line,
+        f"In our model the 2 mm eccentricity alone already gives {a_alone:.2f} m/s^2. "
+        + " ".join(f"Reading '{x['short']}' ({x['how']}): {x['a']:.2f} m/s^2, "
+                   f"{100 * (x['a'] / a_alone - 1):+.1f} % from the 2 mm alone, "
+                   f"{100 * x['rel']:+.1f} % from {high:g} m/s^2: {x['verdict']}."
+                   for x in readings)
+        + f" Rule: the statement has a direction (adding the imbalance makes the wheel "
+        f"amplitude rise) and a magnitude ('almost 8': {low:.1f} to {high:.0f} m/s^2); a "
+        f"reading *agrees* if it rises into that range, *partly* if it rises outside it, "
+        f"*disagrees* if it does not rise. One claim: the verdict is that of the better "
+        f"reading ({best['short']}), the relative difference its amplitude against "
+        f"{high:g} m/s^2."))
     # The experiment's observation (Fig 11a) against the model.
     lab = next(k for k in spectra if "in phase" in k)
     r = spectra[lab]
@@ -746,14 +853,14 @@ def _plot_fig2(fig2, model, ce, ar):
     from .plotting import fig2_plot
 
     x = model.params.x_saddle
-    where = ("saddle at x_saddle = 0 m, i.e. at the centre of gravity (the paper gives no "
-             "saddle position)" if x == 0 else
+    where = ("saddle at x_saddle = 0 m, i.e. at the centre of gravity" if x == 0 else
              f"saddle at x_saddle = {x:g} m forward of the centre of gravity")
     fig = fig2_plot(model, fig2["U"], fig2["w"], without="both", fig=_new_fig((9.5, 5.6)),
                     title=f"Fig 2: saddle vertical acceleration per road height "
                           f"|z_saddle_ddot / zg| at U = {fig2['U'] * 3.6:.0f} km/h,\n"
                           "with wheelbase filtering (Eq 19: the rear tire sees the road p/U "
-                          f"later) and without it\n({where})")
+                          f"later) and without it;\n{where} (the paper gives no saddle "
+                          f"position)")
     ax = fig.axes[0]
     ax.set_ylabel("|z_saddle_ddot / zg| [(m/s^2)/m]")
     # The low-frequency asymptote: the static saddle rise per metre of road.
@@ -776,26 +883,39 @@ def _plot_fig2(fig2, model, ce, ar):
     return fig
 
 
-def _time_note(rows, figure) -> str:
-    """The subtitle of Figs 6-8: what the start-up transient leaves, in numbers."""
-    ring = max(r["ring"] for r in rows)
-    end = max(r["ring_end"] for r in rows)
+def _time_note(rows, figure, decay) -> str:
+    """The subtitle of Figs 6-8: what the start-up transient leaves, in numbers.
+
+    The residual (record minus exact steady state) after _RING_FROM_S is
+    compared with the steady amplitude of the same record, the scale at
+    which it shows; the decay time comes from the modal table.
+    """
     what = {"Fig 6": "the imbalance force starts at its maximum",
             "Fig 7": "the run-out starts as a step",
             "Fig 8": "Delta R starts as a step, with a mean (a - b)/2"}[figure]
-    text = (f"spike at t = 0: start-up transient, {what};\nafter {_RING_FROM_S:g} s the record is "
-            f"within {ring:.2g} m/s^2 of the exact steady state ({end:.2g} after "
-            f"{_DURATION_S - 0.2:g} s)")
-    if ring < 0.05 * max(r["peak_all"] for r in rows):
-        text += ": too small to see here"
+    res = _residual(rows)
+    w = res["worst"]
+    tau = ("" if decay is None else f"it dies out with the {decay['description'].lower()}, "
+           f"time constant 1/(zeta omega_n) = {decay['tau_s']:.2f} s;\n")
+    text = (f"spike at t = 0: start-up transient, {what};\n{tau}after {_RING_FROM_S:g} s the "
+            f"record is within {res['ring']:.2g} m/s^2 of the exact steady state "
+            f"({res['end']:.2g} after {_RING_TAIL_FROM_S:g} s),\n")
+    if res["visible"]:
+        text += (f"up to {100 * res['ratio']:.0f} % of the steady amplitude "
+                 f"({w['case'].label} at {w['speed_kmh']:g} km/h): a slow oscillation on the "
+                 f"steady state")
+    else:
+        text += (f"at most {100 * res['ratio']:.1f} % of the steady amplitude: too small to "
+                 f"see here")
     return text
 
 
 def _case_text(case) -> str:
-    return f"{case.kind} {case.label}"
+    """A case in a legend: its kind, then its label (the label alone names it in the data)."""
+    return f"{case.kind}: {case.label}"
 
 
-def _plot_time(resp, figure):
+def _plot_time(resp, figure, decay):
     from .paper import PAPER_SPEEDS_KMH
     from .plotting import time_response_plot
 
@@ -806,8 +926,8 @@ def _plot_time(resp, figure):
         panels=[f"U = {r['speed_kmh']:g} km/h (excitation {r['f0']:.2f} Hz)" for r in rows],
         title=f"{figure}: sprung-mass vertical acceleration z_ddot, front tire "
               f"{_FIG_TITLES[figure]},\nforced response from rest, same scale in every panel\n"
-              f"({_time_note(rows, figure)})",
-        fig=_new_fig((10.5, 2.2 * n + 1.9)))
+              f"({_time_note(rows, figure, decay)})",
+        fig=_new_fig((10.5, 2.2 * n + 2.4)))
     lim = 1.08 * max(r["peak_all"] for r in rows)
     for ax in fig.axes:
         ax.set_ylabel("z_ddot [m/s^2]")
@@ -823,17 +943,32 @@ def _plot_fig9(study):
     return fig9_plot(study, transient=False, fig=_new_fig((10.5, 6.2)))
 
 
-def _plot_fig11(spectra):
+def _fig11_words(cases) -> str:
+    """The Fig 11b cases in words, from their excitations (e.g. "front tire 2 mm ...")."""
+    from .excitation import Eccentricity, MassImbalance
+
+    ecc = next(e for ex in cases.values() for e in ex if isinstance(e, Eccentricity))
+    imb = next(e for ex in cases.values() for e in ex if isinstance(e, MassImbalance))
+    return (f"{ecc.wheel} tire {1e3 * ecc.amplitude:g} mm eccentricity, alone and with a "
+            f"{1e3 * imb.mass:g} g imbalance")
+
+
+def _plot_fig11(spectra, cases):
+    from .paper import FIG11_SPEED_KMH
     from .plotting import fig11b_plot
 
     fig = fig11b_plot(spectra, fig=_new_fig((10.5, 6.4)),
                       title="Fig 11b: front suspension (Eq 33, linearized) and front wheel "
-                            "vertical acceleration at 80 km/h\nfront tire 2 mm eccentricity, "
-                            "alone and with a 180 g imbalance (two readings of 'in phase'); "
+                            f"vertical acceleration at {FIG11_SPEED_KMH:g} km/h\n"
+                            f"{_fig11_words(cases)} (two readings of 'in phase'); "
                             "exact steady state")
     ax = fig.axes[1]
+    from .excitation import MassImbalance
+
+    mass = next(e.mass for ex in cases.values() for e in ex if isinstance(e, MassImbalance))
     ax.axhline(_PAPER_FIG11_WHEEL, color="k", ls="--", lw=1.0, zorder=0,
-               label="paper: 'almost 8 m/s^2' (2 mm + 180 g)")
+               label=f"paper: 'almost {_PAPER_FIG11_WHEEL:g} m/s^2'\n"
+                     f"(with the {1e3 * mass:g} g imbalance)")
     ax.set_ylim(0, 1.15 * max(ax.get_ylim()[1], _PAPER_FIG11_WHEEL))
     # The cases share one line: write each amplitude next to its (side-by-side) stem.
     from matplotlib.lines import Line2D
@@ -859,10 +994,11 @@ def _plot_fig11(spectra):
     return fig
 
 
-def _plot_comfort_map(cmap):
+def _plot_comfort_map(cmap, cases):
     from .plotting import comfort_map_plot
 
-    return comfort_map_plot(cmap, fig=_new_fig((10.5, 7.6)),
+    return comfort_map_plot(cmap, names={c.label: _case_text(c) for c in cases},
+                            fig=_new_fig((10.5, 7.6)),
                             title="Comfort map (addition to the paper): the six front-tire "
                                   "nonuniformities of Figs 6-9 over speed,\nsprung-mass "
                                   "acceleration z_ddot, exact steady state")
@@ -1005,8 +1141,29 @@ def _claims_blocks(number: dict, claims: Sequence[ClaimCheck]) -> list:
     return blocks
 
 
+def _transient_text(ctx) -> str:
+    """What the start-up transient is and what is left of it, per figure, computed."""
+    parts = []
+    for n in ("Fig 6", "Fig 7", "Fig 8"):
+        res = _residual([r for r in ctx["resp"] if r["case"].figure == n])
+        w = res["worst"]
+        parts.append(f"{n} up to {res['ring']:.2g} m/s^2, at most {100 * res['ratio']:.1f} % "
+                     f"of the steady amplitude ({w['case'].label} at {w['speed_kmh']:g} km/h"
+                     + ("" if res["visible"] else "; too small to see") + ")")
+    return ("every nonuniformity is at its maximum at t = 0 (imbalance force m R Omega^2, "
+            "run-out Z_e, out-of-roundness Delta R = a - b) and so acts as a step when a "
+            "simulation starts from rest: the spikes at t = 0 in Figs 6-8. "
+            + _cap(_decay_text(ctx["decay"]))
+            + f", so after {_RING_FROM_S:g} s some of the slow ringing is still there: the "
+            f"records then differ from the exact steady state by "
+            + "; ".join(parts) + f". Visible (at least {100 * _VISIBLE:.0f} % of the steady "
+            "amplitude) means a slow oscillation superposed on the steady state in that "
+            "panel; the amplitudes are therefore compared in steady state, and the record "
+            "peaks are listed too")
+
+
 def _document(ctx) -> list:
-    from .paper import FIG11_SPEED_KMH, PAPER_SPEEDS_KMH
+    from .paper import FIG11_SPEED_KMH, OUTSIDE_ISO_RANGE, PAPER_SPEEDS_KMH
 
     model, t1rows = ctx["model"], ctx["table1"]
     claims = ctx["claims"]
@@ -1034,6 +1191,7 @@ def _document(ctx) -> list:
         f"{t1_worst.paper_hz:.2f} Hz)",
         f"Claims checked: {len(claims)}: {n_ok} agree, {n_part} partly, {n_no} disagree "
         "(summary below, details in each section)",
+        "**Fig 9 ranking, the most telling result:** " + ctx["fig9"].ranking_finding,
     ]))
     b.append(("h", 2, "Summary of the paper's claims"))
     number = {id(c): k for k, c in enumerate(claims, 1)}
@@ -1105,26 +1263,33 @@ def _document(ctx) -> list:
 
     # Figs 6-8 ----------------------------------------------------------------
     b.append(("h", 2, "Figs 6-8: sprung-mass acceleration, time responses"))
-    b.append(("p", f"Front-tire cases at {speeds_txt}: mass imbalance 100 and 200 g (Fig 6), "
-                   f"eccentricity 1 and 2 mm (Fig 7), out-of-roundness a_f = 1.005 R_f and "
-                   f"1.01 R_f with b_f = R_f (Fig 8). Forced response from rest with "
-                   f"`control.forced_response`, {_DURATION_S:g} s at a "
+    by_fig = {}
+    for c in ctx["cases"]:
+        by_fig.setdefault(c.figure, []).append(c)
+    case_list = "; ".join(f"{c[0].kind} " + " and ".join(x.label for x in c) + f" ({f})"
+                          for f, c in by_fig.items())
+    b.append(("p", f"Front-tire cases at {speeds_txt}: {case_list}. Forced response from rest "
+                   f"with `control.forced_response`, {_DURATION_S:g} s at a "
                    f"{1e3 * _TIME_STEP_S:g} ms step, output z_ddot (sprung-mass centre of "
                    f"gravity). The amplitudes compared are the steady-state peak amplitudes "
                    f"of the fundamental line (exact, no time stepping); the table also gives "
                    f"the peaks of the time records, over the whole record (start-up transient "
                    f"included) and after {_STEADY_FROM_S:g} s. Data: "
                    f"`data/figs6-8_amplitudes.csv`."))
+    b.append(("p", "**Start-up transient.** " + _cap(_transient_text(ctx)) + "."))
     for fig_name in ("Fig 6", "Fig 7", "Fig 8"):
         b.append(("fig", FIGURE_STEMS[fig_name],
                   f"{fig_name} reproduced: z_ddot for the front tire {_FIG_TITLES[fig_name]}, "
                   f"one panel per speed."))
     b.append(("table", ["figure", "case", "U [km/h]", "f [Hz]", "steady amplitude [m/s^2]",
                         "steady RMS [m/s^2]", "record peak, all [m/s^2]",
-                        f"record peak, t >= {_STEADY_FROM_S:g} s [m/s^2]"],
+                        f"record peak, t >= {_STEADY_FROM_S:g} s [m/s^2]",
+                        f"record - steady, t >= {_RING_FROM_S:g} s [m/s^2]",
+                        "of the steady amplitude"],
               [[r["case"].figure, r["case"].label, f"{r['speed_kmh']:g}", f"{r['f0']:.2f}",
                 f"{r['amp']:.4f}", f"{r['rms']:.4f}", f"{r['peak_all']:.4f}",
-                f"{r['peak_late']:.4f}"] for r in ctx["resp"]]))
+                f"{r['peak_late']:.4f}", f"{r['ring']:.4f}",
+                f"{100 * r['ring'] / r['steady_peak']:.1f} %"] for r in ctx["resp"]]))
     b.extend(_claims_blocks(number, [c for c in claims
                                      if c.figure in ("Fig 6", "Fig 7", "Fig 8")]))
 
@@ -1143,34 +1308,48 @@ def _document(ctx) -> list:
     else:
         record_text = ""
     b.append(("h", 2, "Fig 9: RMS over the ISO 2631:1978 reduced comfort boundaries"))
+    outside = [r for r in study.rows if not r.in_iso_range]
+    outside_text = ("" if not outside else
+                    f"{len(outside)} of the {len(study.rows)} rows have their excitation "
+                    f"{OUTSIDE_ISO_RANGE} (" + "; ".join(
+                        f"{r.label} at {r.speed_kmh:g} km/h, {r.frequency_hz:.1f} Hz"
+                        for r in outside) + "): the standard has no boundary there, so they "
+                    "have no band, no verdict and no place in the figure or the ranking. ")
     b.append(("p", "As in the paper, each nonuniformity gives one RMS value: the "
                    "sprung-mass acceleration z_ddot in the one-third-octave band that holds "
                    "its excitation frequency, compared with the ISO 2631:1978 vertical reduced "
                    "comfort boundary (fatigue-decreased proficiency / 3.15) at that band's "
                    "nominal centre; the allowed exposure is interpolated log-log between the "
                    "standard's times (1 min ... 24 h). Band RMS from the exact steady state. "
-                   + record_text + "a_w is the ISO 2631-1:1997 Wk-weighted RMS of the whole "
-                   "line spectrum, for reference. Data: `data/fig9_iso2631_rms.csv`, boundary "
-                   "curves `data/fig9_boundaries.csv`, alternative evaluations "
-                   "`data/fig9_diagnostics.csv`."))
+                   + outside_text + record_text + "a_w is the ISO 2631-1:1997 Wk-weighted RMS "
+                   "of the whole line spectrum, for reference. Data: "
+                   "`data/fig9_iso2631_rms.csv`, boundary curves `data/fig9_boundaries.csv`, "
+                   "alternative evaluations `data/fig9_diagnostics.csv`, ranking "
+                   "`data/fig9_ranking.csv` and under each alternative "
+                   "`data/fig9_ranking_alternatives.csv`."))
     b.append(("fig", FIGURE_STEMS["Fig 9"],
               "Fig 9 reproduced: band RMS of z_ddot per case (colour) and speed (marker) over "
               "the reduced comfort boundaries."))
     b.append(("table", ["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
                         "exposure", "verdict", "band RMS, record from rest [m/s^2]",
                         "exposure, record", "a_w (Wk) [m/s^2]"],
-              [[r.label, f"{r.speed_kmh:g}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
-                f"{r.band_rms:.4f}", r.exposure.exposure_text, r.exposure.verdict,
+              [[r.label, f"{r.speed_kmh:g}", f"{r.frequency_hz:.2f}",
+                "-" if r.band_hz is None else f"{r.band_hz:g}",
+                "-" if r.band_rms is None else f"{r.band_rms:.4f}", r.exposure_text,
+                r.verdict or "-",
                 "-" if r.band_rms_transient is None else f"{r.band_rms_transient:.4f}",
                 "-" if r.exposure_transient is None else r.exposure_transient.exposure_text,
                 f"{r.a_w:.4f}"] for r in study.rows]))
     b.extend(_claims_blocks(number, [c for c in claims if c.figure == "Fig 9"]))
     b.append(("p", "**Alternative evaluations of each claim's case** (from the study's "
                    "diagnostics; each value against the reduced comfort boundary of the "
-                   "claim's band; *in range*: inside the paper's exposure range):"))
+                   "claim's band; *in range*: inside the paper's exposure range; an "
+                   "alternative marked *same as ours here* equals our evaluation by "
+                   "construction for that case and is not counted as one):"))
     b.append(("table", ["claim", "topic", "evaluated as", "band RMS [m/s^2]", "exposure",
                         "in range"],
-              [[f"{c.claim.label} at {c.claim.speed_kmh:g} km/h", d.topic, d.what,
+              [[f"{c.claim.label} at {c.claim.speed_kmh:g} km/h", d.topic,
+                d.what + (f" (same as ours here: {d.same_as_ours})" if d.same_as_ours else ""),
                 f"{d.band_rms:.4f}", d.exposure_text, "yes" if d.inside_range else "no"]
                for c in study.comparisons for d in c.diagnostics]))
     rk = study.ranking
@@ -1178,12 +1357,24 @@ def _document(ctx) -> list:
                    "reduced comfort boundary of its band at 24 h, most severe first): "
                    + "; ".join(f"{k}. {lab} {sev:.2f} ({ex})" for k, (lab, sev, ex) in
                                enumerate(zip(rk.order, rk.severity, rk.exposure_text), 1))
-                   + "."))
+                   + "." + (f" Not ranked ({OUTSIDE_ISO_RANGE}): " + ", ".join(rk.outside)
+                            + "." if rk.outside else "")))
+    n_top = len(rk.claim.top)
+    b.append(("p", f"**The ranking under each alternative evaluation** (the paper names "
+                   f"{' and '.join(rk.claim.top)}; a case an alternative does not apply to "
+                   f"keeps its own value, e.g. the eccentricity under the ring-force move):"))
+    b.append(("table", ["evaluated as", f"most severe {n_top}", "the paper's ranking",
+                        "full order (exposure)"],
+              [[a.what, ", ".join(a.top), "yes" if a.agrees else "no",
+                "; ".join(f"{lab} ({ex})" for lab, ex in zip(a.order, a.exposure_text))]
+               for a in (rk,) + tuple(study.ranking_alternatives)]))
+    b.append(("p", "**What this says about the paper.** " + study.ranking_finding))
 
     # Fig 11b -----------------------------------------------------------------
+    f11 = ctx["fig11"]
     b.append(("h", 2, "Fig 11b: front suspension and front wheel spectra"))
-    b.append(("p", f"{FIG11_SPEED_KMH:g} km/h, front tire 2 mm eccentricity alone and with a "
-                   "180 g imbalance. \"In phase\" is ambiguous, so both readings are shown: "
+    b.append(("p", f"{FIG11_SPEED_KMH:g} km/h, {_fig11_words(ctx['fig11_cases'])}. \"In "
+                   "phase\" is ambiguous, so both readings are shown: "
                    "*same position* (heavy spot at the high spot of the run-out, theta = "
                    "-alpha) and *forces in phase* (the imbalance force in phase with the "
                    "run-out's tread force, theta = pi with alpha = 0). Front suspension: Eq 33 "
@@ -1191,11 +1382,14 @@ def _document(ctx) -> list:
                    "one line per harmonic (a single line at the wheel spin frequency here). "
                    "Amplitudes are peak amplitudes of the line. Data: "
                    "`data/fig11b_front_spectra.csv`."))
-    f11 = ctx["fig11"]
-    rms_txt = ", ".join(f"{lab}: {r.rms_of('z_wf_ddot'):.2f}" for lab, r in f11.items())
+    rms = {lab: r.rms_of("z_wf_ddot") for lab, r in f11.items()}
+    rms_txt = ", ".join(f"{lab}: {v:.2f}" for lab, v in rms.items())
+    where = (f"all further below {_PAPER_FIG11_WHEEL:g} m/s^2"
+             if max(rms.values()) < _PAPER_FIG11_WHEEL else
+             f"against the paper's {_PAPER_FIG11_WHEEL:g} m/s^2")
     b.append(("p", "The paper does not say whether its spectra show peak or RMS amplitudes; we "
                    "compare peak amplitudes. Read as RMS, our front wheel values are " + rms_txt
-              + " m/s^2, further below 8 m/s^2."))
+              + f" m/s^2, {where}."))
     b.append(("fig", FIGURE_STEMS["Fig 11b"],
               "Fig 11b reproduced: line spectra of the front suspension and front wheel "
               "accelerations; dashed: the paper's 'almost 8 m/s^2'."))
@@ -1253,17 +1447,10 @@ def _document(ctx) -> list:
         "**Zero tire damping.** The paper gives no tire damping, and neither do we. The "
         "torsional modes are then undamped and ring forever in a response from rest, but "
         "they are uncoupled from the vertical motion, so z_ddot does not see them; the "
-        "vertical start-up transient decays through the suspension dampers in about 0.2 s. "
-        "Steady-state values (Figs 6-9 amplitudes, Fig 11b) are exact and need no damping.",
-        "**Start-up transients.** Every nonuniformity is at its maximum at t = 0 (imbalance "
-        "force m R Omega^2, run-out Z_e, out-of-roundness Delta R = a - b) and so appears as "
-        "a step when a simulation starts from rest: the spikes at t = 0 in Figs 6-8. The "
-        "steps (and the out-of-roundness mean (a - b)/2) also start a slow bounce ringing: "
-        f"after {_RING_FROM_S:g} s the records differ from the exact steady state by at most "
-        + ", ".join(f"{max(r['ring'] for r in ctx['resp'] if r['case'].figure == n):.2g}"
-                    for n in ("Fig 6", "Fig 7", "Fig 8"))
-        + " m/s^2 (Figs 6, 7, 8), too little to see at the scale of the spikes. Amplitudes "
-        "are therefore compared in steady state; the record peaks are listed too.",
+        "vertical start-up transient decays through the suspension dampers: "
+        + _decay_text(ctx["decay"]) + ". Steady-state values (Figs 6-9 amplitudes, Fig 11b) "
+        "are exact and need no damping.",
+        "**Start-up transients.** " + _cap(_transient_text(ctx)) + ".",
         "**Evaluation point.** z_ddot at the sprung-mass centre of gravity for Figs 6-9 (the "
         "paper's 'sprung mass'); the Fig 2 'saddle' is at x_saddle = "
         f"{model.params.x_saddle:g} m from the centre of gravity (parameter file); Fig 11b "
@@ -1324,29 +1511,39 @@ def _write_data(w: _Writer, ctx) -> None:
                                  "steady_amplitude_m_s2", "steady_rms_m_s2",
                                  "record_peak_all_m_s2",
                                  f"record_peak_after_{_STEADY_FROM_S:g}s_m_s2",
-                                 f"record_minus_steady_after_{_RING_FROM_S:g}s_max_m_s2"],
+                                 f"record_minus_steady_after_{_RING_FROM_S:g}s_max_m_s2",
+                                 "steady_peak_m_s2"],
           [[r["case"].figure, r["case"].label, r["speed_kmh"], r["f0"], r["amp"], r["rms"],
-            r["peak_all"], r["peak_late"], r["ring"]] for r in resp])
+            r["peak_all"], r["peak_late"], r["ring"], r["steady_peak"]] for r in resp])
     study = ctx["fig9"]
     w.csv(FIGURE_STEMS["Fig 9"],
           ["case", "kind", "speed_kmh", "frequency_hz", "band_hz", "band_rms_m_s2",
            "exposure_h", "relation", "limiting_band_hz", "verdict", "band_rms_record_m_s2",
            "exposure_record_h", "record_used_s", "a_w_m_s2"],
           [[r.label, r.kind, r.speed_kmh, r.frequency_hz, r.band_hz, r.band_rms,
-            r.exposure.exposure_h, r.exposure.relation, r.exposure.limiting_band_hz,
-            r.exposure.verdict, r.band_rms_transient,
+            None if r.exposure is None else r.exposure.exposure_h,
+            None if r.exposure is None else r.exposure.relation,
+            None if r.exposure is None else r.exposure.limiting_band_hz,
+            r.verdict or r.exposure_text, r.band_rms_transient,
             None if r.exposure_transient is None else r.exposure_transient.exposure_h,
             r.record_used_s, r.a_w]
            for r in study.rows])
     w.csv("fig9_diagnostics", ["case", "speed_kmh", "topic", "what", "band_rms_m_s2",
-                               "exposure_h", "exposure_text", "inside_range"],
+                               "exposure_h", "exposure_text", "inside_range", "same_as_ours"],
           [[c.claim.label, c.claim.speed_kmh, d.topic, d.what, d.band_rms, d.exposure_h,
-            d.exposure_text, d.inside_range] for c in study.comparisons for d in c.diagnostics])
+            d.exposure_text, d.inside_range, d.same_as_ours]
+           for c in study.comparisons for d in c.diagnostics])
     rk = study.ranking
     w.csv("fig9_ranking", ["rank", "case", "speed_kmh", "severity", "exposure_text",
                            "named_by_paper"],
           [[k, lab, rk.claim.speed_kmh, sev, ex, lab in rk.claim.top]
            for k, (lab, sev, ex) in enumerate(zip(rk.order, rk.severity, rk.exposure_text), 1)])
+    w.csv("fig9_ranking_alternatives", ["evaluated_as", "reproduces_paper_ranking", "rank",
+                                        "case", "speed_kmh", "severity", "exposure_text",
+                                        "named_by_paper"],
+          [[a.what, a.agrees, k, lab, a.claim.speed_kmh, sev, ex, lab in a.claim.top]
+           for a in (rk,) + tuple(study.ranking_alternatives)
+           for k, (lab, sev, ex) in enumerate(zip(a.order, a.severity, a.exposure_text), 1)])
     fgrid = np.logspace(0.0, math.log10(80.0), 121)
     w.csv("fig9_boundaries", ["frequency_hz"] + [
         f"reduced_comfort_{_exposure_text_h(T).replace(' ', '')}_m_s2"
@@ -1366,7 +1563,9 @@ def _write_data(w: _Writer, ctx) -> None:
            for i, lab in enumerate(cm.labels) for j in range(len(cm.speeds))])
     w.csv("claims", ["number", "figure", "claim", "paper", "ours", "relative_difference",
                      "verdict", "explanation", "detail"],
-          [[k, c.figure, c.claim, c.paper_value, c.ours_value, c.relative_difference,
+          [[k, c.figure, c.claim, c.paper_value, c.ours_value,
+            " ".join(map(repr, c.relative_difference))
+            if isinstance(c.relative_difference, tuple) else c.relative_difference,
             c.verdict, c.explanation, c.detail] for k, c in enumerate(ctx["claims"], 1)])
 
 
@@ -1375,6 +1574,12 @@ def _check_out_dir(out_dir) -> Path:
     if not isinstance(out_dir, (str, os.PathLike)):
         raise TypeError(f"out_dir must be a path, got {type(out_dir).__name__}")
     out = Path(out_dir)
+    for parent in out.absolute().parents:  # the nearest existing folder above out_dir
+        if parent.exists():
+            if not parent.is_dir():
+                raise ValueError(f"out_dir {str(out)!r}: {str(parent)!r} is a file, not a "
+                                 f"folder, so nothing can be written under it")
+            break
     if out.exists():
         if not out.is_dir():
             raise ValueError(f"out_dir {str(out)!r} exists and is not a directory")
@@ -1432,7 +1637,7 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
     import matplotlib
 
     from .model import build_model
-    from .paper import fig9_study, nonuniformity_cases
+    from .paper import fig9_study, fig11_cases, nonuniformity_cases
     from .parameters import MotorcycleParameters
     from .ride import comfort_map
     from .units import kmh
@@ -1490,6 +1695,7 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
             step(0)
             modes, ctx["table1"], ctx["table1_note"] = _table1(model)
             ctx["modes"] = modes
+            ctx["decay"] = _slowest_decay(modes)
             step(1)
             ctx["fig2"] = _fig2(model, FIG2_SPEED_KMH)
             ctx["fig2_speed_kmh"] = FIG2_SPEED_KMH
@@ -1500,11 +1706,13 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
             step(3)
             ctx["fig9"] = fig9_study(model, record_s=_FIG9_RECORD_S, dt=_FIG9_RECORD_STEP_S)
             step(4)
-            ctx["fig11"] = _fig11(model)
+            ctx["fig11_cases"] = fig11_cases(model.params)
+            ctx["fig11"] = _fig11(model, ctx["fig11_cases"])
             step(5)
-            ctx["cmap"] = comfort_map(model, {_case_text(c): c.excitations for c in cases},
+            ctx["cases"] = cases
+            ctx["cmap"] = comfort_map(model, {c.label: c.excitations for c in cases},
                                       kmh(np.array(COMFORT_MAP_SPEEDS_KMH)))
-            ctx["antiresonance"] = _antiresonance(model, ctx["cmap"])
+            ctx["antiresonance"] = _antiresonance(model, ctx["cmap"], cases)
             ctx["command"] = command
             claims = (_fig2_claims(ctx["fig2"], model) + _trend_claims(ctx["resp"], ctx["modes"])
                       + _fig9_claims(ctx["fig9"]) + _fig11_claims(ctx["fig11"]))
@@ -1514,11 +1722,11 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
             w = _Writer(tmp)
             plots = [("Fig 2", lambda: _plot_fig2(ctx["fig2"], model, ctx["coupling_effect"],
                                                   ctx["antiresonance"]))]
-            plots += [(n, (lambda n=n: _plot_time(ctx["resp"], n)))
+            plots += [(n, (lambda n=n: _plot_time(ctx["resp"], n, ctx["decay"])))
                       for n in ("Fig 6", "Fig 7", "Fig 8")]
             plots += [("Fig 9", lambda: _plot_fig9(ctx["fig9"])),
-                      ("Fig 11b", lambda: _plot_fig11(ctx["fig11"])),
-                      ("Comfort map", lambda: _plot_comfort_map(ctx["cmap"]))]
+                      ("Fig 11b", lambda: _plot_fig11(ctx["fig11"], ctx["fig11_cases"])),
+                      ("Comfort map", lambda: _plot_comfort_map(ctx["cmap"], cases))]
             for name, make in plots:
                 w.figure(make(), FIGURE_STEMS[name])
             step(7)

@@ -516,7 +516,7 @@ BAD_OUT = [
     (["comfort", "--point", "z"], "not an acceleration"),
     (["comfort", "--point", "z_wf_ddot"], "not a sprung-mass acceleration"),
     (["comfort", "--point", "5"], "outside the wheelbase"),
-    (["comfort", "--road", "Z"], "road_class"),
+    (["comfort", "--road", "Z"], "--road Z: road_class"),
     (["comfort", "--road", "C", "--point", "0.1"], "--road"),
     (["comfort", "--separate"], "--separate"),
     (["comfort", "--road", "C", "--speed", "80", "--road", "Q"], "road_class"),
@@ -700,3 +700,55 @@ def test_comfort_road_text_shows_both_routes(capsys):
     line = next(ln for ln in out.splitlines() if ln.strip().startswith("80 ") and "x" in ln)
     assert f"{road.a_w:.4f}" in line and f"{road.a_w_h2:.4f}" in line
     assert f"{road.pade_order} x {road.pade_sections}" in line
+
+
+# ------------------------------------------------- review: clear, short errors
+def test_point_error_lists_only_the_valid_points(capsys):
+    model = mc.build_model()
+    assert main(["comfort", "--point", "bogus"]) == 2
+    err = capsys.readouterr().err
+    _one_error_line(err, "--point bogus", "z_ddot, z_saddle_ddot, z_susp_r_ddot, z_susp_f_ddot")
+    # the wheelbase limits [-b, p - b] in metres, from the parameter set
+    p, b = model.params.p, model.params.b
+    assert f"{-b:.4g} m (rear axle)" in err and f"{p - b:.4g} m (front axle)" in err
+    assert "phi_wr" not in err and "F_tire_r" not in err  # not every output of the model
+
+
+@pytest.mark.parametrize("argv, fragment, helps", [
+    (["--bogus"], "unknown option --bogus", "'motocontrol --help'"),
+    (["paper", "--bogus"], "unknown option --bogus", "'motocontrol paper --help'"),
+    (["comfort", "--speed", "80", "--nope", "1"], "unknown option --nope",
+     "'motocontrol comfort --help'"),
+    (["modes", "extra"], "unexpected argument extra", "'motocontrol modes --help'"),
+    ([], "no COMMAND given", "'motocontrol --help'"),
+])
+def test_unknown_options_are_named_with_the_right_help(capsys, argv, fragment, helps):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    _one_error_line(capsys.readouterr().err, fragment, helps)
+
+
+@pytest.mark.parametrize("command", [
+    ["frf"], ["simulate", "--eccentricity", "0.002", "--speed", "80"], ["comfort"], ["paper"]])
+def test_out_under_a_file_is_one_clear_line(tmp_path, capsys, command):
+    base = tmp_path / "base.toml"
+    base.write_text("x")
+    assert main(command + ["--out", str(base / "sub")]) == 2
+    err = capsys.readouterr().err
+    _one_error_line(err, f"--out {base / 'sub'}", f"{base} is a file, not a folder")
+    assert "File exists" not in err and "Not a directory" not in err
+    assert base.read_text() == "x" and [p.name for p in tmp_path.iterdir()] == ["base.toml"]
+
+
+def test_paper_with_an_excitation_outside_the_bands(tmp_path, capsys):
+    # R_f = 0.06 m: the out-of-roundness of the 80 km/h claim is at 2 U/(2 pi R_f) = 118 Hz,
+    # outside the 1-80 Hz of ISO 2631:1978. It used to crash (ZeroDivisionError, exit 1).
+    path = tmp_path / "small_wheel.toml"
+    MotorcycleParameters.paper().replace(R_f=0.06).to_toml(path)
+    out = tmp_path / "out"
+    assert main(["paper", "--params", str(path), "--out", str(out)]) == 0
+    capsys.readouterr()
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert "outside the 1-80 Hz range of ISO 2631:1978" in md
+    assert "[a_f 1.01 R_f at 80 km/h]" in md

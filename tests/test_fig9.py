@@ -208,11 +208,13 @@ def test_explanations_follow_the_numbers(study):
     for c in study.comparisons:
         row = study.row(c.claim.label, c.claim.speed_kmh)
         assert row.exposure.exposure_text in c.explanation and "z_ddot" in c.explanation
-        inside = [d for d in c.diagnostics if d.inside_range and d.topic != "transients"]
+        inside = [d for d in c.diagnostics if d.inside_range and d.topic != "transients"
+                  and not d.same_as_ours]
         if inside:
             assert all(d.what in c.explanation for d in inside)
+            assert c.into_range == tuple(d.what for d in inside)
         else:
-            assert "none of the alternatives" in c.explanation
+            assert "none of the alternatives" in c.explanation and c.into_range == ()
         # transients: the from-rest value stays outside the range and within 1 %
         # of the steady state, so they do not explain the difference
         tr = next(d for d in c.diagnostics if d.topic == "transients")
@@ -246,8 +248,8 @@ def test_transient_sentence_says_could_only_when_the_numbers_do(study):
         h = rc_exposure_h(rms, row.band_hz)
         tr = Fig9Diagnostic("transients", "4 s record from rest", rms, h, f"{h:.3g} h",
                             in_range(h, c.claim.exposure_range_h))
-        text = paper._explain(c.claim, replace(row, band_rms_transient=rms), False,
-                              tuple(steady) + (tr,), "z_ddot")
+        text = paper._explain(c.claim, replace(row, band_rms_transient=rms), c.direction,
+                              c.band_rms_range, tuple(steady) + (tr,), "z_ddot")
         assert f"Transients {word} it" in text
         assert f"({100 * (rms / row.band_rms - 1):+.2f} %)" in text
 
@@ -364,8 +366,13 @@ def test_study_records_span_whole_wheel_periods(model, study):
     (dict(dt="1 ms"), TypeError, r"dt \[s\] must be a real number"),
     (dict(record_s=1.0), ValueError, r"record_s \[s\] = 1.0 is too short for the 6.3 Hz band .*"
                                      r"record_s >= 2.86 s"),
-    (dict(record_s=-2.0), ValueError, r"record_s \[s\] must be a positive number"),
-    (dict(record_s=math.inf), ValueError, r"record_s \[s\] must be a positive number"),
+    (dict(record_s=-2.0), ValueError, r"record_s \[s\] must be a positive finite number or "
+                                      r"None, got -2.0"),
+    (dict(record_s=math.inf), ValueError, r"record_s \[s\] must be a positive finite number"),
+    # wrong types are TypeErrors, as for dt
+    (dict(record_s="4"), TypeError, r"record_s \[s\] must be a real number or None, got str"),
+    (dict(record_s=True), TypeError, r"record_s \[s\] must be a real number or None, got bool"),
+    (dict(dt=True), TypeError, r"dt \[s\] must be a real number"),
 ])
 def test_fig9_bad_input(model, kwargs, exc, match):
     with pytest.raises(exc, match=match):
@@ -375,3 +382,186 @@ def test_fig9_bad_input(model, kwargs, exc, match):
 def test_fig9_bad_model():
     with pytest.raises(TypeError, match="model must be a MotorcycleModel, got str"):
         fig9_study("model")
+
+
+# ---------------------------------------------------------------------------
+# one source of truth: the range and the relative difference live in the comparison
+
+def rc_boundary(nominal_hz, exposure_h):
+    """Reduced comfort boundary [m/s^2] at one of the tabulated times (DESIGN.md law)."""
+    k = int(np.flatnonzero(np.isclose(FDP_T, exposure_h, rtol=1e-12))[0])
+    return RC_FACTOR * FDP_P[k] * shape_1978(nominal_hz)
+
+
+def test_comparison_holds_the_band_rms_range_and_the_relative_difference(study):
+    for c in study.comparisons:
+        row = study.row(c.claim.label, c.claim.speed_kmh)
+        lo, hi = c.claim.exposure_range_h
+        # Reference: the DESIGN.md boundary at the range's ends (an open range below
+        # the standard's shortest time, "under 1 h", has no upper RMS end)
+        low = rc_boundary(row.band_hz, hi)
+        high = math.inf if lo < FDP_T[0] else rc_boundary(row.band_hz, lo)
+        assert c.band_rms_range[0] == pytest.approx(low, rel=1e-12)
+        assert c.band_rms_range[1] == pytest.approx(high, rel=1e-12) if math.isfinite(high) \
+            else math.isinf(c.band_rms_range[1])
+        nearest = low if row.band_rms < low else (high if row.band_rms > high else None)
+        ref = 0.0 if nearest is None else row.band_rms / nearest - 1
+        assert c.relative_difference == pytest.approx(ref, rel=1e-12, abs=1e-15)
+        assert c.direction == ("inside" if nearest is None else
+                               "more severe" if ref > 0 else "less severe")
+        assert c.band_hz == row.band_hz and c.band_rms == row.band_rms
+        assert len(c.summary) <= 120 and row.exposure_text in c.summary
+    # the 2 mm eccentricity at 50 km/h: 30 % above the 2.5 h boundary of the 6.3 Hz band
+    e50 = study.comparisons[0]
+    assert e50.relative_difference == pytest.approx(
+        study.row("z_e 2 mm", 50.0).band_rms / rc_boundary(6.3, 2.5) - 1, rel=1e-12)
+
+
+def test_alternatives_identical_by_construction_are_marked_and_not_counted(model, study):
+    # Reference: the shipped parameter file puts the saddle at the centre of gravity
+    # (x_saddle = 0), so z_saddle_ddot = z_ddot; a single line in the band makes
+    # the overall RMS the band RMS; the out-of-roundness has lines in other bands.
+    assert model.params.x_saddle == 0.0
+    for c in study.comparisons:
+        d = {x.what: x for x in c.diagnostics}
+        saddle = d["evaluation point z_saddle_ddot"]
+        assert saddle.same_as_ours == "x_saddle = 0 m"
+        assert saddle.band_rms == pytest.approx(study.row(c.claim.label,
+                                                          c.claim.speed_kmh).band_rms, rel=1e-12)
+        overall = d["overall RMS of all lines (unweighted)"]
+        single = not c.claim.label.startswith("a_f")
+        assert (overall.same_as_ours == "every line lies in the band") is single
+        for x in c.diagnostics:
+            if x.same_as_ours:
+                assert f"{x.what} ({x.same_as_ours})" in c.explanation
+                assert x.what not in c.into_range
+    # a saddle off the centre of gravity is a genuine alternative
+    off = mc.build_model(mc.MotorcycleParameters.paper().replace(x_saddle=0.2))
+    st = fig9_study(off, record_s=None)
+    d = {x.what: x for x in st.comparisons[0].diagnostics}
+    assert d["evaluation point z_saddle_ddot"].same_as_ours == ""
+
+
+def test_rows_outside_the_standards_bands_have_no_verdict(model):
+    # Reference: with R_f = 0.08 m the out-of-roundness line at 120 km/h is twice the
+    # wheel spin, 2 U/(2 pi R_f) = 132.6 Hz, above the upper edge of the 80 Hz band
+    # (IEC 61260-1: 1000 G^((x + 1/2)/3) with x = -11, G = 10^0.3, i.e. 89.1 Hz).
+    par = mc.MotorcycleParameters.paper().replace(R_f=0.08)
+    st = fig9_study(mc.build_model(par), record_s=None)
+    top_edge = 1000 * 10 ** (0.3 * (-11 + 0.5) / 3)
+    for r in st.rows:
+        f = (2 if r.kind == "out-of-roundness" else 1) * mc.kmh(r.speed_kmh) / (2 * math.pi * 0.08)
+        assert r.frequency_hz == pytest.approx(f, rel=1e-12)
+        assert r.in_iso_range is (f < top_edge)
+        if not r.in_iso_range:
+            assert r.band_hz is None and r.band_rms is None and r.exposure is None
+            assert r.verdict is None and r.exposure_text == paper.OUTSIDE_ISO_RANGE
+            assert r.band_rms_transient is None
+    assert paper.OUTSIDE_ISO_RANGE == "outside the 1-80 Hz range of ISO 2631:1978"
+    assert {(r.label, r.speed_kmh) for r in st.rows if not r.in_iso_range} == {
+        ("a_f 1.005 R_f", 120.0), ("a_f 1.01 R_f", 120.0)}
+    assert "outside the 1-80 Hz range" in st.table()
+
+
+def test_a_claim_outside_the_bands_is_compared_without_dividing_by_zero():
+    # R_f = 0.06 m puts the out-of-roundness at 80 km/h (a claim's case) at
+    # 2 U/(2 pi R_f) = 117.9 Hz: no band, so no exposure and no diagnostics; the
+    # ranking leaves it out and says why. Records from rest skip it too.
+    par = mc.MotorcycleParameters.paper().replace(R_f=0.06)
+    st = fig9_study(mc.build_model(par), record_s=4.0, dt=5e-4)
+    c = next(c for c in st.comparisons if c.claim.label == "a_f 1.01 R_f")
+    assert c.exposure_h is None and c.agrees is False and c.diagnostics == ()
+    assert c.band_rms_range is None and c.relative_difference is None
+    assert c.direction == "no band" and c.verdict == paper.OUTSIDE_ISO_RANGE
+    assert "117.89 Hz" in c.explanation and paper.OUTSIDE_ISO_RANGE in c.explanation
+    assert len(c.summary) <= 120
+    rk = st.ranking
+    assert "a_f 1.01 R_f" in rk.outside and "a_f 1.01 R_f" not in rk.order
+    assert f"the paper's a_f 1.01 R_f lies {paper.OUTSIDE_ISO_RANGE}" in rk.explanation
+    assert all("a_f 1.01 R_f" not in a.order for a in st.ranking_alternatives)
+    for r in st.rows:
+        assert (r.band_rms_transient is None) is (not r.in_iso_range)
+
+
+# ---------------------------------------------------------------------------
+# the ranking under the alternatives
+
+def wheel_disc_band_rms(model, excitations, U, band_hz):
+    """Band RMS of z_ddot with the ring forces on the wheel disc (Eq 14 solved directly).
+
+    Reference: the generalized force of Eq 20 / 27 moved from Z_T, phi_T to Z_W,
+    phi_W, and M q'' + C q' + K q = Q solved at each line; cases without a ring
+    force (the eccentricity) keep their own band RMS.
+    """
+    omega, amp = collect_harmonics(excitations, model.params, U)
+    coords = list(mc.COORDINATES)
+    one = comfort.third_octave_bands(band_hz, band_hz)
+    power = 0.0
+    for w, col in zip(omega, amp.T):
+        f = w / (2 * np.pi)
+        if w == 0 or not one.lower[0] <= f < one.upper[0]:
+            continue
+        q = np.zeros(10, complex)
+        q[coords.index("z_wf")] = col[INPUTS.index("F_tf")]
+        q[coords.index("phi_wf")] = col[INPUTS.index("T_tf")]
+        X = np.linalg.solve(-w**2 * model.M + 1j * w * model.C + model.K, q)
+        power += abs(w**2 * X[coords.index("z")]) ** 2 / 2
+    return math.sqrt(power)
+
+
+def test_ranking_under_the_alternatives(model, cases, study):
+    v = FIG9_RANKING_CLAIM.speed_kmh
+    rows = [r for r in study.rows if r.speed_kmh == v]
+    alts = {a.what: a for a in study.ranking_alternatives}
+    # the saddle is the centre of gravity here: no alternative of its own
+    assert set(alts) == {"evaluation point z_susp_r_ddot", "evaluation point z_susp_f_ddot",
+                         'coupling="absolute"', "ring forces applied to the wheel disc Z_W"}
+    absolute = mc.build_model(coupling="absolute")
+    refs = {
+        "evaluation point z_susp_f_ddot": {r.label: lines_band_rms(
+            model, cases[r.label].excitations, mc.kmh(v), "z_susp_f_ddot", r.band_hz)
+            for r in rows},
+        'coupling="absolute"': {r.label: lines_band_rms(
+            absolute, cases[r.label].excitations, mc.kmh(v), "z_ddot", r.band_hz)
+            for r in rows},
+        "ring forces applied to the wheel disc Z_W": {r.label: (
+            wheel_disc_band_rms(model, cases[r.label].excitations, mc.kmh(v), r.band_hz)
+            if r.kind != "eccentricity" else r.band_rms) for r in rows},
+    }
+    for what, ref in refs.items():
+        sev = {k: x / (RC_FACTOR * 0.14 * shape_1978(study.row(k, v).band_hz))
+               for k, x in ref.items()}
+        order = sorted(sev, key=lambda k: -sev[k])
+        a = alts[what]
+        assert list(a.order) == order, what
+        np.testing.assert_allclose(a.severity, [sev[k] for k in order], rtol=1e-9)
+        assert a.agrees is (set(order[:2]) == set(FIG9_RANKING_CLAIM.top)), what
+    # Only the ring forces on the wheel disc give the paper's two: z_e 2 mm, a_f 1.01 R_f
+    wheel = alts["ring forces applied to the wheel disc Z_W"]
+    assert wheel.top == ("z_e 2 mm", "a_f 1.01 R_f")
+    assert study.ranking_reproduced_by == ("ring forces applied to the wheel disc Z_W",)
+    # the finding says so, with the numbers, and what that alternative does to the claims
+    text = study.ranking_finding
+    assert "reproduced only with ring forces applied to the wheel disc Z_W" in text
+    for lab, ex in zip(wheel.top, wheel.exposure_text):
+        assert f"{lab} {ex}" in text
+    imb = next(c for c in study.comparisons if c.claim.label == "m_imb 200 g")
+    d = next(x for x in imb.diagnostics if x.what == wheel.what)
+    assert d.inside_range and f"m_imb 200 g at 120 km/h is {d.exposure_text} (inside" in text
+    h = rc_exposure_h(wheel_disc_band_rms(model, cases["m_imb 200 g"].excitations,
+                                          mc.kmh(120.0), 16.0), 16.0)
+    assert d.exposure_h == pytest.approx(h, rel=1e-9) and h < 1.0
+
+
+def test_table_uses_the_shared_text_table(study):
+    from motocontrol._text import text_table
+
+    lines = study.table().splitlines()
+    assert set(lines[1]) <= {"-", " "} and len(lines) == 2 + len(study.rows)
+    assert lines[0].split()[:3] == ["case", "U", "[km/h]"]
+    assert study.table() == text_table(
+        ("case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]", "a_w [m/s^2]",
+         "exposure (RC)", "verdict"),
+        [(r.label, f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
+          f"{r.band_rms:.4f}", f"{r.a_w:.4f}", r.exposure_text, r.verdict) for r in study.rows],
+        right=(1, 2, 3, 4, 5))

@@ -65,33 +65,38 @@ def test_fig9_plot_draws_the_boundaries_and_every_point(study):
         assert f[0] == pytest.approx(1.0) and f[-1] == pytest.approx(80.0)
         np.testing.assert_allclose(y, iso2631_1978_boundary(f, T, "reduced_comfort"),
                                    rtol=1e-12)
-    # Every curve is labelled with its exposure time on the axes, and no other curve runs
-    # through a label: the label's vertical extent (one line of text) lies between its
-    # curve and the neighbouring one at the label's frequency.
+    # Every curve is labelled with its exposure time on the curve itself (centred on it,
+    # on a white box that interrupts it), so a label cannot be read as its neighbour's;
+    # labels of curves closer than a line of text sit at different frequencies and so
+    # do not touch, and no other curve runs through a label (the neighbours are at
+    # least half a line away at the label's frequency).
     texts = {t.get_text(): t for t in ax.texts}
-    assert {"1 min", "16 min", "25 min", "1 h", "2.5 h", "4 h", "24 h"} <= set(texts)
+    labels = [f"{T * 60:.0f} min" if T < 1 else f"{T:g} h" for T in ISO2631_1978_EXPOSURES_H]
+    assert set(labels) <= set(texts)
     need = mp._text_decades(ax)
     levels = sorted(ISO2631_1978_EXPOSURES_H,
                     key=lambda T: iso2631_1978_boundary(1.0, T, "reduced_comfort"))
     for k, T in enumerate(levels):
         t = texts[f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"]
         x, y = t.get_position()
-        own = iso2631_1978_boundary(x, T, "reduced_comfort")
-        if t.get_va() == "bottom":  # above its curve: the next curve up is a line away
-            nxt = levels[k + 1] if k + 1 < len(levels) else None
-            top = np.log10(y) + need
-            assert y >= own and (nxt is None or
-                                 top <= np.log10(iso2631_1978_boundary(x, nxt, "reduced_comfort")))
-        else:  # below its curve: clear of the next curve down
-            assert t.get_va() == "top" and y <= own
-            prev = levels[k - 1]
-            assert np.log10(y) - need >= np.log10(iso2631_1978_boundary(x, prev,
-                                                                        "reduced_comfort"))
-    assert texts["25 min"].get_va() == "top"  # 16 and 25 min are too close for both above
+        assert t.get_va() == "center" and t.get_bbox_patch().get_facecolor()[:3] == (1, 1, 1)
+        assert y == pytest.approx(iso2631_1978_boundary(x, T, "reduced_comfort"), rel=1e-12)
+        for j in (k - 1, k + 1):
+            if 0 <= j < len(levels):
+                other = iso2631_1978_boundary(x, levels[j], "reduced_comfort")
+                assert abs(np.log10(other / y)) >= need / 2, (T, levels[j])
+        if k:
+            below = texts[f"{levels[k - 1] * 60:.0f} min" if levels[k - 1] < 1
+                          else f"{levels[k - 1]:g} h"]
+            gap = np.log10(y / below.get_position()[1])
+            assert gap >= need or below.get_position()[0] != x, (T, levels[k - 1])
+    # 16 and 25 min are closer than a line: their labels sit at different frequencies
+    assert texts["16 min"].get_position()[0] != texts["25 min"].get_position()[0]
     assert len(points) == len(study.rows) == 18
     for line, row in zip(points, study.rows):
         f, y = line.get_data()
         assert f[0] == row.band_hz and y[0] == row.band_rms
+        assert not line.get_clip_on()  # a point in the 1 or 80 Hz band is drawn whole
     # Two legends: cases (colour) and speeds (marker) with the boundary key.
     legends = [a for a in ax.artists if isinstance(a, matplotlib.legend.Legend)]
     legends.append(ax.get_legend())
@@ -167,3 +172,37 @@ def test_comfort_map_extra_curve_is_drawn_keyed_and_checked(model):
     assert any("very uncomfortable" in t.get_text() for t in sec.get_yticklabels())
     with pytest.raises(ValueError, match="one a_w"):
         mp.comfort_map_plot(cmap, extra_a_w={"bad": [1.0]})
+
+
+def test_fig9_plot_leaves_out_rows_without_a_band():
+    # R_f = 0.06 m: four out-of-roundness rows lie above 89.1 Hz (the top edge of the
+    # 80 Hz band) and have no band; they must not be drawn (e.g. at 80 Hz), and the
+    # legend says which they are.
+    from motocontrol.paper import OUTSIDE_ISO_RANGE
+
+    st = fig9_study(mc.build_model(mc.MotorcycleParameters.paper().replace(R_f=0.06)),
+                    record_s=None)
+    hidden = [r for r in st.rows if not r.in_iso_range]
+    assert len(hidden) == 4
+    fig = mp.fig9_plot(st)
+    (ax,) = fig.axes
+    points = ax.lines[len(ISO2631_1978_EXPOSURES_H):]
+    assert len(points) == len(st.rows) - len(hidden)
+    assert [line.get_xdata()[0] for line in points] == [r.band_hz for r in st.rows
+                                                        if r.in_iso_range]
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    note = next(t for t in texts if t.startswith("not shown"))
+    assert OUTSIDE_ISO_RANGE in note
+    for r in hidden:
+        assert f"{r.label} at {r.speed_kmh:g} km/h ({r.frequency_hz:.0f} Hz)" in note
+
+
+def test_comfort_map_plot_names(model):
+    cases = {c.label: c.excitations for c in nonuniformity_cases(model.params)[:2]}
+    cmap = mc.comfort_map(model, cases, mc.kmh(np.array([40.0, 80.0])))
+    names = {"m_imb 100 g": "imbalance: m_imb 100 g"}
+    fig = mp.comfort_map_plot(cmap, names=names)
+    legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert legend == ["imbalance: m_imb 100 g", "m_imb 200 g"]
+    with pytest.raises(ValueError, match="not case labels"):
+        mp.comfort_map_plot(cmap, names={"z_e 9 mm": "x"})

@@ -142,14 +142,10 @@ def test_report_compares_the_papers_claims(run):
     for c in result.claims:
         assert c.verdict in ("agrees", "partly", "disagrees")
         assert c.explanation.strip()
-    # Fig 11b: the paper's 8 m/s^2 against both readings of "in phase".
+    # Fig 11b: the paper's 8 m/s^2 is one claim, judged on both readings of "in phase"
+    # (see test_fig11b_verdict_weighs_direction_and_magnitude).
     f11 = [c for c in result.claims if c.figure == "Fig 11b" and "8 m/s^2" in c.claim]
-    assert len(f11) == 2
-    ss = {k: mc.steady_state(mc.build_model(), ex, mc.kmh(80), outputs=["z_wf_ddot"])
-          for k, ex in mc.paper.fig11_cases().items() if k != "2 mm"}
-    for c, r in zip(f11, ss.values()):
-        amp = abs(r["z_wf_ddot"]).max()
-        assert c.relative_difference == pytest.approx((amp - 8.0) / 8.0, rel=1e-12)
+    assert len(f11) == 1
     assert "almost 8 m/s^2" in md
     # Fig 8 trend statements are checked (80 vs 120 km/h).
     assert any("very near" in c.claim for c in result.claims if c.figure == "Fig 8")
@@ -384,3 +380,203 @@ def test_fig9_section_uses_the_studys_own_data(run):
         assert c.explanation.strip() in mine.detail
     ranking = read_csv(out / "data/fig9_ranking.csv")
     assert [r["case"] for r in ranking] == list(rk.order)
+
+
+# ------------------------------------------------- verdicts follow stated rules
+def _claim(result, figure, fragment):
+    (c,) = [c for c in result.claims if c.figure == figure and fragment in c.claim]
+    return c
+
+
+def test_fig11b_verdict_weighs_direction_and_magnitude(run):
+    """The paper: adding 180 g makes the wheel amplitude *reach almost 8 m/s^2* (a rise).
+
+    Reference: mc.steady_state of the three Fig 11b cases at FIG11_SPEED_KMH. The
+    rule: a reading agrees if the amplitude rises (against the 2 mm alone) into
+    [0.9 x 8, 8] m/s^2, is partly right if it rises elsewhere, disagrees if it
+    does not rise; the claim's verdict is the better reading's.
+    """
+    _, result, _ = run
+    model = mc.build_model()
+    amp = {k: float(abs(mc.steady_state(model, ex, mc.kmh(mc.paper.FIG11_SPEED_KMH),
+                                        outputs=["z_wf_ddot"])["z_wf_ddot"]).max())
+           for k, ex in mc.paper.fig11_cases().items()}
+    alone = amp.pop("2 mm")
+
+    def verdict(a):
+        return ("agrees" if a > alone and 7.2 <= a <= 8.0 else
+                "partly" if a > alone else "disagrees")
+
+    rank = ["agrees", "partly", "disagrees"]
+    best = min(amp, key=lambda k: (rank.index(verdict(amp[k])), abs(amp[k] / 8 - 1)))
+    c = _claim(result, "Fig 11b", "almost 8")
+    assert c.verdict == verdict(amp[best])
+    assert c.relative_difference == pytest.approx(amp[best] / 8.0 - 1, rel=1e-12)
+    # with the paper's data: the 2 mm alone is already at 8.00; "same position" falls
+    # (disagrees), "forces in phase" rises past 8 (partly)
+    assert f"{alone:.2f}" == "8.00"
+    assert verdict(amp["2 mm + 180 g, same position"]) == "disagrees"
+    assert best == "2 mm + 180 g, forces in phase" and c.verdict == "partly"
+    assert f"2 mm alone already gives {alone:.2f} m/s^2" in c.explanation
+    assert len(c.explanation) <= 120
+    for k, a in amp.items():
+        assert f"{a:.2f}" in c.ours_value and f"{a:.2f} m/s^2" in c.detail
+
+
+def test_fig2_verdict_follows_the_comb_offsets(run):
+    """Rule: every (k + 1/2) U/p of Eq 19 in the band has a dip within U/(4 p).
+
+    Reference: the dips recomputed from mc.frf_array (local minima of
+    |H_f + H_r exp(-j w p/U)| on the report's grid) and the comb from p and U.
+    """
+    import numpy as np
+
+    _, result, _ = run
+    model = mc.build_model()
+    U = mc.kmh(rp.FIG2_SPEED_KMH)
+    tau = model.params.p / U
+    f = np.logspace(np.log10(0.5), np.log10(100.0), 600)
+    w = 2 * np.pi * f
+    H, _, _ = mc.frf_array(model, w, ["z_saddle_ddot"], ["zg_r", "zg_f"])
+    mag = np.abs(H[0, 1] + H[0, 0] * np.exp(-1j * w * tau))
+    dips = f[np.flatnonzero((mag[1:-1] < mag[:-2]) & (mag[1:-1] < mag[2:])) + 1]
+    comb = [(k + 0.5) / tau for k in range(20) if (k + 0.5) / tau <= 100.0]
+    off = [min(abs(dips - x)) * tau for x in comb]
+    hit = sum(o <= 0.25 for o in off)
+    c = _claim(result, "Fig 2", "modulated")
+    assert c.verdict == ("agrees" if hit == len(comb) else
+                         "partly" if 2 * hit >= len(comb) else "disagrees")
+    assert f"{hit} of the {len(comb)} minima" in c.explanation
+    assert f"{100 * max(off):.1f} %" in c.explanation and "Rule:" in c.detail
+
+
+def test_fig6_speed_squared_claim_shows_both_ratios(run):
+    """Reference: steady-state amplitudes (mc.steady_state) of 100 g at the three speeds."""
+    out, result, _ = run
+    model = mc.build_model()
+    v = mc.paper.PAPER_SPEEDS_KMH
+    a = [float(abs(mc.steady_state(model, mc.MassImbalance(0.1, "front"), mc.kmh(x),
+                                   outputs=["z_ddot"])["z_ddot"]).max()) for x in v]
+    want = (a[1] / a[0] / (v[1] / v[0]) ** 2 - 1, a[2] / a[1] / (v[2] / v[1]) ** 2 - 1)
+    c = _claim(result, "Fig 6", "angular velocity squared")
+    assert c.relative_difference == pytest.approx(want, rel=1e-9)
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert f"{100 * want[0]:+.2f} % / {100 * want[1]:+.2f} %" in md
+    row = next(r for r in read_csv(out / "data/claims.csv") if r["claim"] == c.claim)
+    assert [float(x) for x in row["relative_difference"].split()] == pytest.approx(want)
+    low = _claim(result, "Fig 6", "very low")
+    assert low.paper_value == f"very low at {v[0]:g} km/h"
+
+
+def test_transient_text_is_computed_from_the_modes_and_the_records(run):
+    """Decay: 1/(zeta omega_n) of the bounce mode (modal_table); the residual against the
+    steady amplitude from the records (figs6-8_amplitudes.csv)."""
+    import math
+
+    out, _, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    bounce = next(m for m in mc.modal_table(mc.build_model())
+                  if m.description == "Motorcycle bounce")
+    tau = 1 / (bounce.damping_ratio * 2 * math.pi * bounce.frequency_hz)
+    assert tau == pytest.approx(0.53, abs=0.01)  # zeta 0.16 at 1.87 Hz
+    assert f"time constant 1/(zeta omega_n) = {tau:.2f} s" in md
+    assert "in about 0.2 s" not in md  # the old hand-typed claim
+    rows = read_csv(out / "data/figs6-8_amplitudes.csv")
+    col = "record_minus_steady_after_0.2s_max_m_s2"
+    for fig in ("Fig 6", "Fig 7", "Fig 8"):
+        ratio = max(float(r[col]) / float(r["steady_peak_m_s2"]) for r in rows
+                    if r["figure"] == fig)
+        assert f"at most {100 * ratio:.1f} % of the steady amplitude" in md
+    # Fig 8 at 120 km/h: the residual is of the size of the steady amplitude itself, so the
+    # figure must not call it invisible; Figs 6 and 7 stay under 5 %
+    r8 = [r for r in rows if r["figure"] == "Fig 8" and r["speed_kmh"] == "120.0"]
+    assert max(float(r[col]) / float(r["steady_peak_m_s2"]) for r in r8) > 0.5
+    notes = {fig: rp._time_note([r for r in _responses() if r["case"].figure == fig], fig,
+                                rp._slowest_decay(mc.modal_table(mc.build_model())))
+             for fig in ("Fig 6", "Fig 7", "Fig 8")}
+    assert "too small to see" not in notes["Fig 8"] and "% of the steady amplitude" in notes["Fig 8"]
+    assert "too small to see" in notes["Fig 6"] and "too small to see" in notes["Fig 7"]
+    assert all(f"{tau:.2f} s" in n for n in notes.values())
+
+
+_RESP = []
+
+
+def _responses():
+    if not _RESP:
+        model = mc.build_model()
+        _RESP.extend(rp._time_responses(model, mc.paper.nonuniformity_cases(model.params)))
+    return _RESP
+
+
+def test_ranking_finding_is_in_the_report(run):
+    out, result, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    study = fig9_study(mc.build_model(), record_s=4.0, dt=5e-4)
+    head = md[:md.index("## Summary")]
+    assert study.ranking_finding in head and "most telling" in head
+    assert study.ranking_finding in _md_section(md, "## Fig 9")
+    assert "ring forces applied to the wheel disc Z_W" in study.ranking_reproduced_by
+    rk = _claim(result, "Fig 9", "semimajor axis")
+    assert "the paper's holds only with ring forces applied to the wheel disc Z_W" in \
+        rk.explanation
+    alt = read_csv(out / "data/fig9_ranking_alternatives.csv")
+    whats = list(dict.fromkeys(r["evaluated_as"] for r in alt))
+    assert whats == [study.ranking.what] + [a.what for a in study.ranking_alternatives]
+    for a in study.ranking_alternatives:
+        rows = [r for r in alt if r["evaluated_as"] == a.what]
+        assert [r["case"] for r in rows] == list(a.order)
+        assert {r["reproduces_paper_ranking"] for r in rows} == {"true" if a.agrees else "false"}
+    # the Fig 9 section links every Fig 9 file
+    sec = _md_section(md, "## Fig 9")
+    for rel in ("data/fig9_ranking.csv", "data/fig9_ranking_alternatives.csv",
+                "data/fig9_diagnostics.csv", "data/fig9_boundaries.csv"):
+        assert f"[`{rel}`]({rel})" in sec
+
+
+def test_fig9_claims_use_the_studys_comparison(run):
+    """Range, relative difference and one-line summary come from Fig9Comparison."""
+    out, result, _ = run
+    study = fig9_study(mc.build_model(), record_s=4.0, dt=5e-4)
+    for c in study.comparisons:
+        (mine,) = [x for x in result.claims if x.claim.startswith(
+            f"[{c.claim.label} at {c.claim.speed_kmh:g} km/h]")]
+        assert mine.relative_difference == c.relative_difference
+        assert mine.explanation == c.summary
+        assert mine.verdict == ("agrees" if c.agrees else "disagrees")
+        low, high = c.band_rms_range
+        assert f"{low:.3f}" in mine.paper_value
+    # identical-by-construction alternatives are marked in the diagnostics table
+    sec = _md_section((out / "report.md").read_text(encoding="utf-8"), "## Fig 9")
+    assert "evaluation point z_saddle_ddot (same as ours here: x_saddle = 0 m)" in sec
+    assert ("overall RMS of all lines (unweighted) (same as ours here: every line lies in "
+            "the band)") in sec
+
+
+def test_one_case_labelling_across_the_data(run):
+    out, _, _ = run
+    labels = [c.label for c in mc.paper.nonuniformity_cases()]
+    for rel in ("data/comfort_map.csv", "data/fig9_iso2631_rms.csv"):
+        assert list(dict.fromkeys(r["case"] for r in read_csv(out / rel))) == labels, rel
+    assert [r["case"] for r in read_csv(out / "data/figs6-8_amplitudes.csv")][::3] == labels
+
+
+def test_fig11_title_comes_from_the_case_data():
+    from motocontrol.excitation import Eccentricity, MassImbalance
+
+    model = mc.build_model()
+    cases = {"3 mm": (Eccentricity(0.003, "front"),),
+             "3 mm + 150 g": (Eccentricity(0.003, "front"), MassImbalance(0.150, "front"))}
+    fig = rp._plot_fig11(rp._fig11(model, cases), cases)
+    title = fig.get_suptitle()
+    assert f"at {mc.paper.FIG11_SPEED_KMH:g} km/h" in title
+    assert "3 mm eccentricity" in title and "150 g imbalance" in title
+    assert "2 mm" not in title and "180 g" not in title
+
+
+def test_out_dir_under_a_file_is_refused(tmp_path):
+    f = tmp_path / "base.toml"
+    f.write_text("x")
+    with pytest.raises(ValueError, match="base.toml' is a file, not a folder"):
+        rp.reproduce_paper(f / "sub")
+    assert f.read_text() == "x" and sorted(p.name for p in tmp_path.iterdir()) == ["base.toml"]

@@ -216,8 +216,9 @@ class Fig9(_Generated):
 
         study = fig9_study(record_s=None)
         rows = [[_cell(r.label), f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}",
-                 f"{r.band_hz:g}", f"{r.band_rms:.4f}", f"{r.a_w:.4f}",
-                 _cell(r.exposure.exposure_text)] for r in study.rows]
+                 "-" if r.band_hz is None else f"{r.band_hz:g}",
+                 "-" if r.band_rms is None else f"{r.band_rms:.4f}", f"{r.a_w:.4f}",
+                 _cell(r.exposure_text)] for r in study.rows]
         out = _list_table(["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
                            "a_w (Wk) [m/s^2]", "exposure (reduced comfort)"], rows,
                           title="Fig 9 study, evaluation point z_ddot (closed form)")
@@ -237,6 +238,14 @@ class Fig9(_Generated):
             title=f"Ranking at {rk.claim.speed_kmh:g} km/h (severity: band RMS over the "
                   f"24 h reduced comfort boundary of its band)")
         out += "\n" + _cell(rk.explanation) + "\n"
+        rows = [[_cell(a.what), _cell(", ".join(a.top)), "yes" if a.agrees else "no",
+                 _cell("; ".join(f"{lab} ({ex})" for lab, ex in zip(a.order, a.exposure_text)))]
+                for a in (rk,) + tuple(study.ranking_alternatives)]
+        out += "\n" + _list_table(
+            ["evaluated as", "most severe two", "the paper's ranking", "order (exposure)"], rows,
+            widths=[22, 18, 10, 50],
+            title=f"The ranking at {rk.claim.speed_kmh:g} km/h under each alternative evaluation")
+        out += "\n" + _cell(study.ranking_finding) + "\n"
         return out
 
 
