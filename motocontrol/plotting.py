@@ -517,6 +517,11 @@ def pole_zero_plot(system, output: str | None = None, input: str | None = None, 
         zeros = np.asarray(control.zeros(siso), dtype=complex)
         if cancel_rtol is not None:
             zeros, dropped = _cancel(zeros, np.asarray(control.poles(siso)), cancel_rtol)
+        # Zeros at the origin (an acceleration per displacement has s^2) come
+        # out of the eigen-solver as tiny values of either sign: put them at 0
+        # (the damping panel, where a ratio is undefined there, leaves them out).
+        at_origin = np.abs(zeros) < 1e-7 * max(1.0, float(np.max(np.abs(poles), initial=0.0)))
+        zeros = np.where(at_origin, 0.0, zeros)
     fig = _new_figure(fig, (11.0 if damping_panel else 6.0, 5.5))
     axes = fig.subplots(1, 2 if damping_panel else 1, squeeze=False)[0]
     ax = axes[0]
@@ -527,6 +532,8 @@ def pole_zero_plot(system, output: str | None = None, input: str | None = None, 
     zlabel = None
     if siso is not None:
         zlabel = f"zeros of {output}/{input} ({zeros.size}"
+        n0 = int(np.count_nonzero(zeros == 0))
+        zlabel += f", {n0} at the origin" if n0 else ""
         zlabel += f"; {dropped} pole-cancelling omitted)" if dropped else ")"
         ax.plot(zeros.real, zeros.imag, "o", ms=8, mfc="none", mew=1.5, color="C0",
                 label=zlabel, linestyle="none")
