@@ -346,3 +346,17 @@ def test_line_spectrum_plot_lists_and_errors(model):
         mp.line_spectrum_plot([1.0], "z_ddot")
     with pytest.raises(TypeError, match="dict keys"):
         mp.line_spectrum_plot({"a": r}, "z_ddot", labels=["b"])
+
+
+def test_pole_zero_map_puts_the_acceleration_zeros_at_the_origin(model):
+    # Closed form: an acceleration per road displacement is s^2 times a
+    # displacement transfer function, so it has a double zero at s = 0; the
+    # map draws both exactly there and leaves them out of the damping panel.
+    fig = mc.pole_zero_plot(model, "z_ddot", "zg_f")
+    ax = fig.axes[0]
+    zline = next(ln for ln in ax.lines if ln.get_label().startswith("zeros"))
+    assert "2 at the origin" in zline.get_label()
+    z = np.asarray(zline.get_xdata()) + 1j * np.asarray(zline.get_ydata())
+    assert np.count_nonzero(z == 0) == 2
+    damping = next(ln for ln in fig.axes[1].lines if ln.get_label() == "zeros")
+    assert np.all(np.asarray(damping.get_xdata()) > 0)
