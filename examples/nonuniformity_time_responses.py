@@ -4,10 +4,12 @@ Figs 6-8: sprung-mass acceleration z_ddot of the front-tire cases (mass
 imbalance 100/200 g, eccentricity 1/2 mm, out-of-roundness a = 1.005/1.01 R_f)
 at 50, 80 and 120 km/h, by ``control.forced_response`` from rest (the paper's
 zero tire damping: the start-up transient of the vertical modes decays
-through the suspension dampers within about 0.2 s). Fig 11b: front-suspension
-(Eq 33, linearized) and front-wheel acceleration line spectra of a 2 mm front
+through the suspension dampers, slowest with the bounce mode, time constant
+1/(zeta omega_n) of about 0.5 s). Fig 11b: front-suspension (Eq 33,
+linearized) and front-wheel acceleration line spectra of a 2 mm front
 eccentricity with and without a 180 g imbalance at 80 km/h, from the exact
-steady state. Also prints the steady-state RMS of z_ddot per case and speed.
+steady state, and their time responses from rest. Also prints the
+steady-state RMS of z_ddot per case and speed.
 
 Writes PNG figures to ``--out`` (default ``examples/output``)::
 
@@ -82,6 +84,15 @@ def main(argv=None):
     for label, r in spectra.items():
         print(f"  {label:<32} " + "  ".join(f"{o} {r.rms_of(o):.3f}" for o in outs))
     save(plotting.fig11b_plot(spectra), "fig11b_spectra.png")
+    cases11 = fig11_cases(model.params)
+    for out, what in (("z_wf_ddot", "front wheel"), ("z_susp_f_ddot", "front suspension")):
+        save(plotting.time_response_plot(
+            [mc.simulate(model, ex, U, t, outputs=[out]) for ex in cases11.values()], out,
+            labels=list(cases11), time_range=(0.6 * t[-1], t[-1]),
+            title=f"Fig 11 case at {FIG11_SPEED_KMH:g} km/h: {what} vertical acceleration\n"
+                  f"(forced response from rest, paper's zero tire damping; last 40 % of "
+                  f"the record, after the start-up transient)"),
+            f"fig11_time_{out}.png")
 
     for path in written:
         print(f"wrote {path}")
