@@ -21,15 +21,7 @@ UNIT = re.compile(r"\[[^\]]+\]")  # "[Hz]", "[m/s^2]", "[(m/s^2)/m]", "[deg]", "
 W = 2 * np.pi * np.logspace(np.log10(0.5), 2, 200)  # rad/s, the Fig 2 band
 
 
-@pytest.fixture(autouse=True)
-def no_show_and_close(monkeypatch):
-    def show(*args, **kwargs):
-        raise AssertionError("library plotting code must not call plt.show()")
-
-    monkeypatch.setattr(plt, "show", show)
-    monkeypatch.setattr(matplotlib.figure.Figure, "show", show)
-    yield
-    plt.close("all")
+pytestmark = pytest.mark.usefixtures("no_show_and_close")  # tests/conftest.py
 
 
 @pytest.fixture(scope="module")

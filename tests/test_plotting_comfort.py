@@ -7,7 +7,6 @@ iso2631_1978_boundary): a plot must draw exactly the numbers it was given.
 import re
 
 import matplotlib
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -19,15 +18,7 @@ from motocontrol.paper import fig9_study, nonuniformity_cases
 UNIT = re.compile(r"\[[^\]]+\]")
 
 
-@pytest.fixture(autouse=True)
-def no_show_and_close(monkeypatch):
-    def show(*args, **kwargs):
-        raise AssertionError("library plotting code must not call plt.show()")
-
-    monkeypatch.setattr(plt, "show", show)
-    monkeypatch.setattr(matplotlib.figure.Figure, "show", show)
-    yield
-    plt.close("all")
+pytestmark = pytest.mark.usefixtures("no_show_and_close")  # tests/conftest.py
 
 
 @pytest.fixture(scope="module")
