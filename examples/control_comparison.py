@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import motocontrol as mc
-from motocontrol import control_design as cd
+from motocontrol import control as cd
 
 SPEEDS = (50.0, 80.0, 120.0)
 
@@ -104,14 +104,14 @@ def main(argv=None):
     save(fig, args.out / "control_comparison.png")
 
     linear = [cd.passive_loop(model)] + loops
-    fig = mc.bode_plot([lp.system for lp in linear], ["z_saddle_ddot"], ["zg_f"],
+    fig = mc.plotting.bode_plot([lp.system for lp in linear], ["z_saddle_ddot"], ["zg_f"],
                        freq_range_hz=(0.3, 60.0), labels=[lp.name for lp in linear],
                        phase=False,
                        title="Saddle vertical acceleration per unit front road height, "
                              "per controller")
     save(fig, args.out / "control_comparison_bode.png")
     for lp in linear:
-        fig = mc.pole_zero_plot(lp.system, "z_saddle_ddot", "zg_f",
+        fig = mc.plotting.pole_zero_plot(lp.system, "z_saddle_ddot", "zg_f",
                                 title=f"{lp.name}: closed-loop poles and zeros of "
                                       f"z_saddle_ddot/zg_f")
         save(fig, args.out / f"control_comparison_pzmap_{lp.name}.png")

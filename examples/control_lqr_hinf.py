@@ -1,10 +1,10 @@
 """LQR (full state, Wk-weighted comfort) and output-feedback H-infinity designs.
 
-* :func:`motocontrol.control_design.lqr_design`: ``control.lqr`` on the ride
+* :func:`motocontrol.control.lqr_design`: ``control.lqr`` on the ride
   states (taken relative to the road, so a constant road height needs no
   force) and an ISO 2631-1 Wk filter on the saddle acceleration, weights on
   comfort, suspension travel, tire load and force;
-* :func:`motocontrol.control_design.hinf_design`: ``control.hinfsyn``
+* :func:`motocontrol.control.hinf_design`: ``control.hinfsyn``
   (slycot) from suspension deflections and sprung-mass accelerations, with a
   Wk comfort objective; the delivered controller is the sub-optimal one at
   1.05 times the optimal gamma (the optimal one is near-singular).
@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import motocontrol as mc
-from motocontrol import control_design as cd
+from motocontrol import control as cd
 
 
 def main(argv=None):
@@ -54,7 +54,7 @@ def main(argv=None):
         r = mc.road_response(loop, "C", U, ["defl_r", "defl_f", "u_r", "u_f"]).rms
         print(f"  {loop.name:<8} a_w = {a_w:.3f} m/s^2, travel {1e3 * r[0]:.1f}/{1e3 * r[1]:.1f} mm, "
               f"force {r[2]:.0f}/{r[3]:.0f} N (class C, 80 km/h)")
-    fig = mc.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
+    fig = mc.plotting.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
                        freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
                        title="Saddle acceleration per unit front road displacement")
     path = args.out / "control_lqr_hinf_bode.png"
@@ -62,7 +62,7 @@ def main(argv=None):
     plt.close(fig)
     print(f"wrote {path}")
     for loop in loops[1:]:
-        fig = mc.pole_zero_plot(loop.system, title=f"{loop.name} closed loop: poles")
+        fig = mc.plotting.pole_zero_plot(loop.system, title=f"{loop.name} closed loop: poles")
         path = args.out / f"control_{loop.name}_poles.png"
         fig.savefig(path, dpi=100)
         plt.close(fig)

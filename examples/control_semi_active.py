@@ -21,7 +21,7 @@ import numpy as np
 from scipy import signal
 
 import motocontrol as mc
-from motocontrol import control_design as cd
+from motocontrol import control as cd
 
 
 def main(argv=None):
@@ -44,7 +44,7 @@ def main(argv=None):
     print(f"class C road, 80 km/h, {args.duration:g} s simulated (first 1 s discarded)")
     for name, r in res.items():
         a = r.outputs[0][late]
-        a_w = mc.weighted_rms(a, 1 / dt, "Wk", periodic=False)
+        a_w = mc.standards.weighted_rms(a, 1 / dt, "Wk", periodic=False)
         power = r.outputs[2] * r.outputs[1] + r.outputs[4] * r.outputs[3]
         print(f"  {name:<12} a_w = {a_w:.3f} m/s^2, largest power into the suspension "
               f"{power.max() + 0.0:9.3g} W")

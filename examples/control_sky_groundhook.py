@@ -2,7 +2,7 @@
 
 Each controller is a static python-control system reading plant signals
 (``z_susp_r_dot``, ``defl_r_dot`` ...) and driving the actuators ``u_r``,
-``u_f``; :func:`motocontrol.control_design.close_loop` joins it to the ride
+``u_f``; :func:`motocontrol.control.close_loop` joins it to the ride
 model with :func:`control.interconnect`. Prints closed-form comfort, travel
 and tire-load figures on an ISO 8608 class C road at 80 km/h, the wheel-hop
 peak of the tire load with and without groundhook for both Eq 10 couplings,
@@ -21,7 +21,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import motocontrol as mc
-from motocontrol import control_design as cd
+from motocontrol import control as cd
 
 
 def main(argv=None):
@@ -55,14 +55,14 @@ def main(argv=None):
         print(f"wheel-hop peak of |F_tire_f/zg_f|, coupling={coupling!r}: passive "
               f"{peaks[0] / 1e3:.0f} kN/m, groundhook {peaks[1] / 1e3:.0f} kN/m")
 
-    fig = mc.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
+    fig = mc.plotting.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
                        freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
                        title="Saddle acceleration per unit front road displacement")
     path = args.out / "control_hooks_bode.png"
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print(f"wrote {path}")
-    fig = mc.pole_zero_plot(loops[1].system, "z_saddle_ddot", "zg_f",
+    fig = mc.plotting.pole_zero_plot(loops[1].system, "z_saddle_ddot", "zg_f",
                             title="Skyhook closed loop: poles and zeros of z_saddle_ddot/zg_f")
     path = args.out / "control_skyhook_pzmap.png"
     fig.savefig(path, dpi=100)

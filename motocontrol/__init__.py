@@ -6,198 +6,63 @@ as a first-class python-control system.
 >>> sys = model.state_space()                 # named 20-state control.StateSpace
 >>> print(round(mc.modal_table(model)[0].frequency_hz, 2))
 1.87
+
+The names here are the core API: parameters, the model, its modes,
+excitations, frequency and time responses, and the ride-comfort analyses of
+the model. The layers above it are subpackages, reached as attributes:
+
+- ``mc.standards``: IEC 61260 bands, ISO 2631:1978, ISO 2631-1:1997, ISO 8608;
+- ``mc.control``: suspension controllers and closed loops;
+- ``mc.plotting``: generic plots returning ``control.ControlPlot``;
+- ``mc.paper``: the paper's reference data, cases and studies;
+- ``mc.report``: the report of ``motocontrol paper``.
+
+Every name is imported on first use, so ``import motocontrol`` (and the
+command line's ``--help``) does not pay for importing python-control.
 """
 
-from .parameters import (
-    GRAVITY,
-    MEASURED_INFO,
-    PARAMETER_INFO,
-    MotorcycleParameters,
-    ParameterInfo,
-    parameter_table,
-)
-from .model import (
-    COORDINATES,
-    COUPLINGS,
-    FORCE_INPUTS,
-    INPUT_UNITS,
-    GROUND_INPUTS,
-    INPUTS,
-    EnergyElement,
-    MotorcycleModel,
-    OutputMap,
-    build_model,
-    energy_elements,
-)
-from .modal import ModalTable, Mode, modal_table
-from .units import kmh
-from .excitation import (
-    Eccentricity,
-    Excitation,
-    Harmonic,
-    InputSignals,
-    MassImbalance,
-    OutOfRoundness,
-    RoadProfile,
-    same_position_angles,
-)
-from .frequency import (
-    ROAD_INPUT,
-    PadeError,
-    frf,
-    frf_array,
-    pade_error,
-    select_pade_order,
-    wheelbase_frf,
-    wheelbase_system,
-)
-from .simulation import SteadyStateResponse, simulate, steady_state, steady_state_sweep
-from . import comfort, road
-from .comfort import (
-    BandSpectrum,
-    ExposureVerdict,
-    OneThirdOctaveBands,
-    band_rms,
-    comfort_reaction,
-    iso2631_1978_boundary,
-    iso2631_1978_exposure,
-    line_spectrum_band_rms,
-    third_octave_bands,
-    weighted_rms,
-    weighted_vibration,
-    weighting_filter,
-    weighting_response,
-)
-from .road import road_psd, road_temporal_psd, synthetic_profile
-from . import control_design
-from .control_design import (
-    ClosedLoop,
-    ControlDesignError,
-    close_loop,
-    compare_controllers,
-    groundhook,
-    hinf_design,
-    hybrid_hook,
-    lqr_design,
-    passive_loop,
-    semi_active_skyhook,
-    simulate_closed_loop,
-    skyhook,
-)
-from .plotting import (
-    bode_plot,
-    comfort_map_plot,
-    fig2_plot,
-    fig9_plot,
-    fig11b_plot,
-    line_spectrum_plot,
-    pole_zero_plot,
-    time_response_plot,
-)
-from .report import PaperReport, reproduce_paper
-from .ride import (
-    ComfortMap,
-    NonuniformityComfort,
-    RandomRoadComfort,
-    RoadResponse,
-    comfort_map,
-    nonuniformity_comfort,
-    random_road_comfort,
-    road_response,
-)
+from __future__ import annotations
 
-__version__ = "0.1.0"
+import importlib
 
-__all__ = [
-    "GRAVITY",
-    "MEASURED_INFO",
-    "PARAMETER_INFO",
-    "MotorcycleParameters",
-    "ParameterInfo",
-    "parameter_table",
-    "COORDINATES",
-    "COUPLINGS",
-    "FORCE_INPUTS",
-    "INPUT_UNITS",
-    "GROUND_INPUTS",
-    "INPUTS",
-    "EnergyElement",
-    "MotorcycleModel",
-    "OutputMap",
-    "build_model",
-    "energy_elements",
-    "ModalTable",
-    "Mode",
-    "modal_table",
-    "kmh",
-    "Eccentricity",
-    "Excitation",
-    "Harmonic",
-    "InputSignals",
-    "MassImbalance",
-    "OutOfRoundness",
-    "RoadProfile",
-    "same_position_angles",
-    "ROAD_INPUT",
-    "PadeError",
-    "frf",
-    "frf_array",
-    "pade_error",
-    "select_pade_order",
-    "wheelbase_frf",
-    "wheelbase_system",
-    "SteadyStateResponse",
-    "simulate",
-    "steady_state",
-    "steady_state_sweep",
-    "comfort",
-    "road",
-    "BandSpectrum",
-    "ExposureVerdict",
-    "OneThirdOctaveBands",
-    "band_rms",
-    "comfort_reaction",
-    "iso2631_1978_boundary",
-    "iso2631_1978_exposure",
-    "line_spectrum_band_rms",
-    "third_octave_bands",
-    "weighted_rms",
-    "weighted_vibration",
-    "weighting_filter",
-    "weighting_response",
-    "road_psd",
-    "road_temporal_psd",
-    "synthetic_profile",
-    "ComfortMap",
-    "NonuniformityComfort",
-    "RandomRoadComfort",
-    "RoadResponse",
-    "comfort_map",
-    "nonuniformity_comfort",
-    "random_road_comfort",
-    "road_response",
-    "control_design",
-    "ClosedLoop",
-    "ControlDesignError",
-    "close_loop",
-    "compare_controllers",
-    "groundhook",
-    "hinf_design",
-    "hybrid_hook",
-    "lqr_design",
-    "passive_loop",
-    "semi_active_skyhook",
-    "simulate_closed_loop",
-    "skyhook",
-    "bode_plot",
-    "comfort_map_plot",
-    "fig9_plot",
-    "PaperReport",
-    "reproduce_paper",
-    "fig2_plot",
-    "fig11b_plot",
-    "line_spectrum_plot",
-    "pole_zero_plot",
-    "time_response_plot",
-]
+from ._version import __version__
 
+#: Public name -> the module of the core API that defines it.
+_CORE = {
+    **dict.fromkeys(("GRAVITY", "MEASURED_INFO", "PARAMETER_INFO", "MotorcycleParameters",
+                     "ParameterInfo", "parameter_table"), "parameters"),
+    **dict.fromkeys(("COORDINATES", "COUPLINGS", "INPUTS", "GROUND_INPUTS", "FORCE_INPUTS",
+                     "EnergyElement", "MotorcycleModel", "build_model", "energy_elements"),
+                    "model"),
+    **dict.fromkeys(("SPRUNG_POINTS",), "signals"),
+    **dict.fromkeys(("ModalTable", "Mode", "modal_table"), "modal"),
+    **dict.fromkeys(("kmh",), "units"),
+    **dict.fromkeys(("Excitation", "MassImbalance", "Eccentricity", "OutOfRoundness",
+                     "RoadProfile", "same_position_angles"), "excitation"),
+    **dict.fromkeys(("ROAD_INPUT", "PadeError", "frf", "frf_array", "pade_error",
+                     "select_pade_order", "wheelbase_frf", "wheelbase_system"), "frequency"),
+    **dict.fromkeys(("SteadyStateResponse", "simulate", "steady_state", "steady_state_sweep"),
+                    "simulation"),
+    **dict.fromkeys(("ComfortMap", "NonuniformityComfort", "RandomRoadComfort", "RoadResponse",
+                     "comfort_map", "nonuniformity_comfort", "random_road_comfort",
+                     "road_response"), "ride"),
+}
+#: The subpackages above the core, reached as attributes (``mc.control``).
+_SUBPACKAGES = ("standards", "control", "plotting", "paper", "report")
+
+__all__ = [*_CORE, *_SUBPACKAGES]
+
+
+def __getattr__(name: str):
+    if name in _CORE:
+        value = getattr(importlib.import_module(f".{_CORE[name]}", __name__), name)
+    elif name in _SUBPACKAGES:
+        value = importlib.import_module(f".{name}", __name__)
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

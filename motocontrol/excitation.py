@@ -37,9 +37,9 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
+from ._validate import check_speed, plain, real_array, wheel_suffix
 from .model import GROUND_INPUTS, INPUTS
-from .parameters import MotorcycleParameters, _check_speed, _wheel_suffix
-from .units import _plain, _real_array
+from .parameters import MotorcycleParameters
 
 __all__ = [
     "Harmonic",
@@ -133,7 +133,7 @@ def _count(name: str, value) -> int:
     """A positive integer count: TypeError for a non-integer type, ValueError if < 1."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer (a count), got {type(value).__name__} "
-                        f"{_plain(value)}")
+                        f"{plain(value)}")
     if value < 1:
         raise ValueError(f"{name} must be a positive integer, got {int(value)}")
     return int(value)
@@ -178,7 +178,7 @@ def check_time_grid(timepts) -> np.ndarray:
         lower-precision dtype; ``1e-12`` leaves room for grids accumulated
         in float64).
     """
-    raw = _real_array(timepts, "timepts [s]")
+    raw = real_array(timepts, "timepts [s]")
     t = raw.astype(float)
     if t.ndim != 1 or t.size < 2:
         raise ValueError(f"timepts [s] must be a 1-D array of at least 2 points, got shape "
@@ -216,7 +216,7 @@ class Excitation(ABC):
     @property
     def suffix(self) -> str:
         """``"r"`` or ``"f"``."""
-        return _wheel_suffix(self.wheel)
+        return wheel_suffix(self.wheel)
 
     @property
     def periodic(self) -> bool:
@@ -239,7 +239,7 @@ class Excitation(ABC):
 def _check_wheel(wheel) -> str:
     if not isinstance(wheel, str):
         raise TypeError(f"wheel must be the string 'rear' or 'front', got "
-                        f"{type(wheel).__name__} {_plain(wheel)}")
+                        f"{type(wheel).__name__} {plain(wheel)}")
     if wheel not in ("rear", "front"):
         raise ValueError(f"wheel must be 'rear' or 'front', got {wheel!r}")
     return wheel
@@ -465,8 +465,8 @@ class RoadProfile(Excitation):
     def __post_init__(self):
         # Private read-only copies: the caller's arrays stay theirs, and the
         # validated profile cannot change afterwards.
-        x = np.array(_real_array(self.x, "road profile x [m]"), dtype=float)
-        h = np.array(_real_array(self.height, "road profile height [m]"), dtype=float)
+        x = np.array(real_array(self.x, "road profile x [m]"), dtype=float)
+        h = np.array(real_array(self.height, "road profile height [m]"), dtype=float)
         x.setflags(write=False)
         h.setflags(write=False)
         if x.ndim != 1 or x.size < 2 or h.shape != x.shape:
@@ -502,7 +502,7 @@ class RoadProfile(Excitation):
         **kwargs
             ``n_min``, ``n_max`` [cycles/m].
         """
-        from .road import synthetic_profile
+        from .standards import synthetic_profile
 
         prof = synthetic_profile(road_class, length, dx, seed, **kwargs)
         periods = _count("periods", periods)
@@ -531,7 +531,7 @@ class RoadProfile(Excitation):
         return z, dz
 
     def signals(self, params, speed, timepts):
-        U = _check_speed(speed)
+        U = check_speed(speed)
         t = check_time_grid(timepts)
         s = U * t
         zf, df = self._at(s, "front")
@@ -582,7 +582,7 @@ def input_signals(excitations, params: MotorcycleParameters, speed: float,
     """Sum of the input signals (and rates) of several excitations."""
     items = as_excitation_list(excitations)
     t = check_time_grid(timepts)
-    _check_speed(speed)
+    check_speed(speed)
     values: dict[str, np.ndarray] = {}
     rates: dict[str, np.ndarray] = {}
     for e in items:
@@ -608,7 +608,7 @@ def collect_harmonics(excitations, params: MotorcycleParameters,
         are merged (e.g. an imbalance and an eccentricity on one wheel).
     """
     items = as_excitation_list(excitations)
-    _check_speed(speed)
+    check_speed(speed)
     lines: list[Harmonic] = []
     for e in items:
         if not e.periodic:

@@ -42,12 +42,12 @@ import control
 import numpy as np
 import scipy.sparse
 
+from ._validate import check_speed, plain, real_array
 from .model import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleModel
 from .model import check_model as _check_model
-from .parameters import _check_speed
-from .units import _plain, _real_array
 
 __all__ = [
+    "lti_frf",
     "frf",
     "frf_array",
     "wheelbase_frf",
@@ -88,7 +88,7 @@ def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
         If the array is empty or not 1-D, or a value is not finite or not
         positive (negative, with ``allow_zero``).
     """
-    w = np.atleast_1d(_real_array(omega, "omega [rad/s]").astype(float))
+    w = np.atleast_1d(real_array(omega, "omega [rad/s]").astype(float))
     if w.ndim != 1 or w.size == 0:
         raise ValueError(f"omega [rad/s] must be a non-empty 1-D array, got shape {w.shape}")
     if not np.all(np.isfinite(w)):
@@ -263,6 +263,38 @@ def _solved_coordinates(model: MotorcycleModel, s: np.ndarray, jcol) -> np.ndarr
     return Q.transpose(1, 2, 0)
 
 
+def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
+    """Frequency response C (j w I - A)^-1 B + D of any state-space realization.
+
+    Modal superposition when the eigenvector matrix is well conditioned
+    (condition number under the same limit as :func:`frf_array` uses),
+    batched linear solves otherwise.
+
+    Parameters
+    ----------
+    A, B, C, D : numpy.ndarray
+        State-space matrices (n x n, n x m, p x n, p x m).
+    w : numpy.ndarray
+        Angular frequencies [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex response, shape (p, m, len(w)).
+    """
+    s = 1j * w
+    lam, V = np.linalg.eig(A)
+    if np.linalg.cond(V) < _COND_LIMIT:
+        CV = C @ V
+        WB = np.linalg.solve(V, B)
+        G = 1.0 / (s[None, :] - lam[:, None])  # (modes, w)
+        R = np.einsum("om,mi->oim", CV, WB)  # residues
+        return (R.reshape(-1, len(lam)) @ G).reshape(C.shape[0], B.shape[1], len(w)) + D[..., None]
+    X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
+                        np.broadcast_to(B, (len(w),) + B.shape))
+    return np.moveaxis(C @ X + D, 0, -1)
+
+
 def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
         inputs: Sequence[str] | None = None, *, method: str = "auto",
         name: str = "motorcycle") -> control.FrequencyResponseData:
@@ -303,7 +335,7 @@ def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
 
 
 def _road_delay(model: MotorcycleModel, speed) -> float:
-    return model.params.p / _check_speed(speed)
+    return model.params.p / check_speed(speed)
 
 
 def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
@@ -340,7 +372,7 @@ def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
 def _check_order(order, name="order") -> int:
     if isinstance(order, bool) or not isinstance(order, numbers.Integral):
         raise TypeError(f"Pade {name} must be an integer >= 1, got {type(order).__name__} "
-                        f"{_plain(order)}")
+                        f"{plain(order)}")
     if order < 1:
         raise ValueError(f"Pade {name} must be an integer >= 1, got {int(order)}")
     return int(order)
@@ -482,7 +514,7 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
     """
     if isinstance(delay, bool) or not isinstance(delay, numbers.Real):
         raise TypeError(f"delay [s] must be a real number, got {type(delay).__name__} "
-                        f"{_plain(delay)}")
+                        f"{plain(delay)}")
     if not (math.isfinite(delay) and delay > 0):
         raise ValueError(f"delay [s] must be positive and finite, got {float(delay):g}")
     order = _check_order(order)
@@ -531,7 +563,7 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
     tau = _road_delay(model, speed)
     if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
         raise TypeError(f"tol (largest delay error [-]) must be a real number, got "
-                        f"{type(tol).__name__} {_plain(tol)}")
+                        f"{type(tol).__name__} {plain(tol)}")
     if not 0 < tol < 2:
         raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
     max_order = _check_order(max_order, "max_order")

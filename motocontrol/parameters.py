@@ -43,6 +43,8 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 
 import tomli_w
 
+from ._validate import check_speed, wheel_suffix
+
 __all__ = [
     "MotorcycleParameters",
     "ParameterInfo",
@@ -278,14 +280,14 @@ class MotorcycleParameters:
 
     def k_eq(self, wheel: str) -> float:
         """Radial equivalent stiffness of a tire, k_v and k_tv in series [N/m] (Eq 29)."""
-        s = _wheel_suffix(wheel)
+        s = wheel_suffix(wheel)
         kv, ktv = getattr(self, f"k_v{s}"), getattr(self, f"k_tv{s}")
         return kv * ktv / (kv + ktv)
 
     def spin_rate(self, speed: float, wheel: str) -> float:
         """Wheel spin Omega_0i = U/R_i [rad/s] at forward speed U [m/s]."""
-        s = _wheel_suffix(wheel)
-        speed = _check_speed(speed)
+        s = wheel_suffix(wheel)
+        speed = check_speed(speed)
         return speed / getattr(self, f"R_{s}")
 
     # ------------------------------------------------------------- construction
@@ -548,18 +550,3 @@ def parameter_table(params: MotorcycleParameters | None = None) -> str:
     return "\n".join(out)
 
 
-def _wheel_suffix(wheel: str) -> str:
-    if wheel == "rear":
-        return "r"
-    if wheel == "front":
-        return "f"
-    raise ValueError(f"wheel must be 'rear' or 'front', got {wheel!r}")
-
-
-def _check_speed(speed: float) -> float:
-    if isinstance(speed, bool) or not isinstance(speed, numbers.Real):
-        raise TypeError(f"speed U [m/s] must be a real number, got {type(speed).__name__}")
-    speed = float(speed)
-    if not (math.isfinite(speed) and speed > 0):
-        raise ValueError(f"speed U [m/s] must be positive and finite, got {speed!r}")
-    return speed

@@ -45,10 +45,11 @@ from typing import Mapping, Sequence
 import control
 import numpy as np
 
-from . import comfort, road
-from .frequency import frf_array, wheelbase_system
+from ._validate import check_speed
+from . import standards
+from .frequency import frf_array, lti_frf, wheelbase_system
 from .model import COORDINATES, MotorcycleModel, check_model as _check_model
-from .parameters import _check_speed
+from .signals import SPRUNG_POINTS, point_outputs, point_position
 from .simulation import steady_state_sweep
 
 __all__ = [
@@ -69,7 +70,7 @@ _ISO_N_RANGE = (0.011, 2.83)  # ISO 8608 spatial band [cycles/m]
 def _check_weighting(weighting):
     if weighting is None:
         return None
-    comfort._check_weighting(weighting)
+    standards.check_weighting(weighting)
     return weighting
 
 
@@ -147,7 +148,7 @@ class RoadResponse:
 
 def _road_frf(system, w: np.ndarray, outputs):
     """(H over [zg_r, zg_f], output names, wheelbase [m], eigenvalues) of a model or a loop."""
-    from .control_design import ClosedLoop
+    from .control import ClosedLoop
 
     if isinstance(system, MotorcycleModel):
         H, names, _ = frf_array(system, w, outputs, ["zg_r", "zg_f"])
@@ -165,25 +166,9 @@ def _road_frf(system, w: np.ndarray, outputs):
         cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
         A, B = sys.A, sys.B[:, cols]
         C, D = sys.C[rows], sys.D[np.ix_(rows, cols)]
-        return _lti_frf(A, B, C, D, w), tuple(outputs), system.model.params.p
+        return lti_frf(A, B, C, D, w), tuple(outputs), system.model.params.p
     raise TypeError(f"system must be a MotorcycleModel or a linear ClosedLoop, got "
                     f"{type(system).__name__}")
-
-
-def _lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
-    """C (j w I - A)^-1 B + D, shape (out, in, w): modal superposition when the
-    eigenvector matrix is well conditioned, batched solves otherwise."""
-    s = 1j * w
-    lam, V = np.linalg.eig(A)
-    if np.linalg.cond(V) < 1e8:
-        CV = C @ V
-        WB = np.linalg.solve(V, B)
-        G = 1.0 / (s[None, :] - lam[:, None])  # (modes, w)
-        R = np.einsum("om,mi->oim", CV, WB)  # residues
-        return (R.reshape(-1, len(lam)) @ G).reshape(C.shape[0], B.shape[1], len(w)) + D[..., None]
-    X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
-                        np.broadcast_to(B, (len(w),) + B.shape))
-    return np.moveaxis(C @ X + D, 0, -1)
 
 
 def _eigenvalues(system) -> np.ndarray:
@@ -230,10 +215,10 @@ def road_response(model, road_class: str, speed: float,
     >>> 0.1 < r["z_saddle_ddot"] < 3.0
     True
     """
-    U = _check_speed(speed)
+    U = check_speed(speed)
     weighting = _check_weighting(weighting)
     n_range = _check_n_range(n_range)
-    road._gd_n0(road_class)  # validates the class
+    standards.gd_n0(road_class)  # validates the class
     if isinstance(outputs, str):
         outputs = [outputs]
     if frequencies_hz is None:
@@ -251,8 +236,8 @@ def road_response(model, road_class: str, speed: float,
     H, names, wheelbase = _road_frf(model, w, list(outputs))
     Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * wheelbase / U)[None, :]
     if weighting is not None:
-        Hs = Hs * comfort.weighting_response(weighting, w)[None, :]
-    G = road.road_temporal_psd(f, road_class, U)
+        Hs = Hs * standards.weighting_response(weighting, w)[None, :]
+    G = standards.road_temporal_psd(f, road_class, U)
     psd = np.abs(Hs) ** 2 * G[None, :]
     rms = np.sqrt(_trapz(psd, f))
     return RoadResponse(road_class, U, tuple(names), weighting, n_range, rms, f, psd)
@@ -277,7 +262,7 @@ class RandomRoadComfort:
         Lyapunov/H2 route with a Pade delay of ``pade_order`` (x
         ``pade_sections``), over all frequencies.
     pade_order, pade_sections : int or None
-    reaction : comfort.ComfortReaction
+    reaction : standards.ComfortReaction
         ISO 2631-1 Annex C comfort reaction to ``a_w``.
     """
 
@@ -290,7 +275,7 @@ class RandomRoadComfort:
     a_w_h2: float | None
     pade_order: int | None
     pade_sections: int | None
-    reaction: comfort.ComfortReaction
+    reaction: standards.ComfortReaction
 
     @property
     def h2_difference(self) -> float | None:
@@ -302,7 +287,7 @@ class RandomRoadComfort:
 
 def _weighting_over_s(name: str) -> control.TransferFunction:
     """W(s)/s with the origin zero of the high-pass cancelled exactly (stable, proper)."""
-    W = comfort.weighting_filter(name)
+    W = standards.weighting_filter(name)
     num = np.atleast_1d(np.squeeze(W.num[0][0]))
     den = np.atleast_1d(np.squeeze(W.den[0][0]))
     if num[-1] != 0:
@@ -350,8 +335,8 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
         [rad/s^2]), or on a bad road class, speed, weighting or band.
     """
     model = _check_model(model)
-    U = _check_speed(speed)
-    comfort._check_weighting(weighting)
+    U = check_speed(speed)
+    standards.check_weighting(weighting)
     _check_acceleration_output(model, output)
     banded = road_response(model, road_class, U, [output], weighting=weighting, n_range=n_range)
     full = road_response(model, road_class, U, [output], weighting=weighting, n_range=None)
@@ -364,12 +349,12 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
         plant = wheelbase_system(model, U, pade_order, [output], sections=sections,
                                  minimal=True)
         shaped = control.series(plant, control.ss(_weighting_over_s(weighting)))
-        phi0 = 4 * np.pi**2 * road.ISO8608_N0**2 * road.ISO8608_GD_N0[road_class] * U
+        phi0 = 4 * np.pi**2 * standards.ISO8608_N0**2 * standards.ISO8608_GD_N0[road_class] * U
         # unit-intensity white noise has a one-sided PSD of 2 per Hz
         a_h2 = math.sqrt(phi0 / 2.0) * float(control.norm(shaped, p=2))
     return RandomRoadComfort(road_class, U, output, weighting, a_w, a_w_full, a_h2,
                              pade_order if h2 else None, sections,
-                             comfort.comfort_reaction(a_w))
+                             standards.comfort_reaction(a_w))
 
 
 def _check_acceleration_output(model: MotorcycleModel, output) -> str:
@@ -383,64 +368,12 @@ def _check_acceleration_output(model: MotorcycleModel, output) -> str:
         raise ValueError(
             f"output {output!r} is the {model.outputs.descriptions[k]} [{unit}], not an "
             f"acceleration [m/s^2]: the ISO 2631-1 weighting and a_w apply to accelerations "
-            f"(e.g. {', '.join(_SPRUNG_POINTS)})")
+            f"(e.g. {', '.join(SPRUNG_POINTS)})")
     return output
 
 
 # --------------------------------------------------------------------------
 # nonuniformities
-
-#: Named evaluation points on the sprung mass (vertical accelerations [m/s^2]).
-_SPRUNG_POINTS = ("z_ddot", "z_saddle_ddot", "z_susp_r_ddot", "z_susp_f_ddot")
-
-
-def _point_error(point, model, reason: str) -> ValueError:
-    where = ("" if model is None else
-             f" within the wheelbase, {-model.params.b:.4g} to "
-             f"{model.params.p - model.params.b:.4g} m (rear to front axle)")
-    return ValueError(
-        f"point {point!r} {reason}; point must be a sprung-mass vertical acceleration "
-        f"[m/s^2], one of {', '.join(_SPRUNG_POINTS)}, or a position x [m] forward of the "
-        f"centre of gravity{where}")
-
-
-def _point_outputs(point, model: MotorcycleModel | None = None
-                   ) -> tuple[list[str], np.ndarray | None]:
-    """Outputs needed for an evaluation point on the sprung mass and the combination weights.
-
-    ``point`` is one of :data:`_SPRUNG_POINTS` or a finite position x [m]
-    forward of the centre of gravity (``z'' + x mu''``); with a model, x
-    must lie within its wheelbase [-b, p - b].
-    """
-    if isinstance(point, str):
-        if point in _SPRUNG_POINTS:
-            return [point], None
-        if model is not None and point in model.outputs.names:
-            k = model.outputs.names.index(point)
-            reason = (f"is the {model.outputs.descriptions[k]} [{model.outputs.units[k]}], "
-                      f"not a sprung-mass acceleration")
-        else:
-            reason = "is not a sprung-mass acceleration output"
-        raise _point_error(point, model, reason)
-    if isinstance(point, bool) or not isinstance(point, numbers.Real):
-        raise TypeError(f"point must be an output name (str) or a position x [m] (a real "
-                        f"number), got {type(point).__name__}")
-    if not math.isfinite(point):
-        raise _point_error(point, model, "is not finite")
-    x = float(point)
-    if model is not None and not -model.params.b <= x <= model.params.p - model.params.b:
-        raise _point_error(point, model, "[m] lies outside the wheelbase")
-    return ["z_ddot", "mu_ddot"], np.array([1.0, x])
-
-
-def _point_position(model: MotorcycleModel, point) -> float:
-    """Position x [m] forward of the centre of gravity of an evaluation point."""
-    names, combo = _point_outputs(point, model)
-    if combo is not None:
-        return float(combo[1])
-    row = model.outputs.Ca[model.outputs.names.index(names[0])]
-    return float(row[COORDINATES.index("mu")] / row[COORDINATES.index("z")])
-
 
 def sprung_point_lines(responses, point, *, model: MotorcycleModel | None = None
                        ) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -463,7 +396,7 @@ def sprung_point_lines(responses, point, *, model: MotorcycleModel | None = None
     list of (numpy.ndarray, numpy.ndarray)
         Per response: line frequencies [Hz] and complex accelerations [m/s^2].
     """
-    names, combo = _point_outputs(point, model)
+    names, combo = point_outputs(point, model)
     out = []
     for r in responses:
         a = np.array([r[n] for n in names])
@@ -486,25 +419,25 @@ class NonuniformityComfort:
         Line frequencies (constant part excluded) [Hz].
     amplitudes : numpy.ndarray
         Complex acceleration amplitudes [m/s^2].
-    spectrum : comfort.BandSpectrum
+    spectrum : standards.BandSpectrum
         One-third-octave band RMS, 1-80 Hz.
-    exposure : comfort.ExposureVerdict
+    exposure : standards.ExposureVerdict
         Under the ISO 2631:1978 boundary ``kind``.
     a_w : float
         ISO 2631-1 weighted RMS [m/s^2] of the line spectrum.
     weighting : str
-    reaction : comfort.ComfortReaction
+    reaction : standards.ComfortReaction
     """
 
     speed: float
     point: object
     frequencies_hz: np.ndarray
     amplitudes: np.ndarray
-    spectrum: comfort.BandSpectrum
-    exposure: comfort.ExposureVerdict
+    spectrum: standards.BandSpectrum
+    exposure: standards.ExposureVerdict
     a_w: float
     weighting: str
-    reaction: comfort.ComfortReaction
+    reaction: standards.ComfortReaction
 
     @property
     def rms(self) -> float:
@@ -515,12 +448,12 @@ class NonuniformityComfort:
 def _lines_comfort(U, point, f, a, bands, kind, weighting) -> NonuniformityComfort:
     keep = f > 0
     f, a = f[keep], a[keep]
-    spec = comfort.line_spectrum_band_rms(f, a, bands)
-    verdict = comfort.iso2631_1978_exposure(spec, kind)
-    wr = comfort.weighting_response(weighting, 2 * np.pi * f) if f.size else np.zeros(0)
+    spec = standards.line_spectrum_band_rms(f, a, bands)
+    verdict = standards.iso2631_1978_exposure(spec, kind)
+    wr = standards.weighting_response(weighting, 2 * np.pi * f) if f.size else np.zeros(0)
     a_w = float(np.sqrt(0.5 * np.sum(np.abs(wr * a) ** 2)))
     return NonuniformityComfort(U, point, f, a, spec, verdict, a_w, weighting,
-                                comfort.comfort_reaction(a_w))
+                                standards.comfort_reaction(a_w))
 
 
 def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
@@ -634,12 +567,12 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     model = _check_model(model)
     if not isinstance(cases, Mapping) or not cases:
         raise ValueError("cases must be a non-empty mapping of label -> excitation(s)")
-    if kind not in comfort.ISO2631_1978_KINDS:
-        raise ValueError(f"kind must be one of {comfort.ISO2631_1978_KINDS}, got {kind!r}")
-    comfort._check_weighting(weighting)
-    names, _ = _point_outputs(point, model)
+    if kind not in standards.ISO2631_1978_KINDS:
+        raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
+    standards.check_weighting(weighting)
+    names, _ = point_outputs(point, model)
     U = np.atleast_1d(np.asarray(speeds, dtype=float))
-    bands = comfort.third_octave_bands(1.0, 80.0)
+    bands = standards.third_octave_bands(1.0, 80.0)
     rows = []
     for label, ex in cases.items():
         _, resp = steady_state_sweep(model, ex, U, names)

@@ -23,12 +23,11 @@ from typing import Sequence
 import control
 import numpy as np
 
+from ._validate import check_speed, real_array
 from .excitation import check_time_grid, collect_harmonics, input_signals
 from .frequency import frf_array
 from .model import GROUND_INPUTS, INPUTS, MotorcycleModel
 from .model import check_model as _check_model
-from .parameters import _check_speed
-from .units import _real_array
 
 __all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse"]
 
@@ -80,7 +79,7 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     (['z_ddot'], (1, 1000))
     """
     model = _check_model(model)
-    U = _check_speed(speed)
+    U = check_speed(speed)
     t = check_time_grid(timepts)
     outputs = _default_outputs(model, outputs)
     sig = input_signals(excitations, model.params, U, t)
@@ -91,7 +90,7 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     if x0 is None:
         x0 = np.zeros(sys.nstates)
     else:
-        x0 = _real_array(x0, "x0 (initial state)").astype(float)
+        x0 = real_array(x0, "x0 (initial state)").astype(float)
         if x0.shape != (sys.nstates,) or not np.all(np.isfinite(x0)):
             raise ValueError(f"x0 must be {sys.nstates} finite state values "
                              f"({', '.join(model.state_names)}), got shape {x0.shape}")
@@ -163,7 +162,7 @@ class SteadyStateResponse:
 
     def signal(self, timepts, outputs: Sequence[str] | None = None) -> np.ndarray:
         """The steady-state waveform on a time grid [s]: shape (outputs, time)."""
-        t = _real_array(timepts, "timepts [s]").astype(float)
+        t = real_array(timepts, "timepts [s]").astype(float)
         rows = range(len(self.outputs)) if outputs is None else [self._row(o) for o in outputs]
         ph = np.exp(1j * self.omega[:, None] * t[None, :])
         return np.real(self.amplitudes[list(rows)] @ ph)
@@ -210,7 +209,7 @@ def steady_state(model: MotorcycleModel, excitations, speed: float,
     20.14
     """
     model = _check_model(model)
-    U = _check_speed(speed)
+    U = check_speed(speed)
     outputs = _default_outputs(model, outputs)
     omega, amp_in = collect_harmonics(excitations, model.params, U)
     if omega.size == 0:
@@ -243,11 +242,11 @@ def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
         One per speed.
     """
     model = _check_model(model)
-    U = np.atleast_1d(_real_array(speeds, "speeds [m/s]").astype(float))
+    U = np.atleast_1d(real_array(speeds, "speeds [m/s]").astype(float))
     if U.ndim != 1 or U.size == 0:
         raise ValueError("speeds [m/s] must be a non-empty 1-D array")
     outputs = _default_outputs(model, outputs)
-    per = [collect_harmonics(excitations, model.params, _check_speed(float(u))) for u in U]
+    per = [collect_harmonics(excitations, model.params, check_speed(float(u))) for u in U]
     counts = [p[0].size for p in per]
     if sum(counts) == 0:
         empty = np.zeros((len(outputs), 0), complex)

@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol import MotorcycleParameters, cli
+from motocontrol import MotorcycleParameters
+from motocontrol.cli import app as cli
 from motocontrol.cli import main
 from motocontrol.paper import PAPER_SPEEDS_KMH, TABLE_1, nonuniformity_cases
 

@@ -1,4 +1,4 @@
-"""Tests of motocontrol.comfort: bands, band r.m.s., ISO 2631:1978, ISO 2631-1:1997.
+"""Tests of motocontrol.standards: bands, band r.m.s., ISO 2631:1978, ISO 2631-1:1997.
 
 Every numeric reference names its source in a comment: the standard's
 definition or table, or a closed form.
@@ -10,7 +10,7 @@ import control
 import numpy as np
 import pytest
 
-from motocontrol import comfort as cf
+from motocontrol import standards as cf
 
 # IEC 61260-1 base-10 octave ratio, written here from the standard's formula.
 G = 10.0 ** (3.0 / 10.0)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol import control_design as cd
+from motocontrol.control import design as cd
 
 U80 = mc.kmh(80)
 
@@ -226,7 +226,7 @@ def test_hinf_comfort_channel_is_the_weighted_saddle_acceleration(model):
     w = 2 * np.pi * np.array([0.5, 2.0, 6.3, 20.0])
     Pg = d.generalized_plant
     got = Pg["p_comfort", "u_f"](1j * w)
-    ref = 5.0 * mc.weighting_response("Wk", w) * mc.frf(model, w, ["z_saddle_ddot"],
+    ref = 5.0 * mc.standards.weighting_response("Wk", w) * mc.frf(model, w, ["z_saddle_ddot"],
                                                         ["u_f"]).frdata[0, 0]
     np.testing.assert_allclose(got, ref, rtol=1e-8)
 

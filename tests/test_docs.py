@@ -107,14 +107,17 @@ def test_api_reference_lists_every_public_name(site):
             assert f'href="{name}.html#module-motocontrol.{name}"' in index, name
         else:
             assert re.search(rf'href="\w+\.html#motocontrol\.\w+\.{name}"', index), name
-    for module in ("parameters", "model", "modal", "units", "excitation", "frequency",
-                   "simulation", "comfort", "road", "ride", "control_design", "plotting",
-                   "paper", "report", "studyfile", "cli"):
-        page = site / "api" / f"{module}.html"
+    for module in ("parameters", "model", "signals", "modal", "units", "excitation", "frequency",
+                   "simulation", "standards", "standards.bands", "standards.iso2631_1978",
+                   "standards.iso2631_1997", "standards.iso8608", "ride", "control", "plotting",
+                   "paper", "report", "cli", "cli.studyfile"):
+        page = site / "api" / f"{module.replace('.', '_')}.html"
         assert page.is_file(), module
         mod = __import__(f"motocontrol.{module}", fromlist=["__all__"])
         page_text = page.read_text(encoding="utf-8")
         for name in mod.__all__:  # every documented member has its anchor
+            if inspect.ismodule(getattr(mod, name)):
+                continue  # a subpackage's modules have pages of their own
             assert f'id="motocontrol.{module}.{name}"' in page_text, f"{module}.{name}"
 
 

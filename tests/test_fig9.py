@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol import comfort, paper
+from motocontrol.paper import paper
+from motocontrol import standards as comfort
 from motocontrol.excitation import collect_harmonics
 from motocontrol.model import INPUTS
 from motocontrol.paper import (FIG9_CLAIMS, FIG9_RANKING_CLAIM, Fig9Diagnostic, fig9_study,
@@ -93,7 +94,7 @@ def test_fig9_study_structure_and_closed_form(model, study):
     H = mc.frf(model, [W], outputs=["z_ddot"], inputs=["e_f"]).frdata[0, 0, 0]
     assert row.band_rms == pytest.approx(abs(H) * 0.002 / math.sqrt(2), rel=1e-12)
     # the verdict against the reduced comfort boundary at the band's nominal frequency
-    rc = [mc.iso2631_1978_boundary(6.3, h, "reduced_comfort") for h in (1.0, 2.5)]
+    rc = [mc.standards.iso2631_1978_boundary(6.3, h, "reduced_comfort") for h in (1.0, 2.5)]
     assert rc[1] < row.band_rms < rc[0]
     assert row.exposure.verdict == "between the 1 h and 2.5 h reduced comfort boundaries"
     # out-of-roundness: twice the wheel frequency

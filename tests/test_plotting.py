@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol import plotting as mp
+from motocontrol.plotting import figures as mp
 from motocontrol.paper import PAPER_SPEEDS_KMH, fig11_cases, nonuniformity_cases
 
 UNIT = re.compile(r"\[[^\]]+\]")  # "[Hz]", "[m/s^2]", "[(m/s^2)/m]", "[deg]", "[-]"
@@ -344,7 +344,7 @@ def test_pole_zero_map_puts_the_acceleration_zeros_at_the_origin(model):
     # Closed form: an acceleration per road displacement is s^2 times a
     # displacement transfer function, so it has a double zero at s = 0; the
     # map draws both exactly there and leaves them out of the damping panel.
-    fig = mc.pole_zero_plot(model, "z_ddot", "zg_f")
+    fig = mc.plotting.pole_zero_plot(model, "z_ddot", "zg_f")
     ax = fig.axes[0]
     zline = next(ln for ln in ax.lines if ln.get_label().startswith("zeros"))
     assert "2 at the origin" in zline.get_label()

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol import plotting as mp
-from motocontrol.comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+from motocontrol.plotting import figures as mp
+from motocontrol.standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 from motocontrol.paper import fig9_study, nonuniformity_cases
 
 UNIT = re.compile(r"\[[^\]]+\]")

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 import motocontrol as mc
-from motocontrol import report as rp
+from motocontrol.report import paper_report as rp
 from motocontrol.paper import TABLE_1, fig9_study
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol import comfort
+from motocontrol import standards as comfort
 from motocontrol.paper import PAPER_SPEEDS_KMH, nonuniformity_cases
 from motocontrol.ride import sprung_point_lines
 
@@ -67,7 +67,7 @@ def test_road_response_low_frequency_limit():
     U = 20.0
     band = (0.011, 0.02)  # 0.22-0.4 Hz, far below the 1.9 Hz bounce
     r = mc.road_response(model, "D", U, ["z_tf"], n_range=band)
-    ref = mc.road.road_height_rms("D", *band)
+    ref = mc.standards.road_height_rms("D", *band)
     assert r["z_tf"] == pytest.approx(ref, rel=0.02)
 
 
@@ -96,7 +96,7 @@ def test_comfort_map(model):
     assert cmap.a_w[1, 7] == pytest.approx(one.a_w, rel=1e-12)
     assert cmap.exposure_h[1, 7] == pytest.approx(one.exposure.exposure_h, rel=1e-12)
     # a_w of a line spectrum: closed form |W(f)| A/sqrt(2) for one line
-    W = abs(mc.weighting_response("Wk", [2 * np.pi * one.frequencies_hz[0]])[0])
+    W = abs(mc.standards.weighting_response("Wk", [2 * np.pi * one.frequencies_hz[0]])[0])
     assert one.a_w == pytest.approx(W * abs(one.amplitudes[0]) / math.sqrt(2), rel=1e-12)
 
 

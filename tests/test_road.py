@@ -1,4 +1,4 @@
-"""Tests of motocontrol.road: ISO 8608 PSDs and the synthetic profile.
+"""Tests of motocontrol.standards.iso8608: ISO 8608 PSDs and the synthetic profile.
 
 Every numeric reference names its source in a comment.
 """
@@ -10,7 +10,7 @@ import pytest
 import scipy.integrate
 import scipy.signal
 
-from motocontrol import road
+from motocontrol.standards import iso8608 as road
 
 # ISO 8608 geometric-mean Gd(n0) at n0 = 0.1 cycles/m, x 1e-6 m^3 (DESIGN.md)
 GD_N0_TABLE = {"A": 16, "B": 64, "C": 256, "D": 1024, "E": 4096, "F": 16384,

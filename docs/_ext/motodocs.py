@@ -63,9 +63,10 @@ EXAMPLE_TIMEOUT_S = 600
 logger = logging.getLogger(__name__)
 
 #: Modules of the API reference, in reading order.
-MODULES = ("parameters", "model", "modal", "units", "excitation", "frequency", "simulation",
-           "comfort", "road", "ride", "control_design", "plotting", "paper", "report",
-           "studyfile", "cli")
+MODULES = ("parameters", "model", "signals", "modal", "units", "excitation", "frequency",
+           "simulation", "standards", "standards.bands", "standards.iso2631_1978",
+           "standards.iso2631_1997", "standards.iso8608", "ride", "control", "plotting", "paper",
+           "report", "cli", "cli.studyfile")
 
 
 def _cell(text: str) -> str:

@@ -296,8 +296,8 @@ def _new_fig(size):
 
 # ----------------------------------------------------------------- stages
 def _table1(model):
-    from .modal import modal_table
-    from .paper import TABLE_1, TABLE_1_NOTE
+    from ..modal import modal_table
+    from ..paper import TABLE_1, TABLE_1_NOTE
 
     table = modal_table(model)
     paper_params = _is_paper_params(model.params)
@@ -326,14 +326,14 @@ def _table1(model):
 
 
 def _is_paper_params(params) -> bool:
-    from .parameters import MotorcycleParameters
+    from ..parameters import MotorcycleParameters
 
     return params == MotorcycleParameters.paper()
 
 
 def _fig2(model, speed_kmh):
-    from .frequency import frf_array
-    from .units import kmh
+    from ..frequency import frf_array
+    from ..units import kmh
 
     U = kmh(speed_kmh)
     f = np.logspace(math.log10(_FRF_BAND_HZ[0]), math.log10(_FRF_BAND_HZ[1]), _FRF_POINTS)
@@ -355,12 +355,12 @@ def _coupling_effect(model) -> dict:
     both tires [m/m]; ``a_w[c]``: Wk-weighted a_w [m/s^2] of the saddle on an
     ISO 8608 class C road at the Fig 2 speed (exact delay, ISO 8608 band).
     """
-    from .frequency import frf_array
-    from .model import build_model
-    from .ride import random_road_comfort
-    from .units import kmh
+    from ..frequency import frf_array
+    from ..model import build_model
+    from ..ride import random_road_comfort
+    from ..units import kmh
 
-    from .modal import modal_table
+    from ..modal import modal_table
 
     w = np.array([2 * np.pi * 1e-4])  # rad/s: quasi-static
     dc, aw, modes = {}, {}, {}
@@ -403,7 +403,7 @@ def _axis_zeros_hz(model, output: str, input_: str, band=(25.0, 40.0)) -> list[f
     """
     import control
 
-    from .model import INPUTS
+    from ..model import INPUTS
 
     sys_ = model.state_space([output])[0, INPUTS.index(input_)]
     poles = np.asarray(control.poles(sys_))
@@ -421,7 +421,7 @@ def _axis_zeros_hz(model, output: str, input_: str, band=(25.0, 40.0)) -> list[f
 
 def _antiresonance(model, cmap, cases) -> dict:
     """The ~32 Hz antiresonance behind the Fig 2 dip and the comfort-map notch, computed."""
-    from .model import build_model
+    from ..model import build_model
 
     other = "absolute" if model.coupling == "paper" else "paper"
     m2 = build_model(model.params, coupling=other)
@@ -445,9 +445,9 @@ def _antiresonance(model, cmap, cases) -> dict:
 
 
 def _time_responses(model, cases):
-    from .paper import PAPER_SPEEDS_KMH
-    from .simulation import simulate, steady_state
-    from .units import kmh
+    from ..paper import PAPER_SPEEDS_KMH
+    from ..simulation import simulate, steady_state
+    from ..units import kmh
 
     t = np.arange(0.0, _DURATION_S + 0.5 * _TIME_STEP_S, _TIME_STEP_S)
     out = []
@@ -483,8 +483,8 @@ def _slowest_decay(modes) -> dict | None:
     1/(zeta omega_n) [s] of its envelope exp(-zeta omega_n t). None if there
     is no such mode.
     """
-    from .model import COORDINATES
-    from .modal import DOMINANT_ENERGY_FRACTION
+    from ..model import COORDINATES
+    from ..modal import DOMINANT_ENERGY_FRACTION
 
     sprung = [COORDINATES.index("z"), COORDINATES.index("mu")]
     cand = [m for m in modes if m.damping_ratio > 0
@@ -515,9 +515,9 @@ def _residual(rows) -> dict:
 
 
 def _fig11(model, cases):
-    from .paper import FIG11_SPEED_KMH
-    from .simulation import steady_state
-    from .units import kmh
+    from ..paper import FIG11_SPEED_KMH
+    from ..simulation import steady_state
+    from ..units import kmh
 
     U = kmh(FIG11_SPEED_KMH)
     outs = ["z_susp_f_ddot", "z_wf_ddot"]
@@ -569,7 +569,7 @@ def _wheel_hop_hz(modes) -> tuple[float, float]:
 
 
 def _trend_claims(resp, modes) -> list[ClaimCheck]:
-    from .paper import PAPER_SPEEDS_KMH
+    from ..paper import PAPER_SPEEDS_KMH
 
     v0, v1, v2 = PAPER_SPEEDS_KMH
     claims = []
@@ -705,7 +705,7 @@ def _trend_claims(resp, modes) -> list[ClaimCheck]:
 
 def _fig9_claims(study) -> list[ClaimCheck]:
     """The Fig 9 claims as the study compared them (range, difference, words: Fig9Comparison)."""
-    from .paper import _range_text
+    from ..paper.paper import _range_text
 
     out = []
     for c in study.comparisons:
@@ -765,7 +765,7 @@ def _fig9_claims(study) -> list[ClaimCheck]:
 
 
 def _fig11_claims(spectra) -> list[ClaimCheck]:
-    from .paper import FIG11_SPEED_KMH
+    from ..paper import FIG11_SPEED_KMH
 
     alone = spectra["2 mm"]
     f0 = float(alone.frequencies_hz[int(np.argmax(np.abs(alone["z_wf_ddot"])))])
@@ -850,7 +850,7 @@ def _fig11_claims(spectra) -> list[ClaimCheck]:
 
 # ------------------------------------------------------------------ figures
 def _plot_fig2(fig2, model, ce, ar):
-    from .plotting import fig2_plot
+    from ..plotting import fig2_plot
 
     x = model.params.x_saddle
     where = ("saddle at x_saddle = 0 m, i.e. at the centre of gravity" if x == 0 else
@@ -916,8 +916,8 @@ def _case_text(case) -> str:
 
 
 def _plot_time(resp, figure, decay):
-    from .paper import PAPER_SPEEDS_KMH
-    from .plotting import time_response_plot
+    from ..paper import PAPER_SPEEDS_KMH
+    from ..plotting import time_response_plot
 
     rows = [r for r in resp if r["case"].figure == figure]
     n = len(PAPER_SPEEDS_KMH)
@@ -938,14 +938,14 @@ def _plot_time(resp, figure, decay):
 
 
 def _plot_fig9(study):
-    from .plotting import fig9_plot
+    from ..plotting import fig9_plot
 
     return fig9_plot(study, transient=False, fig=_new_fig((10.5, 6.2)))
 
 
 def _fig11_words(cases) -> str:
     """The Fig 11b cases in words, from their excitations (e.g. "front tire 2 mm ...")."""
-    from .excitation import Eccentricity, MassImbalance
+    from ..excitation import Eccentricity, MassImbalance
 
     ecc = next(e for ex in cases.values() for e in ex if isinstance(e, Eccentricity))
     imb = next(e for ex in cases.values() for e in ex if isinstance(e, MassImbalance))
@@ -954,8 +954,8 @@ def _fig11_words(cases) -> str:
 
 
 def _plot_fig11(spectra, cases):
-    from .paper import FIG11_SPEED_KMH
-    from .plotting import fig11b_plot
+    from ..paper import FIG11_SPEED_KMH
+    from ..plotting import fig11b_plot
 
     fig = fig11b_plot(spectra, fig=_new_fig((10.5, 6.4)),
                       title="Fig 11b: front suspension (Eq 33, linearized) and front wheel "
@@ -963,7 +963,7 @@ def _plot_fig11(spectra, cases):
                             f"{_fig11_words(cases)} (two readings of 'in phase'); "
                             "exact steady state")
     ax = fig.axes[1]
-    from .excitation import MassImbalance
+    from ..excitation import MassImbalance
 
     mass = next(e.mass for ex in cases.values() for e in ex if isinstance(e, MassImbalance))
     ax.axhline(_PAPER_FIG11_WHEEL, color="k", ls="--", lw=1.0, zorder=0,
@@ -995,7 +995,7 @@ def _plot_fig11(spectra, cases):
 
 
 def _plot_comfort_map(cmap, cases):
-    from .plotting import comfort_map_plot
+    from ..plotting import comfort_map_plot
 
     return comfort_map_plot(cmap, names={c.label: _case_text(c) for c in cases},
                             fig=_new_fig((10.5, 7.6)),
@@ -1163,7 +1163,7 @@ def _transient_text(ctx) -> str:
 
 
 def _document(ctx) -> list:
-    from .paper import FIG11_SPEED_KMH, OUTSIDE_ISO_RANGE, PAPER_SPEEDS_KMH
+    from ..paper import FIG11_SPEED_KMH, OUTSIDE_ISO_RANGE, PAPER_SPEEDS_KMH
 
     model, t1rows = ctx["model"], ctx["table1"]
     claims = ctx["claims"]
@@ -1480,7 +1480,7 @@ def _params_text(params) -> str:
 
 # --------------------------------------------------------------- CSV writers
 def _write_data(w: _Writer, ctx) -> None:
-    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+    from ..standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 
     w.csv("table1_modes", ["mode", "paper_hz", "ours_hz", "relative_difference",
                            "ours_damped_hz", "ours_damping_ratio", "paper_description_printed",
@@ -1636,11 +1636,11 @@ def reproduce_paper(out_dir, params=None, coupling="paper", *,
     """
     import matplotlib
 
-    from .model import build_model
-    from .paper import fig9_study, fig11_cases, nonuniformity_cases
-    from .parameters import MotorcycleParameters
-    from .ride import comfort_map
-    from .units import kmh
+    from ..model import build_model
+    from ..paper import fig9_study, fig11_cases, nonuniformity_cases
+    from ..parameters import MotorcycleParameters
+    from ..ride import comfort_map
+    from ..units import kmh
 
     out = _check_out_dir(out_dir)
     if progress is not None and not callable(progress):

@@ -346,7 +346,7 @@ def build_excitation(spec: ExcitationSpec, params, speed: float | None = None,
     ValueError, TypeError
         The library's message, prefixed with where the spec came from.
     """
-    from .excitation import Eccentricity, MassImbalance, OutOfRoundness, RoadProfile
+    from ..excitation import Eccentricity, MassImbalance, OutOfRoundness, RoadProfile
 
     v = spec.values
     try:

@@ -24,13 +24,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .comfort import _positive_finite
+from .._validate import positive_finite
 
 __all__ = [
     "ISO8608_N0",
     "ISO8608_WAVINESS",
     "ISO8608_GD_N0",
     "ROAD_CLASSES",
+    "ISO8608_N_RANGE",
+    "gd_n0",
     "road_psd",
     "road_temporal_psd",
     "road_height_rms",
@@ -50,10 +52,10 @@ ISO8608_GD_N0 = {
 #: The road class names, in order of increasing roughness.
 ROAD_CLASSES = tuple(ISO8608_GD_N0)
 #: Spatial frequency range over which ISO 8608 classifies roads [cycles/m].
-_N_RANGE = (0.011, 2.83)
+ISO8608_N_RANGE = (0.011, 2.83)
 
 
-def _gd_n0(road_class):
+def gd_n0(road_class):
     if not isinstance(road_class, str):
         raise TypeError(
             f"road_class must be a string, one of {', '.join(ROAD_CLASSES)}; "
@@ -104,7 +106,7 @@ def road_psd(n, road_class):
     >>> print(f"{road_psd(0.1, 'C'):.3e} {road_psd(0.2, 'C'):.3e}")
     2.560e-04 6.400e-05
     """
-    gd0 = _gd_n0(road_class)
+    gd0 = gd_n0(road_class)
     value = _psd(_positive_array(n, "n", "cycles/m"), gd0)
     return float(value) if value.ndim == 0 else value
 
@@ -140,14 +142,14 @@ def road_temporal_psd(frequencies_hz, road_class, speed):
     >>> print(f"{road_temporal_psd(2.0, 'C', 20.0):.3e}")  # Gd(0.1 cycles/m) / 20 m/s
     1.280e-05
     """
-    gd0 = _gd_n0(road_class)
-    speed = _positive_finite(speed, "speed", "m/s")
+    gd0 = gd_n0(road_class)
+    speed = positive_finite(speed, "speed", "m/s")
     f = _positive_array(frequencies_hz, "frequencies_hz", "Hz")
     value = _psd(f / speed, gd0) / speed
     return float(value) if value.ndim == 0 else value
 
 
-def road_height_rms(road_class, n_min=_N_RANGE[0], n_max=_N_RANGE[1]):
+def road_height_rms(road_class, n_min=ISO8608_N_RANGE[0], n_max=ISO8608_N_RANGE[1]):
     """R.m.s. road height of a class between two spatial frequencies [m].
 
     Closed form of the variance sqrt(integral_{n_min}^{n_max} Gd(n) dn) for
@@ -171,9 +173,9 @@ def road_height_rms(road_class, n_min=_N_RANGE[0], n_max=_N_RANGE[1]):
     >>> print(f"{road_height_rms('A', 0.1, 1.0) * 1e3:.3f}")  # mm
     1.200
     """
-    gd0 = _gd_n0(road_class)
-    n_min = _positive_finite(n_min, "n_min", "cycles/m")
-    n_max = _positive_finite(n_max, "n_max", "cycles/m")
+    gd0 = gd_n0(road_class)
+    n_min = positive_finite(n_min, "n_min", "cycles/m")
+    n_max = positive_finite(n_max, "n_max", "cycles/m")
     if n_min >= n_max:
         raise ValueError(f"n_min [cycles/m] = {n_min!r} must be below n_max [cycles/m] = {n_max!r}")
     return math.sqrt(gd0 * ISO8608_N0 ** 2 * (1.0 / n_min - 1.0 / n_max))
@@ -235,7 +237,7 @@ class SyntheticRoad:
         return np.cos(phase) @ self.amplitudes
 
 
-def synthetic_profile(road_class, length, dx, seed, *, n_min=_N_RANGE[0], n_max=_N_RANGE[1]):
+def synthetic_profile(road_class, length, dx, seed, *, n_min=ISO8608_N_RANGE[0], n_max=ISO8608_N_RANGE[1]):
     """Seeded random road profile of an ISO 8608 class (random-phase cosines).
 
     Harmonic superposition: lines at the harmonics n_k = k dn of the
@@ -290,11 +292,11 @@ def synthetic_profile(road_class, length, dx, seed, *, n_min=_N_RANGE[0], n_max=
     >>> print(f"{road.rms * 1e3:.2f} mm vs {road_height_rms('C') * 1e3:.2f} mm")
     15.58 mm vs 15.23 mm
     """
-    gd0 = _gd_n0(road_class)
-    length = _positive_finite(length, "length", "m")
-    dx = _positive_finite(dx, "dx", "m")
-    n_min = _positive_finite(n_min, "n_min", "cycles/m")
-    n_max = _positive_finite(n_max, "n_max", "cycles/m")
+    gd0 = gd_n0(road_class)
+    length = positive_finite(length, "length", "m")
+    dx = positive_finite(dx, "dx", "m")
+    n_min = positive_finite(n_min, "n_min", "cycles/m")
+    n_max = positive_finite(n_max, "n_max", "cycles/m")
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise TypeError(f"seed must be an integer, got {seed!r}")
     if seed < 0:

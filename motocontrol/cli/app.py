@@ -43,10 +43,10 @@ import tempfile
 from pathlib import Path
 from typing import Sequence
 
-from ._text import text_table as _text_table
-from .model import COUPLINGS, INPUTS, build_model
-from .modal import modal_table
-from .parameters import PARAMETER_INFO, MotorcycleParameters
+from .._text import text_table as _text_table
+from ..model import COUPLINGS, INPUTS, build_model
+from ..modal import modal_table
+from ..parameters import PARAMETER_INFO, MotorcycleParameters
 
 __all__ = ["main", "build_parser"]
 
@@ -346,8 +346,8 @@ def _cmd_frf(args: argparse.Namespace) -> int:
     import control
     import numpy as np
 
-    from .frequency import ROAD_INPUT, frf, pade_error, wheelbase_frf, wheelbase_system
-    from .plotting import INPUT_UNITS, bode_plot
+    from ..frequency import ROAD_INPUT, frf, pade_error, wheelbase_frf, wheelbase_system
+    from ..plotting import INPUT_UNITS, bode_plot
 
     model = _model(args)
     fmin = _positive("--fmin", args.fmin, "Hz")
@@ -515,7 +515,7 @@ def _build(specs, params, speed=None, duration=None):
 
 def _line_frequencies_hz(excitations, params, speed) -> float:
     """Highest fundamental excitation frequency [Hz] (wheel spin or twice it, road band)."""
-    from .excitation import OutOfRoundness, RoadProfile
+    from ..excitation import OutOfRoundness, RoadProfile
 
     f = 0.0
     for ex in excitations:
@@ -531,7 +531,7 @@ def _line_frequencies_hz(excitations, params, speed) -> float:
 def _cmd_simulate(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from .simulation import simulate, steady_state
+    from ..simulation import simulate, steady_state
 
     model = _model(args)
     specs, study = _excitation_specs(args, allow_road=True)
@@ -676,23 +676,23 @@ def _parse_point(model, text: str):
     try:
         x = float(text)
     except ValueError:
-        from .ride import _SPRUNG_POINTS
+        from ..signals import SPRUNG_POINTS
 
         if text not in model.outputs.names:  # list what --point takes, not every output
             lo, hi = -model.params.b, model.params.p - model.params.b
             raise _UsageError(f"--point {text}: unknown evaluation point; give a sprung-mass "
-                              f"acceleration, one of {', '.join(_SPRUNG_POINTS)}, or a "
+                              f"acceleration, one of {', '.join(SPRUNG_POINTS)}, or a "
                               f"position x [m] forward of the centre of gravity, from "
                               f"{lo:.4g} m (rear axle) to {hi:.4g} m (front axle)") from None
         name = text
         if _output_unit(model, name) != "m/s^2":
             raise _UsageError(f"--point {text}: not an acceleration output [m/s^2]; give a "
-                              f"sprung-mass acceleration ({', '.join(_SPRUNG_POINTS)}) or a "
+                              f"sprung-mass acceleration ({', '.join(SPRUNG_POINTS)}) or a "
                               f"position x [m] forward of the centre of gravity") from None
-        if name not in _SPRUNG_POINTS:
+        if name not in SPRUNG_POINTS:
             raise _UsageError(f"--point {text}: not a sprung-mass acceleration (comfort is "
                               f"evaluated on the sprung mass); give one of "
-                              f"{', '.join(_SPRUNG_POINTS)} or a position x [m] forward of the "
+                              f"{', '.join(SPRUNG_POINTS)} or a position x [m] forward of the "
                               f"centre of gravity") from None
         return name
     if not math.isfinite(x):
@@ -708,8 +708,8 @@ def _parse_point(model, text: str):
 def _cmd_comfort(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from .paper import PAPER_SPEEDS_KMH, nonuniformity_cases
-    from .ride import comfort_map, random_road_comfort
+    from ..paper import PAPER_SPEEDS_KMH, nonuniformity_cases
+    from ..ride import comfort_map, random_road_comfort
 
     model = _model(args)
     point = _parse_point(model, args.point)
@@ -725,10 +725,10 @@ def _cmd_comfort(args: argparse.Namespace) -> int:
     else:
         speeds = np.array(PAPER_SPEEDS_KMH)
     if args.road is not None:
-        from .road import _gd_n0
+        from ..standards import gd_n0
 
         try:
-            _gd_n0(args.road)  # the road class, with the library's message
+            gd_n0(args.road)  # the road class, with the library's message
         except (ValueError, TypeError) as exc:
             raise _UsageError(f"--road {args.road}: {exc}") from None
         if not isinstance(point, str):
@@ -839,7 +839,7 @@ def _cmd_comfort(args: argparse.Namespace) -> int:
 
 
 def _comfort_map_png(cmap, speeds, road_rows, boundary_text, args, path):
-    from .plotting import comfort_map_plot
+    from ..plotting import comfort_map_plot
 
     extra = ({f"ISO 8608 class {args.road} road": [r["a_w_m_s2"] for r in road_rows]}
              if road_rows else None)
@@ -891,7 +891,7 @@ class _Progress:
 def _cmd_paper(args: argparse.Namespace) -> int:
     import shlex
 
-    from .report import reproduce_paper
+    from ..report import reproduce_paper
 
     params = None if args.params is None else _load_params(args.params)
     out = Path(args.out)
@@ -989,7 +989,7 @@ class _Subparsers:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``motocontrol`` command."""
-    from . import __version__
+    from .._version import __version__
 
     parser = _Parser(
         prog="motocontrol",

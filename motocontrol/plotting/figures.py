@@ -35,10 +35,10 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .frequency import ROAD_INPUT, check_omega, frf, wheelbase_frf, wheelbase_system
-from .model import INPUTS, MotorcycleModel
-from .model import INPUT_UNITS as MODEL_INPUT_UNITS
-from .simulation import SteadyStateResponse
+from ..frequency import ROAD_INPUT, check_omega, frf, wheelbase_frf, wheelbase_system
+from ..model import INPUTS, MotorcycleModel
+from ..model import INPUT_UNITS as MODEL_INPUT_UNITS
+from ..simulation import SteadyStateResponse
 
 __all__ = [
     "bode_plot",
@@ -66,7 +66,7 @@ _MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 @functools.lru_cache(maxsize=None)
 def _default_output_units() -> dict:
     # Output names and units do not depend on the parameter values.
-    from .model import build_model
+    from ..model import build_model
 
     out = build_model().outputs
     return dict(zip(out.names, out.units))
@@ -855,7 +855,7 @@ def _label_boundaries(ax, exposures) -> None:
     curve below is closer than a line of text (16 and 25 min), the label
     moves along its curve (further right) so the two labels do not touch.
     """
-    from .comfort import iso2631_1978_boundary
+    from ..standards import iso2631_1978_boundary
 
     need = _text_decades(ax)
     xs = _BOUNDARY_LABEL_HZ
@@ -897,7 +897,7 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
         From :func:`motocontrol.paper.fig9_study`.
     exposures_h : sequence of float, optional
         Exposure times [h] of the boundary curves (default all of
-        :data:`motocontrol.comfort.ISO2631_1978_EXPOSURES_H`).
+        :data:`motocontrol.standards.ISO2631_1978_EXPOSURES_H`).
     transient : bool
         Also draw the band RMS of the forced response from rest
         (``band_rms_transient``, small ``x`` markers), if the study has it.
@@ -914,8 +914,8 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
         band: it is not drawn, and the legend lists it). Each boundary is
         labelled with its exposure time on the curve itself.
     """
-    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
-    from .paper import Fig9Study
+    from ..standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+    from ..paper import Fig9Study
 
     if not isinstance(study, Fig9Study):
         raise TypeError(f"study must be a Fig9Study (from motocontrol.paper.fig9_study), got "
@@ -973,7 +973,7 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
         extra.append(Line2D([], [], linestyle="none", marker="x", color="k",
                             label=f"{rec}record from rest"))
     if hidden:
-        from .paper import OUTSIDE_ISO_RANGE
+        from ..paper import OUTSIDE_ISO_RANGE
 
         extra.append(Line2D([], [], linestyle="none", label="not shown, " + OUTSIDE_ISO_RANGE
                             + ":\n" + "\n".join(f"{r.label} at {r.speed_kmh:g} km/h "
@@ -1039,8 +1039,8 @@ def comfort_map_plot(cmap, *, extra_a_w: Mapping[str, Sequence[float]] | None = 
         axes) for both; the panels share the speed axis, labelled on the
         bottom one.
     """
-    from .comfort import ISO2631_1978_EXPOSURES_H
-    from .ride import ComfortMap
+    from ..standards import ISO2631_1978_EXPOSURES_H
+    from ..ride import ComfortMap
 
     if not isinstance(cmap, ComfortMap):
         raise TypeError(f"cmap must be a ComfortMap (from motocontrol.comfort_map), got "

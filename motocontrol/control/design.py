@@ -46,8 +46,8 @@ from typing import Mapping, Sequence
 import control
 import numpy as np
 
-from . import comfort
-from .model import MotorcycleModel, check_model as _check_model
+from .. import standards
+from ..model import MotorcycleModel, check_model as _check_model
 
 __all__ = [
     "ControlDesignError",
@@ -405,7 +405,7 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
     -------
     control.TimeResponseData
     """
-    from .excitation import input_signals
+    from ..excitation import input_signals
 
     sys = loop.system
     sig = input_signals(excitations, loop.model.params, speed, timepts)
@@ -554,8 +554,8 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     u0 = _gain("force_scale", "N", force_scale)
     if d0 == 0 or u0 == 0:
         raise ValueError("travel_scale [m] and force_scale [N] must be positive")
-    if weighting not in comfort.WEIGHTING_NAMES:
-        raise ValueError(f"weighting must be one of {comfort.WEIGHTING_NAMES}, got {weighting!r}")
+    if weighting not in standards.WEIGHTING_NAMES:
+        raise ValueError(f"weighting must be one of {standards.WEIGHTING_NAMES}, got {weighting!r}")
     if "F_tire_r" in model.improper_outputs:
         raise ControlDesignError("lqr_design reads the tire forces, which need zero tread "
                                  "damping c_tvr = c_tvf = 0 [N s/m]")
@@ -567,7 +567,7 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     states = list(plant.state_labels)
     if states != coords + rates:  # the controller reads the state through these outputs
         raise ControlDesignError(f"unexpected ride state order {states}")
-    Wf = control.ss(comfort.weighting_filter(weighting), inputs=["z_saddle_ddot"],
+    Wf = control.ss(standards.weighting_filter(weighting), inputs=["z_saddle_ddot"],
                     outputs=["a_w"], name=weighting)
     perf = ["a_w", "defl_r", "defl_f"] + tire
     G = control.interconnect([plant, Wf], inputs=["u_r", "u_f"], outputs=perf,
@@ -751,7 +751,7 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
     for s in _WHEELS:
         blocks.append(control.ss([[-eps]], [[1.0]], [[road_scale]], [[0.0]], inputs=[f"w_{s}"],
                                  outputs=[f"zg_{s}"], name=f"road_{s}"))
-    Wk = control.ss(comfort.weighting_filter("Wk"))
+    Wk = control.ss(standards.weighting_filter("Wk"))
     blocks.append(control.ss(Wk.A, Wk.B, qa * Wk.C, qa * Wk.D, inputs=["z_saddle_ddot"],
                              outputs=["p_comfort"], name="Wk"))
     blocks.append(control.ss([], [], [], np.diag([qd / travel_scale, qd / travel_scale,
@@ -815,9 +815,9 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     The ring torques T_tr, T_tf drive only the torsional blocks, which are
     not part of the ride loop; they do not change any ride output.
     """
-    from .excitation import collect_harmonics
-    from .model import INPUTS
-    from .ride import _lti_frf
+    from ..excitation import collect_harmonics
+    from ..model import INPUTS
+    from ..frequency import lti_frf
 
     if not loop.linear:
         raise ValueError(f"closed loop {loop.name!r} is nonlinear: no exact steady state")
@@ -828,7 +828,7 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     omega, amp = collect_harmonics(excitations, loop.model.params, speed)
     cols = [INPUTS.index(u) for u in sys.input_labels]
     rows = [sys.output_labels.index(o) for o in outputs]
-    H = _lti_frf(sys.A, sys.B, sys.C[rows], sys.D[rows], omega)  # (out, in, lines)
+    H = lti_frf(sys.A, sys.B, sys.C[rows], sys.D[rows], omega)  # (out, in, lines)
     Y = np.einsum("oik,ik->ok", H, amp[cols])
     return omega, Y
 
@@ -996,10 +996,10 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     """
     from math import erfc, sqrt
 
-    from .excitation import RoadProfile
-    from .paper import nonuniformity_cases
-    from .ride import road_response
-    from .units import kmh
+    from ..excitation import RoadProfile
+    from ..paper import nonuniformity_cases
+    from ..ride import road_response
+    from ..units import kmh
 
     model = _check_model(model)
     if "F_tire_r" in model.improper_outputs:
@@ -1045,7 +1045,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                              f"{_WARM_UP_S:g} s warm-up by 0.5 s at least")
         res = simulate_closed_loop(loop, excitation, U, t, outputs=["z_saddle_ddot"] + outs)
         y = res.outputs[:, t >= _WARM_UP_S]
-        a_w = comfort.weighted_rms(y[0], 1 / _SIM_DT, "Wk", periodic=False)
+        a_w = standards.weighted_rms(y[0], 1 / _SIM_DT, "Wk", periodic=False)
         dyn = np.sqrt(np.mean((y[1:5] - y[1:5].mean(axis=1, keepdims=True)) ** 2, axis=1))
         force = np.sqrt(np.mean(y[5:7] ** 2, axis=1))
         lift = np.mean(y[3:5] < -loads[:, None], axis=1)
@@ -1068,7 +1068,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
             for label, ex in nonuniformities.items():
                 if loop.linear:
                     om, Y = loop_steady_state(loop, ex, U, ["z_saddle_ddot"] + outs)
-                    wr = np.abs(comfort.weighting_response("Wk", np.where(om > 0, om, 1.0)))
+                    wr = np.abs(standards.weighting_response("Wk", np.where(om > 0, om, 1.0)))
                     a_w = np.sqrt(np.sum(0.5 * (np.where(om > 0, wr, 0.0) * np.abs(Y[0])) ** 2))
                     dyn = _rms_lines(om, Y[1:5] * np.where(om > 0, 1.0, 0.0))
                     lift = np.mean(_lines_waveform(om, Y[3:5]) < -loads[:, None], axis=1)

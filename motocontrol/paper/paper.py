@@ -12,7 +12,8 @@ import math
 import numbers
 from dataclasses import dataclass
 
-from .comfort import _F_RANGE_1978
+from .._validate import positive_finite
+from ..standards import ISO2631_1978_RANGE_HZ
 
 __all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE", "PAPER_SPEEDS_KMH", "NonuniformityCase",
            "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases", "Fig9Claim", "FIG9_CLAIMS",
@@ -115,8 +116,8 @@ def nonuniformity_cases(params=None) -> tuple[NonuniformityCase, ...]:
     params : MotorcycleParameters, optional
         Gives R_f (default: the paper's set).
     """
-    from .excitation import Eccentricity, MassImbalance, OutOfRoundness
-    from .parameters import MotorcycleParameters
+    from ..excitation import Eccentricity, MassImbalance, OutOfRoundness
+    from ..parameters import MotorcycleParameters
 
     params = MotorcycleParameters.paper() if params is None else params
     R = params.R_f
@@ -151,7 +152,7 @@ def fig11_cases(params=None) -> dict[str, tuple]:
     -------
     dict of str to tuple of Excitation
     """
-    from .excitation import Eccentricity, MassImbalance, same_position_angles
+    from ..excitation import Eccentricity, MassImbalance, same_position_angles
 
     theta, alpha = same_position_angles(0.0)
     return {
@@ -241,7 +242,7 @@ _STEPS_PER_PERIOD = 20
 #: What a Fig 9 row says in place of an exposure when its excitation frequency
 #: lies outside the one-third-octave bands of ISO 2631:1978 (nominal 1-80 Hz):
 #: the standard has no boundary there, so there is no verdict.
-OUTSIDE_ISO_RANGE = "outside the {:g}-{:g} Hz range of ISO 2631:1978".format(*_F_RANGE_1978)
+OUTSIDE_ISO_RANGE = "outside the {:g}-{:g} Hz range of ISO 2631:1978".format(*ISO2631_1978_RANGE_HZ)
 
 #: The alternative evaluation that moves the ring forces to the wheel disc.
 _WHEEL_WHAT = "ring forces applied to the wheel disc Z_W"
@@ -521,7 +522,7 @@ class Fig9Study:
 
     def table(self) -> str:
         """Text table of verdicts."""
-        from ._text import text_table
+        from .._text import text_table
 
         return text_table(
             ("case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]", "a_w [m/s^2]",
@@ -582,11 +583,11 @@ def whole_period_timepts(frequency_hz: float, record_s: float, dt: float):
     """
     import numpy as np
 
-    from .comfort import _positive_finite
+    from .._validate import positive_finite
 
-    f = _positive_finite(frequency_hz, "frequency_hz", "Hz")
-    record_s = _positive_finite(record_s, "record_s", "s")
-    dt = _positive_finite(dt, "dt", "s")
+    f = positive_finite(frequency_hz, "frequency_hz", "Hz")
+    record_s = positive_finite(record_s, "record_s", "s")
+    dt = positive_finite(dt, "dt", "s")
     periods = math.floor(record_s * f * (1 + 1e-12))
     if periods < 1:
         raise ValueError(f"record_s [s] = {record_s!r} is shorter than one period "
@@ -626,26 +627,26 @@ def record_band_rms(model, excitations, speed: float, timepts, bands, *, point="
     """
     import numpy as np
 
-    from . import comfort
-    from .ride import _point_outputs
-    from .simulation import simulate
+    from .. import standards
+    from ..signals import point_outputs
+    from ..simulation import simulate
 
-    names, combo = _point_outputs(point, model)
+    names, combo = point_outputs(point, model)
     t = np.asarray(timepts, dtype=float)
     sim = simulate(model, excitations, speed, t, outputs=names)
     y = sim.outputs[0] if combo is None else combo @ sim.outputs
-    return comfort.band_rms(y, 1.0 / (t[1] - t[0]), bands, window="boxcar")
+    return standards.band_rms(y, 1.0 / (t[1] - t[0]), bands, window="boxcar")
 
 
 def _one_band(band_hz: float):
-    from .comfort import third_octave_bands
+    from ..standards import third_octave_bands
 
     return third_octave_bands(band_hz, band_hz)
 
 
 def _line_band_rms(res, band_hz: float) -> float:
     """Band RMS [m/s^2] of a NonuniformityComfort's lines in one band."""
-    from .comfort import line_spectrum_band_rms
+    from ..standards import line_spectrum_band_rms
 
     return float(line_spectrum_band_rms(res.frequencies_hz, res.amplitudes,
                                         _one_band(band_hz)).rms[0])
@@ -653,7 +654,7 @@ def _line_band_rms(res, band_hz: float) -> float:
 
 def _band_exposure(rms: float, band_hz: float):
     """Reduced comfort exposure of an RMS value [m/s^2] in one band."""
-    from .comfort import iso2631_1978_exposure, line_spectrum_band_rms
+    from ..standards import iso2631_1978_exposure, line_spectrum_band_rms
 
     one = _one_band(band_hz)
     spec = line_spectrum_band_rms(one.centre, [math.sqrt(2.0) * rms], one)
@@ -732,13 +733,14 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
     """
     import numpy as np
 
-    from . import comfort
-    from .model import build_model, check_model
-    from .ride import _point_outputs, nonuniformity_comfort
-    from .units import kmh
+    from .. import standards
+    from ..model import build_model, check_model
+    from ..ride import nonuniformity_comfort
+    from ..signals import point_outputs
+    from ..units import kmh
 
     model = build_model() if model is None else check_model(model)
-    _point_outputs(point, model)  # a sprung-mass point, with a clear error otherwise
+    point_outputs(point, model)  # a sprung-mass point, with a clear error otherwise
     if record_s is not None:
         if isinstance(record_s, bool) or not isinstance(record_s, numbers.Real):
             raise TypeError(f"record_s [s] must be a real number or None, got "
@@ -747,9 +749,9 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
             raise ValueError(f"record_s [s] must be a positive finite number or None, got "
                              f"{record_s!r}")
         record_s = float(record_s)
-    dt = comfort._positive_finite(dt, "dt", "s")
+    dt = positive_finite(dt, "dt", "s")
     cases = nonuniformity_cases(model.params)
-    bands = comfort.third_octave_bands(*_F_RANGE_1978)
+    bands = standards.third_octave_bands(*ISO2631_1978_RANGE_HZ)
     rows, lines = [], {}
     for case in cases:
         for v in PAPER_SPEEDS_KMH:
@@ -795,8 +797,8 @@ def _with_records(model, cases, rows, point, record_s, dt):
     """
     from dataclasses import replace
 
-    from . import comfort
-    from .units import kmh
+    from .. import standards
+    from ..units import kmh
 
     def wheel_hz(r):
         return kmh(r.speed_kmh) / (2 * math.pi * model.params.R_f)
@@ -813,7 +815,7 @@ def _with_records(model, cases, rows, point, record_s, dt):
             f"upper edge {upper:.4g} Hz are needed, dt <= {1 / (_STEPS_PER_PERIOD * upper):.3g} s")
     for r in banded:
         one = _one_band(r.band_hz)
-        need = comfort._BINS_PER_BAND / float(one.upper[0] - one.lower[0])
+        need = standards.BINS_PER_BAND / float(one.upper[0] - one.lower[0])
         f_w = wheel_hz(r)
         have = math.floor(record_s * f_w * (1 + 1e-12)) / f_w
         if have < need:
@@ -833,7 +835,7 @@ def _with_records(model, cases, rows, point, record_s, dt):
         spec = record_band_rms(model, by_label[r.label].excitations, kmh(r.speed_kmh), t,
                                _one_band(r.band_hz), point=point)
         out.append(replace(r, band_rms_transient=float(spec.rms[0]),
-                           exposure_transient=comfort.iso2631_1978_exposure(spec, _RC),
+                           exposure_transient=standards.iso2631_1978_exposure(spec, _RC),
                            record_used_s=float(t.size * (t[1] - t[0]))))
     return out
 
@@ -847,8 +849,9 @@ def _alternatives(model, other, case, row, res, point) -> list[tuple]:
     """
     import numpy as np
 
-    from .ride import _SPRUNG_POINTS, _point_position, nonuniformity_comfort
-    from .units import kmh
+    from ..ride import nonuniformity_comfort
+    from ..signals import SPRUNG_POINTS, point_position
+    from ..units import kmh
 
     if not row.in_iso_range:
         return []
@@ -858,13 +861,13 @@ def _alternatives(model, other, case, row, res, point) -> list[tuple]:
         return _line_band_rms(nonuniformity_comfort(m, case.excitations, U, point=p),
                               row.band_hz)
 
-    x = _point_position(model, point)
+    x = point_position(model, point)
     out = []
-    for p in _SPRUNG_POINTS:
+    for p in SPRUNG_POINTS:
         if p == point:
             continue
         same = ""
-        if abs(_point_position(model, p) - x) <= 1e-9:  # [m]: the same point of the body
+        if abs(point_position(model, p) - x) <= 1e-9:  # [m]: the same point of the body
             same = (f"x_saddle = {model.params.x_saddle:g} m" if "z_saddle_ddot" in (p, point)
                     else f"x = {x:g} m")
         out.append(("evaluation point", f"evaluation point {p}", band_rms_at(model, p), same))
@@ -894,16 +897,16 @@ def _force_on_wheel_band_rms(model, excitations, speed, point, band_hz):
     """
     import numpy as np
 
-    from .comfort import line_spectrum_band_rms
-    from .excitation import collect_harmonics
-    from .model import COORDINATES, INPUTS
-    from .ride import _point_position
+    from ..standards import line_spectrum_band_rms
+    from ..excitation import collect_harmonics
+    from ..model import COORDINATES, INPUTS
+    from ..signals import point_position
 
     omega, amp = collect_harmonics(excitations, model.params, speed)
     force_rows = [INPUTS.index(f"{n}{s}") for n in ("F_t", "T_t") for s in ("r", "f")]
     if not np.any(amp[force_rows] != 0):
         return None
-    x = _point_position(model, point)
+    x = point_position(model, point)
     idx = {c: i for i, c in enumerate(COORDINATES)}
     f_out, a_out = [], []
     for w, col in zip(omega, amp.T):
@@ -922,7 +925,7 @@ def _force_on_wheel_band_rms(model, excitations, speed, point, band_hz):
 
 def _open_below(rng: tuple[float, float]) -> bool:
     """A claim range with no lower end within the standard's times ("under 1 h")."""
-    from .comfort import ISO2631_1978_EXPOSURES_H
+    from ..standards import ISO2631_1978_EXPOSURES_H
 
     return rng[0] < ISO2631_1978_EXPOSURES_H[0]
 
@@ -934,7 +937,7 @@ def _range_text(rng: tuple[float, float]) -> str:
 
 def _band_rms_range(band_hz: float, rng: tuple[float, float]) -> tuple[float, float]:
     """(low, high) band RMS [m/s^2] a claim's exposure range implies in a band."""
-    from .comfort import iso2631_1978_boundary
+    from ..standards import iso2631_1978_boundary
 
     lo, hi = rng
     low = iso2631_1978_boundary(band_hz, hi, _RC)  # longest exposure, lowest level
@@ -1055,7 +1058,7 @@ def _explain(claim: Fig9Claim, row: Fig9Row, direction: str, rms_range, diagnost
 def _ranking(rows, claim: Fig9RankingClaim, point, *, what: str | None = None,
              values: dict | None = None) -> Fig9Ranking:
     """Cases at the claim's speed by severity: ours, or ``values`` (label -> band RMS)."""
-    from .comfort import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+    from ..standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 
     at = [r for r in rows if r.speed_kmh == claim.speed_kmh and r.in_iso_range]
     outside = tuple(r.label for r in rows if r.speed_kmh == claim.speed_kmh

@@ -1,0 +1,260 @@
+"""ISO 2631:1978 vertical boundaries and exposure verdicts.
+
+:func:`iso2631_1978_boundary`, :func:`iso2631_1978_exposure` ->
+:class:`ExposureVerdict`. Exposure times in hours, accelerations r.m.s.
+in m/s^2.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import numbers
+from dataclasses import dataclass
+
+import control
+import numpy as np
+import scipy.fft
+import scipy.signal
+
+from .bands import BandSpectrum
+
+__all__ = ["ISO2631_1978_SOURCE", "ISO2631_1978_KINDS", "ISO2631_1978_EXPOSURES_H",
+           "ISO2631_1978_RANGE_HZ", "iso2631_1978_boundary", "ExposureVerdict",
+           "iso2631_1978_exposure"]
+
+
+# ---------------------------------------------------------------------------
+# ISO 2631:1978 vertical boundaries
+# ---------------------------------------------------------------------------
+
+ISO2631_1978_SOURCE = (
+    "ISO 2631:1978 'Guide for the evaluation of human exposure to whole-body "
+    "vibration', vertical (a_z) fatigue-decreased proficiency boundary, r.m.s. "
+    "m/s^2 at the 4-8 Hz plateau, with its frequency law (f^-1/2 for 1-4 Hz, "
+    "flat 4-8 Hz, proportional to f for 8-80 Hz) and the reduced comfort "
+    "(FDP/3.15, -10 dB) and exposure limit (2 FDP, +6 dB) boundaries. "
+    "Secondary source: the project's design notes (DESIGN.md), which "
+    "reproduce the standard's values; the standard's own table rounds the law "
+    "(e.g. 1 h: 2.36 at 1 Hz, 1.5 at 10 Hz, 11.8 at 80 Hz). The 1978 edition "
+    "is superseded by ISO 2631-1.")
+
+#: Exposure times of the ISO 2631:1978 boundaries [h]: 1, 16, 25 min, 1, 2.5, 4, 8, 16, 24 h.
+ISO2631_1978_EXPOSURES_H = (1 / 60, 16 / 60, 25 / 60, 1.0, 2.5, 4.0, 8.0, 16.0, 24.0)
+#: Fatigue-decreased proficiency boundary on the 4-8 Hz plateau [m/s^2 r.m.s.],
+#: one value per entry of ISO2631_1978_EXPOSURES_H. Source: ISO2631_1978_SOURCE.
+_FDP_PLATEAU = (2.8, 2.12, 1.8, 1.18, 0.71, 0.53, 0.315, 0.212, 0.14)
+#: Boundary kinds and their factor on the FDP boundary (ISO 2631:1978).
+_KIND_FACTOR = {
+    "fatigue_decreased_proficiency": 1.0,
+    "reduced_comfort": 1.0 / 3.15,
+    "exposure_limit": 2.0,
+}
+ISO2631_1978_KINDS = tuple(_KIND_FACTOR)
+_KIND_TEXT = {
+    "fatigue_decreased_proficiency": "fatigue-decreased proficiency",
+    "reduced_comfort": "reduced comfort",
+    "exposure_limit": "exposure limit",
+}
+_LOG_T = np.log(np.array(ISO2631_1978_EXPOSURES_H))
+_LOG_P = np.log(np.array(_FDP_PLATEAU))
+ISO2631_1978_RANGE_HZ = (1.0, 80.0)
+
+
+def _check_kind(kind):
+    if kind not in _KIND_FACTOR:
+        raise ValueError(f"kind must be one of {ISO2631_1978_KINDS}, got {kind!r}")
+    return _KIND_FACTOR[kind]
+
+
+def _frequency_shape_1978(f):
+    """ISO 2631:1978 a_z frequency law relative to the 4-8 Hz plateau."""
+    f = np.asarray(f, dtype=float)
+    return np.where(f < 4.0, np.sqrt(4.0 / f), np.where(f <= 8.0, 1.0, f / 8.0))
+
+
+def _plateau_1978(exposure_h):
+    """FDP plateau level [m/s^2] at an exposure time, log-log interpolated."""
+    return float(np.exp(np.interp(math.log(exposure_h), _LOG_T, _LOG_P)))
+
+
+def _format_time(hours):
+    if hours < 1.0 - 1e-12:
+        return f"{hours * 60:.3g} min"
+    return f"{hours:.3g} h"
+
+
+def iso2631_1978_boundary(frequencies_hz, exposure_h, kind):
+    """ISO 2631:1978 vertical (a_z) boundary value [m/s^2 r.m.s.].
+
+    The boundary is ``factor(kind) * P(T) * S(f)``: P(T) the fatigue-decreased
+    proficiency (FDP) level on the 4-8 Hz plateau at exposure time T (table in
+    ``ISO2631_1978_EXPOSURES_H`` / source ``ISO2631_1978_SOURCE``), S(f) the
+    frequency law, (4/f)^(1/2) for 1-4 Hz, 1 for 4-8 Hz, f/8 for 8-80 Hz,
+    and the factor 1 (FDP), 1/3.15 (reduced comfort) or 2 (exposure limit).
+    Between the standard's exposure times P is interpolated linearly in
+    log(level) against log(time), i.e. as a power law between neighbours: the
+    standard presents its exposure dependence on logarithmic scales and its
+    times are roughly geometric, so log-log is the scale on which the
+    tabulated curve is smooth; there is no extrapolation beyond 1 min-24 h.
+
+    Parameters
+    ----------
+    frequencies_hz : float or array_like
+        Frequencies [Hz] within 1-80 Hz. For a one-third-octave band pass its
+        nominal centre (the standard tabulates its boundaries per nominal
+        band); :func:`iso2631_1978_exposure` does so.
+    exposure_h : float
+        Exposure time [h], 1/60 (1 min) to 24.
+    kind : {"fatigue_decreased_proficiency", "reduced_comfort", "exposure_limit"}
+        Which boundary.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Boundary r.m.s. acceleration [m/s^2], shaped like ``frequencies_hz``.
+
+    Raises
+    ------
+    ValueError
+        On an unknown kind, a frequency outside 1-80 Hz or not finite, or an
+        exposure time that is not positive or lies outside 1 min-24 h.
+
+    Examples
+    --------
+    >>> print(f"{iso2631_1978_boundary(1.0, 1.0, 'fatigue_decreased_proficiency'):.3f}")
+    2.360
+    >>> print(f"{iso2631_1978_boundary(6.3, 4.0, 'reduced_comfort'):.4f}")  # 0.53/3.15
+    0.1683
+    """
+    factor = _check_kind(kind)
+    if isinstance(exposure_h, bool) or not isinstance(exposure_h, numbers.Real):
+        raise TypeError(f"exposure_h [h] must be a real number, got {exposure_h!r}")
+    exposure_h = float(exposure_h)
+    if not math.isfinite(exposure_h) or exposure_h <= 0:
+        raise ValueError(f"exposure_h [h] must be positive and finite, got {exposure_h!r}")
+    t_lo, t_hi = ISO2631_1978_EXPOSURES_H[0], ISO2631_1978_EXPOSURES_H[-1]
+    if not (t_lo * (1 - 1e-12) <= exposure_h <= t_hi * (1 + 1e-12)):
+        raise ValueError(
+            f"exposure_h [h] = {exposure_h!r} is outside the standard's range "
+            f"1 min ({t_lo:.6g} h) to 24 h")
+    f = np.asarray(frequencies_hz, dtype=float)
+    if not np.all(np.isfinite(f)):
+        raise ValueError("frequencies_hz [Hz] contains NaN or infinite values")
+    lo, hi = ISO2631_1978_RANGE_HZ
+    if np.any((f < lo) | (f > hi)):
+        bad = f[(f < lo) | (f > hi)].flat[0]
+        raise ValueError(
+            f"frequencies_hz [Hz]: {bad:g} Hz is outside the ISO 2631:1978 range 1-80 Hz")
+    value = factor * _plateau_1978(exposure_h) * _frequency_shape_1978(f)
+    return float(value) if value.ndim == 0 else value
+
+
+@dataclass(frozen=True)
+class ExposureVerdict:
+    """Allowed exposure time of a band spectrum under an ISO 2631:1978 boundary.
+
+    Attributes
+    ----------
+    kind : str
+        Boundary kind (one of ``ISO2631_1978_KINDS``).
+    exposure_h : float
+        Longest exposure [h] for which every band stays at or under the
+        boundary. With ``relation == "<"`` it is 1/60 (the spectrum exceeds
+        even the 1 min boundary); with ``relation == ">="`` it is 24 (the
+        spectrum is under the 24 h boundary).
+    relation : str
+        ``"="`` (interpolated within 1 min-24 h), ``"<"`` or ``">="``.
+    limiting_band_hz : float or None
+        Nominal centre [Hz] of the band that reaches the boundary first;
+        None when no band has any content.
+    verdict : str
+        Plain text, e.g. ``"between the 2.5 h and 4 h reduced comfort boundaries"``.
+    """
+
+    kind: str
+    exposure_h: float
+    relation: str
+    limiting_band_hz: float | None
+    verdict: str
+
+    @property
+    def exposure_text(self):
+        """The exposure time as text, e.g. ``"3.16 h"``, ``"< 1 min"``, ``">= 24 h"``."""
+        prefix = "" if self.relation == "=" else self.relation + " "
+        return prefix + _format_time(self.exposure_h)
+
+
+def iso2631_1978_exposure(spectrum, kind):
+    """Longest exposure for which a band spectrum stays under an ISO 2631:1978 boundary.
+
+    Every band is compared with the boundary at its nominal centre
+    frequency. Because all boundaries share one time dependence P(T) (see
+    :func:`iso2631_1978_boundary`), the limiting band is the one with the
+    largest ratio ``rms / (factor * S(f_nominal))`` (the first such band on a
+    tie), and the allowed time is where P(T) equals that ratio, found with
+    the same log-log interpolation. A result within 1e-9 (relative) of one
+    of the standard's times is reported as on that boundary.
+
+    Parameters
+    ----------
+    spectrum : BandSpectrum
+        Band r.m.s. values [m/s^2]; all its bands must lie within 1-80 Hz
+        (nominal): use ``spectrum.select(1, 80)`` for a wider spectrum.
+    kind : {"fatigue_decreased_proficiency", "reduced_comfort", "exposure_limit"}
+        Which boundary.
+
+    Returns
+    -------
+    ExposureVerdict
+
+    Raises
+    ------
+    ValueError
+        On an unknown kind or bands outside 1-80 Hz.
+
+    Examples
+    --------
+    >>> from motocontrol.standards import line_spectrum_band_rms
+    >>> spec = line_spectrum_band_rms([6.3], [0.3])  # 0.212 m/s^2 r.m.s. at 6.3 Hz
+    >>> v = iso2631_1978_exposure(spec, "reduced_comfort")
+    >>> v.verdict
+    'between the 2.5 h and 4 h reduced comfort boundaries'
+    >>> v.exposure_text, v.limiting_band_hz
+    ('2.76 h', 6.3)
+    """
+    if not isinstance(spectrum, BandSpectrum):
+        raise TypeError(f"spectrum must be a BandSpectrum, got {type(spectrum).__name__}")
+    factor = _check_kind(kind)
+    nominal = spectrum.bands.nominal
+    lo, hi = ISO2631_1978_RANGE_HZ
+    if nominal[0] < lo or nominal[-1] > hi:
+        raise ValueError(
+            f"spectrum: bands nominal {nominal[0]:g}-{nominal[-1]:g} Hz go beyond the "
+            "ISO 2631:1978 range 1-80 Hz; use spectrum.select(1, 80)")
+    text = _KIND_TEXT[kind]
+    t = ISO2631_1978_EXPOSURES_H
+    names = [_format_time(ti) for ti in t]
+    ratio = spectrum.rms / (factor * _frequency_shape_1978(nominal))
+    if not np.any(ratio > 0):
+        return ExposureVerdict(kind, t[-1], ">=", None,
+                               f"below the {names[-1]} {text} boundary (no content in the bands)")
+    k = int(np.argmax(ratio))
+    q = float(ratio[k])
+    band = float(nominal[k])
+    p = np.array(_FDP_PLATEAU)
+    on = np.flatnonzero(np.isclose(q, p, rtol=1e-9, atol=0.0))
+    if on.size:
+        i = int(on[0])
+        return ExposureVerdict(kind, t[i], "=", band, f"on the {names[i]} {text} boundary")
+    if q > p[0]:
+        return ExposureVerdict(kind, t[0], "<", band, f"above the {names[0]} {text} boundary")
+    if q < p[-1]:
+        return ExposureVerdict(kind, t[-1], ">=", band, f"below the {names[-1]} {text} boundary")
+    exposure = float(np.exp(np.interp(math.log(q), _LOG_P[::-1], _LOG_T[::-1])))
+    i = int(np.searchsorted(-p, -q))  # p[i - 1] > q > p[i]
+    return ExposureVerdict(kind, exposure, "=", band,
+                           f"between the {names[i - 1]} and {names[i]} {text} boundaries")
+
+
+# ---------------------------------------------------------------------------
