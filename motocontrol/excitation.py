@@ -38,7 +38,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from ._validate import check_speed, plain, real_array, wheel_suffix
-from .model import GROUND_INPUTS, INPUTS
+from .signals import GROUND_INPUTS, INPUTS
 from .parameters import MotorcycleParameters
 
 __all__ = [

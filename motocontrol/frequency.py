@@ -43,11 +43,14 @@ import numpy as np
 import scipy.sparse
 
 from ._validate import check_speed, plain, real_array
-from .model import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleModel
+from .model import MotorcycleModel
+from .parameters import MotorcycleParameters
+from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
 from .model import check_model as _check_model
 
 __all__ = [
     "lti_frf",
+    "ride_system",
     "frf",
     "frf_array",
     "wheelbase_frf",
@@ -55,12 +58,8 @@ __all__ = [
     "PadeError",
     "pade_error",
     "select_pade_order",
-    "ROAD_INPUT",
 ]
 
-#: Name of the single road input of :func:`wheelbase_frf` and
-#: :func:`wheelbase_system`: the road height under the front tire [m].
-ROAD_INPUT = "zg"
 
 _COND_LIMIT = 1e8
 
@@ -261,6 +260,51 @@ def _solved_coordinates(model: MotorcycleModel, s: np.ndarray, jcol) -> np.ndarr
     Z = s[:, None, None] ** 2 * model.M + s[:, None, None] * model.C + model.K
     Q = np.linalg.solve(Z, Kin[None] + s[:, None, None] * Cin[None])
     return Q.transpose(1, 2, 0)
+
+
+def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
+    """The named linear system and the plant's parameters of a model or a ride system.
+
+    The ride analyses (:mod:`motocontrol.ride`) take the open model or any
+    object that carries the model's signal names and says which plant it
+    belongs to, through a method ``ride_system()`` returning ``(sys,
+    params)``: a ``control.StateSpace`` with the model's input and output
+    names and the :class:`~motocontrol.parameters.MotorcycleParameters` of
+    the plant (for the wheelbase delay and the wheel spin). A closed loop
+    of :mod:`motocontrol.control` is such an object.
+
+    Parameters
+    ----------
+    system : MotorcycleModel or object with ``ride_system()``
+        The system.
+
+    Returns
+    -------
+    sys : control.StateSpace
+        The named linear system.
+    params : MotorcycleParameters
+        The plant's parameters.
+
+    Raises
+    ------
+    TypeError
+        If ``system`` is neither.
+    ValueError
+        If the system has no linear form (``ride_system()`` says why).
+    """
+    if isinstance(system, MotorcycleModel):
+        return system.state_space(), system.params
+    method = getattr(system, "ride_system", None)
+    if not callable(method):
+        raise TypeError(f"system must be a MotorcycleModel or a linear system of the model "
+                        f"(an object with a ride_system() method, such as a closed loop), "
+                        f"got {type(system).__name__}")
+    sys, params = method()
+    if not isinstance(sys, control.StateSpace) or not isinstance(params, MotorcycleParameters):
+        raise TypeError(f"{type(system).__name__}.ride_system() must return (control.StateSpace, "
+                        f"MotorcycleParameters), got ({type(sys).__name__}, "
+                        f"{type(params).__name__})")
+    return sys, params
 
 
 def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:

@@ -23,7 +23,8 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
-from .model import COORDINATES, MotorcycleModel
+from .model import MotorcycleModel
+from .signals import COORDINATES
 
 __all__ = ["Mode", "ModalTable", "modal_table", "DOMINANT_ENERGY_FRACTION"]
 

@@ -57,14 +57,10 @@ import numpy as np
 import scipy.linalg
 
 from .parameters import MotorcycleParameters
+from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, SIGNALS
 
 __all__ = [
-    "COORDINATES",
-    "GROUND_INPUTS",
-    "FORCE_INPUTS",
-    "INPUTS",
     "COUPLINGS",
-    "INPUT_UNITS",
     "EnergyElement",
     "OutputMap",
     "MotorcycleModel",
@@ -73,20 +69,8 @@ __all__ = [
     "energy_elements",
 ]
 
-#: Generalized coordinates in Eq 15 order.
-COORDINATES = ("phi_wr", "phi_tr", "z_wr", "z_tr", "phi_wf", "phi_tf", "z_wf", "z_tf", "z", "mu")
-#: Displacement inputs: ground under each tire, radial run-out of each tire [m].
-GROUND_INPUTS = ("zg_r", "zg_f", "e_r", "e_f")
-#: Force inputs: ring vertical force [N] and torque [N m], suspension actuator force [N].
-FORCE_INPUTS = ("F_tr", "T_tr", "F_tf", "T_tf", "u_r", "u_f")
-#: All inputs of :meth:`MotorcycleModel.state_space`, in order.
-INPUTS = GROUND_INPUTS + FORCE_INPUTS
 #: Accepted values of ``coupling``.
 COUPLINGS = ("paper", "absolute")
-#: Unit of each input of :meth:`MotorcycleModel.state_space`.
-INPUT_UNITS = {"zg_r": "m", "zg_f": "m", "e_r": "m", "e_f": "m", "F_tr": "N", "T_tr": "N m",
-               "F_tf": "N", "T_tf": "N m", "u_r": "N", "u_f": "N"}
-
 _IDX = {name: i for i, name in enumerate(COORDINATES)}
 
 # Relative accuracy [-] to which the slowest eigenvalue of the model must be
@@ -104,10 +88,6 @@ def _outlier(values: np.ndarray) -> int:
     hi = values[-1] / med
     lo = med / max(abs(values[0]), np.finfo(float).tiny)
     return -1 if hi >= lo else 0
-
-
-def _unit_of(coord: str) -> str:
-    return "rad" if coord.startswith("phi") or coord == "mu" else "m"
 
 
 @dataclass(frozen=True)
@@ -402,44 +382,32 @@ class MotorcycleModel:
     def _output_map(self) -> OutputMap:
         P = self.params
         n, ng, nf = len(COORDINATES), len(GROUND_INPUTS), len(FORCE_INPUTS)
-        rows = []  # (name, unit, description, Cq, Cv, Ca, Dw, Dwd)
+        rows = []  # (name, Cq, Cv, Ca, Dw, Dwd); units and descriptions from SIGNALS
         Z = np.zeros(n)
         Zg = np.zeros(ng)
         for c in COORDINATES:
-            e, u = _vec(**{c: 1.0}), _unit_of(c)
-            rows.append((c, u, f"coordinate {c}", e, Z, Z, Zg, Zg))
+            rows.append((c, _vec(**{c: 1.0}), Z, Z, Zg, Zg))
         for c in COORDINATES:
-            e, u = _vec(**{c: 1.0}), _unit_of(c)
-            rows.append((f"{c}_dot", f"{u}/s", f"rate of {c}", Z, e, Z, Zg, Zg))
+            rows.append((f"{c}_dot", Z, _vec(**{c: 1.0}), Z, Zg, Zg))
         for c in COORDINATES:
-            e, u = _vec(**{c: 1.0}), _unit_of(c)
-            rows.append((f"{c}_ddot", f"{u}/s^2", f"acceleration of {c}", Z, Z, e, Zg, Zg))
-        points = {
-            "z_saddle": (P.x_saddle, "saddle (x_saddle forward of the CG)"),
-            "z_susp_r": (-P.b, "sprung mass above the rear suspension (-b from the CG)"),
-            "z_susp_f": (P.p - P.b, "sprung mass above the front suspension (Eq 33, linearized)"),
-        }
-        for name, (x, where) in points.items():
+            rows.append((f"{c}_ddot", Z, Z, _vec(**{c: 1.0}), Zg, Zg))
+        for name, x in (("z_saddle", P.x_saddle), ("z_susp_r", -P.b), ("z_susp_f", P.p - P.b)):
             a = _vec(z=1.0, mu=x)
-            rows.append((name, "m", f"vertical displacement of the {where}", a, Z, Z, Zg, Zg))
-            rows.append((f"{name}_dot", "m/s", f"vertical velocity of the {where}",
-                         Z, a, Z, Zg, Zg))
-            rows.append((f"{name}_ddot", "m/s^2", f"vertical acceleration of the {where}",
-                         Z, Z, a, Zg, Zg))
-        for s, side in (("r", "rear"), ("f", "front")):
+            rows.append((name, a, Z, Z, Zg, Zg))
+            rows.append((f"{name}_dot", Z, a, Z, Zg, Zg))
+            rows.append((f"{name}_ddot", Z, Z, a, Zg, Zg))
+        for s in ("r", "f"):
             a = self._susp[s]
-            rows.append((f"defl_{s}", "m", f"{side} suspension deflection, positive in extension",
-                         a, Z, Z, Zg, Zg))
-            rows.append((f"defl_{s}_dot", "m/s", f"{side} suspension deflection rate",
-                         Z, a, Z, Zg, Zg))
-        for s, side in (("r", "rear"), ("f", "front")):
+            rows.append((f"defl_{s}", a, Z, Z, Zg, Zg))
+            rows.append((f"defl_{s}_dot", Z, a, Z, Zg, Zg))
+        for s in ("r", "f"):
             k, c = getattr(P, f"k_tv{s}"), getattr(P, f"c_tv{s}")
             a = _vec(**{f"z_t{s}": 1.0})
             g = _gvec(**{f"zg_{s}": 1.0, f"e_{s}": 1.0})
-            rows.append((f"F_tire_{s}", "N",
-                         f"{side} dynamic tire contact force (tread spring and damper), "
-                         f"positive in compression", -k * a, -c * a, Z, k * g, c * g))
-        names, units, desc, Cq, Cv, Ca, Dw, Dwd = zip(*rows)
+            rows.append((f"F_tire_{s}", -k * a, -c * a, Z, k * g, c * g))
+        names, Cq, Cv, Ca, Dw, Dwd = zip(*rows)
+        units = tuple(SIGNALS[n].unit for n in names)
+        desc = tuple(SIGNALS[n].description for n in names)
         return OutputMap(
             names=tuple(names), units=tuple(units), descriptions=tuple(desc),
             Cq=np.array(Cq), Cv=np.array(Cv), Ca=np.array(Ca), Dw=np.array(Dw),

@@ -47,8 +47,9 @@ import numpy as np
 
 from ._validate import check_speed
 from . import standards
-from .frequency import frf_array, lti_frf, wheelbase_system
-from .model import COORDINATES, MotorcycleModel, check_model as _check_model
+from .frequency import frf_array, lti_frf, ride_system, wheelbase_system
+from .model import MotorcycleModel, check_model as _check_model
+from .signals import COORDINATES
 from .signals import SPRUNG_POINTS, point_outputs, point_position
 from .simulation import steady_state_sweep
 
@@ -147,28 +148,25 @@ class RoadResponse:
 
 
 def _road_frf(system, w: np.ndarray, outputs):
-    """(H over [zg_r, zg_f], output names, wheelbase [m], eigenvalues) of a model or a loop."""
-    from .control import ClosedLoop
+    """(H over [zg_r, zg_f], output names, wheelbase [m]) of a model or of a ride system.
 
+    A :class:`MotorcycleModel` takes the fast modal path; anything else goes
+    through :func:`~motocontrol.frequency.ride_system` (a closed loop, or
+    any object with a ``ride_system()`` method).
+    """
     if isinstance(system, MotorcycleModel):
         H, names, _ = frf_array(system, w, outputs, ["zg_r", "zg_f"])
         return H, names, system.params.p
-    if isinstance(system, ClosedLoop):
-        if not system.linear:
-            raise ValueError(f"closed loop {system.name!r} is nonlinear: its random-road "
-                             f"response has no closed form; simulate it instead")
-        sys = system.system
-        missing = [o for o in outputs if o not in sys.output_labels]
-        if missing:
-            raise ValueError(f"unknown output name(s) {missing}; the loop has "
-                             f"{', '.join(sys.output_labels)}")
-        rows = [sys.output_labels.index(o) for o in outputs]
-        cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
-        A, B = sys.A, sys.B[:, cols]
-        C, D = sys.C[rows], sys.D[np.ix_(rows, cols)]
-        return lti_frf(A, B, C, D, w), tuple(outputs), system.model.params.p
-    raise TypeError(f"system must be a MotorcycleModel or a linear ClosedLoop, got "
-                    f"{type(system).__name__}")
+    sys, params = ride_system(system)
+    missing = [o for o in outputs if o not in sys.output_labels]
+    if missing:
+        raise ValueError(f"unknown output name(s) {missing}; the system has "
+                         f"{', '.join(sys.output_labels)}")
+    rows = [sys.output_labels.index(o) for o in outputs]
+    cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
+    A, B = sys.A, sys.B[:, cols]
+    C, D = sys.C[rows], sys.D[np.ix_(rows, cols)]
+    return lti_frf(A, B, C, D, w), tuple(outputs), params.p
 
 
 def _eigenvalues(system) -> np.ndarray:

@@ -1,21 +1,144 @@
-"""Signal names shared by the model and the analyses above it.
+"""The model's signal names, one table: name -> unit and description.
 
-The sprung-mass evaluation points of the comfort analysis: the centre of
+Every signal a :class:`~motocontrol.model.MotorcycleModel` can carry is
+here: the generalized coordinates (Eq 15 order) and their rates and
+accelerations, the derived outputs (sprung-mass points, suspension
+deflections, tire contact forces) and the inputs of
+:meth:`~motocontrol.model.MotorcycleModel.state_space`. The model builds
+its outputs' units and descriptions from :data:`SIGNALS`; plots, tables and
+the command line read units from it too.
+
+The sprung-mass evaluation points of the comfort analysis are the centre of
 gravity (``z_ddot``, the paper's point), the saddle and the two suspension
 points, or any position x [m] forward of the centre of gravity within the
 wheelbase (``z'' + x mu''``, rigid-body kinematics of the sprung mass).
+
+>>> SIGNALS["z_saddle_ddot"].unit
+'m/s^2'
+>>> signal_unit("F_tr"), signal_unit("zg")
+('N', 'm')
 """
 
 from __future__ import annotations
 
 import math
 import numbers
+from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 
-from .model import COORDINATES, MotorcycleModel
+__all__ = ["COORDINATES", "GROUND_INPUTS", "FORCE_INPUTS", "INPUTS", "ROAD_INPUT",
+           "SignalInfo", "SIGNALS", "INPUT_UNITS", "signal_unit", "SPRUNG_POINTS",
+           "point_outputs", "point_position"]
 
-__all__ = ["SPRUNG_POINTS", "point_outputs", "point_position"]
+#: Generalized coordinates in Eq 15 order.
+COORDINATES = ("phi_wr", "phi_tr", "z_wr", "z_tr", "phi_wf", "phi_tf", "z_wf", "z_tf", "z", "mu")
+#: Displacement inputs: ground under each tire, radial run-out of each tire [m].
+GROUND_INPUTS = ("zg_r", "zg_f", "e_r", "e_f")
+#: Force inputs: ring vertical force [N] and torque [N m], suspension actuator force [N].
+FORCE_INPUTS = ("F_tr", "T_tr", "F_tf", "T_tf", "u_r", "u_f")
+#: All inputs of :meth:`MotorcycleModel.state_space`, in order.
+INPUTS = GROUND_INPUTS + FORCE_INPUTS
+#: Name of the single road input of the wheelbase-filtered system (Eq 19):
+#: the road height under the front tire [m], seen by the rear one p/U later.
+ROAD_INPUT = "zg"
+
+
+@dataclass(frozen=True)
+class SignalInfo:
+    """Unit and description of one signal.
+
+    Attributes
+    ----------
+    unit : str
+        SI unit, as printed in brackets.
+    description : str
+        What the signal is.
+    kind : str
+        ``"coordinate"``, ``"rate"``, ``"acceleration"``, ``"output"`` or ``"input"``.
+    """
+
+    unit: str
+    description: str
+    kind: str
+
+
+def _coordinate_unit(coord: str) -> str:
+    return "rad" if coord.startswith("phi") or coord == "mu" else "m"
+
+
+def _table() -> dict[str, SignalInfo]:
+    t: dict[str, SignalInfo] = {}
+    for c in COORDINATES:
+        t[c] = SignalInfo(_coordinate_unit(c), f"coordinate {c}", "coordinate")
+    for c in COORDINATES:
+        t[f"{c}_dot"] = SignalInfo(f"{_coordinate_unit(c)}/s", f"rate of {c}", "rate")
+    for c in COORDINATES:
+        t[f"{c}_ddot"] = SignalInfo(f"{_coordinate_unit(c)}/s^2", f"acceleration of {c}",
+                                    "acceleration")
+    points = {"z_saddle": "saddle (x_saddle forward of the CG)",
+              "z_susp_r": "sprung mass above the rear suspension (-b from the CG)",
+              "z_susp_f": "sprung mass above the front suspension (Eq 33, linearized)"}
+    for name, where in points.items():
+        t[name] = SignalInfo("m", f"vertical displacement of the {where}", "output")
+        t[f"{name}_dot"] = SignalInfo("m/s", f"vertical velocity of the {where}", "output")
+        t[f"{name}_ddot"] = SignalInfo("m/s^2", f"vertical acceleration of the {where}",
+                                       "output")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"defl_{s}"] = SignalInfo("m", f"{side} suspension deflection, positive in extension",
+                                    "output")
+        t[f"defl_{s}_dot"] = SignalInfo("m/s", f"{side} suspension deflection rate", "output")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"F_tire_{s}"] = SignalInfo(
+            "N", f"{side} dynamic tire contact force (tread spring and damper), positive in "
+                 f"compression", "output")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"zg_{s}"] = SignalInfo("m", f"ground (road) displacement under the {side} tire",
+                                  "input")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"e_{s}"] = SignalInfo("m", f"radial run-out of the {side} tire", "input")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"F_t{s}"] = SignalInfo("N", f"vertical force on the {side} tire ring", "input")
+        t[f"T_t{s}"] = SignalInfo("N m", f"torque on the {side} tire ring", "input")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"u_{s}"] = SignalInfo("N", f"{side} suspension actuator force, positive pushing "
+                                      f"sprung mass and wheel apart", "input")
+    t[ROAD_INPUT] = SignalInfo("m", "road height under the front tire, seen by the rear tire "
+                                    "p/U later (Eq 19)", "input")
+    return t
+
+
+#: Every signal of the model: name -> :class:`SignalInfo` (read-only).
+SIGNALS = MappingProxyType(_table())
+#: Unit of each input of :meth:`MotorcycleModel.state_space` and of the road input.
+INPUT_UNITS = MappingProxyType({n: SIGNALS[n].unit for n in INPUTS + (ROAD_INPUT,)})
+
+
+def signal_unit(name: str) -> str:
+    """The SI unit of a signal of the model.
+
+    Parameters
+    ----------
+    name : str
+        A signal name (a key of :data:`SIGNALS`).
+
+    Returns
+    -------
+    str
+        Its unit, e.g. ``"m/s^2"``.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is no signal of the model.
+    """
+    try:
+        return SIGNALS[name].unit
+    except (KeyError, TypeError):
+        raise ValueError(f"{name!r} is no signal of the model; signals are the coordinates, "
+                         f"their rates and accelerations, the derived outputs and the inputs "
+                         f"{', '.join(INPUTS)}") from None
 
 
 #: Named evaluation points on the sprung mass (vertical accelerations [m/s^2]).
@@ -32,7 +155,7 @@ def _point_error(point, model, reason: str) -> ValueError:
         f"centre of gravity{where}")
 
 
-def point_outputs(point, model: MotorcycleModel | None = None
+def point_outputs(point, model=None
                    ) -> tuple[list[str], np.ndarray | None]:
     """Outputs needed for an evaluation point on the sprung mass and the combination weights.
 
@@ -61,7 +184,7 @@ def point_outputs(point, model: MotorcycleModel | None = None
     return ["z_ddot", "mu_ddot"], np.array([1.0, x])
 
 
-def point_position(model: MotorcycleModel, point) -> float:
+def point_position(model, point) -> float:
     """Position x [m] forward of the centre of gravity of an evaluation point."""
     names, combo = point_outputs(point, model)
     if combo is not None:

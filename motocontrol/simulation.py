@@ -26,10 +26,12 @@ import numpy as np
 from ._validate import check_speed, real_array
 from .excitation import check_time_grid, collect_harmonics, input_signals
 from .frequency import frf_array
-from .model import GROUND_INPUTS, INPUTS, MotorcycleModel
+from .model import MotorcycleModel
+from .signals import GROUND_INPUTS, INPUTS
 from .model import check_model as _check_model
 
-__all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse"]
+__all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse",
+           "line_spectrum_rms"]
 
 
 def _default_outputs(model: MotorcycleModel, outputs):
@@ -138,7 +140,7 @@ class SteadyStateResponse:
     @property
     def rms(self) -> np.ndarray:
         """RMS of each output over a period, constant part included."""
-        return _rms(self.omega, self.amplitudes)
+        return line_spectrum_rms(self.omega, self.amplitudes)
 
     @property
     def rms_ac(self) -> np.ndarray:
@@ -177,8 +179,33 @@ class SteadyStateResponse:
         return text_table(head, rows, right=range(1, len(head)))
 
 
-def _rms(omega: np.ndarray, amplitudes: np.ndarray) -> np.ndarray:
-    power = np.where(omega > 0, 0.5, 1.0) * np.abs(amplitudes) ** 2
+def line_spectrum_rms(omega, amplitudes) -> np.ndarray:
+    """RMS of a sum of sinusoids at distinct frequencies (a line spectrum).
+
+    ``y(t) = sum_k Re(Y_k exp(j omega_k t))`` has the mean square
+    ``sum_k |Y_k|^2 / 2`` over its period, a line at ``omega_k = 0`` (a
+    constant) counting ``|Y_k|^2``: the lines are orthogonal over the
+    common period.
+
+    Parameters
+    ----------
+    omega : array_like
+        Line frequencies [rad/s], distinct and >= 0, shape (lines,).
+    amplitudes : array_like
+        Complex (or real) amplitudes, shape (..., lines), in the signal's unit.
+
+    Returns
+    -------
+    numpy.ndarray
+        The RMS, shape (...), in the signal's unit.
+
+    Examples
+    --------
+    >>> float(line_spectrum_rms([10.0], [2.0]))  # 2 sin: 2 / sqrt(2)
+    1.4142135623730951
+    """
+    omega = np.asarray(omega, dtype=float)
+    power = np.where(omega > 0, 0.5, 1.0) * np.abs(np.asarray(amplitudes)) ** 2
     return np.sqrt(power.sum(axis=-1))
 
 

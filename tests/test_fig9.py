@@ -18,7 +18,7 @@ import motocontrol as mc
 from motocontrol.paper import paper
 from motocontrol import standards as comfort
 from motocontrol.excitation import collect_harmonics
-from motocontrol.model import INPUTS
+from motocontrol.signals import INPUTS
 from motocontrol.paper import (FIG9_CLAIMS, FIG9_RANKING_CLAIM, Fig9Diagnostic, fig9_study,
                                nonuniformity_cases, record_band_rms, whole_period_timepts)
 

@@ -44,7 +44,8 @@ from pathlib import Path
 from typing import Sequence
 
 from .._text import text_table as _text_table
-from ..model import COUPLINGS, INPUTS, build_model
+from ..model import COUPLINGS, build_model
+from ..signals import INPUTS
 from ..modal import modal_table
 from ..parameters import PARAMETER_INFO, MotorcycleParameters
 
@@ -346,7 +347,8 @@ def _cmd_frf(args: argparse.Namespace) -> int:
     import control
     import numpy as np
 
-    from ..frequency import ROAD_INPUT, frf, pade_error, wheelbase_frf, wheelbase_system
+    from ..frequency import frf, pade_error, wheelbase_frf, wheelbase_system
+    from ..signals import ROAD_INPUT
     from ..plotting import INPUT_UNITS, bode_plot
 
     model = _model(args)

@@ -194,6 +194,22 @@ class ClosedLoop:
             raise ControlDesignError(f"{self.name} is nonlinear: it has no poles")
         return np.linalg.eigvals(self.system.A)
 
+    def ride_system(self):
+        """``(system, params)``: the linear loop and the plant's parameters.
+
+        The protocol of :func:`motocontrol.frequency.ride_system`, through
+        which the ride analyses take a closed loop.
+
+        Raises
+        ------
+        ValueError
+            If the loop is nonlinear: it has no closed-form response.
+        """
+        if not self.linear:
+            raise ValueError(f"closed loop {self.name!r} is nonlinear: its response has no "
+                             f"closed form; simulate it instead")
+        return self.system, self.model.params
+
 
 def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
     """Ride subsystem with the performance outputs, extra outputs and the controller's reads."""
@@ -816,7 +832,7 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     not part of the ride loop; they do not change any ride output.
     """
     from ..excitation import collect_harmonics
-    from ..model import INPUTS
+    from ..signals import INPUTS
     from ..frequency import lti_frf
 
     if not loop.linear:

@@ -899,7 +899,7 @@ def _force_on_wheel_band_rms(model, excitations, speed, point, band_hz):
 
     from ..standards import line_spectrum_band_rms
     from ..excitation import collect_harmonics
-    from ..model import COORDINATES, INPUTS
+    from ..signals import COORDINATES, INPUTS
     from ..signals import point_position
 
     omega, amp = collect_harmonics(excitations, model.params, speed)

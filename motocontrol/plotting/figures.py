@@ -35,9 +35,11 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..frequency import ROAD_INPUT, check_omega, frf, wheelbase_frf, wheelbase_system
-from ..model import INPUTS, MotorcycleModel
-from ..model import INPUT_UNITS as MODEL_INPUT_UNITS
+from ..frequency import check_omega, frf, wheelbase_frf, wheelbase_system
+from ..signals import ROAD_INPUT
+from ..model import MotorcycleModel
+from ..signals import INPUTS
+from ..signals import INPUT_UNITS
 from ..simulation import SteadyStateResponse
 
 __all__ = [
@@ -53,7 +55,6 @@ __all__ = [
 ]
 
 #: Unit of each model input (and of the single road input of the wheelbase functions).
-INPUT_UNITS = {**MODEL_INPUT_UNITS, ROAD_INPUT: "m"}
 
 #: Default frequency band of the FRF plots [Hz] (the paper's Fig 2 range).
 DEFAULT_FREQ_RANGE_HZ = (0.5, 100.0)

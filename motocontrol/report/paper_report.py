@@ -403,7 +403,7 @@ def _axis_zeros_hz(model, output: str, input_: str, band=(25.0, 40.0)) -> list[f
     """
     import control
 
-    from ..model import INPUTS
+    from ..signals import INPUTS
 
     sys_ = model.state_space([output])[0, INPUTS.index(input_)]
     poles = np.asarray(control.poles(sys_))
@@ -483,7 +483,7 @@ def _slowest_decay(modes) -> dict | None:
     1/(zeta omega_n) [s] of its envelope exp(-zeta omega_n t). None if there
     is no such mode.
     """
-    from ..model import COORDINATES
+    from ..signals import COORDINATES
     from ..modal import DOMINANT_ENERGY_FRACTION
 
     sprung = [COORDINATES.index("z"), COORDINATES.index("mu")]
