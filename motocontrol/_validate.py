@@ -13,7 +13,7 @@ import numbers
 import numpy as np
 
 __all__ = ["plain", "real_array", "check_speed", "wheel_suffix", "positive_finite",
-           "signal_array", "readonly"]
+           "signal_array", "readonly", "count"]
 
 
 def plain(value) -> str:
@@ -119,3 +119,13 @@ def readonly(a, dtype=float):
     a = np.array(a, dtype=dtype)
     a.setflags(write=False)
     return a
+
+
+def count(name: str, value) -> int:
+    """A count: an integer >= 1 (TypeError for a non-integer type, ValueError below 1)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer >= 1 (a count), got {type(value).__name__} "
+                        f"{plain(value)}")
+    if value < 1:
+        raise ValueError(f"{name} must be an integer >= 1, got {int(value)}")
+    return int(value)

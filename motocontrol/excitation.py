@@ -37,7 +37,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from ._validate import check_speed, plain, real_array, wheel_suffix
+from ._validate import check_speed, count, plain, real_array, wheel_suffix
 from .signals import GROUND_INPUTS, INPUTS
 from .parameters import MotorcycleParameters
 
@@ -127,16 +127,6 @@ def _positive(name: str, unit: str, value, *, allow_zero: bool = False) -> float
         what = "non-negative" if allow_zero else "positive"
         raise ValueError(f"{name} [{unit}] must be {what} and finite, got {value!r}")
     return value
-
-
-def _count(name: str, value) -> int:
-    """A positive integer count: TypeError for a non-integer type, ValueError if < 1."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} must be an integer (a count), got {type(value).__name__} "
-                        f"{plain(value)}")
-    if value < 1:
-        raise ValueError(f"{name} must be a positive integer, got {int(value)}")
-    return int(value)
 
 
 def _angle(name: str, value) -> float:
@@ -376,7 +366,7 @@ class OutOfRoundness(Excitation):
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
         object.__setattr__(self, "wheel", _check_wheel(self.wheel))
-        object.__setattr__(self, "n_harmonics", _count("n_harmonics", self.n_harmonics))
+        object.__setattr__(self, "n_harmonics", count("n_harmonics", self.n_harmonics))
 
     def delta_r(self, angle) -> np.ndarray:
         """Radius variation Delta R [m] at spin angle Omega t [rad] (Eq 26).
@@ -480,36 +470,6 @@ class RoadProfile(Excitation):
             raise ValueError(f"extend must be 'hold' or 'error', got {self.extend!r}")
         object.__setattr__(self, "x", x)
         object.__setattr__(self, "height", h)
-
-    @classmethod
-    def iso8608(cls, road_class: str, length: float, dx: float, seed: int, *, periods: int = 1,
-                **kwargs) -> "RoadProfile":
-        """A seeded synthetic ISO 8608 road (:func:`motocontrol.road.synthetic_profile`).
-
-        Parameters
-        ----------
-        road_class : str
-            "A" ... "H".
-        length : float
-            Profile length = period [m].
-        dx : float
-            Sample spacing [m].
-        seed : int
-            Seed of the random phases (same seed, same road).
-        periods : int
-            Repeat the periodic profile this many times (the first period
-            lets start-up transients decay; later ones are steady).
-        **kwargs
-            ``n_min``, ``n_max`` [cycles/m].
-        """
-        from .standards import synthetic_profile
-
-        prof = synthetic_profile(road_class, length, dx, seed, **kwargs)
-        periods = _count("periods", periods)
-        x, h = prof.x, prof.height
-        xs = [x] + [x[1:] + k * prof.length for k in range(1, periods)]
-        hs = [h] + [h[1:]] * (periods - 1)
-        return cls(np.concatenate(xs), np.concatenate(hs))
 
     @property
     def periodic(self) -> bool:

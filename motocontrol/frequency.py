@@ -42,7 +42,7 @@ import control
 import numpy as np
 import scipy.sparse
 
-from ._validate import check_speed, plain, real_array
+from ._validate import check_speed, count, plain, real_array
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
@@ -413,15 +413,6 @@ def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
                                          outputs=list(outs), name="wheelbase")
 
 
-def _check_order(order, name="order") -> int:
-    if isinstance(order, bool) or not isinstance(order, numbers.Integral):
-        raise TypeError(f"Pade {name} must be an integer >= 1, got {type(order).__name__} "
-                        f"{plain(order)}")
-    if order < 1:
-        raise ValueError(f"Pade {name} must be an integer >= 1, got {int(order)}")
-    return int(order)
-
-
 def _pade_ss(delay: float, order: int, sections: int) -> control.StateSpace:
     num, den = control.pade(delay / sections, order)
     part = control.ss(control.tf(num, den))
@@ -469,8 +460,8 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
         chosen outputs, 20 + order * sections states (fewer if ``minimal``).
     """
     model = _check_model(model)
-    order = _check_order(order)
-    sections = _check_order(sections, "sections")
+    order = count("Pade order", order)
+    sections = count("Pade sections", sections)
     tau = _road_delay(model, speed)
     plant = model.state_space(outputs)
     others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
@@ -561,8 +552,8 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
                         f"{plain(delay)}")
     if not (math.isfinite(delay) and delay > 0):
         raise ValueError(f"delay [s] must be positive and finite, got {float(delay):g}")
-    order = _check_order(order)
-    sections = _check_order(sections, "sections")
+    order = count("Pade order", order)
+    sections = count("Pade sections", sections)
     w = check_omega(omega)
     num, den = control.pade(float(delay) / sections, order)
     s = 1j * w
@@ -610,7 +601,7 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
                         f"{type(tol).__name__} {plain(tol)}")
     if not 0 < tol < 2:
         raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
-    max_order = _check_order(max_order, "max_order")
+    max_order = count("Pade max_order", max_order)
     best = None
     for n in range(1, max_order + 1):
         res = pade_error(tau, n, omega, sections=sections)

@@ -146,6 +146,84 @@ class ModalTable(Sequence[Mode]):
     def __repr__(self) -> str:
         return f"ModalTable({len(self)} modes, coupling={self.coupling!r})"
 
+    def to_pandas(self):
+        """The modal table as a DataFrame, one row per mode.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``mode`` (1-based); columns ``frequency_hz`` (undamped),
+            ``damped_frequency_hz``, ``damping_ratio``, ``description``,
+            ``dominant`` (the dominant coordinates, comma-separated) and one
+            column per coordinate with the mode shape (normalized to a
+            largest entry of 1) under ``shape_<coordinate>``.
+
+        Examples
+        --------
+        >>> import motocontrol as mc
+        >>> df = mc.modal_table(mc.build_model()).to_pandas()
+        >>> df.loc[1, "description"]
+        'Motorcycle bounce'
+        """
+        import pandas as pd
+
+        rows = []
+        for m in self._modes:
+            row = {"mode": m.index, "frequency_hz": m.frequency_hz,
+                   "damped_frequency_hz": m.damped_frequency_hz,
+                   "damping_ratio": m.damping_ratio, "description": m.description,
+                   "dominant": ", ".join(m.dominant)}
+            shape = np.real_if_close(np.asarray(m.shape))
+            scale = np.max(np.abs(shape)) or 1.0
+            row.update({f"shape_{c}": float(np.real(v) / scale)
+                        for c, v in zip(COORDINATES, shape)})
+            rows.append(row)
+        return pd.DataFrame(rows).set_index("mode")
+
+    def plot(self, *, figsize=(10.0, 9.0)):
+        """Bar charts of the mode shapes, one panel per mode.
+
+        Parameters
+        ----------
+        figsize : (float, float)
+            Figure size [in].
+
+        Returns
+        -------
+        control.ControlPlot
+            Axes in a (rows, 2) grid in mode order, each with the mode's
+            shape over the ten coordinates (largest entry 1) and its
+            frequency and description in the title.
+        """
+        import control
+        import matplotlib.pyplot as plt
+
+        n = len(self._modes)
+        rows = (n + 1) // 2
+        fig, axes = plt.subplots(rows, 2, figsize=figsize, sharex=True, squeeze=False,
+                                 layout="constrained")
+        lines = np.empty(axes.shape, dtype=object)
+        df = self.to_pandas()
+        for k, ax in enumerate(axes.flat):
+            i, j = divmod(k, 2)
+            if k >= n:
+                ax.set_visible(False)
+                lines[i, j] = []
+                continue
+            m = self._modes[k]
+            vals = [df.loc[m.index, f"shape_{c}"] for c in COORDINATES]
+            bars = ax.bar(range(len(COORDINATES)), vals, color="C0")
+            lines[i, j] = list(bars)
+            ax.axhline(0.0, color="0.5", lw=0.8)
+            ax.set_ylim(-1.1, 1.1)
+            ax.set_title(f"mode {m.index}: {m.frequency_hz:.2f} Hz, {m.description}",
+                         fontsize="small")
+            ax.set_ylabel("shape [-]")
+        for ax in axes[-1]:
+            ax.set_xticks(range(len(COORDINATES)), COORDINATES, rotation=90)
+        fig.suptitle(f"Mode shapes of the 10-DOF model (coupling={self.coupling!r})")
+        return control.ControlPlot(lines, axes, fig)
+
     def to_json(self, indent: int | None = 2) -> str:
         """JSON document ``{"coupling": ..., "modes": [...]}``."""
         return json.dumps({"coupling": self.coupling,

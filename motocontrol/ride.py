@@ -43,6 +43,7 @@ from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import control
+import matplotlib.pyplot as plt
 import numpy as np
 
 from ._validate import check_speed
@@ -51,7 +52,9 @@ from .frequency import frf_array, lti_frf, ride_system, wheelbase_system
 from .model import MotorcycleModel, check_model as _check_model
 from .signals import COORDINATES
 from .signals import SPRUNG_POINTS, point_outputs, point_position
-from .simulation import steady_state_sweep
+from .signals import SIGNALS
+from .simulation import line_spectrum_rms, steady_state_sweep
+from .units import to_kmh
 
 __all__ = [
     "road_response",
@@ -65,7 +68,6 @@ __all__ = [
     "ComfortMap",
 ]
 
-_ISO_N_RANGE = (0.011, 2.83)  # ISO 8608 spatial band [cycles/m]
 
 
 def _check_weighting(weighting):
@@ -146,6 +148,56 @@ class RoadResponse:
             raise ValueError(f"unknown output {output!r}; this result has {self.outputs}")
         return float(self.rms[self.outputs.index(output)])
 
+    def to_pandas(self):
+        """The (weighted) output PSDs on the integration grid.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Column ``frequency_hz`` and one column per output with its
+            one-sided PSD [unit^2/Hz]; ``df.attrs["rms"]`` maps each output
+            to its RMS and ``df.attrs["units"]`` to its unit.
+        """
+        import pandas as pd
+
+        df = pd.DataFrame({"frequency_hz": self.frequencies_hz,
+                           **{o: self.psd[i] for i, o in enumerate(self.outputs)}})
+        df.attrs["rms"] = {o: float(r) for o, r in zip(self.outputs, self.rms)}
+        df.attrs["units"] = {o: SIGNALS[o].unit if o in SIGNALS else "" for o in self.outputs}
+        return df
+
+    def plot(self, *, fig=None):
+        """The (weighted) output PSDs against frequency, one panel per output.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure, optional
+            An empty figure to draw in.
+
+        Returns
+        -------
+        control.ControlPlot
+            One axes per output (log-log PSD [unit^2/Hz] against frequency [Hz]),
+            its RMS in the legend.
+        """
+        fig = _new_figure(fig, (8.0, 2.6 * len(self.outputs) + 0.8))
+        axes = np.atleast_1d(fig.subplots(len(self.outputs), 1, sharex=True,
+                                          squeeze=False))
+        lines = np.empty(axes.shape, dtype=object)
+        w = "" if self.weighting is None else f" {self.weighting}-weighted"
+        for i, o in enumerate(self.outputs):
+            ax = axes[i, 0]
+            unit = SIGNALS[o].unit if o in SIGNALS else ""
+            lines[i, 0] = ax.loglog(self.frequencies_hz, self.psd[i],
+                                    label=f"{o}: RMS {self.rms[i]:.3g} {unit}")
+            ax.set_ylabel(f"PSD of {o}{w} [({unit})^2/Hz]")
+            ax.grid(True, which="both", alpha=0.25)
+            ax.legend(fontsize="small")
+        axes[-1, 0].set_xlabel("frequency [Hz]")
+        fig.suptitle(f"ISO 8608 class {self.road_class} road at {to_kmh(self.speed):.4g} km/h"
+                     f" (exact wheelbase delay)")
+        return control.ControlPlot(lines, axes, fig)
+
 
 def _road_frf(system, w: np.ndarray, outputs):
     """(H over [zg_r, zg_f], output names, wheelbase [m]) of a model or of a ride system.
@@ -177,13 +229,13 @@ def _eigenvalues(system) -> np.ndarray:
 
 def road_response(model, road_class: str, speed: float,
                   outputs: Sequence[str] = ("z_saddle_ddot",), *, weighting: str | None = None,
-                  n_range=_ISO_N_RANGE, frequencies_hz=None) -> RoadResponse:
+                  n_range=standards.ISO8608_N_RANGE, frequencies_hz=None) -> RoadResponse:
     """RMS of model outputs on an ISO 8608 random road, exactly in the wheelbase delay.
 
     Parameters
     ----------
     model : MotorcycleModel or ClosedLoop
-        The model, or a linear closed loop (:mod:`motocontrol.control_design`).
+        The model, or a linear closed loop (:mod:`motocontrol.control`).
     road_class : str
         ISO 8608 class "A" ... "H".
     speed : float
@@ -282,6 +334,28 @@ class RandomRoadComfort:
             return None
         return (self.a_w_h2 - self.a_w_unlimited) / self.a_w_unlimited
 
+    def to_pandas(self):
+        """The result as a one-row DataFrame.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``road_class``, ``speed_kmh``, ``output``, ``weighting``,
+            ``a_w_m_s2`` (ISO 8608 band), ``a_w_unlimited_m_s2`` (all
+            frequencies), ``a_w_h2_m_s2`` (H2 route with a Pade delay, or NaN),
+            ``pade_order``, ``pade_sections`` and ``reaction`` (ISO 2631-1
+            Annex C).
+        """
+        import pandas as pd
+
+        return pd.DataFrame([{
+            "road_class": self.road_class, "speed_kmh": to_kmh(self.speed),
+            "output": self.output, "weighting": self.weighting, "a_w_m_s2": self.a_w,
+            "a_w_unlimited_m_s2": self.a_w_unlimited,
+            "a_w_h2_m_s2": np.nan if self.a_w_h2 is None else self.a_w_h2,
+            "pade_order": self.pade_order, "pade_sections": self.pade_sections,
+            "reaction": " or ".join(self.reaction.labels)}])
+
 
 def _weighting_over_s(name: str) -> control.TransferFunction:
     """W(s)/s with the origin zero of the high-pass cancelled exactly (stable, proper)."""
@@ -295,7 +369,7 @@ def _weighting_over_s(name: str) -> control.TransferFunction:
 
 def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
                         output: str = "z_saddle_ddot", *, weighting: str = "Wk",
-                        n_range=_ISO_N_RANGE, h2: bool = True, pade_order: int = 8,
+                        n_range=standards.ISO8608_N_RANGE, h2: bool = True, pade_order: int = 8,
                         pade_sections: int | None = None) -> RandomRoadComfort:
     """ISO 2631-1 weighted a_w of an acceleration output on an ISO 8608 road.
 
@@ -440,7 +514,70 @@ class NonuniformityComfort:
     @property
     def rms(self) -> float:
         """Overall RMS of the point's acceleration [m/s^2]."""
-        return float(np.sqrt(0.5 * np.sum(np.abs(self.amplitudes) ** 2)))
+        return float(line_spectrum_rms(2 * np.pi * self.frequencies_hz, self.amplitudes))
+
+    def to_pandas(self):
+        """The one-third-octave band spectrum, one row per band.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``nominal_hz``, ``lower_hz``, ``upper_hz``, ``rms_m_s2``
+            (band RMS of the point's acceleration) and ``boundary_m_s2``
+            (the ISO 2631:1978 boundary of the verdict's kind at the
+            allowed exposure, NaN where the exposure is clipped).
+        """
+        import pandas as pd
+
+        b = self.spectrum.bands
+        T = self.exposure.exposure_h
+        bound = (standards.iso2631_1978_boundary(b.nominal, T, self.exposure.kind)
+                 if self.exposure.relation == "=" else np.full(b.nominal.shape, np.nan))
+        return pd.DataFrame({"nominal_hz": b.nominal, "lower_hz": b.lower, "upper_hz": b.upper,
+                             "rms_m_s2": self.spectrum.rms, "boundary_m_s2": bound})
+
+    def plot(self, *, exposures_h: Sequence[float] | None = None, fig=None):
+        """Band RMS of the point's acceleration over the ISO 2631:1978 boundaries.
+
+        Parameters
+        ----------
+        exposures_h : sequence of float, optional
+            Exposure times [h] whose boundaries are drawn (default the
+            standard's 1 min ... 24 h).
+        fig : matplotlib.figure.Figure, optional
+            An empty figure to draw in.
+
+        Returns
+        -------
+        control.ControlPlot
+            One axes: band RMS [m/s^2] at the nominal band centres [Hz] (log-log)
+            and the boundary curves of the verdict's kind.
+        """
+        fig = _new_figure(fig, (7.5, 5.0))
+        ax = fig.subplots()
+        lo, hi = standards.ISO2631_1978_RANGE_HZ
+        f = np.logspace(math.log10(lo), math.log10(hi), 200)
+        kind = self.exposure.kind
+        exposures = standards.ISO2631_1978_EXPOSURES_H if exposures_h is None else exposures_h
+        curves = [ax.loglog(f, standards.iso2631_1978_boundary(f, T, kind), color="0.7",
+                            lw=0.8)[0] for T in exposures]
+        for T in exposures:  # each boundary named at its right end
+            ax.text(hi * 1.03, standards.iso2631_1978_boundary(hi, T, kind),
+                    f"{T * 60:.0f} min" if T < 1 else f"{T:g} h", fontsize="x-small",
+                    color="0.3", va="center")
+        b = self.spectrum.bands
+        keep = self.spectrum.rms > 0
+        pts = ax.loglog(b.nominal[keep], self.spectrum.rms[keep], "o", color="C0",
+                        label=f"band RMS ({self.exposure.verdict})")
+        ax.set_xlabel("one-third-octave band, nominal centre [Hz]")
+        ax.set_ylabel("band RMS acceleration [m/s^2]")
+        ax.set_title(f"ISO 2631:1978 {kind.replace('_', ' ')} boundaries (grey), "
+                     f"{to_kmh(self.speed):.4g} km/h", fontsize="medium")
+        ax.grid(True, which="both", alpha=0.25)
+        legend = ax.legend(fontsize="small")
+        lines = np.empty((1, 1), dtype=object)
+        lines[0, 0] = curves + pts
+        return control.ControlPlot(lines, np.array([[ax]]), fig, legend=legend)
 
 
 def _lines_comfort(U, point, f, a, bands, kind, weighting) -> NonuniformityComfort:
@@ -529,6 +666,197 @@ class ComfortMap:
     results: tuple
 
 
+    def plot(self, *, extra_a_w: Mapping[str, Sequence[float]] | None = None,
+             names: Mapping[str, str] | None = None, title: str | None = None, fig=None):
+        """Allowed exposure time and weighted RMS a_w against speed, one line per case.
+
+Allowed exposure time and weighted RMS a_w against speed, one line per case.
+
+        Parameters
+        ----------
+        extra_a_w : dict of str to array_like, optional
+            Further a_w curves [m/s^2] at ``cmap.speeds`` for the a_w panel only
+            (e.g. a random road from :func:`~motocontrol.random_road_comfort`),
+            label to values, drawn dashed and keyed in the legend.
+        names : dict of str to str, optional
+            Legend name of a case, by its label in ``cmap.labels`` (e.g.
+            ``{"z_e 2 mm": "eccentricity: z_e 2 mm"}``); default the label.
+        title : str, optional
+        fig : matplotlib.figure.Figure, optional
+
+        Returns
+        -------
+        control.ControlPlot
+            ``axes[0, 0]``: longest exposure [h] under the ISO 2631:1978
+            boundary ``cmap.kind`` (log axis, ticks at the standard's times;
+            values beyond 1 min ... 24 h are clipped there, shaded bands mark
+            the clipped zones, and the cases at the 24 h line at every speed are
+            named in the upper band) against speed [km/h]; ``axes[1, 0]``: ISO
+            2631-1 weighted RMS a_w [m/s^2] (log axis, the comfort-reaction
+            thresholds of Annex C dotted where they fall in range and named on a
+            right-hand axis) against speed [km/h], with deep
+            notches (an excitation line crossing an antiresonance of the
+            response) annotated with their speed and frequency. One line per
+            case in each, in ``cmap.labels`` order, one legend (on the first
+            axes) for both; the panels share the speed axis, labelled on the
+            bottom one.
+        """
+        return _comfort_map_figure(self, extra_a_w=extra_a_w, names=names, title=title,
+                                   fig=fig)
+
+    def to_pandas(self):
+        """The map as a long table, one row per case and speed.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``case``, ``speed_kmh``, ``exposure_h`` (longest allowed
+            exposure under the ISO 2631:1978 boundary ``kind``), ``relation``
+            (``"<="`` or ``">="`` when clipped to the standard's 1 min ... 24 h),
+            ``a_w_m_s2`` (ISO 2631-1 weighted RMS) and ``limiting_band_hz``.
+        """
+        import pandas as pd
+
+        v = to_kmh(np.asarray(self.speeds, dtype=float))
+        rows = [(lab, float(v[j]), float(self.exposure_h[i, j]), str(self.relation[i, j]),
+                 float(self.a_w[i, j]), float(self.limiting_band_hz[i, j]))
+                for i, lab in enumerate(self.labels) for j in range(v.size)]
+        return pd.DataFrame(rows, columns=["case", "speed_kmh", "exposure_h", "relation",
+                                           "a_w_m_s2", "limiting_band_hz"])
+
+def _new_figure(fig, figsize):
+    if fig is None:
+        return plt.figure(figsize=figsize, layout="constrained")
+    if not hasattr(fig, "subplots") or not hasattr(fig, "axes"):
+        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
+    if fig.axes:
+        raise ValueError("fig must be an empty Figure (it already has axes)")
+    return fig
+
+
+def _notches(v, curves) -> list[tuple[int, int]]:
+    """Deep minima of the curves as (curve, index): at least 5x below both sides (8 points)."""
+    found = []
+    for k, c in enumerate(curves):
+        c = np.asarray(c, dtype=float)
+        for j in range(1, c.size - 1):
+            if not (np.isfinite(c[j]) and c[j] < c[j - 1] and c[j] <= c[j + 1]):
+                continue
+            left, right = c[max(0, j - 8):j], c[j + 1:j + 9]
+            if np.nanmax(left) > 5 * c[j] and np.nanmax(right) > 5 * c[j]:
+                found.append((k, j))
+    return found
+
+
+
+def _comfort_map_figure(cmap, *, extra_a_w, names, title, fig):
+    """The figure of :meth:`ComfortMap.plot`."""
+    names = dict(names or {})
+    unknown = [k for k in names if k not in cmap.labels]
+    if unknown:
+        raise ValueError(f"names: {unknown} are not case labels of the comfort map; its labels "
+                         f"are {list(cmap.labels)}")
+    shown = [str(names.get(lab, lab)) for lab in cmap.labels]
+    fig = _new_figure(fig, (10.0, 7.5))
+    ax_t, ax_a = fig.subplots(2, 1, sharex=True)
+    v = to_kmh(np.asarray(cmap.speeds, dtype=float))
+    t_lo, t_hi = standards.ISO2631_1978_EXPOSURES_H[0], standards.ISO2631_1978_EXPOSURES_H[-1]
+    aws = []
+    for k, lab in enumerate(shown):
+        ax_t.plot(v, cmap.exposure_h[k], color=f"C{k % 10}", label=lab)
+        aw = np.asarray(cmap.a_w[k], dtype=float).copy()
+        aw[aw <= 0] = np.nan
+        ax_a.plot(v, aw, color=f"C{k % 10}", label=lab)
+        aws.append(aw)
+    extra_lines = []
+    for k, (lab, vals) in enumerate((extra_a_w or {}).items()):
+        vals = np.asarray(vals, dtype=float)
+        if vals.shape != v.shape:
+            raise ValueError(f"extra_a_w[{lab!r}] must have one a_w [m/s^2] per speed "
+                             f"({v.size}), got shape {vals.shape}")
+        line, = ax_a.plot(v, vals, color="k" if k == 0 else f"C{(len(aws) + k) % 10}",
+                          ls="--", label=f"{lab} (a_w panel)")
+        extra_lines.append(line)
+        aws.append(vals)
+    kind = cmap.kind.replace("_", " ")
+    pad = 2.2  # height of the shaded bands (factor on the log axis)
+    ax_t.set_yscale("log")
+    ax_t.set_ylim(t_lo / pad, t_hi * pad)
+    ax_t.axhspan(t_hi, t_hi * pad, color="0.9", zorder=0)
+    ax_t.axhspan(t_lo / pad, t_lo, color="0.9", zorder=0)
+    ax_t.set_yticks(list(standards.ISO2631_1978_EXPOSURES_H))
+    ax_t.set_yticklabels([f"{T * 60:.0f} min" if T < 1 else f"{T:g} h"
+                          for T in standards.ISO2631_1978_EXPOSURES_H])
+    ax_t.minorticks_off()
+    ax_t.set_ylabel(f"allowed exposure ({kind}) [h]")
+    ax_t.set_title(f"Longest allowed exposure, ISO 2631:1978 {kind} boundary "
+                   f"(shaded: clipped to 24 h or 1 min)", fontsize="medium")
+    at_top = [lab for k, lab in enumerate(shown)
+              if np.all(np.asarray(cmap.relation[k]) == ">=")]
+    if at_top:
+        # Named in the shaded band just above the line they are drawn on.
+        first = at_top[0].split(" ", 1)[0]  # a shared kind ("out-of-roundness") said once
+        if (len(at_top) > 1 and first.rstrip(":") in ("imbalance", "eccentricity",
+                                                       "out-of-roundness")
+                and all(lab.startswith(first + " ") for lab in at_top)):
+            names = first + " " + ", ".join(lab[len(first) + 1:] for lab in at_top)
+        else:
+            names = ", ".join(at_top)
+        ax_t.text(0.01, math.sqrt(t_hi * t_hi * pad),
+                  f"on the {t_hi:g} h line at every speed (lines overlap): {names}",
+                  transform=ax_t.get_yaxis_transform(), fontsize="x-small", color="0.2",
+                  va="center", ha="left")
+    ax_a.set_yscale("log")
+    lo, hi = ax_a.get_ylim()
+    ax_a.set_ylim(lo, hi)
+    # Lower end of each reaction of the (overlapping) ISO 2631-1 Annex C scale:
+    # dotted lines, named on a right-hand axis (no curve can run through them).
+    reactions = [(thr, txt) for txt, thr, _ in standards.COMFORT_SCALE
+                 if thr > 0 and lo <= thr <= hi]
+    for thr, _ in reactions:
+        ax_a.axhline(thr, color="0.6", lw=0.8, ls=":")
+    if reactions:
+        sec = ax_a.secondary_yaxis("right")
+        sec.set_yscale("log")
+        sec.set_yticks([thr for thr, _ in reactions],
+                       [f"{thr:g}: {txt}" for thr, txt in reactions])
+        sec.minorticks_off()
+        sec.tick_params(labelsize="x-small", colors="0.3")
+    # Deep notches: an excitation line at an antiresonance (zero) of the response.
+    marked = []
+    for k, j in sorted(_notches(v, aws[:len(cmap.labels)]), key=lambda kj: aws[kj[0]][kj[1]]):
+        if any(abs(j - m) <= 3 for m in marked):
+            continue
+        marked.append(j)
+        res = cmap.results[k][j]
+        lines = np.asarray(res.frequencies_hz, dtype=float)
+        lines = lines[lines > 0]
+        f0 = f" the {lines.min():.1f} Hz excitation line meets" if lines.size else ""
+        right = v[j] > v[0] + 0.5 * (v[-1] - v[0])  # keep the text inside the axes
+        ax_a.annotate(f"notch at {v[j]:.0f} km/h:{f0} an antiresonance\n(a zero of the "
+                      f"response; the sprung mass hardly moves there)", (v[j], aws[k][j]),
+                      xytext=(-12 if right else 12, 4), textcoords="offset points",
+                      fontsize="x-small", color="0.2", va="bottom",
+                      ha="right" if right else "left",
+                      bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none", alpha=0.8),
+                      arrowprops=dict(arrowstyle="->", color="0.4", lw=0.8))
+    point = cmap.point if isinstance(cmap.point, str) else f"z'' + {cmap.point:g} m mu''"
+    ax_a.set_ylabel(f"a_w of {point}, {cmap.weighting} [m/s^2]")
+    ax_a.set_title(f"ISO 2631-1:1997 {cmap.weighting}-weighted RMS a_w (colours as above; "
+                   f"dotted: Annex C comfort reactions)", fontsize="medium")
+    ax_a.set_xlabel("forward speed U [km/h]")
+    for ax in (ax_t, ax_a):
+        ax.grid(True, which="both", alpha=0.25)
+    # One legend for both panels (same colours); the lower right holds the reactions.
+    handles = ax_t.get_lines()[:len(cmap.labels)] + extra_lines
+    ax_t.legend(handles=handles, fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.suptitle(title or f"Comfort map over speed (exact steady state at {point})")
+    lines = np.empty((2, 1), dtype=object)
+    lines[0, 0], lines[1, 0] = ax_t.get_lines(), ax_a.get_lines()
+    return control.ControlPlot(lines, np.array([[ax_t], [ax_a]]), fig,
+                               legend=np.array([[ax_t.get_legend()], [None]], dtype=object))
+
+
 def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
                 point="z_ddot", kind: str = "reduced_comfort",
                 weighting: str = "Wk") -> ComfortMap:
@@ -570,7 +898,7 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     standards.check_weighting(weighting)
     names, _ = point_outputs(point, model)
     U = np.atleast_1d(np.asarray(speeds, dtype=float))
-    bands = standards.third_octave_bands(1.0, 80.0)
+    bands = standards.third_octave_bands(*standards.ISO2631_1978_RANGE_HZ)
     rows = []
     for label, ex in cases.items():
         _, resp = steady_state_sweep(model, ex, U, names)

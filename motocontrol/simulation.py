@@ -24,10 +24,11 @@ import control
 import numpy as np
 
 from ._validate import check_speed, real_array
+from .units import to_kmh
 from .excitation import check_time_grid, collect_harmonics, input_signals
 from .frequency import frf_array
 from .model import MotorcycleModel
-from .signals import GROUND_INPUTS, INPUTS
+from .signals import GROUND_INPUTS, INPUTS, SIGNALS
 from .model import check_model as _check_model
 
 __all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse",
@@ -104,8 +105,8 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     return control.TimeResponseData(
         t, y, res.states, u, output_labels=list(names),
         state_labels=list(model.state_names), input_labels=list(INPUTS),
-        sysname=f"motorcycle at {U * 3.6:.4g} km/h",
-        title=f"Forced response at U = {U * 3.6:.4g} km/h ({U:.4g} m/s)",
+        sysname=f"motorcycle at {to_kmh(U):.4g} km/h",
+        title=f"Forced response at U = {to_kmh(U):.4g} km/h ({U:.4g} m/s)",
         issiso=False, squeeze=False, return_x=True)
 
 
@@ -168,6 +169,57 @@ class SteadyStateResponse:
         rows = range(len(self.outputs)) if outputs is None else [self._row(o) for o in outputs]
         ph = np.exp(1j * self.omega[:, None] * t[None, :])
         return np.real(self.amplitudes[list(rows)] @ ph)
+
+    def to_pandas(self):
+        """The line spectrum as a table, one row per output and line.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``output``, ``unit``, ``frequency_hz``, ``amplitude``
+            (``|Y_k|`` in the output's unit), ``phase_rad`` (of ``Y_k``, the
+            phase of ``Y_k exp(j omega_k t)`` at t = 0) and ``rms`` (the
+            output's RMS over a period, constant part included, repeated on
+            its rows).
+
+        Examples
+        --------
+        >>> import motocontrol as mc
+        >>> ss = mc.steady_state(mc.build_model(), mc.Eccentricity(0.002, "front"),
+        ...                      mc.kmh(80), outputs=["z_ddot"])
+        >>> ss.to_pandas().columns.tolist()
+        ['output', 'unit', 'frequency_hz', 'amplitude', 'phase_rad', 'rms']
+        """
+        import pandas as pd
+
+        rows = []
+        for i, o in enumerate(self.outputs):
+            unit = SIGNALS[o].unit if o in SIGNALS else ""
+            for f, a in zip(self.frequencies_hz, self.amplitudes[i]):
+                rows.append((o, unit, float(f), float(abs(a)), float(np.angle(a)),
+                             float(self.rms[i])))
+        return pd.DataFrame(rows, columns=["output", "unit", "frequency_hz", "amplitude",
+                                           "phase_rad", "rms"])
+
+    def plot(self, outputs: Sequence[str] | None = None, **kwargs):
+        """Stem plot of the line spectrum, one panel per output.
+
+        Parameters
+        ----------
+        outputs : sequence of str, optional
+            Outputs to draw (default all of this response's).
+        **kwargs
+            Passed to :func:`motocontrol.plotting.line_spectrum_plot`.
+
+        Returns
+        -------
+        control.ControlPlot
+            One axes per output.
+        """
+        from .plotting import line_spectrum_plot
+
+        return line_spectrum_plot([self], list(self.outputs if outputs is None else outputs),
+                                  **kwargs)
 
     def table(self) -> str:
         """Text table: output, RMS and the amplitude of each line."""

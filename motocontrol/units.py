@@ -6,7 +6,10 @@ import numpy as np
 
 from ._validate import real_array
 
-__all__ = ["kmh"]
+__all__ = ["kmh", "to_kmh", "KMH_PER_M_S"]
+
+#: Kilometres per hour in one metre per second (3600 s / 1000 m).
+KMH_PER_M_S = 3.6
 
 
 def kmh(v):
@@ -52,4 +55,41 @@ def kmh(v):
         where = f" (element {i})" if arr.ndim else ""
         problem = "finite" if not np.isfinite(x) else "non-negative"
         raise ValueError(f"{what} must be {problem}, got {x:g}{where}")
-    return arr / 3.6 if arr.ndim else float(arr) / 3.6
+    return arr / KMH_PER_M_S if arr.ndim else float(arr) / KMH_PER_M_S
+
+
+def to_kmh(v):
+    """Convert a speed from m/s to km/h (the inverse of :func:`kmh`).
+
+    Parameters
+    ----------
+    v : float or array_like
+        Speed [m/s]: a real number or an array of them, each finite and >= 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Speed [km/h]: a float for a scalar, a float64 array for an array.
+
+    Raises
+    ------
+    TypeError
+        If ``v`` is not a real number or array of real numbers.
+    ValueError
+        If a value is NaN, infinite or negative.
+
+    Examples
+    --------
+    >>> to_kmh(20.0)
+    72.0
+    """
+    what = "speed v [m/s]"
+    arr = real_array(v, what).astype(float)
+    bad = ~np.isfinite(arr) | (arr < 0)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad.ravel())[0])
+        x = float(arr.ravel()[i])
+        where = f" (element {i})" if arr.ndim else ""
+        problem = "finite" if not np.isfinite(x) else "non-negative"
+        raise ValueError(f"{what} must be {problem}, got {x:g}{where}")
+    return arr * KMH_PER_M_S if arr.ndim else float(arr) * KMH_PER_M_S

@@ -21,7 +21,8 @@ NOMINAL_0P5_TO_100 = [0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 
                       100.0]
 
 # ISO 2631-1:1997 Table 3 weighting factors (x1000 in the standard) at the
-# NOMINAL one-third-octave centres, 3 significant digits, as given in the brief.
+# NOMINAL one-third-octave centres, 3 significant digits: the R10 preferred numbers
+# (IEC 61260-1 Annex E, ISO 266).
 TABLE3_NOMINAL = [0.5, 0.63, 0.8, 1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8, 10, 12.5,
                   16, 20, 25, 31.5, 40, 50, 63, 80]
 TABLE3_WK = [0.418, 0.459, 0.477, 0.482, 0.484, 0.494, 0.531, 0.631, 0.804, 0.967,
@@ -198,7 +199,8 @@ def test_line_spectrum_bad_input(freqs, amps, match):
 # ISO 2631:1978 boundaries
 # ---------------------------------------------------------------------------
 
-# DESIGN.md (ISO 2631:1978, secondary source): FDP plateau 4-8 Hz [m/s^2]
+# ISO 2631:1978 (as reproduced in Griffin, Handbook of Human Vibration, 1990): FDP
+# plateau 4-8 Hz [m/s^2]
 FDP_PLATEAU = {1 / 60: 2.8, 16 / 60: 2.12, 25 / 60: 1.8, 1.0: 1.18, 2.5: 0.71,
                4.0: 0.53, 8.0: 0.315, 16.0: 0.212, 24.0: 0.14}
 FDP = "fatigue_decreased_proficiency"
@@ -219,7 +221,7 @@ def test_1978_boundary_frequency_law(exposure_h, plateau):
 
 
 def test_1978_boundary_spot_values_of_the_standard_table():
-    # DESIGN.md quotes the standard's 1 h FDP table: 2.36 at 1 Hz, 1.50 at
+    # The standard's 1 h FDP table (ISO 2631:1978): 2.36 at 1 Hz, 1.50 at
     # 10 Hz, 11.8 at 80 Hz. The table prints the frequency law rounded to
     # preferred numbers: at 10 Hz the law gives 1.18 * 10/8 = 1.475, printed
     # 1.50 (1.7 % high); at 1 and 80 Hz the law's 2.36 and 11.8 are printed
@@ -322,7 +324,7 @@ def test_exposure_bad_input():
 # ---------------------------------------------------------------------------
 
 def _iso8041_factors(f, name):
-    """ISO 8041 / DESIGN.md factored form Hh*Hl*Ht*Hs evaluated directly."""
+    """ISO 2631-1:1997 Annex A / ISO 8041 factored form Hh*Hl*Ht*Hs evaluated directly."""
     s = 2j * np.pi * np.asarray(f, dtype=float)
     w = {k: 2 * np.pi * v for k, v in dict(f1=0.4, f2=100.0).items()}
     q = 1 / np.sqrt(2)

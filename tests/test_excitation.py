@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
+from motocontrol.standards import road_profile
 from motocontrol import Eccentricity, MassImbalance, OutOfRoundness, RoadProfile
 from motocontrol.excitation import check_time_grid, collect_harmonics, input_signals
 
@@ -73,9 +74,10 @@ def test_out_of_roundness_eqs_26_28(par):
     h = oor.harmonics(par, U)
     F = _from_harmonics(h, "F_tf", T)
     assert np.max(np.abs(F - sig.values["F_tf"])) < 1e-12 * np.max(np.abs(sig.values["F_tf"]))
-    # Twice per revolution (Deodhar, and DESIGN notes): lines at 0, 2W, 4W, ...
+    # Twice per revolution (Eq 26: an ellipse passes its major axis twice a turn):
+    # lines at 0, 2W, 4W, ...
     np.testing.assert_allclose([x.omega for x in h], 2 * W * np.arange(len(h)), rtol=1e-14)
-    # Mean (a - b)/2 to first order in (a - b)/b (DESIGN notes): the second-order
+    # Mean (a - b)/2 to first order in (a - b)/b (Eq 26 expanded): the second-order
     # remainder is below (a - b)^2/b.
     mean = oor.delta_r_harmonics()[0].real
     assert abs(mean - (a - b) / 2) < (a - b) ** 2 / b
@@ -198,7 +200,7 @@ def test_out_of_roundness_n_harmonics_wrong_type(n):
 
 @pytest.mark.parametrize("n", [0, -2, np.int64(0)])
 def test_out_of_roundness_n_harmonics_bad_value(n):
-    with pytest.raises(ValueError, match=r"n_harmonics must be a positive integer, got -?\d+$"):
+    with pytest.raises(ValueError, match=r"n_harmonics must be an integer >= 1, got -?\d+$"):
         OutOfRoundness(0.31, 0.30, "front", n_harmonics=n)
     assert OutOfRoundness(0.31, 0.30, "front", n_harmonics=np.int64(3)).n_harmonics == 3
 
@@ -209,9 +211,9 @@ def test_road_profile_wrong_type():
     with pytest.raises(TypeError, match=r"road profile height \[m\] must be a real number"):
         RoadProfile([0.0, 1.0], [0.0, None])
     with pytest.raises(TypeError, match="periods must be an integer"):
-        RoadProfile.iso8608("C", 100.0, 0.1, 1, periods=2.0)
-    with pytest.raises(ValueError, match="periods must be a positive integer"):
-        RoadProfile.iso8608("C", 100.0, 0.1, 1, periods=0)
+        road_profile("C", 100.0, 0.1, 1, periods=2.0)
+    with pytest.raises(ValueError, match="periods must be an integer >= 1"):
+        road_profile("C", 100.0, 0.1, 1, periods=0)
 
 
 @pytest.mark.parametrize("speed", [0.0, -5.0, math.nan, math.inf])

@@ -39,7 +39,7 @@ def _eq16_acc(model, omega, coord):
 
 def test_frf_matches_control_frequency_response(model, damped_model):
     # Reference: control.frequency_response on the same StateSpace. Agreement to
-    # 1e-9 of each channel's peak magnitude (issue 3; pointwise relative error
+    # 1e-9 of each channel's peak magnitude (pointwise relative error
     # at deep antiresonances measures round-off of either method, not accuracy).
     omega = 2 * np.pi * np.logspace(-1, 2.5, 400)
     for m in (model, damped_model):

@@ -11,7 +11,7 @@ with q in Eq 15 order (phi_wr, phi_tr, z_wr, z_tr, phi_wf, phi_tf, z_wf, z_tf, z
 w = (zg_r, zg_f, e_r, e_f) and f = (F_tr, T_tr, F_tf, T_tf, u_r, u_f), and compared
 with ``build_model`` for random parameter sets and the paper's set.
 
-Modelling choices, all taken from the paper or the design notes:
+Modelling choices, all taken from the paper:
 
 * T1..T5 (Eqs 3-7) keep the spin terms 1/2 I (Omega_0i - phi_dot)^2 with a constant,
   symbolic Omega_0i. Eqs 3-4 print "1/2 m_Tr Z_Tr^2": that is a typo in the paper,

@@ -56,7 +56,7 @@ def test_library_table1_is_the_papers():
 
 
 def test_table1_frequencies(table):
-    # Reference: the paper's Table 1 (literal copy above); issue 2 asks for every
+    # Reference: the paper's Table 1 (literal copy above); the model must give every
     # frequency within 0.5 % (the printed values have 3-4 significant digits).
     want = np.array([f for _, f, _ in TABLE_1_AS_PRINTED])
     got = table.frequencies_hz
@@ -102,8 +102,10 @@ def test_torsional_modes_closed_form(paper, table):
 
 
 def test_absolute_coupling_frequencies(paper):
-    # Reference: DESIGN.md physics notes (absolute-coordinate Eq 10 gives about
-    # 1.91, 2.72, 22.54, 82.75 Hz); printed to 2 decimals -> 0.5 % is generous.
+    # Reference: the absolute-coordinate form of Eq 10 (suspension on z - b mu - Z_W)
+    # solved by hand from the energy terms gives about 1.91, 2.72, 22.54 and 82.75 Hz
+    # (test_lagrange.py derives that model independently with sympy); quoted to 2
+    # decimals, so 0.5 % is generous.
     t = modal_table(build_model(paper, coupling="absolute"))
     f = dict(zip(t.descriptions, t.frequencies_hz))
     assert f["Motorcycle bounce"] == pytest.approx(1.91, rel=5e-3)

@@ -66,7 +66,7 @@ def test_tire_damping_defaults_to_zero_and_suspension_damping(paper):
     par = MotorcycleParameters(**kwargs)
     for n in ("c_theta_r", "c_vr", "c_lr", "c_tvr", "c_theta_f", "c_vf", "c_lf", "c_tvf"):
         assert getattr(par, n) == 0.0
-    # Issue 2: suspension damping c_r 750, c_f 500 N s/m in the shipped set.
+    # The shipped set's suspension damping: c_r 750, c_f 500 N s/m.
     assert (paper.c_r, paper.c_f) == (750.0, 500.0)
 
 

@@ -20,13 +20,13 @@ def model():
 
 
 def test_closed_form_aw_equals_long_time_simulation(model):
-    # Reference: issue 4 - the closed-form a_w equals a long time simulation's
+    # Reference: an independent route - the closed-form a_w equals a long time simulation's
     # a_w within 5 %. A seeded class C synthetic road (ISO 8608 band), run
     # twice over so the second period is steady; Wk applied to the steady
     # period as one period of a periodic signal (exact).
     U = mc.kmh(80)
     L, dx = 800.0, 0.05
-    road = mc.RoadProfile.iso8608("C", L, dx, seed=7, periods=2)
+    road = mc.standards.road_profile("C", L, dx, seed=7, periods=2)
     dt = 1.0 / 1000.0
     T = L / U
     t = np.arange(0.0, 2 * T, dt)

@@ -12,7 +12,7 @@ import scipy.signal
 
 from motocontrol.standards import iso8608 as road
 
-# ISO 8608 geometric-mean Gd(n0) at n0 = 0.1 cycles/m, x 1e-6 m^3 (DESIGN.md)
+# ISO 8608 geometric-mean Gd(n0) at n0 = 0.1 cycles/m, x 1e-6 m^3 (ISO 8608 road classification)
 GD_N0_TABLE = {"A": 16, "B": 64, "C": 256, "D": 1024, "E": 4096, "F": 16384,
                "G": 65536, "H": 262144}
 

@@ -24,7 +24,7 @@ def damped():
 
 @pytest.mark.parametrize("case", ["ecc+imb front", "oor front + imb rear"])
 def test_forced_response_late_rms_equals_steady_state(damped, case):
-    # Reference: issue 3 - the forced response's late RMS within 1 % of the
+    # Reference: an independent route - the forced response's late RMS within 1 % of the
     # steady-state RMS (which is evaluated by the FRF at the harmonics).
     R = damped.params.R_f
     ex = {"ecc+imb front": [mc.Eccentricity(0.002, "front"), mc.MassImbalance(0.18, "front", 0.5)],

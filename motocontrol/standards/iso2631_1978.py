@@ -34,8 +34,9 @@ ISO2631_1978_SOURCE = (
     "m/s^2 at the 4-8 Hz plateau, with its frequency law (f^-1/2 for 1-4 Hz, "
     "flat 4-8 Hz, proportional to f for 8-80 Hz) and the reduced comfort "
     "(FDP/3.15, -10 dB) and exposure limit (2 FDP, +6 dB) boundaries. "
-    "Secondary source: the project's design notes (DESIGN.md), which "
-    "reproduce the standard's values; the standard's own table rounds the law "
+    "The values are those of the standard (the paper's reference [13]), as "
+    "reproduced in M. J. Griffin, Handbook of Human Vibration, Academic Press, "
+    "1990 (the paper's reference [17]); the standard's own table rounds the law "
     "(e.g. 1 h: 2.36 at 1 Hz, 1.5 at 10 Hz, 11.8 at 80 Hz). The 1978 edition "
     "is superseded by ISO 2631-1.")
 

@@ -25,15 +25,15 @@ from .._validate import positive_finite, signal_array
 __all__ = ["WEIGHTING_NAMES", "ISO2631_1_RANGE_HZ", "check_weighting", "weighting_filter",
            "weighting_response", "frequency_weighted_signal", "weighted_rms",
            "vibration_dose_value", "mtvv", "crest_factor", "WeightedVibration",
-           "weighted_vibration", "ComfortReaction", "comfort_reaction"]
+           "weighted_vibration", "ComfortReaction", "comfort_reaction", "COMFORT_SCALE"]
 
 
 # ISO 2631-1:1997 frequency weighting
 # ---------------------------------------------------------------------------
 
 #: Parameters of the ISO 2631-1:1997 Annex A / ISO 8041 weighting filters
-#: (frequencies [Hz], quality factors [-]). Source: DESIGN.md (secondary),
-#: which reproduces the standard's filter parameters. ``None`` marks an absent Hs.
+#: (frequencies [Hz], quality factors [-]): ISO 2631-1:1997, Annex A, Table A.2,
+#: in the factored form Hh Hl Ht Hs of ISO 8041. ``None`` marks an absent Hs.
 _WEIGHTINGS = {
     "Wk": dict(f1=0.4, f2=100.0, q1=1 / math.sqrt(2), q2=1 / math.sqrt(2),
                f3=12.5, f4=12.5, q4=0.63, f5=2.37, q5=0.91, f6=3.35, q6=0.91),
@@ -494,7 +494,9 @@ def weighted_vibration(signal, fs, weighting, *, integration_time=1.0, periodic=
 
 #: ISO 2631-1:1997 Annex C comfort reactions (public transport), ranges of
 #: a_w [m/s^2]; each range is taken as lower <= a_w < upper.
-_COMFORT_SCALE = (
+#: ISO 2631-1:1997 Annex C comfort reactions to a_w [m/s^2]: (reaction, from, to);
+#: the ranges overlap as the standard prints them.
+COMFORT_SCALE = (
     ("not uncomfortable", 0.0, 0.315),
     ("a little uncomfortable", 0.315, 0.63),
     ("fairly uncomfortable", 0.5, 1.0),
@@ -560,6 +562,6 @@ def comfort_reaction(a_w):
     a_w = float(a_w)
     if not math.isfinite(a_w) or a_w < 0:
         raise ValueError(f"a_w [m/s^2] must be finite and non-negative, got {a_w!r}")
-    labels = tuple(label for label, lo, hi in _COMFORT_SCALE if lo <= a_w < hi)
+    labels = tuple(label for label, lo, hi in COMFORT_SCALE if lo <= a_w < hi)
     return ComfortReaction(a_w, labels)
 

@@ -9,8 +9,9 @@ E 4096, F 16384, G 65536, H 262144 x 10^-6 m^3). Gd is one-sided, in
 m^2 per (cycle/m) = m^3, over the spatial frequency n [cycles/m]. At a
 constant speed U [m/s] the temporal PSD is G(f) = Gd(f/U)/U [m^2/Hz].
 
-Source (secondary): the project's design notes (DESIGN.md), reproducing
-ISO 8608:1995/2016 Table (classification by the geometric mean of Gd(n0)).
+Source: ISO 8608:2016 "Mechanical vibration - Road surface profiles -
+Reporting of measured data", the road classification by the geometric mean
+of Gd(n0) (the class limits lie a factor 2 either side of it).
 
 Functions: :func:`road_psd`, :func:`road_temporal_psd`,
 :func:`road_height_rms`, :func:`synthetic_profile` -> :class:`SyntheticRoad`.
@@ -24,7 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import positive_finite
+from .._validate import count, positive_finite
+from ..excitation import RoadProfile
 
 __all__ = [
     "ISO8608_N0",
@@ -38,13 +40,14 @@ __all__ = [
     "road_height_rms",
     "SyntheticRoad",
     "synthetic_profile",
+    "road_profile",
 ]
 
 #: Reference spatial frequency of ISO 8608 [cycles/m].
 ISO8608_N0 = 0.1
 #: Waviness exponent w of the fitted PSD Gd(n) = Gd(n0) (n/n0)^-w [-].
 ISO8608_WAVINESS = 2.0
-#: Geometric mean of Gd(n0) per class [m^3] (ISO 8608, via DESIGN.md).
+#: Geometric mean of Gd(n0) per class [m^3] (ISO 8608 road classification).
 ISO8608_GD_N0 = {
     "A": 16e-6, "B": 64e-6, "C": 256e-6, "D": 1024e-6,
     "E": 4096e-6, "F": 16384e-6, "G": 65536e-6, "H": 262144e-6,
@@ -337,3 +340,55 @@ def synthetic_profile(road_class, length, dx, seed, *, n_min=ISO8608_N_RANGE[0],
         a.setflags(write=False)
     return SyntheticRoad(x=x, height=height, road_class=road_class, seed=int(seed),
                          spatial_frequencies=n, amplitudes=amplitudes, phases=phases)
+
+
+def road_profile(road_class, length, dx, seed, *, periods=1, n_min=ISO8608_N_RANGE[0],
+                 n_max=ISO8608_N_RANGE[1]):
+    """A seeded synthetic ISO 8608 road as an excitation of the model.
+
+    The profile of :func:`synthetic_profile`, repeated ``periods`` times,
+    as a :class:`~motocontrol.excitation.RoadProfile` (the rear tire sees
+    the front's road p/U later).
+
+    Parameters
+    ----------
+    road_class : {"A", "B", "C", "D", "E", "F", "G", "H"}
+        ISO 8608 class.
+    length : float
+        Length of one period of the profile [m] (see :func:`synthetic_profile`).
+    dx : float
+        Sample spacing [m].
+    seed : int
+        Seed of the random phases (same seed, same road).
+    periods : int, optional
+        Repeat the periodic profile this many times (the first period lets
+        start-up transients decay; later ones are steady).
+    n_min, n_max : float, optional
+        Spatial frequency band [cycles/m]; default the ISO 8608 range.
+
+    Returns
+    -------
+    RoadProfile
+        Positions from 0 to ``periods * length`` [m] and the heights [m].
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`synthetic_profile`; for ``periods`` not an integer >= 1.
+
+    See Also
+    --------
+    synthetic_profile : the profile with its lines (frequencies, amplitudes, phases).
+
+    Examples
+    --------
+    >>> road = road_profile("C", 100.0, 0.05, seed=1, periods=2)
+    >>> float(road.x[-1])
+    200.0
+    """
+    prof = synthetic_profile(road_class, length, dx, seed, n_min=n_min, n_max=n_max)
+    periods = count("periods", periods)
+    x, h = prof.x, prof.height
+    xs = [x] + [x[1:] + k * prof.length for k in range(1, periods)]
+    hs = [h] + [h[1:]] * (periods - 1)
+    return RoadProfile(np.concatenate(xs), np.concatenate(hs))

@@ -1,0 +1,196 @@
+"""The package's layering, read from the source with ``ast``.
+
+Every ``import`` and ``from ... import`` in every module of ``motocontrol``
+counts, those inside functions and methods included. The layers, from the
+bottom up:
+
+1. core: the shared helpers (``_validate``, ``_staging``, ``_text``,
+   ``_version``), ``units``, ``signals``, ``parameters``, ``model``,
+   ``modal``, ``excitation``, ``frequency``, ``simulation``, the pole-zero
+   data and the generic plots (``plotting``, which draw core data only);
+2. ``standards``: IEC 61260 bands, ISO 2631:1978, ISO 2631-1:1997, ISO 8608;
+3. ``ride``: the comfort of the model and of any system of it;
+4. ``control``: suspension controllers and closed loops;
+5. ``paper``: the paper's reference data, cases, studies and figures;
+6. ``report``: the report of ``motocontrol paper``;
+7. ``cli``: the command line (and ``__main__``).
+
+The package's ``__init__`` is the facade above them all. The rules: no
+module imports from a layer above its own, the module graph has no cycles,
+no module imports a leading-underscore name from another module (shared
+helpers live in underscore modules under public names), and no module
+imports names from the facade.
+"""
+
+import ast
+import sys
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parent.parent / "motocontrol"
+
+LAYERS = ("core", "standards", "ride", "control", "paper", "report", "cli")
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+MODULES = {_module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+def _layer(module: str) -> str:
+    """The layer of a ``motocontrol`` module (the facade is ``"facade"``)."""
+    parts = module.split(".")
+    if len(parts) == 1:
+        return "facade"
+    top = parts[1]
+    if top in ("standards", "ride", "control", "paper", "report", "cli"):
+        return top
+    if top == "__main__":
+        return "cli"
+    return "core"
+
+
+def _is_package(module: str) -> bool:
+    return MODULES[module].name == "__init__.py"
+
+
+def _resolve(module: str, level: int, target: str | None) -> str:
+    """Absolute name of a relative import ``from .[.]target import ...`` in ``module``."""
+    if level == 0:
+        return target
+    base = module.split(".")
+    if not _is_package(module):
+        base = base[:-1]
+    base = base[: len(base) - (level - 1)]
+    return ".".join(base + ([target] if target else []))
+
+
+def _imports(module: str):
+    """(imported module, imported name or None, line) for each import in ``module``."""
+    tree = ast.parse(MODULES[module].read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.split(".")[0] == "motocontrol":
+                    yield a.name, None, node.lineno
+        elif isinstance(node, ast.ImportFrom):
+            target = _resolve(module, node.level, node.module)
+            if target is None or target.split(".")[0] != "motocontrol":
+                continue
+            for a in node.names:
+                sub = f"{target}.{a.name}"
+                if sub in MODULES:  # "from package import submodule"
+                    yield sub, None, node.lineno
+                else:
+                    yield target, a.name, node.lineno
+
+
+def _edges():
+    """module -> set of modules it imports (the facade excluded from targets)."""
+    return {m: {t for t, _, _ in _imports(m) if t in MODULES} for m in MODULES}
+
+
+def test_every_module_is_in_a_layer():
+    assert {_layer(m) for m in MODULES} <= set(LAYERS) | {"facade"}
+    assert "motocontrol.ride" in MODULES and "motocontrol.standards" in MODULES
+
+
+def test_no_module_imports_a_higher_layer():
+    bad = []
+    for m in MODULES:
+        if _layer(m) == "facade":
+            continue
+        rank = LAYERS.index(_layer(m))
+        for target, name, line in _imports(m):
+            if target not in MODULES:
+                bad.append(f"{m}:{line} imports unknown module {target}")
+                continue
+            if _layer(target) == "facade":
+                continue  # checked by test_no_module_imports_names_from_the_facade
+            if LAYERS.index(_layer(target)) > rank:
+                bad.append(f"{m} ({_layer(m)}):{line} imports {target} ({_layer(target)})")
+    assert not bad, "\n".join(bad)
+
+
+def test_no_module_imports_names_from_the_facade():
+    bad = [f"{m}:{line} imports {name!r} from the package facade"
+           for m in MODULES if _layer(m) != "facade"
+           for target, name, line in _imports(m)
+           if target == "motocontrol" and name is not None and name != "__version__"]
+    assert not bad, "\n".join(bad)
+
+
+def _dunder(name: str) -> bool:
+    return name.startswith("__") and name.endswith("__")
+
+
+def test_no_private_name_crosses_a_module():
+    bad = [f"{m}:{line} imports {name} from {target}"
+           for m in MODULES for target, name, line in _imports(m)
+           if name is not None and name.startswith("_") and not _dunder(name) and target != m]
+    assert not bad, "\n".join(bad)
+
+
+def test_the_module_graph_has_no_cycle():
+    edges = _edges()
+    state: dict[str, int] = {}
+    stack: list[str] = []
+    cycles = []
+
+    def visit(m):
+        state[m] = 1
+        stack.append(m)
+        for t in sorted(edges[m]):
+            if _layer(t) == "facade" or t == m:
+                continue
+            # importing a package runs its __init__, which imports its modules:
+            # "from .package import x" inside the package is not a cycle by itself
+            if m.startswith(t + "."):
+                continue
+            if state.get(t) == 1:
+                cycles.append(" -> ".join(stack[stack.index(t):] + [t]))
+            elif t not in state:
+                visit(t)
+        stack.pop()
+        state[m] = 2
+
+    for m in sorted(edges):
+        if m not in state:
+            visit(m)
+    assert not cycles, "\n".join(cycles)
+
+
+@pytest.mark.parametrize("source, expected", [
+    # the checks themselves: a relative import resolves as Python does
+    (("motocontrol.standards.bands", 2, "_validate"), "motocontrol._validate"),
+    (("motocontrol.standards", 1, "bands"), "motocontrol.standards.bands"),
+    (("motocontrol.ride", 1, "frequency"), "motocontrol.frequency"),
+])
+def test_relative_imports_resolve(source, expected):
+    assert _resolve(*source) == expected
+
+
+def test_a_planted_violation_is_found(tmp_path, monkeypatch):
+    """The checks fail on an upward import, a private import and a cycle."""
+    pkg = tmp_path / "motocontrol"
+    (pkg / "standards").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "standards" / "__init__.py").write_text("")
+    (pkg / "model.py").write_text("def f():\n    from .ride import g\n")  # upward, in a function
+    (pkg / "ride.py").write_text("from .model import _secret\nfrom . import model\n")
+    monkeypatch.setattr(sys.modules[__name__], "PACKAGE", pkg)
+    monkeypatch.setattr(sys.modules[__name__], "MODULES",
+                        {_module_name(p): p for p in sorted(pkg.rglob("*.py"))})
+    with pytest.raises(AssertionError, match="motocontrol.model .core.:2 imports motocontrol.ride"):
+        test_no_module_imports_a_higher_layer()
+    with pytest.raises(AssertionError, match="imports _secret from motocontrol.model"):
+        test_no_private_name_crosses_a_module()
+    with pytest.raises(AssertionError, match="motocontrol.model -> motocontrol.ride -> "
+                                             "motocontrol.model"):
+        test_the_module_graph_has_no_cycle()
