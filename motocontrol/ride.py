@@ -586,7 +586,7 @@ def _lines_comfort(U, point, f, a, bands, kind, weighting) -> NonuniformityComfo
     spec = standards.line_spectrum_band_rms(f, a, bands)
     verdict = standards.iso2631_1978_exposure(spec, kind)
     wr = standards.weighting_response(weighting, 2 * np.pi * f) if f.size else np.zeros(0)
-    a_w = float(np.sqrt(0.5 * np.sum(np.abs(wr * a) ** 2)))
+    a_w = float(line_spectrum_rms(2 * np.pi * f, wr * a))
     return NonuniformityComfort(U, point, f, a, spec, verdict, a_w, weighting,
                                 standards.comfort_reaction(a_w))
 

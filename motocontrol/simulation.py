@@ -146,8 +146,8 @@ class SteadyStateResponse:
     @property
     def rms_ac(self) -> np.ndarray:
         """RMS of each output without its constant part."""
-        a = self.amplitudes[:, self.omega > 0]
-        return np.sqrt(0.5 * np.sum(np.abs(a) ** 2, axis=1))
+        ac = self.omega > 0
+        return line_spectrum_rms(self.omega[ac], self.amplitudes[:, ac])
 
     def __getitem__(self, output: str) -> np.ndarray:
         """Complex amplitudes of one output."""

@@ -27,6 +27,7 @@ import numpy as np
 
 from .._validate import count, positive_finite
 from ..excitation import RoadProfile
+from ..simulation import line_spectrum_rms
 
 __all__ = [
     "ISO8608_N0",
@@ -231,7 +232,7 @@ class SyntheticRoad:
     @property
     def rms(self):
         """Exact r.m.s. height of the profile over one period [m], sqrt(sum A_k^2 / 2)."""
-        return float(np.sqrt(np.sum(self.amplitudes ** 2) / 2.0))
+        return float(line_spectrum_rms(2 * np.pi * self.spatial_frequencies, self.amplitudes))
 
     def height_at(self, x):
         """Height [m] at arbitrary distances ``x`` [m] by the exact cosine sum."""
