@@ -12,6 +12,19 @@ __all__ = ["kmh", "to_kmh", "KMH_PER_M_S"]
 KMH_PER_M_S = 3.6
 
 
+def _speeds(v, what: str) -> np.ndarray:
+    """``v`` as a float array of finite, non-negative speeds, or an error naming ``what``."""
+    arr = real_array(v, what).astype(float)
+    bad = ~np.isfinite(arr) | (arr < 0)
+    if np.any(bad):
+        i = int(np.flatnonzero(bad.ravel())[0])
+        x = float(arr.ravel()[i])
+        where = f" (element {i})" if arr.ndim else ""
+        problem = "finite" if not np.isfinite(x) else "non-negative"
+        raise ValueError(f"{what} must be {problem}, got {x:g}{where}")
+    return arr
+
+
 def kmh(v):
     """Convert a speed from km/h to m/s.
 
@@ -47,14 +60,7 @@ def kmh(v):
     array([10., 20.])
     """
     what = "speed v [km/h]"
-    arr = real_array(v, what).astype(float)
-    bad = ~np.isfinite(arr) | (arr < 0)
-    if np.any(bad):
-        i = int(np.flatnonzero(bad.ravel())[0])
-        x = float(arr.ravel()[i])
-        where = f" (element {i})" if arr.ndim else ""
-        problem = "finite" if not np.isfinite(x) else "non-negative"
-        raise ValueError(f"{what} must be {problem}, got {x:g}{where}")
+    arr = _speeds(v, what)
     return arr / KMH_PER_M_S if arr.ndim else float(arr) / KMH_PER_M_S
 
 
@@ -84,12 +90,5 @@ def to_kmh(v):
     72.0
     """
     what = "speed v [m/s]"
-    arr = real_array(v, what).astype(float)
-    bad = ~np.isfinite(arr) | (arr < 0)
-    if np.any(bad):
-        i = int(np.flatnonzero(bad.ravel())[0])
-        x = float(arr.ravel()[i])
-        where = f" (element {i})" if arr.ndim else ""
-        problem = "finite" if not np.isfinite(x) else "non-negative"
-        raise ValueError(f"{what} must be {problem}, got {x:g}{where}")
+    arr = _speeds(v, what)
     return arr * KMH_PER_M_S if arr.ndim else float(arr) * KMH_PER_M_S
