@@ -1,4 +1,4 @@
-"""Frequency responses of the paper's motorcycle: Fig 2, Bode plots, pole-zero map.
+"""Frequency responses of the paper's motorcycle: Fig 2, FRF plots, pole-zero chart.
 
 Writes PNG figures to ``--out`` (default ``examples/output``) and prints the
 Pade order that approximates the wheelbase delay p/U within a tolerance at
@@ -13,12 +13,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import control
 import matplotlib.pyplot as plt
 import numpy as np
 
 import motocontrol as mc
 from motocontrol import plotting
 from motocontrol.paper import PAPER_SPEEDS_KMH
+from motocontrol.polezero import channel_pole_zero
 
 
 def pade_orders(model, band_hz, tol):
@@ -56,34 +58,55 @@ def main(argv=None):
     chosen = pade_orders(model, (0.5, 30.0), 1e-2)
     written = []
 
-    def save(fig, name):
+    def save(cplt, name):
         path = args.out / name
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
+        cplt.figure.savefig(path, dpi=100)
+        plt.close(cplt.figure)
         written.append(path)
 
-    # Fig 2: saddle acceleration per road height, with (Eq 19, exact delay) and
-    # without wheelbase filtering, and the Pade LTI version chosen above.
+    # Fig 2: saddle acceleration per road height, with (Eq 19, exact delay p/U) and
+    # without wheelbase filtering (front input only; both tires in phase), and the
+    # Pade LTI version chosen above: four systems with the same channel z_saddle_ddot/zg.
     U = mc.kmh(args.speed_kmh)
+    out = "z_saddle_ddot"
+    w = 2 * np.pi * np.logspace(np.log10(0.5), 2, 600)
+    H = mc.frf(model, w, [out], ["zg_r", "zg_f"]).frdata  # (1, 2, len(w)): H_r, H_f
+    curves = [mc.wheelbase_frf(model, w, U, outputs=[out]),
+              control.FrequencyResponseData(H[:, [1]], w, inputs=["zg"], outputs=[out]),
+              control.FrequencyResponseData(H[:, [1]] + H[:, [0]], w, inputs=["zg"],
+                                            outputs=[out])]
+    labels = [f"with wheelbase filtering (Eq 19, exact delay p/U = {model.params.p / U:.4f} s)",
+              "without: front input only (H_f)", "without: no delay (H_f + H_r)"]
     pade = chosen.get(args.speed_kmh)
-    save(plotting.fig2_plot(model, U, n_points=600,
-                            pade_order=pade.order if pade else None,
-                            pade_sections=pade.sections if pade else 1),
-         "fig2_saddle_frf.png")
+    if pade:
+        curves.append(mc.wheelbase_system(model, U, pade.order, outputs=[out],
+                                          sections=pade.sections))
+        labels.append(f"Pade LTI, order {pade.order} x {pade.sections} section(s)")
+    cplt = plotting.frf_plot(curves, out, "zg", w, labels=labels, phase=False,
+                             title=f"Saddle vertical acceleration per road height, with and "
+                                   f"without wheelbase filtering\n(one road profile, "
+                                   f"U = {args.speed_kmh:g} km/h)")
+    if pade:
+        cplt.lines[0, 0][-1].set_linestyle("--")
+    save(cplt, "fig2_saddle_frf.png")
 
-    # Bode of the bounce and pitch accelerations from each tire's ground input.
-    save(plotting.bode_plot(model, ["z_ddot", "mu_ddot"], ["zg_r", "zg_f"],
-                            freq_range_hz=(0.5, 100.0), n_points=600),
-         "bode_ground_inputs.png")
+    # Bounce and pitch accelerations from each tire's ground input.
+    save(plotting.frf_plot(model, ["z_ddot", "mu_ddot"], ["zg_r", "zg_f"],
+                           freq_range_hz=(0.5, 100.0), n_points=600),
+         "frf_ground_inputs.png")
 
-    # Bode of the front actuator channel (what a suspension controller sees).
-    save(plotting.bode_plot(model, ["z_susp_f_ddot", "defl_f"], ["u_f"],
-                            freq_range_hz=(0.5, 100.0), n_points=600,
-                            title="Front suspension actuator u_f: z_susp_f_ddot and defl_f"),
-         "bode_front_actuator.png")
+    # The front actuator channel (what a suspension controller sees).
+    save(plotting.frf_plot(model, ["z_susp_f_ddot", "defl_f"], ["u_f"],
+                           freq_range_hz=(0.5, 100.0), n_points=600,
+                           title="Front suspension actuator u_f: z_susp_f_ddot and defl_f"),
+         "frf_front_actuator.png")
 
-    # Poles of the 20-state system, zeros of the saddle channel from the front road.
-    save(plotting.pole_zero_plot(model, "z_saddle_ddot", "zg_f"), "pole_zero.png")
+    # Poles of the 20-state system, zeros of the saddle channel from the front road:
+    # the ground input cannot reach the torsional modes, whose decoupling zeros cancel.
+    pz = channel_pole_zero(model, "z_saddle_ddot", "zg_f")
+    print(f"\n{pz.channel}: {pz.poles.size} poles, {pz.zeros.size} zeros "
+          f"({pz.n_origin} at the origin), {pz.n_cancelled} pole-cancelling zeros left out")
+    save(pz.plot(), "pole_zero.png")
 
     for path in written:
         print(f"wrote {path}")

@@ -47,10 +47,10 @@ def main(argv=None):
     t = np.arange(0.0, args.duration, 2e-4)
     written = []
 
-    def save(fig, name):
+    def save(cplt, name):
         path = args.out / name
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
+        cplt.figure.savefig(path, dpi=100)
+        plt.close(cplt.figure)
         written.append(path)
 
     print("Steady-state RMS of z_ddot [m/s^2] (exact, no time stepping)")
@@ -70,7 +70,7 @@ def main(argv=None):
                                              outputs=["z_ddot"]))
                 labels.append(case.label)
                 panels.append(f"U = {v:g} km/h")
-        save(plotting.time_response_plot(
+        save(plotting.time_overlay_plot(
             responses, "z_ddot", labels=labels, panels=panels,
             title=f"{figure}: sprung-mass acceleration, front tire {what}\n"
                   f"(forced response from rest, paper's zero tire damping)"),
@@ -83,10 +83,18 @@ def main(argv=None):
     print(f"\nFig 11b at {FIG11_SPEED_KMH:g} km/h: RMS [m/s^2]")
     for label, r in spectra.items():
         print(f"  {label:<32} " + "  ".join(f"{o} {r.rms_of(o):.3f}" for o in outs))
-    save(plotting.fig11b_plot(spectra), "fig11b_spectra.png")
+    # Fig 11b: the three cases share the once-per-revolution line, drawn side by side;
+    # the axis runs to twice the highest line so the lines sit mid-axis.
+    top = max(float(r.frequencies_hz.max()) for r in spectra.values())
+    save(plotting.line_spectrum_plot(
+        spectra, outs, freq_max_hz=2 * top,
+        ylabels=["front suspension\nacceleration", "front wheel\nacceleration"],
+        title=f"Fig 11b: front suspension and front wheel acceleration spectra at "
+              f"U = {FIG11_SPEED_KMH:g} km/h\n(exact steady state, one stem per harmonic)"),
+        "fig11b_spectra.png")
     cases11 = fig11_cases(model.params)
     for out, what in (("z_wf_ddot", "front wheel"), ("z_susp_f_ddot", "front suspension")):
-        save(plotting.time_response_plot(
+        save(plotting.time_overlay_plot(
             [mc.simulate(model, ex, U, t, outputs=[out]) for ex in cases11.values()], out,
             labels=list(cases11), time_range=(0.6 * t[-1], t[-1]),
             title=f"Fig 11 case at {FIG11_SPEED_KMH:g} km/h: {what} vertical acceleration\n"
