@@ -64,7 +64,7 @@ logger = logging.getLogger(__name__)
 
 #: Modules of the API reference, in reading order.
 MODULES = ("parameters", "model", "signals", "modal", "units", "excitation", "frequency",
-           "simulation", "standards", "standards.bands", "standards.iso2631_1978",
+           "simulation", "polezero", "standards", "standards.bands", "standards.iso2631_1978",
            "standards.iso2631_1997", "standards.iso8608", "ride", "control", "plotting", "paper",
            "report", "cli", "cli.studyfile")
 
