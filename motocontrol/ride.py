@@ -52,6 +52,7 @@ from .frequency import frf_array, lti_frf, ride_system, wheelbase_system
 from .model import MotorcycleModel, check_model as _check_model
 from .signals import COORDINATES
 from .signals import SPRUNG_POINTS, point_outputs, point_position
+from .plotting._axes import new_figure
 from .signals import SIGNALS
 from .simulation import line_spectrum_rms, steady_state_sweep
 from .units import to_kmh
@@ -180,7 +181,7 @@ class RoadResponse:
             One axes per output (log-log PSD [unit^2/Hz] against frequency [Hz]),
             its RMS in the legend.
         """
-        fig = _new_figure(fig, (8.0, 2.6 * len(self.outputs) + 0.8))
+        fig = new_figure(fig, (8.0, 2.6 * len(self.outputs) + 0.8))
         axes = np.atleast_1d(fig.subplots(len(self.outputs), 1, sharex=True,
                                           squeeze=False))
         lines = np.empty(axes.shape, dtype=object)
@@ -553,7 +554,7 @@ class NonuniformityComfort:
             One axes: band RMS [m/s^2] at the nominal band centres [Hz] (log-log)
             and the boundary curves of the verdict's kind.
         """
-        fig = _new_figure(fig, (7.5, 5.0))
+        fig = new_figure(fig, (7.5, 5.0))
         ax = fig.subplots()
         lo, hi = standards.ISO2631_1978_RANGE_HZ
         f = np.logspace(math.log10(lo), math.log10(hi), 200)
@@ -724,15 +725,6 @@ Allowed exposure time and weighted RMS a_w against speed, one line per case.
         return pd.DataFrame(rows, columns=["case", "speed_kmh", "exposure_h", "relation",
                                            "a_w_m_s2", "limiting_band_hz"])
 
-def _new_figure(fig, figsize):
-    if fig is None:
-        return plt.figure(figsize=figsize, layout="constrained")
-    if not hasattr(fig, "subplots") or not hasattr(fig, "axes"):
-        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
-    if fig.axes:
-        raise ValueError("fig must be an empty Figure (it already has axes)")
-    return fig
-
 
 def _notches(v, curves) -> list[tuple[int, int]]:
     """Deep minima of the curves as (curve, index): at least 5x below both sides (8 points)."""
@@ -757,7 +749,7 @@ def _comfort_map_figure(cmap, *, extra_a_w, names, title, fig):
         raise ValueError(f"names: {unknown} are not case labels of the comfort map; its labels "
                          f"are {list(cmap.labels)}")
     shown = [str(names.get(lab, lab)) for lab in cmap.labels]
-    fig = _new_figure(fig, (10.0, 7.5))
+    fig = new_figure(fig, (10.0, 7.5))
     ax_t, ax_a = fig.subplots(2, 1, sharex=True)
     v = to_kmh(np.asarray(cmap.speeds, dtype=float))
     t_lo, t_hi = standards.ISO2631_1978_EXPOSURES_H[0], standards.ISO2631_1978_EXPOSURES_H[-1]
