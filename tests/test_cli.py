@@ -14,8 +14,12 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import MotorcycleParameters
-from motocontrol.cli import app as cli
 from motocontrol.cli import main
+from motocontrol.cli import comfort as comfort_cmd
+from motocontrol.cli import common
+from motocontrol.cli import modes as modes_cmd
+from motocontrol.cli import parser as cli_parser
+from motocontrol.cli import paper as paper_cmd
 from motocontrol.paper import PAPER_SPEEDS_KMH, TABLE_1, nonuniformity_cases
 
 
@@ -68,12 +72,10 @@ def test_module_entry_point():
 
 
 # ---------------------------------------------------------------------------
-# Subcommands of issue 6 item 3. Reference values are the library's own
-# functions (mc.frf, mc.wheelbase_frf, mc.simulate, mc.steady_state,
-# mc.nonuniformity_comfort, mc.random_road_comfort): the CLI must print and
-# write exactly what the library computes.
-
-
+# Reference values are the library's own functions (mc.frf, mc.wheelbase_frf,
+# mc.simulate, mc.steady_state, mc.nonuniformity_comfort,
+# mc.random_road_comfort): the CLI must print and write exactly what the
+# library computes.
 
 
 def _read_csv(path):
@@ -442,7 +444,7 @@ def test_progress_bar_on_a_terminal():
             pass
 
     stream = Tty()
-    bar = cli._Progress(stream)
+    bar = paper_cmd.Progress(stream)
     bar(0, 4, "Table 1")
     bar(2, 4, "Fig 9")
     bar(4, 4, "done")
@@ -614,7 +616,7 @@ def test_console_script_bad_input_subprocess(tmp_path):
     assert not out.exists()
 
 
-# ------------------------------------------------- new-user review (issue 6)
+# ------------------------------------------------------- new-user review
 def test_rerun_into_the_same_folder_says_what_to_do(tmp_path, monkeypatch, capsys):
     """The README's first command run twice: refused (never overwritten), and told how."""
     monkeypatch.chdir(tmp_path)
@@ -642,7 +644,7 @@ def test_error_messages_round_float_noise(tmp_path, capsys):
     err = capsys.readouterr().err
     _one_error_line(err, "x_saddle", "[m]", "0.87255 m")
     assert "99999" not in err
-    assert cli._tidy_numbers("p - b = 0.8725499999999999 m, got 5.0, k 1e-07") == \
+    assert common.tidy_numbers("p - b = 0.8725499999999999 m, got 5.0, k 1e-07") == \
         "p - b = 0.87255 m, got 5.0, k 1e-07"
 
 
@@ -664,15 +666,15 @@ def test_ctrl_c_exits_130_in_one_line(monkeypatch, capsys):
     def interrupted(args):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli, "_cmd_modes", interrupted)
+    monkeypatch.setattr(modes_cmd, "run", interrupted)
     assert main(["modes"]) == 130
     _one_line = capsys.readouterr().err.strip().splitlines()
-    assert _one_line == ["motocontrol: interrupted; nothing was written to --out"]
+    assert _one_line == ["motocontrol: interrupted"]
 
     def interrupted_parse(*args, **kwargs):  # also while the parser is being built
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli, "build_parser", interrupted_parse)
+    monkeypatch.setattr(cli_parser, "build_parser", interrupted_parse)
     assert main(["modes"]) == 130
     assert "Traceback" not in capsys.readouterr().err
 
@@ -686,7 +688,7 @@ def test_comfort_speeds_are_a_count_and_print_sensibly(capsys):
     rows = [line.split() for line in capsys.readouterr().out.splitlines()
             if line.startswith("m_imb 100 g")]
     assert [r[3] for r in rows] == [f"{v}" for v in range(20, 161, 10)]
-    assert cli._speed_texts([20, 22.5, 25]) == ["20.0", "22.5", "25.0"]
+    assert comfort_cmd.speed_texts([20, 22.5, 25]) == ["20.0", "22.5", "25.0"]
     with pytest.raises(SystemExit):
         main(["comfort", "--help"])
     help_text = " ".join(capsys.readouterr().out.split())

@@ -1,5 +1,86 @@
-"""The command-line interface."""
+"""The ``motocontrol`` command line.
 
-from .app import build_parser, main
+Subcommands (``motocontrol COMMAND --help`` shows each one's options and
+examples), one module each:
+
+``modes`` (:mod:`~motocontrol.cli.modes`)
+    the modal table (the paper's Table 1);
+``params`` (:mod:`~motocontrol.cli.params`)
+    show a parameter set with units (``--show``) or write an editable
+    parameter file (``--template FILE``);
+``frf`` (:mod:`~motocontrol.cli.frf`)
+    frequency responses of chosen channels, with the exact (Eq 19) or Pade
+    wheelbase delay or none; CSV and a Bode plot;
+``simulate`` (:mod:`~motocontrol.cli.simulate`)
+    forced time responses to nonuniformities (options or a TOML study file,
+    see :mod:`motocontrol.cli.studyfile`) and ISO 8608 roads; CSV, a plot,
+    and late RMS next to the exact steady-state RMS;
+``comfort`` (:mod:`~motocontrol.cli.comfort`)
+    ISO 2631 verdicts of nonuniformities at a speed or over a speed range;
+``paper`` (:mod:`~motocontrol.cli.paper`)
+    the whole paper reproduced into a folder with a report.
+
+The parser and the dispatch are in :mod:`~motocontrol.cli.parser`, the
+helpers the commands share in :mod:`~motocontrol.cli.common`. Building the
+parser imports no heavy dependency, so ``--help`` answers at once.
+
+Errors in what the user gave (a bad file, a bad value, an unknown signal
+name, a non-empty ``--out`` folder, a ValueError or TypeError raised by the
+library) print one line ``motocontrol: error: ...`` to stderr and exit with
+status 2, without a traceback (set ``MOTOCONTROL_TRACEBACK=1`` to see one).
+Results are written into a temporary folder next to ``--out`` and moved into
+place only when everything succeeded, so ``--out`` never holds partial
+results; ``--out`` must be absent or an empty folder. Ctrl-C prints one line
+and exits with status 130.
+"""
+
+from __future__ import annotations
+
+import sys
 
 __all__ = ["main", "build_parser"]
+
+
+def main(argv=None) -> int:
+    """Run the ``motocontrol`` command line.
+
+    The command modules are imported here, not when this package is, so a
+    Ctrl-C while they load is reported like any other (one line, status 130).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program name (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status (see :func:`motocontrol.cli.parser.main`).
+
+    See Also
+    --------
+    build_parser : the parser, with every command's options.
+    """
+    try:
+        from . import parser
+    except KeyboardInterrupt:
+        print("motocontrol: interrupted", file=sys.stderr)
+        return 130
+    return parser.main(argv)
+
+
+def build_parser():
+    """The argument parser of the ``motocontrol`` command.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser (see :func:`motocontrol.cli.parser.build_parser`).
+
+    See Also
+    --------
+    main : parse and run a command line.
+    """
+    from . import parser
+
+    return parser.build_parser()

@@ -1,0 +1,387 @@
+"""``motocontrol comfort``: ISO 2631 comfort verdicts of nonuniformities over speed."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from .common import (STUDY_EPILOG, UsageError, add_excitation_options, add_model_options,
+                     add_out_option, build_cli_model, build_excitations, excitation_specs,
+                     library_choice, new_figure, out_stage, positive, suggest, to_json,
+                     write_csv, written)
+
+__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run", "parse_speeds",
+           "speed_texts", "parse_point"]
+
+NAME = "comfort"
+HELP = "ISO 2631 comfort verdicts of nonuniformities over speed"
+DESCRIPTION = ("ISO 2631 comfort of periodic tire nonuniformities, in closed form (exact "
+               "steady state): one-third-octave band RMS, the longest allowed exposure "
+               "under an ISO 2631:1978 boundary (default reduced comfort) and the ISO "
+               "2631-1:1997 weighted a_w with its comfort reaction. The nonuniformities "
+               "given act together as one case (--separate: one case each); without any, "
+               "the paper's six front-tire cases (Fig 9). Default speeds: the paper's 50, "
+               "80 and 120 km/h.")
+EPILOG = ("examples:\n"
+          "  motocontrol comfort                               # the paper's Fig 9 cases\n"
+          "  motocontrol comfort --speed 80 --eccentricity 0.002 --imbalance 0.18\n"
+          "  motocontrol comfort --speeds 20:160:15 --out map  # 20, 30, ..., 160 km/h: "
+          "CSV + PNG\n"
+          "  motocontrol comfort --speed 80 --point z_saddle_ddot --road C --json\n"
+          "  motocontrol comfort --speed 100 --point 0.3 --eccentricity 0.001:rear "
+          "--eccentricity 0.001 --separate\n\n"
+          "files in --out: comfort.csv (one row per case and speed), road.csv (with "
+          "--road),\ncomfort_map.png (with --speeds)\n" + STUDY_EPILOG)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Add the options of ``motocontrol comfort``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    add_model_options(p)
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--speed", type=float, action="append", metavar="KMH",
+                   help="forward speed [km/h], repeatable")
+    g.add_argument("--speeds", metavar="FROM:TO:N",
+                   help="a comfort map over N evenly spaced speeds from FROM to TO km/h, both "
+                        "included (N is a count, not a step): 20:160:15 gives 20, 30, ..., "
+                        "160 km/h")
+    add_excitation_options(p, road=False)
+    p.add_argument("--separate", action="store_true",
+                   help="evaluate each given nonuniformity as its own case")
+    p.add_argument("--point", default="z_ddot",
+                   help="evaluation point on the sprung mass: an acceleration output (default "
+                        "z_ddot, the centre of gravity as in the paper; z_saddle_ddot, "
+                        "z_susp_r_ddot, z_susp_f_ddot) or a position x [m] forward of the CG")
+    p.add_argument("--boundary", default="reduced_comfort", metavar="KIND",
+                   type=library_choice("standards", "ISO2631_1978_KINDS", "boundary"),
+                   help="ISO 2631:1978 boundary for the allowed exposure: reduced_comfort "
+                        "(default), fatigue_decreased_proficiency or exposure_limit")
+    p.add_argument("--weighting", default="Wk", metavar="NAME",
+                   type=library_choice("standards", "WEIGHTING_NAMES", "weighting"),
+                   help="ISO 2631-1 frequency weighting of a_w: Wk (default, vertical) or Wd")
+    p.add_argument("--road", metavar="CLASS",
+                   help="also the a_w on a random ISO 8608 road of this class (A-H) at each "
+                        "speed, closed form")
+    p.add_argument("--json", action="store_true", help="print the verdict table as JSON")
+    add_out_option(p, "comfort.csv (and road.csv, comfort_map.png)")
+
+
+def parse_speeds(text: str):
+    """``FROM:TO:N``: N evenly spaced speeds [km/h] from FROM to TO, both included.
+
+    Parameters
+    ----------
+    text : str
+        The ``--speeds`` value.
+
+    Returns
+    -------
+    numpy.ndarray
+        The speeds [km/h].
+
+    Raises
+    ------
+    UsageError
+        For a malformed value, FROM >= TO or N out of range.
+    """
+    import numpy as np
+
+    parts = text.split(":")
+    try:
+        if len(parts) != 3:
+            raise ValueError
+        lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+    except ValueError:
+        raise UsageError(f"--speeds {text!r}: expected FROM:TO:N, N evenly spaced speeds from "
+                         f"FROM to TO km/h (both included, N an integer), e.g. 20:160:15 for "
+                         f"20, 30, ..., 160 km/h") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
+        raise UsageError(f"--speeds {text!r}: need 0 < FROM < TO [km/h]")
+    if not 2 <= n <= 10_000:
+        raise UsageError(f"--speeds {text!r}: N (the number of speeds) must be between 2 and "
+                         f"10000, got {n}")
+    return np.linspace(lo, hi, n)
+
+
+def speed_texts(speeds) -> list[str]:
+    """Speeds [km/h] as text with the fewest decimals that show them.
+
+    The fewest decimals (at most 3) that show every speed exactly, or else
+    the fewest that tell them apart (22.9, 25.7 for a step of 2.857 km/h).
+
+    Parameters
+    ----------
+    speeds : sequence of float
+        The speeds [km/h].
+
+    Returns
+    -------
+    list of str
+        One text per speed.
+    """
+    values = [float(v) for v in speeds]
+    for d in range(4):
+        if all(abs(round(v, d) - v) <= 1e-9 * max(1.0, abs(v)) for v in values):
+            return [f"{v:.{d}f}" for v in values]
+    for d in range(1, 7):
+        texts = [f"{v:.{d}f}" for v in values]
+        if len(set(texts)) == len(texts):
+            return texts
+    return [f"{v:g}" for v in values]
+
+
+def parse_point(model, text: str):
+    """The ``--point`` value: a sprung-mass acceleration output or a position x [m].
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The model (its outputs and wheelbase).
+    text : str
+        The ``--point`` value.
+
+    Returns
+    -------
+    str or float
+        The output name, or the position x [m] forward of the centre of
+        gravity.
+
+    Raises
+    ------
+    UsageError
+        For an unknown name, an output that is no sprung-mass acceleration,
+        or a position outside the wheelbase.
+    """
+    from ..signals import SPRUNG_POINTS, signal_unit
+
+    lo, hi = -model.params.b, model.params.p - model.params.b
+    try:
+        x = float(text)
+    except ValueError:
+        if text not in model.outputs.names:  # list what --point takes, not every output
+            raise UsageError(f"--point {text}: unknown evaluation point"
+                             f"{suggest(text, SPRUNG_POINTS)}; give a sprung-mass "
+                             f"acceleration, one of {', '.join(SPRUNG_POINTS)}, or a "
+                             f"position x [m] forward of the centre of gravity, from "
+                             f"{lo:.4g} m (rear axle) to {hi:.4g} m (front axle)") from None
+        if signal_unit(text) != "m/s^2":
+            raise UsageError(f"--point {text}: not an acceleration output [m/s^2]; give a "
+                             f"sprung-mass acceleration ({', '.join(SPRUNG_POINTS)}) or a "
+                             f"position x [m] forward of the centre of gravity") from None
+        if text not in SPRUNG_POINTS:
+            raise UsageError(f"--point {text}: not a sprung-mass acceleration (comfort is "
+                             f"evaluated on the sprung mass); give one of "
+                             f"{', '.join(SPRUNG_POINTS)} or a position x [m] forward of the "
+                             f"centre of gravity") from None
+        return text
+    if not math.isfinite(x):
+        raise UsageError(f"--point {text!r}: must be an output name or a finite position x "
+                         f"[m] forward of the centre of gravity")
+    if not lo <= x <= hi:
+        raise UsageError(f"--point {x:g} m lies outside the wheelbase ({lo:.4g} m, rear axle, "
+                         f"to {hi:.4g} m, front axle, from the centre of gravity)")
+    return x
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evaluate, print and write the comfort verdicts.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+
+    Raises
+    ------
+    UsageError
+        For missing or inconsistent options.
+
+    See Also
+    --------
+    motocontrol.ride.comfort_map, motocontrol.ride.random_road_comfort :
+        what is computed.
+    """
+    import numpy as np
+
+    from ..paper import PAPER_SPEEDS_KMH, nonuniformity_cases
+    from ..ride import comfort_map
+    from ..units import kmh
+
+    stage = out_stage(args.out)
+    model = build_cli_model(args)
+    point = parse_point(model, args.point)
+    specs, study = excitation_specs(args, allow_road=False)
+    if args.separate and not specs:
+        raise UsageError("--separate needs nonuniformities given as options or in --study")
+    if args.speeds is not None:
+        speeds = parse_speeds(args.speeds)
+    elif args.speed:
+        speeds = np.array([positive("--speed", v, "km/h") for v in args.speed])
+    elif study is not None and study.speed_kmh is not None:
+        speeds = np.array([positive(f"speed_kmh in {args.study}", study.speed_kmh, "km/h")])
+    else:
+        speeds = np.array(PAPER_SPEEDS_KMH)
+    if args.road is not None:
+        from ..standards import gd_n0
+
+        try:
+            gd_n0(args.road)  # the road class, with the library's message
+        except (ValueError, TypeError) as exc:
+            raise UsageError(f"--road {args.road}: {exc}") from None
+        if not isinstance(point, str):
+            raise UsageError("--road needs --point to be an acceleration output name (e.g. "
+                             "z_saddle_ddot), not a position")
+    if specs:
+        built = build_excitations(specs, model.params)
+        if args.separate:
+            cases = {}
+            for ex, text in built:
+                cases[text if text not in cases else f"{text} ({len(cases) + 1})"] = ex
+        else:
+            cases = {" + ".join(t for _, t in built): [e for e, _ in built]}
+        case_source = "the given nonuniformities"
+    else:
+        cases = {c.label: c.excitations for c in nonuniformity_cases(model.params)}
+        case_source = "the paper's six front-tire cases (Figs 6-9)"
+    cmap = comfort_map(model, cases, kmh(speeds), point=point, kind=args.boundary,
+                       weighting=args.weighting)
+    rows = _rows(cmap, speeds)
+    road_rows = _road_rows(model, args, speeds, point) if args.road is not None else []
+    boundary_text = args.boundary.replace("_", " ")
+    doc = {"coupling": args.coupling, "point": point, "boundary": args.boundary,
+           "weighting": args.weighting, "rows": rows}
+    if args.road is not None:
+        doc["road"] = road_rows
+    files = []
+    with stage as out:
+        if out.path is not None:
+            keys = list(rows[0])
+            write_csv(out.file("comfort.csv"), keys, [[r[k] for r in rows] for k in keys])
+            files.append("comfort.csv")
+            if road_rows:
+                keys = list(road_rows[0])
+                write_csv(out.file("road.csv"), keys, [[r[k] for r in road_rows] for k in keys])
+                files.append("road.csv")
+            if args.speeds is not None:
+                _comfort_map_png(cmap, road_rows, boundary_text, args,
+                                 out.file("comfort_map.png"))
+                files.append("comfort_map.png")
+    if args.json:
+        print(to_json(doc))
+    else:
+        _print_text(args, rows, road_rows, speeds, point, case_source, boundary_text)
+    written(args, stage, files)
+    return 0
+
+
+def _rows(cmap, speeds) -> list[dict]:
+    """One record per case and speed."""
+    import numpy as np
+
+    rows = []
+    for label, results in zip(cmap.labels, cmap.results):
+        for v, r in zip(speeds, results):
+            amp = np.abs(r.amplitudes)
+            f0 = float(r.frequencies_hz[np.argmax(amp)]) if amp.size and amp.max() > 0 else None
+            band = r.exposure.limiting_band_hz
+            band_rms = None
+            if band is not None:
+                k = int(np.flatnonzero(r.spectrum.bands.nominal == band)[0])
+                band_rms = float(r.spectrum.rms[k])
+            rows.append({"case": label, "speed_kmh": float(v), "frequency_hz": f0,
+                         "band_hz": band, "band_rms_m_s2": band_rms,
+                         "exposure_h": r.exposure.exposure_h,
+                         "exposure_relation": r.exposure.relation,
+                         "exposure": r.exposure.exposure_text, "verdict": r.exposure.verdict,
+                         "rms_m_s2": r.rms, "a_w_m_s2": r.a_w, "reaction": str(r.reaction)})
+    return rows
+
+
+def _road_rows(model, args, speeds, point) -> list[dict]:
+    """One random-road record per speed."""
+    from ..ride import random_road_comfort
+    from ..units import kmh
+
+    rows = []
+    for v in speeds:
+        rc = random_road_comfort(model, args.road, kmh(float(v)), output=point,
+                                 weighting=args.weighting, h2=True)
+        rows.append({"road_class": args.road, "speed_kmh": float(v), "output": point,
+                     "weighting": args.weighting, "a_w_m_s2": rc.a_w,
+                     "a_w_all_frequencies_m_s2": rc.a_w_unlimited,
+                     "a_w_h2_pade_m_s2": rc.a_w_h2,
+                     "h2_relative_difference": rc.h2_difference,
+                     "pade_order": rc.pade_order, "pade_sections": rc.pade_sections,
+                     "reaction": str(rc.reaction)})
+    return rows
+
+
+def _print_text(args, rows, road_rows, speeds, point, case_source, boundary_text) -> None:
+    """The verdict tables as text."""
+    from .._text import text_table
+    from ..standards import ISO2631_1978_RANGE_HZ
+
+    lo, hi = ISO2631_1978_RANGE_HZ
+    print(f"ISO 2631 comfort of {case_source} at {_point_words(point)}; exact steady state; "
+          f"exposure under the ISO 2631:1978 {boundary_text} boundary over the {lo:g}-{hi:g} "
+          f"Hz one-third-octave bands, a_w with the ISO 2631-1 {args.weighting} weighting")
+    texts = speed_texts(speeds)
+    vtext = dict(zip([float(v) for v in speeds], texts))
+    if args.speeds is not None:
+        step = f"{speeds[1] - speeds[0]:.4g}"
+        print(f"{len(speeds)} speeds from {texts[0]} to {texts[-1]} km/h, every {step} km/h "
+              f"(--speeds {args.speeds}: FROM:TO:N)")
+    table = [[r["case"], vtext[r["speed_kmh"]],
+              "-" if r["frequency_hz"] is None else f"{r['frequency_hz']:.2f}",
+              "-" if r["band_hz"] is None else f"{r['band_hz']:g}",
+              "-" if r["band_rms_m_s2"] is None else f"{r['band_rms_m_s2']:.4f}",
+              r["exposure"], f"{r['a_w_m_s2']:.4f}", r["reaction"]] for r in rows]
+    print(text_table(["case", "U [km/h]", "f [Hz]", "band [Hz]", "band RMS [m/s^2]",
+                      "allowed exposure", "a_w [m/s^2]", "comfort reaction"], table,
+                     right=(1, 2, 3, 4, 6)))
+    print("f: strongest line; band: the one-third-octave band that limits the exposure; "
+          "band RMS: the RMS in that band")
+    if road_rows:
+        print()
+        print(f"Random road, ISO 8608 class {args.road}, {args.weighting}-weighted a_w of "
+              f"{point} in closed form, two routes: exact wheelbase delay (frequency "
+              f"integral) and H2 norm of an LTI model with a Pade delay")
+        print(text_table(
+            ["U [km/h]", "a_w exact, ISO 8608 band", "exact, all frequencies",
+             "H2 / Pade, all frequencies", "H2 vs exact", "Pade", "comfort reaction"],
+            [[vtext[r["speed_kmh"]], f"{r['a_w_m_s2']:.4f}",
+              f"{r['a_w_all_frequencies_m_s2']:.4f}", f"{r['a_w_h2_pade_m_s2']:.4f}",
+              f"{100 * r['h2_relative_difference']:+.2g} %",
+              f"{r['pade_order']} x {r['pade_sections']}", r["reaction"]]
+             for r in road_rows], right=(0, 1, 2, 3, 4)))
+        print("a_w [m/s^2]; the comfort reaction is that of the exact a_w over the ISO 8608 "
+              "band; 'H2 vs exact' compares the two all-frequency values (Pade order x "
+              "sections)")
+
+
+def _comfort_map_png(cmap, road_rows, boundary_text, args, path) -> None:
+    """The comfort map over speed, written as PNG."""
+    from ..plotting import comfort_map_plot
+
+    extra = ({f"ISO 8608 class {args.road} road": [r["a_w_m_s2"] for r in road_rows]}
+             if road_rows else None)
+    fig = comfort_map_plot(cmap, extra_a_w=extra, fig=new_figure((10.5, 7.5)),
+                           title=f"Comfort map over speed at {_point_words(cmap.point)} "
+                                 f"[{args.coupling} coupling], exact steady state\nexposure "
+                                 f"under the ISO 2631:1978 {boundary_text} boundary, "
+                                 f"{args.weighting}-weighted a_w")
+    fig.savefig(path, dpi=100)
+
+
+def _point_words(point) -> str:
+    return point if isinstance(point, str) else f"x = {point:g} m forward of the CG"

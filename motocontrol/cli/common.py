@@ -1,0 +1,617 @@
+"""Helpers shared by the commands of the command line.
+
+Nothing here imports a heavy dependency at module level: building the
+parser (``motocontrol --help``) must not pay for numpy, python-control or
+matplotlib. What needs the library imports it inside the function.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import difflib
+import json
+import math
+import re
+import sys
+from pathlib import Path
+from typing import Sequence
+
+__all__ = ["UsageError", "OUT_HINT", "SHIPPED_PARAMS", "load_params", "build_cli_model",
+           "add_model_options", "add_out_option", "add_excitation_options", "library_choice",
+           "positive", "speed_ms", "status", "to_json", "write_csv", "new_figure",
+           "check_names", "suggest", "out_stage", "written", "unit_suffix", "with_unit", "paren",
+           "tidy_numbers", "one_line", "STUDY_EPILOG", "excitation_specs",
+           "build_excitations"]
+
+#: What an error about ``--out`` tells the user to do.
+OUT_HINT = "delete it or pass --out DIR with a new or empty folder"
+#: The shipped default parameter file (package-relative).
+SHIPPED_PARAMS = "motocontrol/data/pirelli_paper.toml"
+
+
+class UsageError(Exception):
+    """A user error: reported in one line, exit status 2."""
+
+
+# ------------------------------------------------------------ parameters
+def load_params(path: str | None):
+    """The parameter set of ``--params``.
+
+    Parameters
+    ----------
+    path : str or None
+        A TOML parameter file; None for the paper's Pirelli motorcycle.
+
+    Returns
+    -------
+    MotorcycleParameters
+        The parameter set.
+
+    Raises
+    ------
+    UsageError
+        If the file is missing, a folder, unreadable or invalid.
+    """
+    from ..parameters import MotorcycleParameters
+
+    if path is None:
+        return MotorcycleParameters.paper()
+    if Path(path).is_dir():
+        raise UsageError(f"--params {path}: is a folder; give a parameter file (TOML, e.g. "
+                         f"from 'motocontrol params --template my_bike.toml')")
+    try:
+        return MotorcycleParameters.from_toml(path)
+    except FileNotFoundError as exc:
+        if exc.strerror:  # the operating system's error, not the library's own message
+            raise UsageError(f"--params {path}: parameter file does not exist") from None
+        raise UsageError(f"--params {path}: {exc}") from None
+    except OSError as exc:
+        raise UsageError(f"--params {path}: cannot read it: {exc.strerror or exc}") from None
+    except (ValueError, TypeError) as exc:
+        raise UsageError(f"--params {path}: {exc}") from None
+
+
+def build_cli_model(args: argparse.Namespace):
+    """The model of ``--params`` and ``--coupling``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options with ``params`` and ``coupling``.
+
+    Returns
+    -------
+    MotorcycleModel
+        The model.
+    """
+    from ..model import build_model
+
+    return build_model(load_params(args.params), coupling=args.coupling)
+
+
+# --------------------------------------------------------------- options
+def library_choice(module: str, name: str, what: str):
+    """An argparse ``type`` checking a value against a library constant, imported lazily.
+
+    The constant (a tuple of names) is read only when an option's value is
+    converted, so building the parser and ``--help`` import nothing of the
+    library.
+
+    Parameters
+    ----------
+    module : str
+        Module of the constant, relative to the package (``"model"``).
+    name : str
+        Name of the constant (``"COUPLINGS"``).
+    what : str
+        What a value is, for the error message (``"coupling"``).
+
+    Returns
+    -------
+    callable
+        ``str -> str``, raising :class:`argparse.ArgumentTypeError` for a
+        value not in the constant (with close matches suggested).
+    """
+    def check(value: str) -> str:
+        import importlib
+
+        choices = getattr(importlib.import_module(f"..{module}", __package__), name)
+        if value in choices:
+            return value
+        raise argparse.ArgumentTypeError(
+            f"unknown {what} {value!r}{suggest(value, choices)}; one of {', '.join(choices)}")
+
+    check.__name__ = what  # argparse names the type in some messages
+    return check
+
+
+def add_model_options(p: argparse.ArgumentParser) -> None:
+    """Add ``--params FILE`` and ``--coupling`` to a command's parser.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    p.add_argument("--params", metavar="FILE",
+                   help="parameter file (TOML, see 'motocontrol params --template'); default: "
+                        "the paper's Pirelli motorcycle")
+    p.add_argument("--coupling", metavar="COUPLING", default="paper",
+                   type=library_choice("model", "COUPLINGS", "coupling"),
+                   help="suspension coupling of Eq 10: 'paper' as printed (default, reproduces "
+                        "Table 1) or 'absolute' wheel displacement")
+
+
+def add_out_option(p: argparse.ArgumentParser, what: str) -> None:
+    """Add ``--out DIR`` to a command's parser.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    what : str
+        The files written, for the help text.
+    """
+    p.add_argument("--out", metavar="DIR",
+                   help=f"write {what} into this folder (must not exist or be empty; created "
+                        f"only when everything succeeded)")
+
+
+_EXC_HELP = ("wheel is 'front' (default) or 'rear'; repeat the option for several; angles in "
+             "rad, the paper's conventions (theta of Eq 22, alpha of Eq 23)")
+
+
+class _AppendExcitation(argparse.Action):
+    """Collect excitation options as (type, text) pairs, in command-line order."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        items = list(getattr(namespace, self.dest, None) or [])
+        items.append((option_string.lstrip("-"), values))
+        setattr(namespace, self.dest, items)
+
+
+def add_excitation_options(p: argparse.ArgumentParser, *, road: bool) -> None:
+    """Add the nonuniformity options (and ``--road``, ``--seed``) and ``--study``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    road : bool
+        Whether a synthetic ISO 8608 road is an excitation (``simulate``).
+    """
+    g = p.add_argument_group("excitations (or --study FILE)")
+    p.set_defaults(excitation_options=[])
+    kw = dict(action=_AppendExcitation, dest="excitation_options")
+    g.add_argument("--imbalance", metavar="MASS_KG[:WHEEL[:ANGLE_RAD]]", **kw,
+                   help="mass imbalance (Eqs 20-22), e.g. 0.2 or 0.18:front:3.1416; " + _EXC_HELP)
+    g.add_argument("--eccentricity", metavar="AMPL_M[:WHEEL[:ANGLE_RAD]]", **kw,
+                   help="tire eccentricity (radial run-out, Eqs 23-25), e.g. 0.002")
+    g.add_argument("--out-of-roundness", metavar="A_M:B_M[:WHEEL]", **kw,
+                   help="elliptical tire (Eqs 26-28), semi-axes in m or as multiples of the "
+                        "wheel radius R, e.g. 0.35481:0.3513 or 1.01R:R")
+    if road:
+        g.add_argument("--road", dest="road_excitation", metavar="CLASS",
+                       help="a seeded synthetic ISO 8608 road of class A-H under both tires "
+                            "(the rear p/U after the front)")
+        g.add_argument("--seed", type=int, default=0,
+                       help="seed of the synthetic road's random phases (default 0)")
+    g.add_argument("--study", metavar="FILE",
+                   help="TOML study file with [[excitation]] tables (schema below)")
+
+
+#: The study-file summary printed under ``simulate --help`` and ``comfort --help``.
+STUDY_EPILOG = """
+study file (TOML; command-line options override its values):
+  speed_kmh = 80.0                 # [km/h]
+  duration = 2.0                   # [s]   (simulate)
+  dt = 5e-4                        # [s]   (simulate)
+  outputs = ["z_ddot"]             # output names (simulate)
+  [[excitation]]
+  type = "eccentricity"            # imbalance: mass [kg], wheel, angle [rad]
+  amplitude = 0.002                # eccentricity: amplitude [m], wheel, angle [rad]
+  wheel = "front"                  # out-of-roundness: a, b [m or "1.01R"], wheel
+  [[excitation]]                   # road: class "A"-"H", seed, dx [m] (simulate)
+  type = "imbalance"
+  mass = 0.18
+  angle = 3.1416
+"""
+
+
+# ---------------------------------------------------------------- values
+def positive(option: str, value: float | None, unit: str) -> float | None:
+    """A positive finite option value as float (None passes through).
+
+    Parameters
+    ----------
+    option : str
+        The option, for the error message.
+    value : float or None
+        The value given.
+    unit : str
+        Its unit, for the error message.
+
+    Returns
+    -------
+    float or None
+        The value.
+
+    Raises
+    ------
+    UsageError
+        If the value is not a positive finite number.
+    """
+    if value is None:
+        return None
+    if not (math.isfinite(value) and value > 0):
+        raise UsageError(f"{option} must be a positive number [{unit}], got {value:g}")
+    return float(value)
+
+
+def speed_ms(option: str, kmh_value: float) -> float:
+    """A positive speed option [km/h] in m/s.
+
+    Parameters
+    ----------
+    option : str
+        Where the speed was given, for the error message.
+    kmh_value : float
+        The speed [km/h].
+
+    Returns
+    -------
+    float
+        The speed [m/s].
+    """
+    from ..units import kmh
+
+    return kmh(positive(option, kmh_value, "km/h"))
+
+
+def suggest(name: str, known: Sequence[str]) -> str:
+    """``" (did you mean 'x'?)"`` for the close matches of a name, or ``""``.
+
+    Parameters
+    ----------
+    name : str
+        The unknown name.
+    known : sequence of str
+        The known names.
+
+    Returns
+    -------
+    str
+        The suggestion, with a leading space, or an empty string.
+    """
+    close = difflib.get_close_matches(str(name), list(known), n=3, cutoff=0.6)
+    return f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
+
+
+def check_names(option: str, names: Sequence[str], known: Sequence[str], what: str
+                ) -> tuple[str, ...]:
+    """Check signal names given to an option; suggest close matches for an unknown one.
+
+    Parameters
+    ----------
+    option : str
+        Where the names were given (``"--output"``).
+    names : sequence of str
+        The names given.
+    known : sequence of str
+        The names accepted.
+    what : str
+        What a name is (``"output"``, ``"input"``).
+
+    Returns
+    -------
+    tuple of str
+        The names.
+
+    Raises
+    ------
+    UsageError
+        For the first unknown name: its close matches, or, without any, the
+        known names.
+    """
+    for n in names:
+        if n not in known:
+            hint = suggest(n, known)
+            if not hint:
+                hint = f"; known {what}s are: {', '.join(known)}"
+            raise UsageError(f"{option} {n}: unknown {what} name{hint}")
+    return tuple(names)
+
+
+# ---------------------------------------------------------------- output
+def status(args: argparse.Namespace, text: str) -> None:
+    """Print an informational line: stdout, or stderr when stdout carries JSON.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options (``json`` decides the stream).
+    text : str
+        The line.
+    """
+    print(text, file=sys.stderr if getattr(args, "json", False) else sys.stdout)
+
+
+def to_json(doc) -> str:
+    """JSON text of a result document (no NaN allowed).
+
+    Parameters
+    ----------
+    doc : dict
+        The document.
+
+    Returns
+    -------
+    str
+        Indented JSON.
+    """
+    return json.dumps(doc, indent=2, allow_nan=False)
+
+
+class _NoOut:
+    """Stands in for a staged folder when no ``--out`` was given."""
+
+    out = None
+    path = None
+
+    def __enter__(self) -> "_NoOut":
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        return False
+
+
+def out_stage(out: str | None):
+    """The staged ``--out`` folder, checked now, written on ``with``.
+
+    Parameters
+    ----------
+    out : str or None
+        The ``--out`` value.
+
+    Returns
+    -------
+    motocontrol._staging.StagedDir or a stand-in
+        A context manager whose ``path`` is the folder to write into (None
+        without ``--out``).
+
+    Raises
+    ------
+    ValueError
+        If ``--out`` is not a new or empty folder (one line, exit status 2).
+    """
+    if out is None:
+        return _NoOut()
+    from .._staging import StagedDir
+
+    return StagedDir(out, name="--out", hint=OUT_HINT)
+
+
+def written(args: argparse.Namespace, stage, names: Sequence[str]) -> None:
+    """Say which files were written into ``--out``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options.
+    stage : StagedDir or stand-in
+        From :func:`out_stage`.
+    names : sequence of str
+        The file names.
+    """
+    if stage.out is not None and names:
+        status(args, "wrote " + ", ".join(str(Path(stage.out) / n) for n in names))
+
+
+def write_csv(path: Path, header: Sequence[str], columns: Sequence[Sequence]) -> None:
+    """Write columns as CSV, floats with ``repr`` (round-trip exact).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file.
+    header : sequence of str
+        Column names.
+    columns : sequence of sequences
+        Column values (str, None for an empty cell, or numbers).
+    """
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        for row in zip(*columns):
+            w.writerow([_cell(v) for v in row])
+
+
+def _cell(v):
+    if isinstance(v, str) or v is None:
+        return "" if v is None else v
+    return repr(float(v))
+
+
+def new_figure(figsize):
+    """A bare matplotlib Figure (no pyplot): independent of the user's backend, never shown.
+
+    Parameters
+    ----------
+    figsize : (float, float)
+        Size [inch].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure, with the constrained layout.
+    """
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=figsize, layout="constrained")
+
+
+def paren(unit: str) -> str:
+    """A unit in parentheses when it is compound (``(m/s^2)``).
+
+    Parameters
+    ----------
+    unit : str
+        The unit.
+
+    Returns
+    -------
+    str
+        The unit, parenthesized if it holds "/" or a space.
+    """
+    return f"({unit})" if ("/" in unit or " " in unit) else unit
+
+
+def unit_suffix(unit: str) -> str:
+    """A unit for a CSV column name: m/s^2 -> m_s2, N m -> N_m; "" for dimensionless.
+
+    Parameters
+    ----------
+    unit : str
+        The unit.
+
+    Returns
+    -------
+    str
+        The suffix.
+    """
+    if unit in ("", "-", "1"):
+        return ""
+    return unit.replace("(", "").replace(")", "").replace("^", "").replace("/", "_") \
+        .replace(" ", "_")
+
+
+def with_unit(name: str, unit: str) -> str:
+    """A column name with its unit suffix (``z_ddot_m_s2``).
+
+    Parameters
+    ----------
+    name : str
+        The signal name.
+    unit : str
+        Its unit.
+
+    Returns
+    -------
+    str
+        The column name.
+    """
+    suffix = unit_suffix(unit)
+    return f"{name}_{suffix}" if suffix else name
+
+
+# ---------------------------------------------------------------- errors
+_LONG_FLOAT = re.compile(r"(?<![\w.])-?\d+\.\d{7,}(?:e[-+]?\d+)?(?![\w.])")
+
+
+def tidy_numbers(text: str) -> str:
+    """Round float noise in a message (0.8725499999999999 -> 0.87255): 6 significant digits.
+
+    Parameters
+    ----------
+    text : str
+        The message.
+
+    Returns
+    -------
+    str
+        The message with long decimals rounded.
+    """
+    return _LONG_FLOAT.sub(lambda m: f"{float(m.group(0)):.6g}", text)
+
+
+def one_line(exc: BaseException) -> str:
+    """An exception's message on one line, float noise rounded.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The exception.
+
+    Returns
+    -------
+    str
+        Its lines joined with "; " (its type name when it has no message).
+    """
+    text = "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
+    return tidy_numbers(text or type(exc).__name__)
+
+
+# ----------------------------------------------------------- excitations
+def excitation_specs(args: argparse.Namespace, *, allow_road: bool):
+    """The excitations given as options or in the ``--study`` file, and the study.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options (``excitation_options``, ``study``, and for simulate
+        ``road_excitation``, ``seed``).
+    allow_road : bool
+        Whether a road excitation is allowed (``simulate``, not ``comfort``).
+
+    Returns
+    -------
+    specs : list of motocontrol.cli.studyfile.ExcitationSpec
+        In the order given on the command line (or in the file).
+    study : motocontrol.cli.studyfile.Study or None
+        The study file, if one was given.
+
+    Raises
+    ------
+    UsageError
+        For an unreadable or invalid study file, excitations given both ways,
+        or a road where only periodic excitations are allowed.
+    """
+    from . import studyfile
+
+    specs = [studyfile.parse_option(type_, text) for type_, text in args.excitation_options]
+    road = getattr(args, "road_excitation", None)
+    if road is not None:
+        specs.append(studyfile.ExcitationSpec(
+            "road", {"class": road, "seed": args.seed, "dx": 0.05}, f"--road {road}"))
+    study = None
+    if args.study is not None:
+        try:
+            study = studyfile.read_study(args.study)
+        except (FileNotFoundError, ValueError, TypeError) as exc:
+            raise UsageError(f"--study {args.study}: {exc}") from None
+        if specs and study.excitations:
+            raise UsageError("give the excitations either as options or in the --study file, "
+                             "not both")
+        specs = specs or list(study.excitations)
+    if not allow_road:
+        for s in specs:
+            if not s.periodic:
+                raise UsageError(f"{s.source}: comfort evaluates periodic nonuniformities; a "
+                                 f"road excitation is for 'motocontrol simulate' (use --road "
+                                 f"CLASS here for the random-road a_w)")
+    return specs, study
+
+
+def build_excitations(specs, params, speed=None, duration=None):
+    """The library excitations of the specs, each with its one-line description.
+
+    Parameters
+    ----------
+    specs : sequence of motocontrol.cli.studyfile.ExcitationSpec
+        From :func:`excitation_specs`.
+    params : MotorcycleParameters
+        The parameter set.
+    speed : float, optional
+        Forward speed [m/s] (needed for a road).
+    duration : float, optional
+        Simulated time [s] (needed for a road).
+
+    Returns
+    -------
+    list of (Excitation, str)
+        See :func:`motocontrol.cli.studyfile.build_excitation`.
+    """
+    from .studyfile import build_excitation
+
+    return [build_excitation(s, params, speed, duration) for s in specs]

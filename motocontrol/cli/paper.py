@@ -1,0 +1,144 @@
+"""``motocontrol paper``: the whole paper reproduced into a folder, with a report."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import sys
+
+from .common import OUT_HINT, add_model_options, load_params
+
+__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run", "Progress",
+           "DEFAULT_OUT"]
+
+NAME = "paper"
+HELP = "reproduce the paper: every table and figure, and a report"
+DESCRIPTION = ("Regenerate the paper's Table 1 and Figs 2, 6-8, 9 and 11b (PNG and SVG, "
+               "with the CSV data behind each figure) and a report (Markdown and a "
+               "self-contained HTML page) that puts the paper's numbers next to ours.")
+EPILOG = ("examples:\n  motocontrol paper\n  motocontrol paper --out results/pirelli\n"
+          "  motocontrol paper --params my_bike.toml --out my_bike\n"
+          "  motocontrol paper --coupling absolute --out absolute")
+#: The default ``--out`` folder.
+DEFAULT_OUT = "motocontrol-paper"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Add the options of ``motocontrol paper``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    add_model_options(p)
+    p.add_argument("--out", metavar="DIR", default=DEFAULT_OUT,
+                   help=f"folder for the report (default ./{DEFAULT_OUT}; must not exist or "
+                        f"be empty: to run again, delete it or pass another --out DIR)")
+
+
+class Progress:
+    """Progress display on a stream: a one-line bar on a terminal, plain lines otherwise.
+
+    Call it as ``progress(step, total, message)`` (the ``progress`` callback
+    of :func:`motocontrol.report.reproduce_paper`); :meth:`close` ends the
+    bar's line.
+
+    Parameters
+    ----------
+    stream : file-like, optional
+        Where to write (default ``sys.stderr``).
+    """
+
+    def __init__(self, stream=None):
+        self.stream = sys.stderr if stream is None else stream
+        isatty = getattr(self.stream, "isatty", None)
+        self.tty = bool(isatty and isatty())
+        self._open = False
+
+    def __call__(self, step: int, total: int, message: str) -> None:
+        total = max(int(total), 1)
+        step = min(max(int(step), 0), total)
+        message = " ".join(str(message).split())
+        if self.tty:
+            width = shutil.get_terminal_size((80, 20)).columns
+            bar_w = 24
+            done = round(bar_w * step / total)
+            line = f"[{'#' * done}{'-' * (bar_w - done)}] {step}/{total} {message}"
+            line = line[: max(width - 1, 10)]
+            self.stream.write("\r" + line.ljust(max(width - 1, 10)))
+            self._open = True
+        else:
+            self.stream.write(f"motocontrol paper: [{step}/{total}] {message}\n")
+        self.stream.flush()
+
+    def close(self) -> None:
+        """End the progress bar's line (nothing to do for plain lines)."""
+        if self._open:
+            self.stream.write("\n")
+            self.stream.flush()
+            self._open = False
+
+
+def _command(params_path, coupling):
+    """The command that regenerates the report, as the report quotes it."""
+    try:
+        from ..report import paper_command
+    except ImportError:
+        # FALLBACK until motocontrol.report.paper_command exists: the same
+        # string built here; delete this branch once the report package has it.
+        import shlex
+
+        command = "motocontrol paper"
+        if params_path is not None:
+            command += f" --params {shlex.quote(str(params_path))}"
+        if coupling != "paper":
+            command += f" --coupling {coupling}"
+        return command
+    return paper_command(params_path=params_path, coupling=coupling, out=None)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Reproduce the paper into ``--out`` and say where the report is.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+
+    Raises
+    ------
+    ValueError
+        If ``--out`` is not a new or empty folder (one line, exit status 2).
+
+    See Also
+    --------
+    motocontrol.report.reproduce_paper : what is run.
+    """
+    from .._staging import check_out_dir
+
+    from ..report import reproduce_paper
+
+    params = None if args.params is None else load_params(args.params)
+    out = check_out_dir(args.out, name="--out", hint=OUT_HINT)
+
+    progress = Progress()
+    try:
+        # reproduce_paper builds everything in a temporary folder next to
+        # out and moves it into place only on success (nothing partial).
+        report = reproduce_paper(out, params, args.coupling, progress=progress,
+                                 command=_command(args.params, args.coupling))
+    finally:
+        progress.close()
+    out = report.out_dir
+    print(f"The paper reproduced: {len(report.files)} files in {out}{os.sep}")
+    html, md = out / "report.html", out / "report.md"
+    print(f"report: {html}  (open {html.absolute().as_uri()} in a browser)")
+    print(f"        {md}  (Markdown)")
+    return 0
