@@ -755,3 +755,94 @@ def test_paper_with_an_excitation_outside_the_bands(tmp_path, capsys):
     md = (out / "report.md").read_text(encoding="utf-8")
     assert "outside the 1-80 Hz range of ISO 2631:1978" in md
     assert "[a_f 1.01 R_f at 80 km/h]" in md
+
+
+# ------------------------------------------------------ start-up and Ctrl-C
+HEAVY = ("numpy", "control", "scipy", "matplotlib")
+
+
+@pytest.mark.parametrize("argv", [["--help"]] + [[c, "--help"] for c in (
+    "modes", "params", "frf", "simulate", "comfort", "paper")], ids=" ".join)
+def test_help_imports_nothing_heavy(argv):
+    code = ("import sys\nfrom motocontrol.cli import main\n"
+            f"try:\n    main({argv!r})\nexcept SystemExit:\n    pass\n"
+            f"print(sorted(m for m in {HEAVY!r} if m in sys.modules), file=sys.stderr)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert "usage: motocontrol" in res.stdout
+    assert res.stderr.strip().splitlines()[-1] == "[]"
+
+
+def _interrupt_after(module, argv):
+    """Run the command, send SIGINT as soon as ``module`` has been imported."""
+    import signal
+
+    env = {**os.environ, "PYTHONPROFILEIMPORTTIME": "1", "MPLBACKEND": "Agg"}
+    proc = subprocess.Popen([sys.executable, "-m", "motocontrol", *argv], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    seen = []
+    for line in proc.stderr:
+        seen.append(line)
+        if line.startswith("import time:") and line.split("|")[-1].strip() == module:
+            proc.send_signal(signal.SIGINT)
+            break
+    else:
+        proc.wait(60)
+        pytest.fail(f"{module} was never imported:\n{''.join(seen)}")
+    out, err = proc.communicate(timeout=60)
+    lines = [ln for ln in (''.join(seen) + err).splitlines()
+             if not ln.startswith("import time:")]
+    return proc.returncode, lines
+
+
+@pytest.mark.parametrize("module", ["motocontrol.cli", "motocontrol.cli.parser", "numpy"])
+def test_ctrl_c_at_start_up_is_one_line_in_a_real_process(tmp_path, module):
+    # motocontrol.cli: before the command modules load; motocontrol.cli.parser: before
+    # the command runs; numpy: while the command imports python-control
+    rc, lines = _interrupt_after(module, ["modes"])
+    assert rc == 130 and lines == ["motocontrol: interrupted"], lines
+
+
+def test_ctrl_c_with_out_leaves_nothing(tmp_path):
+    out = tmp_path / "out"
+    rc, lines = _interrupt_after("numpy", ["frf", "--out", str(out)])
+    assert rc == 130 and lines == [f"motocontrol: interrupted; nothing was written to --out "
+                                   f"{out}"], lines
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_choices_come_from_the_library_and_suggest(capsys):
+    from motocontrol.model import COUPLINGS
+    from motocontrol.standards import ISO2631_1978_KINDS, WEIGHTING_NAMES
+
+    parser = cli_parser.build_parser()
+    helps = {(name, a.dest): " ".join(a.help.split()) for name, p in parser.commands.items()
+             for a in p._actions}
+    for value in COUPLINGS:
+        assert f"'{value}'" in helps["modes", "coupling"]
+    for value in ISO2631_1978_KINDS:
+        assert value in helps["comfort", "boundary"]
+    for value in WEIGHTING_NAMES:
+        assert value in helps["comfort", "weighting"]
+    with pytest.raises(SystemExit) as exc:
+        main(["modes", "--coupling", "absolut"])
+    assert exc.value.code == 2
+    _one_error_line(capsys.readouterr().err, "unknown coupling 'absolut'",
+                    "did you mean 'absolute'", "'motocontrol modes --help'")
+    with pytest.raises(SystemExit):
+        main(["comfort", "--weighting", "wk"])
+    _one_error_line(capsys.readouterr().err, "did you mean 'Wk'")
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["frf", "--output", "z_sadle_ddot"], "did you mean 'z_saddle_ddot'"),
+    (["frf", "--input", "zg_F"], "did you mean 'zg_f'"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "80", "--output", "z_dot_dot"],
+     "did you mean"),
+    (["comfort", "--point", "z_sadle_ddot"], "did you mean 'z_saddle_ddot'"),
+])
+def test_unknown_names_suggest_close_ones(capsys, argv, fragment):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    _one_error_line(err, fragment)
+    assert "phi_wr" not in err  # not the whole list of outputs

@@ -58,11 +58,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "z_ddot, the centre of gravity as in the paper; z_saddle_ddot, "
                         "z_susp_r_ddot, z_susp_f_ddot) or a position x [m] forward of the CG")
     p.add_argument("--boundary", default="reduced_comfort", metavar="KIND",
-                   type=library_choice("standards", "ISO2631_1978_KINDS", "boundary"),
+                   action=library_choice("standards", "ISO2631_1978_KINDS", "boundary"),
                    help="ISO 2631:1978 boundary for the allowed exposure: reduced_comfort "
                         "(default), fatigue_decreased_proficiency or exposure_limit")
     p.add_argument("--weighting", default="Wk", metavar="NAME",
-                   type=library_choice("standards", "WEIGHTING_NAMES", "weighting"),
+                   action=library_choice("standards", "WEIGHTING_NAMES", "weighting"),
                    help="ISO 2631-1 frequency weighting of a_w: Wk (default, vertical) or Wd")
     p.add_argument("--road", metavar="CLASS",
                    help="also the a_w on a random ISO 8608 road of this class (A-H) at each "

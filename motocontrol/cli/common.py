@@ -91,12 +91,12 @@ def build_cli_model(args: argparse.Namespace):
 
 
 # --------------------------------------------------------------- options
-def library_choice(module: str, name: str, what: str):
-    """An argparse ``type`` checking a value against a library constant, imported lazily.
+def library_choice(module: str, name: str, what: str) -> type:
+    """An argparse action checking a value against a library constant, imported lazily.
 
-    The constant (a tuple of names) is read only when an option's value is
-    converted, so building the parser and ``--help`` import nothing of the
-    library.
+    The constant (a tuple of names) is read only when the option is given:
+    building the parser, ``--help`` and a run with the option's default
+    import nothing of the library for it.
 
     Parameters
     ----------
@@ -109,21 +109,23 @@ def library_choice(module: str, name: str, what: str):
 
     Returns
     -------
-    callable
-        ``str -> str``, raising :class:`argparse.ArgumentTypeError` for a
-        value not in the constant (with close matches suggested).
+    type
+        An :class:`argparse.Action` subclass for ``add_argument(action=...)``;
+        a value not in the constant is a usage error naming the close
+        matches and the accepted values.
     """
-    def check(value: str) -> str:
-        import importlib
+    class LibraryChoice(argparse.Action):
+        def __call__(self, parser, namespace, value, option_string=None):
+            import importlib
 
-        choices = getattr(importlib.import_module(f"..{module}", __package__), name)
-        if value in choices:
-            return value
-        raise argparse.ArgumentTypeError(
-            f"unknown {what} {value!r}{suggest(value, choices)}; one of {', '.join(choices)}")
+            choices = getattr(importlib.import_module(f"..{module}", __package__), name)
+            if value not in choices:
+                raise argparse.ArgumentError(
+                    self, f"unknown {what} {value!r}{suggest(value, choices)}; one of "
+                          f"{', '.join(choices)}")
+            setattr(namespace, self.dest, value)
 
-    check.__name__ = what  # argparse names the type in some messages
-    return check
+    return LibraryChoice
 
 
 def add_model_options(p: argparse.ArgumentParser) -> None:
@@ -138,7 +140,7 @@ def add_model_options(p: argparse.ArgumentParser) -> None:
                    help="parameter file (TOML, see 'motocontrol params --template'); default: "
                         "the paper's Pirelli motorcycle")
     p.add_argument("--coupling", metavar="COUPLING", default="paper",
-                   type=library_choice("model", "COUPLINGS", "coupling"),
+                   action=library_choice("model", "COUPLINGS", "coupling"),
                    help="suspension coupling of Eq 10: 'paper' as printed (default, reproduces "
                         "Table 1) or 'absolute' wheel displacement")
 
@@ -272,6 +274,8 @@ def speed_ms(option: str, kmh_value: float) -> float:
 def suggest(name: str, known: Sequence[str]) -> str:
     """``" (did you mean 'x'?)"`` for the close matches of a name, or ``""``.
 
+    Matches are found with :func:`difflib.get_close_matches`, ignoring case.
+
     Parameters
     ----------
     name : str
@@ -284,7 +288,11 @@ def suggest(name: str, known: Sequence[str]) -> str:
     str
         The suggestion, with a leading space, or an empty string.
     """
-    close = difflib.get_close_matches(str(name), list(known), n=3, cutoff=0.6)
+    by_lower = {}
+    for k in known:  # case does not count: "wk" suggests "Wk"
+        by_lower.setdefault(str(k).lower(), k)
+    close = [by_lower[c] for c in
+             difflib.get_close_matches(str(name).lower(), list(by_lower), n=3, cutoff=0.6)]
     return f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
 
 
