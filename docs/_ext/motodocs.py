@@ -257,7 +257,8 @@ class CommandLine(_Generated):
 
         from motocontrol.cli import build_parser
 
-        self.env.note_dependency(str(ROOT / "motocontrol" / "cli.py"))
+        for source in sorted((ROOT / "motocontrol" / "cli").glob("*.py")):
+            self.env.note_dependency(str(source))
         parser = build_parser()
         old = os.environ.get("COLUMNS")
         os.environ["COLUMNS"] = "100"  # argparse wraps help text to $COLUMNS

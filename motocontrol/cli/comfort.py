@@ -10,7 +10,7 @@ from .common import (STUDY_EPILOG, UsageError, add_excitation_options, add_model
                      library_choice, new_figure, out_stage, positive, suggest, to_json,
                      write_csv, written)
 
-__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run", "parse_speeds",
+__all__ = ["add_arguments", "run", "parse_speeds",
            "speed_texts", "parse_point"]
 
 NAME = "comfort"

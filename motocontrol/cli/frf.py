@@ -9,7 +9,7 @@ from .common import (UsageError, add_model_options, add_out_option, build_cli_mo
                      check_names, new_figure, out_stage, paren, positive, speed_ms, to_json,
                      unit_suffix, write_csv, written)
 
-__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run",
+__all__ = ["add_arguments", "run",
            "MAX_POINTS", "PADE_TOL", "MAX_BODE_CHANNELS", "MAX_PADE_SECTIONS"]
 
 NAME = "frf"
@@ -34,8 +34,8 @@ EPILOG = ("examples:\n"
 #: Most frequencies, so that a typo cannot exhaust the memory.
 MAX_POINTS = 100_000
 #: Default Pade sections of ``--delay pade``: the fewest (up to
-#: MAX_PADE_SECTIONS) whose delay error max |exp(-j w tau) - P(j w)| over the
-#: band is within this tolerance.
+#: MAX_PADE_SECTIONS) whose delay error ``max |exp(-j w tau) - P(j w)|`` over
+#: the band is within this tolerance.
 PADE_TOL = 1e-2
 MAX_PADE_SECTIONS = 64
 #: Most channels one Bode figure holds.

@@ -6,7 +6,7 @@ import argparse
 
 from .common import add_model_options, build_cli_model
 
-__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run"]
+__all__ = ["add_arguments", "run"]
 
 NAME = "modes"
 HELP = "natural frequencies, damping and mode shapes (the paper's Table 1)"

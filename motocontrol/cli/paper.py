@@ -9,7 +9,7 @@ import sys
 
 from .common import OUT_HINT, add_model_options, load_params
 
-__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run", "Progress",
+__all__ = ["add_arguments", "run", "Progress",
            "DEFAULT_OUT"]
 
 NAME = "paper"

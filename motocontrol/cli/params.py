@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .common import SHIPPED_PARAMS, UsageError, load_params, to_json
 
-__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run", "parameter_text"]
+__all__ = ["add_arguments", "run", "parameter_text"]
 
 NAME = "params"
 HELP = "show a parameter set with units, or write an editable parameter file"

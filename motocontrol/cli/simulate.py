@@ -10,7 +10,7 @@ from .common import (STUDY_EPILOG, UsageError, add_excitation_options, add_model
                      excitation_specs, new_figure, out_stage, positive, speed_ms, to_json,
                      with_unit, write_csv, written)
 
-__all__ = ["NAME", "HELP", "DESCRIPTION", "EPILOG", "add_arguments", "run",
+__all__ = ["add_arguments", "run",
            "MAX_TIME_POINTS", "STEPS_PER_PERIOD"]
 
 NAME = "simulate"

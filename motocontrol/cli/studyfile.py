@@ -139,11 +139,16 @@ class Study:
     Attributes
     ----------
     path : pathlib.Path
+        The file.
     description : str or None
+        Its free-text description.
     speed_kmh, duration, dt : float or None
-        None where the file does not give them.
+        Speed [km/h], simulated time [s] and time step [s]; None where the
+        file does not give them.
     outputs : tuple of str or None
+        Output names.
     excitations : tuple of ExcitationSpec
+        The ``[[excitation]]`` tables, in file order.
     """
 
     path: Path
@@ -231,10 +236,16 @@ def parse_option(type_: str, text: str) -> ExcitationSpec:
     Parameters
     ----------
     type_ : {"imbalance", "eccentricity", "out-of-roundness"}
+        The option's excitation type (its name without the dashes).
     text : str
         The option's value: ``MASS_KG[:WHEEL[:ANGLE_RAD]]``,
         ``AMPL_M[:WHEEL[:ANGLE_RAD]]`` or ``A_M:B_M[:WHEEL]`` (the axes
         also as multiples of the wheel radius, ``1.01R:R``).
+
+    Returns
+    -------
+    ExcitationSpec
+        The excitation, its defaults filled in.
 
     Raises
     ------
@@ -263,6 +274,16 @@ def parse_option(type_: str, text: str) -> ExcitationSpec:
 
 def read_study(path: str | Path) -> Study:
     """Read and check a study file (schema in the module docstring).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The TOML study file.
+
+    Returns
+    -------
+    Study
+        Its values and excitations.
 
     Raises
     ------
@@ -330,6 +351,7 @@ def build_excitation(spec: ExcitationSpec, params, speed: float | None = None,
     Parameters
     ----------
     spec : ExcitationSpec
+        The excitation as given.
     params : MotorcycleParameters
         Gives the wheel radius (``"1.01R"``) and the wheelbase.
     speed : float, optional
@@ -339,7 +361,10 @@ def build_excitation(spec: ExcitationSpec, params, speed: float | None = None,
 
     Returns
     -------
-    (Excitation, str)
+    excitation : Excitation
+        The library's excitation object.
+    description : str
+        One line saying what it is (``"front eccentricity 2 mm"``).
 
     Raises
     ------
