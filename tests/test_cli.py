@@ -14,8 +14,12 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import MotorcycleParameters
-from motocontrol.cli import app as cli
 from motocontrol.cli import main
+from motocontrol.cli import comfort as comfort_cmd
+from motocontrol.cli import common
+from motocontrol.cli import modes as modes_cmd
+from motocontrol.cli import parser as cli_parser
+from motocontrol.cli import paper as paper_cmd
 from motocontrol.paper import PAPER_SPEEDS_KMH, TABLE_1, nonuniformity_cases
 
 
@@ -68,12 +72,10 @@ def test_module_entry_point():
 
 
 # ---------------------------------------------------------------------------
-# Subcommands of issue 6 item 3. Reference values are the library's own
-# functions (mc.frf, mc.wheelbase_frf, mc.simulate, mc.steady_state,
-# mc.nonuniformity_comfort, mc.random_road_comfort): the CLI must print and
-# write exactly what the library computes.
-
-
+# Reference values are the library's own functions (mc.frf, mc.wheelbase_frf,
+# mc.simulate, mc.steady_state, mc.nonuniformity_comfort,
+# mc.random_road_comfort): the CLI must print and write exactly what the
+# library computes.
 
 
 def _read_csv(path):
@@ -442,7 +444,7 @@ def test_progress_bar_on_a_terminal():
             pass
 
     stream = Tty()
-    bar = cli._Progress(stream)
+    bar = paper_cmd.Progress(stream)
     bar(0, 4, "Table 1")
     bar(2, 4, "Fig 9")
     bar(4, 4, "done")
@@ -614,7 +616,7 @@ def test_console_script_bad_input_subprocess(tmp_path):
     assert not out.exists()
 
 
-# ------------------------------------------------- new-user review (issue 6)
+# ------------------------------------------------------- new-user review
 def test_rerun_into_the_same_folder_says_what_to_do(tmp_path, monkeypatch, capsys):
     """The README's first command run twice: refused (never overwritten), and told how."""
     monkeypatch.chdir(tmp_path)
@@ -642,7 +644,7 @@ def test_error_messages_round_float_noise(tmp_path, capsys):
     err = capsys.readouterr().err
     _one_error_line(err, "x_saddle", "[m]", "0.87255 m")
     assert "99999" not in err
-    assert cli._tidy_numbers("p - b = 0.8725499999999999 m, got 5.0, k 1e-07") == \
+    assert common.tidy_numbers("p - b = 0.8725499999999999 m, got 5.0, k 1e-07") == \
         "p - b = 0.87255 m, got 5.0, k 1e-07"
 
 
@@ -664,15 +666,15 @@ def test_ctrl_c_exits_130_in_one_line(monkeypatch, capsys):
     def interrupted(args):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli, "_cmd_modes", interrupted)
+    monkeypatch.setattr(modes_cmd, "run", interrupted)
     assert main(["modes"]) == 130
     _one_line = capsys.readouterr().err.strip().splitlines()
-    assert _one_line == ["motocontrol: interrupted; nothing was written to --out"]
+    assert _one_line == ["motocontrol: interrupted"]
 
     def interrupted_parse(*args, **kwargs):  # also while the parser is being built
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli, "build_parser", interrupted_parse)
+    monkeypatch.setattr(cli_parser, "build_parser", interrupted_parse)
     assert main(["modes"]) == 130
     assert "Traceback" not in capsys.readouterr().err
 
@@ -686,7 +688,7 @@ def test_comfort_speeds_are_a_count_and_print_sensibly(capsys):
     rows = [line.split() for line in capsys.readouterr().out.splitlines()
             if line.startswith("m_imb 100 g")]
     assert [r[3] for r in rows] == [f"{v}" for v in range(20, 161, 10)]
-    assert cli._speed_texts([20, 22.5, 25]) == ["20.0", "22.5", "25.0"]
+    assert comfort_cmd.speed_texts([20, 22.5, 25]) == ["20.0", "22.5", "25.0"]
     with pytest.raises(SystemExit):
         main(["comfort", "--help"])
     help_text = " ".join(capsys.readouterr().out.split())
@@ -753,3 +755,94 @@ def test_paper_with_an_excitation_outside_the_bands(tmp_path, capsys):
     md = (out / "report.md").read_text(encoding="utf-8")
     assert "outside the 1-80 Hz range of ISO 2631:1978" in md
     assert "[a_f 1.01 R_f at 80 km/h]" in md
+
+
+# ------------------------------------------------------ start-up and Ctrl-C
+HEAVY = ("numpy", "control", "scipy", "matplotlib")
+
+
+@pytest.mark.parametrize("argv", [["--help"]] + [[c, "--help"] for c in (
+    "modes", "params", "frf", "simulate", "comfort", "paper")], ids=" ".join)
+def test_help_imports_nothing_heavy(argv):
+    code = ("import sys\nfrom motocontrol.cli import main\n"
+            f"try:\n    main({argv!r})\nexcept SystemExit:\n    pass\n"
+            f"print(sorted(m for m in {HEAVY!r} if m in sys.modules), file=sys.stderr)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert "usage: motocontrol" in res.stdout
+    assert res.stderr.strip().splitlines()[-1] == "[]"
+
+
+def _interrupt_after(module, argv):
+    """Run the command, send SIGINT as soon as ``module`` has been imported."""
+    import signal
+
+    env = {**os.environ, "PYTHONPROFILEIMPORTTIME": "1", "MPLBACKEND": "Agg"}
+    proc = subprocess.Popen([sys.executable, "-m", "motocontrol", *argv], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    seen = []
+    for line in proc.stderr:
+        seen.append(line)
+        if line.startswith("import time:") and line.split("|")[-1].strip() == module:
+            proc.send_signal(signal.SIGINT)
+            break
+    else:
+        proc.wait(60)
+        pytest.fail(f"{module} was never imported:\n{''.join(seen)}")
+    out, err = proc.communicate(timeout=60)
+    lines = [ln for ln in (''.join(seen) + err).splitlines()
+             if not ln.startswith("import time:")]
+    return proc.returncode, lines
+
+
+@pytest.mark.parametrize("module", ["motocontrol.cli", "motocontrol.cli.parser", "numpy"])
+def test_ctrl_c_at_start_up_is_one_line_in_a_real_process(tmp_path, module):
+    # motocontrol.cli: before the command modules load; motocontrol.cli.parser: before
+    # the command runs; numpy: while the command imports python-control
+    rc, lines = _interrupt_after(module, ["modes"])
+    assert rc == 130 and lines == ["motocontrol: interrupted"], lines
+
+
+def test_ctrl_c_with_out_leaves_nothing(tmp_path):
+    out = tmp_path / "out"
+    rc, lines = _interrupt_after("numpy", ["frf", "--out", str(out)])
+    assert rc == 130 and lines == [f"motocontrol: interrupted; nothing was written to --out "
+                                   f"{out}"], lines
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_choices_come_from_the_library_and_suggest(capsys):
+    from motocontrol.model import COUPLINGS
+    from motocontrol.standards import ISO2631_1978_KINDS, WEIGHTING_NAMES
+
+    parser = cli_parser.build_parser()
+    helps = {(name, a.dest): " ".join(a.help.split()) for name, p in parser.commands.items()
+             for a in p._actions}
+    for value in COUPLINGS:
+        assert f"'{value}'" in helps["modes", "coupling"]
+    for value in ISO2631_1978_KINDS:
+        assert value in helps["comfort", "boundary"]
+    for value in WEIGHTING_NAMES:
+        assert value in helps["comfort", "weighting"]
+    with pytest.raises(SystemExit) as exc:
+        main(["modes", "--coupling", "absolut"])
+    assert exc.value.code == 2
+    _one_error_line(capsys.readouterr().err, "unknown coupling 'absolut'",
+                    "did you mean 'absolute'", "'motocontrol modes --help'")
+    with pytest.raises(SystemExit):
+        main(["comfort", "--weighting", "wk"])
+    _one_error_line(capsys.readouterr().err, "did you mean 'Wk'")
+
+
+@pytest.mark.parametrize("argv, fragment", [
+    (["frf", "--output", "z_sadle_ddot"], "did you mean 'z_saddle_ddot'"),
+    (["frf", "--input", "zg_F"], "did you mean 'zg_f'"),
+    (["simulate", "--eccentricity", "0.002", "--speed", "80", "--output", "z_dot_dot"],
+     "did you mean"),
+    (["comfort", "--point", "z_sadle_ddot"], "did you mean 'z_saddle_ddot'"),
+])
+def test_unknown_names_suggest_close_ones(capsys, argv, fragment):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    _one_error_line(err, fragment)
+    assert "phi_wr" not in err  # not the whole list of outputs
