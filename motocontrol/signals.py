@@ -26,8 +26,6 @@ import numbers
 from dataclasses import dataclass
 from types import MappingProxyType
 
-import numpy as np
-
 __all__ = ["COORDINATES", "GROUND_INPUTS", "FORCE_INPUTS", "INPUTS", "ROAD_INPUT",
            "SignalInfo", "SIGNALS", "INPUT_UNITS", "signal_unit", "SPRUNG_POINTS",
            "point_outputs", "point_position"]
@@ -156,7 +154,7 @@ def _point_error(point, model, reason: str) -> ValueError:
 
 
 def point_outputs(point, model=None
-                   ) -> tuple[list[str], np.ndarray | None]:
+                   ) -> "tuple[list[str], numpy.ndarray | None]":
     """Outputs needed for an evaluation point on the sprung mass and the combination weights.
 
     ``point`` is one of :data:`SPRUNG_POINTS` or a finite position x [m]
@@ -181,6 +179,8 @@ def point_outputs(point, model=None
     x = float(point)
     if model is not None and not -model.params.b <= x <= model.params.p - model.params.b:
         raise _point_error(point, model, "[m] lies outside the wheelbase")
+    import numpy as np  # here, so that the command line can read this module cheaply
+
     return ["z_ddot", "mu_ddot"], np.array([1.0, x])
 
 

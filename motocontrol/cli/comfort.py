@@ -371,15 +371,13 @@ def _print_text(args, rows, road_rows, speeds, point, case_source, boundary_text
 
 def _comfort_map_png(cmap, road_rows, boundary_text, args, path) -> None:
     """The comfort map over speed, written as PNG."""
-    from ..plotting import comfort_map_plot
-
     extra = ({f"ISO 8608 class {args.road} road": [r["a_w_m_s2"] for r in road_rows]}
              if road_rows else None)
-    fig = comfort_map_plot(cmap, extra_a_w=extra, fig=new_figure((10.5, 7.5)),
+    fig = cmap.plot(extra_a_w=extra, fig=new_figure((10.5, 7.5)),
                            title=f"Comfort map over speed at {_point_words(cmap.point)} "
                                  f"[{args.coupling} coupling], exact steady state\nexposure "
                                  f"under the ISO 2631:1978 {boundary_text} boundary, "
-                                 f"{args.weighting}-weighted a_w")
+                                 f"{args.weighting}-weighted a_w").figure
     fig.savefig(path, dpi=100)
 
 

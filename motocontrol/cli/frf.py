@@ -223,10 +223,10 @@ def _bode_png(H, w, inputs, outputs, title, path) -> None:
     """The Bode plot of the responses, written as PNG."""
     import control
 
-    from ..plotting import bode_plot
+    from ..plotting import frf_plot
 
     frd = control.FrequencyResponseData(H, w, inputs=list(inputs), outputs=list(outputs),
                                         name="motocontrol")
     fig = new_figure((max(8.0, 4.6 * len(inputs) + 1.0), 5.2 * len(outputs) + 1.0))
-    bode_plot(frd, title=title, fig=fig)
+    frf_plot(frd, title=title, fig=fig)
     fig.savefig(path, dpi=100)

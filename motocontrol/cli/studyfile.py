@@ -371,7 +371,8 @@ def build_excitation(spec: ExcitationSpec, params, speed: float | None = None,
     ValueError, TypeError
         The library's message, prefixed with where the spec came from.
     """
-    from ..excitation import Eccentricity, MassImbalance, OutOfRoundness, RoadProfile
+    from ..excitation import Eccentricity, MassImbalance, OutOfRoundness
+    from ..standards import road_profile
 
     v = spec.values
     try:
@@ -399,7 +400,7 @@ def build_excitation(spec: ExcitationSpec, params, speed: float | None = None,
                 raise ValueError(f"road sample spacing dx [m] must be positive, got {dx!r}")
             travel = speed * duration + params.p + 1.0
             n = math.ceil(max(travel, _MIN_ROAD_LENGTH) / dx)
-            ex = RoadProfile.iso8608(v["class"], n * dx, dx, v["seed"])
+            ex = road_profile(v["class"], n * dx, dx, v["seed"])
             text = f"ISO 8608 class {v['class']} road (seed {v['seed']})"
     except (ValueError, TypeError) as exc:
         raise type(exc)(f"{spec.source}: {exc}") from None
