@@ -134,7 +134,18 @@ class StagedDir:
         return False
 
     def file(self, name: str) -> Path:
-        """The path of a file ``name`` inside the staged folder."""
+        """The path of a file ``name`` inside the staged folder.
+
+        Parameters
+        ----------
+        name : str
+            The file's name, relative to the staged folder.
+
+        Returns
+        -------
+        pathlib.Path
+            ``path / name`` (the file itself is not created).
+        """
         return self.path / name
 
     def _commit(self) -> None:

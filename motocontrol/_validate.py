@@ -17,7 +17,18 @@ __all__ = ["plain", "real_array", "check_speed", "wheel_suffix", "positive_finit
 
 
 def plain(value) -> str:
-    """``repr`` of a value for an error message, numpy scalars as plain Python numbers."""
+    """``repr`` of a value for an error message, numpy scalars as plain Python numbers.
+
+    Parameters
+    ----------
+    value : object
+        The value to show.
+
+    Returns
+    -------
+    str
+        Its ``repr``; a numpy scalar is first converted to the Python number.
+    """
     if isinstance(value, np.generic):
         value = value.item()
     return repr(value)
@@ -39,6 +50,19 @@ def real_array(value, what: str) -> np.ndarray:
         The argument.
     what : str
         Its name and unit as printed in errors, e.g. ``"timepts [s]"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as a floating-point array (its own float dtype kept,
+        otherwise float64), in the unit of ``what``.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` (or an element) is not a real number.
+    ValueError
+        If ``value`` is a ragged nested sequence.
     """
     expected = f"{what} must be a real number or an array of real numbers"
     if isinstance(value, (str, bytes)):
@@ -66,6 +90,23 @@ def real_array(value, what: str) -> np.ndarray:
 
 
 def wheel_suffix(wheel: str) -> str:
+    """The suffix of a wheel's names in the model: ``"r"`` (rear) or ``"f"`` (front).
+
+    Parameters
+    ----------
+    wheel : {"rear", "front"}
+        The wheel.
+
+    Returns
+    -------
+    str
+        ``"r"`` or ``"f"``.
+
+    Raises
+    ------
+    ValueError
+        If ``wheel`` is neither ``"rear"`` nor ``"front"``.
+    """
     if wheel == "rear":
         return "r"
     if wheel == "front":
@@ -74,6 +115,25 @@ def wheel_suffix(wheel: str) -> str:
 
 
 def check_speed(speed: float) -> float:
+    """A forward speed, checked to be a positive finite real number.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed U [m/s].
+
+    Returns
+    -------
+    float
+        ``speed`` [m/s] as a Python float.
+
+    Raises
+    ------
+    TypeError
+        If ``speed`` is not a real number (booleans included).
+    ValueError
+        If ``speed`` is not positive and finite.
+    """
     if isinstance(speed, bool) or not isinstance(speed, numbers.Real):
         raise TypeError(f"speed U [m/s] must be a real number, got {type(speed).__name__}")
     speed = float(speed)
@@ -83,7 +143,29 @@ def check_speed(speed: float) -> float:
 
 
 def positive_finite(value, name, unit):
-    """Return ``value`` as float, or raise ValueError/TypeError naming it."""
+    """Return ``value`` as float, or raise ValueError/TypeError naming it.
+
+    Parameters
+    ----------
+    value : float
+        The quantity, in ``unit``.
+    name : str
+        Its name as printed in errors.
+    unit : str
+        Its unit as printed in errors (in brackets after ``name``).
+
+    Returns
+    -------
+    float
+        ``value`` [``unit``] as a Python float.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number (booleans included).
+    ValueError
+        If ``value`` is not positive and finite.
+    """
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} [{unit}] must be a real number, got {value!r}")
     value = float(value)
@@ -93,7 +175,28 @@ def positive_finite(value, name, unit):
 
 
 def signal_array(signal, name="signal"):
-    """Validate a sampled signal: 1-D, non-empty, finite, not constant."""
+    """Validate a sampled signal: 1-D, non-empty, finite, not constant.
+
+    Parameters
+    ----------
+    signal : array_like
+        The samples, in the signal's own unit (e.g. [m/s^2]).
+    name : str, optional
+        How errors name the argument; default ``"signal"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The samples as a 1-D float array, in the unit of ``signal``.
+
+    Raises
+    ------
+    TypeError
+        If the samples are not real numbers.
+    ValueError
+        If the samples are complex, not 1-D, empty, contain NaN or inf, or
+        are constant.
+    """
     x = np.asarray(signal)
     if np.iscomplexobj(x):
         raise ValueError(f"{name} must be real-valued, got complex samples")
@@ -116,13 +219,47 @@ def signal_array(signal, name="signal"):
 
 
 def readonly(a, dtype=float):
+    """A read-only copy of an array.
+
+    Parameters
+    ----------
+    a : array_like
+        The values (any unit; kept as given).
+    dtype : data-type, optional
+        The dtype of the copy; default float.
+
+    Returns
+    -------
+    numpy.ndarray
+        A new array of ``a`` with its ``writeable`` flag cleared.
+    """
     a = np.array(a, dtype=dtype)
     a.setflags(write=False)
     return a
 
 
 def count(name: str, value) -> int:
-    """A count: an integer >= 1 (TypeError for a non-integer type, ValueError below 1)."""
+    """A count: an integer >= 1 (TypeError for a non-integer type, ValueError below 1).
+
+    Parameters
+    ----------
+    name : str
+        How errors name the argument.
+    value : int
+        The count [-].
+
+    Returns
+    -------
+    int
+        ``value`` as a Python int.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not an integer (booleans included).
+    ValueError
+        If ``value`` is below 1.
+    """
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer >= 1 (a count), got {type(value).__name__} "
                         f"{plain(value)}")
