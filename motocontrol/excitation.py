@@ -102,7 +102,20 @@ class InputSignals:
     rates: Mapping[str, np.ndarray] = field(default_factory=dict)
 
     def matrix(self, names: Sequence[str] = INPUTS) -> np.ndarray:
-        """Signals stacked in rows in the order of ``names`` (zeros where absent)."""
+        """Signals stacked in rows in the order of ``names`` (zeros where absent).
+
+        Parameters
+        ----------
+        names : sequence of str, optional
+            Model input names, one per row; default all of
+            :data:`~motocontrol.INPUTS`.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (len(names), len(time)), each row in its input's unit
+            (m, N or N m).
+        """
         out = np.zeros((len(names), len(self.time)))
         for i, n in enumerate(names):
             if n in self.values:
@@ -110,7 +123,19 @@ class InputSignals:
         return out
 
     def rate_matrix(self, names: Sequence[str] = GROUND_INPUTS) -> np.ndarray:
-        """Rates stacked in rows in the order of ``names`` (zeros where absent)."""
+        """Rates stacked in rows in the order of ``names`` (zeros where absent).
+
+        Parameters
+        ----------
+        names : sequence of str, optional
+            Ground and run-out input names, one per row; default
+            :data:`~motocontrol.GROUND_INPUTS`.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (len(names), len(time)), time rates [m/s].
+        """
         out = np.zeros((len(names), len(self.time)))
         for i, n in enumerate(names):
             if n in self.rates:
@@ -215,14 +240,65 @@ class Excitation(ABC):
 
     @abstractmethod
     def signals(self, params: MotorcycleParameters, speed: float, timepts) -> InputSignals:
-        """Input signals at forward speed U [m/s] on the time grid [s]."""
+        """Input signals at forward speed U [m/s] on the time grid [s].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+        timepts : array_like
+            Evenly spaced time points [s] (checked by :func:`check_time_grid`).
+
+        Returns
+        -------
+        InputSignals
+            The excitation's model inputs (m, N or N m) on ``timepts``, with
+            the rates [m/s] of the ground and run-out inputs it drives.
+        """
 
     @abstractmethod
     def harmonics(self, params: MotorcycleParameters, speed: float) -> list[Harmonic]:
-        """Spectral lines at forward speed U [m/s]."""
+        """Spectral lines at forward speed U [m/s].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+
+        Returns
+        -------
+        list of Harmonic
+            One line per frequency [rad/s], complex amplitudes in the inputs'
+            units (m, N or N m).
+
+        Raises
+        ------
+        ValueError
+            If the excitation is not periodic (:class:`RoadProfile`).
+        """
 
     def spin(self, params: MotorcycleParameters, speed: float) -> float:
-        """Wheel spin Omega_0i = U/R_i [rad/s]."""
+        """Wheel spin Omega_0i = U/R_i [rad/s].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+
+        Returns
+        -------
+        float
+            Spin rate of the excitation's wheel [rad/s].
+        """
         return params.spin_rate(speed, self.wheel)
 
 
@@ -268,6 +344,23 @@ class MassImbalance(Excitation):
         return s, R, W
 
     def signals(self, params, speed, timepts):
+        """Imbalance torque T_t [N m] and force F_t [N] on the time grid (Eqs 21-22).
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+        timepts : array_like
+            Evenly spaced time points [s] (checked by :func:`check_time_grid`).
+
+        Returns
+        -------
+        InputSignals
+            ``T_t*`` [N m] on ``phi_t`` and ``F_t*`` [N] on ``Z_t`` of the wheel.
+        """
         s, R, W = self._amp(params, speed)
         t = check_time_grid(timepts)
         ph = W * t + self.angle
@@ -278,6 +371,21 @@ class MassImbalance(Excitation):
         })
 
     def harmonics(self, params, speed):
+        """The one spectral line of the imbalance, at the spin rate Omega [rad/s].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+
+        Returns
+        -------
+        list of Harmonic
+            One line at Omega [rad/s]: torque [N m] and force [N] amplitudes.
+        """
         s, R, W = self._amp(params, speed)
         e = np.exp(1j * self.angle)
         m = self.mass
@@ -314,6 +422,23 @@ class Eccentricity(Excitation):
         object.__setattr__(self, "angle", _angle("eccentricity angle alpha", self.angle))
 
     def signals(self, params, speed, timepts):
+        """Run-out z_e [m] (Eq 23) and its rate [m/s] on the time grid.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+        timepts : array_like
+            Evenly spaced time points [s] (checked by :func:`check_time_grid`).
+
+        Returns
+        -------
+        InputSignals
+            The run-out input ``e_r``/``e_f`` [m] and its rate [m/s].
+        """
         W = self.spin(params, speed)
         t = check_time_grid(timepts)
         ph = W * t - self.angle
@@ -322,6 +447,21 @@ class Eccentricity(Excitation):
                             {name: -self.amplitude * W * np.sin(ph)})
 
     def harmonics(self, params, speed):
+        """The one spectral line of the eccentricity, at the spin rate Omega [rad/s].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+
+        Returns
+        -------
+        list of Harmonic
+            One line at Omega [rad/s]: run-out amplitude Z_e e^{-j alpha} [m].
+        """
         W = self.spin(params, speed)
         return [Harmonic(W, {f"e_{self.suffix}": self.amplitude * np.exp(-1j * self.angle)},
                          source=type(self).__name__)]
@@ -375,6 +515,17 @@ class OutOfRoundness(Excitation):
         ``b (a - b)(a + b) cos^2 / (sqrt(D) (a + sqrt(D)))``,
         ``D = b^2 cos^2 + a^2 sin^2``, which avoids the cancellation of
         ``a b/sqrt(D) - b`` (exactly 0 for a round tire).
+
+        Parameters
+        ----------
+        angle : float or array_like
+            Spin angle Omega t [rad] (the radius is a at 0 and b at pi/2).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Delta R [m], the shape of ``angle``: between 0 (radius b) and
+            a - b (radius a).
         """
         a, b = self.a, self.b
         c, s = np.cos(angle), np.sin(angle)
@@ -387,6 +538,23 @@ class OutOfRoundness(Excitation):
         return s, W, getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * W**2  # Eq 28
 
     def signals(self, params, speed, timepts):
+        """Ring force F = (k_v + m_T Omega^2) Delta R [N] (Eq 28) on the time grid.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+        timepts : array_like
+            Evenly spaced time points [s] (checked by :func:`check_time_grid`).
+
+        Returns
+        -------
+        InputSignals
+            The exact waveform of ``F_t*`` [N] (no rates: it is a force).
+        """
         s, W, g = self._gain(params, speed)
         t = check_time_grid(timepts)
         return InputSignals(t, {f"F_t{s}": g * self.delta_r(W * t)})
@@ -407,10 +575,32 @@ class OutOfRoundness(Excitation):
         ``Delta R = Re(sum_k c_k e^{j 2 k Omega t})``; computed from the exact
         waveform sampled at 64 points per half revolution per harmonic kept
         (computed once per object).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``n_harmonics + 1`` complex amplitudes [m] (``c_0`` real), a
+            fresh copy.
         """
         return self._delta_r_lines.copy()
 
     def harmonics(self, params, speed):
+        """Spectral lines of the ring force at 0, 2 Omega, 4 Omega, ... [rad/s].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel radius R_i [m] and the tire data the
+            excitation needs).
+        speed : float
+            Forward speed U [m/s].
+
+        Returns
+        -------
+        list of Harmonic
+            ``n_harmonics + 1`` lines (the constant part first), force amplitudes
+            [N] from :meth:`delta_r_harmonics`.
+        """
         s, W, g = self._gain(params, speed)
         c = self._delta_r_lines
         return [Harmonic(2 * k * W, {f"F_t{s}": g * ck}, source=type(self).__name__)
@@ -491,6 +681,28 @@ class RoadProfile(Excitation):
         return z, dz
 
     def signals(self, params, speed, timepts):
+        """Road heights under both tires [m] and their rates [m/s] on the time grid.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheelbase p [m]).
+        speed : float
+            Forward speed U [m/s].
+        timepts : array_like
+            Evenly spaced time points [s] (checked by :func:`check_time_grid`).
+
+        Returns
+        -------
+        InputSignals
+            ``zg_f`` and ``zg_r`` [m] (the rear ``p/U`` later) and their rates
+            [m/s].
+
+        Raises
+        ------
+        ValueError
+            With ``extend="error"``, if a tire leaves the sampled profile.
+        """
         U = check_speed(speed)
         t = check_time_grid(timepts)
         s = U * t
@@ -499,6 +711,21 @@ class RoadProfile(Excitation):
         return InputSignals(t, {"zg_f": zf, "zg_r": zr}, {"zg_f": U * df, "zg_r": U * dr})
 
     def harmonics(self, params, speed):
+        """Not available: a road profile is not periodic.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle.
+        speed : float
+            Forward speed U [m/s].
+
+        Raises
+        ------
+        ValueError
+            Always; use :func:`~motocontrol.simulation.simulate` for time
+            responses or :func:`~motocontrol.ride.random_road_comfort`.
+        """
         raise ValueError("a RoadProfile is not periodic and has no harmonic content; use "
                          "simulate() for time responses or the random-road comfort functions")
 
@@ -523,7 +750,23 @@ def same_position_angles(position: float = 0.0) -> tuple[float, float]:
 
 
 def as_excitation_list(excitations) -> list[Excitation]:
-    """Accept one excitation or an iterable of them; check their types."""
+    """Accept one excitation or an iterable of them; check their types.
+
+    Parameters
+    ----------
+    excitations : Excitation or iterable of Excitation
+        One excitation or several.
+
+    Returns
+    -------
+    list of Excitation
+        The excitations, in order.
+
+    Raises
+    ------
+    TypeError
+        If ``excitations`` is neither an excitation nor an iterable of them.
+    """
     if isinstance(excitations, Excitation):
         return [excitations]
     try:
@@ -539,7 +782,24 @@ def as_excitation_list(excitations) -> list[Excitation]:
 
 def input_signals(excitations, params: MotorcycleParameters, speed: float,
                   timepts) -> InputSignals:
-    """Sum of the input signals (and rates) of several excitations."""
+    """Sum of the input signals (and rates) of several excitations.
+
+    Parameters
+    ----------
+    excitations : Excitation or iterable of Excitation
+        The excitations; their signals add.
+    params : MotorcycleParameters
+        The motorcycle.
+    speed : float
+        Forward speed U [m/s].
+    timepts : array_like
+        Evenly spaced time points [s] (checked by :func:`check_time_grid`).
+
+    Returns
+    -------
+    InputSignals
+        Summed model inputs (m, N or N m) and ground/run-out rates [m/s].
+    """
     items = as_excitation_list(excitations)
     t = check_time_grid(timepts)
     check_speed(speed)
@@ -557,6 +817,16 @@ def input_signals(excitations, params: MotorcycleParameters, speed: float,
 def collect_harmonics(excitations, params: MotorcycleParameters,
                       speed: float) -> tuple[np.ndarray, np.ndarray]:
     """Spectral lines of several periodic excitations, merged by frequency.
+
+    Parameters
+    ----------
+    excitations : Excitation or iterable of Excitation
+        Periodic excitations (:class:`MassImbalance`, :class:`Eccentricity`,
+        :class:`OutOfRoundness`).
+    params : MotorcycleParameters
+        The motorcycle.
+    speed : float
+        Forward speed U [m/s].
 
     Returns
     -------
