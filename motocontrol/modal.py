@@ -81,7 +81,17 @@ class Mode:
     description: str
 
     def as_dict(self) -> dict:
-        """JSON-ready dictionary."""
+        """JSON-ready dictionary.
+
+        Returns
+        -------
+        dict
+            ``index``, ``frequency_hz`` and ``damped_frequency_hz`` [Hz],
+            ``damping_ratio`` [-], ``description``, ``dominant`` (list of
+            coordinates), and ``shape`` (rad or m, largest entry +1) and
+            ``energy_fraction`` [-], each a dict by coordinate; plain Python
+            numbers.
+        """
         return {
             "index": self.index,
             "frequency_hz": float(self.frequency_hz),
@@ -125,7 +135,15 @@ class ModalTable(Sequence[Mode]):
         return tuple(m.description for m in self._modes)
 
     def to_text(self) -> str:
-        """Plain-text table: mode, frequencies [Hz], damping ratio, description."""
+        """Plain-text table: mode, frequencies [Hz], damping ratio, description.
+
+        Returns
+        -------
+        str
+            A title line with the coupling, then one row per mode: index,
+            undamped and damped frequency [Hz], damping ratio [-],
+            description and dominant coordinates (also ``str(table)``).
+        """
         head = ("mode", "f_n [Hz]", "f_d [Hz]", "zeta [-]", "description", "dominant")
         rows = [head]
         for m in self._modes:
@@ -225,7 +243,19 @@ class ModalTable(Sequence[Mode]):
         return control.ControlPlot(lines, axes, fig)
 
     def to_json(self, indent: int | None = 2) -> str:
-        """JSON document ``{"coupling": ..., "modes": [...]}``."""
+        """JSON document ``{"coupling": ..., "modes": [...]}``.
+
+        Parameters
+        ----------
+        indent : int or None, optional
+            Indentation of the JSON text (default 2); None for one line.
+
+        Returns
+        -------
+        str
+            The document; each mode as in :meth:`Mode.as_dict`
+            (frequencies [Hz]).
+        """
         return json.dumps({"coupling": self.coupling,
                            "modes": [m.as_dict() for m in self._modes]}, indent=indent)
 
@@ -250,6 +280,7 @@ def modal_table(model: MotorcycleModel) -> ModalTable:
     Parameters
     ----------
     model : MotorcycleModel
+        The model (mass matrix M, stiffness matrix K and its state matrix).
 
     Returns
     -------
