@@ -163,12 +163,16 @@ def energy_elements(params: MotorcycleParameters, coupling: str = "paper") -> li
     Parameters
     ----------
     params : MotorcycleParameters
+        The motorcycle (masses [kg], inertias [kg m^2], stiffnesses and
+        dampings, radii [m]).
     coupling : {"paper", "absolute"}
         Form of the suspension terms of Eqs 10 and 13 (see module notes).
 
     Returns
     -------
     list of EnergyElement
+        Kinetic terms first (Eqs 3-7), then the tire springs and dampers
+        (Eqs 8-9, 11-12) and the suspension (Eqs 10, 13).
     """
     P = params
     nog = np.zeros(len(GROUND_INPUTS))
@@ -241,6 +245,7 @@ class MotorcycleModel:
     Attributes
     ----------
     params : MotorcycleParameters
+        The parameter set the model was built from.
     coupling : str
         ``"paper"`` or ``"absolute"`` (Eq 10 form).
     M, C, K : numpy.ndarray
@@ -463,7 +468,10 @@ class MotorcycleModel:
         Returns
         -------
         names : tuple of str
+            The output names, in row order.
         A, B, C, D, E : numpy.ndarray
+            State-space matrices in SI units: A (20 x 20), B (20 x 10,
+            columns :data:`INPUTS`), C (n x 20), D and E (n x 10).
         """
         outputs = self.outputs.names if outputs is None else self.check_outputs(outputs)
         idx = [self.outputs.names.index(n) for n in outputs]
@@ -552,6 +560,14 @@ class MotorcycleModel:
         Returns
         -------
         control.StateSpace
+            12 states, the inputs that reach the ride block, the chosen
+            outputs.
+
+        Raises
+        ------
+        ValueError
+            For an unknown output, or one that involves a torsional
+            coordinate or the input rate.
         """
         n = len(COORDINATES)
         block = next(b for b in self.modal_blocks if _IDX["z"] in b[0])[0]
@@ -610,6 +626,16 @@ class MotorcycleModel:
     def check_outputs(self, outputs: Sequence[str]) -> tuple[str, ...]:
         """Validate output names (one name or a sequence) and return them as a tuple.
 
+        Parameters
+        ----------
+        outputs : str or sequence of str
+            Output names (see :attr:`output_names`).
+
+        Returns
+        -------
+        tuple of str
+            The names, in the order given.
+
         Raises
         ------
         ValueError
@@ -645,6 +671,7 @@ def build_model(params: MotorcycleParameters | None = None, *,
     Returns
     -------
     MotorcycleModel
+        The model: M, C, K, the input maps and every named output.
 
     Raises
     ------
@@ -657,6 +684,15 @@ def build_model(params: MotorcycleParameters | None = None, *,
         ``eps/1e-4`` (about 2e-12) of the fastest, e.g. a sprung mass of
         1e-30 kg. The message names the spring or damper and the inertia
         behind the outlying rate.
+
+    See Also
+    --------
+    motocontrol.parameters.MotorcycleParameters.paper : The paper's parameter set (the default).
+    motocontrol.model.MotorcycleModel.state_space : The model as a python-control system.
+    motocontrol.modal.modal_table : Natural frequencies, damping and mode shapes (Table 1).
+    motocontrol.frequency.frf : Frequency response of an output to an input.
+    motocontrol.simulation.simulate : Time response to excitations.
+    motocontrol.simulation.steady_state : Exact steady state under periodic excitations.
 
     Examples
     --------
@@ -671,7 +707,23 @@ def build_model(params: MotorcycleParameters | None = None, *,
 
 
 def check_model(model) -> "MotorcycleModel":
-    """Return ``model`` if it is a :class:`MotorcycleModel`, else raise TypeError."""
+    """Return ``model`` if it is a :class:`MotorcycleModel`, else raise TypeError.
+
+    Parameters
+    ----------
+    model : object
+        The argument to check.
+
+    Returns
+    -------
+    MotorcycleModel
+        ``model`` itself.
+
+    Raises
+    ------
+    TypeError
+        If ``model`` is not a :class:`MotorcycleModel`.
+    """
     if not isinstance(model, MotorcycleModel):
         raise TypeError(f"model must be a MotorcycleModel, got {type(model).__name__}")
     return model
