@@ -279,13 +279,37 @@ class MotorcycleParameters:
         return self.total_mass * GRAVITY * self.b / self.p
 
     def k_eq(self, wheel: str) -> float:
-        """Radial equivalent stiffness of a tire, k_v and k_tv in series [N/m] (Eq 29)."""
+        """Radial equivalent stiffness of a tire, k_v and k_tv in series [N/m] (Eq 29).
+
+        Parameters
+        ----------
+        wheel : {"rear", "front"}
+            The tire.
+
+        Returns
+        -------
+        float
+            k_eq = k_v k_tv/(k_v + k_tv) [N/m].
+        """
         s = wheel_suffix(wheel)
         kv, ktv = getattr(self, f"k_v{s}"), getattr(self, f"k_tv{s}")
         return kv * ktv / (kv + ktv)
 
     def spin_rate(self, speed: float, wheel: str) -> float:
-        """Wheel spin Omega_0i = U/R_i [rad/s] at forward speed U [m/s]."""
+        """Wheel spin Omega_0i = U/R_i [rad/s] at forward speed U [m/s].
+
+        Parameters
+        ----------
+        speed : float
+            Forward speed U [m/s].
+        wheel : {"rear", "front"}
+            The wheel (radius R_r or R_f [m]).
+
+        Returns
+        -------
+        float
+            Spin rate Omega_0i [rad/s].
+        """
         s = wheel_suffix(wheel)
         speed = check_speed(speed)
         return speed / getattr(self, f"R_{s}")
@@ -298,6 +322,11 @@ class MotorcycleParameters:
         Values as printed in the paper's section "Motorcycle Physical
         Properties"; suspension damping c_r = 750, c_f = 500 N s/m; no tire
         damping.
+
+        Returns
+        -------
+        MotorcycleParameters
+            The paper's parameter set, as printed.
         """
         ref = resources.files("motocontrol") / "data" / "pirelli_paper.toml"
         with ref.open("rb") as fh:
@@ -310,6 +339,11 @@ class MotorcycleParameters:
         Loads ``data/pirelli_measured.toml`` (k_eq, M, N_S, rider mass and
         gyration radii). Differs from :meth:`paper` only by the paper's
         rounding (e.g. k_vr = 138 747 instead of the printed 138 750 N/m).
+
+        Returns
+        -------
+        MotorcycleParameters
+            The model form derived from the measured data.
         """
         ref = resources.files("motocontrol") / "data" / "pirelli_measured.toml"
         with ref.open("rb") as fh:
@@ -326,6 +360,12 @@ class MotorcycleParameters:
             ``M``, ``N_Sr``, ``N_Sf``, ``m_rd`` [kg], ``r_rd``, ``r_m`` [m])
             and every model-form field except the derived ``k_vr``, ``k_vf``,
             ``b``, ``m``, ``I``. Tire damping and ``x_saddle`` default to 0.
+
+        Returns
+        -------
+        MotorcycleParameters
+            The model form, with k_vr, k_vf [N/m], b [m], m [kg] and
+            I [kg m^2] derived.
 
         Notes
         -----
@@ -399,6 +439,16 @@ class MotorcycleParameters:
         exactly one of ``[parameters]`` (every model-form field) or
         ``[measured]`` (the measured form of :meth:`from_measured`). Every
         field must be present, tire damping included.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            The TOML file.
+
+        Returns
+        -------
+        MotorcycleParameters
+            The parameter set (SI units, as in the file).
 
         Raises
         ------
@@ -518,6 +568,17 @@ class MotorcycleParameters:
         """Return a copy with some fields changed (validated like a new set).
 
         An unknown name raises :class:`TypeError` listing the known ones.
+
+        Parameters
+        ----------
+        **changes : float
+            New values by field name, in the field's SI unit (see
+            :data:`PARAMETER_INFO`), e.g. ``c_r=900.0`` [N s/m].
+
+        Returns
+        -------
+        MotorcycleParameters
+            The changed copy; this set is unchanged.
         """
         unknown = set(changes) - set(PARAMETER_INFO)
         if unknown:
@@ -525,7 +586,13 @@ class MotorcycleParameters:
         return dataclasses.replace(self, **changes)
 
     def as_dict(self) -> dict[str, float]:
-        """Field name -> value [SI], in :data:`PARAMETER_INFO` order."""
+        """Field name -> value [SI], in :data:`PARAMETER_INFO` order.
+
+        Returns
+        -------
+        dict of str to float
+            Every field's value in its SI unit (see :data:`PARAMETER_INFO`).
+        """
         return {name: getattr(self, name) for name in PARAMETER_INFO}
 
 
@@ -536,6 +603,11 @@ def parameter_table(params: MotorcycleParameters | None = None) -> str:
     ----------
     params : MotorcycleParameters, optional
         Values to list; default :meth:`MotorcycleParameters.paper`.
+
+    Returns
+    -------
+    str
+        A header and one line per field: name, value, unit and description.
     """
     params = MotorcycleParameters.paper() if params is None else params
     rows = [("name", "value", "unit", "description")]
