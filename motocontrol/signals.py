@@ -162,6 +162,32 @@ def point_outputs(point, model=None
     ``point`` is one of :data:`SPRUNG_POINTS` or a finite position x [m]
     forward of the centre of gravity (``z'' + x mu''``); with a model, x
     must lie within its wheelbase [-b, p - b].
+
+    Parameters
+    ----------
+    point : str or float
+        A name in :data:`SPRUNG_POINTS` (vertical acceleration [m/s^2]) or a
+        position x [m] forward of the centre of gravity.
+    model : MotorcycleModel, optional
+        If given, a position is checked against its wheelbase and a wrong
+        output name is explained in the error.
+
+    Returns
+    -------
+    names : list of str
+        The output names to compute: ``[point]`` for a named point, else
+        ``["z_ddot", "mu_ddot"]``.
+    weights : numpy.ndarray or None
+        None for a named point; else ``[1, x]`` (x [m]), so that the point's
+        acceleration [m/s^2] is ``z'' + x mu''``.
+
+    Raises
+    ------
+    TypeError
+        If ``point`` is neither a string nor a real number.
+    ValueError
+        For a name that is not a sprung-mass acceleration, a non-finite
+        position or one outside the wheelbase.
     """
     if isinstance(point, str):
         if point in SPRUNG_POINTS:
@@ -185,7 +211,21 @@ def point_outputs(point, model=None
 
 
 def point_position(model, point) -> float:
-    """Position x [m] forward of the centre of gravity of an evaluation point."""
+    """Position x [m] forward of the centre of gravity of an evaluation point.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The model (its geometry b, p [m] and saddle position).
+    point : str or float
+        As in :func:`point_outputs`: a name in :data:`SPRUNG_POINTS` or a
+        position x [m].
+
+    Returns
+    -------
+    float
+        The point's position x [m] forward of the centre of gravity.
+    """
     names, combo = point_outputs(point, model)
     if combo is not None:
         return float(combo[1])
