@@ -48,6 +48,7 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     excitations : Excitation or list of Excitation
         Nonuniformities and/or a road profile; their signals add.
     speed : float
@@ -71,6 +72,13 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     :func:`control.forced_response` holds the inputs linear between samples;
     choose a step well below the period of the fastest excitation (for
     the out-of-roundness, 2 U/R).
+
+    See Also
+    --------
+    motocontrol.simulation.steady_state : Exact periodic steady state, without time stepping.
+    motocontrol.simulation.steady_state_sweep : Steady states over many speeds.
+    motocontrol.excitation.input_signals : The summed input signals that drive the model.
+    motocontrol.ride.road_response : Time response and ride comfort on a road profile.
 
     Examples
     --------
@@ -150,7 +158,18 @@ class SteadyStateResponse:
         return np.sqrt(0.5 * np.sum(np.abs(a) ** 2, axis=1))
 
     def __getitem__(self, output: str) -> np.ndarray:
-        """Complex amplitudes of one output."""
+        """Complex amplitudes of one output.
+
+        Parameters
+        ----------
+        output : str
+            An output name in :attr:`outputs`.
+
+        Returns
+        -------
+        numpy.ndarray
+            Y_k per line of :attr:`omega`, in the output's unit.
+        """
         return self.amplitudes[self._row(output)]
 
     def _row(self, output: str) -> int:
@@ -160,11 +179,43 @@ class SteadyStateResponse:
         return self.outputs.index(output)
 
     def rms_of(self, output: str) -> float:
-        """RMS of one output (constant part included)."""
+        """RMS of one output (constant part included).
+
+        Parameters
+        ----------
+        output : str
+            An output name in :attr:`outputs`.
+
+        Returns
+        -------
+        float
+            RMS over a period, in the output's unit (e.g. [m/s^2]).
+
+        Raises
+        ------
+        ValueError
+            For an output this response does not hold.
+        """
         return float(self.rms[self._row(output)])
 
     def signal(self, timepts, outputs: Sequence[str] | None = None) -> np.ndarray:
-        """The steady-state waveform on a time grid [s]: shape (outputs, time)."""
+        """The steady-state waveform on a time grid [s]: shape (outputs, time).
+
+        Parameters
+        ----------
+        timepts : array_like
+            Time points [s] (any grid; t = 0 is the phase reference of
+            :attr:`amplitudes`).
+        outputs : sequence of str, optional
+            Outputs to evaluate, in this order (default all, in
+            :attr:`outputs` order).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``y(t) = Re(sum_k Y_k exp(j omega_k t))``, shape
+            (len(outputs), len(timepts)), each row in its output's unit.
+        """
         t = real_array(timepts, "timepts [s]").astype(float)
         rows = range(len(self.outputs)) if outputs is None else [self._row(o) for o in outputs]
         ph = np.exp(1j * self.omega[:, None] * t[None, :])
@@ -222,7 +273,14 @@ class SteadyStateResponse:
                                   **kwargs)
 
     def table(self) -> str:
-        """Text table: output, RMS and the amplitude of each line."""
+        """Text table: output, RMS and the amplitude of each line.
+
+        Returns
+        -------
+        str
+            A header, then one row per output: its name, RMS and ``|Y_k|``
+            at each line frequency [Hz], in the output's unit.
+        """
         from ._text import text_table
 
         head = ["output", "RMS"] + [f"|Y| @ {f:.2f} Hz" for f in self.frequencies_hz]
@@ -268,6 +326,7 @@ def steady_state(model: MotorcycleModel, excitations, speed: float,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     excitations : Excitation or list of Excitation
         Periodic ones (MassImbalance, Eccentricity, OutOfRoundness).
     speed : float
@@ -278,6 +337,15 @@ def steady_state(model: MotorcycleModel, excitations, speed: float,
     Returns
     -------
     SteadyStateResponse
+        Line frequencies [rad/s] and each output's complex amplitudes (in
+        its unit) at them, with the RMS.
+
+    See Also
+    --------
+    motocontrol.simulation.simulate : Forced time response, transients included.
+    motocontrol.simulation.steady_state_sweep : The steady state over many speeds at once.
+    motocontrol.frequency.frf_array : The frequency responses evaluated at the lines.
+    motocontrol.ride.nonuniformity_comfort : Ride comfort of the steady state (ISO 2631).
 
     Examples
     --------
@@ -307,11 +375,13 @@ def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     excitations : Excitation or list of Excitation
         Periodic ones.
     speeds : array_like
         Forward speeds U [m/s], positive.
     outputs : sequence of str, optional
+        Default: every output (the improper ones included, exactly).
 
     Returns
     -------
@@ -319,6 +389,11 @@ def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
         RMS per speed and output, shape (len(speeds), len(outputs)).
     responses : list of SteadyStateResponse
         One per speed.
+
+    See Also
+    --------
+    motocontrol.simulation.steady_state : The steady state at one speed.
+    motocontrol.ride.comfort_map : Ride comfort of nonuniformities over speed.
     """
     model = _check_model(model)
     U = np.atleast_1d(real_array(speeds, "speeds [m/s]").astype(float))
