@@ -120,6 +120,7 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     omega : array_like
         Angular frequencies [rad/s], >= 0 (0 gives the static gain).
     outputs, inputs : sequence of str, optional
@@ -131,8 +132,10 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
     Returns
     -------
     H : numpy.ndarray
-        Shape (len(outputs), len(inputs), len(omega)).
+        Shape (len(outputs), len(inputs), len(omega)), in output unit per
+        input unit (e.g. [m/s^2 / m]).
     outputs, inputs : tuple of str
+        The output and input names of the rows and columns of ``H``.
 
     Notes
     -----
@@ -144,6 +147,12 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
     the zero entries and uses no multithreaded BLAS (module notes). The
     residues and output map for given (outputs, inputs) are built once and
     cached on the model.
+
+    See Also
+    --------
+    motocontrol.frequency.frf : The same as named :class:`control.FrequencyResponseData`.
+    motocontrol.frequency.wheelbase_frf : Response to one road profile (Eq 19).
+    motocontrol.simulation.steady_state : Steady state at the excitation lines.
     """
     model = _check_model(model)
     w = check_omega(omega, allow_zero=True)
@@ -350,6 +359,7 @@ def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     omega : array_like
         Angular frequencies [rad/s], positive.
     outputs, inputs : sequence of str, optional
@@ -362,7 +372,15 @@ def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
     Returns
     -------
     control.FrequencyResponseData
-        With the output and input names.
+        With the output and input names; each entry in output unit per
+        input unit (e.g. [m/s^2 / m]).
+
+    See Also
+    --------
+    motocontrol.frequency.frf_array : The same as a plain complex array (faster).
+    motocontrol.frequency.wheelbase_frf : Response to one road profile, both tires (Eq 19).
+    motocontrol.frequency.wheelbase_system : The road-driven model as an LTI system (Pade delay).
+    motocontrol.model.MotorcycleModel.state_space : The model as a python-control system.
 
     Examples
     --------
@@ -392,6 +410,7 @@ def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     omega : array_like
         Angular frequencies [rad/s], positive.
     speed : float
@@ -404,6 +423,13 @@ def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
     control.FrequencyResponseData
         One input, :data:`ROAD_INPUT` (``"zg"``, road height under the front
         tire [m]), the chosen outputs.
+
+    See Also
+    --------
+    motocontrol.frequency.wheelbase_system : The same with a Pade delay, as an LTI system.
+    motocontrol.frequency.frf : Response to each input separately.
+    motocontrol.frequency.frf_array : The responses as a plain complex array.
+    motocontrol.ride.random_road_comfort : Ride comfort on an ISO 8608 random road.
     """
     w = check_omega(omega)
     tau = _road_delay(model, speed)
@@ -436,6 +462,7 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     speed : float
         Forward speed U [m/s], positive.
     order : int
@@ -458,6 +485,12 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     control.StateSpace
         Inputs ``["zg", "e_r", ...]`` (only ``["zg"]`` if ``minimal``), the
         chosen outputs, 20 + order * sections states (fewer if ``minimal``).
+
+    See Also
+    --------
+    motocontrol.frequency.wheelbase_frf : The exact response, no delay approximation.
+    motocontrol.frequency.select_pade_order : Lowest Pade order meeting a tolerance.
+    motocontrol.frequency.pade_error : Error of the Pade delay over a band.
     """
     model = _check_model(model)
     order = count("Pade order", order)
@@ -529,6 +562,7 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
     Returns
     -------
     PadeError
+        The error [-] per frequency and its maximum over the band.
 
     Raises
     ------
