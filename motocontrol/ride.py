@@ -2,7 +2,7 @@
 
 This module joins the model (:mod:`motocontrol.frequency`,
 :mod:`motocontrol.simulation`) with the model-independent comfort tools
-(:mod:`motocontrol.comfort`, :mod:`motocontrol.road`).
+(:mod:`motocontrol.standards`: ISO 2631, ISO 8608, one-third-octave bands).
 
 Random road (ISO 8608), closed form
 -----------------------------------
@@ -118,9 +118,11 @@ class RoadResponse:
     Attributes
     ----------
     road_class : str
+        ISO 8608 road class, "A" ... "H".
     speed : float
         Forward speed U [m/s].
     outputs : tuple of str
+        Output names (rows of ``rms`` and ``psd``).
     weighting : str or None
         ISO 2631-1 weighting applied ("Wk", "Wd") or None.
     n_range : tuple of float or None
@@ -256,6 +258,15 @@ def road_response(model, road_class: str, speed: float,
     Returns
     -------
     RoadResponse
+        RMS [output unit] and one-sided PSD [unit^2/Hz] of each (weighted)
+        output on the integration grid.
+
+    See Also
+    --------
+    motocontrol.ride.random_road_comfort : Weighted a_w of one acceleration, with the H2 cross-check.
+    motocontrol.frequency.wheelbase_frf : The exact road-to-output response (Eq 19).
+    motocontrol.standards.iso8608.road_temporal_psd : The road's temporal PSD at a speed.
+    motocontrol.simulation.simulate : Time response on a sampled road profile.
 
     Examples
     --------
@@ -300,18 +311,24 @@ class RandomRoadComfort:
     Attributes
     ----------
     road_class : str
+        ISO 8608 road class, "A" ... "H".
     speed : float
-        [m/s].
+        Forward speed U [m/s].
     output : str
+        The acceleration output evaluated [m/s^2].
     weighting : str
+        ISO 2631-1 weighting, "Wk" or "Wd".
     a_w : float
         Weighted RMS [m/s^2] over the ISO 8608 band (exact delay).
     a_w_unlimited : float
-        The same over all frequencies (exact delay), the H2 route's target.
+        The same over all frequencies (exact delay), the H2 route's target
+        [m/s^2].
     a_w_h2 : float or None
         Lyapunov/H2 route with a Pade delay of ``pade_order`` (x
-        ``pade_sections``), over all frequencies.
+        ``pade_sections``), over all frequencies [m/s^2].
     pade_order, pade_sections : int or None
+        Pade order per section and number of sections of the H2 route
+        (None without it).
     reaction : standards.ComfortReaction
         ISO 2631-1 Annex C comfort reaction to ``a_w``.
     """
@@ -376,6 +393,7 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     road_class : str
         "A" ... "H".
     speed : float
@@ -385,6 +403,7 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
         the ISO 2631-1 weightings and ``a_w`` are defined for
         accelerations.
     weighting : {"Wk", "Wd"}
+        ISO 2631-1 frequency weighting (Wk vertical, Wd horizontal).
     n_range : (float, float)
         Road band [cycles/m] of the headline ``a_w``.
     h2 : bool
@@ -398,6 +417,15 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
     Returns
     -------
     RandomRoadComfort
+        ``a_w`` [m/s^2] over the band and over all frequencies, the H2
+        route's value and the ISO 2631-1 comfort reaction.
+
+    See Also
+    --------
+    motocontrol.ride.road_response : RMS and PSD of any outputs on the same road.
+    motocontrol.frequency.wheelbase_system : The Pade-delay system of the H2 route.
+    motocontrol.ride.nonuniformity_comfort : Comfort of periodic tire nonuniformities.
+    motocontrol.standards.iso2631_1997.comfort_reaction : ISO 2631-1 Annex C reactions.
 
     Raises
     ------
@@ -484,7 +512,7 @@ class NonuniformityComfort:
     Attributes
     ----------
     speed : float
-        [m/s].
+        Forward speed U [m/s].
     point : str or float
         Evaluation point (output name or x [m] forward of the CG).
     frequencies_hz : numpy.ndarray
@@ -498,7 +526,9 @@ class NonuniformityComfort:
     a_w : float
         ISO 2631-1 weighted RMS [m/s^2] of the line spectrum.
     weighting : str
+        ISO 2631-1 weighting of ``a_w``, "Wk" or "Wd".
     reaction : standards.ComfortReaction
+        ISO 2631-1 Annex C comfort reaction to ``a_w``.
     """
 
     speed: float
@@ -599,6 +629,7 @@ def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     excitations : Excitation or list
         Periodic excitations.
     speed : float
@@ -609,13 +640,23 @@ def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
         ``"z_susp_r_ddot"``, ``"z_susp_f_ddot"``, or a position x [m]
         forward of the CG within the wheelbase [-b, p - b].
     kind : str
-        ISO 2631:1978 boundary, default ``"reduced_comfort"``.
+        ISO 2631:1978 boundary, default ``"reduced_comfort"`` (or
+        ``"fatigue_decreased_proficiency"``, ``"exposure_limit"``).
     weighting : {"Wk", "Wd"}
         For ``a_w``.
 
     Returns
     -------
     NonuniformityComfort
+        Line spectrum [Hz, m/s^2], one-third-octave band RMS, the longest
+        allowed exposure [h] and ``a_w`` [m/s^2] with its comfort reaction.
+
+    See Also
+    --------
+    motocontrol.ride.comfort_map : The same over many speeds and nonuniformity sets.
+    motocontrol.simulation.steady_state : The exact steady state it evaluates.
+    motocontrol.ride.random_road_comfort : Comfort on an ISO 8608 random road.
+    motocontrol.standards.iso2631_1978.iso2631_1978_exposure : The ISO 2631:1978 verdict.
 
     Raises
     ------
@@ -648,8 +689,11 @@ class ComfortMap:
     limiting_band_hz : numpy.ndarray
         Nominal band [Hz] that limits the exposure (nan when no content).
     kind : str
+        ISO 2631:1978 boundary of ``exposure_h``.
     weighting : str
+        ISO 2631-1 weighting of ``a_w``, "Wk" or "Wd".
     point : str or float
+        Evaluation point (output name or x [m] forward of the CG).
     results : tuple of tuple of NonuniformityComfort
         The full result per (label, speed).
     """
@@ -670,8 +714,6 @@ class ComfortMap:
              names: Mapping[str, str] | None = None, title: str | None = None, fig=None):
         """Allowed exposure time and weighted RMS a_w against speed, one line per case.
 
-Allowed exposure time and weighted RMS a_w against speed, one line per case.
-
         Parameters
         ----------
         extra_a_w : dict of str to array_like, optional
@@ -682,7 +724,9 @@ Allowed exposure time and weighted RMS a_w against speed, one line per case.
             Legend name of a case, by its label in ``cmap.labels`` (e.g.
             ``{"z_e 2 mm": "eccentricity: z_e 2 mm"}``); default the label.
         title : str, optional
+            Figure title (default one naming the evaluation point).
         fig : matplotlib.figure.Figure, optional
+            An empty figure to draw in.
 
         Returns
         -------
@@ -865,6 +909,7 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     Parameters
     ----------
     model : MotorcycleModel
+        The model (see :func:`~motocontrol.model.build_model`).
     cases : mapping of str to Excitation or list of Excitation
         Nonuniformity sets by label.
     speeds : array_like
@@ -875,12 +920,21 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     Returns
     -------
     ComfortMap
+        Allowed exposure [h] and ``a_w`` [m/s^2] per case (rows) and speed
+        (columns), with the full result of each.
 
     Raises
     ------
     ValueError
         As :func:`nonuniformity_comfort` (evaluation point, kind,
         weighting), and on an empty ``cases`` mapping.
+
+    See Also
+    --------
+    motocontrol.ride.nonuniformity_comfort : The comfort of one set at one speed.
+    motocontrol.ride.ComfortMap.plot : Exposure and a_w against speed.
+    motocontrol.simulation.steady_state_sweep : The steady states over speed it evaluates.
+    motocontrol.ride.random_road_comfort : Comfort on an ISO 8608 random road.
 
     Examples
     --------
