@@ -45,6 +45,28 @@ WEIGHTING_NAMES = tuple(_WEIGHTINGS)
 
 
 def check_weighting(name):
+    """Check an ISO 2631-1:1997 weighting name and give its filter parameters.
+
+    Parameters
+    ----------
+    name : str
+        A name in :data:`WEIGHTING_NAMES`: ``"Wk"`` (vertical) or ``"Wd"``
+        (horizontal).
+
+    Returns
+    -------
+    dict
+        The filter parameters of Annex A, Table A.2: corner frequencies
+        ``f1`` ... ``f6`` [Hz] and quality factors ``q1`` ... ``q6`` [-]
+        (None where the Hs stage is absent).
+
+    Raises
+    ------
+    TypeError
+        If ``name`` is not a string.
+    ValueError
+        If ``name`` is not a known weighting.
+    """
     if not isinstance(name, str):
         raise TypeError(f"weighting must be a weighting name (str), one of {WEIGHTING_NAMES}, "
                         f"got {type(name).__name__} {name!r}")

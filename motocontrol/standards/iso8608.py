@@ -59,6 +59,25 @@ ISO8608_N_RANGE = (0.011, 2.83)
 
 
 def gd_n0(road_class):
+    """Gd(n0) of an ISO 8608 road class, the geometric mean of the class [m^3].
+
+    Parameters
+    ----------
+    road_class : str
+        ISO 8608 class, one of :data:`ROAD_CLASSES` ("A" ... "H").
+
+    Returns
+    -------
+    float
+        Gd(n0) at n0 = 0.1 cycles/m [m^3], from :data:`ISO8608_GD_N0`.
+
+    Raises
+    ------
+    TypeError
+        If ``road_class`` is not a string.
+    ValueError
+        If ``road_class`` is not a class of ISO 8608.
+    """
     if not isinstance(road_class, str):
         raise TypeError(
             f"road_class must be a string, one of {', '.join(ROAD_CLASSES)}; "
@@ -234,7 +253,18 @@ class SyntheticRoad:
         return float(np.sqrt(np.sum(self.amplitudes ** 2) / 2.0))
 
     def height_at(self, x):
-        """Height [m] at arbitrary distances ``x`` [m] by the exact cosine sum."""
+        """Height [m] at arbitrary distances ``x`` [m] by the exact cosine sum.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Distances along the path [m] (any, the profile is periodic).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Road height [m], the shape of ``x``.
+        """
         x = np.asarray(x, dtype=float)
         phase = 2 * np.pi * np.multiply.outer(x, self.spatial_frequencies) + self.phases
         return np.cos(phase) @ self.amplitudes
