@@ -137,6 +137,7 @@ def third_octave_bands(f_min=1.0, f_max=80.0):
     Returns
     -------
     OneThirdOctaveBands
+        Nominal, lower and upper band frequencies [Hz], ascending.
 
     Raises
     ------

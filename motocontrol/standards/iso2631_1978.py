@@ -208,6 +208,8 @@ def iso2631_1978_exposure(spectrum, kind):
     Returns
     -------
     ExposureVerdict
+        Allowed exposure [h] (clipped to 1 min ... 24 h, see its
+        ``relation``), the limiting band [Hz] and the verdict text.
 
     Raises
     ------

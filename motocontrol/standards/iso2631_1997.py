@@ -496,6 +496,7 @@ def weighted_vibration(signal, fs, weighting, *, integration_time=1.0, periodic=
     Returns
     -------
     WeightedVibration
+        a_w [m/s^2], VDV [m/s^1.75], MTVV [m/s^2] and crest factor [-].
 
     Raises
     ------
@@ -566,6 +567,7 @@ def comfort_reaction(a_w):
     Returns
     -------
     ComfortReaction
+        ``a_w`` [m/s^2] and the labels of every range containing it.
 
     Raises
     ------

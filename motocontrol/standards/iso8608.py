@@ -306,6 +306,8 @@ def synthetic_profile(road_class, length, dx, seed, *, n_min=ISO8608_N_RANGE[0],
     Returns
     -------
     SyntheticRoad
+        Sampled heights [m] at ``x`` [m], with the lines (spatial
+        frequencies [cycles/m], amplitudes [m], phases [rad]) that make it.
 
     Raises
     ------
