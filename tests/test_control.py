@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol.control import design as cd
+from motocontrol import control as cd
+from motocontrol.control.compare import _lines_waveform
+from motocontrol.control.loop import _plant
 
 U80 = mc.kmh(80)
 
@@ -40,7 +42,7 @@ def loops(model, lqr, hinf):
 
 
 def test_every_closed_loop_is_stable_and_keeps_names(model, loops):
-    plant = cd._plant(loops["passive"].model)
+    plant = _plant(loops["passive"].model)
     for name, loop in loops.items():
         assert np.all(loop.poles().real < 0), name
         sys = loop.system
@@ -316,11 +318,14 @@ def test_comparison_table(model, loops):
 
 
 def test_comparison_default_grid(model, loops):
-    # The grid: classes B and C at 50, 80 and 120 km/h and the
-    # paper's six front nonuniformities, for every loop.
-    comp = cd.compare_controllers(model, [loops["groundhook"], loops["hinf"]])
+    # The default grid: classes B and C at 50, 80 and 120 km/h, with the
+    # paper's six front nonuniformities passed in as case objects.
     from motocontrol.paper import nonuniformity_cases
-    labels = [c.label for c in nonuniformity_cases()]
+
+    cases = nonuniformity_cases(model.params)
+    comp = cd.compare_controllers(model, [loops["groundhook"], loops["hinf"]],
+                                  nonuniformities=cases)
+    labels = [c.label for c in cases]
     for name in ("passive", "groundhook", "hinf"):
         for v in (50.0, 80.0, 120.0):
             conds = [r.condition for r in comp.select(name, speed_kmh=v)]
@@ -333,11 +338,85 @@ def test_comparison_default_grid(model, loops):
         np.testing.assert_allclose(c.travel_rms, 2 * np.array(b.travel_rms), rtol=1e-9)
 
 
+def test_comparison_to_pandas_and_cases(model, loops):
+    # The same figures as the rows, in unit-suffixed columns; the cases may
+    # be a mapping or case objects with .label and .excitations.
+    from motocontrol.paper import nonuniformity_cases
+
+    cases = nonuniformity_cases(model.params)[2:4]
+    steps = []
+    comp = cd.compare_controllers(model, [loops["skyhook"]], road_classes=("C",),
+                                  speeds_kmh=(80.0,), nonuniformities=cases,
+                                  progress=lambda i, n, msg: steps.append((i, n, msg)))
+    same = cd.compare_controllers(model, [loops["skyhook"]], road_classes=("C",),
+                                  speeds_kmh=(80.0,),
+                                  nonuniformities={c.label: c.excitations for c in cases})
+    assert comp.rows == same.rows
+    assert [i for i, _, _ in steps] == list(range(len(comp.rows)))
+    assert {n for _, n, _ in steps} == {len(comp.rows)} == {6}
+    assert steps[0][2] == "passive: ISO 8608 class C at 80 km/h (closed form)"
+    df = comp.to_pandas()
+    assert list(df.columns) == ["controller", "condition", "speed_kmh", "method", "a_w_m_s2",
+                                "travel_rms_r_m", "travel_rms_f_m", "tire_load_rms_r",
+                                "tire_load_rms_f", "contact_loss_r", "contact_loss_f",
+                                "force_rms_r_n", "force_rms_f_n"]
+    assert len(df) == len(comp.rows)
+    for r, (_, d) in zip(comp.rows, df.iterrows()):
+        assert (d.controller, d.condition, d.speed_kmh, d.method) == (
+            r.controller, r.condition, r.speed_kmh, r.method)
+        assert d.a_w_m_s2 == r.a_w
+        assert (d.travel_rms_r_m, d.travel_rms_f_m) == r.travel_rms
+        assert (d.force_rms_r_n, d.force_rms_f_n) == r.force_rms
+    with pytest.raises(TypeError, match="nonuniformity_cases"):
+        cd.compare_controllers(model, [], road_classes=(), nonuniformities=None)
+    with pytest.raises(TypeError, match=r"\.label and \.excitations"):
+        cd.compare_controllers(model, [], road_classes=(), nonuniformities=[1.0])
+
+
+@pytest.mark.usefixtures("no_show_and_close")
+def test_comparison_plot_is_a_control_plot(model, loops):
+    # Grouped bars: one panel per quantity (rows) and speed (columns), one
+    # bar series per controller, each bar the row's value (travel in mm).
+    comp = cd.compare_controllers(model, [loops["skyhook"], loops["lqr"]],
+                                  road_classes=("B", "C"), speeds_kmh=(50.0, 80.0))
+    cp = comp.plot(["a_w", "travel"], title="test")
+    assert isinstance(cp, control.ControlPlot)
+    assert cp.axes.shape == cp.lines.shape == (2, 2)
+    bars = cp.lines[0, 1]
+    assert [b.get_label() for b in bars] == ["passive", "skyhook", "lqr"]
+    heights = [p.get_height() for p in bars[2].patches]
+    assert heights == [comp.select("lqr", f"ISO 8608 class {c}", 80.0)[0].a_w for c in "BC"]
+    travel = [p.get_height() for p in cp.lines[1, 0][0].patches]
+    assert travel == [1e3 * max(comp.select("passive", f"ISO 8608 class {c}", 50.0)[0]
+                                .travel_rms) for c in "BC"]
+    assert [t.get_text() for t in cp.legend.get_texts()] == ["passive", "skyhook", "lqr"]
+    with pytest.raises(ValueError, match="unknown quantity"):
+        comp.plot("comfort")
+    with pytest.raises(ValueError, match="nothing to draw"):
+        comp.plot(controllers=["nobody"])
+
+
+def test_design_summaries_to_pandas(lqr, hinf):
+    a = lqr.to_pandas()
+    assert len(a) == 1 and a.controller[0] == "lqr"
+    assert a.slowest_pole_re_1_s[0] == lqr.closed_loop_poles.real.max() < 0
+    assert a.force_scale_n[0] == 1000.0
+    b = hinf.to_pandas()
+    assert (b.gamma[0], b.gamma_optimal[0]) == (hinf.gamma, hinf.gamma_optimal)
+    assert b.controller_order[0] == hinf.controller.nstates
+    assert bool(b.controller_stable[0]) is hinf.controller_stable
+
+
+def test_control_design_error_is_shown_at_the_package():
+    assert cd.ControlDesignError.__module__ == "motocontrol.control"
+    assert cd.loop.ControlDesignError is cd.ControlDesignError
+
+
 def test_periodic_lift_off_fraction():
     # Closed form: F = A cos(w t) is below -N for the fraction arccos(N/A)/pi
     # of the time.
     A, N = 3.0, 1.5
-    wave = cd._lines_waveform(np.array([0.0, 7.0]), np.array([[0.0, A]]))
+    wave = _lines_waveform(np.array([0.0, 7.0]), np.array([[0.0, A]]))
     frac = np.mean(wave < -N)
     assert frac == pytest.approx(math.acos(N / A) / math.pi, abs=2.0 / wave.size)
 

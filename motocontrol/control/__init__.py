@@ -1,4 +1,73 @@
-"""control"""
+"""Suspension control: skyhook, groundhook, hybrid, semi-active, LQR and H-infinity.
 
-from .design import *  # noqa: F401,F403
-from .design import __all__  # noqa: F401
+Every controller is a python-control system whose inputs and outputs are
+*signal names of the plant* (``z_susp_r_dot``, ``defl_r``, ``u_r`` ...), so
+:func:`close_loop` joins it to the model with :func:`control.interconnect`;
+the closed loop keeps the plant's input and output names and exposes the
+actuator forces ``u_r``, ``u_f`` as outputs. The plant is the model's exact
+ride subsystem (:meth:`~motocontrol.MotorcycleModel.ride_state_space`: the
+torsional blocks, which no actuator or road reaches, are left out; with the
+paper's zero tire damping they are undamped and would make every closed
+loop only marginally stable).
+
+Sign conventions: the actuator force ``u`` acts between the sprung mass and
+the wheel, positive pushing them apart, along the suspension deflection
+``defl`` (positive in extension). The unsprung (wheel-side) velocity at a
+suspension is ``z_susp_dot - defl_dot``.
+
+The modules:
+
+* :mod:`~motocontrol.control.hooks`: :func:`hybrid_hook` (:func:`skyhook`,
+  :func:`groundhook`), ideal linear dampers to the sky / to the ground,
+  ``u = -c [alpha z_s' - (1 - alpha) z_u']``.
+* :mod:`~motocontrol.control.loop`: :func:`close_loop`, :func:`passive_loop`,
+  :class:`ClosedLoop`, :func:`simulate_closed_loop`, :func:`loop_steady_state`.
+* :mod:`~motocontrol.control.semi_active`: :func:`semi_active_skyhook`,
+  clipped skyhook on a controllable damper, a :func:`control.nlsys` that can
+  only dissipate (``u defl' <= 0``), simulated with
+  :func:`control.input_output_response`.
+* :mod:`~motocontrol.control.optimal`: :func:`lqr_design`, full-state LQR
+  (:func:`control.lqr`) on the ride states, taken relative to the road, plus
+  an ISO 2631-1 Wk filter on the saddle acceleration; :func:`hinf_design`,
+  output-feedback H-infinity (:func:`control.hinfsyn`, slycot) from
+  suspension deflections and sprung-mass accelerations, with a Wk-weighted
+  comfort objective.
+* :mod:`~motocontrol.control.compare`: :func:`compare_controllers`, passive
+  vs closed loops on comfort, travel, road holding (with the share of time a
+  tire would lift off) and force, on ISO 8608 roads and on the
+  nonuniformity cases passed in.
+
+Designs that do not stabilize the loop raise :class:`ControlDesignError`;
+linear controllers in any LTI form are checked.
+"""
+
+from ._checks import ControlDesignError
+from .compare import Comparison, ComparisonRow, compare_controllers
+from .hooks import groundhook, hybrid_hook, skyhook
+from .loop import (PERFORMANCE_OUTPUTS, ClosedLoop, close_loop, loop_steady_state, passive_loop,
+                   simulate_closed_loop)
+from .optimal import HINF_MEASUREMENTS, HinfDesign, LQRDesign, hinf_design, lqr_design
+from .semi_active import SemiActiveDamper, semi_active_skyhook
+
+__all__ = [
+    "ControlDesignError",
+    "ClosedLoop",
+    "PERFORMANCE_OUTPUTS",
+    "hybrid_hook",
+    "skyhook",
+    "groundhook",
+    "close_loop",
+    "passive_loop",
+    "SemiActiveDamper",
+    "semi_active_skyhook",
+    "simulate_closed_loop",
+    "LQRDesign",
+    "lqr_design",
+    "HinfDesign",
+    "hinf_design",
+    "HINF_MEASUREMENTS",
+    "loop_steady_state",
+    "ComparisonRow",
+    "Comparison",
+    "compare_controllers",
+]

@@ -1,0 +1,521 @@
+"""Passive suspension against closed loops: comfort, travel, road holding and force.
+
+:func:`compare_controllers` evaluates every loop on ISO 8608 random roads
+and on the periodic excitations it is given (tire-wheel nonuniformities,
+e.g. the paper's cases from :func:`motocontrol.paper.nonuniformity_cases`),
+in closed form for linear loops and by simulation for nonlinear ones. The
+:class:`Comparison` it returns prints as text tables, converts to a
+:class:`pandas.DataFrame` and draws grouped bar charts.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from math import erfc, sqrt
+from typing import Callable, Mapping, Sequence
+
+import control
+import numpy as np
+
+from .. import standards
+from .._text import text_table
+from ..excitation import RoadProfile
+from ..model import MotorcycleModel, check_model
+from ..ride import road_response
+from ..simulation import line_spectrum_rms
+from ..units import kmh
+from ._checks import ControlDesignError, gain
+from .loop import ClosedLoop, loop_steady_state, passive_loop, simulate_closed_loop
+
+__all__ = ["ComparisonRow", "Comparison", "compare_controllers"]
+
+
+@dataclass(frozen=True)
+class ComparisonRow:
+    """One controller under one condition.
+
+    Attributes
+    ----------
+    controller : str
+        Loop name.
+    condition : str
+        ``"ISO 8608 class C"`` or a nonuniformity label.
+    speed_kmh : float
+        Forward speed [km/h].
+    a_w : float
+        Wk-weighted RMS saddle acceleration [m/s^2].
+    travel_rms : tuple of float
+        RMS suspension deflection (rear, front) [m].
+    tire_load_rms : tuple of float
+        RMS dynamic tire load relative to the static load (rear, front) [-].
+    force_rms : tuple of float
+        RMS actuator force (rear, front) [N].
+    method : str
+        ``"closed form"`` or ``"simulation"``.
+    contact_loss : tuple of float
+        Fraction of the time the dynamic tire load is below minus the static
+        load (rear, front) [-]: the tire would leave the road, where the
+        linear tire (which can pull) and so every figure of the row stop
+        being physical. Random road in closed form: the Gaussian tail
+        ``P(F < -N) = erfc(N/(sqrt(2) sigma))/2``; nonuniformities: the
+        periodic steady-state waveform; simulations: the samples.
+    """
+
+    controller: str
+    condition: str
+    speed_kmh: float
+    a_w: float
+    travel_rms: tuple
+    tire_load_rms: tuple
+    force_rms: tuple
+    method: str
+    contact_loss: tuple = (0.0, 0.0)
+
+
+#: Quantities :meth:`Comparison.plot` draws: row field, scale, axis label.
+_PLOT_QUANTITIES = {
+    "a_w": ("a_w", 1.0, "Wk-weighted saddle a_w [m/s^2]"),
+    "travel": ("travel_rms", 1e3, "RMS suspension travel [mm]"),
+    "tire_load": ("tire_load_rms", 1.0, "RMS dynamic tire load / static load [-]"),
+    "contact_loss": ("contact_loss", 100.0, "time with the tire off the road [%]"),
+    "force": ("force_rms", 1.0, "RMS actuator force [N]"),
+}
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """Passive vs controllers: rows per condition, closed-loop poles per loop.
+
+    Attributes
+    ----------
+    rows : tuple of ComparisonRow
+        Per loop (passive first), speed and condition, in that order; a
+        simulated loop's rows follow its closed-form ones.
+    poles : dict of str to numpy.ndarray
+        Closed-loop poles [1/s] of each linear loop.
+    """
+
+    rows: tuple[ComparisonRow, ...]
+    poles: Mapping[str, np.ndarray]
+
+    def table(self) -> str:
+        """Text table of the rows.
+
+        Returns
+        -------
+        str
+            One line per row: travel in mm, lift-off in percent.
+        """
+        head = ("controller", "condition", "U [km/h]", "a_w [m/s^2]", "travel r/f [mm]",
+                "tire load r/f [-]", "lift-off r/f [%]", "force r/f [N]", "method")
+        rows = [(r.controller, r.condition, f"{r.speed_kmh:.0f}", f"{r.a_w:.3f}",
+                 "/".join(f"{1e3 * v:.1f}" for v in r.travel_rms),
+                 "/".join(f"{v:.3f}" for v in r.tire_load_rms),
+                 "/".join(f"{100 * v:.1f}" for v in r.contact_loss),
+                 "/".join(f"{v:.0f}" for v in r.force_rms), r.method) for r in self.rows]
+        return text_table(head, rows)
+
+    def poles_table(self) -> str:
+        """Text table of the closed-loop poles of each linear loop.
+
+        Returns
+        -------
+        str
+            Per loop: the number of poles, the largest real part [1/s], the
+            least damping ratio [-] and its frequency [Hz], the largest
+            magnitude [1/s].
+        """
+        head = ("controller", "poles", "slowest Re [1/s]", "least damping [-]",
+                "at [Hz]", "fastest |s| [1/s]")
+        rows = []
+        for name, p in self.poles.items():
+            p = np.asarray(p, complex)
+            mag = np.abs(p)
+            zeta = np.where(mag > 0, -p.real / np.where(mag > 0, mag, 1.0), 1.0)
+            k = int(np.argmin(zeta))
+            rows.append((name, str(p.size), f"{p.real.max():.3f}", f"{zeta[k]:.3f}",
+                         f"{mag[k] / (2 * np.pi):.2f}", f"{mag.max():.4g}"))
+        return text_table(head, rows)
+
+    def select(self, controller: str | None = None, condition: str | None = None,
+               speed_kmh: float | None = None, method: str | None = None) -> list[ComparisonRow]:
+        """Rows matching the given fields.
+
+        Parameters
+        ----------
+        controller : str, optional
+            Loop name.
+        condition : str, optional
+            ``"ISO 8608 class C"`` or a nonuniformity label.
+        speed_kmh : float, optional
+            Speed [km/h].
+        method : {"closed form", "simulation"}, optional
+            Evaluation method.
+
+        Returns
+        -------
+        list of ComparisonRow
+            In the order of :attr:`rows`; every field left at None matches.
+        """
+        return [r for r in self.rows if (controller is None or r.controller == controller)
+                and (condition is None or r.condition == condition)
+                and (speed_kmh is None or r.speed_kmh == speed_kmh)
+                and (method is None or r.method == method)]
+
+    def to_pandas(self):
+        """The rows as a data frame, one column per figure, units in the names.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``controller``, ``condition``, ``speed_kmh``, ``method``,
+            ``a_w_m_s2``, ``travel_rms_r_m``, ``travel_rms_f_m``,
+            ``tire_load_rms_r``, ``tire_load_rms_f`` (per static load [-]),
+            ``contact_loss_r``, ``contact_loss_f`` (fraction of time [-]),
+            ``force_rms_r_n``, ``force_rms_f_n``.
+
+            :meth:`pandas.DataFrame.pivot_table` gives one value per
+            controller and condition (see :func:`compare_controllers`).
+        """
+        import pandas as pd
+
+        cols = ["controller", "condition", "speed_kmh", "method", "a_w_m_s2", "travel_rms_r_m",
+                "travel_rms_f_m", "tire_load_rms_r", "tire_load_rms_f", "contact_loss_r",
+                "contact_loss_f", "force_rms_r_n", "force_rms_f_n"]
+        data = [(r.controller, r.condition, r.speed_kmh, r.method, r.a_w, *r.travel_rms,
+                 *r.tire_load_rms, *r.contact_loss, *r.force_rms) for r in self.rows]
+        return pd.DataFrame(data, columns=cols)
+
+    def plot(self, quantities: str | Sequence[str] = "a_w", *,
+             conditions: Sequence[str] | None = None,
+             speeds_kmh: Sequence[float] | None = None,
+             controllers: Sequence[str] | None = None,
+             figsize: tuple[float, float] | None = None,
+             title: str | None = None) -> control.ControlPlot:
+        """Grouped bars: each quantity per condition and controller, one panel per speed.
+
+        Parameters
+        ----------
+        quantities : str or sequence of str
+            One row of panels per quantity: ``"a_w"`` (Wk-weighted saddle
+            acceleration [m/s^2]), ``"travel"`` [mm], ``"tire_load"`` [-],
+            ``"contact_loss"`` [%] or ``"force"`` [N]; of a per-wheel
+            quantity the larger of rear and front is drawn.
+        conditions : sequence of str, optional
+            Conditions to draw, in that order (default all, in row order).
+        speeds_kmh : sequence of float, optional
+            Speeds [km/h], one column of panels each (default all).
+        controllers : sequence of str, optional
+            Loops to draw (default all). A loop evaluated both in closed
+            form and by simulation (the passive baseline next to a
+            nonlinear loop) gets one series per method.
+        figsize : (float, float), optional
+            Figure size [in] (default from the grid).
+        title : str, optional
+            Figure title.
+
+        Returns
+        -------
+        control.ControlPlot
+            ``axes`` of shape (len(quantities), len(speeds)); ``lines`` of
+            the same shape, each entry the list of
+            :class:`matplotlib.container.BarContainer` (one per series);
+            ``legend`` the legend of the first panel.
+
+        Raises
+        ------
+        ValueError
+            If a quantity is unknown, or nothing is left to draw.
+        """
+        import matplotlib.pyplot as plt
+
+        qs = [quantities] if isinstance(quantities, str) else list(quantities)
+        bad = [q for q in qs if q not in _PLOT_QUANTITIES]
+        if bad or not qs:
+            raise ValueError(f"unknown quantity {bad}; choose from {list(_PLOT_QUANTITIES)}")
+        rows = [r for r in self.rows
+                if (conditions is None or r.condition in conditions)
+                and (speeds_kmh is None or r.speed_kmh in speeds_kmh)
+                and (controllers is None or r.controller in controllers)]
+        if not rows:
+            raise ValueError("no comparison row matches the selection: nothing to draw")
+        conds = list(dict.fromkeys(r.condition for r in rows))
+        if conditions is not None:
+            conds = [c for c in conditions if c in conds]
+        speeds = sorted(set(r.speed_kmh for r in rows))
+        methods: dict[str, set] = {}
+        for r in rows:
+            methods.setdefault(r.controller, set()).add(r.method)
+        series = list(dict.fromkeys((r.controller, r.method) for r in rows))
+
+        def label(s):
+            return s[0] if len(methods[s[0]]) == 1 else f"{s[0]} ({s[1]})"
+
+        fig = plt.figure(figsize=figsize or (max(5.0, 1.2 * len(conds) + 1.5) * len(speeds),
+                                             3.5 * len(qs)))
+        axes = np.atleast_2d(fig.subplots(len(qs), len(speeds), sharex=True, squeeze=False))
+        lines = np.empty(axes.shape, dtype=object)
+        x = np.arange(len(conds))
+        width = 0.8 / len(series)
+        value = {(r.controller, r.method, r.condition, r.speed_kmh): r for r in rows}
+        for i, q in enumerate(qs):
+            field, scale, ylabel = _PLOT_QUANTITIES[q]
+            for j, v in enumerate(speeds):
+                ax = axes[i, j]
+                lines[i, j] = []
+                for k, s in enumerate(series):
+                    h = []
+                    for c in conds:
+                        r = value.get((s[0], s[1], c, v))
+                        y = np.nan if r is None else np.max(getattr(r, field))
+                        h.append(scale * y)
+                    off = (k - (len(series) - 1) / 2) * width
+                    lines[i, j].append(ax.bar(x + off, h, width, label=label(s)))
+                ax.set_ylabel(ylabel if j == 0 else "")
+                if i == 0:
+                    ax.set_title(f"{v:g} km/h", fontsize="medium")
+                ax.grid(True, axis="y", alpha=0.3)
+            for j in range(len(speeds)):
+                axes[-1, j].set_xticks(x, conds, rotation=30 if len(conds) > 2 else 0,
+                                       ha="right" if len(conds) > 2 else "center")
+        legend = axes[0, 0].legend(fontsize="small")
+        if title:
+            fig.suptitle(title)
+        fig.tight_layout()
+        return control.ControlPlot(lines, axes, fig, legend=legend)
+
+
+_SIM_DT = 1e-3          # sample spacing of simulated comparisons [s]
+_WARM_UP_S = 1.0        # start-up transient discarded from simulated records [s]
+_PERIODIC_SIM_S = 2.0   # length of a simulated nonuniformity record [s]
+
+
+def _lines_waveform(omega, Y) -> np.ndarray:
+    """Samples of line spectra (rows of Y, their mean included) for time fractions.
+
+    One period of the lowest line when every line is a multiple of it (the
+    fraction of time is then exact up to the sampling), else 50 of them.
+    """
+    keep = omega > 0
+    w = omega[keep]
+    mean = np.real(Y[:, ~keep].sum(axis=1))[:, None]
+    if w.size == 0:
+        return mean
+    ratio = w / np.min(w)
+    periods = 1 if np.allclose(ratio, np.round(ratio), rtol=0, atol=1e-9) else 50
+    n = periods * max(256, 16 * int(np.ceil(ratio.max())))
+    t = np.arange(n) * (2 * np.pi / np.min(w) * periods / n)
+    return mean + np.real(Y[:, keep] @ np.exp(1j * np.outer(w, t)))
+
+
+def _cases(nonuniformities) -> dict:
+    """``{label: excitations}`` from a mapping or from cases with ``.label``, ``.excitations``."""
+    if nonuniformities is None:
+        raise TypeError("nonuniformities must be a mapping {label: excitation(s)} or a sequence "
+                        "of cases with .label and .excitations (e.g. "
+                        "motocontrol.paper.nonuniformity_cases(model.params)); pass () for none")
+    if isinstance(nonuniformities, Mapping):
+        items = list(nonuniformities.items())
+    elif isinstance(nonuniformities, Iterable) and not isinstance(nonuniformities, str):
+        items = []
+        for c in nonuniformities:
+            if not (hasattr(c, "label") and hasattr(c, "excitations")):
+                raise TypeError(f"a nonuniformity case needs .label and .excitations, got "
+                                f"{type(c).__name__}; or pass a mapping {{label: excitation(s)}}")
+            items.append((c.label, c.excitations))
+    else:
+        raise TypeError(f"nonuniformities must be a mapping {{label: excitation(s)}} or a "
+                        f"sequence of cases, got {type(nonuniformities).__name__}")
+    out = {}
+    for label, ex in items:
+        if not isinstance(label, str):
+            raise TypeError(f"nonuniformity labels must be strings, got {label!r}")
+        if label in out:
+            raise ValueError(f"nonuniformity label {label!r} is used twice")
+        out[label] = ex
+    return out
+
+
+def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
+                        nonuniformities=(),
+                        road_classes: Sequence[str] = ("B", "C"),
+                        speeds_kmh: Sequence[float] = (50.0, 80.0, 120.0),
+                        road_length_m: float = 400.0, seed: int = 1,
+                        progress: Callable[[int, int, str], object] | None = None
+                        ) -> Comparison:
+    """Compare the passive suspension with closed loops on comfort, travel and road holding.
+
+    Every loop, the passive one first, is evaluated at each speed on each
+    ISO 8608 road class and under each nonuniformity case. Linear loops are
+    evaluated in closed form (random road: exact-delay frequency-domain
+    integral over the ISO 8608 band; nonuniformities: exact steady state).
+    Nonlinear loops (semi-active) are simulated, on a seeded synthetic road
+    of ``road_length_m`` and on each nonuniformity for 2 s, the first second
+    discarded, sampled at 1 kHz (``method = "simulation"``: sampling
+    estimates, not expectations, and with the nonuniformities not fully
+    settled). When there is a nonlinear loop the passive suspension is
+    simulated too, on the same road, records and estimator, so that the two
+    are compared like for like; the passive closed-form rows stay as the
+    reference.
+
+    Travel and tire load are dynamic (about their mean); the actuator force
+    RMS includes any standing force (a controller holding a static load,
+    e.g. the mean ring force of an out-of-round tire, pays for it).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        Needs zero tread damping (the dynamic tire loads must be proper
+        outputs).
+    loops : sequence of ClosedLoop
+        Built on ``model``, with distinct names; the passive loop is added
+        first automatically (the name "passive" is reserved for it).
+    nonuniformities : mapping or sequence, optional
+        The periodic cases: a mapping ``{label: excitation(s)}``, or a
+        sequence of case objects with ``.label`` and ``.excitations`` (such
+        as the paper's six front cases,
+        ``motocontrol.paper.nonuniformity_cases(model.params)``). Default:
+        none, random roads only.
+    road_classes : sequence of str
+        ISO 8608 classes (``()`` for none).
+    speeds_kmh : sequence of float
+        Speeds [km/h].
+    road_length_m : float
+        Synthetic road length for simulated loops [m].
+    seed : int
+        Seed of that road.
+    progress : callable, optional
+        ``progress(step, total, message)``, called before each row is
+        computed (``step`` from 0; a simulated row takes seconds, a
+        closed-form one milliseconds).
+
+    Returns
+    -------
+    Comparison
+        Its :meth:`~Comparison.table`, :meth:`~Comparison.to_pandas` and
+        :meth:`~Comparison.plot` present the rows.
+
+    Raises
+    ------
+    ControlDesignError
+        If the model has tread damping.
+    ValueError
+        If two loops share a name, a loop is named "passive", a loop comes
+        from another model, or the road is too short for the warm-up.
+
+    See Also
+    --------
+    motocontrol.control.close_loop, motocontrol.control.semi_active_skyhook :
+        the loops to compare.
+    motocontrol.road_response : the closed-form random-road response used.
+    motocontrol.control.loop_steady_state : the exact periodic steady state used.
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> from motocontrol import control as cd
+    >>> model = mc.build_model()
+    >>> sky = cd.close_loop(model, cd.skyhook(2000.0))
+    >>> ecc = {"z_e 2 mm": mc.Eccentricity(0.002, "front")}
+    >>> comp = cd.compare_controllers(model, [sky], road_classes=("C",), speeds_kmh=(80.0,),
+    ...                               nonuniformities=ecc)
+    >>> df = comp.to_pandas()
+    >>> print(df.pivot_table("a_w_m_s2", "condition", "controller").round(3))
+    ... # doctest: +NORMALIZE_WHITESPACE
+    controller        passive  skyhook
+    condition
+    ISO 8608 class C    2.250    1.559
+    z_e 2 mm            0.405    0.400
+    """
+    model = check_model(model)
+    if "F_tire_r" in model.improper_outputs:
+        raise ControlDesignError("compare_controllers reports dynamic tire loads, which need "
+                                 "zero tread damping c_tvr = c_tvf = 0 [N s/m]")
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be a callable progress(step, total, message) or None, "
+                        f"got {type(progress).__name__}")
+    names = []
+    for lp in loops:
+        if not isinstance(lp, ClosedLoop):
+            raise TypeError(f"loops must hold ClosedLoop objects (close_loop, "
+                            f"semi_active_skyhook), got {type(lp).__name__}")
+        if lp.name == "passive" or lp.name in names:
+            why = "reserved for the passive loop" if lp.name == "passive" else "used twice"
+            raise ValueError(f"loop name {lp.name!r} is {why}; give each loop its own name "
+                             f"(close_loop(..., name=...))")
+        if lp.model is not model and (lp.model.params != model.params
+                                      or lp.model.coupling != model.coupling):
+            raise ValueError(f"loop {lp.name!r} was built on a different model than the one "
+                             f"compared (other parameters or coupling)")
+        names.append(lp.name)
+    cases = _cases(nonuniformities)
+    passive = passive_loop(model)
+    all_loops = [passive] + list(loops)
+    simulated = [lp for lp in all_loops if not lp.linear]
+    if simulated:
+        simulated = [passive] + simulated
+    road_len = gain("road_length_m", "m", road_length_m)
+    P = model.params
+    loads = np.array([P.static_load_r, P.static_load_f])
+    outs = ["defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f"]
+    rows: list[ComparisonRow] = []
+    n_cond = len(road_classes) + len(cases)
+    total = sum(len(speeds_kmh) * n_cond * (int(lp.linear) + int(lp in simulated))
+                for lp in all_loops)
+    step = [0]
+
+    def tick(loop, cond, v, method):
+        if progress is not None:
+            progress(step[0], total, f"{loop.name}: {cond} at {v:g} km/h ({method})")
+        step[0] += 1
+
+    def add(loop, cond, v, a_w, travel, tire, force, method, lift):
+        rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w), tuple(travel),
+                                  tuple(tire / loads), tuple(force), method, tuple(lift)))
+
+    def simulate_row(loop, cond, v, excitation, t_end):
+        tick(loop, cond, v, "simulation")
+        U = kmh(v)
+        t = np.arange(0.0, t_end, _SIM_DT)
+        if t[-1] <= _WARM_UP_S + 0.5:
+            raise ValueError(f"road_length_m [m] = {road_len:g} is too short at "
+                             f"{v:g} km/h: the simulated record must outlast the "
+                             f"{_WARM_UP_S:g} s warm-up by 0.5 s at least")
+        res = simulate_closed_loop(loop, excitation, U, t, outputs=["z_saddle_ddot"] + outs)
+        y = res.outputs[:, t >= _WARM_UP_S]
+        a_w = standards.weighted_rms(y[0], 1 / _SIM_DT, "Wk", periodic=False)
+        dyn = np.sqrt(np.mean((y[1:5] - y[1:5].mean(axis=1, keepdims=True)) ** 2, axis=1))
+        force = np.sqrt(np.mean(y[5:7] ** 2, axis=1))
+        lift = np.mean(y[3:5] < -loads[:, None], axis=1)
+        add(loop, cond, v, a_w, dyn[:2], dyn[2:4], force, "simulation", lift)
+
+    for loop in all_loops:
+        for v in speeds_kmh:
+            U = kmh(v)
+            for rc in road_classes:
+                cond = f"ISO 8608 class {rc}"
+                if loop.linear:
+                    tick(loop, cond, v, "closed form")
+                    a_w = road_response(loop, rc, U, ["z_saddle_ddot"], weighting="Wk").rms[0]
+                    r = road_response(loop, rc, U, outs).rms
+                    lift = [0.5 * erfc(n / (sqrt(2) * sd)) if sd > 0 else 0.0
+                            for n, sd in zip(loads, r[2:4])]
+                    add(loop, cond, v, a_w, r[:2], r[2:4], r[4:6], "closed form", lift)
+                if loop in simulated:
+                    simulate_row(loop, cond, v, RoadProfile.iso8608(rc, road_len, 0.05, seed),
+                                 road_len / U)
+            for label, ex in cases.items():
+                if loop.linear:
+                    tick(loop, label, v, "closed form")
+                    om, Y = loop_steady_state(loop, ex, U, ["z_saddle_ddot"] + outs)
+                    wr = np.abs(standards.weighting_response("Wk", np.where(om > 0, om, 1.0)))
+                    a_w = np.sqrt(np.sum(0.5 * (np.where(om > 0, wr, 0.0) * np.abs(Y[0])) ** 2))
+                    dyn = line_spectrum_rms(om, Y[1:5] * np.where(om > 0, 1.0, 0.0))
+                    lift = np.mean(_lines_waveform(om, Y[3:5]) < -loads[:, None], axis=1)
+                    add(loop, label, v, a_w, dyn[:2], dyn[2:4], line_spectrum_rms(om, Y[5:7]),
+                        "closed form", lift)
+                if loop in simulated:
+                    simulate_row(loop, label, v, ex, _PERIODIC_SIM_S)
+    poles = {lp.name: lp.poles() for lp in all_loops if lp.linear}
+    return Comparison(tuple(rows), poles)

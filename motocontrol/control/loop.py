@@ -1,0 +1,331 @@
+"""Closed loops of the model with a suspension controller, joined by signal name.
+
+The plant is the model's exact ride subsystem
+(:meth:`~motocontrol.MotorcycleModel.ride_state_space`: the torsional blocks,
+which no actuator or road reaches, are left out; with the paper's zero tire
+damping they are undamped and would make every closed loop only marginally
+stable). :func:`close_loop` joins a controller to it with
+:func:`control.interconnect`; the closed loop keeps the plant's input and
+output names and exposes the actuator forces ``u_r``, ``u_f`` as outputs.
+
+Sign conventions: the actuator force ``u`` acts between the sprung mass and
+the wheel, positive pushing them apart, along the suspension deflection
+``defl`` (positive in extension).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import control
+import numpy as np
+
+from ..excitation import collect_harmonics, input_signals
+from ..frequency import lti_frf
+from ..model import MotorcycleModel, check_model
+from ..signals import INPUTS
+from ._checks import ControlDesignError, check_stable
+
+__all__ = [
+    "ControlDesignError",
+    "ClosedLoop",
+    "PERFORMANCE_OUTPUTS",
+    "close_loop",
+    "passive_loop",
+    "simulate_closed_loop",
+    "loop_steady_state",
+]
+
+#: Outputs every closed loop exposes for the comparison studies.
+PERFORMANCE_OUTPUTS = ("z_saddle_ddot", "z_ddot", "mu_ddot", "z_susp_r_ddot", "z_susp_f_ddot",
+                       "defl_r", "defl_f", "defl_r_dot", "defl_f_dot", "z_wr_ddot", "z_wf_ddot")
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    """A closed loop of the model with a controller.
+
+    Attributes
+    ----------
+    name : str
+        Loop name (the comparison's controller column).
+    system : control.InputOutputSystem
+        The closed loop (a :class:`control.StateSpace` when linear). Inputs:
+        the plant's inputs the controller does not drive (``zg_r, zg_f, e_r,
+        e_f, F_tr, F_tf``, and an actuator input the controller leaves free);
+        outputs: the plant outputs and the controller's ``u_r``/``u_f``.
+    model : MotorcycleModel
+        The model the plant comes from (gives the wheelbase).
+    controller : control.InputOutputSystem or None
+        The controller as joined.
+    linear : bool
+        Whether ``system`` is a :class:`control.StateSpace`.
+    info : dict
+        Design data (gains, gamma, weights, the semi-active law).
+    """
+
+    name: str
+    system: object
+    model: MotorcycleModel
+    controller: object
+    linear: bool
+    info: Mapping = field(default_factory=dict)
+
+    def poles(self) -> np.ndarray:
+        """Closed-loop poles of a linear loop.
+
+        Returns
+        -------
+        numpy.ndarray
+            Eigenvalues of the loop's A matrix [1/s].
+
+        Raises
+        ------
+        ControlDesignError
+            If the loop is nonlinear.
+        """
+        if not self.linear:
+            raise ControlDesignError(f"{self.name} is nonlinear: it has no poles")
+        return np.linalg.eigvals(self.system.A)
+
+    def ride_system(self):
+        """The linear loop and the plant's parameters.
+
+        The protocol of :func:`motocontrol.frequency.ride_system`, through
+        which the ride analyses (:func:`motocontrol.road_response` ...) take
+        a closed loop.
+
+        Returns
+        -------
+        system : control.StateSpace
+            The closed loop.
+        params : MotorcycleParameters
+            The plant's parameters (wheelbase, tire radii).
+
+        Raises
+        ------
+        ValueError
+            If the loop is nonlinear: it has no closed-form response.
+        """
+        if not self.linear:
+            raise ValueError(f"closed loop {self.name!r} is nonlinear: its response has no "
+                             f"closed form; simulate it instead")
+        return self.system, self.model.params
+
+
+def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
+    """Ride subsystem with the performance outputs, extra outputs and the controller's reads."""
+    outs = list(PERFORMANCE_OUTPUTS)
+    if "F_tire_r" not in model.improper_outputs:
+        outs += ["F_tire_r", "F_tire_f"]
+    for o in list(outputs or ()) + [r for r in reads if r in model.outputs.names]:
+        if o not in outs:
+            outs.append(o)
+    return model.ride_state_space(outs)
+
+
+def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
+               outputs: Sequence[str] | None = None, check: bool = True) -> ClosedLoop:
+    """Join a controller to the model's ride subsystem by signal names.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The plant's model.
+    controller : control.InputOutputSystem
+        Inputs: plant output names; outputs: ``u_r`` and/or ``u_f``. Any LTI
+        form (a transfer function is realized, names kept) or a
+        :func:`control.nlsys`.
+    name : str, optional
+        Closed-loop name (default the controller's).
+    outputs : sequence of str, optional
+        Extra plant outputs to expose (ride outputs only).
+    check : bool
+        Raise :class:`ControlDesignError` if a linear loop is not
+        asymptotically stable, or a nonlinear one is not at rest (its
+        linearization about zero state and input).
+
+    Returns
+    -------
+    ClosedLoop
+        Inputs: the plant inputs the controller does not drive; outputs:
+        :data:`PERFORMANCE_OUTPUTS`, the tire loads, the extra outputs and
+        the controller's reads, then the actuator forces.
+
+    Raises
+    ------
+    TypeError
+        If ``controller`` is not a python-control system.
+    ValueError
+        If the controller names a signal the plant does not have, or drives
+        an input other than ``u_r``, ``u_f``.
+    ControlDesignError
+        If ``check`` and the loop is not stable.
+
+    See Also
+    --------
+    passive_loop : the loop with the actuators held at zero.
+    motocontrol.control.skyhook, motocontrol.control.lqr_design,
+    motocontrol.control.hinf_design : controllers to join.
+    simulate_closed_loop : time response of a loop, linear or not.
+    motocontrol.road_response : closed-form random-road response of a linear loop.
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> from motocontrol import control as cd
+    >>> loop = cd.close_loop(mc.build_model(), cd.skyhook(2000.0))
+    >>> loop.linear, loop.system.input_labels
+    (True, ['zg_r', 'zg_f', 'e_r', 'e_f', 'F_tr', 'F_tf'])
+    """
+    model = check_model(model)
+    if not isinstance(controller, control.InputOutputSystem):
+        raise TypeError(f"controller must be a python-control system, got "
+                        f"{type(controller).__name__}")
+    if isinstance(controller, control.LTI) and not isinstance(controller, control.StateSpace):
+        # e.g. a TransferFunction: realize it (names kept) so it is checked as linear
+        controller = control.ss(controller, name=controller.name)
+    plant = _plant(model, outputs, controller.input_labels)
+    name = name or controller.name
+    unknown = [s for s in controller.input_labels if s not in plant.output_labels]
+    if unknown:
+        raise ValueError(
+            f"controller {controller.name!r} reads signal(s) {unknown} that the plant does not "
+            f"have; plant outputs are: {', '.join(plant.output_labels)}")
+    drives = [s for s in controller.output_labels if s not in ("u_r", "u_f")]
+    if drives:
+        raise ValueError(f"controller {controller.name!r} outputs {drives}; a suspension "
+                         f"controller may only drive the actuator inputs u_r, u_f")
+    exo = [u for u in plant.input_labels if u not in controller.output_labels]
+    outs = plant.output_labels + list(controller.output_labels)
+    linear = isinstance(controller, control.StateSpace)
+    sys = control.interconnect([plant, controller], inputs=exo, outputs=outs,
+                               name=name, check_unused=False)
+    if linear:
+        sys = control.ss(sys)  # a plain StateSpace keeps the signal names
+        if check:
+            check_stable(name, np.linalg.eigvals(sys.A))
+    elif check:
+        # A nonlinear controller: its loop must at least be stable at rest
+        # (the linearization about zero state and input).
+        lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
+        check_stable(f"{name} (linearized at rest)", np.linalg.eigvals(lin.A))
+    return ClosedLoop(name, sys, model, controller, linear)
+
+
+def passive_loop(model: MotorcycleModel) -> ClosedLoop:
+    """The passive suspension as a :class:`ClosedLoop` (actuators held at zero).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The plant's model.
+
+    Returns
+    -------
+    ClosedLoop
+        Named ``"passive"``, linear, with the outputs of every closed loop.
+    """
+    zero = control.ss([], [], [], np.zeros((2, 1)), inputs=["z_ddot"], outputs=["u_r", "u_f"],
+                      name="passive")
+    return close_loop(model, zero, name="passive")
+
+
+def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *,
+                         outputs: Sequence[str] | None = None) -> control.TimeResponseData:
+    """Time response of a closed loop (linear or not) to excitations.
+
+    Linear loops use :func:`control.forced_response`; nonlinear ones
+    :func:`control.input_output_response` (explicit RK45, the step bounded by
+    the sample spacing, output at ``timepts``).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The loop, e.g. from :func:`close_loop` or
+        :func:`~motocontrol.control.semi_active_skyhook`.
+    excitations : Excitation or list of Excitation
+        Road profiles and nonuniformities.
+    speed : float
+        Forward speed [m/s].
+    timepts : array_like
+        Evenly spaced time points [s].
+    outputs : sequence of str, optional
+        Output names to keep (default all).
+
+    Returns
+    -------
+    control.TimeResponseData
+        Outputs named as the loop's, inputs the loop's exogenous inputs.
+    """
+    sys = loop.system
+    sig = input_signals(excitations, loop.model.params, speed, timepts)
+    u = sig.matrix(sys.input_labels)
+    if loop.linear:
+        res = control.forced_response(sys, sig.time, u)
+    else:
+        # explicit RK45; the step is bounded by the sample spacing so that no
+        # input sample is skipped (the ring modes near 100 Hz set the stiffness)
+        step = float(sig.time[1] - sig.time[0])
+        res = control.input_output_response(
+            sys, sig.time, u, solve_ivp_kwargs={"method": "RK45", "max_step": step,
+                                                "rtol": 1e-4, "atol": 1e-7})
+    y = np.atleast_2d(res.outputs)
+    names = list(sys.output_labels)
+    if outputs is not None:
+        missing = [o for o in outputs if o not in names]
+        if missing:
+            raise ValueError(f"unknown output name(s) {missing}; the loop has {names}")
+        idx = [names.index(o) for o in outputs]
+        y, names = y[idx], list(outputs)
+    return control.TimeResponseData(sig.time, y, None, u, output_labels=names,
+                                    input_labels=list(sys.input_labels), issiso=False,
+                                    squeeze=False, sysname=loop.name)
+
+
+def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
+                      outputs: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+    """Exact steady state of a linear closed loop under periodic excitations.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A linear loop.
+    excitations : Excitation or list of Excitation
+        Periodic excitations (nonuniformities).
+    speed : float
+        Forward speed [m/s].
+    outputs : sequence of str
+        Loop output names.
+
+    Returns
+    -------
+    omega : numpy.ndarray
+        Line frequencies [rad/s].
+    amplitudes : numpy.ndarray
+        Complex amplitudes, shape (len(outputs), len(omega)), in each
+        output's unit.
+
+    Raises
+    ------
+    ValueError
+        If the loop is nonlinear or an output name is unknown.
+
+    Notes
+    -----
+    The ring torques T_tr, T_tf drive only the torsional blocks, which are
+    not part of the ride loop; they do not change any ride output.
+    """
+    if not loop.linear:
+        raise ValueError(f"closed loop {loop.name!r} is nonlinear: no exact steady state")
+    sys = loop.system
+    missing = [o for o in outputs if o not in sys.output_labels]
+    if missing:
+        raise ValueError(f"unknown output name(s) {missing}; the loop has {sys.output_labels}")
+    omega, amp = collect_harmonics(excitations, loop.model.params, speed)
+    cols = [INPUTS.index(u) for u in sys.input_labels]
+    rows = [sys.output_labels.index(o) for o in outputs]
+    H = lti_frf(sys.A, sys.B, sys.C[rows], sys.D[rows], omega)  # (out, in, lines)
+    Y = np.einsum("oik,ik->ok", H, amp[cols])
+    return omega, Y

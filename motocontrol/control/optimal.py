@@ -1,0 +1,484 @@
+"""Optimal suspension designs: full-state LQR and output-feedback H-infinity.
+
+* :func:`lqr_design`: :func:`control.lqr` on the ride states, taken
+  relative to the road, plus an ISO 2631-1 Wk filter on the saddle
+  acceleration, with weights on weighted comfort, suspension travel,
+  dynamic tire load and actuator force.
+* :func:`hinf_design`: :func:`control.hinfsyn` (slycot) from suspension
+  deflections and sprung-mass accelerations at the suspensions, with a
+  Wk-weighted comfort objective; the delivered controller is the
+  sub-optimal central one (the optimal one is near-singular).
+
+Both return a design object whose ``controller`` is joined to the model with
+:func:`~motocontrol.control.close_loop`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping
+
+import control
+import numpy as np
+
+from .. import standards
+from ..model import MotorcycleModel, check_model
+from ._checks import WHEELS, ControlDesignError, check_stable, gain
+
+__all__ = ["LQRDesign", "lqr_design", "HinfDesign", "hinf_design", "HINF_MEASUREMENTS"]
+
+
+def _damping(poles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Damping ratio [-] and natural frequency [Hz] of each pole (a real pole at 0: 1, 0)."""
+    mag = np.abs(poles)
+    zeta = np.where(mag > 0, -poles.real / np.where(mag > 0, mag, 1.0), 1.0)
+    return zeta, mag / (2 * np.pi)
+
+
+def _ride_coordinates(model: MotorcycleModel) -> list[str]:
+    """The ride subsystem's coordinates (its position states), in state order."""
+    plant = model.ride_state_space([])
+    return [s for s in plant.state_labels if not s.endswith("_dot")]
+
+
+@dataclass(frozen=True)
+class LQRDesign:
+    """An LQR suspension design.
+
+    Attributes
+    ----------
+    controller : control.StateSpace
+        Inputs: the 12 ride state signals (coordinates and rates, read from
+        the plant outputs of the same names) and the tire forces
+        ``F_tire_r``, ``F_tire_f``; states: the comfort filter's, driven by
+        the saddle acceleration of the model's output equation; outputs
+        ``u_r, u_f``.
+    K : numpy.ndarray
+        State-feedback gain on [ride states relative to the road; filter
+        states] (2 x (12 + filter order)).
+    design_model : control.StateSpace
+        The model the gain is designed on: the ride subsystem in series
+        with the comfort filter (:func:`control.interconnect`), inputs
+        ``u_r, u_f``, outputs the weighted saddle acceleration, the
+        deflections and the tire forces.
+    weights : dict
+        The weights used (dimensionless multipliers of the normalized terms).
+    scales : dict
+        Normalizations: travel [m], tire load [N], force [N].
+    closed_loop_poles : numpy.ndarray
+        Eigenvalues of the design model under ``u = -K x`` [1/s]; the
+        implemented loop has exactly these poles.
+    """
+
+    controller: control.StateSpace
+    K: np.ndarray
+    design_model: control.StateSpace
+    weights: Mapping
+    scales: Mapping
+    closed_loop_poles: np.ndarray
+
+    def to_pandas(self):
+        """The design in one row: weights, scales and closed-loop pole figures.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row: ``controller``, the weights ``comfort_weight`` ...
+            ``force_weight`` [-], ``travel_scale_m``, ``force_scale_n``,
+            ``slowest_pole_re_1_s`` (largest real part), ``least_damping_ratio``
+            and the frequency ``least_damped_hz`` of that pole. Concatenate
+            the frames of a weight sweep with :func:`pandas.concat`.
+        """
+        import pandas as pd
+
+        p = np.asarray(self.closed_loop_poles, complex)
+        zeta, freq = _damping(p)
+        k = int(np.argmin(zeta))
+        return pd.DataFrame([{
+            "controller": self.controller.name,
+            **{f"{k_}_weight": float(v) for k_, v in self.weights.items()},
+            "travel_scale_m": float(self.scales["travel"]),
+            "force_scale_n": float(self.scales["force"]),
+            "slowest_pole_re_1_s": float(p.real.max()),
+            "least_damping_ratio": float(zeta[k]),
+            "least_damped_hz": float(freq[k]),
+        }])
+
+
+def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
+               travel_weight: float = 1.0, tire_weight: float = 1.0,
+               force_weight: float = 1.0, weighting: str = "Wk",
+               travel_scale: float = 0.02, force_scale: float = 1000.0,
+               name: str = "lqr") -> LQRDesign:
+    """Full-state LQR with a frequency-weighted comfort objective.
+
+    Minimizes the expected value of
+    ``q_a a_w^2 + q_d (defl_r^2 + defl_f^2)/d0^2 + q_t (F_tire_r^2/N_r^2 +
+    F_tire_f^2/N_f^2) + r (u_r^2 + u_f^2)/u0^2`` with ``a_w`` the saddle
+    acceleration through the ISO 2631-1 weighting [m/s^2], ``N_i`` the static
+    tire loads, ``d0 = travel_scale``, ``u0 = force_scale``.
+
+    The design model is the model's ride subsystem in series with the
+    weighting filter (:func:`control.interconnect`); :func:`control.lqr`
+    gives ``u = -K x``. The state is taken *relative to the road*: the
+    positions minus their static response to the road heights under the
+    tires, ``q - T (zg + e)`` with ``T`` the ride subsystem's DC gain. Every
+    penalized output is translation-invariant, so the cost is exactly that
+    of the relative state, whose disturbance is the road *velocity* (white
+    noise for the ISO 8608 ``n^-2`` road): no road model and no shaping
+    states are needed, and a constant road height leaves the suspension at
+    its static position with zero actuator force, as the passive suspension
+    does. The rates stay absolute (that is what the optimum for a white
+    road velocity feeds back): like an ideal skyhook, the loop holds a
+    steady force on a steady climb (constant vertical speed), and like any
+    state regulator it holds a steady force against a static load on the
+    wheels (e.g. the mean ring force of an out-of-round tire); on a vehicle
+    the absolute velocities would come from high-pass filtered
+    accelerometers, which removes the climb force. The controller reads
+    the ride coordinates and rates and the tire forces (the road height under
+    each tire follows from the model's own tire-force output equation) and
+    runs its copy of the weighting filter on the saddle acceleration of the
+    model's output equation.
+    Full-state feedback: on a vehicle the coordinates would come from an
+    estimator; :func:`hinf_design` uses measurable signals only.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        Needs zero tread damping (the tire forces must be proper outputs).
+    comfort_weight, travel_weight, tire_weight, force_weight : float
+        Non-negative multipliers [-]; ``force_weight`` must be positive.
+    weighting : {"Wk", "Wd"}
+        ISO 2631-1 frequency weighting of the comfort term.
+    travel_scale : float
+        Suspension travel normalization [m].
+    force_scale : float
+        Actuator force normalization [N].
+    name : str
+        Controller name.
+
+    Returns
+    -------
+    LQRDesign
+        The controller (join it with
+        :func:`~motocontrol.control.close_loop`), the gain, the design
+        model and its closed-loop poles.
+
+    Raises
+    ------
+    ControlDesignError
+        If the Riccati equation has no stabilizing solution or the tread
+        damping is nonzero.
+
+    Notes
+    -----
+    With the default weights on an ISO 8608 class C road at 80 km/h the
+    design lowers the Wk-weighted saddle ``a_w`` to less than 0.7 times the
+    passive value while keeping the RMS suspension travel at each wheel
+    within 1.10 times the passive one (the bound the tests check).
+
+    See Also
+    --------
+    hinf_design : output feedback from measurable signals.
+    motocontrol.control.close_loop : join ``LQRDesign.controller`` to the model.
+    motocontrol.control.compare_controllers : the design against the passive suspension.
+    control.lqr : the Riccati solver used.
+    """
+    model = check_model(model)
+    qa = gain("comfort_weight", "-", comfort_weight)
+    qd = gain("travel_weight", "-", travel_weight)
+    qt = gain("tire_weight", "-", tire_weight)
+    r = gain("force_weight", "-", force_weight)
+    if r == 0:
+        raise ValueError("force_weight [-] must be positive (the LQR needs R > 0)")
+    d0 = gain("travel_scale", "m", travel_scale)
+    u0 = gain("force_scale", "N", force_scale)
+    if d0 == 0 or u0 == 0:
+        raise ValueError("travel_scale [m] and force_scale [N] must be positive")
+    if weighting not in standards.WEIGHTING_NAMES:
+        raise ValueError(f"weighting must be one of {standards.WEIGHTING_NAMES}, got {weighting!r}")
+    if "F_tire_r" in model.improper_outputs:
+        raise ControlDesignError("lqr_design reads the tire forces, which need zero tread "
+                                 "damping c_tvr = c_tvf = 0 [N s/m]")
+    P = model.params
+    coords = _ride_coordinates(model)
+    rates = [f"{c}_dot" for c in coords]
+    tire = ["F_tire_r", "F_tire_f"]
+    plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f"] + tire + coords + rates)
+    states = list(plant.state_labels)
+    if states != coords + rates:  # the controller reads the state through these outputs
+        raise ControlDesignError(f"unexpected ride state order {states}")
+    Wf = control.ss(standards.weighting_filter(weighting), inputs=["z_saddle_ddot"],
+                    outputs=["a_w"], name=weighting)
+    perf = ["a_w", "defl_r", "defl_f"] + tire
+    G = control.interconnect([plant, Wf], inputs=["u_r", "u_f"], outputs=perf,
+                             name=f"{name}_design", check_unused=False)
+    G = control.ss(G)
+    loads = np.array([P.static_load_r, P.static_load_f])
+    scale = np.diag(np.concatenate(([math.sqrt(qa)], [math.sqrt(qd) / d0] * 2,
+                                    math.sqrt(qt) / loads)))
+    Cz, Dz = scale @ G.C, scale @ G.D
+    Q, N = Cz.T @ Cz, Cz.T @ Dz
+    R = Dz.T @ Dz + (r / u0**2) * np.eye(2)
+    try:
+        K, _, E = control.lqr(G.A, G.B, Q, R, N)
+    except Exception as exc:  # slycot/scipy raise several types
+        raise ControlDesignError(f"LQR design failed: {exc}") from None
+    E = np.asarray(E)
+    check_stable(name, E)
+    n = len(states)
+    ix = [G.state_labels.index(f"{plant.name}_{s}") for s in states]  # interconnect's names
+    fx = [i for i in range(G.nstates) if i not in ix]
+    Kx, Kf = K[:, ix], K[:, fx]
+    # Road height under each tire from the model's tire-force output equation
+    # F = C_F x + D_F w (w = zg + e): w = D_F^-1 (F - C_F x); static response
+    # of the positions to it: T = DC gain of the coordinates w.r.t. zg.
+    road = ["zg_r", "zg_f"]
+    iF = [plant.output_labels.index(o) for o in tire]
+    ir = [plant.input_labels.index(u) for u in road]
+    DF_inv = np.linalg.inv(plant.D[np.ix_(iF, ir)])
+    T = np.asarray(plant[coords, road].dcgain()).reshape(len(coords), 2)
+    X_road = np.vstack([T, np.zeros((len(rates), 2))]) @ DF_inv   # x_road = X_road (F - C_F x)
+    # u = -Kx (x - x_road) - Kf x_f on inputs x_in = [x; F_tire]
+    Kin = np.hstack([Kx + Kx @ X_road @ plant.C[iF], -Kx @ X_road])
+    # The controller's copy of the filter is driven by the saddle
+    # acceleration of the model's output equation a = C_a x + D_aw w + D_au u,
+    # with w from the tire forces and u the controller's own output (reading
+    # z_saddle_ddot itself would close an algebraic loop through D_au).
+    ia = plant.output_labels.index("z_saddle_ddot")
+    iu = [plant.input_labels.index(u) for u in ("u_r", "u_f")]
+    Daw, Dau = plant.D[ia, ir], plant.D[[ia]][:, iu]
+    Ca_in = np.concatenate([plant.C[ia] - Daw @ DF_inv @ plant.C[iF], Daw @ DF_inv])[None, :]
+    ctrl = control.ss(Wf.A - Wf.B @ Dau @ Kf, Wf.B @ (Ca_in - Dau @ Kin), -Kf, -Kin,
+                      inputs=states + tire, outputs=["u_r", "u_f"],
+                      states=[f"{weighting}_{i}" for i in range(Wf.nstates)], name=name)
+    return LQRDesign(ctrl, np.hstack([Kx, Kf]), G,
+                     {"comfort": qa, "travel": qd, "tire": qt, "force": r},
+                     {"travel": d0, "tire": tuple(loads), "force": u0}, E)
+
+
+@dataclass(frozen=True)
+class HinfDesign:
+    """An output-feedback H-infinity suspension design.
+
+    Attributes
+    ----------
+    controller : control.StateSpace
+        Inputs ``defl_r, defl_f, z_susp_r_ddot, z_susp_f_ddot``; outputs
+        ``u_r, u_f``. The sub-optimal central controller for ``gamma``.
+    gamma : float
+        The H-infinity bound the controller meets: ``suboptimality *
+        gamma_optimal``.
+    gamma_optimal : float
+        The optimal closed-loop norm reported by :func:`control.hinfsyn`.
+    optimal_controller : control.StateSpace
+        hinfsyn's controller for ``gamma_optimal`` (near-singular: poles
+        far out and huge gains; kept for reference).
+    generalized_plant : control.StateSpace
+        The weighted plant P (inputs: road and noise disturbances, then
+        ``u_r, u_f``; outputs: weighted performance, then measurements).
+    weighted_closed_loop : control.StateSpace
+        P closed with ``controller`` by :func:`control.interconnect`
+        (named disturbance inputs and performance outputs).
+    weights : dict
+    """
+
+    controller: control.StateSpace
+    gamma: float
+    gamma_optimal: float
+    optimal_controller: control.StateSpace
+    generalized_plant: control.StateSpace
+    weighted_closed_loop: control.StateSpace
+    weights: Mapping
+
+    @property
+    def controller_stable(self) -> bool:
+        """Whether the controller itself is asymptotically stable."""
+        return bool(np.all(np.linalg.eigvals(self.controller.A).real < 0))
+
+    def to_pandas(self):
+        """The design in one row: weights, gammas and the controller's size and speed.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row: ``controller``, ``gamma``, ``gamma_optimal`` [-],
+            ``controller_order``, ``controller_stable``,
+            ``fastest_controller_pole_rad_s``, then the weights as passed
+            (``comfort_weight`` ... ``force_weight`` [-], ``road_scale_m``,
+            ``road_corner_hz``, ``noise_deflection_m``,
+            ``noise_acceleration_m_s2``, ``suboptimality``). Concatenate the
+            frames of a weight sweep with :func:`pandas.concat`.
+        """
+        import pandas as pd
+
+        w = self.weights
+        poles = np.linalg.eigvals(self.controller.A) if self.controller.nstates else np.zeros(0)
+        return pd.DataFrame([{
+            "controller": self.controller.name,
+            "gamma": float(self.gamma),
+            "gamma_optimal": float(self.gamma_optimal),
+            "controller_order": int(self.controller.nstates),
+            "controller_stable": self.controller_stable,
+            "fastest_controller_pole_rad_s": float(np.abs(poles).max()) if poles.size else 0.0,
+            **{f"{k}_weight": float(w[k]) for k in ("comfort", "travel", "tire", "force")},
+            "road_scale_m": float(w["road_scale"]),
+            "road_corner_hz": float(w["road_corner_hz"]),
+            "noise_deflection_m": float(w["noise_deflection"]),
+            "noise_acceleration_m_s2": float(w["noise_acceleration"]),
+            "suboptimality": float(w["suboptimality"]),
+        }])
+
+
+HINF_MEASUREMENTS = ("defl_r", "defl_f", "z_susp_r_ddot", "z_susp_f_ddot")
+
+
+def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
+                travel_weight: float = 0.5, tire_weight: float = 0.5,
+                force_weight: float = 1.0, road_scale: float = 0.01,
+                road_corner_hz: float = 0.1, travel_scale: float = 0.02,
+                force_scale: float = 1000.0, noise_deflection: float = 1e-3,
+                noise_acceleration: float = 0.1, suboptimality: float = 1.05,
+                name: str = "hinf") -> HinfDesign:
+    """Output-feedback H-infinity design with an ISO 2631-1 Wk comfort objective.
+
+    Generalized plant (all built by :func:`control.interconnect` on named
+    signals):
+
+    * disturbances: road velocity-like inputs ``w_r, w_f`` shaped by
+      ``road_scale/(s + 2 pi road_corner_hz)`` into ``zg_r``, ``zg_f`` (the
+      ISO 8608 ``n^-2`` road, with its integrator moved off the origin; the
+      two tires are treated as independent, a conservative bound on the
+      wheelbase-correlated road), and sensor noise on the four measurements;
+    * performance: ``comfort_weight * Wk(s) z_saddle_ddot`` [m/s^2],
+      ``travel_weight * defl / travel_scale``,
+      ``tire_weight * F_tire / N_static``, ``force_weight * u / force_scale``;
+    * measurements: :data:`HINF_MEASUREMENTS` plus noise.
+
+    :func:`control.hinfsyn` gives the optimal norm ``gamma_optimal``. The
+    optimal controller is near-singular (the Glover-Doyle formulas
+    degenerate as gamma approaches the optimum: with these weights poles
+    many decades beyond the plant's and gains of order 1e11 or more, which
+    vary from run to run), so the delivered controller is
+    the central sub-optimal one for ``gamma = suboptimality *
+    gamma_optimal``, from the same SLICOT routine (``slycot.sb10ad``, the
+    one hinfsyn calls, in its sub-optimal mode). With the default weights it
+    is itself stable; :attr:`HinfDesign.controller_stable` says whether it is.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        Needs zero tread damping (the tire forces must be proper outputs).
+    comfort_weight, travel_weight, tire_weight, force_weight : float
+        Non-negative multipliers [-]; ``force_weight`` positive.
+    road_scale : float
+        Road shaping gain [m].
+    road_corner_hz : float
+        Corner of the road shaping [Hz].
+    travel_scale : float
+        Suspension travel normalization [m].
+    force_scale : float
+        Actuator force normalization [N].
+    noise_deflection : float
+        Deflection sensor noise scale [m].
+    noise_acceleration : float
+        Accelerometer noise scale [m/s^2].
+    suboptimality : float
+        ``gamma / gamma_optimal`` [-], at least 1 (1 returns hinfsyn's
+        optimal controller).
+    name : str
+        Controller name.
+
+    Returns
+    -------
+    HinfDesign
+        The delivered controller (join it with
+        :func:`~motocontrol.control.close_loop`), both gammas, the
+        generalized plant and the weighted closed loop.
+
+    Raises
+    ------
+    ControlDesignError
+        If the synthesis fails or the weighted closed loop (plant, weights
+        and controller) is not asymptotically stable.
+
+    See Also
+    --------
+    lqr_design : full-state feedback with the same kind of objective.
+    motocontrol.control.close_loop : join ``HinfDesign.controller`` to the model.
+    motocontrol.control.compare_controllers : the design against the passive suspension.
+    control.hinfsyn : the synthesis used.
+    """
+    model = check_model(model)
+    qa = gain("comfort_weight", "-", comfort_weight)
+    qd = gain("travel_weight", "-", travel_weight)
+    qt = gain("tire_weight", "-", tire_weight)
+    qu = gain("force_weight", "-", force_weight)
+    if qu == 0:
+        raise ValueError("force_weight [-] must be positive (D12 must have full column rank)")
+    for nm, unit, v in (("road_scale", "m", road_scale), ("road_corner_hz", "Hz", road_corner_hz),
+                        ("travel_scale", "m", travel_scale), ("force_scale", "N", force_scale),
+                        ("noise_deflection", "m", noise_deflection),
+                        ("noise_acceleration", "m/s^2", noise_acceleration)):
+        if gain(nm, unit, v) == 0:
+            raise ValueError(f"{nm} [{unit}] must be positive")
+    if gain("suboptimality", "-", suboptimality) < 1:
+        raise ValueError(f"suboptimality [-] must be at least 1 (gamma below the optimum has "
+                         f"no controller), got {suboptimality!r}")
+    if "F_tire_r" in model.improper_outputs:
+        raise ControlDesignError("hinf_design needs proper tire-force outputs: set the tread "
+                                 "damping c_tvr = c_tvf = 0 [N s/m] in the design model")
+    P = model.params
+    plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f", "F_tire_r", "F_tire_f",
+                                    "z_susp_r_ddot", "z_susp_f_ddot"])
+    eps = 2 * np.pi * road_corner_hz
+    blocks = [plant]
+    for s in WHEELS:
+        blocks.append(control.ss([[-eps]], [[1.0]], [[road_scale]], [[0.0]], inputs=[f"w_{s}"],
+                                 outputs=[f"zg_{s}"], name=f"road_{s}"))
+    Wk = control.ss(standards.weighting_filter("Wk"))
+    blocks.append(control.ss(Wk.A, Wk.B, qa * Wk.C, qa * Wk.D, inputs=["z_saddle_ddot"],
+                             outputs=["p_comfort"], name="Wk"))
+    blocks.append(control.ss([], [], [], np.diag([qd / travel_scale, qd / travel_scale,
+                                                  qt / P.static_load_r, qt / P.static_load_f]),
+                             inputs=["defl_r", "defl_f", "F_tire_r", "F_tire_f"],
+                             outputs=["p_travel_r", "p_travel_f", "p_tire_r", "p_tire_f"],
+                             name="performance"))
+    blocks.append(control.ss([], [], [], np.eye(2) * qu / force_scale, inputs=["u_r", "u_f"],
+                             outputs=["p_force_r", "p_force_f"], name="effort"))
+    noise = [noise_deflection, noise_deflection, noise_acceleration, noise_acceleration]
+    for k, (m_name, sc) in enumerate(zip(HINF_MEASUREMENTS, noise)):
+        blocks.append(control.ss([], [], [], [[1.0, sc]], inputs=[m_name, f"n_{k}"],
+                                 outputs=[f"y_{m_name}"], name=f"sensor_{k}"))
+    w_in = ["w_r", "w_f"] + [f"n_{k}" for k in range(4)]
+    perf = ["p_comfort", "p_travel_r", "p_travel_f", "p_tire_r", "p_tire_f", "p_force_r",
+            "p_force_f"]
+    meas = [f"y_{m}" for m in HINF_MEASUREMENTS]
+    Pg = control.ss(control.interconnect(blocks, inputs=w_in + ["u_r", "u_f"],
+                                         outputs=perf + meas, check_unused=False))
+    try:
+        K0, _, gam0, _ = control.hinfsyn(Pg, len(meas), 2)
+        gam = float(gam0) * float(suboptimality)
+        if suboptimality == 1:
+            Ak, Bk, Ck, Dk = K0.A, K0.B, K0.C, K0.D
+        else:
+            from slycot import sb10ad
+            Ak, Bk, Ck, Dk = sb10ad(Pg.nstates, Pg.ninputs, Pg.noutputs, 2, len(meas), gam,
+                                    Pg.A, Pg.B, Pg.C, Pg.D, job=4)[1:5]
+    except Exception as exc:  # slycot raises several types
+        raise ControlDesignError(f"H-infinity synthesis failed: {exc}") from None
+    ctrl = control.ss(Ak, Bk, Ck, Dk, inputs=list(HINF_MEASUREMENTS), outputs=["u_r", "u_f"],
+                      name=name)
+    opt = control.ss(K0.A, K0.B, K0.C, K0.D, inputs=list(HINF_MEASUREMENTS),
+                     outputs=["u_r", "u_f"], name=f"{name}_optimal")
+    k_y = control.ss(Ak, Bk, Ck, Dk, inputs=meas, outputs=["u_r", "u_f"], name=name)
+    CL = control.ss(control.interconnect([Pg, k_y], inputs=w_in, outputs=perf,
+                                         name=f"{name}_weighted", check_unused=False))
+    check_stable(name, np.linalg.eigvals(CL.A))
+    return HinfDesign(ctrl, gam, float(gam0), opt, Pg, CL,
+                      {"comfort": qa, "travel": qd, "tire": qt, "force": qu,
+                       "road_scale": road_scale, "road_corner_hz": road_corner_hz,
+                       "noise_deflection": noise_deflection,
+                       "noise_acceleration": noise_acceleration,
+                       "suboptimality": float(suboptimality)})
