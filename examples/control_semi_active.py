@@ -33,7 +33,7 @@ def main(argv=None):
 
     model = mc.build_model()
     U = mc.kmh(80)
-    road = mc.RoadProfile.iso8608("C", 200.0, 0.05, seed=11)
+    road = mc.standards.road_profile("C", 200.0, 0.05, seed=11)
     dt = 1e-3
     t = np.arange(0.0, args.duration, dt)
     outs = ["z_saddle_ddot", "defl_f_dot", "u_f", "defl_r_dot", "u_r"]

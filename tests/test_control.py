@@ -246,7 +246,7 @@ def test_semi_active_never_injects_power(model):
     outs = ["u_r", "u_f", "z_dot", "mu_dot", "z_wr_dot", "z_tr_dot", "z_wf_dot", "z_tf_dot"]
     loop = cd.semi_active_skyhook(model, c_sky=2500.0, c_min=100.0, c_max=3000.0,
                                   outputs=outs[2:])
-    road = mc.RoadProfile.iso8608("C", 100.0, 0.05, seed=3)
+    road = mc.standards.road_profile("C", 100.0, 0.05, seed=3)
     t = np.arange(0.0, 0.8, 1e-3)
     res = cd.simulate_closed_loop(loop, road, U80, t, outputs=outs)
     y = dict(zip(outs, res.outputs))
@@ -267,7 +267,7 @@ def test_semi_active_with_fixed_coefficient_is_a_damper(model):
     loop = cd.semi_active_skyhook(model, c_sky=0.0, c_min=c, c_max=c)
     ref = cd.passive_loop(mc.build_model(model.params.replace(c_r=model.params.c_r + c,
                                                               c_f=model.params.c_f + c)))
-    road = mc.RoadProfile.iso8608("C", 100.0, 0.05, seed=4)
+    road = mc.standards.road_profile("C", 100.0, 0.05, seed=4)
     t = np.arange(0.0, 0.5, 1e-3)
     a = cd.simulate_closed_loop(loop, road, U80, t, outputs=["z_saddle_ddot", "defl_f"])
     b = cd.simulate_closed_loop(ref, road, U80, t, outputs=["z_saddle_ddot", "defl_f"])

@@ -20,7 +20,6 @@ import numpy as np
 
 from .. import standards
 from .._text import text_table
-from ..excitation import RoadProfile
 from ..model import MotorcycleModel, check_model
 from ..ride import road_response
 from ..simulation import line_spectrum_rms
@@ -76,10 +75,10 @@ class ComparisonRow:
 #: Quantities :meth:`Comparison.plot` draws: row field, scale, axis label.
 _PLOT_QUANTITIES = {
     "a_w": ("a_w", 1.0, "Wk-weighted saddle a_w [m/s^2]"),
-    "travel": ("travel_rms", 1e3, "RMS suspension travel [mm]"),
-    "tire_load": ("tire_load_rms", 1.0, "RMS dynamic tire load / static load [-]"),
-    "contact_loss": ("contact_loss", 100.0, "time with the tire off the road [%]"),
-    "force": ("force_rms", 1.0, "RMS actuator force [N]"),
+    "travel": ("travel_rms", 1e3, "RMS suspension travel,\nlarger of r/f [mm]"),
+    "tire_load": ("tire_load_rms", 1.0, "RMS dynamic tire load / static,\nlarger of r/f [-]"),
+    "contact_loss": ("contact_loss", 100.0, "time with a tire off the road,\nlarger of r/f [%]"),
+    "force": ("force_rms", 1.0, "RMS actuator force,\nlarger of r/f [N]"),
 }
 
 
@@ -218,7 +217,8 @@ class Comparison:
         Returns
         -------
         control.ControlPlot
-            ``axes`` of shape (len(quantities), len(speeds)); ``lines`` of
+            ``axes`` of shape (len(quantities), len(speeds)), the panels of a
+            row sharing their y axis; ``lines`` of
             the same shape, each entry the list of
             :class:`matplotlib.container.BarContainer` (one per series);
             ``legend`` the legend of the first panel.
@@ -252,9 +252,10 @@ class Comparison:
         def label(s):
             return s[0] if len(methods[s[0]]) == 1 else f"{s[0]} ({s[1]})"
 
-        fig = plt.figure(figsize=figsize or (max(5.0, 1.2 * len(conds) + 1.5) * len(speeds),
-                                             3.5 * len(qs)))
-        axes = np.atleast_2d(fig.subplots(len(qs), len(speeds), sharex=True, squeeze=False))
+        panel_w = min(max(5.0, 1.2 * len(conds) + 1.5), 7.0)
+        fig = plt.figure(figsize=figsize or (panel_w * len(speeds), 3.5 * len(qs)))
+        axes = np.atleast_2d(fig.subplots(len(qs), len(speeds), sharex=True, sharey="row",
+                                          squeeze=False))
         lines = np.empty(axes.shape, dtype=object)
         x = np.arange(len(conds))
         width = 0.8 / len(series)
@@ -503,7 +504,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                             for n, sd in zip(loads, r[2:4])]
                     add(loop, cond, v, a_w, r[:2], r[2:4], r[4:6], "closed form", lift)
                 if loop in simulated:
-                    simulate_row(loop, cond, v, RoadProfile.iso8608(rc, road_len, 0.05, seed),
+                    simulate_row(loop, cond, v, standards.road_profile(rc, road_len, 0.05, seed),
                                  road_len / U)
             for label, ex in cases.items():
                 if loop.linear:

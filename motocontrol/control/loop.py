@@ -166,8 +166,9 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     See Also
     --------
     passive_loop : the loop with the actuators held at zero.
-    motocontrol.control.skyhook, motocontrol.control.lqr_design,
-    motocontrol.control.hinf_design : controllers to join.
+    motocontrol.control.skyhook : an ideal damper law to join.
+    motocontrol.control.lqr_design : a full-state optimal controller to join.
+    motocontrol.control.hinf_design : an output-feedback controller to join.
     simulate_closed_loop : time response of a loop, linear or not.
     motocontrol.road_response : closed-form random-road response of a linear loop.
 
