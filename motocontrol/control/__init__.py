@@ -15,24 +15,24 @@ the wheel, positive pushing them apart, along the suspension deflection
 ``defl`` (positive in extension). The unsprung (wheel-side) velocity at a
 suspension is ``z_susp_dot - defl_dot``.
 
-The modules:
+The modules (all their public names are here):
 
-* :mod:`~motocontrol.control.hooks`: :func:`hybrid_hook` (:func:`skyhook`,
+* ``hooks``: :func:`hybrid_hook` (:func:`skyhook`,
   :func:`groundhook`), ideal linear dampers to the sky / to the ground,
   ``u = -c [alpha z_s' - (1 - alpha) z_u']``.
-* :mod:`~motocontrol.control.loop`: :func:`close_loop`, :func:`passive_loop`,
+* ``loop``: :func:`close_loop`, :func:`passive_loop`,
   :class:`ClosedLoop`, :func:`simulate_closed_loop`, :func:`loop_steady_state`.
-* :mod:`~motocontrol.control.semi_active`: :func:`semi_active_skyhook`,
+* ``semi_active``: :func:`semi_active_skyhook`,
   clipped skyhook on a controllable damper, a :func:`control.nlsys` that can
   only dissipate (``u defl' <= 0``), simulated with
   :func:`control.input_output_response`.
-* :mod:`~motocontrol.control.optimal`: :func:`lqr_design`, full-state LQR
+* ``optimal``: :func:`lqr_design`, full-state LQR
   (:func:`control.lqr`) on the ride states, taken relative to the road, plus
   an ISO 2631-1 Wk filter on the saddle acceleration; :func:`hinf_design`,
   output-feedback H-infinity (:func:`control.hinfsyn`, slycot) from
   suspension deflections and sprung-mass accelerations, with a Wk-weighted
   comfort objective.
-* :mod:`~motocontrol.control.compare`: :func:`compare_controllers`, passive
+* ``compare``: :func:`compare_controllers`, passive
   vs closed loops on comfort, travel, road holding (with the share of time a
   tire would lift off) and force, on ISO 8608 roads and on the
   nonuniformity cases passed in.
