@@ -100,16 +100,15 @@ def main(argv=None):
     save(cp.figure, args.out / "control_comparison_nonuniformities.png")
 
     linear = [cd.passive_loop(model)] + loops
-    fig = mc.plotting.bode_plot([lp.system for lp in linear], ["z_saddle_ddot"], ["zg_f"],
-                                freq_range_hz=(0.3, 60.0), labels=[lp.name for lp in linear],
-                                phase=False,
-                                title="Saddle vertical acceleration per unit front road "
-                                      "height, per controller")
+    fig = mc.plotting.frf_plot([lp.system for lp in linear], ["z_saddle_ddot"], ["zg_f"],
+                               freq_range_hz=(0.3, 60.0), labels=[lp.name for lp in linear],
+                               phase=False,
+                               title="Saddle vertical acceleration per unit front road "
+                                     "height, per controller").figure.figure
     save(fig, args.out / "control_comparison_bode.png")
     for lp in linear:
-        fig = mc.plotting.pole_zero_plot(lp.system, "z_saddle_ddot", "zg_f",
-                                         title=f"{lp.name}: closed-loop poles and zeros of "
-                                               f"z_saddle_ddot/zg_f")
+        fig = mc.channel_pole_zero(lp.system, "z_saddle_ddot", "zg_f").plot(
+            title=f"{lp.name}: closed-loop poles and zeros of z_saddle_ddot/zg_f").figure
         save(fig, args.out / f"control_comparison_pzmap_{lp.name}.png")
 
 

@@ -54,15 +54,17 @@ def main(argv=None):
         r = mc.road_response(loop, "C", U, ["defl_r", "defl_f", "u_r", "u_f"]).rms
         print(f"  {loop.name:<8} a_w = {a_w:.3f} m/s^2, travel {1e3 * r[0]:.1f}/{1e3 * r[1]:.1f} mm, "
               f"force {r[2]:.0f}/{r[3]:.0f} N (class C, 80 km/h)")
-    fig = mc.plotting.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
-                       freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
-                       title="Saddle acceleration per unit front road displacement")
+    fig = mc.plotting.frf_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
+                               freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
+                               title="Saddle acceleration per unit front road "
+                                     "displacement").figure
     path = args.out / "control_lqr_hinf_bode.png"
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print(f"wrote {path}")
     for loop in loops[1:]:
-        fig = mc.plotting.pole_zero_plot(loop.system, title=f"{loop.name} closed loop: poles")
+        fig = mc.channel_pole_zero(loop.system).plot(
+            title=f"{loop.name} closed loop: poles").figure
         path = args.out / f"control_{loop.name}_poles.png"
         fig.savefig(path, dpi=100)
         plt.close(fig)

@@ -55,15 +55,16 @@ def main(argv=None):
         print(f"wheel-hop peak of |F_tire_f/zg_f|, coupling={coupling!r}: passive "
               f"{peaks[0] / 1e3:.0f} kN/m, groundhook {peaks[1] / 1e3:.0f} kN/m")
 
-    fig = mc.plotting.bode_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
-                       freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
-                       title="Saddle acceleration per unit front road displacement")
+    fig = mc.plotting.frf_plot([lp.system for lp in loops], ["z_saddle_ddot"], ["zg_f"],
+                               freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
+                               title="Saddle acceleration per unit front road "
+                                     "displacement").figure
     path = args.out / "control_hooks_bode.png"
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print(f"wrote {path}")
-    fig = mc.plotting.pole_zero_plot(loops[1].system, "z_saddle_ddot", "zg_f",
-                            title="Skyhook closed loop: poles and zeros of z_saddle_ddot/zg_f")
+    fig = mc.channel_pole_zero(loops[1].system, "z_saddle_ddot", "zg_f").plot(
+        title="Skyhook closed loop: poles and zeros of z_saddle_ddot/zg_f").figure
     path = args.out / "control_skyhook_pzmap.png"
     fig.savefig(path, dpi=100)
     plt.close(fig)
