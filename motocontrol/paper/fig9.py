@@ -1,9 +1,12 @@
-"""The paper's reported results, as data, and its studies as functions.
+"""The paper's Fig 9 study: band RMS over the ISO 2631:1978 reduced comfort boundaries.
 
 Reference: "Motorcycle Analytical Modeling Including Tire-Wheel
-Nonuniformities for Ride Comfort Analysis" (the paper the model comes from).
-The values below are transcribed from the paper's text and tables; they are
-reference data for comparisons, never inputs of the model.
+Nonuniformities for Ride Comfort Analysis", section "Comfort Limits Analysis"
+and its Fig 9; ISO 2631:1978 for the boundaries. :func:`fig9_study` evaluates
+each case of :func:`~motocontrol.paper.nonuniformity_cases` at each speed as
+the paper does, compares the paper's claims (:data:`~motocontrol.paper.FIG9_CLAIMS`,
+:data:`~motocontrol.paper.FIG9_RANKING_CLAIM`) with the model and evaluates the
+alternatives that could explain a difference, alone and combined.
 """
 
 from __future__ import annotations
@@ -14,223 +17,13 @@ from dataclasses import dataclass
 
 from .._validate import positive_finite
 from ..standards import ISO2631_1978_RANGE_HZ
+from .cases import nonuniformity_cases
+from .reference import (FIG9_CLAIMS, FIG9_RANKING_CLAIM, PAPER_SPEEDS_KMH, Fig9Claim,
+                        Fig9RankingClaim)
 
-__all__ = ["PaperMode", "TABLE_1", "TABLE_1_NOTE", "PAPER_SPEEDS_KMH", "NonuniformityCase",
-           "nonuniformity_cases", "FIG11_SPEED_KMH", "fig11_cases", "Fig9Claim", "FIG9_CLAIMS",
-           "Fig9RankingClaim", "FIG9_RANKING_CLAIM", "Fig9Row", "Fig9Diagnostic",
-           "Fig9Comparison", "Fig9Ranking", "Fig9Study", "fig9_study", "OUTSIDE_ISO_RANGE",
-           "whole_period_timepts", "record_band_rms"]
-
-
-@dataclass(frozen=True)
-class PaperMode:
-    """One row of the paper's Table 1.
-
-    Attributes
-    ----------
-    index : int
-        Mode number.
-    frequency_hz : float
-        Natural frequency as printed [Hz].
-    printed : str
-        Description as printed.
-    description : str
-        Description with the paper's misprint corrected (see
-        :data:`TABLE_1_NOTE`); equal to ``printed`` elsewhere.
-    """
-
-    index: int
-    frequency_hz: float
-    printed: str
-    description: str
-
-
-#: Why one description of Table 1 is corrected.
-TABLE_1_NOTE = (
-    "Table 1 prints the 7th and 8th modes both as 'Torsional rear tire and wheel (in opposite "
-    "phase)'. The torsional subsystems of the two wheels are uncoupled from everything else, "
-    "so their frequencies follow in closed form from each wheel's data: the front pair is at "
-    "41.56 Hz and the rear pair at 41.72 Hz with the paper's parameters. In ascending order "
-    "the 7th mode (printed 41.64 Hz) is therefore the front pair and the 8th (41.70 Hz) the "
-    "rear pair."
-)
-
-_ROWS = [
-    (1, 1.87, "Motorcycle bounce", None),
-    (2, 2.67, "Motorcycle pitch", None),
-    (3, 15.80, "Torsional rear tire and wheel (in phase)", None),
-    (4, 17.40, "Torsional front tire and wheel (in phase)", None),
-    (5, 22.85, "Vertical displacement of rear wheel", None),
-    (6, 23.28, "Vertical displacement of front wheel", None),
-    (7, 41.64, "Torsional rear tire and wheel (in opposite phase)",
-     "Torsional front tire and wheel (in opposite phase)"),
-    (8, 41.70, "Torsional rear tire and wheel (in opposite phase)", None),
-    (9, 83.27, "Vertical displacement of rear tire", None),
-    (10, 98.81, "Vertical displacement of front tire", None),
-]
-
-#: The paper's Table 1 (natural frequencies and mode shapes).
-TABLE_1 = tuple(PaperMode(i, f, printed, corrected or printed)
-                for i, f, printed, corrected in _ROWS)
-
-
-# --------------------------------------------------------------------------
-# The paper's excitation studies (Figs 6-8, 9 and 11b)
-
-#: Forward speeds of the nonuniformity studies [km/h] (Figs 6-9).
-PAPER_SPEEDS_KMH = (50.0, 80.0, 120.0)
-
-
-@dataclass(frozen=True)
-class NonuniformityCase:
-    """One front-tire nonuniformity case of Figs 6-9.
-
-    Attributes
-    ----------
-    figure : str
-        The paper's figure (``"Fig 6"``, ``"Fig 7"``, ``"Fig 8"``).
-    kind : str
-        ``"imbalance"``, ``"eccentricity"`` or ``"out-of-roundness"``.
-    label : str
-        Short label as the paper states it (e.g. ``"m_imb 200 g"``).
-    excitations : tuple
-        The excitation objects.
-    """
-
-    figure: str
-    kind: str
-    label: str
-    excitations: tuple
-
-
-def nonuniformity_cases(params=None) -> tuple[NonuniformityCase, ...]:
-    """The six front-tire cases of Figs 6-8 (and Fig 9).
-
-    Mass imbalance 100 and 200 g (Fig 6), eccentricity 1 and 2 mm (Fig 7),
-    out-of-roundness a = 1.005 R_f and 1.01 R_f with b = R_f (Fig 8; the paper
-    prints a_f = 353.06 and 354.81 mm, b_f = 351.3 mm). Each is run at
-    :data:`PAPER_SPEEDS_KMH`.
-
-    Parameters
-    ----------
-    params : MotorcycleParameters, optional
-        Gives R_f (default: the paper's set).
-    """
-    from ..excitation import Eccentricity, MassImbalance, OutOfRoundness
-    from ..parameters import MotorcycleParameters
-
-    params = MotorcycleParameters.paper() if params is None else params
-    R = params.R_f
-    return (
-        NonuniformityCase("Fig 6", "imbalance", "m_imb 100 g", (MassImbalance(0.100, "front"),)),
-        NonuniformityCase("Fig 6", "imbalance", "m_imb 200 g", (MassImbalance(0.200, "front"),)),
-        NonuniformityCase("Fig 7", "eccentricity", "z_e 1 mm", (Eccentricity(0.001, "front"),)),
-        NonuniformityCase("Fig 7", "eccentricity", "z_e 2 mm", (Eccentricity(0.002, "front"),)),
-        NonuniformityCase("Fig 8", "out-of-roundness", "a_f 1.005 R_f",
-                          (OutOfRoundness(1.005 * R, R, "front"),)),
-        NonuniformityCase("Fig 8", "out-of-roundness", "a_f 1.01 R_f",
-                          (OutOfRoundness(1.01 * R, R, "front"),)),
-    )
-
-
-#: Speed of the Fig 11 study [km/h].
-FIG11_SPEED_KMH = 80.0
-
-
-def fig11_cases(params=None) -> dict[str, tuple]:
-    """The Fig 11b cases: front 2 mm eccentricity, alone and with 180 g imbalance.
-
-    "In phase" is ambiguous in the paper. Two readings are given:
-
-    * ``"2 mm + 180 g, same position"``: heavy spot and high spot at the same
-      place on the tire (theta = -alpha, :func:`~motocontrol.same_position_angles`);
-      their first-harmonic ring forces then oppose;
-    * ``"2 mm + 180 g, forces in phase"``: the imbalance force in phase with
-      the eccentricity's tread force (theta = pi with alpha = 0), so they add.
-
-    Returns
-    -------
-    dict of str to tuple of Excitation
-    """
-    from ..excitation import Eccentricity, MassImbalance, same_position_angles
-
-    theta, alpha = same_position_angles(0.0)
-    return {
-        "2 mm": (Eccentricity(0.002, "front", alpha),),
-        "2 mm + 180 g, same position": (Eccentricity(0.002, "front", alpha),
-                                        MassImbalance(0.180, "front", theta)),
-        "2 mm + 180 g, forces in phase": (Eccentricity(0.002, "front", 0.0),
-                                          MassImbalance(0.180, "front", math.pi)),
-    }
-
-
-# --------------------------------------------------------------------------
-# Fig 9: RMS of the sprung-mass acceleration over the ISO 2631 reduced
-# comfort boundaries, and the paper's claims about it
-
-
-@dataclass(frozen=True)
-class Fig9Claim:
-    """A statement of the paper about Fig 9, as a range of allowed exposure.
-
-    Attributes
-    ----------
-    label : str
-        Case label (see :func:`nonuniformity_cases`).
-    speed_kmh : float
-    text : str
-        The paper's words.
-    exposure_range_h : tuple of float
-        Allowed exposure under the reduced comfort boundary [h] that the
-        statement implies (lower, upper).
-    """
-
-    label: str
-    speed_kmh: float
-    text: str
-    exposure_range_h: tuple[float, float]
-
-
-#: The paper's text claims about Fig 9 ("Comfort Limits Analysis").
-FIG9_CLAIMS = (
-    Fig9Claim("z_e 2 mm", 50.0, "For 50 km/h, the front tire with an eccentricity of 2 mm is "
-              "between the 2.5 and 4 hour boundary comfort limit", (2.5, 4.0)),
-    Fig9Claim("z_e 2 mm", 80.0, "For 80 km/h, the 2 mm eccentricity and the tire out-of-roundness "
-              "... a_f of 354.8 mm have the highest levels of discomfort (between 2.5 and 4 hours "
-              "of exposure time)", (2.5, 4.0)),
-    Fig9Claim("a_f 1.01 R_f", 80.0, "For 80 km/h, the 2 mm eccentricity and the tire "
-              "out-of-roundness ... a_f of 354.8 mm have the highest levels of discomfort "
-              "(between 2.5 and 4 hours of exposure time)", (2.5, 4.0)),
-    Fig9Claim("m_imb 200 g", 120.0, "For 120 km/h, 200 g of mass imbalance has a significant "
-              "level of vibration, which becomes uncomfortable for a ride of 1 hour", (0.0, 1.0)),
-)
-
-
-@dataclass(frozen=True)
-class Fig9RankingClaim:
-    """The paper's statement about which Fig 9 cases are the most severe at one speed.
-
-    Attributes
-    ----------
-    speed_kmh : float
-    text : str
-        The paper's words.
-    top : tuple of str
-        The case labels it names as the most severe (see
-        :func:`nonuniformity_cases`).
-    """
-
-    speed_kmh: float
-    text: str
-    top: tuple[str, ...]
-
-
-#: The paper's ranking claim about Fig 9: at 80 km/h the 2 mm eccentricity and
-#: the out-of-roundness a_f = 354.8 mm (1.01 R_f) are the worst cases.
-FIG9_RANKING_CLAIM = Fig9RankingClaim(
-    80.0, "For 80 km/h, the 2 mm eccentricity and the tire out-of-roundness nonuniformity with "
-    "a semimajor axis a_f of 354.8 mm have the highest levels of discomfort",
-    ("z_e 2 mm", "a_f 1.01 R_f"))
+__all__ = ["Fig9Row", "Fig9Diagnostic", "Fig9Comparison", "Fig9Ranking", "Fig9Hypothesis",
+           "Fig9Study", "fig9_study", "OUTSIDE_ISO_RANGE", "WHEEL_DISC_ALTERNATIVE",
+           "exposure_range_text", "whole_period_timepts", "record_band_rms"]
 
 #: ISO 2631:1978 boundary of the paper's Fig 9.
 _RC = "reduced_comfort"
@@ -245,7 +38,7 @@ _STEPS_PER_PERIOD = 20
 OUTSIDE_ISO_RANGE = "outside the {:g}-{:g} Hz range of ISO 2631:1978".format(*ISO2631_1978_RANGE_HZ)
 
 #: The alternative evaluation that moves the ring forces to the wheel disc.
-_WHEEL_WHAT = "ring forces applied to the wheel disc Z_W"
+WHEEL_DISC_ALTERNATIVE = "ring forces applied to the wheel disc Z_W"
 #: Topics of the alternatives under which the ranking is re-evaluated (the
 #: RMS-method alternatives scale every case alike or compare an all-line RMS
 #: with one band's boundary; a record from rest is the same model).
@@ -285,6 +78,8 @@ class Fig9Row:
     exposure_transient : ExposureVerdict or None
     record_used_s : float or None
         Length of that record [s] (at most ``record_s``).
+    case : int
+        Index of the case in :func:`~motocontrol.paper.nonuniformity_cases`.
     """
 
     label: str
@@ -298,6 +93,7 @@ class Fig9Row:
     band_rms_transient: float | None
     exposure_transient: object
     record_used_s: float | None
+    case: int = -1
 
     @property
     def in_iso_range(self) -> bool:
@@ -459,6 +255,9 @@ class Fig9Ranking:
         :class:`Fig9Diagnostic`).
     outside : tuple of str
         Cases left out: their excitation lies outside the standard's bands.
+    cases : tuple of int
+        The indices of the cases in ``order`` (see
+        :func:`~motocontrol.paper.nonuniformity_cases`).
     """
 
     claim: Fig9RankingClaim
@@ -470,11 +269,54 @@ class Fig9Ranking:
     explanation: str
     what: str = "ours"
     outside: tuple[str, ...] = ()
+    cases: tuple[int, ...] = ()
 
     @property
     def top(self) -> tuple[str, ...]:
         """The most severe cases, as many as the paper names."""
         return self.order[:len(self.claim.top)]
+
+
+@dataclass(frozen=True)
+class Fig9Hypothesis:
+    """A combination of the model alternatives, scored against every Fig 9 claim.
+
+    The single alternatives (:class:`Fig9Diagnostic`) each change one thing;
+    a hypothesis changes one or more of the model alternatives at once (the
+    other Eq 10 coupling, the ring forces applied to the wheel disc) and
+    counts how many of the paper's exposure claims then lie in range and
+    whether the ranking is the paper's. These alternatives were found after
+    looking at the paper's results: a score is evidence for a reading of the
+    paper, not a model option.
+
+    Attributes
+    ----------
+    changes : tuple of str
+        The alternatives combined (each the ``what`` of a diagnostic).
+    what : str
+        The same in words (joined with "and").
+    in_range : tuple of bool or None
+        Per claim of :data:`~motocontrol.paper.FIG9_CLAIMS`: the band RMS in
+        the paper's range (None for a claim without a band).
+    claims_in_range : int
+        How many are in range.
+    claims : int
+        How many claims were scored.
+    ranking : Fig9Ranking
+        The ranking at the ranking claim's speed under this combination.
+    """
+
+    changes: tuple[str, ...]
+    what: str
+    in_range: tuple
+    claims_in_range: int
+    claims: int
+    ranking: Fig9Ranking
+
+    @property
+    def score(self) -> str:
+        """``"1 of 4"``: claims in range out of claims."""
+        return f"{self.claims_in_range} of {self.claims}"
 
 
 @dataclass(frozen=True)
@@ -499,8 +341,17 @@ class Fig9Study:
         without a ring force keep their own value there).
     ranking_finding : str
         In words, from the numbers: whether our ranking is the paper's, which
-        alternatives reproduce it, and what those alternatives do to the
-        paper's other Fig 9 claims.
+        alternatives reproduce it, what those alternatives do to the paper's
+        other Fig 9 claims, and the score of every combination of the model
+        alternatives.
+    hypotheses : tuple of Fig9Hypothesis
+        Every combination of the model alternatives (the other Eq 10
+        coupling, the ring forces on the wheel disc), scored.
+
+    See Also
+    --------
+    fig9_study : computes it.
+    motocontrol.paper.fig9_plot : draws it (also :meth:`plot`).
     """
 
     point: object
@@ -510,15 +361,76 @@ class Fig9Study:
     ranking: Fig9Ranking
     ranking_alternatives: tuple[Fig9Ranking, ...] = ()
     ranking_finding: str = ""
+    hypotheses: tuple[Fig9Hypothesis, ...] = ()
+
+    def to_pandas(self):
+        """The rows as a table: one row per case and speed.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``case``, ``case_index``, ``kind``, ``speed_kmh``,
+            ``frequency_hz``, ``band_hz``, ``band_rms_m_s2``, ``exposure_h``,
+            ``verdict``, ``band_rms_record_m_s2``, ``exposure_record_h``,
+            ``record_used_s``, ``a_w_m_s2`` (NaN where a row has no band or
+            no record).
+        """
+        import pandas as pd
+
+        def num(x):
+            return math.nan if x is None else float(x)
+
+        return pd.DataFrame(
+            [{"case": r.label, "case_index": r.case, "kind": r.kind, "speed_kmh": r.speed_kmh,
+              "frequency_hz": r.frequency_hz, "band_hz": num(r.band_hz),
+              "band_rms_m_s2": num(r.band_rms),
+              "exposure_h": num(None if r.exposure is None else r.exposure.exposure_h),
+              "verdict": r.verdict or r.exposure_text,
+              "band_rms_record_m_s2": num(r.band_rms_transient),
+              "exposure_record_h": num(None if r.exposure_transient is None
+                                       else r.exposure_transient.exposure_h),
+              "record_used_s": num(r.record_used_s), "a_w_m_s2": float(r.a_w)}
+             for r in self.rows])
+
+    def plot(self, **kwargs):
+        """The paper's Fig 9 for this study.
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`~motocontrol.paper.fig9_plot` (``exposures_h``,
+            ``transient``, ``title``, ``fig``).
+
+        Returns
+        -------
+        control.ControlPlot
+            One axes (``axes[0, 0]``): band RMS [m/s^2] against frequency [Hz].
+        """
+        from .figures import fig9_plot
+
+        return fig9_plot(self, **kwargs)
 
     @property
     def ranking_reproduced_by(self) -> tuple[str, ...]:
         """The ``what`` of every alternative whose ranking is the paper's."""
         return tuple(a.what for a in self.ranking_alternatives if a.agrees)
 
-    def row(self, label: str, speed_kmh: float) -> Fig9Row:
-        """The row of one case at one speed."""
-        return _find_row(self.rows, label, speed_kmh)
+    def row(self, case, speed_kmh: float) -> Fig9Row:
+        """The row of one case at one speed.
+
+        Parameters
+        ----------
+        case : int or str
+            Index of the case in :func:`~motocontrol.paper.nonuniformity_cases`,
+            or its label.
+        speed_kmh : float
+            Forward speed [km/h].
+
+        Returns
+        -------
+        Fig9Row
+        """
+        return _find_row(self.rows, case, speed_kmh)
 
     def table(self) -> str:
         """Text table of verdicts."""
@@ -534,11 +446,12 @@ class Fig9Study:
             right=(1, 2, 3, 4, 5))
 
 
-def _find_row(rows, label, speed_kmh):
+def _find_row(rows, case, speed_kmh):
+    key = "label" if isinstance(case, str) else "case"
     for r in rows:
-        if r.label == label and r.speed_kmh == speed_kmh:
+        if getattr(r, key) == case and r.speed_kmh == speed_kmh:
             return r
-    raise ValueError(f"no Fig 9 row for {label!r} at {speed_kmh} km/h")
+    raise ValueError(f"no Fig 9 row for case {case!r} at {speed_kmh} km/h")
 
 
 def whole_period_timepts(frequency_hz: float, record_s: float, dt: float):
@@ -709,6 +622,12 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
     -------
     Fig9Study
 
+    See Also
+    --------
+    Fig9Study.to_pandas, Fig9Study.plot
+    motocontrol.paper.paper_study : the whole paper, Fig 9 included.
+    motocontrol.nonuniformity_comfort : the steady state behind each row.
+
     Raises
     ------
     TypeError
@@ -727,7 +646,7 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
     --------
     >>> from motocontrol import build_model
     >>> study = fig9_study(build_model(), record_s=None)
-    >>> row = study.row("z_e 2 mm", 50.0)
+    >>> row = study.row(3, 50.0)           # the 2 mm eccentricity (case 3)
     >>> row.band_hz, row.exposure_text
     (6.3, '1.55 h')
     """
@@ -753,41 +672,41 @@ def fig9_study(model=None, *, point="z_ddot", record_s: float | None = 4.0,
     cases = nonuniformity_cases(model.params)
     bands = standards.third_octave_bands(*ISO2631_1978_RANGE_HZ)
     rows, lines = [], {}
-    for case in cases:
+    for ci, case in enumerate(cases):
         for v in PAPER_SPEEDS_KMH:
             res = nonuniformity_comfort(model, case.excitations, kmh(v), point=point)
-            lines[case.label, v] = res
+            lines[ci, v] = res
             f0 = float(res.frequencies_hz[np.argmax(np.abs(res.amplitudes))])
             k = bands.find(f0)
             if k < 0:  # no band of the standard: no boundary, no verdict
                 rows.append(Fig9Row(case.label, case.kind, v, f0, None, None, None, res.a_w,
-                                    None, None, None))
+                                    None, None, None, ci))
                 continue
             band_hz = float(bands.nominal[k])
             rms = _line_band_rms(res, band_hz)
             rows.append(Fig9Row(case.label, case.kind, v, f0, band_hz, rms,
-                                _band_exposure(rms, band_hz), res.a_w, None, None, None))
+                                _band_exposure(rms, band_hz), res.a_w, None, None, None, ci))
     if record_s is not None:
         rows = _with_records(model, cases, rows, point, record_s, dt)
     other = build_model(model.params,
                         coupling="absolute" if model.coupling == "paper" else "paper")
-    by_label = {c.label: c for c in cases}
     memo = {}
 
     def alternatives(row):
-        key = (row.label, row.speed_kmh)
+        key = (row.case, row.speed_kmh)
         if key not in memo:
-            memo[key] = _alternatives(model, other, by_label[row.label], row, lines[key], point)
+            memo[key] = _alternatives(model, other, cases[row.case], row, lines[key], point)
         return memo[key]
 
     comparisons = []
     for claim in FIG9_CLAIMS:
-        r = _find_row(rows, claim.label, claim.speed_kmh)
+        r = _find_row(rows, claim.case, claim.speed_kmh)
         comparisons.append(_compare(claim, r, alternatives(r), point))
     ranking = _ranking(rows, FIG9_RANKING_CLAIM, point)
     others = _ranking_alternatives(rows, FIG9_RANKING_CLAIM, point, alternatives)
+    hypotheses = _hypotheses(model, other, cases, rows, comparisons, FIG9_RANKING_CLAIM, point)
     return Fig9Study(point, record_s, tuple(rows), tuple(comparisons), ranking, others,
-                     _ranking_finding(ranking, others, comparisons))
+                     _ranking_finding(ranking, others, comparisons, hypotheses), hypotheses)
 
 
 def _with_records(model, cases, rows, point, record_s, dt):
@@ -825,14 +744,13 @@ def _with_records(model, cases, rows, point, record_s, dt):
                 f"({1 / f_w:.4g} s) it lasts {have:.4g} s, and the band needs at least "
                 f"{need:.3g} s (four frequency bins in the band); give record_s >= "
                 f"{math.ceil(need * f_w) / f_w:.3g} s, or None to skip the records")
-    by_label = {c.label: c for c in cases}
     out = []
     for r in rows:
         if not r.in_iso_range:
             out.append(r)
             continue
         t = whole_period_timepts(wheel_hz(r), record_s, dt)
-        spec = record_band_rms(model, by_label[r.label].excitations, kmh(r.speed_kmh), t,
+        spec = record_band_rms(model, cases[r.case].excitations, kmh(r.speed_kmh), t,
                                _one_band(r.band_hz), point=point)
         out.append(replace(r, band_rms_transient=float(spec.rms[0]),
                            exposure_transient=standards.iso2631_1978_exposure(spec, _RC),
@@ -884,7 +802,7 @@ def _alternatives(model, other, case, row, res, point) -> list[tuple]:
     out.append(("coupling", f'coupling="{other.coupling}"', band_rms_at(other, point), ""))
     wheel = _force_on_wheel_band_rms(model, case.excitations, U, point, row.band_hz)
     if wheel is not None:
-        out.append(("force on wheel", _WHEEL_WHAT, wheel, ""))
+        out.append(("force on wheel", WHEEL_DISC_ALTERNATIVE, wheel, ""))
     return out
 
 
@@ -930,7 +848,18 @@ def _open_below(rng: tuple[float, float]) -> bool:
     return rng[0] < ISO2631_1978_EXPOSURES_H[0]
 
 
-def _range_text(rng: tuple[float, float]) -> str:
+def exposure_range_text(rng: tuple[float, float]) -> str:
+    """A claim's exposure range in words: ``"2.5-4 h"``, or ``"under 1 h"`` if open below.
+
+    Parameters
+    ----------
+    rng : tuple of float
+        (lower, upper) allowed exposure [h], as in :attr:`Fig9Claim.exposure_range_h`.
+
+    Returns
+    -------
+    str
+    """
     lo, hi = rng
     return f"under {hi:g} h" if _open_below(rng) else f"{lo:g}-{hi:g} h"
 
@@ -980,7 +909,7 @@ def _diagnostics(row, alternatives, rms_range) -> tuple[Fig9Diagnostic, ...]:
 def _compare(claim: Fig9Claim, row: Fig9Row, alternatives, point) -> Fig9Comparison:
     """One claim against its row: the range, the relative difference, the words."""
     rng = claim.exposure_range_h
-    span = _range_text(rng)
+    span = exposure_range_text(rng)
     if not row.in_iso_range:
         text = (f"Our excitation at {row.frequency_hz:.2f} Hz lies {OUTSIDE_ISO_RANGE}: the "
                 f"standard has no boundary there, so there is no exposure to compare with the "
@@ -1016,7 +945,7 @@ def _compare(claim: Fig9Claim, row: Fig9Row, alternatives, point) -> Fig9Compari
 def _explain(claim: Fig9Claim, row: Fig9Row, direction: str, rms_range, diagnostics,
              point) -> str:
     """One or two sentences from the numbers: agreement or what could explain the difference."""
-    span = _range_text(claim.exposure_range_h)
+    span = exposure_range_text(claim.exposure_range_h)
     where = _point_text(point)
     ours = row.exposure_text
     counted = [d for d in diagnostics if d.topic != "transients" and not d.same_as_ours]
@@ -1057,35 +986,36 @@ def _explain(claim: Fig9Claim, row: Fig9Row, direction: str, rms_range, diagnost
 
 def _ranking(rows, claim: Fig9RankingClaim, point, *, what: str | None = None,
              values: dict | None = None) -> Fig9Ranking:
-    """Cases at the claim's speed by severity: ours, or ``values`` (label -> band RMS)."""
+    """Cases at the claim's speed by severity: ours, or ``values`` (case index -> band RMS)."""
     from ..standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 
     at = [r for r in rows if r.speed_kmh == claim.speed_kmh and r.in_iso_range]
     outside = tuple(r.label for r in rows if r.speed_kmh == claim.speed_kmh
                     and not r.in_iso_range)
-    rms = {r.label: r.band_rms if values is None else values[r.label] for r in at}
-    exposure = {r.label: r.exposure_text if values is None else
-                _band_exposure(rms[r.label], r.band_hz).exposure_text for r in at}
+    label = {r.case: r.label for r in rows}
+    rms = {r.case: r.band_rms if values is None else values[r.case] for r in at}
+    exposure = {r.case: r.exposure_text if values is None else
+                _band_exposure(rms[r.case], r.band_hz).exposure_text for r in at}
     longest = ISO2631_1978_EXPOSURES_H[-1]
-    severity = {r.label: rms[r.label] / iso2631_1978_boundary(r.band_hz, longest, _RC)
+    severity = {r.case: rms[r.case] / iso2631_1978_boundary(r.band_hz, longest, _RC)
                 for r in at}
-    labels = tuple(sorted(severity, key=lambda lab: -severity[lab]))  # stable: case order
+    order = tuple(sorted(severity, key=lambda k: -severity[k]))  # stable: case order
     what = f"our evaluation at {_point_text(point)}" if what is None else what
-    n = len(claim.top)
-    hits = len(set(labels[:n]) & set(claim.top))
+    n = len(claim.cases)
+    hits = len(set(order[:n]) & set(claim.cases))
     text = (f"Most severe {n} at {claim.speed_kmh:g} km/h, {what}: "
-            + ", ".join(f"{lab} ({exposure[lab]})" for lab in labels[:n]))
-    missed = [lab for lab in claim.top if lab not in labels[:n]]
+            + ", ".join(f"{label[k]} ({exposure[k]})" for k in order[:n]))
+    missed = [k for k in claim.cases if k not in order[:n]]
     if not missed:
         text += ", the paper's."
     else:
         text += "; " + "; ".join(
-            f"the paper's {lab} lies {OUTSIDE_ISO_RANGE}" if lab in outside else
-            f"the paper's {lab} ranks {labels.index(lab) + 1} of {len(labels)} "
-            f"({severity[lab]:.2g} x the {longest:g} h boundary)" for lab in missed) + "."
-    return Fig9Ranking(claim, labels, tuple(severity[lab] for lab in labels),
-                       tuple(exposure[lab] for lab in labels), hits, hits == n, text, what,
-                       outside)
+            f"the paper's {label[k]} lies {OUTSIDE_ISO_RANGE}" if k not in severity else
+            f"the paper's {label[k]} ranks {order.index(k) + 1} of {len(order)} "
+            f"({severity[k]:.2g} x the {longest:g} h boundary)" for k in missed) + "."
+    return Fig9Ranking(claim, tuple(label[k] for k in order),
+                       tuple(severity[k] for k in order), tuple(exposure[k] for k in order),
+                       hits, hits == n, text, what, outside, order)
 
 
 def _ranking_alternatives(rows, claim, point, alternatives) -> tuple[Fig9Ranking, ...]:
@@ -1096,19 +1026,70 @@ def _ranking_alternatives(rows, claim, point, alternatives) -> tuple[Fig9Ranking
     by construction is left out.
     """
     at = [r for r in rows if r.speed_kmh == claim.speed_kmh and r.in_iso_range]
-    per_row = {r.label: {what: (rms, same) for topic, what, rms, same in alternatives(r)
-                         if topic in _RANKING_TOPICS} for r in at}
-    whats = list(dict.fromkeys(w for r in at for w in per_row[r.label]))
+    per_row = {r.case: {what: (rms, same) for topic, what, rms, same in alternatives(r)
+                        if topic in _RANKING_TOPICS} for r in at}
+    whats = list(dict.fromkeys(w for r in at for w in per_row[r.case]))
     out = []
     for what in whats:
-        if all(per_row[r.label][what][1] for r in at if what in per_row[r.label]):
+        if all(per_row[r.case][what][1] for r in at if what in per_row[r.case]):
             continue  # the same as ours for every case
-        values = {r.label: per_row[r.label].get(what, (r.band_rms, ""))[0] for r in at}
+        values = {r.case: per_row[r.case].get(what, (r.band_rms, ""))[0] for r in at}
         out.append(_ranking(rows, claim, point, what=what, values=values))
     return tuple(out)
 
 
-def _ranking_finding(ranking: Fig9Ranking, alternatives, comparisons) -> str:
+def _hypotheses(model, other, cases, rows, comparisons, claim, point) -> tuple:
+    """Every combination of the model alternatives (Eq 10 coupling, ring forces on the disc).
+
+    For each combination other than our own evaluation: the band RMS of
+    every claim's case and of every case at the ranking claim's speed,
+    compared as the single alternatives are.
+    """
+    from ..ride import nonuniformity_comfort
+    from ..units import kmh
+
+    combos = [((), model, False), ((f'coupling="{other.coupling}"',), other, False),
+              ((WHEEL_DISC_ALTERNATIVE,), model, True),
+              ((f'coupling="{other.coupling}"', WHEEL_DISC_ALTERNATIVE), other, True)]
+    memo = {}
+
+    def value(m, disc, r):
+        key = (m.coupling, disc, r.case, r.speed_kmh)
+        if key not in memo:
+            ex = cases[r.case].excitations
+            v = None
+            if disc:
+                v = _force_on_wheel_band_rms(m, ex, kmh(r.speed_kmh), point, r.band_hz)
+            if v is None:  # no ring force: the move does not apply
+                v = (r.band_rms if m is model else
+                     _line_band_rms(nonuniformity_comfort(m, ex, kmh(r.speed_kmh), point=point),
+                                    r.band_hz))
+            memo[key] = float(v)
+        return memo[key]
+
+    out = []
+    for changes, m, disc in combos[1:]:
+        what = " and ".join(changes)
+        in_range = []
+        for c in comparisons:
+            if c.band_rms_range is None:
+                in_range.append(None)
+                continue
+            r = _find_row(rows, c.claim.case, c.claim.speed_kmh)
+            in_range.append(_relative_to_range(value(m, disc, r), c.band_rms_range) == 0.0)
+        at = [r for r in rows if r.speed_kmh == claim.speed_kmh and r.in_iso_range]
+        ranking = _ranking(rows, claim, point, what=what,
+                           values={r.case: value(m, disc, r) for r in at})
+        out.append(Fig9Hypothesis(changes, what, tuple(in_range),
+                                  sum(bool(x) for x in in_range), len(in_range), ranking))
+    return tuple(out)
+
+
+def _score_text(h) -> str:
+    return f"{h.claims_in_range} of the {h.claims} exposure claims in range"
+
+
+def _ranking_finding(ranking: Fig9Ranking, alternatives, comparisons, hypotheses=()) -> str:
     """Our ranking against the paper's, which alternatives reproduce it, and their claims."""
     claim = ranking.claim
     v = claim.speed_kmh
@@ -1123,21 +1104,38 @@ def _ranking_finding(ranking: Fig9Ranking, alternatives, comparisons) -> str:
     if not alternatives:
         return text
     if not repro:
-        return text + (" None of the alternative evaluations (" + ", ".join(
+        text += (" None of the alternative evaluations (" + ", ".join(
             a.what for a in alternatives) + ") gives the paper's ranking.")
-    text += (" The paper's ranking is reproduced " + ("only " if len(repro) == 1 else "")
-             + "with " + "; ".join(f"{a.what} (" + ", ".join(
-                 f"{lab} {ex}" for lab, ex in zip(a.top, a.exposure_text)) + ")"
-                 for a in repro) + ".")
-    for a in repro:
-        seen = [(c, d) for c in comparisons for d in c.diagnostics if d.what == a.what]
-        if seen:
-            text += (f" With {a.what}, " + "; ".join(
-                f"{c.claim.label} at {c.claim.speed_kmh:g} km/h is {d.exposure_text} "
-                f"({'inside' if d.inside_range else 'outside'} the paper's "
-                f"{_range_text(c.claim.exposure_range_h)})" for c, d in seen) + ".")
-    if [a.what for a in repro] == [_WHEEL_WHAT] and not ranking.agrees:
-        text += (" The paper's Fig 9 thus behaves as if its imbalance and out-of-roundness "
-                 "forces acted on the wheel disc, not on the tire ring where its Eqs 20 and 27 "
-                 "put them (and where this model, following the paper, applies them).")
+    else:
+        text += (" The paper's ranking is reproduced " + ("only " if len(repro) == 1 else "")
+                 + "with " + "; ".join(f"{a.what} (" + ", ".join(
+                     f"{lab} {ex}" for lab, ex in zip(a.top, a.exposure_text)) + ")"
+                     for a in repro) + ".")
+        for a in repro:
+            seen = [(c, d) for c in comparisons for d in c.diagnostics if d.what == a.what]
+            if seen:
+                text += (f" With {a.what}, " + "; ".join(
+                    f"{c.claim.label} at {c.claim.speed_kmh:g} km/h is {d.exposure_text} "
+                    f"({'inside' if d.inside_range else 'outside'} the paper's "
+                    f"{exposure_range_text(c.claim.exposure_range_h)})" for c, d in seen) + ".")
+    if hypotheses:
+        ours = sum(c.agrees for c in comparisons)
+        single = [h for h in hypotheses if len(h.changes) == 1]
+        best = max(hypotheses, key=lambda h: (h.claims_in_range, -len(h.changes)))
+        disc = next((h for h in single if h.changes == (WHEEL_DISC_ALTERNATIVE,)), None)
+        if disc is not None and disc.ranking.agrees and not ranking.agrees:
+            text += (f" One after-the-fact hypothesis, not a model option, is that the "
+                     f"paper's Fig 9 was computed with its imbalance and out-of-roundness "
+                     f"forces on the wheel disc instead of the tire ring where its Eqs 20 "
+                     f"and 27 put them (and where this model, following the paper, applies "
+                     f"them): it reproduces the ranking and puts {_score_text(disc)}, "
+                     f"against {ours} of {disc.claims} for our evaluation.")
+        text += (" Every combination of the model alternatives (Eq 10 coupling, ring "
+                 "forces on the disc): " + "; ".join(
+                     f"{h.what}: {_score_text(h)}, ranking "
+                     f"{'reproduced' if h.ranking.agrees else 'not reproduced'}"
+                     for h in hypotheses) + ".")
+        if best.claims_in_range < best.claims:
+            text += (f" The most claims in range, {best.score}, come with {best.what}; no "
+                     f"combination puts all {best.claims} in range.")
     return text
