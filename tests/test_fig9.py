@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol.paper import paper
+from motocontrol.paper import fig9 as paper
 from motocontrol import standards as comfort
 from motocontrol.excitation import collect_harmonics
 from motocontrol.signals import INPUTS
