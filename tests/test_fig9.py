@@ -1,7 +1,7 @@
 """The paper's Fig 9 study: rows, claims compared, diagnostics, ranking, records from rest.
 
 References: the allowed exposures are recomputed here from the ISO 2631:1978
-boundary law as DESIGN.md quotes it (FDP plateau 4-8 Hz against exposure
+boundary law of ISO 2631:1978 (FDP plateau 4-8 Hz against exposure
 time, f^-1/2 below 4 Hz, f above 8 Hz, reduced comfort = FDP/3.15, log-log
 between the tabulated times) and from band RMS values obtained by an
 independent route (the FRF at the excitation lines, mc.frf); the paper's
@@ -22,14 +22,14 @@ from motocontrol.signals import INPUTS
 from motocontrol.paper import (FIG9_CLAIMS, FIG9_RANKING_CLAIM, Fig9Diagnostic, fig9_study,
                                nonuniformity_cases, record_band_rms, whole_period_timepts)
 
-# DESIGN.md (ISO 2631:1978, secondary source): FDP plateau [m/s^2] per exposure [h]
+# ISO 2631:1978, vertical fatigue-decreased proficiency plateau [m/s^2] per exposure [h]
 FDP_T = np.array([1 / 60, 16 / 60, 25 / 60, 1.0, 2.5, 4.0, 8.0, 16.0, 24.0])
 FDP_P = np.array([2.8, 2.12, 1.8, 1.18, 0.71, 0.53, 0.315, 0.212, 0.14])
 RC_FACTOR = 1 / 3.15  # reduced comfort = FDP - 10 dB
 
 
 def shape_1978(f):
-    """ISO 2631:1978 frequency law relative to the 4-8 Hz plateau (DESIGN.md)."""
+    """ISO 2631:1978 frequency law relative to the 4-8 Hz plateau."""
     return math.sqrt(4 / f) if f < 4 else (1.0 if f <= 8 else f / 8)
 
 
@@ -118,7 +118,7 @@ def test_every_row_band_rms_by_the_frf_route(model, cases, study):
 
 def test_agrees_flags_against_the_papers_ranges(model, cases, study):
     # Reference: the paper's ranges (FIG9_CLAIMS) against our exposure,
-    # recomputed from the FRF band RMS and the DESIGN.md boundary law.
+    # recomputed from the FRF band RMS and the ISO 2631:1978 boundary law.
     for c in study.comparisons:
         ex = cases[c.claim.label].excitations
         row = study.row(c.claim.label, c.claim.speed_kmh)
@@ -262,7 +262,7 @@ def test_ranking_at_80_kmh_by_severity(study):
     r = study.ranking
     assert r.claim is FIG9_RANKING_CLAIM and r.claim.speed_kmh == 80.0
     rows = [x for x in study.rows if x.speed_kmh == 80.0]
-    # severity: band RMS over the band's 24 h reduced comfort boundary (DESIGN.md law)
+    # severity: band RMS over the band's 24 h reduced comfort boundary (ISO 2631:1978 law)
     sev = {x.label: x.band_rms / (RC_FACTOR * 0.14 * shape_1978(x.band_hz)) for x in rows}
     order = sorted(sev, key=lambda k: -sev[k])
     assert list(r.order) == order
@@ -389,7 +389,7 @@ def test_fig9_bad_model():
 # one source of truth: the range and the relative difference live in the comparison
 
 def rc_boundary(nominal_hz, exposure_h):
-    """Reduced comfort boundary [m/s^2] at one of the tabulated times (DESIGN.md law)."""
+    """Reduced comfort boundary [m/s^2] at one of the tabulated times (ISO 2631:1978 law)."""
     k = int(np.flatnonzero(np.isclose(FDP_T, exposure_h, rtol=1e-12))[0])
     return RC_FACTOR * FDP_P[k] * shape_1978(nominal_hz)
 
@@ -398,7 +398,7 @@ def test_comparison_holds_the_band_rms_range_and_the_relative_difference(study):
     for c in study.comparisons:
         row = study.row(c.claim.label, c.claim.speed_kmh)
         lo, hi = c.claim.exposure_range_h
-        # Reference: the DESIGN.md boundary at the range's ends (an open range below
+        # Reference: the ISO 2631:1978 boundary at the range's ends (an open range below
         # the standard's shortest time, "under 1 h", has no upper RMS end)
         low = rc_boundary(row.band_hz, hi)
         high = math.inf if lo < FDP_T[0] else rc_boundary(row.band_hz, lo)
@@ -566,3 +566,76 @@ def test_table_uses_the_shared_text_table(study):
         [(r.label, f"{r.speed_kmh:.0f}", f"{r.frequency_hz:.2f}", f"{r.band_hz:g}",
           f"{r.band_rms:.4f}", f"{r.a_w:.4f}", r.exposure_text, r.verdict) for r in study.rows],
         right=(1, 2, 3, 4, 5))
+
+
+# ---------------------------------------------------------------------------
+# combinations of the model alternatives, and the results as a table
+
+def test_every_combination_of_the_model_alternatives_is_scored(model, cases, study):
+    """Claims in range under each combination of coupling and ring-force location.
+
+    Reference: band RMS by the independent routes above (lines_band_rms: the FRF at
+    the excitation lines of the model with that coupling; wheel_disc_band_rms: Eq 14
+    solved with the ring forces on the wheel disc), the exposure from the ISO
+    2631:1978 law (rc_exposure_h), against each claim's range. A case without a ring
+    force (the eccentricity) keeps the value of its coupling under the disc move.
+    """
+    absolute = mc.build_model(coupling="absolute")
+
+    def value(m, disc, label, v, band_hz):
+        ex, U = cases[label].excitations, mc.kmh(v)
+        ring = any(type(e).__name__ != "Eccentricity" for e in ex)
+        if disc and ring:
+            return wheel_disc_band_rms(m, ex, U, band_hz)
+        return lines_band_rms(m, ex, U, "z_ddot", band_hz)
+
+    combos = {('coupling="absolute"',): (absolute, False),
+              ("ring forces applied to the wheel disc Z_W",): (model, True),
+              ('coupling="absolute"', "ring forces applied to the wheel disc Z_W"):
+                  (absolute, True)}
+    assert [h.changes for h in study.hypotheses] == list(combos)
+    for h in study.hypotheses:
+        m, disc = combos[h.changes]
+        want = []
+        for c in FIG9_CLAIMS:
+            band = study.row(c.case, c.speed_kmh).band_hz
+            h_exp = rc_exposure_h(value(m, disc, c.label, c.speed_kmh, band), band)
+            want.append(in_range(h_exp, c.exposure_range_h))
+        assert list(h.in_range) == want, h.what
+        assert h.claims_in_range == sum(want) and h.claims == len(FIG9_CLAIMS)
+        assert h.score == f"{sum(want)} of {len(FIG9_CLAIMS)}"
+    score = {h.changes: h.claims_in_range for h in study.hypotheses}
+    # with the paper's data: each alternative alone puts 1 of the 4 in range, both 2
+    assert list(score.values()) == [1, 1, 2]
+    disc = study.hypotheses[1]
+    assert disc.ranking.agrees and not study.hypotheses[2].ranking.agrees
+    # the finding words the disc move as a hypothesis, with its score and the combinations
+    f = study.ranking_finding
+    assert "after-the-fact hypothesis" in f and "behaves as if" not in f
+    assert "it reproduces the ranking and puts 1 of the 4 exposure claims in range" in f
+    assert ('coupling="absolute" and ring forces applied to the wheel disc Z_W: 2 of the 4 '
+            'exposure claims in range') in f
+
+
+def test_to_pandas_one_row_per_case_and_speed(study):
+    df = study.to_pandas()
+    assert len(df) == len(study.rows) == 18
+    assert list(df.columns) == ["case", "case_index", "kind", "speed_kmh", "frequency_hz",
+                                "band_hz", "band_rms_m_s2", "exposure_h", "verdict",
+                                "band_rms_record_m_s2", "exposure_record_h", "record_used_s",
+                                "a_w_m_s2"]
+    for (_, x), r in zip(df.iterrows(), study.rows):
+        assert (x["case"], x["case_index"], x["speed_kmh"]) == (r.label, r.case, r.speed_kmh)
+        assert x["band_rms_m_s2"] == r.band_rms and x["a_w_m_s2"] == r.a_w
+        assert x["exposure_h"] == r.exposure.exposure_h
+        assert x["band_rms_record_m_s2"] == r.band_rms_transient
+    assert [c.label for c in nonuniformity_cases()] == list(dict.fromkeys(df["case"]))
+
+
+def test_claims_refer_to_cases_by_index(study):
+    cases = nonuniformity_cases()
+    for c in FIG9_CLAIMS:
+        assert cases[c.case].label == c.label
+        assert study.row(c.case, c.speed_kmh) is study.row(c.label, c.speed_kmh)
+    assert FIG9_RANKING_CLAIM.top == tuple(cases[k].label for k in FIG9_RANKING_CLAIM.cases)
+    assert [cases[k].label for k in study.ranking.cases] == list(study.ranking.order)
