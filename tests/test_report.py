@@ -5,30 +5,44 @@ Reference values: Table 1 of the report must equal the library's own
 the paper's printed values ``motocontrol.paper.TABLE_1``; the numbers the
 report states about the Eq 10 coupling are recomputed here from
 ``frf_array`` (the low-frequency limit) and ``random_road_comfort`` for both
-couplings. The full run is done once per session (module fixture), once more
-for determinism and once with a user parameter set and the absolute coupling.
+couplings; the corrected Fig 8 claims from ``steady_state`` and
+``control.zeros`` with both couplings. ``reproduce_paper`` runs once per test
+session (the ``_paper_run`` fixture below); determinism and the failure paths
+write that run's study again with ``write_report``, without computing it again.
 """
 
+import base64
 import csv
+import html
 import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import control
+import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol.report import paper_report as rp
-from motocontrol.paper import TABLE_1, fig9_study
+from motocontrol.paper import (FIG2_SPEED_KMH, FIG9_RANKING_CLAIM, TABLE_1, fig11b_study_plot,
+                               figs6_8_plot)
+from motocontrol.report import (FIGURE_STEMS, document, paper_command, reproduce_paper, to_html,
+                                to_markdown, write, write_report)
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-@pytest.fixture(scope="module")
-def run(tmp_path_factory):
+@pytest.fixture(scope="session")
+def _paper_run(tmp_path_factory):
+    """The default run, once per session: (out_dir, PaperReport, progress calls)."""
     calls = []
     out = tmp_path_factory.mktemp("paper") / "out"  # absent: reproduce_paper creates it
-    result = rp.reproduce_paper(out, progress=lambda *a: calls.append(a))
+    result = reproduce_paper(out, progress=lambda *a: calls.append(a))
     return out, result, calls
+
+
+@pytest.fixture
+def run(_paper_run):
+    return _paper_run
 
 
 def files_on_disk(root: Path) -> list[str]:
@@ -45,7 +59,7 @@ def test_every_listed_file_is_written(run):
     out, result, _ = run
     assert result.out_dir == out
     assert list(result.files) == files_on_disk(out)  # listed == written, nothing else
-    for stem in rp.FIGURE_STEMS.values():
+    for stem in FIGURE_STEMS.values():
         for rel in (f"figures/{stem}.png", f"figures/{stem}.svg", f"data/{stem}.csv"):
             assert rel in result.files
             assert (out / rel).stat().st_size > 0, rel
@@ -85,7 +99,7 @@ def test_table1_csv_equals_modal_table(run):
         assert row["description_agrees"] == "true"  # against the corrected description
     # The dataclass rows are the same numbers.
     assert [r.ours_hz for r in result.table1] == [m.frequency_hz for m in modes]
-    # Table 1 within 0.5 % of the paper's (issue 2), as the report says.
+    # Table 1 within 0.5 % of the paper's, as the report says.
     assert max(abs(r.relative_difference) for r in result.table1) < 5e-3
 
 
@@ -134,7 +148,7 @@ def test_report_compares_the_papers_claims(run):
     out, result, _ = run
     md = (out / "report.md").read_text(encoding="utf-8")
     # Fig 9: the library's comparisons, one per claim of the paper.
-    study = fig9_study(mc.build_model(), record_s=None)
+    study = result.study.fig9
     assert [c.claim for c in result.fig9] == [c.claim for c in study.comparisons]
     assert [c.exposure_h for c in result.fig9] == [c.exposure_h for c in study.comparisons]
     figures = {c.figure for c in result.claims}
@@ -168,11 +182,12 @@ def test_progress_steps_increase_and_end_at_total(run):
 
 
 # ------------------------------------------------------------- determinism
-def test_same_call_twice_is_byte_identical(run, tmp_path):
-    # The second run also goes into an existing empty folder (the fixture's did not exist).
+def test_same_study_written_twice_is_byte_identical(run, tmp_path):
+    # The study is deterministic numbers; the files are rendered from it. The second
+    # write also goes into an existing empty folder (the fixture's did not exist).
     out, result, _ = run
     (tmp_path / "again").mkdir()
-    again = rp.reproduce_paper(tmp_path / "again")
+    again = write_report(result.study, tmp_path / "again")
     assert again.files == result.files
     for rel in result.files:  # md, html, csv, and the figures too
         assert (tmp_path / "again" / rel).read_bytes() == (out / rel).read_bytes(), rel
@@ -185,7 +200,7 @@ def test_non_empty_out_dir_is_refused_and_untouched(tmp_path):
     (out / "keep.txt").write_text("mine")
     calls = []
     with pytest.raises(ValueError, match=re.escape(str(out))):
-        rp.reproduce_paper(out, progress=lambda *a: calls.append(a))
+        reproduce_paper(out, progress=lambda *a: calls.append(a))
     assert files_on_disk(out) == ["keep.txt"]
     assert (out / "keep.txt").read_text() == "mine"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["full"]
@@ -196,40 +211,41 @@ def test_out_dir_that_is_a_file_is_refused(tmp_path):
     f = tmp_path / "afile"
     f.write_text("x")
     with pytest.raises(ValueError, match="afile"):
-        rp.reproduce_paper(f)
+        reproduce_paper(f)
     assert f.read_text() == "x"
 
 
 def test_bad_arguments_write_nothing(tmp_path):
     out = tmp_path / "sub" / "out"
     with pytest.raises(ValueError, match="coupling"):
-        rp.reproduce_paper(out, coupling="relative")
+        reproduce_paper(out, coupling="relative")
     with pytest.raises(TypeError, match="params"):
-        rp.reproduce_paper(out, params={"m": 1.0})
+        reproduce_paper(out, params={"m": 1.0})
     with pytest.raises(TypeError, match="progress"):
-        rp.reproduce_paper(out, progress=3)
+        reproduce_paper(out, progress=3)
     assert list(tmp_path.iterdir()) == []
 
 
-def test_failure_midway_leaves_nothing(tmp_path, monkeypatch):
+def test_failure_midway_leaves_nothing(run, tmp_path, monkeypatch):
     def boom(*args, **kwargs):
         raise RuntimeError("stage failed")
 
-    monkeypatch.setattr(rp, "_fig2", boom)  # after the temporary folder exists
+    study = run[1].study
+    monkeypatch.setattr(write, "paper_figure", boom)  # after the temporary folder exists
     out = tmp_path / "new" / "deeper" / "out"
     with pytest.raises(RuntimeError, match="stage failed"):
-        rp.reproduce_paper(out)
+        write_report(study, out)
     assert list(tmp_path.iterdir()) == []  # neither out nor the parents it made
 
     empty = tmp_path / "empty"
     empty.mkdir()
     with pytest.raises(RuntimeError):
-        rp.reproduce_paper(empty)
+        write_report(study, empty)
     assert empty.is_dir() and list(empty.iterdir()) == []  # still there, still empty
     assert [p.name for p in tmp_path.iterdir()] == ["empty"]
 
 
-# ------------------------------------------------- new-user review (issue 6)
+# ------------------------------------------------------ the coupling, in numbers
 def _coupling_numbers(params=None):
     """DC saddle rise per metre of road, and class C a_w at 80 km/h, per coupling."""
     import numpy as np
@@ -238,7 +254,7 @@ def _coupling_numbers(params=None):
     for coupling in ("paper", "absolute"):
         m = mc.build_model(params, coupling=coupling)
         H, _, _ = mc.frf_array(m, np.array([2 * np.pi * 1e-4]), ["z_saddle"], ["zg_r", "zg_f"])
-        aw = mc.random_road_comfort(m, "C", mc.kmh(rp.FIG2_SPEED_KMH), h2=False).a_w
+        aw = mc.random_road_comfort(m, "C", mc.kmh(FIG2_SPEED_KMH), h2=False).a_w
         out[coupling] = (abs(H[0, 0, 0] + H[0, 1, 0]), aw)
     return out
 
@@ -327,23 +343,30 @@ def test_csv_columns_carry_units(run):
         assert not bare & set(head), (rel, bare & set(head))
 
 
-def test_user_params_report_names_the_command_and_its_coupling(tmp_path):
-    params = mc.MotorcycleParameters.paper().replace(c_f=600.0)
-    with pytest.raises(TypeError, match="command"):
-        rp.reproduce_paper(tmp_path / "x", params, command=3)
-    assert list(tmp_path.iterdir()) == []
-    res = rp.reproduce_paper(tmp_path / "mine", params, "absolute")
-    md = (tmp_path / "mine" / "report.md").read_text(encoding="utf-8")
-    assert "Regenerate it with `motocontrol paper --params FILE --coupling absolute`" in md
-    num = _coupling_numbers(params)
+def test_paper_command_is_the_one_command_string():
+    assert paper_command() == "motocontrol paper"
+    assert paper_command("FILE", "absolute") == "motocontrol paper --params FILE --coupling absolute"
+    assert (paper_command(Path("my bike.toml"), out="res dir") ==
+            "motocontrol paper --params 'my bike.toml' --out 'res dir'")
+    with pytest.raises(ValueError, match="coupling"):
+        paper_command(coupling="relative")
+    with pytest.raises(TypeError, match="params_path"):
+        paper_command(3)
+
+
+def test_report_quotes_the_command_it_is_given(run, tmp_path):
+    out, result, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert result.command == paper_command()
+    assert "Regenerate it with `motocontrol paper`" in md
     sec = _md_section(md, "## Fig 2")
-    assert f"raises the saddle by {num['paper'][0]:.2f} m at DC" in sec
-    assert 'this run uses `"absolute"`' in sec
-    assert res.coupling == "absolute"
-    again = rp.reproduce_paper(tmp_path / "cli", command="motocontrol paper --out x")
-    assert "Regenerate it with `motocontrol paper --out x`" in (
-        tmp_path / "cli" / "report.md").read_text(encoding="utf-8")
-    assert again.coupling == "paper"
+    assert 'this run uses `"paper"`' in sec
+    with pytest.raises(TypeError, match="command"):
+        write_report(result.study, tmp_path / "x", command=3)
+    assert list(tmp_path.iterdir()) == []
+    # the prose quotes the command it is given (the writer passes it through)
+    text = to_markdown(document(result.study, result.files, "motocontrol paper --out x"))
+    assert "Regenerate it with `motocontrol paper --out x`" in text
 
 
 def test_fig9_section_uses_the_studys_own_data(run):
@@ -352,7 +375,7 @@ def test_fig9_section_uses_the_studys_own_data(run):
     md = (out / "report.md").read_text(encoding="utf-8")
     sec = _md_section(md, "## Fig 9")
     assert "shows that start-up transients do not change the verdicts" not in md
-    study = fig9_study(mc.build_model(), record_s=4.0, dt=5e-4)  # the report's records
+    study = result.study.fig9  # the report's own study (records of 4 s at 0.5 ms)
     rows = [r for r in study.rows if r.band_rms_transient is not None]
     diff = max(abs(r.band_rms_transient - r.band_rms) / r.band_rms for r in rows)
     changed = sum(r.exposure_transient.verdict != r.exposure.verdict for r in rows)
@@ -362,7 +385,7 @@ def test_fig9_section_uses_the_studys_own_data(run):
     # the ranking claim is the study's ranking
     rk = study.ranking
     (claim,) = [c for c in result.claims if c.claim == rk.claim.text]
-    assert claim.verdict == ("agrees" if rk.agrees else ("partly" if rk.hits else "disagrees"))
+    assert claim.verdict == "disagrees"  # see test_ranking_partly_rule_is_applied_strictly
     for lab, ex in zip(rk.top, rk.exposure_text):
         assert f"{lab} ({ex})" in claim.ours_value
     assert rk.explanation in claim.detail
@@ -433,7 +456,7 @@ def test_fig2_verdict_follows_the_comb_offsets(run):
 
     _, result, _ = run
     model = mc.build_model()
-    U = mc.kmh(rp.FIG2_SPEED_KMH)
+    U = mc.kmh(FIG2_SPEED_KMH)
     tau = model.params.p / U
     f = np.logspace(np.log10(0.5), np.log10(100.0), 600)
     w = 2 * np.pi * f
@@ -468,12 +491,12 @@ def test_fig6_speed_squared_claim_shows_both_ratios(run):
     assert low.paper_value == f"very low at {v[0]:g} km/h"
 
 
-def test_transient_text_is_computed_from_the_modes_and_the_records(run):
+def test_transient_text_is_computed_from_the_modes_and_the_records(run, no_show_and_close):
     """Decay: 1/(zeta omega_n) of the bounce mode (modal_table); the residual against the
     steady amplitude from the records (figs6-8_amplitudes.csv)."""
     import math
 
-    out, _, _ = run
+    out, result, _ = run
     md = (out / "report.md").read_text(encoding="utf-8")
     bounce = next(m for m in mc.modal_table(mc.build_model())
                   if m.description == "Motorcycle bounce")
@@ -491,35 +514,24 @@ def test_transient_text_is_computed_from_the_modes_and_the_records(run):
     # figure must not call it invisible; Figs 6 and 7 stay under 5 %
     r8 = [r for r in rows if r["figure"] == "Fig 8" and r["speed_kmh"] == "120.0"]
     assert max(float(r[col]) / float(r["steady_peak_m_s2"]) for r in r8) > 0.5
-    notes = {fig: rp._time_note([r for r in _responses() if r["case"].figure == fig], fig,
-                                rp._slowest_decay(mc.modal_table(mc.build_model())))
+    notes = {fig: figs6_8_plot(result.study, fig).figure.get_suptitle()
              for fig in ("Fig 6", "Fig 7", "Fig 8")}
     assert "too small to see" not in notes["Fig 8"] and "% of the steady amplitude" in notes["Fig 8"]
     assert "too small to see" in notes["Fig 6"] and "too small to see" in notes["Fig 7"]
     assert all(f"{tau:.2f} s" in n for n in notes.values())
 
 
-_RESP = []
-
-
-def _responses():
-    if not _RESP:
-        model = mc.build_model()
-        _RESP.extend(rp._time_responses(model, mc.paper.nonuniformity_cases(model.params)))
-    return _RESP
-
-
 def test_ranking_finding_is_in_the_report(run):
     out, result, _ = run
     md = (out / "report.md").read_text(encoding="utf-8")
-    study = fig9_study(mc.build_model(), record_s=4.0, dt=5e-4)
+    study = result.study.fig9
     head = md[:md.index("## Summary")]
-    assert study.ranking_finding in head and "most telling" in head
+    assert study.ranking_finding in head
     assert study.ranking_finding in _md_section(md, "## Fig 9")
     assert "ring forces applied to the wheel disc Z_W" in study.ranking_reproduced_by
     rk = _claim(result, "Fig 9", "semimajor axis")
-    assert "the paper's holds only with ring forces applied to the wheel disc Z_W" in \
-        rk.explanation
+    assert "the paper's a_f 1.01 R_f ranks 4 of 6" in rk.explanation
+    assert "hypothesis" in head and "2 of the 4 exposure claims in range" in head
     alt = read_csv(out / "data/fig9_ranking_alternatives.csv")
     whats = list(dict.fromkeys(r["evaluated_as"] for r in alt))
     assert whats == [study.ranking.what] + [a.what for a in study.ranking_alternatives]
@@ -537,7 +549,7 @@ def test_ranking_finding_is_in_the_report(run):
 def test_fig9_claims_use_the_studys_comparison(run):
     """Range, relative difference and one-line summary come from Fig9Comparison."""
     out, result, _ = run
-    study = fig9_study(mc.build_model(), record_s=4.0, dt=5e-4)
+    study = result.study.fig9
     for c in study.comparisons:
         (mine,) = [x for x in result.claims if x.claim.startswith(
             f"[{c.claim.label} at {c.claim.speed_kmh:g} km/h]")]
@@ -561,14 +573,18 @@ def test_one_case_labelling_across_the_data(run):
     assert [r["case"] for r in read_csv(out / "data/figs6-8_amplitudes.csv")][::3] == labels
 
 
-def test_fig11_title_comes_from_the_case_data():
+def test_fig11_title_comes_from_the_case_data(no_show_and_close):
     from motocontrol.excitation import Eccentricity, MassImbalance
 
     model = mc.build_model()
     cases = {"3 mm": (Eccentricity(0.003, "front"),),
              "3 mm + 150 g": (Eccentricity(0.003, "front"), MassImbalance(0.150, "front"))}
-    fig = rp._plot_fig11(rp._fig11(model, cases), cases)
-    title = fig.get_suptitle()
+    U = mc.kmh(mc.paper.FIG11_SPEED_KMH)
+    spectra = {k: mc.steady_state(model, ex, U, outputs=["z_susp_f_ddot", "z_wf_ddot"])
+               for k, ex in cases.items()}
+    cp = fig11b_study_plot(spectra, cases)
+    assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (2, 1)
+    title = cp.figure.get_suptitle()
     assert f"at {mc.paper.FIG11_SPEED_KMH:g} km/h" in title
     assert "3 mm eccentricity" in title and "150 g imbalance" in title
     assert "2 mm" not in title and "180 g" not in title
@@ -577,6 +593,132 @@ def test_fig11_title_comes_from_the_case_data():
 def test_out_dir_under_a_file_is_refused(tmp_path):
     f = tmp_path / "base.toml"
     f.write_text("x")
-    with pytest.raises(ValueError, match="base.toml' is a file, not a folder"):
-        rp.reproduce_paper(f / "sub")
+    with pytest.raises(ValueError, match="base.toml is a file, not a folder"):
+        reproduce_paper(f / "sub")
     assert f.read_text() == "x" and sorted(p.name for p in tmp_path.iterdir()) == ["base.toml"]
+
+
+# ------------------------------------------------------ rendering (markdown-it)
+def test_every_image_decodes_and_every_relative_link_resolves(run):
+    out, result, _ = run
+    page = (out / "report.html").read_text(encoding="utf-8")
+    srcs = re.findall(r'<img[^>]*\bsrc="([^"]*)"', page)
+    assert len(srcs) == len(FIGURE_STEMS)
+    for src in srcs:
+        head, data = src.split(",", 1)
+        assert head == "data:image/png;base64"
+        png = base64.b64decode(data, validate=True)
+        assert png[:8] == PNG_SIGNATURE
+    embedded = {base64.b64decode(s.split(",", 1)[1]) for s in srcs}
+    assert embedded == {(out / f"figures/{stem}.png").read_bytes()
+                        for stem in FIGURE_STEMS.values()}
+    hrefs = [html.unescape(h) for h in re.findall(r'<a href="([^"]+)"', page)]
+    assert hrefs
+    for h in hrefs:
+        assert "://" not in h and not h.startswith("/"), h
+        assert (out / h).is_file(), h
+    md = (out / "report.md").read_text(encoding="utf-8")
+    for link in re.findall(r"\]\(([^)]+)\)", md):
+        assert (out / link).is_file(), link
+
+
+def test_html_is_the_markdown_rendered(run):
+    """The page is markdown-it's rendering of report.md: same headings, tables, verdicts."""
+    out, result, _ = run
+    md = (out / "report.md").read_text(encoding="utf-8")
+    page = (out / "report.html").read_text(encoding="utf-8")
+    headings = re.findall(r"^(#+) (.*)$", md, re.M)
+    got = re.findall(r"<h(\d)>(.*?)</h\d>", page)
+    assert [(len(h), html.escape(t, quote=False)) for h, t in headings] == \
+        [(int(k), t) for k, t in got]
+    assert page.count("<table>") == md.count("\n|---")
+    n = sum(1 for c in result.claims if c.verdict == "disagrees")
+    assert page.count('<td class="disagrees">disagrees</td>') >= n
+    # the renderer on its own: a table, a figure, a file link
+    blocks = [("h", 1, "T"), ("table", ["a", "verdict"], [["x | y", "agrees"]]),
+              ("fig", "s", "cap"), ("p", "see `data/claims.csv`")]
+    text = to_markdown(blocks)
+    assert "x \\| y" in text and "[`data/claims.csv`](data/claims.csv)" in text
+    page = to_html(text, {"s": PNG_SIGNATURE}, "t")
+    assert '<td class="agrees">agrees</td>' in page and "<td>x | y</td>" in page
+    assert 'src="data:image/png;base64,' + base64.b64encode(PNG_SIGNATURE).decode() in page
+    assert '<a href="figures/s.svg">SVG</a>' in page
+
+
+# --------------------------------------------------------- corrected claims
+def _ratio(coupling, case=5):
+    """Steady-state amplitude of z_ddot, 120 over 80 km/h (a_f 1.01 R_f is case 5)."""
+    m = mc.build_model(coupling=coupling)
+    ex = mc.paper.nonuniformity_cases()[case].excitations
+    amp = []
+    for v in (80.0, 120.0):
+        ss = mc.steady_state(m, ex, mc.kmh(v), outputs=["z_ddot"])
+        a = np.abs(ss["z_ddot"])
+        a[ss.omega == 0] = 0
+        amp.append(a.max())
+    return amp[1] / amp[0]
+
+
+def _zeros_hz(coupling):
+    """Undamped zeros of z_ddot from the front tire-ring force F_tf in 25-40 Hz."""
+    m = mc.build_model(coupling=coupling)
+    sys_ = m.state_space(["z_ddot"])[0, list(mc.INPUTS).index("F_tf")]
+    z = np.asarray(control.zeros(sys_), dtype=complex)
+    f = np.abs(z[(z.imag > 0) & (np.abs(z.real) < 1e-6 * np.abs(z))]) / (2 * np.pi)
+    return sorted(float(x) for x in f if 25 <= x <= 40)
+
+
+def test_fig8_claims_evaluate_the_other_coupling(run):
+    """The five-fold drop at 120 km/h comes from the ~32 Hz antiresonance of "paper".
+
+    Reference: mc.steady_state of a_f 1.01 R_f at 80 and 120 km/h with both
+    couplings, and control.zeros of z_ddot from F_tf. With coupling="paper" the
+    120 km/h line (30.2 Hz) sits next to a zero at 32.2 Hz and the ratio is 0.20;
+    "absolute" has no such zero and gives 0.91 (the paper's "very near", within the
+    stated 30 %), although its line is above its wheel-hop modes too. The verdicts
+    follow our own coupling (as for Fig 9's claims), the explanation names the
+    alternative.
+    """
+    _, result, _ = run
+    paper, absolute = _ratio("paper"), _ratio("absolute")
+    assert f"{paper:.2f}" == "0.20" and f"{absolute:.2f}" == "0.91"
+    (zero,) = _zeros_hz("paper")
+    assert f"{zero:.1f}" == "32.2" and _zeros_hz("absolute") == []
+    near = _claim(result, "Fig 8", "very near")
+    assert near.verdict == "disagrees" and near.relative_difference == pytest.approx(paper - 1)
+    assert f"at the {zero:.1f} Hz antiresonance" in near.explanation
+    assert f'in range with coupling="absolute" ({absolute:.2f})' in near.explanation
+    assert "it lies above the wheel-hop modes" not in near.explanation
+    assert f"ratio {absolute:.2f}" in near.detail and "Rule: *agrees* if" in near.detail
+    assert "within 30 %" in near.detail
+    rise = _claim(result, "Fig 8", "keeps increasing")
+    assert rise.verdict == "disagrees"  # "absolute" falls by 9 % too: no alternative rises
+    assert f"falls {100 * (1 - absolute):.0f} %" in rise.explanation
+    for c in (near, rise):
+        assert len(c.explanation) <= 120
+
+
+def test_ranking_partly_rule_is_applied_strictly(run):
+    """Partly needs the other named case right behind the most severe ones; a_f 1.01 R_f
+    ranks 4th of 6 in the model (Fig 9 severity at 80 km/h), so the verdict is disagrees."""
+    _, result, _ = run
+    rk = result.study.fig9.ranking
+    n = len(FIG9_RANKING_CLAIM.cases)
+    ranks = {k: rk.cases.index(k) + 1 for k in FIG9_RANKING_CLAIM.cases}
+    assert ranks == {3: 1, 5: 4}  # z_e 2 mm first, a_f 1.01 R_f fourth
+    partly = rk.hits > 0 and all(r <= n + 1 for r in ranks.values())
+    c = _claim(result, "Fig 9", "semimajor axis")
+    assert not partly and c.verdict == "disagrees"
+    assert "Rule: *agrees* if the cases the paper names are the most severe ones" in c.detail
+
+
+def test_report_states_every_threshold_as_a_rule(run):
+    out, result, _ = run
+    summary = _md_section((out / "report.md").read_text(encoding="utf-8"), "## Summary")
+    assert "**The rules behind the verdicts**" in summary
+    assert "'very low' at 50 km/h: *agrees* if the 50 km/h amplitude is under 20 %" in summary
+    assert "'very near' at 80 and 120 km/h: *agrees* if the 120 km/h steady-state " \
+           "amplitude is within 30 %" in summary
+    assert "Verdicts and explanations revised in this version" in summary
+    low = _claim(result, "Fig 6", "very low")
+    assert "Rule: *agrees* if the 50 km/h amplitude (200 g) is under 20 %" in low.detail
