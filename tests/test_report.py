@@ -25,7 +25,7 @@ import pytest
 import motocontrol as mc
 from motocontrol.paper import (FIG2_SPEED_KMH, FIG9_RANKING_CLAIM, TABLE_1, fig11b_study_plot,
                                figs6_8_plot)
-from motocontrol.report import (FIGURE_STEMS, document, paper_command, reproduce_paper, to_html,
+from motocontrol.report import (FIGURE_STEMS, document_blocks, paper_command, reproduce_paper, to_html,
                                 to_markdown, write, write_report)
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -365,7 +365,7 @@ def test_report_quotes_the_command_it_is_given(run, tmp_path):
         write_report(result.study, tmp_path / "x", command=3)
     assert list(tmp_path.iterdir()) == []
     # the prose quotes the command it is given (the writer passes it through)
-    text = to_markdown(document(result.study, result.files, "motocontrol paper --out x"))
+    text = to_markdown(document_blocks(result.study, result.files, "motocontrol paper --out x"))
     assert "Regenerate it with `motocontrol paper --out x`" in text
 
 

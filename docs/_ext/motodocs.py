@@ -66,7 +66,9 @@ logger = logging.getLogger(__name__)
 MODULES = ("parameters", "model", "signals", "modal", "units", "excitation", "frequency",
            "simulation", "standards", "standards.bands", "standards.iso2631_1978",
            "standards.iso2631_1997", "standards.iso8608", "ride", "control", "plotting", "paper",
-           "report", "cli", "cli.studyfile")
+           "paper.reference", "paper.cases", "paper.fig9", "paper.claims", "paper.study",
+           "paper.figures", "report", "report.document", "report.render", "report.write",
+           "cli", "cli.studyfile")
 
 
 def _cell(text: str) -> str:

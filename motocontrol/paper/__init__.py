@@ -20,5 +20,5 @@ from .figures import *  # noqa: F401,F403
 from .reference import *  # noqa: F401,F403
 from .study import *  # noqa: F401,F403
 
-__all__ = (reference.__all__ + cases.__all__ + fig9.__all__ + claims.__all__ + study.__all__
+__all__ = (["reference", "cases", "fig9", "claims", "study", "figures"] + reference.__all__ + cases.__all__ + fig9.__all__ + claims.__all__ + study.__all__
            + figures.__all__)

@@ -433,7 +433,14 @@ class Fig9Study:
         return _find_row(self.rows, case, speed_kmh)
 
     def table(self) -> str:
-        """Text table of verdicts."""
+        """Text table of verdicts.
+
+        Returns
+        -------
+        str
+            One line per row: case, speed, frequency, band, band RMS, a_w,
+            exposure and verdict.
+        """
         from .._text import text_table
 
         return text_table(

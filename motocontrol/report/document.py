@@ -1,7 +1,7 @@
 """The report's prose: a :class:`~motocontrol.paper.PaperStudy` as a list of blocks.
 
 Reference: "Motorcycle Analytical Modeling Including Tire-Wheel
-Nonuniformities for Ride Comfort Analysis". :func:`document` writes the
+Nonuniformities for Ride Comfort Analysis". :func:`document_blocks` writes the
 sections (summary, Table 1, Fig 2, Figs 6-8, Fig 9, Fig 11b, the comfort map,
 conventions, files) from the study's numbers; :mod:`motocontrol.report.render`
 turns the blocks into Markdown and HTML.
@@ -24,7 +24,7 @@ from ..paper.reference import (FIG11_SPEED_KMH, FIG11_WHEEL_AMPLITUDE_M_S2,
 from ..paper.study import (DURATION_S, RING_FROM_S, STEADY_FROM_S, TIME_STEP_S,
                            VISIBLE_FRACTION)
 
-__all__ = ["document", "percent", "FIGURE_STEMS"]
+__all__ = ["document_blocks", "percent", "FIGURE_STEMS"]
 
 #: File stem of each figure (``figures/<stem>.png|svg``, ``data/<stem>.csv``).
 FIGURE_STEMS = {
@@ -184,7 +184,7 @@ def _transient_text(study) -> str:
             "peaks are listed too")
 
 
-def document(study, files: Sequence[str], command: str) -> list:
+def document_blocks(study, files: Sequence[str], command: str) -> list:
     """The report of a paper study as a list of blocks (see :mod:`motocontrol.report.render`).
 
     Parameters

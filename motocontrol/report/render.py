@@ -1,6 +1,6 @@
 """The report's blocks as Markdown, and that Markdown as one self-contained HTML page.
 
-:func:`to_markdown` writes the blocks of :func:`~motocontrol.report.document`
+:func:`to_markdown` writes the blocks of :func:`~motocontrol.report.document_blocks`
 as CommonMark with tables; :func:`to_html` renders that Markdown with
 markdown-it-py (CommonMark plus tables, raw HTML off) into a page with inline
 CSS, every figure embedded as a base64 PNG, and relative links to the files

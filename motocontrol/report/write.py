@@ -37,7 +37,7 @@ from .._staging import StagedDir, check_out_dir
 from ..paper.figures import paper_figure
 from ..paper.study import (FIG2_SPEED_KMH, RING_FROM_S, STEADY_FROM_S, STUDY_STAGES,
                            paper_study)
-from .document import FIGURE_STEMS, document
+from .document import FIGURE_STEMS, document_blocks
 from .render import to_html, to_markdown
 
 __all__ = ["reproduce_paper", "write_report", "paper_command", "PaperReport", "FIGURE_STEMS",
@@ -317,7 +317,7 @@ def _write(study, root: Path, command: str, step) -> tuple[str, ...]:
         step(1)
         _write_data(w, study)
         files = sorted(w.files + ["report.md", "report.html"])
-        markdown = to_markdown(document(study, files, command))
+        markdown = to_markdown(document_blocks(study, files, command))
         w.text("report.md", markdown)
         w.text("report.html", to_html(markdown, w.png, REPORT_TITLE))
     return tuple(sorted(w.files))
