@@ -83,19 +83,8 @@ class Progress:
 
 def _command(params_path, coupling):
     """The command that regenerates the report, as the report quotes it."""
-    try:
-        from ..report import paper_command
-    except ImportError:
-        # FALLBACK until motocontrol.report.paper_command exists: the same
-        # string built here; delete this branch once the report package has it.
-        import shlex
+    from ..report import paper_command
 
-        command = "motocontrol paper"
-        if params_path is not None:
-            command += f" --params {shlex.quote(str(params_path))}"
-        if coupling != "paper":
-            command += f" --coupling {coupling}"
-        return command
     return paper_command(params_path=params_path, coupling=coupling, out=None)
 
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..units import to_kmh
 import numpy as np
 
 from .fig9 import exposure_range_text
@@ -217,7 +218,7 @@ def fig2_claims(fig2, wheelbase: float, band_hz: tuple[float, float]) -> list[Cl
         "Fig 2", "Eq (19) shows that the response of the vehicle is modulated with a "
         "frequency U/p due to the imaginary exponential term",
         f"modulation period U/p = {U / wheelbase:.2f} Hz in frequency "
-        f"(at {U * 3.6:.0f} km/h)",
+        f"(at {to_kmh(U):.0f} km/h)",
         "dips of the filtered FRF at " + ", ".join(f"{d:.1f}" for d in dips) + " Hz",
         None, verdict,
         f"{hit} of the {len(ideal)} minima (k + 1/2) U/p of Eq 19 have a dip within "

@@ -16,6 +16,7 @@ import math
 import numbers
 from typing import Mapping, Sequence
 
+from ..units import to_kmh
 import numpy as np
 
 __all__ = ["fig2_plot", "figs6_8_plot", "fig9_plot", "fig11b_plot", "fig11b_study_plot",
@@ -148,7 +149,7 @@ def fig2_plot(model, speed: float, omega=None, *,
     import control
 
     from ..frequency import wheelbase_frf, wheelbase_system
-    from ..plotting import bode_plot
+    from ..plotting import frf_plot
     from ..signals import ROAD_INPUT
 
     if without not in ("both", "front", "no delay", "none"):
@@ -173,8 +174,8 @@ def fig2_plot(model, speed: float, omega=None, *,
                                 sections=pade_sections)
         curves.append(pade)
         labels.append(f"Pade LTI, order {pade_order} x {pade_sections} section(s)")
-    kmh = speed * 3.6
-    fig = _figure_of(bode_plot(curves, [output], [ROAD_INPUT],
+    kmh = to_kmh(speed)
+    fig = _figure_of(frf_plot(curves, [output], [ROAD_INPUT],
                                w if pade_order is not None else None,
                     labels=labels, phase=phase, magnitude=magnitude,
                     title=title or f"{_point_text(model, output).capitalize()}: vertical "
@@ -269,7 +270,7 @@ def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_d
         values = list(responses) if isinstance(responses, (list, tuple)) else [responses]
     steady = [r for r in values if isinstance(r, SteadyStateResponse)]
     speeds = {round(r.speed, 9) for r in steady}
-    at = f" at U = {3.6 * speeds.pop():.0f} km/h" if len(speeds) == 1 else ""
+    at = f" at U = {to_kmh(speeds.pop()):.0f} km/h" if len(speeds) == 1 else ""
     if freq_max_hz is None:
         top = max((float(r.frequencies_hz.max()) for r in steady if r.omega.size), default=0.0)
         freq_max_hz = 2.0 * top if top > 0 else None
@@ -506,14 +507,14 @@ def figs6_8_plot(study, figure: str, *, fig=None):
         [s], all on one scale; the title says what the start-up transient
         leaves, in numbers.
     """
-    from ..plotting import time_response_plot
+    from ..plotting import time_overlay_plot
 
     if figure not in FIGS6_8_TITLES:
         raise ValueError(f"figure must be one of {', '.join(FIGS6_8_TITLES)}, got {figure!r}")
     rows = study.figure_responses(figure)
     n = len({r.speed_kmh for r in rows})
     duration = float(rows[0].time[-1])
-    fig = _figure_of(time_response_plot(
+    fig = _figure_of(time_overlay_plot(
         [r.response for r in rows], "z_ddot", labels=[_case_text(r.case) for r in rows],
         panels=[f"U = {r.speed_kmh:g} km/h (excitation {r.frequency_hz:.2f} Hz)" for r in rows],
         title=f"{figure}: sprung-mass vertical acceleration z_ddot, front tire "
@@ -543,7 +544,7 @@ def _fig2_figure(study, fig):
              f"saddle at x_saddle = {x:g} m forward of the centre of gravity")
     fig = fig2_plot(model, f2.speed, f2.omega, without="both", fig=fig,
                     title=f"Fig 2: saddle vertical acceleration per road height "
-                          f"|z_saddle_ddot / zg| at U = {f2.speed * 3.6:.0f} km/h,\n"
+                          f"|z_saddle_ddot / zg| at U = {to_kmh(f2.speed):.0f} km/h,\n"
                           "with wheelbase filtering (Eq 19: the rear tire sees the road p/U "
                           f"later) and without it;\n{where} (the paper gives no saddle "
                           f"position)").figure
@@ -649,8 +650,6 @@ def paper_figure(study, name: str):
         Drawn on a bare :class:`matplotlib.figure.Figure` (no pyplot), with
         constrained layout.
     """
-    from ..plotting import comfort_map_plot
-
     if name == "Fig 2":
         return _control_plot(_fig2_figure(study, _bare_figure((9.5, 5.6))))
     if name in FIGS6_8_TITLES:
@@ -660,8 +659,8 @@ def paper_figure(study, name: str):
     if name == "Fig 11b":
         return fig11b_study_plot(study.fig11, study.fig11_cases)
     if name == "Comfort map":
-        return _control_plot(_figure_of(comfort_map_plot(
-            study.comfort_map, names={c.label: _case_text(c) for c in study.cases},
+        return _control_plot(_figure_of(study.comfort_map.plot(
+            names={c.label: _case_text(c) for c in study.cases},
             fig=_bare_figure((10.5, 7.6)),
             title="Comfort map (addition to the paper): the six front-tire "
                   "nonuniformities of Figs 6-9 over speed,\nsprung-mass "

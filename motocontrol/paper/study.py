@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass
 from typing import Callable
 
+from ..units import to_kmh
 import numpy as np
 
 from .cases import NonuniformityCase, fig11_cases, nonuniformity_cases
@@ -488,7 +489,7 @@ def _antiresonance(model, other_model, cmap, cases) -> Antiresonance:
         f = np.asarray(cmap.results[k][j].frequencies_hz, dtype=float)
         f = f[f > 0]
         if f.size and 0 < j < len(cmap.speeds) - 1:  # a notch inside the range, not an end
-            notch = CouplingNotch(float(cmap.speeds[j] * 3.6), float(f.min()),
+            notch = CouplingNotch(float(to_kmh(cmap.speeds[j])), float(f.min()),
                                   min(force, key=lambda z: abs(z - f.min())))
     return Antiresonance(
         model.coupling, other_model.coupling, fig2,

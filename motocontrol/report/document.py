@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
+from ..units import to_kmh
 import numpy as np
 
 from ..paper.claims import (ALMOST_TOL, FIG2_DIP_TOL, RANKING_RULE, SQUARE_TOL,
@@ -462,7 +463,7 @@ def document_blocks(study, files: Sequence[str], command: str) -> list:
     cm = study.comfort_map
     b.append(("h", 2, "Addition: comfort map over speed"))
     b.append(("p", f"The same six cases at {len(cm.speeds)} speeds from "
-                   f"{cm.speeds[0] * 3.6:g} to {cm.speeds[-1] * 3.6:g} km/h, all in closed form: "
+                   f"{to_kmh(cm.speeds[0]):g} to {to_kmh(cm.speeds[-1]):g} km/h, all in closed form: "
                    "the longest exposure under the ISO 2631:1978 reduced comfort boundary (all "
                    "bands 1-80 Hz, not only the excitation's) and the Wk-weighted a_w. It shows "
                    "where the paper's three speeds sit relative to the wheel-hop resonance. "

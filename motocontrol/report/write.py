@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence
 
+from ..units import to_kmh
 import numpy as np
 
 from .._staging import StagedDir, check_out_dir
@@ -281,7 +282,7 @@ def _write_data(w: _Writer, study) -> None:
     cm = study.comfort_map
     w.csv(FIGURE_STEMS["Comfort map"], ["case", "speed_kmh", "exposure_h", "relation",
                                         "limiting_band_hz", "a_w_m_s2"],
-          [[lab, float(cm.speeds[j] * 3.6), float(cm.exposure_h[i, j]), str(cm.relation[i, j]),
+          [[lab, float(to_kmh(cm.speeds[j])), float(cm.exposure_h[i, j]), str(cm.relation[i, j]),
             float(cm.limiting_band_hz[i, j]), float(cm.a_w[i, j])]
            for i, lab in enumerate(cm.labels) for j in range(len(cm.speeds))])
     w.csv("claims", ["number", "figure", "claim", "paper", "ours", "relative_difference",

@@ -1,4 +1,4 @@
-"""Comfort map figure: structure, not pixels.
+"""The comfort map figure (ComfortMap.plot): structure, not pixels.
 
 Reference values are the library's own results (comfort_map,
 iso2631_1978_boundary): a plot must draw exactly the numbers it was given.
@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol.plotting import figures as mp
 from motocontrol.standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 from motocontrol.paper import nonuniformity_cases
 
@@ -42,7 +41,7 @@ def test_comfort_map_plot(model):
     cases = {c.label: c.excitations for c in nonuniformity_cases(model.params)}
     speeds = mc.kmh(np.linspace(30.0, 150.0, 25))
     cmap = mc.comfort_map(model, cases, speeds)
-    fig = mp.comfort_map_plot(cmap)
+    fig = cmap.plot().figure
     assert_labelled(fig)
     ax_t, ax_a = fig.axes
     assert ax_t.get_yscale() == "log" and ax_a.get_yscale() == "log"
@@ -73,8 +72,6 @@ def test_comfort_map_plot(model):
     note = next(t for t in ax_a.texts if t.get_text().startswith("notch"))
     assert f"{speeds[j] * 3.6:.0f} km/h" in note.get_text() and "antiresonance" in note.get_text()
     assert note.xy[0] == pytest.approx(speeds[j] * 3.6)
-    with pytest.raises(TypeError, match="ComfortMap"):
-        mp.comfort_map_plot({"a": 1})
 
 
 def test_comfort_map_extra_curve_is_drawn_keyed_and_checked(model):
@@ -82,7 +79,7 @@ def test_comfort_map_extra_curve_is_drawn_keyed_and_checked(model):
     speeds = mc.kmh(np.array([40.0, 80.0, 120.0]))
     cmap = mc.comfort_map(model, cases, speeds)
     road = [mc.random_road_comfort(model, "C", U, "z_ddot", h2=False).a_w for U in speeds]
-    fig = mp.comfort_map_plot(cmap, extra_a_w={"class C road": road})
+    fig = cmap.plot(extra_a_w={"class C road": road}).figure
     ax_t, ax_a = fig.axes
     line = next(ln for ln in ax_a.lines if ln.get_label().startswith("class C road"))
     np.testing.assert_allclose(line.get_ydata(), road)
@@ -92,15 +89,15 @@ def test_comfort_map_extra_curve_is_drawn_keyed_and_checked(model):
     (sec,) = ax_a.child_axes
     assert any("very uncomfortable" in t.get_text() for t in sec.get_yticklabels())
     with pytest.raises(ValueError, match="one a_w"):
-        mp.comfort_map_plot(cmap, extra_a_w={"bad": [1.0]})
+        cmap.plot(extra_a_w={"bad": [1.0]})
 
 
 def test_comfort_map_plot_names(model):
     cases = {c.label: c.excitations for c in nonuniformity_cases(model.params)[:2]}
     cmap = mc.comfort_map(model, cases, mc.kmh(np.array([40.0, 80.0])))
     names = {"m_imb 100 g": "imbalance: m_imb 100 g"}
-    fig = mp.comfort_map_plot(cmap, names=names)
+    fig = cmap.plot(names=names).figure
     legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert legend == ["imbalance: m_imb 100 g", "m_imb 200 g"]
     with pytest.raises(ValueError, match="not case labels"):
-        mp.comfort_map_plot(cmap, names={"z_e 9 mm": "x"})
+        cmap.plot(names={"z_e 9 mm": "x"})
