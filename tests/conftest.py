@@ -1,8 +1,234 @@
-"""Fixtures shared by the test modules."""
+"""Fixtures shared by the test modules.
+
+The expensive runs happen once per test session:
+
+``examples_output``
+    every ``examples/*.py`` run headless (``--out DIR``) in two parallel
+    processes, one BLAS thread each; ``tests/test_examples.py`` checks what
+    they wrote and the docs build embeds those PNGs instead of running the
+    scripts again.
+``docs_build``
+    the Sphinx build of ``docs/`` (warnings are errors), told through
+    ``MOTOCONTROL_EXAMPLES_OUTPUT`` where the examples' output is.
+``paper_run``
+    ``motocontrol.report.reproduce_paper`` on the defaults, for the tests that
+    only read its output.
+
+The examples and the docs build are subprocesses: when the collected tests
+need them they start as soon as collection ends and run beside the other
+tests (the fixtures wait for them), so the second core is not idle.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
 
 import matplotlib
 import matplotlib.pyplot as plt
 import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+DOCS = ROOT / "docs"
+#: Processes running the examples side by side.
+EXAMPLE_WORKERS = 2
+#: Longest one example may run [s]; the docs build [s].
+EXAMPLE_TIMEOUT_S = 600
+DOCS_TIMEOUT_S = 900
+#: The environment variable through which the docs build takes the examples' output
+#: (``<dir>/<script stem>/*.png``; docs/_ext/motodocs.py reads it).
+EXAMPLES_OUTPUT_ENV = "MOTOCONTROL_EXAMPLES_OUTPUT"
+#: One BLAS/OpenMP thread per process: the processes run side by side.
+SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
+def example_scripts() -> list[Path]:
+    """Every ``examples/*.py`` not starting with ``_`` (as the docs gallery has them)."""
+    return sorted(p for p in EXAMPLES.glob("*.py") if not p.name.startswith("_"))
+
+
+@dataclass(frozen=True)
+class ExampleRun:
+    """One example script run headless into its own ``--out`` folder."""
+
+    script: Path
+    out: Path
+    returncode: int | None  # None: killed after EXAMPLE_TIMEOUT_S
+    stdout: str
+    stderr: str
+    seconds: float
+
+
+@dataclass(frozen=True)
+class DocsBuild:
+    """The Sphinx HTML build: its folder, exit status, messages and files it left in docs/."""
+
+    out: Path
+    returncode: int | None  # None: killed after DOCS_TIMEOUT_S
+    stdout: str
+    stderr: str
+    new_source_files: frozenset
+
+
+def _env(**extra) -> dict:
+    """The environment of a child: headless, one BLAS thread, this checkout's motocontrol."""
+    path = os.pathsep.join([str(ROOT)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
+    return dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=path, **SINGLE_THREADED, **extra)
+
+
+def _source_files() -> set[str]:
+    return {p.relative_to(ROOT).as_posix() for folder in (DOCS, EXAMPLES)
+            for p in folder.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+
+
+class _Background:
+    """The session's subprocess work, started at most once and waited for by the fixtures."""
+
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._root: Path | None = None
+        self._pools: list[concurrent.futures.ThreadPoolExecutor] = []
+        self._examples: list[concurrent.futures.Future] | None = None
+        self._docs: concurrent.futures.Future | None = None
+        self._procs: set[subprocess.Popen] = set()
+        self._closing = False
+
+    def _folder(self, name: str) -> Path:
+        if self._root is None:
+            self._root = Path(tempfile.mkdtemp(prefix="motocontrol-tests-"))
+        return self._root / name
+
+    def _run(self, argv, timeout, **kwargs) -> tuple[int | None, str, str]:
+        with subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              **kwargs) as proc:
+            with self._lock:
+                if self._closing:
+                    proc.kill()
+                self._procs.add(proc)
+            try:
+                out, err = proc.communicate(timeout=timeout)
+                code = proc.returncode
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                out, err = proc.communicate()
+                code, err = None, err + f"\n(killed after {timeout} s)"
+            finally:
+                with self._lock:
+                    self._procs.discard(proc)
+        return code, out, err
+
+    def _run_example(self, script: Path, out: Path) -> ExampleRun:
+        start = time.monotonic()
+        code, stdout, stderr = self._run([sys.executable, str(script), "--out", str(out)],
+                                         EXAMPLE_TIMEOUT_S, cwd=ROOT, env=_env())
+        return ExampleRun(script, out, code, stdout, stderr, time.monotonic() - start)
+
+    def start_examples(self) -> None:
+        with self._lock:
+            if self._examples is not None:
+                return
+            root = self._folder("examples")
+            root.mkdir(parents=True)
+            scripts = example_scripts()
+            pool = concurrent.futures.ThreadPoolExecutor(EXAMPLE_WORKERS)
+            self._pools.append(pool)
+            # each script writes into <root>/<stem>, created by the script itself
+            self._examples = [pool.submit(self._run_example, s, root / s.stem)
+                              for s in scripts]
+
+    def examples(self) -> dict[str, ExampleRun]:
+        self.start_examples()
+        runs = [job.result() for job in self._examples]
+        return {run.script.stem: run for run in runs}
+
+    def _build_docs(self, out: Path) -> DocsBuild:
+        before = _source_files()
+        self.examples()  # the gallery embeds their figures
+        code, stdout, stderr = self._run(
+            [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-j", "auto", "-q",
+             "-b", "html", str(DOCS), str(out)],
+            DOCS_TIMEOUT_S, cwd=ROOT, env=_env(**{EXAMPLES_OUTPUT_ENV: str(self._folder(
+                "examples"))}))
+        # files others add meanwhile are not ours: only new files under docs/ count
+        new = frozenset(f for f in _source_files() - before if f.startswith("docs/"))
+        return DocsBuild(out, code, stdout, stderr, new)
+
+    def start_docs(self) -> None:
+        self.start_examples()
+        with self._lock:
+            if self._docs is None:
+                pool = concurrent.futures.ThreadPoolExecutor(1)
+                self._pools.append(pool)
+                self._docs = pool.submit(self._build_docs, self._folder("docs_html"))
+
+    def docs(self) -> DocsBuild:
+        self.start_docs()
+        return self._docs.result()
+
+    def close(self) -> None:
+        """Kill what still runs (an interrupted session) and remove the outputs."""
+        with self._lock:
+            self._closing = True
+            for proc in self._procs:
+                proc.kill()
+        for pool in self._pools:
+            pool.shutdown(wait=True, cancel_futures=True)
+        if self._root is not None:
+            shutil.rmtree(self._root, ignore_errors=True)
+
+
+_BACKGROUND = _Background()
+
+
+def pytest_collection_finish(session):
+    """Start the examples (and the docs build) now if a collected test needs them."""
+    if session.config.option.collectonly:
+        return
+    needs = set()
+    for item in session.items:
+        needs.update(getattr(item, "fixturenames", ()))
+    if "docs_build" in needs:
+        _BACKGROUND.start_docs()
+    elif "examples_output" in needs:
+        _BACKGROUND.start_examples()
+
+
+def pytest_sessionfinish(session, exitstatus):
+    _BACKGROUND.close()
+
+
+@pytest.fixture(scope="session")
+def examples_output() -> dict[str, ExampleRun]:
+    """Every example script's run (stem -> :class:`ExampleRun`), once per session."""
+    return _BACKGROUND.examples()
+
+
+@pytest.fixture(scope="session")
+def docs_build(examples_output) -> DocsBuild:
+    """The Sphinx HTML build of docs/, reusing the session's example output, once."""
+    return _BACKGROUND.docs()
+
+
+@pytest.fixture(scope="session")
+def paper_run(tmp_path_factory):
+    """``motocontrol.report.reproduce_paper`` on the defaults, once per session.
+
+    Returns the :class:`~motocontrol.report.PaperReport`; its ``out_dir`` holds
+    the report. Tests must only read that folder (copy it to change it).
+    """
+    from motocontrol.report import reproduce_paper
+
+    out = tmp_path_factory.mktemp("paper_run") / "out"  # absent: reproduce_paper creates it
+    return reproduce_paper(out)
 
 
 @pytest.fixture
