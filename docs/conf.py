@@ -11,8 +11,10 @@ in docs/_ext/motodocs.py, which read the library. The example gallery runs
 every ``examples/*.py`` headless when the builder starts (in parallel, about
 half a minute on two cores; motodocs.run_examples) into the build side of the
 tree (``<doctreedir>/gallery``) and shows the PNGs each writes; outputs are
-reused while the scripts and the library are unchanged. Nothing is written
-into the source tree.
+reused while the scripts and the library are unchanged. With
+``MOTOCONTROL_EXAMPLES_OUTPUT=DIR`` (one ``--out`` folder per script,
+``DIR/<script stem>/``, as the test suite writes them) the build embeds those
+PNGs instead of running the scripts. Nothing is written into the source tree.
 """
 
 import os

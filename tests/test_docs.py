@@ -8,9 +8,11 @@
   needs the network.
 * Every ``>>>`` example on the guide pages runs and prints what the page says
   (:mod:`doctest`, in a temporary working directory).
-* The gallery shows every example's figures: the build runs each script
-  headless and embeds every PNG it wrote; nothing is written into the
-  source tree.
+* The gallery shows every example's figures: every PNG each script wrote.
+  In the test session the build reuses the session's example run (the
+  ``examples_output`` fixture, through ``MOTOCONTROL_EXAMPLES_OUTPUT``); built
+  by hand, it runs the scripts itself (both paths are checked on a stand-in
+  script). Nothing is written into the source tree.
 * The numbers the README states (Table 1 agreement, the coupling table, the
   low-frequency doubling of the printed Eq 10 coupling and its class C road
   a_w) are what the library computes: reference values are modal_table,
@@ -20,10 +22,7 @@
 import doctest
 import html
 import inspect
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -37,28 +36,15 @@ PAGES = sorted(DOCS.glob("*.rst"))
 EXAMPLES = sorted(p for p in (ROOT / "examples").glob("*.py") if not p.name.startswith("_"))
 
 
-def _source_files() -> set[str]:
-    return {p.relative_to(ROOT).as_posix() for folder in (DOCS, ROOT / "examples")
-            for p in folder.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
-
-
 @pytest.fixture(scope="module")
-def site(tmp_path_factory):
-    """Build the HTML site once; fail with Sphinx's own messages."""
-    out = tmp_path_factory.mktemp("docs_html")
-    env = dict(os.environ, MPLBACKEND="Agg")
-    before = _source_files()
-    proc = subprocess.run(
-        [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-j", "auto", "-q", "-b", "html",
-         str(DOCS), str(out)],
-        cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, (
-        f"sphinx-build -W failed (exit {proc.returncode}):\n{proc.stderr}\n{proc.stdout}")
-    # the gallery's example runs write into the build folder, not the source tree
-    # (files others add meanwhile are not ours: only new files under docs/ count)
-    new = {f for f in _source_files() - before if f.startswith("docs/")}
-    assert not new, new
-    return out
+def site(docs_build):
+    """The HTML site, built once per session (conftest); fail with Sphinx's own messages."""
+    assert docs_build.returncode == 0, (
+        f"sphinx-build -W failed (exit {docs_build.returncode}):\n{docs_build.stderr}\n"
+        f"{docs_build.stdout}")
+    # the gallery's example output goes into the build folder, not the source tree
+    assert not docs_build.new_source_files, sorted(docs_build.new_source_files)
+    return docs_build.out
 
 
 def _text(path: Path) -> str:
@@ -149,6 +135,69 @@ def test_gallery_shows_every_examples_figures(site):
         for _, src in imgs:  # copied into the site, a real picture
             path = site / src
             assert path.is_file() and path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", src
+
+
+def test_gallery_embeds_the_session_example_run(site, examples_output):
+    """The build took the figures of the session's example run (no second run): same bytes."""
+    gallery = site / ".doctrees" / "gallery"
+    for script in EXAMPLES:
+        run = examples_output[script.stem]
+        ours = sorted(run.out.glob("*.png"))
+        shown = sorted((gallery / script.stem / "out").glob("*.png"))
+        assert [p.name for p in shown] == [p.name for p in ours], script.name
+        assert all(a.read_bytes() == b.read_bytes() for a, b in zip(shown, ours)), script.name
+        assert not (gallery / script.stem / "source.sha256").exists()  # copied, not run
+
+
+@pytest.fixture
+def motodocs(monkeypatch, tmp_path):
+    """docs/_ext/motodocs.py with a stand-in gallery of one quick script (which logs its runs)."""
+    monkeypatch.syspath_prepend(str(DOCS / "_ext"))
+    import motodocs
+
+    script = tmp_path / "src" / "stand_in.py"
+    script.parent.mkdir()
+    script.write_text(
+        "import sys, pathlib\n"
+        "out = pathlib.Path(sys.argv[sys.argv.index('--out') + 1])\n"
+        "out.mkdir(parents=True)\n"
+        "(out / 'own.png').write_bytes(b'\\x89PNG\\r\\n\\x1a\\n own run')\n"
+        f"open({str(tmp_path / 'runs.log')!r}, 'a').write('ran\\n')\n", encoding="utf-8")
+    warnings = []
+    monkeypatch.setattr(motodocs, "example_scripts", lambda: [script])
+    monkeypatch.setattr(motodocs.logger, "warning", warnings.append)
+    monkeypatch.delenv(motodocs.EXAMPLES_OUTPUT_ENV, raising=False)
+    app = type("App", (), {"doctreedir": str(tmp_path / "doctrees")})()
+    return motodocs, app, tmp_path, warnings
+
+
+def test_docs_build_by_hand_runs_the_examples_itself(motodocs):
+    md, app, tmp, warnings = motodocs
+    md.run_examples(app)
+    out = tmp / "doctrees" / "gallery" / "stand_in" / "out"
+    assert [p.name for p in out.glob("*.png")] == ["own.png"] and not warnings
+    assert (tmp / "runs.log").read_text() == "ran\n"
+    md.run_examples(app)  # unchanged script and library: reused, not run again
+    assert (tmp / "runs.log").read_text() == "ran\n"
+
+
+def test_docs_build_embeds_the_output_it_is_given(motodocs, monkeypatch):
+    md, app, tmp, warnings = motodocs
+    md.run_examples(app)  # an earlier own run, to be replaced
+    given = tmp / "given"
+    (given / "stand_in").mkdir(parents=True)
+    (given / "stand_in" / "a.png").write_bytes(b"\x89PNG\r\n\x1a\n given")
+    (given / "stand_in" / "notes.txt").write_text("not a figure")
+    monkeypatch.setenv(md.EXAMPLES_OUTPUT_ENV, str(given))
+    md.run_examples(app)
+    out = tmp / "doctrees" / "gallery" / "stand_in" / "out"
+    assert sorted(p.name for p in out.iterdir()) == ["a.png"] and not warnings
+    assert (out / "a.png").read_bytes() == b"\x89PNG\r\n\x1a\n given"
+    assert (tmp / "runs.log").read_text() == "ran\n"  # the script was not run again
+    monkeypatch.setenv(md.EXAMPLES_OUTPUT_ENV, str(tmp / "empty"))
+    md.run_examples(app)  # nothing given for the script: a warning (an error with -W)
+    assert len(warnings) == 1 and "examples/stand_in.py" in warnings[0], warnings
+    assert md.EXAMPLES_OUTPUT_ENV in warnings[0]
 
 
 # ------------------------------------------------------------ README is true

@@ -26,7 +26,11 @@ cannot drift from the code (one source of truth):
     (``<doctreedir>/gallery/<script>/``, never the source tree); every PNG a
     script writes into its ``--out`` folder is shown, whatever its name.
     Outputs are reused only while the script and the library sources are
-    unchanged (a content hash), so a clean clone always runs them.
+    unchanged (a content hash), so a clean clone always runs them. Where the
+    scripts have just been run (the test suite runs them once per session),
+    ``MOTOCONTROL_EXAMPLES_OUTPUT=DIR`` names that output, one ``--out``
+    folder per script (``DIR/<script stem>/*.png``), and the build copies
+    those PNGs instead of running the scripts.
 ``.. motocontrol-api:: MODULE``
     a summary table and the autodoc entries of a module's ``__all__``;
     ``motocontrol`` gives the table of the package namespace.
@@ -59,6 +63,9 @@ ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 #: Longest an example may run in the docs build [s].
 EXAMPLE_TIMEOUT_S = 600
+#: Names a folder with the examples' output (``<dir>/<script stem>/*.png``) to embed
+#: instead of running the scripts (see :func:`run_examples`).
+EXAMPLES_OUTPUT_ENV = "MOTOCONTROL_EXAMPLES_OUTPUT"
 
 logger = logging.getLogger(__name__)
 
@@ -317,7 +324,8 @@ def _run_one(script: Path, folder: Path) -> tuple[Path, str | None]:
         return script, None  # same script and library: the figures are still right
     shutil.rmtree(folder, ignore_errors=True)
     folder.mkdir(parents=True)
-    env = dict(os.environ, MPLBACKEND="Agg",
+    env = dict(os.environ, MPLBACKEND="Agg",  # one BLAS thread: the scripts run side by side
+               OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1", MKL_NUM_THREADS="1",
                PYTHONPATH=os.pathsep.join([str(ROOT)] + [p for p in [
                    os.environ.get("PYTHONPATH")] if p]))
     try:
@@ -335,15 +343,39 @@ def _run_one(script: Path, folder: Path) -> tuple[Path, str | None]:
     return script, None
 
 
+def _copy_one(script: Path, given: Path, folder: Path) -> tuple[Path, str | None]:
+    """Take the PNGs one example wrote into ``given`` as its output ``folder/out``."""
+    pngs = sorted(given.glob("*.png"))
+    if not pngs:
+        return script, f"no PNG in {given} ({EXAMPLES_OUTPUT_ENV})"
+    shutil.rmtree(folder, ignore_errors=True)  # no source.sha256: a later own run runs it
+    out = folder / "out"
+    out.mkdir(parents=True)
+    for png in pngs:
+        shutil.copyfile(png, out / png.name)
+    return script, None
+
+
 def run_examples(app) -> None:
     """``builder-inited``: run every example headless, in parallel, into the gallery folder.
 
-    A failing script is a Sphinx warning (an error with ``-W``) naming the
+    With ``MOTOCONTROL_EXAMPLES_OUTPUT=DIR`` set, the PNGs of
+    ``DIR/<script stem>/`` (one ``--out`` folder per script, written by an
+    earlier run such as the test suite's) are copied instead. A failing or
+    missing script is a Sphinx warning (an error with ``-W``) naming the
     script and the end of its stderr.
     """
     scripts = example_scripts()
     root = gallery_dir(app.doctreedir)
     root.mkdir(parents=True, exist_ok=True)
+    given = os.environ.get(EXAMPLES_OUTPUT_ENV)
+    if given:
+        logger.info(f"gallery: example figures from {EXAMPLES_OUTPUT_ENV}={given}")
+        for script in scripts:
+            _, error = _copy_one(script, Path(given) / script.stem, root / script.stem)
+            if error:
+                logger.warning(f"gallery: examples/{script.name}: {error}")
+        return
     workers = max(1, min(len(scripts), os.cpu_count() or 1))
     with concurrent.futures.ThreadPoolExecutor(workers) as pool:
         jobs = [pool.submit(_run_one, s, root / s.stem) for s in scripts]
