@@ -24,6 +24,7 @@ from __future__ import annotations
 import concurrent.futures
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -90,6 +91,14 @@ def _source_files() -> set[str]:
             for p in folder.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
 
 
+def _kill(proc: subprocess.Popen) -> None:
+    """Kill a child started by :class:`_Background` and its process group."""
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        proc.kill()
+
+
 class _Background:
     """The session's subprocess work, started at most once and waited for by the fixtures."""
 
@@ -108,17 +117,18 @@ class _Background:
         return self._root / name
 
     def _run(self, argv, timeout, **kwargs) -> tuple[int | None, str, str]:
+        # a process group of its own, so that a kill reaches Sphinx's worker processes too
         with subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                              **kwargs) as proc:
+                              start_new_session=True, **kwargs) as proc:
             with self._lock:
                 if self._closing:
-                    proc.kill()
+                    _kill(proc)
                 self._procs.add(proc)
             try:
                 out, err = proc.communicate(timeout=timeout)
                 code = proc.returncode
             except subprocess.TimeoutExpired:
-                proc.kill()
+                _kill(proc)
                 out, err = proc.communicate()
                 code, err = None, err + f"\n(killed after {timeout} s)"
             finally:
@@ -179,7 +189,7 @@ class _Background:
         with self._lock:
             self._closing = True
             for proc in self._procs:
-                proc.kill()
+                _kill(proc)
         for pool in self._pools:
             pool.shutdown(wait=True, cancel_futures=True)
         if self._root is not None:

@@ -197,6 +197,7 @@ class Chromium:
 PAGE_STATE_JS = r"""
 (async () => {
   const images = [];
+  for (const img of Array.from(document.images)) img.loading = "eager";  // lazy ones load too
   for (const img of Array.from(document.images)) {
     let decodeError = null;
     try { await img.decode(); } catch (e) { decodeError = String(e); }
