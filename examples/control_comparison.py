@@ -40,7 +40,8 @@ def save(fig, path: Path) -> None:
 
 def write_csv(comp: cd.Comparison, path: Path) -> None:
     comp.to_pandas().to_csv(path, index=False, float_format="%.6g")
-    print(f"wrote {path} ({len(comp.rows)} rows)")
+    print(f"{len(comp.rows)} rows")
+    print(f"wrote {path}")
 
 
 def report_progress(step: int, total: int, message: str) -> None:

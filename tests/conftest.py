@@ -228,17 +228,27 @@ def docs_build(examples_output) -> DocsBuild:
     return _BACKGROUND.docs()
 
 
+_PAPER_PROGRESS: list = []
+
+
 @pytest.fixture(scope="session")
 def paper_run(tmp_path_factory):
     """``motocontrol.report.reproduce_paper`` on the defaults, once per session.
 
     Returns the :class:`~motocontrol.report.PaperReport`; its ``out_dir`` holds
-    the report. Tests must only read that folder (copy it to change it).
+    the report. Tests must only read that folder (copy it to change it). The
+    progress calls of the run are in the ``paper_run_progress`` fixture.
     """
     from motocontrol.report import reproduce_paper
 
     out = tmp_path_factory.mktemp("paper_run") / "out"  # absent: reproduce_paper creates it
-    return reproduce_paper(out)
+    return reproduce_paper(out, progress=lambda *a: _PAPER_PROGRESS.append(a))
+
+
+@pytest.fixture(scope="session")
+def paper_run_progress(paper_run):
+    """The ``(step, total, message)`` progress calls of the ``paper_run`` run."""
+    return tuple(_PAPER_PROGRESS)
 
 
 @pytest.fixture

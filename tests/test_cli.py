@@ -453,16 +453,6 @@ def test_progress_bar_on_a_terminal():
     assert "2/4 Fig 9" in stream.text and "[" + "#" * 24 + "]" in stream.text
 
 
-def test_paper_real_run(tmp_path, capsys):
-    out = tmp_path / "paper"
-    assert main(["paper", "--out", str(out)]) == 0
-    cap = capsys.readouterr()
-    assert str(out / "report.html") in cap.out
-    assert (out / "report.html").is_file() and (out / "report.md").is_file()
-    assert "[8/8]" in cap.err or "/" in cap.err  # progress shown
-    _no_leftovers(tmp_path)
-
-
 # ----------------------------------------------------------- bad input
 def _study(tmp_path, text):
     path = tmp_path / "study.toml"
@@ -751,7 +741,12 @@ def test_paper_with_an_excitation_outside_the_bands(tmp_path, capsys):
     MotorcycleParameters.paper().replace(R_f=0.06).to_toml(path)
     out = tmp_path / "out"
     assert main(["paper", "--params", str(path), "--out", str(out)]) == 0
-    capsys.readouterr()
+    # the real run end to end: where the report is, the progress, nothing left over
+    cap = capsys.readouterr()
+    assert str(out / "report.html") in cap.out
+    assert (out / "report.html").is_file() and (out / "report.md").is_file()
+    assert "[8/8]" in cap.err
+    _no_leftovers(tmp_path)
     md = (out / "report.md").read_text(encoding="utf-8")
     assert "outside the 1-80 Hz range of ISO 2631:1978" in md
     assert "[a_f 1.01 R_f at 80 km/h]" in md

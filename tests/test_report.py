@@ -7,7 +7,7 @@ report states about the Eq 10 coupling are recomputed here from
 ``frf_array`` (the low-frequency limit) and ``random_road_comfort`` for both
 couplings; the corrected Fig 8 claims from ``steady_state`` and
 ``control.zeros`` with both couplings. ``reproduce_paper`` runs once per test
-session (the ``_paper_run`` fixture below); determinism and the failure paths
+session (the ``paper_run`` fixture of tests/conftest.py); determinism and the failure paths
 write that run's study again with ``write_report``, without computing it again.
 """
 
@@ -31,18 +31,10 @@ from motocontrol.report import (FIGURE_STEMS, document_blocks, paper_command, re
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-@pytest.fixture(scope="session")
-def _paper_run(tmp_path_factory):
-    """The default run, once per session: (out_dir, PaperReport, progress calls)."""
-    calls = []
-    out = tmp_path_factory.mktemp("paper") / "out"  # absent: reproduce_paper creates it
-    result = reproduce_paper(out, progress=lambda *a: calls.append(a))
-    return out, result, calls
-
-
 @pytest.fixture
-def run(_paper_run):
-    return _paper_run
+def run(paper_run, paper_run_progress):
+    """The session's default run (tests/conftest.py): (out_dir, PaperReport, progress calls)."""
+    return paper_run.out_dir, paper_run, list(paper_run_progress)
 
 
 def files_on_disk(root: Path) -> list[str]:

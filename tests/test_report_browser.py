@@ -311,7 +311,7 @@ def test_a_broken_image_and_a_dangling_link_are_reported(paper_run, browser, tmp
     problems = page_problems(page_state(browser, page), page)
     broken = [p for p in problems if p.startswith("image does not decode")]
     assert len(broken) == 2, problems
-    alts = [html.unescape(a) for a in re.findall(r'<img alt="([^"]+)"', text)]
+    alts = [html.unescape(a) for a in re.findall(r'<img\b[^>]*?\balt="([^"]*)"', text)]
     assert f"alt={alts[0]!r}" in broken[0] and f"alt={alts[1]!r}" in broken[1]
     assert "link 'data/no_such_file.csv' is dangling" in "\n".join(problems), problems
     assert "link '../outside.html' points outside the report folder" in "\n".join(problems)
