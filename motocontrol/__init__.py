@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import importlib
 
-from ._version import __version__
+from ._version import __version__ as __version__
 
 #: Public name -> the module of the core API that defines it.
 _CORE = {

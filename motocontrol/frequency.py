@@ -213,7 +213,6 @@ def _frf_plan(model: MotorcycleModel, outputs: tuple[str, ...], inputs: tuple[st
     if plan is not None:
         return plan
     jcol = tuple(INPUTS.index(n) for n in inputs)
-    ni = len(jcol)
     blocks, live = [], []
     if use_modal:
         for idx, lam, Vq, VinvB, _ in model.modal_blocks:

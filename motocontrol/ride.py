@@ -38,20 +38,17 @@ position beyond an axle) raises ValueError.
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import control
-import matplotlib.pyplot as plt
 import numpy as np
 
 from ._validate import check_speed
 from . import standards
 from .frequency import frf_array, lti_frf, ride_system, wheelbase_system
 from .model import MotorcycleModel, check_model as _check_model
-from .signals import COORDINATES
-from .signals import SPRUNG_POINTS, point_outputs, point_position
+from .signals import SPRUNG_POINTS, point_outputs
 from .plotting._axes import new_figure
 from .signals import SIGNALS
 from .simulation import line_spectrum_rms, steady_state_sweep

@@ -25,6 +25,10 @@ import math
 import numbers
 from dataclasses import dataclass
 from types import MappingProxyType
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy
 
 __all__ = ["COORDINATES", "GROUND_INPUTS", "FORCE_INPUTS", "INPUTS", "ROAD_INPUT",
            "SignalInfo", "SIGNALS", "INPUT_UNITS", "signal_unit", "SPRUNG_POINTS",

@@ -4,7 +4,7 @@ import control
 import numpy as np
 import pytest
 
-from motocontrol import (COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, MotorcycleParameters,
+from motocontrol import (COORDINATES, FORCE_INPUTS, INPUTS, MotorcycleParameters,
                          build_model)
 
 IDX = {c: i for i, c in enumerate(COORDINATES)}

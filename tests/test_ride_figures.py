@@ -6,12 +6,10 @@ iso2631_1978_boundary): a plot must draw exactly the numbers it was given.
 
 import re
 
-import matplotlib
 import numpy as np
 import pytest
 
 import motocontrol as mc
-from motocontrol.standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 from motocontrol.paper import nonuniformity_cases
 
 UNIT = re.compile(r"\[[^\]]+\]")

@@ -54,7 +54,6 @@ import sys
 import textwrap
 from pathlib import Path
 
-from docutils import nodes
 from docutils.parsers.rst import directives
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective

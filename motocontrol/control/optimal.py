@@ -227,7 +227,6 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
         raise ControlDesignError(f"LQR design failed: {exc}") from None
     E = np.asarray(E)
     check_stable(name, E)
-    n = len(states)
     ix = [G.state_labels.index(f"{plant.name}_{s}") for s in states]  # interconnect's names
     fx = [i for i in range(G.nstates) if i not in ix]
     Kx, Kf = K[:, ix], K[:, fx]

@@ -13,37 +13,24 @@ Frequencies in Hz, accelerations in m/s^2, units in brackets.
 from __future__ import annotations
 
 import math
-import numbers
 from typing import Mapping, Sequence
 
 from ..units import to_kmh
 import numpy as np
 
+from ..plotting._axes import MARKERS, frdata, new_figure
+from ..plotting.frequency import omega_grid
+
 __all__ = ["fig2_plot", "figs6_8_plot", "fig9_plot", "fig11b_plot", "fig11b_study_plot",
            "paper_figure", "FIGS6_8_TITLES", "PAPER_FIGURES",
 ]
 
-#: Default frequency band of the Fig 2 plot [Hz] (the paper's Fig 2 range).
-_FREQ_RANGE_HZ = (0.5, 100.0)
-_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 
 #: The figures :func:`paper_figure` draws, in report order.
 PAPER_FIGURES = ("Fig 2", "Fig 6", "Fig 7", "Fig 8", "Fig 9", "Fig 11b", "Comfort map")
 
 
 # --------------------------------------------------------------------- helpers
-def _new_figure(fig, figsize):
-    import matplotlib.pyplot as plt
-
-    if fig is None:
-        return plt.figure(figsize=figsize, layout="constrained")
-    if not hasattr(fig, "subplots") or not hasattr(fig, "axes"):
-        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
-    if fig.axes:
-        raise ValueError("fig must be an empty Figure (it already has axes)")
-    return fig
-
-
 def _figure_of(result):
     """The matplotlib Figure of a plotting result (a Figure or a ControlPlot)."""
     import control
@@ -66,30 +53,6 @@ def _control_plot(fig, legend=None):
         for k, ax in enumerate(axes):
             legend[k, 0] = ax.get_legend()
     return control.ControlPlot(lines, grid, fig, legend)
-
-
-def _frdata(frd) -> np.ndarray:
-    data = getattr(frd, "frdata", None)  # python-control >= 0.10.2
-    if data is None:  # pragma: no cover - older python-control
-        data = frd.fresp
-    return np.asarray(data)
-
-
-def _omega_grid(omega, freq_range_hz, n_points) -> np.ndarray:
-    from ..frequency import check_omega
-
-    if omega is not None:
-        if freq_range_hz is not None:
-            raise TypeError("give either omega [rad/s] or freq_range_hz [Hz], not both")
-        return check_omega(omega)
-    lo, hi = _FREQ_RANGE_HZ if freq_range_hz is None else freq_range_hz
-    if not (isinstance(lo, numbers.Real) and isinstance(hi, numbers.Real)
-            and math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
-        raise ValueError(f"freq_range_hz [Hz] must be (low, high) with 0 < low < high, "
-                         f"got {freq_range_hz!r}")
-    if isinstance(n_points, bool) or not isinstance(n_points, numbers.Integral) or n_points < 2:
-        raise ValueError(f"n_points must be an integer >= 2, got {n_points!r}")
-    return 2 * np.pi * np.logspace(np.log10(lo), np.log10(hi), int(n_points))
 
 
 def fig2_plot(model, speed: float, omega=None, *,
@@ -146,7 +109,6 @@ def fig2_plot(model, speed: float, omega=None, *,
         Lines in this order: with wheelbase filtering (exact), front only,
         no delay, Pade.
     """
-    import control
 
     from ..frequency import wheelbase_frf, wheelbase_system
     from ..plotting import frf_plot
@@ -156,7 +118,7 @@ def fig2_plot(model, speed: float, omega=None, *,
         raise ValueError(f"without must be 'both', 'front', 'no delay' or 'none', got {without!r}")
     if not isinstance(output, str):
         raise TypeError(f"output must be one output name, got {output!r}")
-    w = _omega_grid(omega, freq_range_hz, n_points)
+    w = omega_grid(omega, freq_range_hz, n_points)
     exact = wheelbase_frf(model, w, speed, outputs=[output])
     curves = [exact]
     labels = [f"with wheelbase filtering (Eq 19, exact delay p/U = {model.params.p / speed:.4f} s)"]
@@ -207,7 +169,7 @@ def _split_frf(model, w, output):
     from ..frequency import frf
 
     F = frf(model, w, [output], ["zg_r", "zg_f"])
-    d = _frdata(F)
+    d = frdata(F)
     return (d[0, 0], d[0, 1]), F.output_labels, F.input_labels
 
 
@@ -293,7 +255,7 @@ _SPECTRUM_WORDS = {
 
 
 def _speed_markers(speeds_kmh):
-    return {v: _MARKERS[k % len(_MARKERS)] for k, v in enumerate(speeds_kmh)}
+    return {v: MARKERS[k % len(MARKERS)] for k, v in enumerate(speeds_kmh)}
 
 
 def _text_decades(ax, fontsize_pt: float = 7.0) -> float:
@@ -382,7 +344,7 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
     exposures = tuple(ISO2631_1978_EXPOSURES_H if exposures_h is None else exposures_h)
     if not exposures:
         raise ValueError("exposures_h must not be empty")
-    fig = _new_figure(fig, (10.5, 6.2))
+    fig = new_figure(fig, (10.5, 6.2))
     ax = fig.subplots()
     f = np.logspace(0.0, math.log10(80.0), 300)
     for T in exposures:

@@ -8,13 +8,10 @@
   :func:`write_report` and :func:`paper_command`.
 """
 
-from . import render as _render_module
-from . import write as _write_module
-from . import render, write  # noqa: F401
-from .document import __all__ as _document_all
+from . import document, render, write
 from .document import *  # noqa: F401,F403
 from .render import *  # noqa: F401,F403
 from .write import *  # noqa: F401,F403
 
-__all__ = ["document", "render", "write"] + _write_module.__all__ + [n for n in _document_all + _render_module.__all__
-                                   if n not in _write_module.__all__]
+__all__ = (["document", "render", "write"] + write.__all__
+           + [n for n in document.__all__ + render.__all__ if n not in write.__all__])

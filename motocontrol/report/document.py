@@ -284,8 +284,8 @@ def document_blocks(study, files: Sequence[str], command: str) -> list:
                    f"{model.params.x_saddle:g} m forward of the centre of gravity"
                    + (", i.e. at the centre of gravity itself" if model.params.x_saddle == 0
                       else "") + " (the paper "
-                   f"gives no saddle position). The paper compares Fig 2 qualitatively with "
-                   f"Cossalter's multibody model and gives no numbers to compare."))
+                   "gives no saddle position). The paper compares Fig 2 qualitatively with "
+                   "Cossalter's multibody model and gives no numbers to compare."))
     b.append(("p", "**Low-frequency level.** " + _coupling_sentence(study.coupling_effect,
                                                                     model.coupling)))
     ar = study.antiresonance

@@ -8,12 +8,9 @@ result has the unit of the input.
 
 from __future__ import annotations
 
-import functools
 import math
-import numbers
 from dataclasses import dataclass
 
-import control
 import numpy as np
 import scipy.fft
 import scipy.signal

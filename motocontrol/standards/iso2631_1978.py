@@ -7,15 +7,11 @@ in m/s^2.
 
 from __future__ import annotations
 
-import functools
 import math
 import numbers
 from dataclasses import dataclass
 
-import control
 import numpy as np
-import scipy.fft
-import scipy.signal
 
 from .bands import BandSpectrum
 
