@@ -336,7 +336,7 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
         band: it is not drawn, and the legend lists it). Each boundary is
         labelled with its exposure time on the curve itself.
     """
-    from ..standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+    from ..standards import ISO2631_1978_EXPOSURES_H, ISO2631_1978_RANGE_HZ, iso2631_1978_boundary
 
     if not (hasattr(study, "rows") and hasattr(study, "comparisons")):
         raise TypeError(f"study must be a Fig9Study (from motocontrol.paper.fig9_study), got "
@@ -346,7 +346,8 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
         raise ValueError("exposures_h must not be empty")
     fig = new_figure(fig, (10.5, 6.2))
     ax = fig.subplots()
-    f = np.logspace(0.0, math.log10(80.0), 300)
+    f_lo, f_hi = ISO2631_1978_RANGE_HZ
+    f = np.logspace(math.log10(f_lo), math.log10(f_hi), 300)
     for T in exposures:
         ax.loglog(f, iso2631_1978_boundary(f, T, "reduced_comfort"), color="0.55", lw=1.0,
                   zorder=1)
@@ -367,7 +368,7 @@ def fig9_plot(study, *, exposures_h: Sequence[float] | None = None,
             ax.plot([r.band_hz], [r.band_rms_transient], linestyle="none", marker="x",
                     color=colours[r.label], ms=6, zorder=5)
             values.append(r.band_rms_transient)
-    ax.set_xlim(1.0, 80.0)
+    ax.set_xlim(f_lo, f_hi)
     ticks = [1, 2, 4, 8, 16, 31.5, 63, 80]
     ax.set_xticks(ticks)
     ax.set_xticklabels([f"{x:g}" for x in ticks])

@@ -204,7 +204,7 @@ class _Writer:
 
 
 def _write_data(w: _Writer, study) -> None:
-    from ..standards import ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
+    from ..standards import ISO2631_1978_RANGE_HZ, ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 
     w.csv("table1_modes", ["mode", "paper_hz", "ours_hz", "relative_difference",
                            "ours_damped_hz", "ours_damping_ratio", "paper_description_printed",
@@ -268,7 +268,8 @@ def _write_data(w: _Writer, study) -> None:
           [[a.what, a.agrees, k, lab, a.claim.speed_kmh, sev, ex, lab in a.claim.top]
            for a in (rk,) + tuple(f9.ranking_alternatives)
            for k, (lab, sev, ex) in enumerate(zip(a.order, a.severity, a.exposure_text), 1)])
-    fgrid = np.logspace(0.0, math.log10(80.0), 121)
+    f_lo, f_hi = ISO2631_1978_RANGE_HZ
+    fgrid = np.logspace(math.log10(f_lo), math.log10(f_hi), 121)
     w.csv("fig9_boundaries", ["frequency_hz"] + [
         f"reduced_comfort_{_exposure_text_h(T).replace(' ', '')}_m_s2"
         for T in ISO2631_1978_EXPOSURES_H],
