@@ -51,7 +51,10 @@ _CORE = {
 #: The subpackages above the core, reached as attributes (``mc.control``).
 _SUBPACKAGES = ("standards", "control", "plotting", "paper", "report")
 
-__all__ = [*_CORE, *_SUBPACKAGES]
+#: The core names. The subpackages are left out on purpose: ``from motocontrol
+#: import *`` must not replace a user's ``import control`` (python-control) with
+#: ``motocontrol.control``.
+__all__ = [*_CORE]
 
 
 def __getattr__(name: str):
@@ -66,4 +69,4 @@ def __getattr__(name: str):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__))
+    return sorted(set(globals()) | set(__all__) | set(_SUBPACKAGES))

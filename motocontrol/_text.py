@@ -17,6 +17,11 @@ def text_table(head: Sequence[str], rows: Sequence[Sequence[object]], right=()) 
     right : collection of int
         Indices of the columns to right-align (numbers).
 
+    Returns
+    -------
+    str
+        The table, one line per row (no trailing newline).
+
     Examples
     --------
     >>> print(text_table(["mode", "f [Hz]"], [["bounce", "1.87"], ["pitch", "2.67"]], right=(1,)))

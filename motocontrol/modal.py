@@ -287,6 +287,12 @@ def modal_table(model: MotorcycleModel) -> ModalTable:
     ModalTable
         Ten :class:`Mode` entries.
 
+    See Also
+    --------
+    motocontrol.model.build_model : the model whose modes these are.
+    motocontrol.frequency.frf : frequency responses, whose peaks sit at these modes.
+    ModalTable.to_pandas : the table as a DataFrame; ModalTable.plot draws the shapes.
+
     Examples
     --------
     >>> from motocontrol import build_model, modal_table

@@ -147,6 +147,19 @@ def suspension_coefficients(params: MotorcycleParameters, coupling: str) -> dict
     The deflection is positive in extension (sprung mass and wheel apart):
     ``z - b mu - Z_Wr [- Z_Tr]`` (rear), ``z + (p - b) mu - Z_Wf [- Z_Tf]``
     (front); the bracketed ring term is present for ``coupling="paper"``.
+
+    Parameters
+    ----------
+    params : MotorcycleParameters
+        The motorcycle (``b``, ``p`` [m]).
+    coupling : {"paper", "absolute"}
+        The Eq 10 form (see :func:`build_model`).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``{"r": a_r, "f": a_f}``: the deflection of each suspension is
+        ``a . q`` [m] for the coordinates ``q`` in :data:`COORDINATES` order.
     """
     _check_coupling(coupling)
     ring = 1.0 if coupling == "paper" else 0.0
@@ -739,6 +752,20 @@ def _is_diagonal(a: np.ndarray) -> bool:
 
 
 def generalized_eigen(model: MotorcycleModel):
-    """Undamped natural frequencies [rad/s] and M-normalised shapes of (K, M)."""
+    """Undamped natural frequencies [rad/s] and M-normalised shapes of (K, M).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The model.
+
+    Returns
+    -------
+    omega : numpy.ndarray
+        Undamped natural frequencies [rad/s], ascending (negative eigenvalues
+        from rounding clipped to 0).
+    shapes : numpy.ndarray
+        Mode shapes as columns, normalised so that ``shapes.T @ M @ shapes = I``.
+    """
     w2, vecs = scipy.linalg.eigh(model.K, model.M)
     return np.sqrt(np.clip(w2, 0.0, None)), vecs

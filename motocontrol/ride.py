@@ -49,7 +49,7 @@ from . import standards
 from .frequency import frf_array, lti_frf, ride_system, wheelbase_system
 from .model import MotorcycleModel, check_model as _check_model
 from .signals import SPRUNG_POINTS, point_outputs
-from .plotting._axes import new_figure
+from ._figures import new_figure
 from .signals import SIGNALS
 from .simulation import line_spectrum_rms, steady_state_sweep
 from .units import to_kmh
@@ -154,14 +154,14 @@ class RoadResponse:
         Returns
         -------
         pandas.DataFrame
-            Column ``frequency_hz`` and one column per output with its
-            one-sided PSD [unit^2/Hz]; ``df.attrs["rms"]`` maps each output
-            to its RMS and ``df.attrs["units"]`` to its unit.
+            Column ``frequency_hz`` and one column ``<output>_psd`` per
+            output with its one-sided PSD [unit^2/Hz]; ``df.attrs["rms"]``
+            maps each output to its RMS and ``df.attrs["units"]`` to its unit.
         """
         import pandas as pd
 
         df = pd.DataFrame({"frequency_hz": self.frequencies_hz,
-                           **{o: self.psd[i] for i, o in enumerate(self.outputs)}})
+                           **{f"{o}_psd": self.psd[i] for i, o in enumerate(self.outputs)}})
         df.attrs["rms"] = {o: float(r) for o, r in zip(self.outputs, self.rms)}
         df.attrs["units"] = {o: SIGNALS[o].unit if o in SIGNALS else "" for o in self.outputs}
         return df

@@ -32,7 +32,7 @@ from .signals import GROUND_INPUTS, INPUTS, SIGNALS
 from .model import check_model as _check_model
 
 __all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse",
-           "line_spectrum_rms"]
+           "line_spectrum_rms", "line_spectrum_waveform"]
 
 
 def _default_outputs(model: MotorcycleModel, outputs):
@@ -218,8 +218,7 @@ class SteadyStateResponse:
         """
         t = real_array(timepts, "timepts [s]").astype(float)
         rows = range(len(self.outputs)) if outputs is None else [self._row(o) for o in outputs]
-        ph = np.exp(1j * self.omega[:, None] * t[None, :])
-        return np.real(self.amplitudes[list(rows)] @ ph)
+        return line_spectrum_waveform(self.omega, self.amplitudes[list(rows)], t)
 
     def to_pandas(self):
         """The line spectrum as a table, one row per output and line.
@@ -287,6 +286,33 @@ class SteadyStateResponse:
         rows = [[o, f"{r:.4g}"] + [f"{abs(a):.4g}" for a in amp]
                 for o, r, amp in zip(self.outputs, self.rms, self.amplitudes)]
         return text_table(head, rows, right=range(1, len(head)))
+
+
+def line_spectrum_waveform(omega, amplitudes, timepts) -> np.ndarray:
+    """The waveform ``y(t) = Re(sum_k Y_k exp(j omega_k t))`` of a line spectrum.
+
+    Parameters
+    ----------
+    omega : array_like
+        Line frequencies [rad/s], shape (lines,); 0 for a constant part.
+    amplitudes : array_like
+        Complex amplitudes ``Y_k``, shape (..., lines), in the signal's unit.
+    timepts : array_like
+        Times [s], shape (time,).
+
+    Returns
+    -------
+    numpy.ndarray
+        The samples, shape (..., time), in the signal's unit.
+
+    Examples
+    --------
+    >>> line_spectrum_waveform([0.0, np.pi], [1.0, 2.0], [0.0, 1.0]).tolist()
+    [3.0, -1.0]
+    """
+    omega = np.asarray(omega, dtype=float)
+    t = np.asarray(timepts, dtype=float)
+    return np.real(np.asarray(amplitudes) @ np.exp(1j * omega[:, None] * t[None, :]))
 
 
 def line_spectrum_rms(omega, amplitudes) -> np.ndarray:

@@ -15,11 +15,19 @@ bottom up:
 6. ``report``: the report of ``motocontrol paper``;
 7. ``cli``: the command line (and ``__main__``).
 
-The package's ``__init__`` is the facade above them all. The rules: no
-module imports from a layer above its own, the module graph has no cycles,
-no module imports a leading-underscore name from another module (shared
-helpers live in underscore modules under public names), and no module
-imports names from the facade.
+The package's ``__init__`` is the facade above them all. The rules:
+
+* no module imports from a layer above its own;
+* the module graph has no cycles;
+* no module uses a leading-underscore name of another module, imported
+  (``from .x import _y``) or as an attribute (``x._y``); shared helpers live
+  in the top-level underscore modules (``_validate``, ``_figures`` ...) under
+  public names, and an underscore module inside a subpackage
+  (``control._checks``) is private to that subpackage;
+* modules import each other relatively and by name: no absolute
+  ``import motocontrol...``, no names from the facade, no dynamic imports
+  (``importlib.import_module``, ``__import__``), which would hide a
+  dependency from these checks.
 """
 
 import ast
@@ -91,6 +99,25 @@ def _imports(module: str):
                     yield target, a.name, node.lineno
 
 
+def _module_aliases(module: str) -> dict[str, str]:
+    """Local name -> motocontrol module, for every module bound by an import in ``module``."""
+    tree = ast.parse(MODULES[module].read_text(encoding="utf-8"))
+    aliases = {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            target = _resolve(module, node.level, node.module)
+            if target is None or target.split(".")[0] != "motocontrol":
+                continue
+            for a in node.names:
+                if f"{target}.{a.name}" in MODULES:
+                    aliases[a.asname or a.name] = f"{target}.{a.name}"
+    return aliases
+
+
+def _tree(module: str):
+    return ast.parse(MODULES[module].read_text(encoding="utf-8"))
+
+
 def _edges():
     """module -> set of modules it imports (the facade excluded from targets)."""
     return {m: {t for t, _, _ in _imports(m) if t in MODULES} for m in MODULES}
@@ -137,6 +164,57 @@ def test_no_private_name_crosses_a_module():
     assert not bad, "\n".join(bad)
 
 
+def test_no_private_attribute_of_another_module_is_used():
+    bad = []
+    for m in MODULES:
+        aliases = _module_aliases(m)
+        for node in ast.walk(_tree(m)):
+            if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
+                    and node.value.id in aliases and node.attr.startswith("_")
+                    and not _dunder(node.attr)):
+                bad.append(f"{m}:{node.lineno} uses {node.value.id}.{node.attr} "
+                           f"({aliases[node.value.id]})")
+    assert not bad, "\n".join(bad)
+
+
+def _private_subpackage_module(target: str) -> str | None:
+    """The subpackage whose private module ``target`` is (``motocontrol.control._checks``)."""
+    parts = target.split(".")
+    if len(parts) >= 3 and any(p.startswith("_") and not _dunder(p) for p in parts[2:]):
+        return ".".join(parts[:2])
+    return None
+
+
+def test_private_modules_of_a_subpackage_stay_inside_it():
+    bad = []
+    for m in MODULES:
+        for target, _, line in _imports(m):
+            owner = _private_subpackage_module(target)
+            if owner is not None and not (m == owner or m.startswith(owner + ".")):
+                bad.append(f"{m}:{line} imports {target}, private to {owner}")
+    assert not bad, "\n".join(bad)
+
+
+def test_imports_are_relative_static_and_not_of_the_facade():
+    bad = []
+    for m in MODULES:
+        if _layer(m) == "facade":
+            continue
+        for node in ast.walk(_tree(m)):
+            if isinstance(node, ast.Import):
+                bad += [f"{m}:{node.lineno} imports {a.name} absolutely (import it relatively)"
+                        for a in node.names if a.name.split(".")[0] == "motocontrol"]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module \
+                    and node.module.split(".")[0] == "motocontrol":
+                bad.append(f"{m}:{node.lineno} imports from {node.module} absolutely")
+            elif isinstance(node, ast.Call):
+                f = node.func
+                name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", None)
+                if name in ("import_module", "__import__"):
+                    bad.append(f"{m}:{node.lineno} imports dynamically ({name})")
+    assert not bad, "\n".join(bad)
+
+
 def test_the_module_graph_has_no_cycle():
     edges = _edges()
     state: dict[str, int] = {}
@@ -148,10 +226,6 @@ def test_the_module_graph_has_no_cycle():
         stack.append(m)
         for t in sorted(edges[m]):
             if _layer(t) == "facade" or t == m:
-                continue
-            # importing a package runs its __init__, which imports its modules:
-            # "from .package import x" inside the package is not a cycle by itself
-            if m.startswith(t + "."):
                 continue
             if state.get(t) == 1:
                 cycles.append(" -> ".join(stack[stack.index(t):] + [t]))
@@ -182,8 +256,16 @@ def test_a_planted_violation_is_found(tmp_path, monkeypatch):
     (pkg / "standards").mkdir(parents=True)
     (pkg / "__init__.py").write_text("")
     (pkg / "standards" / "__init__.py").write_text("")
+    (pkg / "control").mkdir()
+    (pkg / "control" / "__init__.py").write_text("")
+    (pkg / "control" / "_checks.py").write_text("")
     (pkg / "model.py").write_text("def f():\n    from .ride import g\n")  # upward, in a function
-    (pkg / "ride.py").write_text("from .model import _secret\nfrom . import model\n")
+    (pkg / "ride.py").write_text("from .model import _secret\nfrom . import model\n"
+                                 "x = model._hidden\n"
+                                 "from .control._checks import gain\n")
+    (pkg / "modal.py").write_text("import importlib\n"
+                                  "def f():\n    import motocontrol\n"
+                                  "    return importlib.import_module('motocontrol.cli')\n")
     monkeypatch.setattr(sys.modules[__name__], "PACKAGE", pkg)
     monkeypatch.setattr(sys.modules[__name__], "MODULES",
                         {_module_name(p): p for p in sorted(pkg.rglob("*.py"))})
@@ -194,3 +276,11 @@ def test_a_planted_violation_is_found(tmp_path, monkeypatch):
     with pytest.raises(AssertionError, match="motocontrol.model -> motocontrol.ride -> "
                                              "motocontrol.model"):
         test_the_module_graph_has_no_cycle()
+    with pytest.raises(AssertionError, match="uses model._hidden"):
+        test_no_private_attribute_of_another_module_is_used()
+    with pytest.raises(AssertionError, match="imports motocontrol.control._checks, private to "
+                                             "motocontrol.control"):
+        test_private_modules_of_a_subpackage_stay_inside_it()
+    with pytest.raises(AssertionError, match=r"(?s)modal:3 imports motocontrol absolutely.*"
+                                             r"modal:4 imports dynamically"):
+        test_imports_are_relative_static_and_not_of_the_facade()

@@ -9,7 +9,7 @@ from motocontrol import COORDINATES, MotorcycleParameters, build_model, modal_ta
 from motocontrol import paper as paper_module
 
 # Reference: the paper's Table 1 ("Motorcycle model natural frequencies and mode
-# shapes"), copied literally from the paper text (../shared/paper, section
+# shapes"), copied literally from the paper text (the paper's section
 # "Motorcycle Physical Properties"): mode, value [Hz], description as printed.
 # Kept here, not read from motocontrol.paper, so that the test reference does
 # not come from the code under test.

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 import motocontrol as mc
+from motocontrol._figures import ratio_unit
 from motocontrol import plotting as mp
 from motocontrol.polezero import ChannelPoleZero, channel_pole_zero
 
@@ -115,7 +116,7 @@ def test_frf_plot_units_come_from_the_signal_table(model):
     ylabels = [ax.get_ylabel() for ax in cplt.axes.flat]
     for (o, i), lab in zip([(o, i) for o in ("mu_ddot", "F_tire_f") for i in ("u_f", "T_tf")],
                            ylabels):
-        assert lab == f"|{o}/{i}| [{mp._axes.ratio_unit(mc.SIGNALS[o].unit, mc.SIGNALS[i].unit)}]"
+        assert lab == f"|{o}/{i}| [{ratio_unit(mc.SIGNALS[o].unit, mc.SIGNALS[i].unit)}]"
     assert ylabels[0] == "|mu_ddot/u_f| [(rad/s^2)/N]"
     assert ylabels[3] == "|F_tire_f/T_tf| [N/(N m)]"
 

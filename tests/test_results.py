@@ -136,7 +136,7 @@ def test_road_response_frame_is_the_psd_of_eq_19(model):
     U = mc.kmh(80.0)
     rr = mc.road_response(model, "C", U, ["z_saddle_ddot", "defl_r"])
     df = rr.to_pandas()
-    assert df.columns.tolist() == ["frequency_hz", "z_saddle_ddot", "defl_r"]
+    assert df.columns.tolist() == ["frequency_hz", "z_saddle_ddot_psd", "defl_r_psd"]
     assert df.attrs["units"] == {"z_saddle_ddot": "m/s^2", "defl_r": "m"}
     f = df["frequency_hz"].to_numpy()[[100, 800, 1500]]
     w = 2 * np.pi * f
@@ -144,7 +144,7 @@ def test_road_response_frame_is_the_psd_of_eq_19(model):
     Heq = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * model.params.p / U)
     G = standards.road_temporal_psd(f, "C", U)
     expected = np.abs(Heq) ** 2 * G
-    got = df[["z_saddle_ddot", "defl_r"]].to_numpy()[[100, 800, 1500]].T
+    got = df[["z_saddle_ddot_psd", "defl_r_psd"]].to_numpy()[[100, 800, 1500]].T
     np.testing.assert_allclose(got, expected, rtol=1e-9)
     assert df.attrs["rms"]["defl_r"] == pytest.approx(rr["defl_r"], rel=1e-15)
 

@@ -7,7 +7,7 @@ import math
 
 from .common import (STUDY_EPILOG, UsageError, add_excitation_options, add_model_options,
                      add_out_option, build_cli_model, build_excitations, excitation_specs,
-                     library_choice, new_figure, out_stage, positive, suggest, to_json,
+                     library_choice, out_stage, positive, suggest, to_json,
                      write_csv, written)
 
 __all__ = ["add_arguments", "run", "parse_speeds",
@@ -34,6 +34,18 @@ EPILOG = ("examples:\n"
           "--road),\ncomfort_map.png (with --speeds)\n" + STUDY_EPILOG)
 
 
+def _boundary_kinds():
+    from ..standards import ISO2631_1978_KINDS
+
+    return ISO2631_1978_KINDS
+
+
+def _weightings():
+    from ..standards import WEIGHTING_NAMES
+
+    return WEIGHTING_NAMES
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """Add the options of ``motocontrol comfort``.
 
@@ -58,11 +70,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "z_ddot, the centre of gravity as in the paper; z_saddle_ddot, "
                         "z_susp_r_ddot, z_susp_f_ddot) or a position x [m] forward of the CG")
     p.add_argument("--boundary", default="reduced_comfort", metavar="KIND",
-                   action=library_choice("standards", "ISO2631_1978_KINDS", "boundary"),
+                   action=library_choice(_boundary_kinds, "boundary"),
                    help="ISO 2631:1978 boundary for the allowed exposure: reduced_comfort "
                         "(default), fatigue_decreased_proficiency or exposure_limit")
     p.add_argument("--weighting", default="Wk", metavar="NAME",
-                   action=library_choice("standards", "WEIGHTING_NAMES", "weighting"),
+                   action=library_choice(_weightings, "weighting"),
                    help="ISO 2631-1 frequency weighting of a_w: Wk (default, vertical) or Wd")
     p.add_argument("--road", metavar="CLASS",
                    help="also the a_w on a random ISO 8608 road of this class (A-H) at each "
@@ -371,9 +383,11 @@ def _print_text(args, rows, road_rows, speeds, point, case_source, boundary_text
 
 def _comfort_map_png(cmap, road_rows, boundary_text, args, path) -> None:
     """The comfort map over speed, written as PNG."""
+    from .._figures import bare_figure
+
     extra = ({f"ISO 8608 class {args.road} road": [r["a_w_m_s2"] for r in road_rows]}
              if road_rows else None)
-    fig = cmap.plot(extra_a_w=extra, fig=new_figure((10.5, 7.5)),
+    fig = cmap.plot(extra_a_w=extra, fig=bare_figure((10.5, 7.5)),
                            title=f"Comfort map over speed at {_point_words(cmap.point)} "
                                  f"[{args.coupling} coupling], exact steady state\nexposure "
                                  f"under the ISO 2631:1978 {boundary_text} boundary, "

@@ -19,7 +19,7 @@ from typing import Sequence
 
 __all__ = ["UsageError", "OUT_HINT", "SHIPPED_PARAMS", "load_params", "build_cli_model",
            "add_model_options", "add_out_option", "add_excitation_options", "library_choice",
-           "positive", "speed_ms", "status", "to_json", "write_csv", "new_figure",
+           "positive", "speed_ms", "status", "to_json", "write_csv",
            "check_names", "suggest", "out_stage", "written", "unit_suffix", "with_unit", "paren",
            "tidy_numbers", "one_line", "STUDY_EPILOG", "excitation_specs",
            "build_excitations"]
@@ -91,7 +91,13 @@ def build_cli_model(args: argparse.Namespace):
 
 
 # --------------------------------------------------------------- options
-def library_choice(module: str, name: str, what: str) -> type:
+def _couplings():
+    from ..model import COUPLINGS
+
+    return COUPLINGS
+
+
+def library_choice(choices, what: str) -> type:
     """An argparse action checking a value against a library constant, imported lazily.
 
     The constant (a tuple of names) is read only when the option is given:
@@ -100,10 +106,9 @@ def library_choice(module: str, name: str, what: str) -> type:
 
     Parameters
     ----------
-    module : str
-        Module of the constant, relative to the package (``"model"``).
-    name : str
-        Name of the constant (``"COUPLINGS"``).
+    choices : callable
+        ``choices()`` returns the accepted names (a library constant, which
+        the callable imports when it is called).
     what : str
         What a value is, for the error message (``"coupling"``).
 
@@ -116,13 +121,11 @@ def library_choice(module: str, name: str, what: str) -> type:
     """
     class LibraryChoice(argparse.Action):
         def __call__(self, parser, namespace, value, option_string=None):
-            import importlib
-
-            choices = getattr(importlib.import_module(f"..{module}", __package__), name)
-            if value not in choices:
+            accepted = choices()
+            if value not in accepted:
                 raise argparse.ArgumentError(
-                    self, f"unknown {what} {value!r}{suggest(value, choices)}; one of "
-                          f"{', '.join(choices)}")
+                    self, f"unknown {what} {value!r}{suggest(value, accepted)}; one of "
+                          f"{', '.join(accepted)}")
             setattr(namespace, self.dest, value)
 
     return LibraryChoice
@@ -140,7 +143,7 @@ def add_model_options(p: argparse.ArgumentParser) -> None:
                    help="parameter file (TOML, see 'motocontrol params --template'); default: "
                         "the paper's Pirelli motorcycle")
     p.add_argument("--coupling", metavar="COUPLING", default="paper",
-                   action=library_choice("model", "COUPLINGS", "coupling"),
+                   action=library_choice(_couplings, "coupling"),
                    help="suspension coupling of Eq 10: 'paper' as printed (default, reproduces "
                         "Table 1) or 'absolute' wheel displacement")
 
@@ -439,24 +442,6 @@ def _cell(v):
     if isinstance(v, str) or v is None:
         return "" if v is None else v
     return repr(float(v))
-
-
-def new_figure(figsize):
-    """A bare matplotlib Figure (no pyplot): independent of the user's backend, never shown.
-
-    Parameters
-    ----------
-    figsize : (float, float)
-        Size [inch].
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        The figure, with the constrained layout.
-    """
-    from matplotlib.figure import Figure
-
-    return Figure(figsize=figsize, layout="constrained")
 
 
 def paren(unit: str) -> str:

@@ -6,7 +6,7 @@ import argparse
 import math
 
 from .common import (UsageError, add_model_options, add_out_option, build_cli_model,
-                     check_names, new_figure, out_stage, paren, positive, speed_ms, to_json,
+                     check_names, out_stage, paren, positive, speed_ms, to_json,
                      unit_suffix, write_csv, written)
 
 __all__ = ["add_arguments", "run",
@@ -223,10 +223,11 @@ def _bode_png(H, w, inputs, outputs, title, path) -> None:
     """The Bode plot of the responses, written as PNG."""
     import control
 
+    from .._figures import bare_figure
     from ..plotting import frf_plot
 
     frd = control.FrequencyResponseData(H, w, inputs=list(inputs), outputs=list(outputs),
                                         name="motocontrol")
-    fig = new_figure((max(8.0, 4.6 * len(inputs) + 1.0), 5.2 * len(outputs) + 1.0))
+    fig = bare_figure((max(8.0, 4.6 * len(inputs) + 1.0), 5.2 * len(outputs) + 1.0))
     frf_plot(frd, title=title, fig=fig)
     fig.savefig(path, dpi=100)

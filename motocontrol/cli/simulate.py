@@ -7,7 +7,7 @@ import math
 
 from .common import (STUDY_EPILOG, UsageError, add_excitation_options, add_model_options,
                      add_out_option, build_cli_model, build_excitations, check_names,
-                     excitation_specs, new_figure, out_stage, positive, speed_ms, to_json,
+                     excitation_specs, out_stage, positive, speed_ms, to_json,
                      with_unit, write_csv, written)
 
 __all__ = ["add_arguments", "run",
@@ -196,9 +196,10 @@ def _fastest_line_hz(excitations, params, speed) -> float:
 
 def _time_plot(t, y, outputs, descriptions, speed_kmh, coupling, path) -> None:
     """The time responses, one axis per output, written as PNG."""
+    from .._figures import bare_figure
     from ..signals import signal_unit
 
-    fig = new_figure((9.0, 2.4 * len(outputs) + 1.2))
+    fig = bare_figure((9.0, 2.4 * len(outputs) + 1.2))
     axes = fig.subplots(len(outputs), 1, sharex=True, squeeze=False)[:, 0]
     for k, (ax, o) in enumerate(zip(axes, outputs)):
         ax.plot(t, y[k], lw=0.8)

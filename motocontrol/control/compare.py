@@ -22,7 +22,7 @@ from .. import standards
 from .._text import text_table
 from ..model import MotorcycleModel, check_model
 from ..ride import road_response
-from ..simulation import line_spectrum_rms
+from ..simulation import line_spectrum_rms, line_spectrum_waveform
 from ..units import kmh
 from ._checks import ControlDesignError, gain
 from .loop import ClosedLoop, loop_steady_state, passive_loop, simulate_closed_loop
@@ -298,16 +298,14 @@ def _lines_waveform(omega, Y) -> np.ndarray:
     One period of the lowest line when every line is a multiple of it (the
     fraction of time is then exact up to the sampling), else 50 of them.
     """
-    keep = omega > 0
-    w = omega[keep]
-    mean = np.real(Y[:, ~keep].sum(axis=1))[:, None]
+    w = omega[omega > 0]
     if w.size == 0:
-        return mean
+        return line_spectrum_waveform(omega, Y, [0.0])
     ratio = w / np.min(w)
     periods = 1 if np.allclose(ratio, np.round(ratio), rtol=0, atol=1e-9) else 50
     n = periods * max(256, 16 * int(np.ceil(ratio.max())))
     t = np.arange(n) * (2 * np.pi / np.min(w) * periods / n)
-    return mean + np.real(Y[:, keep] @ np.exp(1j * np.outer(w, t)))
+    return line_spectrum_waveform(omega, Y, t)
 
 
 def _cases(nonuniformities) -> dict:
@@ -511,7 +509,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                     tick(loop, label, v, "closed form")
                     om, Y = loop_steady_state(loop, ex, U, ["z_saddle_ddot"] + outs)
                     wr = np.abs(standards.weighting_response("Wk", np.where(om > 0, om, 1.0)))
-                    a_w = np.sqrt(np.sum(0.5 * (np.where(om > 0, wr, 0.0) * np.abs(Y[0])) ** 2))
+                    a_w = float(line_spectrum_rms(om, np.where(om > 0, wr, 0.0) * Y[0]))
                     dyn = line_spectrum_rms(om, Y[1:5] * np.where(om > 0, 1.0, 0.0))
                     lift = np.mean(_lines_waveform(om, Y[3:5]) < -loads[:, None], axis=1)
                     add(loop, label, v, a_w, dyn[:2], dyn[2:4], line_spectrum_rms(om, Y[5:7]),

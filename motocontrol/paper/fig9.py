@@ -530,12 +530,15 @@ def record_band_rms(model, excitations, speed: float, timepts, bands, *, point="
     Parameters
     ----------
     model : MotorcycleModel
+        The model.
     excitations : Excitation or list of Excitation
+        The periodic nonuniformities.
     speed : float
         Forward speed U [m/s].
     timepts : array_like
         Evenly spaced time points from 0 [s].
     bands : OneThirdOctaveBands
+        The one-third-octave bands to evaluate.
     point : str or float
         Evaluation point on the sprung mass (see
         :func:`~motocontrol.nonuniformity_comfort`).

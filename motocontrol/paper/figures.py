@@ -18,7 +18,7 @@ from typing import Mapping, Sequence
 from ..units import to_kmh
 import numpy as np
 
-from ..plotting._axes import MARKERS, frdata, new_figure
+from .._figures import MARKERS, bare_figure, frdata, new_figure
 from ..plotting.frequency import omega_grid
 
 __all__ = ["fig2_plot", "figs6_8_plot", "fig9_plot", "fig11b_plot", "fig11b_study_plot",
@@ -74,6 +74,7 @@ def fig2_plot(model, speed: float, omega=None, *,
     Parameters
     ----------
     model : MotorcycleModel
+        The model.
     speed : float
         Forward speed U [m/s], positive (sets the delay p/U).
     omega : array_like, optional
@@ -82,6 +83,7 @@ def fig2_plot(model, speed: float, omega=None, *,
         Instead of ``omega``: band [Hz] (default 0.5-100 Hz), ``n_points``
         log-spaced points.
     n_points : int
+        Number of frequencies with ``freq_range_hz`` (>= 2).
     output : str
         The acceleration output (default ``"z_saddle_ddot"``, Eq 19 at the saddle).
     without : {"both", "front", "no delay", "none"}
@@ -483,7 +485,7 @@ def figs6_8_plot(study, figure: str, *, fig=None):
         title=f"{figure}: sprung-mass vertical acceleration z_ddot, front tire "
               f"{FIGS6_8_TITLES[figure]},\nforced response from rest, same scale in every panel\n"
               f"({_time_note(study, figure)})",
-        fig=_bare_figure((10.5, 2.2 * n + 2.4)) if fig is None else fig))
+        fig=bare_figure((10.5, 2.2 * n + 2.4)) if fig is None else fig))
     lim = 1.08 * max(r.peak_all for r in rows)
     for ax in fig.axes:
         ax.set_ylabel("z_ddot [m/s^2]")
@@ -491,13 +493,6 @@ def figs6_8_plot(study, figure: str, *, fig=None):
         ax.set_ylim(-lim, lim)
         ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return _control_plot(fig)
-
-
-def _bare_figure(size):
-    from matplotlib.figure import Figure
-
-    # A bare Figure (no pyplot): no GUI backend, no global figure registry.
-    return Figure(figsize=size, layout="constrained")
 
 
 def _fig2_figure(study, fig):
@@ -561,7 +556,7 @@ def fig11b_study_plot(spectra, cases, *, speed_kmh: float | None = None, fig=Non
     from .reference import FIG11_SPEED_KMH, FIG11_WHEEL_AMPLITUDE_M_S2
 
     v = FIG11_SPEED_KMH if speed_kmh is None else speed_kmh
-    fig = fig11b_plot(spectra, fig=_bare_figure((10.5, 6.4)) if fig is None else fig,
+    fig = fig11b_plot(spectra, fig=bare_figure((10.5, 6.4)) if fig is None else fig,
                       title="Fig 11b: front suspension (Eq 33, linearized) and front wheel "
                             f"vertical acceleration at {v:g} km/h\n"
                             f"{fig11_words(cases)} (two readings of 'in phase'); "
@@ -614,17 +609,17 @@ def paper_figure(study, name: str):
         constrained layout.
     """
     if name == "Fig 2":
-        return _control_plot(_fig2_figure(study, _bare_figure((9.5, 5.6))))
+        return _control_plot(_fig2_figure(study, bare_figure((9.5, 5.6))))
     if name in FIGS6_8_TITLES:
         return figs6_8_plot(study, name)
     if name == "Fig 9":
-        return fig9_plot(study.fig9, transient=False, fig=_bare_figure((10.5, 6.2)))
+        return fig9_plot(study.fig9, transient=False, fig=bare_figure((10.5, 6.2)))
     if name == "Fig 11b":
         return fig11b_study_plot(study.fig11, study.fig11_cases)
     if name == "Comfort map":
         return _control_plot(_figure_of(study.comfort_map.plot(
             names={c.label: _case_text(c) for c in study.cases},
-            fig=_bare_figure((10.5, 7.6)),
+            fig=bare_figure((10.5, 7.6)),
             title="Comfort map (addition to the paper): the six front-tire "
                   "nonuniformities of Figs 6-9 over speed,\nsprung-mass "
                   "acceleration z_ddot, exact steady state")))

@@ -372,6 +372,7 @@ class PaperStudy:
         case : int
             Index in :attr:`cases`.
         speed_kmh : float
+            Forward speed [km/h], one of the paper's speeds.
 
         Returns
         -------

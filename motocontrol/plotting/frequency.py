@@ -12,7 +12,7 @@ import numpy as np
 
 from ..frequency import check_omega, frf
 from ..model import MotorcycleModel
-from ._axes import (MAX_CHANNELS, as_list, check_magnitude, control_plot, curve_labels,
+from .._figures import (MAX_CHANNELS, as_list, check_magnitude, control_plot, curve_labels,
                     frdata, label_index, new_figure, ratio_unit, signal_names,
                     unit_of)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import control
 import numpy as np
 
-from ._axes import control_plot, new_figure
+from .._figures import control_plot, new_figure
 
 __all__ = ["pole_zero_chart"]
 

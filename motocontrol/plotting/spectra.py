@@ -9,7 +9,7 @@ import control
 import numpy as np
 from matplotlib.lines import Line2D
 
-from ._axes import MARKERS, as_list, control_plot, curve_labels, new_figure, signal_names, unit_of
+from .._figures import MARKERS, as_list, control_plot, curve_labels, new_figure, signal_names, unit_of
 
 __all__ = ["line_spectrum_plot"]
 

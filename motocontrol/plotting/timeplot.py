@@ -8,7 +8,7 @@ from typing import Mapping, Sequence
 import control
 import numpy as np
 
-from ._axes import as_list, control_plot, curve_labels, label_index, new_figure, unit_of
+from .._figures import as_list, control_plot, curve_labels, label_index, new_figure, unit_of
 
 __all__ = ["time_overlay_plot"]
 

@@ -45,6 +45,7 @@ def percent(x) -> str:
     Parameters
     ----------
     x : float, tuple of float or None
+        Relative difference(s) [-].
 
     Returns
     -------

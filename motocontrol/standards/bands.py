@@ -302,6 +302,11 @@ def band_rms(signal, fs, bands=None, *, window="hann"):
         lowest band (17.33 s for the 1 Hz band, so that a tone in the band's
         middle keeps the Hann main lobe inside it); if ``window`` is unknown.
 
+    See Also
+    --------
+    line_spectrum_band_rms : the same bands from sinusoid amplitudes (exact steady state).
+    motocontrol.standards.iso2631_1978.iso2631_1978_exposure : the verdict of a band spectrum.
+
     Examples
     --------
     >>> import numpy as np

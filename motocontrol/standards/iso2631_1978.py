@@ -212,6 +212,12 @@ def iso2631_1978_exposure(spectrum, kind):
     ValueError
         On an unknown kind or bands outside 1-80 Hz.
 
+    See Also
+    --------
+    iso2631_1978_boundary : the boundary curves themselves.
+    motocontrol.standards.bands.line_spectrum_band_rms : a band spectrum from a steady state.
+    motocontrol.ride.nonuniformity_comfort : the verdict of a nonuniformity on the model.
+
     Examples
     --------
     >>> from motocontrol.standards import line_spectrum_band_rms

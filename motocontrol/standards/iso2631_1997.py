@@ -504,6 +504,12 @@ def weighted_vibration(signal, fs, weighting, *, integration_time=1.0, periodic=
         As :func:`frequency_weighted_signal`: a bad signal, ``fs`` [Hz]
         below 160 Hz, a record shorter than 1 s or than
         ``integration_time``, an unknown weighting.
+
+    See Also
+    --------
+    weighted_rms, vibration_dose_value, mtvv, crest_factor : the measures one by one.
+    weighting_filter : the Wk and Wd weightings as control.TransferFunction.
+    motocontrol.ride.random_road_comfort : a_w of the model on a random road, in closed form.
     """
     fs = positive_finite(fs, "fs", "Hz")
     y = frequency_weighted_signal(signal, fs, weighting, periodic=periodic)
@@ -515,10 +521,9 @@ def weighted_vibration(signal, fs, weighting, *, integration_time=1.0, periodic=
         integration_time_s=float(integration_time))
 
 
-#: ISO 2631-1:1997 Annex C comfort reactions (public transport), ranges of
-#: a_w [m/s^2]; each range is taken as lower <= a_w < upper.
-#: ISO 2631-1:1997 Annex C comfort reactions to a_w [m/s^2]: (reaction, from, to);
-#: the ranges overlap as the standard prints them.
+#: ISO 2631-1:1997 Annex C comfort reactions (public transport) to a_w [m/s^2]:
+#: (reaction, from, to), each range taken as from <= a_w < to; the ranges overlap
+#: as the standard prints them.
 COMFORT_SCALE = (
     ("not uncomfortable", 0.0, 0.315),
     ("a little uncomfortable", 0.315, 0.63),

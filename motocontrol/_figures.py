@@ -1,8 +1,9 @@
-"""Helpers shared by the plotting modules: figures, units, argument checks, the result.
+"""Figure helpers shared by every layer that draws: figures, units, argument checks, the result.
 
-The names here are public to the library's own modules (the paper's figures
-use them too) but are not part of the user API: the module name starts with
-an underscore.
+The plotting modules, the ride results' ``.plot()``, the paper's figures
+and the command line draw with these. The names are public to the
+library's own modules but are not part of the user API: the module name
+starts with an underscore.
 """
 
 from __future__ import annotations
@@ -13,10 +14,10 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..signals import signal_unit
+from .signals import signal_unit
 
 __all__ = ["MAX_CHANNELS", "MARKERS", "unit_of", "ratio_unit",
-           "new_figure", "signal_names", "frdata", "check_magnitude",
+           "new_figure", "bare_figure", "signal_names", "frdata", "check_magnitude",
            "label_index", "as_list", "curve_labels", "control_plot"]
 
 #: Most channels (outputs x inputs) one FRF figure holds.
@@ -99,6 +100,28 @@ def new_figure(fig, figsize):
     return fig
 
 
+
+def bare_figure(figsize):
+    """A bare matplotlib Figure (no pyplot): no GUI backend, no global figure registry.
+
+    For files written by the library (the report, the command line): the
+    figure is independent of the user's backend and is never shown.
+
+    Parameters
+    ----------
+    figsize : (float, float)
+        Size [in].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        An empty figure with the constrained layout.
+    """
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=figsize, layout="constrained")
+
+
 def signal_names(value, what: str) -> tuple[str, ...] | None:
     """One signal name or a sequence of them, as a tuple (``None`` stays ``None``).
 
@@ -135,6 +158,7 @@ def frdata(frd: control.FrequencyResponseData) -> np.ndarray:
     Parameters
     ----------
     frd : control.FrequencyResponseData
+        The frequency response.
 
     Returns
     -------
@@ -152,6 +176,7 @@ def check_magnitude(magnitude: str) -> str:
     Parameters
     ----------
     magnitude : {"log", "dB"}
+        The magnitude scale asked for.
 
     Returns
     -------
@@ -203,6 +228,7 @@ def as_list(value) -> list:
     Parameters
     ----------
     value : object
+        A single item or a sequence of them.
 
     Returns
     -------
