@@ -79,7 +79,7 @@ def main(argv=None):
     outs = ["z_susp_f_ddot", "z_wf_ddot"]
     U = mc.kmh(FIG11_SPEED_KMH)
     spectra = {label: mc.steady_state(model, ex, U, outputs=outs)
-               for label, ex in fig11_cases(model.params).items()}
+               for label, ex in ((c.label, c.excitations) for c in fig11_cases(model.params))}
     print(f"\nFig 11b at {FIG11_SPEED_KMH:g} km/h: RMS [m/s^2]")
     for label, r in spectra.items():
         print(f"  {label:<32} " + "  ".join(f"{o} {r.rms_of(o):.3f}" for o in outs))
@@ -95,8 +95,8 @@ def main(argv=None):
     cases11 = fig11_cases(model.params)
     for out, what in (("z_wf_ddot", "front wheel"), ("z_susp_f_ddot", "front suspension")):
         save(plotting.time_overlay_plot(
-            [mc.simulate(model, ex, U, t, outputs=[out]) for ex in cases11.values()], out,
-            labels=list(cases11), time_range=(0.6 * t[-1], t[-1]),
+            [mc.simulate(model, c.excitations, U, t, outputs=[out]) for c in cases11], out,
+            labels=[c.label for c in cases11], time_range=(0.6 * t[-1], t[-1]),
             title=f"Fig 11 case at {FIG11_SPEED_KMH:g} km/h: {what} vertical acceleration\n"
                   f"(forced response from rest, paper's zero tire damping; last 40 % of "
                   f"the record, after the start-up transient)"),

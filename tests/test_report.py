@@ -415,7 +415,7 @@ def test_fig11b_verdict_weighs_direction_and_magnitude(run):
     model = mc.build_model()
     amp = {k: float(abs(mc.steady_state(model, ex, mc.kmh(mc.paper.FIG11_SPEED_KMH),
                                         outputs=["z_wf_ddot"])["z_wf_ddot"]).max())
-           for k, ex in mc.paper.fig11_cases().items()}
+           for k, ex in ((c.label, c.excitations) for c in mc.paper.fig11_cases())}
     alone = amp.pop("2 mm")
 
     def verdict(a):
@@ -569,11 +569,12 @@ def test_fig11_title_comes_from_the_case_data(no_show_and_close):
     from motocontrol.excitation import Eccentricity, MassImbalance
 
     model = mc.build_model()
-    cases = {"3 mm": (Eccentricity(0.003, "front"),),
-             "3 mm + 150 g": (Eccentricity(0.003, "front"), MassImbalance(0.150, "front"))}
+    cases = (mc.paper.Fig11Case("3 mm", (Eccentricity(0.003, "front"),), None, ""),
+             mc.paper.Fig11Case("3 mm + 150 g", (Eccentricity(0.003, "front"),
+                                                 MassImbalance(0.150, "front")), "added", ""))
     U = mc.kmh(mc.paper.FIG11_SPEED_KMH)
-    spectra = {k: mc.steady_state(model, ex, U, outputs=["z_susp_f_ddot", "z_wf_ddot"])
-               for k, ex in cases.items()}
+    spectra = tuple(mc.steady_state(model, c.excitations, U,
+                                    outputs=["z_susp_f_ddot", "z_wf_ddot"]) for c in cases)
     cp = fig11b_study_plot(spectra, cases)
     assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (2, 1)
     title = cp.figure.get_suptitle()

@@ -132,8 +132,10 @@ def test_paper_cases_defined():
     assert cases[4].excitations[0].a == pytest.approx(0.35306, abs=1e-5)
     assert cases[5].excitations[0].a == pytest.approx(0.35481, abs=1e-5)
     assert cases[5].excitations[0].b == R
-    assert set(fig11_cases()) == {"2 mm", "2 mm + 180 g, same position",
-                                  "2 mm + 180 g, forces in phase"}
+    f11 = fig11_cases()
+    assert [c.label for c in f11] == ["2 mm", "2 mm + 180 g, same position",
+                                      "2 mm + 180 g, forces in phase"]
+    assert [c.reading for c in f11] == [None, "same position", "forces in phase"]
 
 
 def test_bad_simulation_input(damped):

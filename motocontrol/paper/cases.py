@@ -11,7 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["NonuniformityCase", "CASE_LABELS", "nonuniformity_cases", "fig11_cases",
+__all__ = ["NonuniformityCase", "CASE_LABELS", "nonuniformity_cases", "Fig11Case", "fig11_cases", "SAME_POSITION",
+           "FORCES_IN_PHASE",
            "fig11_words"]
 
 #: Labels of the six cases of :func:`nonuniformity_cases`, in order (the data
@@ -79,7 +80,36 @@ def nonuniformity_cases(params=None) -> tuple[NonuniformityCase, ...]:
     )
 
 
-def fig11_cases(params=None) -> dict[str, tuple]:
+#: The two readings of the paper's "in phase" in the Fig 11b study.
+SAME_POSITION = "same position"
+FORCES_IN_PHASE = "forces in phase"
+
+
+@dataclass(frozen=True)
+class Fig11Case:
+    """One case of the Fig 11b study.
+
+    Attributes
+    ----------
+    label : str
+        Short name, e.g. ``"2 mm + 180 g, same position"``.
+    excitations : tuple of Excitation
+        The front-tire nonuniformities.
+    reading : str or None
+        Which reading of the paper's "in phase" this case is (``"same
+        position"``, ``"forces in phase"``); None for the eccentricity alone.
+    how : str
+        What the reading does to the first-harmonic ring forces, in words
+        ("" for the eccentricity alone).
+    """
+
+    label: str
+    excitations: tuple
+    reading: str | None
+    how: str
+
+
+def fig11_cases(params=None) -> tuple[Fig11Case, ...]:
     """The Fig 11b cases: front 2 mm eccentricity, alone and with 180 g imbalance.
 
     "In phase" is ambiguous in the paper. Two readings are given:
@@ -98,21 +128,25 @@ def fig11_cases(params=None) -> dict[str, tuple]:
 
     Returns
     -------
-    dict of str to tuple of Excitation
-        Label to excitations, in this order: the eccentricity alone, then the
-        readings "same position" and "forces in phase" (the claims refer to
-        them by this position).
+    tuple of Fig11Case
+        The eccentricity alone (``reading`` None), then the two readings.
     """
     from ..excitation import Eccentricity, MassImbalance, same_position_angles
 
     theta, alpha = same_position_angles(0.0)
-    return {
-        "2 mm": (Eccentricity(0.002, "front", alpha),),
-        "2 mm + 180 g, same position": (Eccentricity(0.002, "front", alpha),
-                                        MassImbalance(0.180, "front", theta)),
-        "2 mm + 180 g, forces in phase": (Eccentricity(0.002, "front", 0.0),
-                                          MassImbalance(0.180, "front", math.pi)),
-    }
+    return (
+        Fig11Case("2 mm", (Eccentricity(0.002, "front", alpha),), None, ""),
+        Fig11Case("2 mm + 180 g, same position",
+                  (Eccentricity(0.002, "front", alpha), MassImbalance(0.180, "front", theta)),
+                  SAME_POSITION,
+                  "heavy spot at the high spot (theta = -alpha): the first-harmonic ring "
+                  "forces partly cancel"),
+        Fig11Case("2 mm + 180 g, forces in phase",
+                  (Eccentricity(0.002, "front", 0.0), MassImbalance(0.180, "front", math.pi)),
+                  FORCES_IN_PHASE,
+                  "imbalance force in phase with the run-out force (theta = pi, alpha = 0): "
+                  "they add"),
+    )
 
 
 def fig11_words(cases) -> str:
@@ -120,7 +154,7 @@ def fig11_words(cases) -> str:
 
     Parameters
     ----------
-    cases : dict of str to tuple of Excitation
+    cases : sequence of Fig11Case
         As :func:`fig11_cases` returns them (an eccentricity, alone and with
         an imbalance).
 
@@ -131,7 +165,7 @@ def fig11_words(cases) -> str:
     """
     from ..excitation import Eccentricity, MassImbalance
 
-    ecc = next(e for ex in cases.values() for e in ex if isinstance(e, Eccentricity))
-    imb = next(e for ex in cases.values() for e in ex if isinstance(e, MassImbalance))
+    ecc = next(e for c in cases for e in c.excitations if isinstance(e, Eccentricity))
+    imb = next(e for c in cases for e in c.excitations if isinstance(e, MassImbalance))
     return (f"{ecc.wheel} tire {1e3 * ecc.amplitude:g} mm eccentricity, alone and with a "
             f"{1e3 * imb.mass:g} g imbalance")

@@ -23,6 +23,7 @@ from ..units import to_kmh
 import numpy as np
 
 from .fig9 import exposure_range_text
+from .cases import FORCES_IN_PHASE
 from .reference import (FIG8_SECOND_HARMONIC_HZ, FIG11_PEAK_HZ, FIG11_SPEED_KMH,
                         FIG11_WHEEL_AMPLITUDE_M_S2, PAPER_SPEEDS_KMH, TABLE_1)
 
@@ -568,14 +569,17 @@ def fig9_claims(study) -> list[ClaimCheck]:
 
 
 # ------------------------------------------------------------------ Fig 11
-def fig11_claims(spectra) -> list[ClaimCheck]:
+def fig11_claims(cases, spectra) -> list[ClaimCheck]:
     """The Fig 11 claims: the 10 Hz peak, the 'almost 8 m/s^2', the test's observation.
 
     Parameters
     ----------
-    spectra : dict of str to SteadyStateResponse
-        The steady states of :func:`~motocontrol.paper.fig11_cases` (in its
-        order: the eccentricity alone, "same position", "forces in phase") at
+    cases : sequence of Fig11Case
+        The cases of :func:`~motocontrol.paper.fig11_cases`: the one whose
+        ``reading`` is None is the eccentricity alone, the others are the
+        readings of "in phase".
+    spectra : sequence of SteadyStateResponse
+        Their steady states, case by case, at
         :data:`~motocontrol.paper.FIG11_SPEED_KMH`, outputs ``z_susp_f_ddot``
         and ``z_wf_ddot``.
 
@@ -583,8 +587,10 @@ def fig11_claims(spectra) -> list[ClaimCheck]:
     -------
     list of ClaimCheck
     """
-    labels = list(spectra)
-    alone = spectra[labels[0]]
+    if len(cases) != len(spectra):
+        raise ValueError(f"cases and spectra must pair up, got {len(cases)} and {len(spectra)}")
+    k_alone = next(k for k, c in enumerate(cases) if c.reading is None)
+    alone, alone_case = spectra[k_alone], cases[k_alone]
     f0 = float(alone.frequencies_hz[int(np.argmax(np.abs(alone["z_wf_ddot"])))])
     out = [ClaimCheck(
         "Fig 11b", "When evaluated only with an eccentricity of 2 mm in the front tire, the "
@@ -601,20 +607,18 @@ def fig11_claims(spectra) -> list[ClaimCheck]:
     high = FIG11_WHEEL_AMPLITUDE_M_S2
     low = high * (1 - ALMOST_TOL)
     rank = {"agrees": 0, "partly": 1, "disagrees": 2}
-    hows = ("heavy spot at the high spot (theta = -alpha): the first-harmonic ring forces "
-            "partly cancel",
-            "imbalance force in phase with the run-out force (theta = pi, alpha = 0): they add")
     readings = []
-    for k, label in enumerate(labels[1:]):
-        r = spectra[label]
+    for case, r in zip(cases, spectra):
+        if case.reading is None:
+            continue
         a = float(np.max(np.abs(r["z_wf_ddot"])))
         rises = a > a_alone
         near = low <= a <= high
         verdict = "agrees" if rises and near else ("partly" if rises else "disagrees")
         mag = ("within 'almost 8'" if near else
                "above 'almost 8'" if a > high else "below 'almost 8'")
-        readings.append(dict(label=label, short=label.split(", ")[-1], a=a, rel=_rel(a, high),
-                             verdict=verdict, mag=mag, rises=rises, how=hows[k % 2]))
+        readings.append(dict(label=case.label, short=case.reading, a=a, rel=_rel(a, high),
+                             verdict=verdict, mag=mag, rises=rises, how=case.how))
     readings.sort(key=lambda x: (rank[x["verdict"]], abs(x["rel"])))
     best = readings[0]
 
@@ -622,7 +626,7 @@ def fig11_claims(spectra) -> list[ClaimCheck]:
         verb = "raises" if x["rises"] else "lowers"
         return f"{verb} it to {x['a']:.2f} ({x['short']}" + (f", {x['mag']})" if mag else ")")
 
-    head = f"{labels[0]} alone already gives {a_alone:.2f} m/s^2; the imbalance "
+    head = f"{alone_case.label} alone already gives {a_alone:.2f} m/s^2; the imbalance "
     line = head + ", or ".join([clause(best)] + [clause(x, False) for x in readings[1:]]) + "."
     if len(line) > 120:
         line = head + clause(best) + "."
@@ -645,8 +649,8 @@ def fig11_claims(spectra) -> list[ClaimCheck]:
         f"reading ({best['short']}), the relative difference its amplitude against "
         f"{high:g} m/s^2."))
     # The experiment's observation (Fig 11a) against the model: the forces-in-phase reading.
-    lab = labels[-1]
-    r = spectra[lab]
+    k_add = next(k for k, c in enumerate(cases) if c.reading == FORCES_IN_PHASE)
+    lab, r = cases[k_add].label, spectra[k_add]
     gw = float(np.max(np.abs(r["z_wf_ddot"]))) / a_alone
     gs = float(np.max(np.abs(r["z_susp_f_ddot"]))) / float(np.max(np.abs(alone["z_susp_f_ddot"])))
     ok = gw > 1.05 and abs(gs - 1) < 0.02

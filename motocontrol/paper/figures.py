@@ -219,7 +219,7 @@ def fig11b_plot(responses, *, outputs: Sequence[str] = ("z_susp_f_ddot", "z_wf_d
     >>> from motocontrol.paper import fig11_cases
     >>> model = mc.build_model()
     >>> ss = {k: mc.steady_state(model, ex, mc.kmh(80), outputs=["z_susp_f_ddot", "z_wf_ddot"])
-    ...       for k, ex in fig11_cases().items()}
+    ...       for k, ex in ((c.label, c.excitations) for c in fig11_cases())}
     >>> cp = mc.paper.fig11b_plot(ss)
     >>> [ax.get_ylabel().replace("\\n", " ") for ax in cp.axes[:, 0]]
     ['front suspension acceleration [m/s^2]', 'front wheel acceleration [m/s^2]']
@@ -533,10 +533,10 @@ def fig11b_study_plot(spectra, cases, *, speed_kmh: float | None = None, fig=Non
 
     Parameters
     ----------
-    spectra : dict of str to SteadyStateResponse
-        Case label to steady state (outputs ``z_susp_f_ddot``, ``z_wf_ddot``).
-    cases : dict of str to tuple of Excitation
-        The same labels to their excitations (for the title).
+    spectra : sequence of SteadyStateResponse
+        The steady state of each case (outputs ``z_susp_f_ddot``, ``z_wf_ddot``).
+    cases : sequence of Fig11Case
+        The cases, in the same order (labels, and the excitations for the title).
     speed_kmh : float, optional
         Speed for the title [km/h] (default
         :data:`~motocontrol.paper.FIG11_SPEED_KMH`).
@@ -556,13 +556,16 @@ def fig11b_study_plot(spectra, cases, *, speed_kmh: float | None = None, fig=Non
     from .reference import FIG11_SPEED_KMH, FIG11_WHEEL_AMPLITUDE_M_S2
 
     v = FIG11_SPEED_KMH if speed_kmh is None else speed_kmh
-    fig = fig11b_plot(spectra, fig=bare_figure((10.5, 6.4)) if fig is None else fig,
+    if len(cases) != len(spectra):
+        raise ValueError(f"cases and spectra must pair up, got {len(cases)} and {len(spectra)}")
+    by_label = {c.label: r for c, r in zip(cases, spectra)}
+    fig = fig11b_plot(by_label, fig=bare_figure((10.5, 6.4)) if fig is None else fig,
                       title="Fig 11b: front suspension (Eq 33, linearized) and front wheel "
                             f"vertical acceleration at {v:g} km/h\n"
                             f"{fig11_words(cases)} (two readings of 'in phase'); "
                             "exact steady state").figure
     ax = fig.axes[1]
-    mass = next(e.mass for ex in cases.values() for e in ex if isinstance(e, MassImbalance))
+    mass = next(e.mass for c in cases for e in c.excitations if isinstance(e, MassImbalance))
     paper = FIG11_WHEEL_AMPLITUDE_M_S2
     ax.axhline(paper, color="k", ls="--", lw=1.0, zorder=0,
                label=f"paper: 'almost {paper:g} m/s^2'\n"
@@ -573,7 +576,7 @@ def fig11b_study_plot(spectra, cases, *, speed_kmh: float | None = None, fig=Non
         right = (max(float(c.markerline.get_xdata().max()) for c in ax.containers)
                  + 0.02 * ax.get_xlim()[1])
         keys = []
-        for (lab, r), cont in zip(spectra.items(), ax.containers):
+        for (lab, r), cont in zip(by_label.items(), ax.containers):
             i = int(np.argmax(np.abs(r[o])))
             a = float(abs(r[o][i]))
             mk = cont.markerline

@@ -325,9 +325,9 @@ class PaperStudy:
         The out-of-roundness cases (Fig 8) at every speed with the other
         Eq 10 coupling, for the coupling alternative of the Fig 8 claims.
     fig9 : Fig9Study
-    fig11_cases : dict of str to tuple
+    fig11_cases : tuple of Fig11Case
         :func:`~motocontrol.paper.fig11_cases`.
-    fig11 : dict of str to SteadyStateResponse
+    fig11 : tuple of SteadyStateResponse
         Their steady states at :data:`~motocontrol.paper.FIG11_SPEED_KMH`.
     comfort_map : ComfortMap
         The six cases over :data:`COMFORT_MAP_SPEEDS_KMH`.
@@ -353,8 +353,8 @@ class PaperStudy:
     responses: tuple[TimeResponse, ...]
     other_coupling_lines: tuple[SteadyLine, ...]
     fig9: Fig9Study
-    fig11_cases: dict
-    fig11: dict
+    fig11_cases: tuple
+    fig11: tuple
     comfort_map: object
     antiresonance: Antiresonance
     claims: tuple[ClaimCheck, ...]
@@ -595,13 +595,13 @@ def residual(responses) -> Residual:
                     worst, ratio >= VISIBLE_FRACTION)
 
 
-def _fig11(model, cases) -> dict:
+def _fig11(model, cases) -> tuple:
     from ..simulation import steady_state
     from ..units import kmh
 
     U = kmh(FIG11_SPEED_KMH)
     outs = ["z_susp_f_ddot", "z_wf_ddot"]
-    return {label: steady_state(model, ex, U, outputs=outs) for label, ex in cases.items()}
+    return tuple(steady_state(model, c.excitations, U, outputs=outs) for c in cases)
 
 
 def paper_study(params=None, coupling="paper", *,
@@ -680,7 +680,7 @@ def paper_study(params=None, coupling="paper", *,
     ar = _antiresonance(model, other, cmap, cases)
     claims = (fig2_claims(fig2, model.params.p, FRF_BAND_HZ)
               + trend_claims(responses, other_lines, modes, modal_table(other), ar, cases)
-              + fig9_claims(fig9) + fig11_claims(fig11))
+              + fig9_claims(fig9) + fig11_claims(f11_cases, fig11))
     return PaperStudy(model, paper_params, modes, table1, TABLE_1_NOTE, decay, fig2, ce,
                       cases, responses, other_lines, fig9, f11_cases, fig11, cmap, ar,
                       tuple(claims))

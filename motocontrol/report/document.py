@@ -442,7 +442,7 @@ def document_blocks(study, files: Sequence[str], command: str) -> list:
                    "one line per harmonic (a single line at the wheel spin frequency here). "
                    "Amplitudes are peak amplitudes of the line. Data: "
                    "`data/fig11b_front_spectra.csv`."))
-    rms = {lab: r.rms_of("z_wf_ddot") for lab, r in f11.items()}
+    rms = {c.label: r.rms_of("z_wf_ddot") for c, r in zip(study.fig11_cases, f11)}
     rms_txt = ", ".join(f"{lab}: {v:.2f}" for lab, v in rms.items())
     where = (f"all further below {FIG11_WHEEL_AMPLITUDE_M_S2:g} m/s^2"
              if max(rms.values()) < FIG11_WHEEL_AMPLITUDE_M_S2 else
@@ -456,7 +456,8 @@ def document_blocks(study, files: Sequence[str], command: str) -> list:
     b.append(("table", ["case", "output", "f [Hz]", "amplitude [m/s^2]", "RMS [m/s^2]"],
               [[lab, o, f"{r.frequencies_hz[k]:.2f}", f"{abs(r[o][k]):.3f}",
                 f"{r.rms_of(o):.3f}"]
-               for lab, r in study.fig11.items() for o in r.outputs
+               for lab, r in ((c.label, r) for c, r in zip(study.fig11_cases, f11))
+               for o in r.outputs
                for k in [int(np.argmax(np.abs(r[o])))]]))
     b.extend(_claims_blocks(number, [c for c in claims if c.figure.startswith("Fig 11")]))
 

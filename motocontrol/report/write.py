@@ -278,7 +278,8 @@ def _write_data(w: _Writer, study) -> None:
     w.csv(FIGURE_STEMS["Fig 11b"], ["case", "output", "frequency_hz", "amplitude_m_s2",
                                     "phase_deg", "rms_m_s2"],
           [[lab, o, float(fk), float(abs(a)), float(np.degrees(np.angle(a))), r.rms_of(o)]
-           for lab, r in study.fig11.items() for o in r.outputs
+           for lab, r in ((c.label, r) for c, r in zip(study.fig11_cases, study.fig11))
+           for o in r.outputs
            for fk, a in zip(r.frequencies_hz, r[o])])
     cm = study.comfort_map
     w.csv(FIGURE_STEMS["Comfort map"], ["case", "speed_kmh", "exposure_h", "relation",
