@@ -266,3 +266,36 @@ def count(name: str, value) -> int:
     if value < 1:
         raise ValueError(f"{name} must be an integer >= 1, got {int(value)}")
     return int(value)
+
+
+def check_continuous(system, what: str = "system"):
+    """Refuse a discrete-time python-control system (they are not supported yet).
+
+    Parameters
+    ----------
+    system : object
+        A python-control system (anything with a ``dt`` attribute), or any
+        other object, which passes unchanged.
+    what : str
+        How the error names the system (e.g. ``"controller 'lqr'"``).
+
+    Returns
+    -------
+    object
+        ``system``, unchanged, when it is continuous-time (``dt`` 0) or
+        timebase-free (``dt`` None, e.g. a static gain).
+
+    Raises
+    ------
+    ValueError
+        If ``system`` is discrete-time (``dt`` True or a sample time > 0),
+        naming ``dt``.
+    """
+    dt = getattr(system, "dt", 0)
+    if dt is None or (not isinstance(dt, bool) and isinstance(dt, numbers.Real) and dt == 0):
+        return system
+    shown = "True (unspecified sample time)" if dt is True else f"{plain(dt)} s"
+    raise ValueError(
+        f"{what} is discrete-time (dt = {shown}); motocontrol evaluates continuous-time "
+        f"systems only (dt = 0): pass the continuous-time system (before control.c2d), "
+        f"or design it in continuous time")

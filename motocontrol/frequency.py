@@ -42,7 +42,7 @@ import control
 import numpy as np
 import scipy.sparse
 
-from ._validate import check_speed, count, plain, real_array
+from ._validate import check_continuous, check_speed, count, plain, real_array
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
@@ -63,9 +63,20 @@ __all__ = [
 
 _COND_LIMIT = 1e8
 
+#: Highest frequency the frequency-domain functions accept [Hz] (100 MHz,
+#: six decades above the model's fastest mode): every channel is exact to
+#: round-off up to it (module notes); ``MAX_OMEGA`` is the same in rad/s.
+MAX_FREQUENCY_HZ = 1e8
+MAX_OMEGA = 2 * math.pi * MAX_FREQUENCY_HZ
+
+# A modal sum sum_m R_m/(j w - lambda_m) is accepted at a frequency only if
+# the sum of the magnitudes of its terms is at most this multiple of the
+# magnitude of the sum, for every coordinate and input (module notes).
+_CANCELLATION_LIMIT = 1e3
+
 
 def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
-    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0).
+    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0), at most MAX_OMEGA.
 
     Parameters
     ----------
@@ -84,8 +95,9 @@ def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
     TypeError
         If the values are not real numbers (strings, None, complex, booleans).
     ValueError
-        If the array is empty or not 1-D, or a value is not finite or not
-        positive (negative, with ``allow_zero``).
+        If the array is empty or not 1-D, or a value is not finite, not
+        positive (negative, with ``allow_zero``) or above :data:`MAX_OMEGA`
+        (``2 pi MAX_FREQUENCY_HZ``, 100 MHz).
     """
     w = np.atleast_1d(real_array(omega, "omega [rad/s]").astype(float))
     if w.ndim != 1 or w.size == 0:
@@ -98,6 +110,12 @@ def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
         i = int(np.argmax(bad))
         raise ValueError(f"omega [rad/s] must be {'non-negative' if allow_zero else 'positive'}, "
                          f"got omega[{i}] = {float(w[i]):g}")
+    if np.any(w > MAX_OMEGA):
+        i = int(np.argmax(w > MAX_OMEGA))
+        raise ValueError(f"omega [rad/s] must be at most {MAX_OMEGA:.6g} rad/s "
+                         f"({MAX_FREQUENCY_HZ:g} Hz, the highest frequency answered to "
+                         f"round-off), got omega[{i}] = {float(w[i]):g} rad/s "
+                         f"({float(w[i]) / (2 * math.pi):.6g} Hz)")
     return w
 
 
@@ -188,11 +206,25 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
 
 
 @dataclass(frozen=True)
+class _ModalBlock:
+    """One uncoupled block of the model, as :func:`_modal_coordinates` uses it."""
+
+    lam: np.ndarray  # eigenvalues of the block's state matrix [1/s]
+    R: object  # residues (n_coords * n_in, n_modes), scipy.sparse CSR, complex
+    absR: object  # |R|, scipy.sparse CSR, real (the cancellation check)
+    M: np.ndarray  # the block's mass, damping, stiffness matrices
+    C: np.ndarray
+    K: np.ndarray
+    Kin: np.ndarray  # the block's rows of the input maps: Z(s) Q = Kin + s Cin
+    Cin: np.ndarray
+
+
+@dataclass(frozen=True)
 class _FrfPlan:
     """What :func:`frf_array` needs for given outputs and inputs (cached per model)."""
 
     jcol: tuple[int, ...]  # input columns
-    blocks: tuple  # (lambda, residues R (n_coords * n_in, n_modes), CSR) per block reached
+    blocks: tuple  # _ModalBlock per block the inputs reach
     live: np.ndarray  # coordinates reached by the inputs (all ten for "solve")
     n_powers: int  # 1 + highest power of s in the output map (0: q, 1: q', 2: q'')
     output_map: object  # scipy.sparse CSR (n_out, n_powers * n_live), real
@@ -215,13 +247,17 @@ def _frf_plan(model: MotorcycleModel, outputs: tuple[str, ...], inputs: tuple[st
     jcol = tuple(INPUTS.index(n) for n in inputs)
     blocks, live = [], []
     if use_modal:
+        Kin, Cin = _input_maps(model, jcol)
         for idx, lam, Vq, VinvB, _ in model.modal_blocks:
             WB = VinvB[:, list(jcol)]
             if not np.any(WB):
                 continue  # the inputs do not reach this block: exactly zero, skipped
             # R[q * ni + i, m] = Vq[q, m] WB[m, i]: Q_qi(s) = sum_m R[qi, m]/(s - lam_m)
             R = (Vq[:, :, None] * WB[None, :, :]).transpose(0, 2, 1).reshape(-1, len(lam))
-            blocks.append((lam, scipy.sparse.csr_matrix(R)))
+            ix = np.ix_(idx, idx)
+            blocks.append(_ModalBlock(lam, scipy.sparse.csr_matrix(R),
+                                      scipy.sparse.csr_matrix(np.abs(R)),
+                                      model.M[ix], model.C[ix], model.K[ix], Kin[idx], Cin[idx]))
             live.extend(idx)
     else:
         live = list(range(len(COORDINATES)))
@@ -250,21 +286,49 @@ def _frf_plan(model: MotorcycleModel, outputs: tuple[str, ...], inputs: tuple[st
 
 
 def _modal_coordinates(plan: _FrfPlan, w: np.ndarray, out: np.ndarray) -> None:
-    """Fill ``out`` (n_live * n_in, nf) with Q = R G, G = 1/(j w - lambda), block by block."""
+    """Fill ``out`` (n_live * n_in, nf) with Q = R G, G = 1/(j w - lambda), block by block.
+
+    At the frequencies where the modal sum cancels (module notes: the sum of
+    the terms' magnitudes, ``|R| |G|``, exceeds ``_CANCELLATION_LIMIT`` times
+    ``|Q|`` for some coordinate and input), the block is solved there instead.
+    """
     row = 0
     s = 1j * w
-    for lam, R in plan.blocks:
-        G = np.subtract.outer(-lam, -s)  # j w - lam, shape (modes, nf)
+    for blk in plan.blocks:
+        G = np.subtract.outer(-blk.lam, -s)  # j w - lam, shape (modes, nf)
         np.reciprocal(G, out=G)
-        out[row:row + R.shape[0]] = R @ G  # R: scipy.sparse CSR, no BLAS threads
-        row += R.shape[0]
+        n = blk.R.shape[0]
+        Q = out[row:row + n]
+        Q[...] = blk.R @ G  # R: scipy.sparse CSR, no BLAS threads
+        bound = blk.absR @ np.abs(G)
+        bad = np.flatnonzero(np.any(bound > _CANCELLATION_LIMIT * np.abs(Q), axis=0))
+        if bad.size:
+            Q[:, bad] = _block_solve(blk, s[bad])
+        row += n
+
+
+def _block_solve(blk: _ModalBlock, s: np.ndarray) -> np.ndarray:
+    """Q of one block by batched solves of ``(M s^2 + C s + K) Q = Kin + s Cin``.
+
+    Returns shape (n_coords * n_in, len(s)), the row order of the residues.
+    """
+    ss = s[:, None, None]
+    Z = ss**2 * blk.M + ss * blk.C + blk.K
+    Q = np.linalg.solve(Z, blk.Kin[None] + ss * blk.Cin[None])  # (nf, coords, inputs)
+    return Q.reshape(len(s), -1).T
+
+
+def _input_maps(model: MotorcycleModel, jcol) -> tuple[np.ndarray, np.ndarray]:
+    """Stiffness-like and damping-like input maps of the chosen inputs (10 x n_in each)."""
+    jcol = list(jcol)
+    Kin = np.hstack([model.K_w, model.B_f])[:, jcol]
+    Cin = np.hstack([model.C_w, np.zeros_like(model.B_f)])[:, jcol]
+    return Kin, Cin
 
 
 def _solved_coordinates(model: MotorcycleModel, s: np.ndarray, jcol) -> np.ndarray:
     """Q by batched solves of Z(s) = M s^2 + C s + K, shape (10, n_in, nf)."""
-    jcol = list(jcol)
-    Kin = np.hstack([model.K_w, model.B_f])[:, jcol]
-    Cin = np.hstack([model.C_w, np.zeros_like(model.B_f)])[:, jcol]
+    Kin, Cin = _input_maps(model, jcol)
     Z = s[:, None, None] ** 2 * model.M + s[:, None, None] * model.C + model.K
     Q = np.linalg.solve(Z, Kin[None] + s[:, None, None] * Cin[None])
     return Q.transpose(1, 2, 0)
@@ -298,7 +362,9 @@ def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
     TypeError
         If ``system`` is neither.
     ValueError
-        If the system has no linear form (``ride_system()`` says why).
+        If the system has no linear form (``ride_system()`` says why), or is
+        discrete-time (``dt`` > 0, e.g. built with :func:`control.c2d`:
+        discrete systems are not supported yet).
     """
     if isinstance(system, MotorcycleModel):
         return system.state_space(), system.params
@@ -312,39 +378,57 @@ def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
         raise TypeError(f"{type(system).__name__}.ride_system() must return (control.StateSpace, "
                         f"MotorcycleParameters), got ({type(sys).__name__}, "
                         f"{type(params).__name__})")
+    check_continuous(sys, f"{type(system).__name__}.ride_system() system {sys.name!r}")
     return sys, params
 
 
 def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
-    """Frequency response C (j w I - A)^-1 B + D of any state-space realization.
+    """Frequency response C (j w I - A)^-1 B + D of any continuous-time realization.
 
     Modal superposition when the eigenvector matrix is well conditioned
     (condition number under the same limit as :func:`frf_array` uses),
-    batched linear solves otherwise.
+    with batched linear solves at the frequencies where the modal sum
+    cancels (the same check as :func:`frf_array`, module notes); batched
+    solves everywhere otherwise. Exact to round-off at every frequency up
+    to :data:`MAX_OMEGA`.
 
     Parameters
     ----------
     A, B, C, D : numpy.ndarray
-        State-space matrices (n x n, n x m, p x n, p x m).
+        State-space matrices (n x n, n x m, p x n, p x m) of a
+        continuous-time system.
     w : numpy.ndarray
-        Angular frequencies [rad/s].
+        Angular frequencies [rad/s] (checked by the callers, see
+        :func:`check_omega`).
 
     Returns
     -------
     numpy.ndarray
         Complex response, shape (p, m, len(w)).
     """
+    A, B, C, D = (np.asarray(X, dtype=float) for X in (A, B, C, D))
+    w = np.asarray(w, dtype=float)
     s = 1j * w
+    p, m, n = C.shape[0], B.shape[1], A.shape[0]
+    if n == 0:
+        return np.broadcast_to(D[..., None], (p, m, len(w))).astype(complex)
     lam, V = np.linalg.eig(A)
     if np.linalg.cond(V) < _COND_LIMIT:
         CV = C @ V
         WB = np.linalg.solve(V, B)
         G = 1.0 / (s[None, :] - lam[:, None])  # (modes, w)
-        R = np.einsum("om,mi->oim", CV, WB)  # residues
-        return (R.reshape(-1, len(lam)) @ G).reshape(C.shape[0], B.shape[1], len(w)) + D[..., None]
-    X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
-                        np.broadcast_to(B, (len(w),) + B.shape))
-    return np.moveaxis(C @ X + D, 0, -1)
+        R = np.einsum("om,mi->oim", CV, WB).reshape(-1, n)  # residues
+        H = (R @ G).reshape(p, m, len(w)) + D[..., None]
+        bound = (np.abs(R) @ np.abs(G)).reshape(p, m, len(w))
+        bad = np.flatnonzero(np.any(bound > _CANCELLATION_LIMIT * np.abs(H), axis=(0, 1)))
+    else:
+        H = np.empty((p, m, len(w)), complex)
+        bad = np.arange(len(w))
+    if bad.size:
+        X = np.linalg.solve(s[bad, None, None] * np.eye(n) - A,
+                            np.broadcast_to(B, (bad.size,) + B.shape))
+        H[:, :, bad] = np.moveaxis(C @ X + D, 0, -1)
+    return H
 
 
 def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from ._validate import readonly
+from ._validate import check_continuous, readonly
 from .model import MotorcycleModel
 from .signals import INPUTS
 
@@ -199,7 +199,8 @@ def channel_pole_zero(system, output: str | None = None, input: str | None = Non
     ------
     ValueError
         If only one of ``output`` and ``input`` is given, for an unknown
-        name, an output without a proper realization, or a bad tolerance.
+        name, an output without a proper realization, a bad tolerance, or a
+        discrete-time system (``dt`` > 0: not supported yet).
     TypeError
         If ``system`` is neither a model nor a :class:`control.StateSpace`.
 
@@ -232,7 +233,7 @@ def channel_pole_zero(system, output: str | None = None, input: str | None = Non
                                  f"{', '.join(INPUTS)}")
             siso = system.state_space([output])[:, INPUTS.index(input)]
     elif isinstance(system, control.StateSpace):
-        full = system
+        full = check_continuous(system, f"system {system.name!r}")
         siso = None
         if output is not None:
             for name, labels, kind in ((output, system.output_labels, "output"),

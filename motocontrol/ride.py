@@ -224,7 +224,8 @@ def _road_frf(system, w: np.ndarray, outputs):
 def _eigenvalues(system) -> np.ndarray:
     if isinstance(system, MotorcycleModel):
         return np.concatenate([b[1] for b in system.modal_blocks])
-    return system.poles()
+    # through ride_system(): checks the protocol and refuses discrete-time systems
+    return np.linalg.eigvals(ride_system(system)[0].A)
 
 
 def road_response(model, road_class: str, speed: float,

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..excitation import collect_harmonics, input_signals
 from ..frequency import lti_frf
+from .._validate import check_continuous
 from ..model import MotorcycleModel, check_model
 from ..signals import INPUTS
 from ._checks import ControlDesignError, check_stable
@@ -71,6 +72,12 @@ class ClosedLoop:
     controller: object
     linear: bool
     info: Mapping = field(default_factory=dict)
+
+    def __post_init__(self):
+        # Discrete-time systems are not supported yet: every analysis of a
+        # loop (poles, road_response, steady state, simulation) assumes dt = 0.
+        check_continuous(self.system, f"closed loop {self.name!r}")
+        check_continuous(self.controller, f"the controller of closed loop {self.name!r}")
 
     def poles(self) -> np.ndarray:
         """Closed-loop poles of a linear loop.
@@ -158,8 +165,10 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     TypeError
         If ``controller`` is not a python-control system.
     ValueError
-        If the controller names a signal the plant does not have, or drives
-        an input other than ``u_r``, ``u_f``.
+        If the controller names a signal the plant does not have, drives
+        an input other than ``u_r``, ``u_f``, or is discrete-time (``dt`` > 0,
+        e.g. from :func:`control.c2d`: not supported yet, the message names
+        ``dt``).
     ControlDesignError
         If ``check`` and the loop is not stable.
 
@@ -184,6 +193,7 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     if not isinstance(controller, control.InputOutputSystem):
         raise TypeError(f"controller must be a python-control system, got "
                         f"{type(controller).__name__}")
+    check_continuous(controller, f"controller {controller.name!r}")
     if isinstance(controller, control.LTI) and not isinstance(controller, control.StateSpace):
         # e.g. a TransferFunction: realize it (names kept) so it is checked as linear
         controller = control.ss(controller, name=controller.name)

@@ -10,6 +10,7 @@ import numbers
 import control
 import numpy as np
 
+from .._validate import check_continuous
 from ..frequency import check_omega, frf
 from ..model import MotorcycleModel
 from ._axes import (MAX_CHANNELS, as_list, check_magnitude, control_plot, curve_labels,
@@ -84,6 +85,7 @@ def _channels(system, outputs, inputs, omega) -> tuple[np.ndarray, dict, tuple, 
         # frf raises ValueError for an unknown output or input name.
         return _channels(frf(system, omega, outputs, inputs), outputs, inputs, None)
     if isinstance(system, control.LTI):
+        check_continuous(system, f"system {system.name!r}")
         outs = outputs or tuple(system.output_labels)
         ins = inputs or tuple(system.input_labels)
         oi = [label_index(system.output_labels, o, "output", f"system {system.name!r}")
@@ -175,7 +177,8 @@ def frf_plot(systems, outputs: Sequence[str] | str | None = None,
     ValueError
         For an unknown output or input name, a model without chosen
         channels, too many channels, a FrequencyResponseData with ``omega``,
-        or a bad band or magnitude scale.
+        a bad band or magnitude scale, or a discrete-time LTI system
+        (``dt`` > 0: not supported yet).
     TypeError
         For something that is not a system, or both ``omega`` and
         ``freq_range_hz``.
