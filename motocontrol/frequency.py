@@ -42,7 +42,7 @@ import control
 import numpy as np
 import scipy.sparse
 
-from ._validate import check_continuous, check_speed, count, plain, real_array
+from ._validate import check_continuous, check_speed, count, plain, readonly, real_array
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
@@ -56,8 +56,17 @@ __all__ = [
     "wheelbase_frf",
     "wheelbase_system",
     "PadeError",
+    "WheelbasePadeError",
     "pade_error",
+    "pade_sections",
     "select_pade_order",
+    "MAX_FREQUENCY_HZ",
+    "MAX_OMEGA",
+    "PADE_ORDER",
+    "PADE_TOL",
+    "PADE_BAND_HZ",
+    "MAX_PADE_ORDER",
+    "MAX_PADE_SECTIONS",
 ]
 
 
@@ -68,6 +77,22 @@ _COND_LIMIT = 1e8
 #: round-off up to it (module notes); ``MAX_OMEGA`` is the same in rad/s.
 MAX_FREQUENCY_HZ = 1e8
 MAX_OMEGA = 2 * math.pi * MAX_FREQUENCY_HZ
+
+#: Default Pade order per section of :func:`wheelbase_system`.
+PADE_ORDER = 6
+#: Default tolerance of the wheelbase Pade delay: the fewest sections with
+#: ``max |exp(-j w tau) - P(j w)| <= PADE_TOL`` over the band are used
+#: (:func:`pade_sections`), so each output is within ``PADE_TOL`` times the
+#: peak of its rear-input response ``|H_r|`` of the exact Eq 19 response.
+PADE_TOL = 1e-2
+#: Default band of that tolerance [Hz]: the frequency-response band of the
+#: plots and the command line (0.5-100 Hz, covering ISO 2631 and the modes).
+PADE_BAND_HZ = (0.5, 100.0)
+#: Highest Pade order per section (:func:`control.pade` fails near 100; a
+#: section of order 20 is already exact to round-off for w tau/sections < 10).
+MAX_PADE_ORDER = 20
+#: Most cascaded Pade sections (each adds ``order`` states).
+MAX_PADE_SECTIONS = 64
 
 # A modal sum sum_m R_m/(j w - lambda_m) is accepted at a frequency only if
 # the sum of the magnitudes of its terms is at most this multiple of the
@@ -479,6 +504,18 @@ def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
     return control.FrequencyResponseData(H, w, inputs=list(ins), outputs=list(outs), name=name)
 
 
+def _pade_counts(order, sections) -> tuple[int, int]:
+    order = count("Pade order", order)
+    sections = count("Pade sections", sections)
+    if order > MAX_PADE_ORDER:
+        raise ValueError(f"Pade order must be at most {MAX_PADE_ORDER} (higher orders are "
+                         f"numerically singular; use more sections), got {order}")
+    if sections > MAX_PADE_SECTIONS:
+        raise ValueError(f"Pade sections must be at most {MAX_PADE_SECTIONS} (each adds "
+                         f"'order' states), got {sections}")
+    return order, sections
+
+
 def _road_delay(model: MotorcycleModel, speed) -> float:
     return model.params.p / check_speed(speed)
 
@@ -531,8 +568,9 @@ def _pade_ss(delay: float, order: int, sections: int) -> control.StateSpace:
     return sys
 
 
-def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
-                     outputs: Sequence[str] | None = None, *, sections: int = 1,
+def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORDER,
+                     outputs: Sequence[str] | None = None, *, sections: int | None = None,
+                     tol: float = PADE_TOL, band_hz: tuple[float, float] = PADE_BAND_HZ,
                      minimal: bool = False, name: str | None = None) -> control.StateSpace:
     """The model driven by one road profile, the wheelbase delay as a Pade system.
 
@@ -542,6 +580,17 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     (``e_r``, ``e_f``, ``F_tr``, ``T_tr``, ``F_tf``, ``T_tf``, ``u_r``,
     ``u_f``) stay, so the result composes with controllers by name.
 
+    By default (``sections=None``) the delay meets a stated tolerance: the
+    fewest sections of order ``order`` (default :data:`PADE_ORDER`, 6) whose
+    delay error ``max |exp(-j w p/U) - P(j w)|`` over ``band_hz`` (default
+    :data:`PADE_BAND_HZ`, 0.5-100 Hz) is at most ``tol`` (default
+    :data:`PADE_TOL`, 1e-2), the rule of :func:`pade_sections` (the command
+    line uses the same). Since the Pade system differs from Eq 19 only on
+    the rear input, each output's error is then at most ``tol`` times the
+    peak of its rear-input response ``|H_r|`` over the band. The achieved
+    error is on the result, ``sys.pade_error`` (a
+    :class:`WheelbasePadeError`).
+
     Parameters
     ----------
     model : MotorcycleModel
@@ -549,12 +598,19 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     speed : float
         Forward speed U [m/s], positive.
     order : int
-        Pade order per section, >= 1.
+        Pade order per section, 1 to :data:`MAX_PADE_ORDER` (default
+        :data:`PADE_ORDER`, 6).
     outputs : sequence of str, optional
         Default: every proper output.
-    sections : int
-        Number of cascaded sections (each approximates p/(U sections)); more
-        sections keep high delay-bandwidth products accurate.
+    sections : int, optional
+        Number of cascaded sections (each approximates p/(U sections)), 1 to
+        :data:`MAX_PADE_SECTIONS`; default the fewest meeting ``tol`` over
+        ``band_hz``. Given explicitly, it is used as is and the achieved
+        error is still reported.
+    tol : float
+        Largest delay error [-] of the default rule, in (0, 2).
+    band_hz : (float, float)
+        Band [Hz] of the rule and of the reported error, ``0 < low < high``.
     minimal : bool
         Keep only the road input and reduce the plant to its part
         reachable from the road and seen at the outputs
@@ -567,19 +623,48 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     -------
     control.StateSpace
         Inputs ``["zg", "e_r", ...]`` (only ``["zg"]`` if ``minimal``), the
-        chosen outputs, 20 + order * sections states (fewer if ``minimal``).
+        chosen outputs, 20 + order * sections states (fewer if
+        ``minimal``), and the attribute ``pade_error``, a
+        :class:`WheelbasePadeError`: the delay error and each output's error
+        against the exact Eq 19 response over ``band_hz``. (python-control
+        operations that build a new system do not carry the attribute.)
+
+    Raises
+    ------
+    ValueError
+        For a bad speed, order, sections, tolerance or band, or when no
+        number of sections up to :data:`MAX_PADE_SECTIONS` meets ``tol``
+        (use a higher order or :func:`wheelbase_frf`).
 
     See Also
     --------
     motocontrol.frequency.wheelbase_frf : The exact response, no delay approximation.
+    motocontrol.frequency.pade_sections : The default rule: fewest sections meeting a tolerance.
     motocontrol.frequency.select_pade_order : Lowest Pade order meeting a tolerance.
     motocontrol.frequency.pade_error : Error of the Pade delay over a band.
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> sys = mc.wheelbase_system(mc.build_model(), mc.kmh(80), outputs=["z_saddle_ddot"])
+    >>> e = sys.pade_error
+    >>> e.delay.order, e.delay.sections, bool(e.delay.max_error <= e.tol)
+    (6, 7, True)
     """
     model = _check_model(model)
-    order = count("Pade order", order)
-    sections = count("Pade sections", sections)
+    order, _ = _pade_counts(order, 1)
     tau = _road_delay(model, speed)
+    band = _check_band(band_hz)
+    w_band = 2 * np.pi * np.logspace(np.log10(band[0]), np.log10(band[1]), 400)
+    if sections is None:
+        err = pade_sections(tau, w_band, tol, order=order)
+        sections = err.sections
+    else:
+        _, sections = _pade_counts(order, sections)
+        _check_tol(tol)
+        err = pade_error(tau, order, w_band, sections=sections)
     plant = model.state_space(outputs)
+    out_names = tuple(plant.output_labels)
     others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
     if minimal:
         road = plant[:, ["zg_r", "zg_f"]]
@@ -592,9 +677,47 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
                        outputs=["zg_r"], name="wheelbase_delay")
     front = control.ss([], [], [], [[1.0]], inputs=[ROAD_INPUT], outputs=["zg_f"],
                        name="front_road")
-    return control.interconnect(
+    sys = control.interconnect(
         [plant, delay, front], inputs=[ROAD_INPUT] + others, outputs=plant.output_labels,
         name=name or "wheelbase_pade")
+    # The Pade system is H_f + H_r P: its error against Eq 19 is exactly H_r (P - e^{-jw tau}).
+    H, _, _ = frf_array(model, w_band, out_names, ["zg_r", "zg_f"])
+    s_ = 1j * w_band
+    num, den = control.pade(tau / sections, order)
+    P = (np.polyval(num, s_) / np.polyval(den, s_)) ** sections
+    exact = np.abs(H[:, 1] + H[:, 0] * np.exp(-s_ * tau))
+    diff = np.abs(H[:, 0] * (P - np.exp(-s_ * tau)))
+    peak_r = np.abs(H[:, 0]).max(axis=1)
+    peak = exact.max(axis=1)
+    rel = np.divide(diff.max(axis=1), peak, out=np.zeros(len(out_names)), where=peak > 0)
+    sys.pade_error = WheelbasePadeError(
+        delay=err, band_hz=band, tol=float(tol), outputs=out_names,
+        output_error=readonly(rel), rear_peak=readonly(peak_r), peak=readonly(peak))
+    return sys
+
+
+def _check_tol(tol) -> float:
+    if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
+        raise TypeError(f"tol (largest delay error [-]) must be a real number, got "
+                        f"{type(tol).__name__} {plain(tol)}")
+    if not 0 < tol < 2:
+        raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
+    return float(tol)
+
+
+def _check_band(band_hz) -> tuple[float, float]:
+    try:
+        lo, hi = band_hz
+    except (TypeError, ValueError):
+        raise TypeError(f"band_hz [Hz] must be a pair (low, high), got {plain(band_hz)}") from None
+    for v in (lo, hi):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
+            raise TypeError(f"band_hz [Hz] must hold real numbers, got {plain(band_hz)}")
+    lo, hi = float(lo), float(hi)
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi <= MAX_FREQUENCY_HZ):
+        raise ValueError(f"band_hz [Hz] must be (low, high) with 0 < low < high <= "
+                         f"{MAX_FREQUENCY_HZ:g}, got ({lo:g}, {hi:g})")
+    return lo, hi
 
 
 @dataclass(frozen=True)
@@ -626,6 +749,42 @@ class PadeError:
     max_error: float
 
 
+@dataclass(frozen=True)
+class WheelbasePadeError:
+    """Achieved error of a :func:`wheelbase_system` against the exact Eq 19 response.
+
+    Attributes
+    ----------
+    delay : PadeError
+        The Pade delay's error over the band (its order and sections).
+    band_hz : (float, float)
+        The band [Hz] (400 log-spaced frequencies).
+    tol : float
+        The delay tolerance [-] of the default rule (met when the sections
+        were chosen by it; reported for comparison when given explicitly).
+    outputs : tuple of str
+        The output names, in the order of the arrays.
+    output_error : numpy.ndarray
+        Per output, ``max |H_pade - H_exact|`` over the band divided by the
+        peak ``max |H_exact|`` of the exact Eq 19 response over the band [-].
+    rear_peak : numpy.ndarray
+        Per output, the peak of the rear-input response ``max |H_r|`` over
+        the band, in output unit per m: the absolute error is at most
+        ``rear_peak * delay.max_error``.
+    peak : numpy.ndarray
+        Per output, the peak of the exact Eq 19 response over the band,
+        in output unit per m.
+    """
+
+    delay: PadeError
+    band_hz: tuple
+    tol: float
+    outputs: tuple
+    output_error: np.ndarray
+    rear_peak: np.ndarray
+    peak: np.ndarray
+
+
 def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeError:
     """Error of the Pade delay approximation against the exact delay.
 
@@ -636,11 +795,11 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
     delay : float
         Delay [s], positive (p/U for the wheelbase).
     order : int
-        Pade order per section, >= 1.
+        Pade order per section, 1 to :data:`MAX_PADE_ORDER`.
     omega : array_like
         Angular frequencies [rad/s], positive.
     sections : int
-        Cascaded equal sections.
+        Cascaded equal sections, 1 to :data:`MAX_PADE_SECTIONS`.
 
     Returns
     -------
@@ -654,7 +813,7 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
         integer, or ``omega`` not real numbers.
     ValueError
         If ``delay`` is not positive and finite, ``order`` or ``sections``
-        below 1, or ``omega`` not positive and finite.
+        outside their ranges, or ``omega`` not positive and finite.
 
     Examples
     --------
@@ -669,8 +828,7 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
                         f"{plain(delay)}")
     if not (math.isfinite(delay) and delay > 0):
         raise ValueError(f"delay [s] must be positive and finite, got {float(delay):g}")
-    order = count("Pade order", order)
-    sections = count("Pade sections", sections)
+    order, sections = _pade_counts(order, sections)
     w = check_omega(omega)
     num, den = control.pade(float(delay) / sections, order)
     s = 1j * w
@@ -713,12 +871,9 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
     """
     model = _check_model(model)
     tau = _road_delay(model, speed)
-    if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
-        raise TypeError(f"tol (largest delay error [-]) must be a real number, got "
-                        f"{type(tol).__name__} {plain(tol)}")
-    if not 0 < tol < 2:
-        raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
+    tol = _check_tol(tol)
     max_order = count("Pade max_order", max_order)
+    max_order = min(max_order, MAX_PADE_ORDER)
     best = None
     for n in range(1, max_order + 1):
         res = pade_error(tau, n, omega, sections=sections)
@@ -731,3 +886,58 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
         f"wheelbase delay p/U = {tau:.4g} s within {tol:g} up to {best.omega.max():.4g} rad/s "
         f"(best {best.max_error:.3g} at order {best.order}); use more sections or the exact "
         f"wheelbase_frf()")
+
+
+def pade_sections(delay: float, omega, tol: float = PADE_TOL, *, order: int = PADE_ORDER,
+                  max_sections: int = MAX_PADE_SECTIONS) -> PadeError:
+    """Fewest cascaded Pade sections whose delay error stays within ``tol`` over ``omega``.
+
+    The rule of :func:`wheelbase_system`'s default and of ``motocontrol frf
+    --delay pade``: sections of order ``order``, each approximating
+    ``delay/sections``, the fewest with ``max |exp(-j w delay) - P(j w)| <=
+    tol`` over ``omega``.
+
+    Parameters
+    ----------
+    delay : float
+        Delay [s], positive (p/U for the wheelbase).
+    omega : array_like
+        The band [rad/s], positive.
+    tol : float
+        Largest allowed delay error [-], in (0, 2) (default :data:`PADE_TOL`).
+    order : int
+        Pade order per section, 1 to :data:`MAX_PADE_ORDER`.
+    max_sections : int
+        Most sections tried, 1 to :data:`MAX_PADE_SECTIONS`.
+
+    Returns
+    -------
+    PadeError
+        Of the selected number of sections.
+
+    Raises
+    ------
+    ValueError
+        If no number of sections up to ``max_sections`` meets ``tol`` (the
+        message gives the best error reached), or for a bad argument.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> res = pade_sections(0.068, 2 * np.pi * np.linspace(1, 30, 100))
+    >>> res.order, res.sections, bool(res.max_error <= 1e-2)
+    (6, 2, True)
+    """
+    tol = _check_tol(tol)
+    order, max_sections = _pade_counts(order, max_sections)
+    w = check_omega(omega)
+    err = None
+    for n in range(1, max_sections + 1):
+        err = pade_error(delay, order, w, sections=n)
+        if err.max_error <= tol:
+            return err
+    raise ValueError(
+        f"no number of Pade sections up to {max_sections} of order {order} approximates the "
+        f"delay {float(delay):.4g} s within {tol:g} up to {w.max():.4g} rad/s "
+        f"({w.max() / (2 * math.pi):.4g} Hz; {max_sections} sections reach "
+        f"{err.max_error:.3g}); use a higher order or the exact wheelbase_frf()")

@@ -122,7 +122,8 @@ def test_wheelbase_system_pade_converges_and_keeps_names(model):
     exact = mc.wheelbase_frf(model, omega, U, outputs=["z_ddot", "defl_f"]).complex[:, 0]
     errs = []
     for order in (2, 4, 8):
-        sys = mc.wheelbase_system(model, U, order, outputs=["z_ddot", "defl_f"])
+        # one section of each order (the default picks the sections from a tolerance)
+        sys = mc.wheelbase_system(model, U, order, outputs=["z_ddot", "defl_f"], sections=1)
         assert sys.input_labels[0] == "zg" and "u_r" in sys.input_labels
         assert sys.output_labels == ["z_ddot", "defl_f"]
         assert sys.nstates == 20 + order
@@ -133,7 +134,7 @@ def test_wheelbase_system_pade_converges_and_keeps_names(model):
     lp = control.ss(control.tf([1.0], [1 / (2 * np.pi * 30), 1.0]))
     lp = control.ss(lp.A, lp.B, lp.C, lp.D, inputs=["z_ddot"], outputs=["z_ddot_f"],
                     name="lowpass")
-    sys = mc.wheelbase_system(model, U, 4, outputs=["z_ddot"])
+    sys = mc.wheelbase_system(model, U, 4, outputs=["z_ddot"], sections=1)
     chain = control.interconnect([sys, lp], inputs=["zg"], outputs=["z_ddot_f"],
                                  check_unused=False)
     assert chain.nstates == sys.nstates + 1
