@@ -14,6 +14,29 @@
   near-defective modes) it falls back to batched solves of
   ``(M s^2 + C s + K) Q = K_w + s C_w``. Either way the result is exact to
   round-off and includes the input-rate term of the improper outputs.
+* Accuracy at any frequency: far above the fastest mode (and at some
+  coordinates far below the slowest) the modal sum cancels: its terms are
+  ``|R_m|/omega`` while the response falls as a higher power of ``1/omega``,
+  so round-off of the residues (about ``eps |R_m|``) would dominate
+  (z_ddot/zg_f was 1.6e-2 wrong at 100 kHz, 200 times at 1 MHz). Each
+  modal sum is therefore checked: at the frequencies where the sum of the
+  terms' magnitudes ``|R| |1/(j omega - lambda)|`` exceeds 1e3 times the
+  peak magnitude of the sum over the requested frequencies (for any
+  coordinate and input of a block), that block is solved there directly,
+  ``(M_b s^2 + C_b s + K_b) Q_b = ...``, which has no such cancellation
+  (the direct solve is pointwise exact to round-off up to 1e14 Hz against
+  a 50-digit reference). The modal error is measured at most about
+  ``3e4 eps |R| |G|``, so every response is within about 1e-10 of its
+  channel's peak over the requested frequencies (tests/
+  test_frequency_hardening.py: 1e-9 required, against mpmath, 0.1 Hz to
+  100 MHz, and each decade above 10 Hz alone). :func:`lti_frf` does the
+  same on the outputs of any realization. Frequencies above
+  :data:`MAX_FREQUENCY_HZ` (100 MHz) are refused (:func:`check_omega`).
+  Far below the first mode, channels that vanish at zero frequency (tire
+  forces, deflections and accelerations that the ground moves rigidly)
+  have a pointwise condition number growing as ``omega^-2`` against
+  round-off of the matrices themselves; relative to the channel's peak
+  they stay exact.
   Both products (residues times ``1/(j omega - lambda)``, output map times
   ``[Q; s Q; s^2 Q]``) are sparse products (:mod:`scipy.sparse`), not BLAS
   calls: they are small and memory-bound, and a multithreaded BLAS runs such
@@ -27,8 +50,13 @@
   fed through :func:`control.pade` (optionally as several equal sections),
   composed with :func:`control.interconnect` so it keeps the plant's named
   signals and composes with other python-control systems.
+  By default it uses the fewest order-6 sections whose delay error is
+  within :data:`PADE_TOL` (1e-2) over :data:`PADE_BAND_HZ` (0.5-100 Hz)
+  (:func:`pade_sections`, also the command line's rule) and reports the
+  achieved error on the result (``sys.pade_error``).
 * :func:`pade_error` and :func:`select_pade_order` report the Pade error
-  against the exact delay and pick the lowest order meeting a tolerance.
+  against the exact delay and pick the lowest order meeting a tolerance;
+  :func:`pade_sections` picks the fewest sections.
 """
 
 from __future__ import annotations
@@ -74,8 +102,9 @@ _COND_LIMIT = 1e8
 
 #: Highest frequency the frequency-domain functions accept [Hz] (100 MHz,
 #: six decades above the model's fastest mode): every channel is exact to
-#: round-off up to it (module notes); ``MAX_OMEGA`` is the same in rad/s.
+#: round-off up to it (module notes).
 MAX_FREQUENCY_HZ = 1e8
+#: :data:`MAX_FREQUENCY_HZ` in rad/s, the largest ``omega`` accepted.
 MAX_OMEGA = 2 * math.pi * MAX_FREQUENCY_HZ
 
 #: Default Pade order per section of :func:`wheelbase_system`.
@@ -96,7 +125,8 @@ MAX_PADE_SECTIONS = 64
 
 # A modal sum sum_m R_m/(j w - lambda_m) is accepted at a frequency only if
 # the sum of the magnitudes of its terms is at most this multiple of the
-# magnitude of the sum, for every coordinate and input (module notes).
+# sum's peak magnitude over the requested frequencies, for every coordinate
+# (or output) and input (module notes).
 _CANCELLATION_LIMIT = 1e3
 
 
@@ -315,7 +345,9 @@ def _modal_coordinates(plan: _FrfPlan, w: np.ndarray, out: np.ndarray) -> None:
 
     At the frequencies where the modal sum cancels (module notes: the sum of
     the terms' magnitudes, ``|R| |G|``, exceeds ``_CANCELLATION_LIMIT`` times
-    ``|Q|`` for some coordinate and input), the block is solved there instead.
+    the peak of ``|s^p Q|`` over the frequencies divided by ``|s|^p``, for
+    some coordinate, input and power ``p`` of the output map), the block is
+    solved there instead.
     """
     row = 0
     s = 1j * w
@@ -326,7 +358,15 @@ def _modal_coordinates(plan: _FrfPlan, w: np.ndarray, out: np.ndarray) -> None:
         Q = out[row:row + n]
         Q[...] = blk.R @ G  # R: scipy.sparse CSR, no BLAS threads
         bound = blk.absR @ np.abs(G)
-        bad = np.flatnonzero(np.any(bound > _CANCELLATION_LIMIT * np.abs(Q), axis=0))
+        # Outputs are s^p Q (p < n_powers): compare with the peak of each |s^p Q|.
+        absQ = np.abs(Q)
+        limit = _CANCELLATION_LIMIT * absQ.max(axis=1, keepdims=True)
+        for p in range(1, plan.n_powers):
+            wp = w**p
+            with np.errstate(divide="ignore", invalid="ignore"):
+                lim_p = _CANCELLATION_LIMIT * (absQ * wp).max(axis=1, keepdims=True) / wp
+            limit = np.minimum(limit, np.where(wp > 0, lim_p, np.inf))
+        bad = np.flatnonzero(np.any(bound > limit, axis=0))
         if bad.size:
             Q[:, bad] = _block_solve(blk, s[bad])
         row += n
@@ -445,7 +485,8 @@ def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
         R = np.einsum("om,mi->oim", CV, WB).reshape(-1, n)  # residues
         H = (R @ G).reshape(p, m, len(w)) + D[..., None]
         bound = (np.abs(R) @ np.abs(G)).reshape(p, m, len(w))
-        bad = np.flatnonzero(np.any(bound > _CANCELLATION_LIMIT * np.abs(H), axis=(0, 1)))
+        peak = np.abs(H).max(axis=2, keepdims=True)
+        bad = np.flatnonzero(np.any(bound > _CANCELLATION_LIMIT * peak, axis=(0, 1)))
     else:
         H = np.empty((p, m, len(w)), complex)
         bad = np.arange(len(w))
