@@ -188,7 +188,7 @@ def _responses(model, w, outputs, inputs, delay, args):
     import control
     import numpy as np
 
-    from ..frequency import frf, pade_error, wheelbase_frf, wheelbase_system
+    from ..frequency import frf, pade_error, pade_sections, wheelbase_frf, wheelbase_system
     from ..signals import ROAD_INPUT
 
     if delay == "none":
@@ -200,11 +200,9 @@ def _responses(model, w, outputs, inputs, delay, args):
         return H, f"exact wheelbase delay (Eq 19) at {args.speed:g} km/h", None
     order = 6 if args.pade_order is None else args.pade_order
     tau = model.params.p / U
-    if args.pade_sections is None:  # fewest sections meeting the tolerance over the band
-        for sections in range(1, MAX_PADE_SECTIONS + 1):
-            err = pade_error(tau, order, w, sections=sections)
-            if err.max_error <= PADE_TOL:
-                break
+    if args.pade_sections is None:  # the library's rule: fewest sections meeting PADE_TOL
+        err = pade_sections(tau, w, PADE_TOL, order=order, max_sections=MAX_PADE_SECTIONS)
+        sections = err.sections
     else:
         sections = args.pade_sections
         err = pade_error(tau, order, w, sections=sections)
