@@ -14,6 +14,29 @@
   near-defective modes) it falls back to batched solves of
   ``(M s^2 + C s + K) Q = K_w + s C_w``. Either way the result is exact to
   round-off and includes the input-rate term of the improper outputs.
+* Accuracy at any frequency: far above the fastest mode (and at some
+  coordinates far below the slowest) the modal sum cancels: its terms are
+  ``|R_m|/omega`` while the response falls as a higher power of ``1/omega``,
+  so round-off of the residues (about ``eps |R_m|``) would dominate
+  (z_ddot/zg_f was 1.6e-2 wrong at 100 kHz, 200 times at 1 MHz). Each
+  modal sum is therefore checked: at the frequencies where the sum of the
+  terms' magnitudes ``|R| |1/(j omega - lambda)|`` exceeds 1e3 times the
+  peak magnitude of the sum over the requested frequencies (for any
+  coordinate and input of a block), that block is solved there directly,
+  ``(M_b s^2 + C_b s + K_b) Q_b = ...``, which has no such cancellation
+  (the direct solve is pointwise exact to round-off up to 1e14 Hz against
+  a 50-digit reference). The modal error is measured at most about
+  ``3e4 eps |R| |G|``, so every response is within about 1e-10 of its
+  channel's peak over the requested frequencies (tests/
+  test_frequency_hardening.py: 1e-9 required, against mpmath, 0.1 Hz to
+  100 MHz, and each decade above 10 Hz alone). :func:`lti_frf` does the
+  same on the outputs of any realization. Frequencies above
+  :data:`MAX_FREQUENCY_HZ` (100 MHz) are refused (:func:`check_omega`).
+  Far below the first mode, channels that vanish at zero frequency (tire
+  forces, deflections and accelerations that the ground moves rigidly)
+  have a pointwise condition number growing as ``omega^-2`` against
+  round-off of the matrices themselves; relative to the channel's peak
+  they stay exact.
   Both products (residues times ``1/(j omega - lambda)``, output map times
   ``[Q; s Q; s^2 Q]``) are sparse products (:mod:`scipy.sparse`), not BLAS
   calls: they are small and memory-bound, and a multithreaded BLAS runs such
@@ -27,8 +50,13 @@
   fed through :func:`control.pade` (optionally as several equal sections),
   composed with :func:`control.interconnect` so it keeps the plant's named
   signals and composes with other python-control systems.
+  By default it uses the fewest order-6 sections whose delay error is
+  within :data:`PADE_TOL` (1e-2) over :data:`PADE_BAND_HZ` (0.5-100 Hz)
+  (:func:`pade_sections`, also the command line's rule) and reports the
+  achieved error on the result (``sys.pade_error``).
 * :func:`pade_error` and :func:`select_pade_order` report the Pade error
-  against the exact delay and pick the lowest order meeting a tolerance.
+  against the exact delay and pick the lowest order meeting a tolerance;
+  :func:`pade_sections` picks the fewest sections.
 """
 
 from __future__ import annotations
@@ -42,7 +70,7 @@ import control
 import numpy as np
 import scipy.sparse
 
-from ._validate import check_speed, count, plain, real_array
+from ._validate import check_continuous, check_speed, count, plain, readonly, real_array
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
@@ -56,16 +84,54 @@ __all__ = [
     "wheelbase_frf",
     "wheelbase_system",
     "PadeError",
+    "WheelbasePadeError",
     "pade_error",
+    "pade_sections",
     "select_pade_order",
+    "MAX_FREQUENCY_HZ",
+    "MAX_OMEGA",
+    "PADE_ORDER",
+    "PADE_TOL",
+    "PADE_BAND_HZ",
+    "MAX_PADE_ORDER",
+    "MAX_PADE_SECTIONS",
 ]
 
 
 _COND_LIMIT = 1e8
 
+#: Highest frequency the frequency-domain functions accept [Hz] (100 MHz,
+#: six decades above the model's fastest mode): every channel is exact to
+#: round-off up to it (module notes).
+MAX_FREQUENCY_HZ = 1e8
+#: :data:`MAX_FREQUENCY_HZ` in rad/s, the largest ``omega`` accepted.
+MAX_OMEGA = 2 * math.pi * MAX_FREQUENCY_HZ
+
+#: Default Pade order per section of :func:`wheelbase_system`.
+PADE_ORDER = 6
+#: Default tolerance of the wheelbase Pade delay: the fewest sections with
+#: ``max |exp(-j w tau) - P(j w)| <= PADE_TOL`` over the band are used
+#: (:func:`pade_sections`), so each output is within ``PADE_TOL`` times the
+#: peak of its rear-input response ``|H_r|`` of the exact Eq 19 response.
+PADE_TOL = 1e-2
+#: Default band of that tolerance [Hz]: the frequency-response band of the
+#: plots and the command line (0.5-100 Hz, covering ISO 2631 and the modes).
+PADE_BAND_HZ = (0.5, 100.0)
+#: Highest Pade order per section (:func:`control.pade` fails near 100; a
+#: section of order 20 is already exact to round-off for w tau/sections < 10).
+MAX_PADE_ORDER = 20
+#: Most cascaded Pade sections (each adds ``order`` states).
+MAX_PADE_SECTIONS = 64
+
+# A modal sum sum_m R_m/(j w - lambda_m) is accepted at a frequency only if
+# the sum of the magnitudes of its terms is at most this multiple of the
+# sum's peak magnitude over the requested frequencies, for every coordinate
+# (or output) and input (module notes).
+_CANCELLATION_LIMIT = 1e3
+
 
 def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
-    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0).
+    """Validate angular frequencies [rad/s]: 1-D, finite, positive (or >= 0), at most MAX_OMEGA.
 
     Parameters
     ----------
@@ -84,8 +150,9 @@ def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
     TypeError
         If the values are not real numbers (strings, None, complex, booleans).
     ValueError
-        If the array is empty or not 1-D, or a value is not finite or not
-        positive (negative, with ``allow_zero``).
+        If the array is empty or not 1-D, or a value is not finite, not
+        positive (negative, with ``allow_zero``) or above :data:`MAX_OMEGA`
+        (``2 pi MAX_FREQUENCY_HZ``, 100 MHz).
     """
     w = np.atleast_1d(real_array(omega, "omega [rad/s]").astype(float))
     if w.ndim != 1 or w.size == 0:
@@ -98,6 +165,12 @@ def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
         i = int(np.argmax(bad))
         raise ValueError(f"omega [rad/s] must be {'non-negative' if allow_zero else 'positive'}, "
                          f"got omega[{i}] = {float(w[i]):g}")
+    if np.any(w > MAX_OMEGA):
+        i = int(np.argmax(w > MAX_OMEGA))
+        raise ValueError(f"omega [rad/s] must be at most {MAX_OMEGA:.6g} rad/s "
+                         f"({MAX_FREQUENCY_HZ:g} Hz, the highest frequency answered to "
+                         f"round-off), got omega[{i}] = {float(w[i]):g} rad/s "
+                         f"({float(w[i]) / (2 * math.pi):.6g} Hz)")
     return w
 
 
@@ -188,11 +261,25 @@ def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = Non
 
 
 @dataclass(frozen=True)
+class _ModalBlock:
+    """One uncoupled block of the model, as :func:`_modal_coordinates` uses it."""
+
+    lam: np.ndarray  # eigenvalues of the block's state matrix [1/s]
+    R: object  # residues (n_coords * n_in, n_modes), scipy.sparse CSR, complex
+    absR: object  # |R|, scipy.sparse CSR, real (the cancellation check)
+    M: np.ndarray  # the block's mass, damping, stiffness matrices
+    C: np.ndarray
+    K: np.ndarray
+    Kin: np.ndarray  # the block's rows of the input maps: Z(s) Q = Kin + s Cin
+    Cin: np.ndarray
+
+
+@dataclass(frozen=True)
 class _FrfPlan:
     """What :func:`frf_array` needs for given outputs and inputs (cached per model)."""
 
     jcol: tuple[int, ...]  # input columns
-    blocks: tuple  # (lambda, residues R (n_coords * n_in, n_modes), CSR) per block reached
+    blocks: tuple  # _ModalBlock per block the inputs reach
     live: np.ndarray  # coordinates reached by the inputs (all ten for "solve")
     n_powers: int  # 1 + highest power of s in the output map (0: q, 1: q', 2: q'')
     output_map: object  # scipy.sparse CSR (n_out, n_powers * n_live), real
@@ -215,13 +302,17 @@ def _frf_plan(model: MotorcycleModel, outputs: tuple[str, ...], inputs: tuple[st
     jcol = tuple(INPUTS.index(n) for n in inputs)
     blocks, live = [], []
     if use_modal:
+        Kin, Cin = _input_maps(model, jcol)
         for idx, lam, Vq, VinvB, _ in model.modal_blocks:
             WB = VinvB[:, list(jcol)]
             if not np.any(WB):
                 continue  # the inputs do not reach this block: exactly zero, skipped
             # R[q * ni + i, m] = Vq[q, m] WB[m, i]: Q_qi(s) = sum_m R[qi, m]/(s - lam_m)
             R = (Vq[:, :, None] * WB[None, :, :]).transpose(0, 2, 1).reshape(-1, len(lam))
-            blocks.append((lam, scipy.sparse.csr_matrix(R)))
+            ix = np.ix_(idx, idx)
+            blocks.append(_ModalBlock(lam, scipy.sparse.csr_matrix(R),
+                                      scipy.sparse.csr_matrix(np.abs(R)),
+                                      model.M[ix], model.C[ix], model.K[ix], Kin[idx], Cin[idx]))
             live.extend(idx)
     else:
         live = list(range(len(COORDINATES)))
@@ -250,21 +341,59 @@ def _frf_plan(model: MotorcycleModel, outputs: tuple[str, ...], inputs: tuple[st
 
 
 def _modal_coordinates(plan: _FrfPlan, w: np.ndarray, out: np.ndarray) -> None:
-    """Fill ``out`` (n_live * n_in, nf) with Q = R G, G = 1/(j w - lambda), block by block."""
+    """Fill ``out`` (n_live * n_in, nf) with Q = R G, G = 1/(j w - lambda), block by block.
+
+    At the frequencies where the modal sum cancels (module notes: the sum of
+    the terms' magnitudes, ``|R| |G|``, exceeds ``_CANCELLATION_LIMIT`` times
+    the peak of ``|s^p Q|`` over the frequencies divided by ``|s|^p``, for
+    some coordinate, input and power ``p`` of the output map), the block is
+    solved there instead.
+    """
     row = 0
     s = 1j * w
-    for lam, R in plan.blocks:
-        G = np.subtract.outer(-lam, -s)  # j w - lam, shape (modes, nf)
+    for blk in plan.blocks:
+        G = np.subtract.outer(-blk.lam, -s)  # j w - lam, shape (modes, nf)
         np.reciprocal(G, out=G)
-        out[row:row + R.shape[0]] = R @ G  # R: scipy.sparse CSR, no BLAS threads
-        row += R.shape[0]
+        n = blk.R.shape[0]
+        Q = out[row:row + n]
+        Q[...] = blk.R @ G  # R: scipy.sparse CSR, no BLAS threads
+        bound = blk.absR @ np.abs(G)
+        # Outputs are s^p Q (p < n_powers): compare with the peak of each |s^p Q|.
+        absQ = np.abs(Q)
+        limit = _CANCELLATION_LIMIT * absQ.max(axis=1, keepdims=True)
+        for p in range(1, plan.n_powers):
+            wp = w**p
+            with np.errstate(divide="ignore", invalid="ignore"):
+                lim_p = _CANCELLATION_LIMIT * (absQ * wp).max(axis=1, keepdims=True) / wp
+            limit = np.minimum(limit, np.where(wp > 0, lim_p, np.inf))
+        bad = np.flatnonzero(np.any(bound > limit, axis=0))
+        if bad.size:
+            Q[:, bad] = _block_solve(blk, s[bad])
+        row += n
+
+
+def _block_solve(blk: _ModalBlock, s: np.ndarray) -> np.ndarray:
+    """Q of one block by batched solves of ``(M s^2 + C s + K) Q = Kin + s Cin``.
+
+    Returns shape (n_coords * n_in, len(s)), the row order of the residues.
+    """
+    ss = s[:, None, None]
+    Z = ss**2 * blk.M + ss * blk.C + blk.K
+    Q = np.linalg.solve(Z, blk.Kin[None] + ss * blk.Cin[None])  # (nf, coords, inputs)
+    return Q.reshape(len(s), -1).T
+
+
+def _input_maps(model: MotorcycleModel, jcol) -> tuple[np.ndarray, np.ndarray]:
+    """Stiffness-like and damping-like input maps of the chosen inputs (10 x n_in each)."""
+    jcol = list(jcol)
+    Kin = np.hstack([model.K_w, model.B_f])[:, jcol]
+    Cin = np.hstack([model.C_w, np.zeros_like(model.B_f)])[:, jcol]
+    return Kin, Cin
 
 
 def _solved_coordinates(model: MotorcycleModel, s: np.ndarray, jcol) -> np.ndarray:
     """Q by batched solves of Z(s) = M s^2 + C s + K, shape (10, n_in, nf)."""
-    jcol = list(jcol)
-    Kin = np.hstack([model.K_w, model.B_f])[:, jcol]
-    Cin = np.hstack([model.C_w, np.zeros_like(model.B_f)])[:, jcol]
+    Kin, Cin = _input_maps(model, jcol)
     Z = s[:, None, None] ** 2 * model.M + s[:, None, None] * model.C + model.K
     Q = np.linalg.solve(Z, Kin[None] + s[:, None, None] * Cin[None])
     return Q.transpose(1, 2, 0)
@@ -298,7 +427,9 @@ def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
     TypeError
         If ``system`` is neither.
     ValueError
-        If the system has no linear form (``ride_system()`` says why).
+        If the system has no linear form (``ride_system()`` says why), or is
+        discrete-time (``dt`` > 0, e.g. built with :func:`control.c2d`:
+        discrete systems are not supported yet).
     """
     if isinstance(system, MotorcycleModel):
         return system.state_space(), system.params
@@ -312,39 +443,58 @@ def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
         raise TypeError(f"{type(system).__name__}.ride_system() must return (control.StateSpace, "
                         f"MotorcycleParameters), got ({type(sys).__name__}, "
                         f"{type(params).__name__})")
+    check_continuous(sys, f"{type(system).__name__}.ride_system() system {sys.name!r}")
     return sys, params
 
 
 def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
-    """Frequency response C (j w I - A)^-1 B + D of any state-space realization.
+    """Frequency response C (j w I - A)^-1 B + D of any continuous-time realization.
 
     Modal superposition when the eigenvector matrix is well conditioned
     (condition number under the same limit as :func:`frf_array` uses),
-    batched linear solves otherwise.
+    with batched linear solves at the frequencies where the modal sum
+    cancels (the same check as :func:`frf_array`, module notes); batched
+    solves everywhere otherwise. Exact to round-off at every frequency up
+    to :data:`MAX_OMEGA`.
 
     Parameters
     ----------
     A, B, C, D : numpy.ndarray
-        State-space matrices (n x n, n x m, p x n, p x m).
+        State-space matrices (n x n, n x m, p x n, p x m) of a
+        continuous-time system.
     w : numpy.ndarray
-        Angular frequencies [rad/s].
+        Angular frequencies [rad/s] (checked by the callers, see
+        :func:`check_omega`).
 
     Returns
     -------
     numpy.ndarray
         Complex response, shape (p, m, len(w)).
     """
+    A, B, C, D = (np.asarray(X, dtype=float) for X in (A, B, C, D))
+    w = np.asarray(w, dtype=float)
     s = 1j * w
+    p, m, n = C.shape[0], B.shape[1], A.shape[0]
+    if n == 0:
+        return np.broadcast_to(D[..., None], (p, m, len(w))).astype(complex)
     lam, V = np.linalg.eig(A)
     if np.linalg.cond(V) < _COND_LIMIT:
         CV = C @ V
         WB = np.linalg.solve(V, B)
         G = 1.0 / (s[None, :] - lam[:, None])  # (modes, w)
-        R = np.einsum("om,mi->oim", CV, WB)  # residues
-        return (R.reshape(-1, len(lam)) @ G).reshape(C.shape[0], B.shape[1], len(w)) + D[..., None]
-    X = np.linalg.solve(s[:, None, None] * np.eye(A.shape[0]) - A,
-                        np.broadcast_to(B, (len(w),) + B.shape))
-    return np.moveaxis(C @ X + D, 0, -1)
+        R = np.einsum("om,mi->oim", CV, WB).reshape(-1, n)  # residues
+        H = (R @ G).reshape(p, m, len(w)) + D[..., None]
+        bound = (np.abs(R) @ np.abs(G)).reshape(p, m, len(w))
+        peak = np.abs(H).max(axis=2, keepdims=True)
+        bad = np.flatnonzero(np.any(bound > _CANCELLATION_LIMIT * peak, axis=(0, 1)))
+    else:
+        H = np.empty((p, m, len(w)), complex)
+        bad = np.arange(len(w))
+    if bad.size:
+        X = np.linalg.solve(s[bad, None, None] * np.eye(n) - A,
+                            np.broadcast_to(B, (bad.size,) + B.shape))
+        H[:, :, bad] = np.moveaxis(C @ X + D, 0, -1)
+    return H
 
 
 def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
@@ -393,6 +543,18 @@ def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
     w = check_omega(omega)
     H, outs, ins = frf_array(model, w, outputs, inputs, method=method)
     return control.FrequencyResponseData(H, w, inputs=list(ins), outputs=list(outs), name=name)
+
+
+def _pade_counts(order, sections) -> tuple[int, int]:
+    order = count("Pade order", order)
+    sections = count("Pade sections", sections)
+    if order > MAX_PADE_ORDER:
+        raise ValueError(f"Pade order must be at most {MAX_PADE_ORDER} (higher orders are "
+                         f"numerically singular; use more sections), got {order}")
+    if sections > MAX_PADE_SECTIONS:
+        raise ValueError(f"Pade sections must be at most {MAX_PADE_SECTIONS} (each adds "
+                         f"'order' states), got {sections}")
+    return order, sections
 
 
 def _road_delay(model: MotorcycleModel, speed) -> float:
@@ -447,8 +609,9 @@ def _pade_ss(delay: float, order: int, sections: int) -> control.StateSpace:
     return sys
 
 
-def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
-                     outputs: Sequence[str] | None = None, *, sections: int = 1,
+def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORDER,
+                     outputs: Sequence[str] | None = None, *, sections: int | None = None,
+                     tol: float = PADE_TOL, band_hz: tuple[float, float] = PADE_BAND_HZ,
                      minimal: bool = False, name: str | None = None) -> control.StateSpace:
     """The model driven by one road profile, the wheelbase delay as a Pade system.
 
@@ -458,6 +621,17 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     (``e_r``, ``e_f``, ``F_tr``, ``T_tr``, ``F_tf``, ``T_tf``, ``u_r``,
     ``u_f``) stay, so the result composes with controllers by name.
 
+    By default (``sections=None``) the delay meets a stated tolerance: the
+    fewest sections of order ``order`` (default :data:`PADE_ORDER`, 6) whose
+    delay error ``max |exp(-j w p/U) - P(j w)|`` over ``band_hz`` (default
+    :data:`PADE_BAND_HZ`, 0.5-100 Hz) is at most ``tol`` (default
+    :data:`PADE_TOL`, 1e-2), the rule of :func:`pade_sections` (the command
+    line uses the same). Since the Pade system differs from Eq 19 only on
+    the rear input, each output's error is then at most ``tol`` times the
+    peak of its rear-input response ``|H_r|`` over the band. The achieved
+    error is on the result, ``sys.pade_error`` (a
+    :class:`WheelbasePadeError`).
+
     Parameters
     ----------
     model : MotorcycleModel
@@ -465,12 +639,19 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     speed : float
         Forward speed U [m/s], positive.
     order : int
-        Pade order per section, >= 1.
+        Pade order per section, 1 to :data:`MAX_PADE_ORDER` (default
+        :data:`PADE_ORDER`, 6).
     outputs : sequence of str, optional
         Default: every proper output.
-    sections : int
-        Number of cascaded sections (each approximates p/(U sections)); more
-        sections keep high delay-bandwidth products accurate.
+    sections : int, optional
+        Number of cascaded sections (each approximates p/(U sections)), 1 to
+        :data:`MAX_PADE_SECTIONS`; default the fewest meeting ``tol`` over
+        ``band_hz``. Given explicitly, it is used as is and the achieved
+        error is still reported.
+    tol : float
+        Largest delay error [-] of the default rule, in (0, 2).
+    band_hz : (float, float)
+        Band [Hz] of the rule and of the reported error, ``0 < low < high``.
     minimal : bool
         Keep only the road input and reduce the plant to its part
         reachable from the road and seen at the outputs
@@ -483,19 +664,48 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
     -------
     control.StateSpace
         Inputs ``["zg", "e_r", ...]`` (only ``["zg"]`` if ``minimal``), the
-        chosen outputs, 20 + order * sections states (fewer if ``minimal``).
+        chosen outputs, 20 + order * sections states (fewer if
+        ``minimal``), and the attribute ``pade_error``, a
+        :class:`WheelbasePadeError`: the delay error and each output's error
+        against the exact Eq 19 response over ``band_hz``. (python-control
+        operations that build a new system do not carry the attribute.)
+
+    Raises
+    ------
+    ValueError
+        For a bad speed, order, sections, tolerance or band, or when no
+        number of sections up to :data:`MAX_PADE_SECTIONS` meets ``tol``
+        (use a higher order or :func:`wheelbase_frf`).
 
     See Also
     --------
     motocontrol.frequency.wheelbase_frf : The exact response, no delay approximation.
+    motocontrol.frequency.pade_sections : The default rule: fewest sections meeting a tolerance.
     motocontrol.frequency.select_pade_order : Lowest Pade order meeting a tolerance.
     motocontrol.frequency.pade_error : Error of the Pade delay over a band.
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> sys = mc.wheelbase_system(mc.build_model(), mc.kmh(80), outputs=["z_saddle_ddot"])
+    >>> e = sys.pade_error
+    >>> e.delay.order, e.delay.sections, bool(e.delay.max_error <= e.tol)
+    (6, 7, True)
     """
     model = _check_model(model)
-    order = count("Pade order", order)
-    sections = count("Pade sections", sections)
+    order, _ = _pade_counts(order, 1)
     tau = _road_delay(model, speed)
+    band = _check_band(band_hz)
+    w_band = 2 * np.pi * np.logspace(np.log10(band[0]), np.log10(band[1]), 400)
+    if sections is None:
+        err = pade_sections(tau, w_band, tol, order=order)
+        sections = err.sections
+    else:
+        _, sections = _pade_counts(order, sections)
+        _check_tol(tol)
+        err = pade_error(tau, order, w_band, sections=sections)
     plant = model.state_space(outputs)
+    out_names = tuple(plant.output_labels)
     others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
     if minimal:
         road = plant[:, ["zg_r", "zg_f"]]
@@ -508,9 +718,47 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = 6,
                        outputs=["zg_r"], name="wheelbase_delay")
     front = control.ss([], [], [], [[1.0]], inputs=[ROAD_INPUT], outputs=["zg_f"],
                        name="front_road")
-    return control.interconnect(
+    sys = control.interconnect(
         [plant, delay, front], inputs=[ROAD_INPUT] + others, outputs=plant.output_labels,
         name=name or "wheelbase_pade")
+    # The Pade system is H_f + H_r P: its error against Eq 19 is exactly H_r (P - e^{-jw tau}).
+    H, _, _ = frf_array(model, w_band, out_names, ["zg_r", "zg_f"])
+    s_ = 1j * w_band
+    num, den = control.pade(tau / sections, order)
+    P = (np.polyval(num, s_) / np.polyval(den, s_)) ** sections
+    exact = np.abs(H[:, 1] + H[:, 0] * np.exp(-s_ * tau))
+    diff = np.abs(H[:, 0] * (P - np.exp(-s_ * tau)))
+    peak_r = np.abs(H[:, 0]).max(axis=1)
+    peak = exact.max(axis=1)
+    rel = np.divide(diff.max(axis=1), peak, out=np.zeros(len(out_names)), where=peak > 0)
+    sys.pade_error = WheelbasePadeError(
+        delay=err, band_hz=band, tol=float(tol), outputs=out_names,
+        output_error=readonly(rel), rear_peak=readonly(peak_r), peak=readonly(peak))
+    return sys
+
+
+def _check_tol(tol) -> float:
+    if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
+        raise TypeError(f"tol (largest delay error [-]) must be a real number, got "
+                        f"{type(tol).__name__} {plain(tol)}")
+    if not 0 < tol < 2:
+        raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
+    return float(tol)
+
+
+def _check_band(band_hz) -> tuple[float, float]:
+    try:
+        lo, hi = band_hz
+    except (TypeError, ValueError):
+        raise TypeError(f"band_hz [Hz] must be a pair (low, high), got {plain(band_hz)}") from None
+    for v in (lo, hi):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
+            raise TypeError(f"band_hz [Hz] must hold real numbers, got {plain(band_hz)}")
+    lo, hi = float(lo), float(hi)
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi <= MAX_FREQUENCY_HZ):
+        raise ValueError(f"band_hz [Hz] must be (low, high) with 0 < low < high <= "
+                         f"{MAX_FREQUENCY_HZ:g}, got ({lo:g}, {hi:g})")
+    return lo, hi
 
 
 @dataclass(frozen=True)
@@ -542,6 +790,42 @@ class PadeError:
     max_error: float
 
 
+@dataclass(frozen=True)
+class WheelbasePadeError:
+    """Achieved error of a :func:`wheelbase_system` against the exact Eq 19 response.
+
+    Attributes
+    ----------
+    delay : PadeError
+        The Pade delay's error over the band (its order and sections).
+    band_hz : (float, float)
+        The band [Hz] (400 log-spaced frequencies).
+    tol : float
+        The delay tolerance [-] of the default rule (met when the sections
+        were chosen by it; reported for comparison when given explicitly).
+    outputs : tuple of str
+        The output names, in the order of the arrays.
+    output_error : numpy.ndarray
+        Per output, ``max |H_pade - H_exact|`` over the band divided by the
+        peak ``max |H_exact|`` of the exact Eq 19 response over the band [-].
+    rear_peak : numpy.ndarray
+        Per output, the peak of the rear-input response ``max |H_r|`` over
+        the band, in output unit per m: the absolute error is at most
+        ``rear_peak * delay.max_error``.
+    peak : numpy.ndarray
+        Per output, the peak of the exact Eq 19 response over the band,
+        in output unit per m.
+    """
+
+    delay: PadeError
+    band_hz: tuple
+    tol: float
+    outputs: tuple
+    output_error: np.ndarray
+    rear_peak: np.ndarray
+    peak: np.ndarray
+
+
 def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeError:
     """Error of the Pade delay approximation against the exact delay.
 
@@ -552,11 +836,11 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
     delay : float
         Delay [s], positive (p/U for the wheelbase).
     order : int
-        Pade order per section, >= 1.
+        Pade order per section, 1 to :data:`MAX_PADE_ORDER`.
     omega : array_like
         Angular frequencies [rad/s], positive.
     sections : int
-        Cascaded equal sections.
+        Cascaded equal sections, 1 to :data:`MAX_PADE_SECTIONS`.
 
     Returns
     -------
@@ -570,7 +854,7 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
         integer, or ``omega`` not real numbers.
     ValueError
         If ``delay`` is not positive and finite, ``order`` or ``sections``
-        below 1, or ``omega`` not positive and finite.
+        outside their ranges, or ``omega`` not positive and finite.
 
     Examples
     --------
@@ -585,8 +869,7 @@ def pade_error(delay: float, order: int, omega, *, sections: int = 1) -> PadeErr
                         f"{plain(delay)}")
     if not (math.isfinite(delay) and delay > 0):
         raise ValueError(f"delay [s] must be positive and finite, got {float(delay):g}")
-    order = count("Pade order", order)
-    sections = count("Pade sections", sections)
+    order, sections = _pade_counts(order, sections)
     w = check_omega(omega)
     num, den = control.pade(float(delay) / sections, order)
     s = 1j * w
@@ -629,12 +912,9 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
     """
     model = _check_model(model)
     tau = _road_delay(model, speed)
-    if isinstance(tol, bool) or not isinstance(tol, numbers.Real):
-        raise TypeError(f"tol (largest delay error [-]) must be a real number, got "
-                        f"{type(tol).__name__} {plain(tol)}")
-    if not 0 < tol < 2:
-        raise ValueError(f"tol (largest delay error [-]) must lie in (0, 2), got {float(tol):g}")
+    tol = _check_tol(tol)
     max_order = count("Pade max_order", max_order)
+    max_order = min(max_order, MAX_PADE_ORDER)
     best = None
     for n in range(1, max_order + 1):
         res = pade_error(tau, n, omega, sections=sections)
@@ -647,3 +927,58 @@ def select_pade_order(model: MotorcycleModel, speed: float, omega, tol: float, *
         f"wheelbase delay p/U = {tau:.4g} s within {tol:g} up to {best.omega.max():.4g} rad/s "
         f"(best {best.max_error:.3g} at order {best.order}); use more sections or the exact "
         f"wheelbase_frf()")
+
+
+def pade_sections(delay: float, omega, tol: float = PADE_TOL, *, order: int = PADE_ORDER,
+                  max_sections: int = MAX_PADE_SECTIONS) -> PadeError:
+    """Fewest cascaded Pade sections whose delay error stays within ``tol`` over ``omega``.
+
+    The rule of :func:`wheelbase_system`'s default and of ``motocontrol frf
+    --delay pade``: sections of order ``order``, each approximating
+    ``delay/sections``, the fewest with ``max |exp(-j w delay) - P(j w)| <=
+    tol`` over ``omega``.
+
+    Parameters
+    ----------
+    delay : float
+        Delay [s], positive (p/U for the wheelbase).
+    omega : array_like
+        The band [rad/s], positive.
+    tol : float
+        Largest allowed delay error [-], in (0, 2) (default :data:`PADE_TOL`).
+    order : int
+        Pade order per section, 1 to :data:`MAX_PADE_ORDER`.
+    max_sections : int
+        Most sections tried, 1 to :data:`MAX_PADE_SECTIONS`.
+
+    Returns
+    -------
+    PadeError
+        Of the selected number of sections.
+
+    Raises
+    ------
+    ValueError
+        If no number of sections up to ``max_sections`` meets ``tol`` (the
+        message gives the best error reached), or for a bad argument.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> res = pade_sections(0.068, 2 * np.pi * np.linspace(1, 30, 100))
+    >>> res.order, res.sections, bool(res.max_error <= 1e-2)
+    (6, 2, True)
+    """
+    tol = _check_tol(tol)
+    order, max_sections = _pade_counts(order, max_sections)
+    w = check_omega(omega)
+    err = None
+    for n in range(1, max_sections + 1):
+        err = pade_error(delay, order, w, sections=n)
+        if err.max_error <= tol:
+            return err
+    raise ValueError(
+        f"no number of Pade sections up to {max_sections} of order {order} approximates the "
+        f"delay {float(delay):.4g} s within {tol:g} up to {w.max():.4g} rad/s "
+        f"({w.max() / (2 * math.pi):.4g} Hz; {max_sections} sections reach "
+        f"{err.max_error:.3g}); use a higher order or the exact wheelbase_frf()")
