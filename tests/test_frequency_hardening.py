@@ -1,4 +1,4 @@
-"""Hardening of the frequency domain (issue 11): accuracy up to the accepted
+"""Hardening of the frequency domain: accuracy up to the accepted
 limit against a high-precision reference, the Pade default's stated
 tolerance, and the refusal of discrete-time systems.
 
