@@ -17,11 +17,14 @@ on top of the steady state; the steady state needs no damping.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Sequence
 
 import control
 import numpy as np
+import scipy.linalg
+import scipy.signal
 
 from ._validate import check_speed, real_array
 from .units import to_kmh
@@ -42,7 +45,8 @@ def _default_outputs(model: MotorcycleModel, outputs):
 
 
 def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
-             outputs: Sequence[str] | None = None, x0=None) -> control.TimeResponseData:
+             outputs: Sequence[str] | None = None, x0=None, *,
+             method: str = "exact") -> control.TimeResponseData:
     """Forced time response to excitations at a forward speed.
 
     Parameters
@@ -60,6 +64,15 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     x0 : array_like, optional
         Initial state (20 values, the state vector of
         :meth:`~motocontrol.MotorcycleModel.state_space`); default rest.
+    method : {"exact", "forced_response"}
+        How the states are stepped; both give the exact response to inputs
+        that are linear between the samples (first-order hold), to round-off.
+        ``"exact"`` (default) steps the block modal form of the model, every
+        mode discretized exactly and run as a first-order recursion by
+        :func:`scipy.signal.lfilter` (no Python loop over time; Notes).
+        ``"forced_response"`` calls :func:`control.forced_response` (a Python
+        loop over the time steps, several times slower), kept as a
+        cross-check.
 
     Returns
     -------
@@ -67,11 +80,36 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
         Named outputs, states and inputs, signals in rows and time in
         columns (never squeezed: ``outputs`` is (n_outputs, n_time)).
 
+    Raises
+    ------
+    TypeError
+        For a model that is not a :class:`~motocontrol.MotorcycleModel`, or
+        time points or an initial state that are not real numbers.
+    ValueError
+        For a bad speed, time grid (not evenly spaced, fewer than 2 points),
+        output name, initial state (not 20 finite values) or ``method``.
+
     Notes
     -----
-    :func:`control.forced_response` holds the inputs linear between samples;
-    choose a step well below the period of the fastest excitation (for
-    the out-of-roundness, 2 U/R).
+    Both methods hold the inputs linear between samples (first-order hold,
+    what :func:`control.forced_response` assumes) and step the same exact
+    discretization, ``x[k+1] = e^(A dt) x[k] + B0 u[k] + B1 u[k+1]``; choose a
+    step well below the period of the fastest excitation (for the
+    out-of-roundness, 2 U/R). ``"exact"`` does it per uncoupled block of the
+    model (:attr:`~motocontrol.MotorcycleModel.modal_blocks`): with
+    ``A_b = V diag(lambda) V^-1`` each mode has the step factor
+    ``e^(lambda dt)`` and the hold weights ``dt phi2(lambda dt)`` (on
+    ``u[k+1]``) and ``dt (phi1 - phi2)(lambda dt)`` (on ``u[k]``),
+    ``phi1(z) = (e^z - 1)/z``, ``phi2(z) = (e^z - 1 - z)/z^2``, evaluated
+    without cancellation; one of each conjugate pair is run. The undamped
+    torsional modes of the paper's parameters (``|e^(lambda dt)| = 1``) are
+    exact as well. A block whose eigenvector matrix is ill-conditioned (cond
+    > 1e5: repeated or nearly defective eigenvalues) is stepped in complex
+    Schur coordinates instead. The two methods agree to about 1e-12 of each
+    output's peak (tests/test_simulate_fast.py); ``"exact"`` is 20-30 times
+    faster on 20-200 s at 2 kHz (benchmarks/README.md).
+    Outputs that respond to the input rate (nonzero tread damping) get
+    ``E u'`` from the excitations' analytic rates, in both methods.
 
     See Also
     --------
@@ -93,29 +131,277 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     U = check_speed(speed)
     t = check_time_grid(timepts)
     outputs = _default_outputs(model, outputs)
-    sig = input_signals(excitations, model.params, U, t)
+    if not isinstance(method, str):
+        raise TypeError(f"method must be a str, one of {SIMULATION_METHODS}, got "
+                        f"{type(method).__name__}")
+    if method not in SIMULATION_METHODS:
+        raise ValueError(f"method must be one of {SIMULATION_METHODS}, got {method!r}")
     names, A, B, C, D, E = model.realization(outputs)
-    sys = control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
-                     states=list(model.state_names), name="motorcycle")
-    u = sig.matrix(INPUTS)
+    n = A.shape[0]
     if x0 is None:
-        x0 = np.zeros(sys.nstates)
+        x0 = np.zeros(n)
     else:
         x0 = real_array(x0, "x0 (initial state)").astype(float)
-        if x0.shape != (sys.nstates,) or not np.all(np.isfinite(x0)):
-            raise ValueError(f"x0 must be {sys.nstates} finite state values "
+        if x0.shape != (n,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"x0 must be {n} finite state values "
                              f"({', '.join(model.state_names)}), got shape {x0.shape}")
-    res = control.forced_response(sys, t, u, initial_state=x0, return_states=True)
-    y = np.atleast_2d(res.outputs).copy()
-    if np.any(E):
-        gcols = [INPUTS.index(n) for n in GROUND_INPUTS]
-        y += E[:, gcols] @ sig.rate_matrix(GROUND_INPUTS)
+    sig = input_signals(excitations, model.params, U, t)
+    u = sig.matrix(INPUTS)
+    if method == "forced_response":
+        sys = control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
+                         states=list(model.state_names), name="motorcycle")
+        res = control.forced_response(sys, t, u, initial_state=x0, return_states=True)
+        x = res.states
+        y = np.atleast_2d(res.outputs)
+        del res
+    else:
+        nc = len(model.state_names) // 2
+        blocks = [np.concatenate([b[0], b[0] + nc]) for b in model.modal_blocks]
+        dt = (t[-1] - t[0]) / (t.size - 1)  # the step control.forced_response uses
+        live = np.flatnonzero(np.any(u != 0, axis=1))
+        # [x; u_live] in one array, so y = [C D_live] [x; u_live] is one product.
+        xu = _foh_states(A, B, u, x0, dt, blocks, extra=live.size)
+        xu[n:] = u[live]
+        y = np.hstack([C, D[:, live]]) @ xu
+        x = xu[:n]
+    rate_rows = np.flatnonzero(np.any(E != 0, axis=1))
+    if rate_rows.size:
+        gcols = [INPUTS.index(nm) for nm in GROUND_INPUTS]
+        y[rate_rows] += E[np.ix_(rate_rows, gcols)] @ sig.rate_matrix(GROUND_INPUTS)
+    del sig
     return control.TimeResponseData(
-        t, y, res.states, u, output_labels=list(names),
+        t, y, x, u, output_labels=list(names),
         state_labels=list(model.state_names), input_labels=list(INPUTS),
         sysname=f"motorcycle at {to_kmh(U):.4g} km/h",
         title=f"Forced response at U = {to_kmh(U):.4g} km/h ({U:.4g} m/s)",
         issiso=False, squeeze=False, return_x=True)
+
+# --------------------------------------------------------------- exact FOH
+#: Largest condition number of a block's eigenvector matrix for which the
+#: modal route is used; above it (near-defective or repeated eigenvalues) the
+#: block is stepped in complex Schur coordinates. The modal route's round-off
+#: is about cond(V) eps relative, 2e-11 at this limit.
+_MODAL_COND_LIMIT = 1e5
+
+_PHI_TERMS = 26
+
+#: The ``method`` values of :func:`simulate`.
+SIMULATION_METHODS = ("exact", "forced_response")
+
+
+def _foh_phi(z) -> tuple[np.ndarray, np.ndarray]:
+    """``phi1(z) = (e^z - 1)/z`` and ``phi2(z) = (e^z - 1 - z)/z^2``, no cancellation.
+
+    Taylor series ``sum_k z^k/(k+1)!`` and ``sum_k z^k/(k+2)!`` (26 terms,
+    truncation below 1e-26 relative) for ``|z| < 1``, where the closed forms
+    cancel; the closed forms elsewhere (their round-off is then a few eps).
+    """
+    z = np.atleast_1d(np.asarray(z, dtype=complex))
+    phi1 = np.empty_like(z)
+    phi2 = np.empty_like(z)
+    small = np.abs(z) < 1.0
+    zs = z[small]
+    s1 = np.zeros_like(zs)
+    s2 = np.zeros_like(zs)
+    for k in range(_PHI_TERMS - 1, -1, -1):  # Horner
+        s1 = s1 * zs + 1.0 / math.factorial(k + 1)
+        s2 = s2 * zs + 1.0 / math.factorial(k + 2)
+    phi1[small], phi2[small] = s1, s2
+    zl = z[~small]
+    ez = np.exp(zl)
+    phi1[~small] = (ez - 1.0) / zl
+    phi2[~small] = (ez - 1.0 - zl) / (zl * zl)
+    return phi1, phi2
+
+
+@dataclass
+class _BlockStep:
+    """Exact first-order-hold stepping of one uncoupled block of states.
+
+    The block's states are ``x_b = T @ r`` with ``r`` real rows (real and
+    imaginary parts of complex coordinates); :meth:`run` fills ``r``.
+    """
+
+    rows: np.ndarray  # the block's state indices
+    T: np.ndarray  # (len(rows), n_r) real
+    kind: str  # "modal" or "schur"
+    data: tuple
+
+    @property
+    def n_r(self) -> int:
+        return self.T.shape[1]
+
+    def run(self, u: np.ndarray, r: np.ndarray) -> None:
+        if self.kind == "modal":
+            _run_modal(*self.data, u, r)
+        else:
+            _run_schur(*self.data, u, r)
+
+
+def _modal_step(rows, Ab, Bb, x0b, h) -> _BlockStep | None:
+    """The block by its eigen-decomposition, or None if that is ill-conditioned."""
+    lam, V = np.linalg.eig(Ab)
+    if not np.all(np.isfinite(lam)) or np.linalg.cond(V) > _MODAL_COND_LIMIT:
+        return None
+    upper = lam.imag > 0  # one of each conjugate pair (LAPACK returns exact conjugates)
+    real = lam.imag == 0
+    if 2 * np.count_nonzero(upper) + np.count_nonzero(real) != lam.size:
+        return None
+    sel = np.flatnonzero(upper | real)
+    Bt = np.linalg.solve(V, Bb)[sel]  # modal input map (modes x inputs)
+    z0 = np.linalg.solve(V, x0b.astype(complex))[sel]
+    zh = lam[sel] * h
+    phi1, phi2 = _foh_phi(zh)
+    g1 = h * phi2  # weight of u[k+1] (input linear over the step)
+    g0 = h * phi1 - g1  # weight of u[k]
+    Vs = V[:, sel] * np.where(upper[sel], 2.0, 1.0)  # x_b = Re(sum_m w_m V_m z_m)
+    return _BlockStep(rows, np.hstack([Vs.real, -Vs.imag]), "modal",
+                      (np.vstack([Bt.real, Bt.imag]), np.exp(zh), g0, g1, z0))
+
+
+def _run_modal(W, p, g0, g1, z0, u, r) -> None:
+    """Modal coordinates into ``r`` (real parts, then imaginary parts), in place."""
+    k = p.size
+    np.matmul(W, u, out=r)  # the modal forcing Bt u, overwritten mode by mode
+    for j in range(k):
+        if not (np.any(W[j]) or np.any(W[k + j]) or z0[j]):
+            r[j] = r[k + j] = 0.0  # not reached by these inputs and at rest
+            continue
+        v = r[j] + 1j * r[k + j]
+        # y[0] = z0, y[i+1] = p y[i] + g0 v[i] + g1 v[i+1]. Direct form II
+        # transposed: y[i] = g1 v[i] + s[i-1], s[i] = g0 v[i] + p y[i]; the
+        # initial state s[-1] = z0 - g1 v[0] makes y[0] = z0.
+        zj, _ = scipy.signal.lfilter([g1[j], g0[j]], [1.0, -p[j]], v,
+                                     zi=[z0[j] - g1[j] * v[0]])
+        r[j] = zj.real
+        r[k + j] = zj.imag
+
+
+def _schur_step(rows, Ab, Bb, x0b, h) -> _BlockStep:
+    """The block in complex Schur coordinates (any eigenstructure).
+
+    ``A_b = Q T Q^H`` with Q unitary and T upper triangular; the exact
+    first-order-hold step of ``s = Q^H x`` comes from one matrix exponential
+    of the augmented system (as in :func:`control.forced_response`), and the
+    triangular recursion is solved from the last coordinate up, each one a
+    first-order :func:`scipy.signal.lfilter` run driven by the inputs and by
+    the coordinates below it.
+    """
+    nb, m = Ab.shape[0], Bb.shape[1]
+    # Balanced first (a diagonal similarity, exact in binary: powers of 2) so
+    # that the displacement and rate states, of very different magnitudes,
+    # weigh alike in the unitary transform.
+    Abal, scale = scipy.linalg.matrix_balance(Ab, permute=False, separate=True)
+    dscale = scale[0] if isinstance(scale, tuple) else scale
+    T, Q = scipy.linalg.schur(Abal, output="complex")
+    Q = dscale[:, None] * Q  # x = D Q s
+    QH = Q.conj().T / (dscale * dscale)[None, :]  # (D Q)^-1 = Q^H D^-1
+    aug = np.zeros((nb + 2 * m, nb + 2 * m), complex)
+    aug[:nb, :nb] = T * h
+    aug[:nb, nb:nb + m] = (QH @ Bb) * h
+    aug[nb:nb + m, nb + m:] = np.eye(m)
+    e = scipy.linalg.expm(aug)
+    Ad = np.triu(e[:nb, :nb])
+    G1 = e[:nb, nb + m:]
+    G0 = e[:nb, nb:nb + m] - G1
+    return _BlockStep(rows, np.hstack([Q.real, -Q.imag]), "schur", (Ad, G0, G1, QH @ x0b))
+
+
+def _run_schur(Ad, G0, G1, s0, u, r) -> None:
+    """Schur coordinates into ``r`` (real parts, then imaginary parts), last first."""
+    nb, N = Ad.shape[0], r.shape[1]
+    re, im = r[:nb], r[nb:]
+    for i in range(nb - 1, -1, -1):
+        f = np.zeros(N, complex)  # f[k+1]: forcing of the step k -> k+1
+        if u.shape[0]:
+            f[1:] = G0[i].real @ u[:, :-1] + G1[i].real @ u[:, 1:]
+            f[1:] += 1j * (G0[i].imag @ u[:, :-1] + G1[i].imag @ u[:, 1:])
+        if i < nb - 1:
+            a = Ad[i, i + 1:]
+            sr, si = re[i + 1:, :-1], im[i + 1:, :-1]
+            f[1:] += (a.real @ sr - a.imag @ si) + 1j * (a.real @ si + a.imag @ sr)
+        f[0] = s0[i]
+        si_ = scipy.signal.lfilter([1.0], [1.0, -Ad[i, i]], f)
+        re[i] = si_.real
+        im[i] = si_.imag
+
+
+def _foh_states(A, B, u, x0, dt: float, blocks=None, *, extra: int = 0,
+                modal: bool = True) -> np.ndarray:
+    """Exact states of ``x' = A x + B u`` for inputs linear between samples.
+
+    The same discrete recursion as :func:`control.forced_response` on a
+    uniform grid, ``x[k+1] = e^(A dt) x[k] + B0 u[k] + B1 u[k+1]`` (first-order
+    hold), evaluated without a Python loop over time: each uncoupled block of
+    ``A`` is diagonalized, ``A_b = V diag(lambda) V^-1``, every mode is
+    discretized exactly (``e^(lambda dt)`` and the hold weights
+    ``dt phi2(lambda dt)``, ``dt (phi1 - phi2)(lambda dt)``) and run as a
+    first-order recursion by :func:`scipy.signal.lfilter` (one of each
+    conjugate pair). A block whose eigenvector matrix is ill-conditioned
+    (cond > 1e5: repeated or nearly defective eigenvalues), or every block
+    with ``modal=False``, is stepped in complex Schur coordinates instead
+    (unitary, so well conditioned for any eigenstructure).
+
+    Parameters
+    ----------
+    A : array_like
+        State matrix (n x n) [1/s].
+    B : array_like
+        Input matrix (n x m), in state unit per input unit per second.
+    u : array_like
+        Input samples (m x N), in the inputs' units.
+    x0 : array_like
+        Initial state (n,).
+    dt : float
+        Time step [s], positive.
+    blocks : sequence of array_like, optional
+        State indices of uncoupled blocks (``A`` zero between blocks);
+        default one block of all states.
+    extra : int
+        Rows to leave (uninitialized) below the states in the returned
+        array, for the caller to fill.
+    modal : bool
+        Use the modal route where it is well conditioned (default), or the
+        Schur route everywhere.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (n + extra, N): the states in the first n rows,
+        ``x[:, 0] = x0``.
+    """
+    A = np.asarray(A, dtype=float)
+    B = np.asarray(B, dtype=float)
+    u = np.asarray(u, dtype=float)
+    x0 = np.asarray(x0, dtype=float)
+    n, N = A.shape[0], u.shape[1]
+    live = np.flatnonzero(np.any(u != 0, axis=1))  # inputs that are not all zero
+    ul = u[live] if live.size < u.shape[0] else u
+    if blocks is None:
+        blocks = [np.arange(n)]
+    steps = []
+    for rows in blocks:
+        rows = np.asarray(rows)
+        Ab = A[np.ix_(rows, rows)]
+        Bb = B[np.ix_(rows, live)]
+        x0b = x0[rows]
+        if not (np.any(Bb) or np.any(x0b)):
+            continue  # at rest and not driven: stays zero
+        step = _modal_step(rows, Ab, Bb, x0b, dt) if modal else None
+        steps.append(step if step is not None else _schur_step(rows, Ab, Bb, x0b, dt))
+    # All blocks' coordinates in one real array R, then x = T R in one product.
+    R = np.empty((sum(s.n_r for s in steps), N))
+    Tg = np.zeros((n, R.shape[0]))
+    start = 0
+    for s in steps:
+        s.run(ul, R[start:start + s.n_r])
+        Tg[s.rows, start:start + s.n_r] = s.T
+        start += s.n_r
+    x = np.empty((n + extra, N))
+    np.matmul(Tg, R, out=x[:n])
+    del R
+    x[:n, 0] = x0  # exactly (the transform returns it to round-off)
+    return x
 
 
 @dataclass(frozen=True)
