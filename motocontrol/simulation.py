@@ -169,12 +169,32 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
         gcols = [INPUTS.index(nm) for nm in GROUND_INPUTS]
         y[rate_rows] += E[np.ix_(rate_rows, gcols)] @ sig.rate_matrix(GROUND_INPUTS)
     del sig
-    return control.TimeResponseData(
+    return _time_response(
         t, y, x, u, output_labels=list(names),
         state_labels=list(model.state_names), input_labels=list(INPUTS),
         sysname=f"motorcycle at {to_kmh(U):.4g} km/h",
         title=f"Forced response at U = {to_kmh(U):.4g} km/h ({U:.4g} m/s)",
         issiso=False, squeeze=False, return_x=True)
+
+
+def _time_response(t, y, x, u, **kwargs) -> control.TimeResponseData:
+    """A :class:`control.TimeResponseData` holding ``t, y, x, u`` themselves, not copies.
+
+    Its constructor copies every signal array (``np.array``), which for a
+    long record doubles the memory and costs as much time as the stepping.
+    It is built here on the first sample (labels, counts and shapes checked
+    by python-control), then given the full arrays through its documented
+    attributes ``t``, ``y``, ``x``, ``u``; nothing else in it depends on the
+    number of time points.
+    """
+    res = control.TimeResponseData(t[:1], y[:, :1], x[:, :1], u[:, :1], **kwargs)
+    res.t, res.y, res.x, res.u = t, y, x, u
+    if not (res.outputs.shape == y.shape and res.states.shape == x.shape
+            and res.inputs.shape == u.shape and res.time.shape == t.shape):
+        raise RuntimeError("control.TimeResponseData does not keep its signals in "
+                           "t, y, x, u; this python-control version is not supported")
+    return res
+
 
 # --------------------------------------------------------------- exact FOH
 #: Largest condition number of a block's eigenvector matrix for which the
