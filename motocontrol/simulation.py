@@ -147,6 +147,10 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
                              f"({', '.join(model.state_names)}), got shape {x0.shape}")
     sig = input_signals(excitations, model.params, U, t)
     u = sig.matrix(INPUTS)
+    rate_rows = np.flatnonzero(np.any(E != 0, axis=1))
+    gcols = [INPUTS.index(nm) for nm in GROUND_INPUTS]
+    rates = sig.rate_matrix(GROUND_INPUTS) if rate_rows.size else None
+    del sig  # its signals are copied into u and rates
     if method == "forced_response":
         sys = control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
                          states=list(model.state_names), name="motorcycle")
@@ -158,17 +162,14 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
         nc = len(model.state_names) // 2
         blocks = [np.concatenate([b[0], b[0] + nc]) for b in model.modal_blocks]
         dt = (t[-1] - t[0]) / (t.size - 1)  # the step control.forced_response uses
-        live = np.flatnonzero(np.any(u != 0, axis=1))
-        # [x; u_live] in one array, so y = [C D_live] [x; u_live] is one product.
-        xu = _foh_states(A, B, u, x0, dt, blocks, extra=live.size)
-        xu[n:] = u[live]
-        y = np.hstack([C, D[:, live]]) @ xu
-        x = xu[:n]
-    rate_rows = np.flatnonzero(np.any(E != 0, axis=1))
+        x = _foh_states(A, B, u, x0, dt, blocks)
+        # y = C x + D u in column chunks (no full-length temporaries).
+        y = np.empty((C.shape[0], t.size))
+        for a in range(0, t.size, _CHUNK):
+            b = slice(a, a + _CHUNK)
+            y[:, b] = C @ x[:, b] + D @ u[:, b]
     if rate_rows.size:
-        gcols = [INPUTS.index(nm) for nm in GROUND_INPUTS]
-        y[rate_rows] += E[np.ix_(rate_rows, gcols)] @ sig.rate_matrix(GROUND_INPUTS)
-    del sig
+        y[rate_rows] += E[np.ix_(rate_rows, gcols)] @ rates
     return _time_response(
         t, y, x, u, output_labels=list(names),
         state_labels=list(model.state_names), input_labels=list(INPUTS),
@@ -204,6 +205,9 @@ def _time_response(t, y, x, u, **kwargs) -> control.TimeResponseData:
 _MODAL_COND_LIMIT = 1e5
 
 _PHI_TERMS = 26
+
+#: Time samples per chunk of the output products (bounds their temporaries).
+_CHUNK = 32768
 
 #: The ``method`` values of :func:`simulate`.
 SIMULATION_METHODS = ("exact", "forced_response")
@@ -346,8 +350,7 @@ def _run_schur(Ad, G0, G1, s0, u, r) -> None:
         im[i] = si_.imag
 
 
-def _foh_states(A, B, u, x0, dt: float, blocks=None, *, extra: int = 0,
-                modal: bool = True) -> np.ndarray:
+def _foh_states(A, B, u, x0, dt: float, blocks=None, *, modal: bool = True) -> np.ndarray:
     """Exact states of ``x' = A x + B u`` for inputs linear between samples.
 
     The same discrete recursion as :func:`control.forced_response` on a
@@ -377,9 +380,6 @@ def _foh_states(A, B, u, x0, dt: float, blocks=None, *, extra: int = 0,
     blocks : sequence of array_like, optional
         State indices of uncoupled blocks (``A`` zero between blocks);
         default one block of all states.
-    extra : int
-        Rows to leave (uninitialized) below the states in the returned
-        array, for the caller to fill.
     modal : bool
         Use the modal route where it is well conditioned (default), or the
         Schur route everywhere.
@@ -387,8 +387,7 @@ def _foh_states(A, B, u, x0, dt: float, blocks=None, *, extra: int = 0,
     Returns
     -------
     numpy.ndarray
-        Shape (n + extra, N): the states in the first n rows,
-        ``x[:, 0] = x0``.
+        The states, shape (n, N), ``x[:, 0] = x0``.
     """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
@@ -396,31 +395,28 @@ def _foh_states(A, B, u, x0, dt: float, blocks=None, *, extra: int = 0,
     x0 = np.asarray(x0, dtype=float)
     n, N = A.shape[0], u.shape[1]
     live = np.flatnonzero(np.any(u != 0, axis=1))  # inputs that are not all zero
-    ul = u[live] if live.size < u.shape[0] else u
     if blocks is None:
         blocks = [np.arange(n)]
     steps = []
     for rows in blocks:
         rows = np.asarray(rows)
         Ab = A[np.ix_(rows, rows)]
-        Bb = B[np.ix_(rows, live)]
+        Bb = B[rows]
         x0b = x0[rows]
-        if not (np.any(Bb) or np.any(x0b)):
+        if not (np.any(Bb[:, live]) or np.any(x0b)):
             continue  # at rest and not driven: stays zero
         step = _modal_step(rows, Ab, Bb, x0b, dt) if modal else None
         steps.append(step if step is not None else _schur_step(rows, Ab, Bb, x0b, dt))
-    # All blocks' coordinates in one real array R, then x = T R in one product.
-    R = np.empty((sum(s.n_r for s in steps), N))
-    Tg = np.zeros((n, R.shape[0]))
-    start = 0
+    # Block by block: its coordinates R (real rows), then x_b = T_b R in column
+    # chunks, so only one block's R and no full-length temporary are alive.
+    x = np.zeros((n, N))
     for s in steps:
-        s.run(ul, R[start:start + s.n_r])
-        Tg[s.rows, start:start + s.n_r] = s.T
-        start += s.n_r
-    x = np.empty((n + extra, N))
-    np.matmul(Tg, R, out=x[:n])
-    del R
-    x[:n, 0] = x0  # exactly (the transform returns it to round-off)
+        R = np.empty((s.n_r, N))
+        s.run(u, R)
+        for a in range(0, N, _CHUNK):
+            x[s.rows, a:a + _CHUNK] = s.T @ R[:, a:a + _CHUNK]
+        del R
+    x[:, 0] = x0  # exactly (the transform returns it to round-off)
     return x
 
 
