@@ -1,8 +1,11 @@
 """Forced time responses and exact steady-state harmonic responses.
 
-* :func:`simulate` runs :func:`control.forced_response` on the model's
-  :class:`control.StateSpace` for the summed input signals of a list of
-  excitations and returns a :class:`control.TimeResponseData` with named
+* :func:`simulate` steps the model for the summed input signals of a list
+  of excitations, exactly for inputs linear between samples (the first-order
+  hold of :func:`control.forced_response`), in block modal form with
+  :func:`scipy.signal.lfilter` (``method="exact"``, the default) or by
+  :func:`control.forced_response` itself (``method="forced_response"``, a
+  cross-check), and returns a :class:`control.TimeResponseData` with named
   signals. Outputs that respond to the input rate (nonzero tread damping)
   get that term added exactly from the excitations' analytic rates.
 * :func:`steady_state` gives, without time stepping, each output's complex
@@ -105,9 +108,11 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     torsional modes of the paper's parameters (``|e^(lambda dt)| = 1``) are
     exact as well. A block whose eigenvector matrix is ill-conditioned (cond
     > 1e5: repeated or nearly defective eigenvalues) is stepped in complex
-    Schur coordinates instead. The two methods agree to about 1e-12 of each
-    output's peak (tests/test_simulate_fast.py); ``"exact"`` is 20-30 times
-    faster on 20-200 s at 2 kHz (benchmarks/README.md).
+    Schur coordinates instead. The two methods agree to round-off, measured
+    2e-11 of each output's peak at worst (tests/test_simulate_fast.py checks
+    1e-9); ``"exact"`` was measured 4-10 times faster than
+    :func:`control.forced_response` on 20-200 s at 2 kHz, with less peak
+    memory (benchmarks/README.md).
     Outputs that respond to the input rate (nonzero tread damping) get
     ``E u'`` from the excitations' analytic rates, in both methods.
 
