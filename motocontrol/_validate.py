@@ -13,7 +13,8 @@ import numbers
 import numpy as np
 
 __all__ = ["plain", "real_array", "check_speed", "wheel_suffix", "positive_finite",
-           "signal_array", "readonly", "count"]
+           "signal_array", "readonly", "count", "MAX_SPEED", "number_text", "real_number",
+           "check_names", "check_finite_result"]
 
 
 def plain(value) -> str:
@@ -81,7 +82,11 @@ def real_array(value, what: str) -> np.ndarray:
             if isinstance(x, bool) or not isinstance(x, numbers.Real):
                 where = f" (element {i})" if arr.ndim else ""
                 raise TypeError(f"{expected}, got {type(x).__name__} {plain(x)}{where}")
-        return arr.astype(float)
+        try:
+            return arr.astype(float)
+        except OverflowError:
+            raise ValueError(f"{what} must be finite: an element is an integer too large for a "
+                             f"floating-point number (above 1.8e308)") from None
     names = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes",
              "M": "datetimes", "m": "timedeltas"}
     got = names.get(kind, f"dtype {arr.dtype}")
@@ -132,13 +137,16 @@ def check_speed(speed: float) -> float:
     TypeError
         If ``speed`` is not a real number (booleans included).
     ValueError
-        If ``speed`` is not positive and finite.
+        If ``speed`` is not positive and finite, or above :data:`MAX_SPEED`
+        (125 m/s, 450 km/h).
     """
-    if isinstance(speed, bool) or not isinstance(speed, numbers.Real):
-        raise TypeError(f"speed U [m/s] must be a real number, got {type(speed).__name__}")
-    speed = float(speed)
+    speed = real_number(speed, "speed U", "m/s")
     if not (math.isfinite(speed) and speed > 0):
         raise ValueError(f"speed U [m/s] must be positive and finite, got {speed!r}")
+    if speed > MAX_SPEED:
+        raise ValueError(
+            f"speed U [m/s] = {speed:.6g} m/s ({speed * 3.6:.6g} km/h) is above the largest "
+            f"accepted forward speed, MAX_SPEED = {MAX_SPEED:g} m/s ({MAX_SPEED * 3.6:g} km/h)")
     return speed
 
 
@@ -166,9 +174,7 @@ def positive_finite(value, name, unit):
     ValueError
         If ``value`` is not positive and finite.
     """
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} [{unit}] must be a real number, got {value!r}")
-    value = float(value)
+    value = real_number(value, name, unit)
     if not math.isfinite(value) or value <= 0.0:
         raise ValueError(f"{name} [{unit}] must be positive and finite, got {value!r}")
     return value
@@ -266,3 +272,164 @@ def count(name: str, value) -> int:
     if value < 1:
         raise ValueError(f"{name} must be an integer >= 1, got {int(value)}")
     return int(value)
+
+
+#: Largest forward speed U [m/s] accepted anywhere (125 m/s = 450 km/h): above
+#: the top speed of every production and racing motorcycle (about 400 km/h for
+#: the fastest track-only machines, 370 km/h in MotoGP), so no real ride is
+#: refused, while a speed in the wrong unit (800 "m/s" meant as km/h) or an
+#: absurd one (1e300 m/s, whose spin rates and excitation forces overflow) is.
+MAX_SPEED = 125.0
+
+
+def number_text(value) -> str:
+    """A number for an error message, without printing a huge integer in full.
+
+    Parameters
+    ----------
+    value : object
+        The value to show.
+
+    Returns
+    -------
+    str
+        ``plain(value)``, except for an integer of more than 30 digits, which
+        is described by its number of digits (Python refuses to print one of
+        more than 4300 digits).
+    """
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        v = int(value)
+        if v.bit_length() > 100:
+            digits = int((abs(v).bit_length() - 1) * math.log10(2)) + 1
+            if abs(v) >= 10 ** digits:
+                digits += 1
+            return f"an integer of {digits} digits"
+    try:
+        return plain(value)
+    except ValueError:  # a repr that Python refuses (e.g. a huge Fraction)
+        return f"a {type(value).__name__} too large to print"
+
+
+def real_number(value, name: str, unit: str) -> float:
+    """A real number as a Python float; a huge integer is a ValueError, not an OverflowError.
+
+    Parameters
+    ----------
+    value : float
+        The argument, in ``unit``.
+    name : str
+        Its name as printed in errors.
+    unit : str
+        Its unit as printed in errors (in brackets after ``name``).
+
+    Returns
+    -------
+    float
+        ``value`` [``unit``] as a Python float (NaN and inf pass: the caller
+        checks the range).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number (booleans, strings, None, complex
+        numbers included).
+    ValueError
+        If ``value`` is too large for a floating-point number (an integer
+        above about 1.8e308).
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} [{unit}] must be a real number, got {type(value).__name__} "
+                        f"{number_text(value)}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(f"{name} [{unit}] must be finite, got {number_text(value)}, too large "
+                         f"for a floating-point number (above 1.8e308)") from None
+
+
+def check_names(value, what: str, known) -> tuple[str, ...]:
+    """Signal names (one name or a sequence of distinct known names) as a tuple.
+
+    The one check of every ``outputs=`` and ``inputs=`` argument.
+
+    Parameters
+    ----------
+    value : str or sequence of str
+        One name or several.
+    what : str
+        What the names are, as printed in errors (``"output"``, ``"input"``).
+    known : sequence of str
+        The accepted names.
+
+    Returns
+    -------
+    tuple of str
+        The names, in the order given (an empty sequence gives ``()``).
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is neither a string nor an iterable of strings (e.g.
+        ``outputs=3``), or an element is not a string.
+    ValueError
+        If the sequence names one signal twice, or holds an unknown name
+        (with the closest known names as a "did you mean" suggestion, else
+        the list of known names).
+    """
+    import difflib
+
+    if isinstance(value, str):
+        value = [value]
+    if isinstance(value, (bytes, bytearray, numbers.Number)) or not hasattr(value, "__iter__"):
+        raise TypeError(f"{what}s must be an {what} name or a sequence of {what} names, got "
+                        f"{type(value).__name__} {number_text(value)}")
+    names = tuple(value)
+    for n in names:
+        if not isinstance(n, str):
+            raise TypeError(f"{what}s must be {what} names (strings), got {type(n).__name__} "
+                            f"{number_text(n)} among them")
+    known = tuple(known)
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        hints = []
+        for n in unknown:
+            close = difflib.get_close_matches(n, known, n=3, cutoff=0.6)
+            if close:
+                hints.append(f"{n!r}: did you mean {' or '.join(repr(c) for c in close)}?")
+        if len(hints) == len(unknown):
+            raise ValueError(f"unknown {what} name(s) {unknown}; " + "; ".join(hints))
+        raise ValueError(f"unknown {what} name(s) {unknown}" + "".join(f"; {h}" for h in hints)
+                         + f"; known {what}s are: {', '.join(known)}")
+    seen, dup = set(), []
+    for n in names:
+        if n in seen and n not in dup:
+            dup.append(n)
+        seen.add(n)
+    if dup:
+        raise ValueError(f"{what}s name the same {what} more than once: {dup}; give each "
+                         f"{what} once")
+    return names
+
+
+def check_finite_result(values, what: str, inputs: str) -> None:
+    """Safety net: raise if a computed result holds NaN or inf.
+
+    Parameters
+    ----------
+    values : array_like
+        The computed numbers (any unit).
+    what : str
+        What they are, e.g. ``"steady-state amplitudes of z_ddot"``.
+    inputs : str
+        The inputs they came from, as printed in the error (speed,
+        excitations, parameters).
+
+    Raises
+    ------
+    ValueError
+        If any value is not finite, naming ``what`` and ``inputs``.
+    """
+    a = np.asarray(values)
+    if a.dtype.kind in "fc" and not np.all(np.isfinite(a)):
+        raise ValueError(f"the {what} came out non-finite (NaN or inf) for {inputs}: the inputs "
+                         f"are beyond what double precision resolves; refusing to return them")

@@ -24,20 +24,38 @@ So a heavy spot and a high spot at the *same place on the tire* have
 centrifugal force pulls the axle down towards the heavy spot while the high
 spot lifts it). :func:`same_position_angles` gives the pair of angles for a
 common tire position.
+
+Physical bounds (checked against the motorcycle when signals or harmonics
+are computed, the bound named in the error)
+-----------------------------------------------------------------------------
+The nonuniformities are small defects of a round tire; the linear model
+(Eqs 20-28) holds for small ones only. Accepted are, for the wheel's tire
+radius R and its tire-wheel mass m_W + m_T:
+
+* :class:`MassImbalance`: ``mass <= IMBALANCE_FRACTION (m_W + m_T)``
+  (10 %: 1.08 kg on the paper's front wheel; real imbalances are 10-200 g);
+* :class:`Eccentricity`: ``amplitude <= RUNOUT_FRACTION R`` (10 %: 35 mm on
+  the paper's front tire; real run-out is about 0.5-2 mm);
+* :class:`OutOfRoundness`: ``(1 - RUNOUT_FRACTION) R <= b <= a <=
+  (1 + RUNOUT_FRACTION) R``, both semi-axes within 10 % of R (and, for any
+  wheel, ``a <= 2 b`` on construction).
+
+Zero is allowed for all of them (``mass = 0``, ``amplitude = 0``, ``a = b``)
+and gives an exactly zero response. The forward speed is bounded by
+:data:`~motocontrol._validate.MAX_SPEED` (125 m/s, 450 km/h).
 """
 
 from __future__ import annotations
 
 import functools
 import math
-import numbers
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 import numpy as np
 
-from ._validate import check_speed, count, plain, real_array, wheel_suffix
+from ._validate import MAX_SPEED, check_speed, count, plain, real_array, real_number, wheel_suffix
 from .signals import GROUND_INPUTS, INPUTS
 from .parameters import MotorcycleParameters
 
@@ -54,7 +72,19 @@ __all__ = [
     "collect_harmonics",
     "same_position_angles",
     "check_time_grid",
+    "RUNOUT_FRACTION",
+    "IMBALANCE_FRACTION",
+    "MAX_SPEED",
 ]
+
+#: Largest run-out as a fraction of the tire radius R [-]: an eccentricity
+#: amplitude and the deviation of either out-of-roundness semi-axis from R
+#: (module notes).
+RUNOUT_FRACTION = 0.1
+
+#: Largest imbalance mass as a fraction of the wheel's tire-wheel mass
+#: m_W + m_T [-] (module notes).
+IMBALANCE_FRACTION = 0.1
 
 
 @dataclass(frozen=True)
@@ -144,9 +174,7 @@ class InputSignals:
 
 
 def _positive(name: str, unit: str, value, *, allow_zero: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} [{unit}] must be a real number, got {type(value).__name__}")
-    value = float(value)
+    value = real_number(value, name, unit)
     ok = value >= 0 if allow_zero else value > 0
     if not (math.isfinite(value) and ok):
         what = "non-negative" if allow_zero else "positive"
@@ -155,9 +183,7 @@ def _positive(name: str, unit: str, value, *, allow_zero: bool = False) -> float
 
 
 def _angle(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} [rad] must be a real number, got {type(value).__name__}")
-    value = float(value)
+    value = real_number(value, name, "rad")
     if not math.isfinite(value):
         raise ValueError(f"{name} [rad] must be finite, got {value!r}")
     return value
@@ -298,8 +324,36 @@ class Excitation(ABC):
         -------
         float
             Spin rate of the excitation's wheel [rad/s].
+
+        Raises
+        ------
+        TypeError
+            If ``params`` is not a :class:`~motocontrol.MotorcycleParameters`.
+        ValueError
+            For a bad speed, or an excitation outside its physical bounds
+            on this motorcycle (:meth:`check_fit`).
         """
-        return params.spin_rate(speed, self.wheel)
+        if not isinstance(params, MotorcycleParameters):
+            raise TypeError(f"params must be a MotorcycleParameters, got "
+                            f"{type(params).__name__}")
+        spin = params.spin_rate(speed, self.wheel)  # the speed is checked first
+        self.check_fit(params)
+        return spin
+
+    def check_fit(self, params: MotorcycleParameters) -> None:
+        """Check the excitation against the motorcycle's wheel (module notes).
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (tire radius R_i [m], masses m_Wi, m_Ti [kg]).
+
+        Raises
+        ------
+        ValueError
+            If the excitation is beyond its physical bound on this wheel,
+            naming the bound. The base class accepts everything.
+        """
 
 
 def _check_wheel(wheel) -> str:
@@ -321,7 +375,9 @@ class MassImbalance(Excitation):
     Parameters
     ----------
     mass : float
-        Imbalance mass m_imb [kg] (>= 0).
+        Imbalance mass m_imb [kg] (>= 0; 0 is no imbalance, a zero
+        response); at most ``IMBALANCE_FRACTION`` (10 %) of the wheel's
+        m_W + m_T (module notes).
     wheel : {"rear", "front"}
     angle : float
         Angular position theta [rad] (module notes).
@@ -336,6 +392,29 @@ class MassImbalance(Excitation):
                                                    allow_zero=True))
         object.__setattr__(self, "wheel", _check_wheel(self.wheel))
         object.__setattr__(self, "angle", _angle("imbalance angle theta", self.angle))
+
+    def check_fit(self, params):
+        """Refuse an imbalance mass above ``IMBALANCE_FRACTION (m_W + m_T)`` of its wheel.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (wheel disc and tire ring masses [kg]).
+
+        Raises
+        ------
+        ValueError
+            Naming the bound [kg].
+        """
+        s = self.suffix
+        wheel = getattr(params, f"m_w{s}") + getattr(params, f"m_t{s}")
+        limit = IMBALANCE_FRACTION * wheel
+        if self.mass > limit:
+            raise ValueError(
+                f"imbalance mass [kg] = {self.mass:g} kg is above the bound of "
+                f"IMBALANCE_FRACTION = {IMBALANCE_FRACTION:g} of the {self.wheel} tire-wheel "
+                f"mass m_w{s} + m_t{s} = {wheel:g} kg, i.e. {limit:g} kg (real imbalances are "
+                f"10-200 g)")
 
     def _amp(self, params, speed):
         s = self.suffix
@@ -405,7 +484,8 @@ class Eccentricity(Excitation):
     Parameters
     ----------
     amplitude : float
-        Eccentricity Z_e [m] (>= 0).
+        Eccentricity Z_e [m] (>= 0; 0 is no run-out, a zero response); at
+        most ``RUNOUT_FRACTION`` (10 %) of the tire radius R (module notes).
     wheel : {"rear", "front"}
     angle : float
         Angular position alpha of the maximum [rad] (module notes).
@@ -420,6 +500,27 @@ class Eccentricity(Excitation):
                                                         self.amplitude, allow_zero=True))
         object.__setattr__(self, "wheel", _check_wheel(self.wheel))
         object.__setattr__(self, "angle", _angle("eccentricity angle alpha", self.angle))
+
+    def check_fit(self, params):
+        """Refuse a run-out amplitude above ``RUNOUT_FRACTION R`` of its tire.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (tire radius R_i [m]).
+
+        Raises
+        ------
+        ValueError
+            Naming the bound [m].
+        """
+        s = self.suffix
+        R = getattr(params, f"R_{s}")
+        if self.amplitude > RUNOUT_FRACTION * R:
+            raise ValueError(
+                f"eccentricity amplitude [m] = {self.amplitude:g} m is above the bound of "
+                f"RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the {self.wheel} tire radius "
+                f"R_{s} = {R:g} m, i.e. {RUNOUT_FRACTION * R:g} m (real run-out is 0.5-2 mm)")
 
     def signals(self, params, speed, timepts):
         """Run-out z_e [m] (Eq 23) and its rate [m/s] on the time grid.
@@ -484,7 +585,9 @@ class OutOfRoundness(Excitation):
     a : float
         Semimajor axis [m].
     b : float
-        Semiminor axis [m], 0 < b <= a.
+        Semiminor axis [m], 0 < b <= a <= 2 b; on a wheel of tire radius R
+        both within ``RUNOUT_FRACTION`` (10 %) of R (module notes). ``a = b``
+        is a round tire: zero excitation.
     wheel : {"rear", "front"}
     n_harmonics : int
         Number of harmonics of 2 Omega kept in :meth:`harmonics` (default 8;
@@ -503,6 +606,10 @@ class OutOfRoundness(Excitation):
         if a < b:
             raise ValueError(f"out-of-roundness semimajor axis a = {a!r} m must not be smaller "
                              f"than the semiminor axis b = {b!r} m")
+        if a > 2.0 * b:
+            raise ValueError(f"out-of-roundness semimajor axis a = {a!r} m must not exceed twice "
+                             f"the semiminor axis b = {b!r} m: an out-of-round tire is nearly "
+                             f"round (on a wheel: both within {RUNOUT_FRACTION:.0%} of R)")
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
         object.__setattr__(self, "wheel", _check_wheel(self.wheel))
@@ -514,7 +621,9 @@ class OutOfRoundness(Excitation):
         Evaluated in the algebraically equal form
         ``b (a - b)(a + b) cos^2 / (sqrt(D) (a + sqrt(D)))``,
         ``D = b^2 cos^2 + a^2 sin^2``, which avoids the cancellation of
-        ``a b/sqrt(D) - b`` (exactly 0 for a round tire).
+        ``a b/sqrt(D) - b`` (exactly 0 for a round tire), with the axes
+        scaled by ``a`` so that no square over- or underflows (finite for
+        every accepted ``a``, ``b``).
 
         Parameters
         ----------
@@ -527,10 +636,34 @@ class OutOfRoundness(Excitation):
             Delta R [m], the shape of ``angle``: between 0 (radius b) and
             a - b (radius a).
         """
-        a, b = self.a, self.b
+        a = self.a
+        r = self.b / a  # in [1/2, 1]: the constructor keeps a <= 2 b
         c, s = np.cos(angle), np.sin(angle)
-        root = np.sqrt(b * b * c * c + a * a * s * s)
-        return b * (a - b) * (a + b) * c * c / (root * (a + root))
+        root = np.sqrt(r * r * c * c + s * s)  # sqrt(D)/a, in [1/2, 1]
+        return a * (r * (1.0 - r) * (1.0 + r) * c * c / (root * (1.0 + root)))
+
+    def check_fit(self, params):
+        """Refuse semi-axes farther than ``RUNOUT_FRACTION R`` from the tire radius R.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters
+            The motorcycle (tire radius R_i [m]).
+
+        Raises
+        ------
+        ValueError
+            Naming the band [m].
+        """
+        s = self.suffix
+        R = getattr(params, f"R_{s}")
+        lo, hi = (1.0 - RUNOUT_FRACTION) * R, (1.0 + RUNOUT_FRACTION) * R
+        for name, v in (("semiminor axis b", self.b), ("semimajor axis a", self.a)):
+            if not lo <= v <= hi:
+                raise ValueError(
+                    f"out-of-roundness {name} [m] = {v:g} m is outside the band of "
+                    f"RUNOUT_FRACTION = {RUNOUT_FRACTION:g} around the {self.wheel} tire radius "
+                    f"R_{s} = {R:g} m, i.e. {lo:g} ... {hi:g} m")
 
     def _gain(self, params, speed):
         s = self.suffix

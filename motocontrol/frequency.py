@@ -42,7 +42,7 @@ import control
 import numpy as np
 import scipy.sparse
 
-from ._validate import check_speed, count, plain, real_array
+from ._validate import check_names, check_speed, count, plain, real_array
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
@@ -104,13 +104,7 @@ def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:
 def _check_inputs(inputs) -> tuple[str, ...]:
     if inputs is None:
         return tuple(INPUTS)
-    if isinstance(inputs, str):
-        inputs = [inputs]
-    inputs = tuple(inputs)
-    unknown = [n for n in inputs if n not in INPUTS]
-    if unknown:
-        raise ValueError(f"unknown input name(s) {unknown}; known inputs are: {', '.join(INPUTS)}")
-    return inputs
+    return check_names(inputs, "input", INPUTS)
 
 
 def frf_array(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,

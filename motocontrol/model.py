@@ -56,6 +56,7 @@ import control
 import numpy as np
 import scipy.linalg
 
+from ._validate import check_names
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, SIGNALS
 
@@ -299,6 +300,7 @@ class MotorcycleModel:
             B_f[_IDX[f"z_t{s}"], FORCE_INPUTS.index(f"F_t{s}")] = 1.0  # Eqs 20, 24, 27
             B_f[_IDX[f"phi_t{s}"], FORCE_INPUTS.index(f"T_t{s}")] = 1.0  # Eq 20
             B_f[:, FORCE_INPUTS.index(f"u_{s}")] = susp[s]  # along the suspension, Eq 10
+        self._check_finite(M, C, K, K_w, C_w)
         for arr in (M, C, K, K_w, C_w, B_f):
             arr.setflags(write=False)  # the model is immutable (cached decompositions)
         self.M, self.C, self.K = M, C, K
@@ -306,6 +308,29 @@ class MotorcycleModel:
         self._susp = susp
         self._check_resolvable()
         self.outputs = self._output_map()
+
+    def _check_finite(self, *matrices: np.ndarray) -> None:
+        """Refuse matrices that overflowed, naming the energy term and its parameter.
+
+        The parameter bounds of :data:`~motocontrol.PARAMETER_INFO` keep every
+        term finite; this is the safety net behind them (e.g. a term
+        ``m_T R^2`` that overflows).
+        """
+        from .parameters import PARAMETER_INFO
+
+        if all(np.all(np.isfinite(a)) for a in matrices):
+            return
+        for e in self.elements:
+            term = e.value * np.outer(e.a, np.concatenate([e.a, e.g]))
+            if not np.all(np.isfinite(term)):
+                info = PARAMETER_INFO[e.parameter]
+                raise ValueError(
+                    f"the {e.name} term (Eq {e.equation}) of the model overflows: parameter "
+                    f"{e.parameter!r} ({info.description}) [{info.unit}] = "
+                    f"{getattr(self.params, e.parameter):g} with the geometry of the term gives "
+                    f"a non-finite matrix entry")
+        raise ValueError("the model matrices came out non-finite (overflow in their sums); "
+                         "the parameter set spans too many orders of magnitude")
 
     def _check_resolvable(self) -> None:
         """Reject a parameter set whose modes double precision cannot resolve.
@@ -626,10 +651,12 @@ class MotorcycleModel:
     def check_outputs(self, outputs: Sequence[str]) -> tuple[str, ...]:
         """Validate output names (one name or a sequence) and return them as a tuple.
 
+        The one check of every ``outputs=`` argument (:func:`~motocontrol._validate.check_names`).
+
         Parameters
         ----------
         outputs : str or sequence of str
-            Output names (see :attr:`output_names`).
+            Output names (see :attr:`output_names`), each at most once.
 
         Returns
         -------
@@ -638,18 +665,13 @@ class MotorcycleModel:
 
         Raises
         ------
+        TypeError
+            If ``outputs`` is not a name or a sequence of names (e.g. ``3``).
         ValueError
-            Naming the unknown outputs and listing the known ones.
+            For a name given twice (naming it), or an unknown name (with a
+            "did you mean" suggestion).
         """
-        if isinstance(outputs, str):
-            outputs = [outputs]
-        outputs = tuple(outputs)
-        unknown = [n for n in outputs if n not in self.outputs.names]
-        if unknown:
-            raise ValueError(
-                f"unknown output name(s) {unknown}; known outputs are: "
-                f"{', '.join(self.outputs.names)}")
-        return outputs
+        return check_names(outputs, "output", self.outputs.names)
 
     def __repr__(self) -> str:
         return (f"MotorcycleModel(coupling={self.coupling!r}, {len(COORDINATES)} coordinates, "

@@ -43,7 +43,7 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 
 import tomli_w
 
-from ._validate import check_speed, wheel_suffix
+from ._validate import check_speed, number_text, wheel_suffix
 
 __all__ = [
     "MotorcycleParameters",
@@ -51,11 +51,98 @@ __all__ = [
     "PARAMETER_INFO",
     "MEASURED_INFO",
     "GRAVITY",
+    "MAX_FILE_BYTES",
+    "NUMERIC_BOUNDS",
     "parameter_table",
 ]
 
 #: Standard gravity [m/s^2] (used for static wheel loads given in kg).
 GRAVITY = 9.80665
+
+#: The accepted magnitude range of a positive parameter in SI units, (1e-30, 1e30)
+#: (a damping: 0 ... 1e30). Within it every product the model forms (a value times
+#: a length squared, divided by a mass: at most 1e120) and its square stay far
+#: below the double-precision overflow at 1.8e308; outside it a value is refused
+#: naming the field, before anything overflows. See :class:`ParameterInfo`.
+NUMERIC_BOUNDS = (1e-30, 1e30)
+
+#: Largest parameter file accepted [bytes] (1 MiB; the shipped files are about 3 kB).
+MAX_FILE_BYTES = 1 << 20
+
+
+def read_text_file(path: Path, what: str, limit: int = MAX_FILE_BYTES) -> str:
+    """The text of a small regular UTF-8 file, every error naming it.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file.
+    what : str
+        What it is, as printed in errors (``"parameter file"``).
+    limit : int, optional
+        Largest accepted size [bytes]; default :data:`MAX_FILE_BYTES`.
+
+    Returns
+    -------
+    str
+        The file's text.
+
+    Raises
+    ------
+    FileNotFoundError, PermissionError, OSError
+        If it cannot be opened or read, naming it.
+    ValueError
+        If it is not a regular file (directory, FIFO, device, socket), is
+        larger than ``limit`` bytes, or is not UTF-8.
+    """
+    import os
+    import stat
+
+    name = f"{what} {str(path)!r}"
+    try:
+        # O_NONBLOCK: opening a FIFO must not wait for a writer; checked below.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{name} does not exist") from None
+    except IsADirectoryError:
+        raise ValueError(f"{name} is a directory; only a regular file is read") from None
+    except OSError as exc:  # e.g. PermissionError: the system's error, with the file name
+        if exc.filename is None:
+            exc.filename = str(path)
+        raise
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a directory" if stat.S_ISDIR(st.st_mode) else
+                    "a FIFO (named pipe)" if stat.S_ISFIFO(st.st_mode) else
+                    "a character device" if stat.S_ISCHR(st.st_mode) else
+                    "a block device" if stat.S_ISBLK(st.st_mode) else
+                    "a socket" if stat.S_ISSOCK(st.st_mode) else "not a regular file")
+            raise ValueError(f"{name} is {kind}; only a regular file is read")
+        if st.st_size > limit:
+            raise ValueError(f"{name} is {st.st_size} bytes, larger than the {limit} bytes "
+                             f"({limit / 1048576:g} MiB) a {what} may have")
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb", closefd=True) as fh:
+            fd = -1
+            data = fh.read(limit + 1)
+    except OSError as exc:  # a read error: the system's error, with the file name
+        if exc.filename is None:
+            exc.filename = str(path)
+        raise
+    finally:
+        if fd >= 0:
+            os.close(fd)
+    if len(data) > limit:  # grew while being read
+        raise ValueError(f"{name} is larger than the {limit} bytes ({limit / 1048576:g} MiB) "
+                         f"a {what} may have")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        raise ValueError(f"{name} is not UTF-8 text: byte {data[exc.start]:#04x} at offset "
+                         f"{exc.start} (line {line}) cannot be decoded") from None
 
 
 @dataclass(frozen=True)
@@ -73,41 +160,103 @@ class ParameterInfo:
     rule : str
         ``"positive"`` (finite, > 0), ``"nonnegative"`` (finite, >= 0),
         ``"cg"`` (0 < b < p) or ``"saddle"`` (-b <= x <= p - b).
+    bounds : tuple of (float, float) or None
+        The accepted range ``(low, high)`` in :attr:`unit`, both ends
+        included, enforced on construction: :data:`NUMERIC_BOUNDS`
+        (1e-30 ... 1e30 for a positive quantity, 0 ... 1e30 for a damping),
+        the range in which every derived quantity of the model (``m_T R^2``,
+        ``k_l R^2``, ``M^-1 K`` and its eigenvalues, the excitation forces)
+        stays finite in double precision, so that an overflow is blamed on
+        the field that causes it. None for ``b`` and ``x_saddle``, which the
+        wheelbase bounds. A set inside these bounds may still be refused by
+        :func:`~motocontrol.build_model` as numerically degenerate (its
+        modes spanning more than double precision resolves).
+    typical : tuple of (float, float) or None
+        The physical plausibility range ``(low, high)`` in :attr:`unit`:
+        from a small scooter (10-inch wheels) to a heavy touring motorcycle
+        with two riders, with room to spare. Documented, and checked by
+        :meth:`MotorcycleParameters.check_plausible` (opt in, e.g. for a
+        file typed by hand); not enforced on construction, since studies of
+        limit cases (a near-massless sprung mass) are legitimate.
     """
 
     unit: str
     description: str
     symbol: str
     rule: str
+    typical: tuple[float, float] | None = None
+
+    @property
+    def bounds(self) -> tuple[float, float] | None:
+        """The enforced range (see the class notes)."""
+        if self.rule == "positive":
+            return NUMERIC_BOUNDS
+        if self.rule == "nonnegative":
+            return (0.0, NUMERIC_BOUNDS[1])
+        return None
+
+    @staticmethod
+    def _range_text(r, unit) -> str:
+        return "" if r is None else f"{r[0]:g} ... {r[1]:g} {unit}"
+
+    @property
+    def bounds_text(self) -> str:
+        """The enforced range as text, e.g. ``"1e-30 ... 1e+30 kg"`` (``""`` without)."""
+        return self._range_text(self.bounds, self.unit)
+
+    @property
+    def typical_text(self) -> str:
+        """The plausibility range as text, e.g. ``"0.1 ... 1 m"`` (``""`` without)."""
+        return self._range_text(self.typical, self.unit)
+
+
+# Physical plausibility ranges (low, high) [SI] of PARAMETER_INFO and MEASURED_INFO
+# (ParameterInfo.typical; checked by MotorcycleParameters.check_plausible).
+# The paper's values (in brackets) sit well inside; the ends cover a 10-inch
+# scooter wheel (R about 0.2 m, a 3 kg wheel) to a heavy tourer with two riders
+# and a 21-inch front wheel, with an order of magnitude or more to spare.
+_MASS_W = (0.2, 100.0)  # wheel disc or tire ring mass [kg] (paper 4.3-7.5)
+_INERTIA_W = (1e-3, 50.0)  # wheel disc or ring spin inertia [kg m^2] (paper 0.2-0.6)
+_RADIUS = (0.1, 1.0)  # tire rigid-ring radius [m] (paper 0.325, 0.351)
+_K_THETA = (1e2, 1e7)  # torsional stiffness [N m/rad] (paper 11 800, 13 600)
+_K_TIRE = (1e3, 1e8)  # tire vertical/longitudinal stiffness [N/m] (paper 1.3e5)
+_K_TREAD = (1e3, 1e9)  # tread stiffness [N/m] (paper 1.5e6)
+_K_SUSP = (1e2, 1e7)  # suspension stiffness [N/m] (paper 24 000, 15 000)
+_C_ROT = (0.0, 1e5)  # torsional damping [N m s/rad] (paper 0)
+_C_LIN = (0.0, 1e6)  # tire or suspension damping [N s/m] (paper 0; 750, 500)
 
 
 def _wheel_info(side: str) -> dict[str, ParameterInfo]:
     s = "r" if side == "rear" else "f"
     P, N = "positive", "nonnegative"
     return {
-        f"m_w{s}": ParameterInfo("kg", f"{side} wheel disc mass", f"m_W{s}", P),
-        f"I_w{s}": ParameterInfo("kg m^2", f"{side} wheel disc spin inertia", f"I_W{s}", P),
-        f"m_t{s}": ParameterInfo("kg", f"{side} tire rigid-ring mass", f"m_T{s}", P),
-        f"I_t{s}": ParameterInfo("kg m^2", f"{side} tire rigid-ring spin inertia", f"I_T{s}", P),
-        f"R_{s}": ParameterInfo("m", f"{side} tire rigid-ring radius", f"R_{s}", P),
+        f"m_w{s}": ParameterInfo("kg", f"{side} wheel disc mass", f"m_W{s}", P, _MASS_W),
+        f"I_w{s}": ParameterInfo("kg m^2", f"{side} wheel disc spin inertia", f"I_W{s}", P,
+                                 _INERTIA_W),
+        f"m_t{s}": ParameterInfo("kg", f"{side} tire rigid-ring mass", f"m_T{s}", P, _MASS_W),
+        f"I_t{s}": ParameterInfo("kg m^2", f"{side} tire rigid-ring spin inertia", f"I_T{s}", P,
+                                 _INERTIA_W),
+        f"R_{s}": ParameterInfo("m", f"{side} tire rigid-ring radius", f"R_{s}", P, _RADIUS),
         f"k_theta_{s}": ParameterInfo(
-            "N m/rad", f"{side} tire torsional (sidewall) stiffness, disc to ring", f"k_theta{s}", P),
+            "N m/rad", f"{side} tire torsional (sidewall) stiffness, disc to ring", f"k_theta{s}", P,
+            _K_THETA),
         f"c_theta_{s}": ParameterInfo(
-            "N m s/rad", f"{side} tire torsional damping, disc to ring", f"c_theta{s}", N),
+            "N m s/rad", f"{side} tire torsional damping, disc to ring", f"c_theta{s}", N, _C_ROT),
         f"k_v{s}": ParameterInfo(
-            "N/m", f"{side} tire vertical (radial sidewall) stiffness, disc to ring", f"k_v{s}", P),
+            "N/m", f"{side} tire vertical (radial sidewall) stiffness, disc to ring", f"k_v{s}", P,
+            _K_TIRE),
         f"c_v{s}": ParameterInfo(
-            "N s/m", f"{side} tire vertical damping, disc to ring", f"c_v{s}", N),
+            "N s/m", f"{side} tire vertical damping, disc to ring", f"c_v{s}", N, _C_LIN),
         f"k_l{s}": ParameterInfo(
-            "N/m", f"{side} tire longitudinal (horizontal) stiffness", f"k_l{s}", P),
+            "N/m", f"{side} tire longitudinal (horizontal) stiffness", f"k_l{s}", P, _K_TIRE),
         f"c_l{s}": ParameterInfo(
-            "N s/m", f"{side} tire longitudinal (horizontal) damping", f"c_l{s}", N),
+            "N s/m", f"{side} tire longitudinal (horizontal) damping", f"c_l{s}", N, _C_LIN),
         f"k_tv{s}": ParameterInfo(
-            "N/m", f"{side} tire vertical tread stiffness, ring to road", f"k_tv{s}", P),
+            "N/m", f"{side} tire vertical tread stiffness, ring to road", f"k_tv{s}", P, _K_TREAD),
         f"c_tv{s}": ParameterInfo(
-            "N s/m", f"{side} tire vertical tread damping, ring to road", f"c_tv{s}", N),
-        f"k_{s}": ParameterInfo("N/m", f"{side} suspension stiffness", f"k_{s}", P),
-        f"c_{s}": ParameterInfo("N s/m", f"{side} suspension damping", f"c_{s}", N),
+            "N s/m", f"{side} tire vertical tread damping, ring to road", f"c_tv{s}", N, _C_LIN),
+        f"k_{s}": ParameterInfo("N/m", f"{side} suspension stiffness", f"k_{s}", P, _K_SUSP),
+        f"c_{s}": ParameterInfo("N s/m", f"{side} suspension damping", f"c_{s}", N, _C_LIN),
     }
 
 
@@ -116,13 +265,14 @@ _INFO.update(_wheel_info("rear"))
 _INFO.update(_wheel_info("front"))
 _INFO.update(
     {
-        "p": ParameterInfo("m", "wheelbase", "p", "positive"),
+        "p": ParameterInfo("m", "wheelbase", "p", "positive", (0.5, 5.0)),  # paper 1.505
         "b": ParameterInfo(
             "m", "longitudinal distance from the rear tire contact point to the centre of gravity",
             "b", "cg"),
-        "m": ParameterInfo("kg", "sprung mass (chassis, engine, rider)", "m", "positive"),
+        "m": ParameterInfo("kg", "sprung mass (chassis, engine, rider)", "m", "positive",
+                           (10.0, 2000.0)),  # paper 232.6
         "I": ParameterInfo("kg m^2", "sprung-mass pitch inertia about the centre of gravity", "I",
-                           "positive"),
+                           "positive", (0.1, 2000.0)),  # paper 62.65
         "x_saddle": ParameterInfo(
             "m", "longitudinal position of the saddle, forward of the centre of gravity "
             "(the paper evaluates comfort at the centre of gravity, 0)", "-", "saddle"),
@@ -141,18 +291,21 @@ MEASURED_INFO: Mapping[str, ParameterInfo] = MappingProxyType(
     {
         "k_eq_r": ParameterInfo(
             "N/m", "rear tire radial equivalent stiffness (k_vr and k_tvr in series, Eq 29)",
-            "k_eqr", "positive"),
+            "k_eqr", "positive", _K_TIRE),
         "k_eq_f": ParameterInfo(
             "N/m", "front tire radial equivalent stiffness (k_vf and k_tvf in series, Eq 29)",
-            "k_eqf", "positive"),
-        "M": ParameterInfo("kg", "total mass of motorcycle plus rider", "M", "positive"),
+            "k_eqf", "positive", _K_TIRE),
+        "M": ParameterInfo("kg", "total mass of motorcycle plus rider", "M", "positive",
+                           (10.0, 2500.0)),  # paper 257
         "N_Sr": ParameterInfo("kg", "static load on the rear wheel, rider on board", "N_Sr",
-                              "positive"),
+                              "positive", (1.0, 2500.0)),
         "N_Sf": ParameterInfo("kg", "static load on the front wheel, rider on board", "N_Sf",
-                              "positive"),
-        "m_rd": ParameterInfo("kg", "rider mass", "m_rd", "nonnegative"),
-        "r_rd": ParameterInfo("m", "rider pitch gyration radius", "r_rd", "nonnegative"),
-        "r_m": ParameterInfo("m", "motorcycle pitch gyration radius", "r_m", "positive"),
+                              "positive", (1.0, 2500.0)),
+        "m_rd": ParameterInfo("kg", "rider mass", "m_rd", "nonnegative", (0.0, 500.0)),
+        "r_rd": ParameterInfo("m", "rider pitch gyration radius", "r_rd", "nonnegative",
+                              (0.0, 2.0)),
+        "r_m": ParameterInfo("m", "motorcycle pitch gyration radius", "r_m", "positive",
+                             (0.05, 2.0)),
     }
 )
 
@@ -170,8 +323,14 @@ def _describe(name: str, info: ParameterInfo) -> str:
 def _as_float(name: str, value: Any, info: ParameterInfo) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(
-            f"{_describe(name, info)} must be a real number, got {type(value).__name__} {value!r}")
-    return float(value)
+            f"{_describe(name, info)} must be a real number, got {type(value).__name__} "
+            f"{number_text(value)}")
+    try:
+        return float(value)
+    except OverflowError:  # an integer (or Fraction) beyond 1.8e308
+        raise ValueError(
+            f"{_describe(name, info)} must be finite, got {number_text(value)}, too large for "
+            f"a floating-point number (accepted: {info.bounds_text})") from None
 
 
 def _check_rule(name: str, value: float, info: ParameterInfo) -> None:
@@ -181,6 +340,11 @@ def _check_rule(name: str, value: float, info: ParameterInfo) -> None:
         raise ValueError(f"{_describe(name, info)} must be positive, got {value!r}")
     if info.rule == "nonnegative" and not value >= 0:
         raise ValueError(f"{_describe(name, info)} must not be negative, got {value!r}")
+    if info.bounds is not None and not info.bounds[0] <= value <= info.bounds[1]:
+        raise ValueError(
+            f"{_describe(name, info)} = {value!r} is outside the accepted range "
+            f"{info.bounds_text} (NUMERIC_BOUNDS: beyond it the model's derived quantities "
+            f"overflow; physically plausible is {info.typical_text})")
 
 
 def _unknown_keys_error(where: str, unknown, known) -> TypeError:
@@ -261,6 +425,41 @@ class MotorcycleParameters:
             raise ValueError(
                 f"{_describe('x_saddle', PARAMETER_INFO['x_saddle'])} must lie within the "
                 f"wheelbase, between -b = {-b:g} and p - b = {p - b:g} m, got {self.x_saddle:g}")
+
+    def check_plausible(self) -> "MotorcycleParameters":
+        """Check every field against its physical plausibility range.
+
+        The ranges (:attr:`ParameterInfo.typical` of :data:`PARAMETER_INFO`,
+        listed in the documentation's parameter table) span a small scooter
+        to a heavy touring motorcycle with two riders, with room to spare.
+        Construction enforces only the wider :data:`NUMERIC_BOUNDS`; call
+        this for a set typed by hand to catch a wrong unit (a stiffness in
+        kN/m, a mass in g).
+
+        Returns
+        -------
+        MotorcycleParameters
+            This set, unchanged, when every field is plausible.
+
+        Raises
+        ------
+        ValueError
+            Naming every field outside its range, with the range.
+
+        Examples
+        --------
+        >>> MotorcycleParameters.paper().check_plausible().m
+        232.61
+        """
+        bad = []
+        for name, info in PARAMETER_INFO.items():
+            v = getattr(self, name)
+            if info.typical is not None and not info.typical[0] <= v <= info.typical[1]:
+                bad.append(f"{name} = {v:g} {info.unit} (plausible {info.typical_text})")
+        if bad:
+            raise ValueError("physically implausible parameter(s): " + "; ".join(bad)
+                             + " (a wrong unit or a typing error?)")
+        return self
 
     # ------------------------------------------------------------------ derived
     @property
@@ -429,6 +628,18 @@ class MotorcycleParameters:
                 f"{_describe('M', MEASURED_INFO['M'])} = {M!r} must exceed the unsprung masses "
                 f"({unsprung!r} kg) so that the sprung mass m (Eq 31) is positive")
         derived["I"] = meas["m_rd"] * meas["r_rd"] ** 2 + derived["m"] * meas["r_m"] ** 2  # Eq 32
+        # A derived value out of range is blamed on the measured values it comes from.
+        sources = {"k_vr": "Eq 29 from k_eq_r and k_tvr", "k_vf": "Eq 29 from k_eq_f and k_tvf",
+                   "b": "Eq 30 from N_Sf, p and M", "m": "Eq 31 from M and the unsprung masses",
+                   "I": "Eq 32 from m_rd, r_rd, r_m and m"}
+        for name, value in derived.items():
+            if name == "b":
+                continue  # checked against p by the constructor
+            try:
+                _check_rule(name, value, PARAMETER_INFO[name])
+            except ValueError as exc:
+                raise ValueError(f"{exc} [derived by {sources[name]}; check those measured "
+                                 f"values]") from None
         return cls(**direct, **derived)
 
     @classmethod
@@ -454,21 +665,38 @@ class MotorcycleParameters:
         ------
         FileNotFoundError
             If ``path`` does not exist.
+        PermissionError
+            If it cannot be read (other :class:`OSError` likewise), naming it.
         ValueError
-            If the file is not valid TOML, or a value is out of range.
+            If ``path`` is not a regular file (a directory, FIFO, device such
+            as ``/dev/zero``, socket), is larger than :data:`MAX_FILE_BYTES`
+            (1 MiB), is not UTF-8 text, is not valid TOML, or a value is out
+            of range.
         TypeError
             For an unknown or missing key or table, a section that is not a
             table (e.g. ``parameters = 3``), or a value of the wrong type.
+
+        Notes
+        -----
+        Every error names the file. The file is opened without blocking
+        and checked to be a regular file before anything is read (a FIFO
+        would block for ever, ``/dev/zero`` never ends), and at most
+        :data:`MAX_FILE_BYTES` + 1 bytes are read.
         """
         path = Path(path)
+        text = read_text_file(path, "parameter file")
+        where = f"parameter file {str(path)!r}"
         try:
-            with path.open("rb") as fh:
-                doc = tomllib.load(fh)
-        except FileNotFoundError:
-            raise FileNotFoundError(f"parameter file {str(path)!r} does not exist") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise ValueError(f"parameter file {str(path)!r} is not valid TOML: {exc}") from None
-        return cls._from_document(doc, where=str(path))
+            doc = tomllib.loads(text)
+        except ValueError as exc:  # TOMLDecodeError, or an integer of > 4300 digits
+            raise ValueError(f"{where} is not valid TOML: {exc}") from None
+        try:
+            return cls._from_document(doc, where=str(path))
+        except (TypeError, ValueError) as exc:
+            msg = str(exc)
+            if str(path) in msg:
+                raise
+            raise type(exc)(f"{where}: {msg}") from None
 
     @classmethod
     def _from_document(cls, doc: Mapping[str, Any], where: str) -> "MotorcycleParameters":

@@ -23,7 +23,7 @@ from typing import Sequence
 import control
 import numpy as np
 
-from ._validate import check_speed, real_array
+from ._validate import check_finite_result, check_speed, real_array
 from .units import to_kmh
 from .excitation import check_time_grid, collect_harmonics, input_signals
 from .frequency import frf_array
@@ -110,6 +110,7 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     if np.any(E):
         gcols = [INPUTS.index(n) for n in GROUND_INPUTS]
         y += E[:, gcols] @ sig.rate_matrix(GROUND_INPUTS)
+    check_finite_result(y, "simulated outputs", _inputs_text(model, excitations, U))
     return control.TimeResponseData(
         t, y, res.states, u, output_labels=list(names),
         state_labels=list(model.state_names), input_labels=list(INPUTS),
@@ -359,13 +360,23 @@ def steady_state(model: MotorcycleModel, excitations, speed: float,
     U = check_speed(speed)
     outputs = _default_outputs(model, outputs)
     omega, amp_in = collect_harmonics(excitations, model.params, U)
-    if omega.size == 0:
-        return SteadyStateResponse(U, tuple(outputs), omega, np.zeros((len(outputs), 0), complex))
-    used = np.flatnonzero(np.any(amp_in != 0, axis=1))
-    ins = [INPUTS[i] for i in used]
-    H, _, _ = frf_array(model, omega, outputs, ins)  # (out, in, line)
-    Y = np.einsum("oik,ik->ok", H, amp_in[used])
+    Y = _line_response(model, omega, amp_in, outputs)
+    check_finite_result(Y, "steady-state amplitudes", _inputs_text(model, excitations, U))
     return SteadyStateResponse(U, tuple(outputs), omega, Y)
+
+
+def _line_response(model, omega, amp_in, outputs) -> np.ndarray:
+    """Output amplitudes (out, line) of input lines (INPUTS, line); exactly 0 for zero lines."""
+    used = np.flatnonzero(np.any(amp_in != 0, axis=1))
+    if omega.size == 0 or used.size == 0:  # no lines, or zero-amplitude excitations only
+        return np.zeros((len(outputs), omega.size), complex)
+    H, _, _ = frf_array(model, omega, outputs, [INPUTS[i] for i in used])  # (out, in, line)
+    return np.einsum("oik,ik->ok", H, amp_in[used])
+
+
+def _inputs_text(model, excitations, speed) -> str:
+    """The inputs of a result, for the error of the final finiteness check."""
+    return f"the excitations {excitations!r} at U = {speed:g} m/s on the model {model!r}"
 
 
 def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
@@ -408,9 +419,10 @@ def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
             SteadyStateResponse(float(u), tuple(outputs), np.zeros(0), empty) for u in U]
     omega = np.concatenate([p[0] for p in per])
     amp_in = np.concatenate([p[1] for p in per], axis=1)
-    used = np.flatnonzero(np.any(amp_in != 0, axis=1))
-    H, _, _ = frf_array(model, omega, outputs, [INPUTS[i] for i in used])
-    Y = np.einsum("oik,ik->ok", H, amp_in[used])
+    Y = _line_response(model, omega, amp_in, outputs)
+    check_finite_result(Y, "steady-state amplitudes",
+                        f"the excitations {excitations!r} at the speeds {U.tolist()!r} m/s "
+                        f"on the model {model!r}")
     out, start = [], 0
     for u, c in zip(U, counts):
         out.append(SteadyStateResponse(float(u), tuple(outputs), omega[start:start + c],

@@ -144,10 +144,15 @@ class ParameterTable(_Generated):
         for name, i in info.items():
             rule = {"positive": "> 0", "nonnegative": ">= 0", "cg": "0 < b < p",
                     "saddle": "-b <= x_saddle <= p - b"}[i.rule]
+            if i.bounds is not None:
+                rule = f"{rule}, {i.bounds[0]:g} ... {i.bounds[1]:g}" if i.bounds[0] else \
+                    f"{rule}, <= {i.bounds[1]:g}"
+            typical = "" if i.typical is None else f"{i.typical[0]:g} ... {i.typical[1]:g}"
             rows.append([f"``{name}``", _cell(i.unit), _cell(i.symbol), _cell(i.description),
-                         f"``{rule}``", f"{float(values[name])!r}"])
+                         f"``{rule}``", _cell(typical), f"{float(values[name])!r}"])
         return _list_table(["field", "unit", "paper symbol", "description", "valid",
-                            f"value in {col}"], rows, widths=[14, 10, 10, 46, 12, 12])
+                            "plausible", f"value in {col}"], rows,
+                           widths=[12, 9, 9, 38, 12, 10, 10])
 
 
 # ------------------------------------------------------------------- model
