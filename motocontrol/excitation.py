@@ -417,10 +417,9 @@ class MassImbalance(Excitation):
                 f"10-200 g)")
 
     def _amp(self, params, speed):
+        W = self.spin(params, speed)  # checks params, speed and the bound first
         s = self.suffix
-        R = getattr(params, f"R_{s}")
-        W = self.spin(params, speed)
-        return s, R, W
+        return s, getattr(params, f"R_{s}"), W
 
     def signals(self, params, speed, timepts):
         """Imbalance torque T_t [N m] and force F_t [N] on the time grid (Eqs 21-22).

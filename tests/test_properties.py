@@ -1,0 +1,333 @@
+"""Property tests (hypothesis): random physical motorcycles around the paper's.
+
+Every property is checked on random parameter sets within +-50 % of the
+paper's (each field scaled independently; ``b`` a random fraction of the
+wheelbase), both couplings, random tire damping and saddle position.
+
+The runs are reproducible: ``derandomize=True`` (examples derived from the
+test itself, no random seed), no example database, and a bounded number of
+examples per property; the whole file runs in about 10-20 s.
+
+References
+----------
+* M, K symmetric positive definite and C symmetric positive semidefinite:
+  each is a sum of ``value a a^T`` terms with value > 0 (>= 0 for dampers);
+  checked by Cholesky and eigenvalues, tolerance ``1e-12 * ||C||``.
+* Poles in the closed left half plane: a passive system (energy only
+  dissipated); ``Re(lambda) <= 1e-9 max|lambda|`` (round-off of the
+  eigen-solver, about eps ||A||, on the undamped torsional modes).
+* Frequency response: ``C (j w I - A)^-1 B + D + j w E`` solved independently
+  in 40-digit arithmetic (mpmath LU), at frequencies up to 1 kHz (this file
+  keeps to <= 1 kHz; the accuracy at higher frequencies is the subject of
+  tests/test_frequency_hardening.py). Tolerance ``FRF_RTOL`` = 1e-8 of the
+  channel's peak over the frequencies checked (see its comment).
+* Steady state: the input amplitudes written out from Eqs 21-28 (imbalance
+  torque ``-j m R^2 W^2 e^{j theta}`` and force ``-m R W^2 e^{j theta}``,
+  run-out ``Z e^{-j alpha}``, out-of-roundness force ``(k_v + m_T W^2) c_k``
+  with ``c_k`` from a direct quadrature of Eq 26) times the frequency
+  response; tolerance 1e-12 relative to the largest amplitude.
+* Long simulation: with tire damping, the response from rest converges to the
+  steady state; after ``T = 14 / sigma_min`` (sigma_min the slowest decay rate
+  of the modes the inputs reach) the transient is below ``e^-14 = 8e-7`` of
+  its start, and a 5 kHz first-order-hold grid represents the 2-60 Hz input
+  to ``(w dt)^2/8 < 2e-4``; tolerance 1e-3 of the output's peak.
+* TOML: ``to_toml`` writes ``repr``-exact floats, so the round trip is ``==``.
+* Fuzz: every field with {negative, zero, NaN, inf, huge int, 1e300, 1e-300,
+  str, bool, None, list} is either refused naming that field, or accepted
+  and then the model, its modal table and one steady state are finite.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+hypothesis = pytest.importorskip("hypothesis")
+mpmath = pytest.importorskip("mpmath")
+
+from hypothesis import HealthCheck, Phase, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+import motocontrol as mc  # noqa: E402
+from motocontrol import PARAMETER_INFO, MotorcycleParameters  # noqa: E402
+from motocontrol.frequency import frf_array  # noqa: E402
+from motocontrol.signals import INPUTS  # noqa: E402
+
+settings.register_profile(
+    "motocontrol", derandomize=True, database=None, deadline=None, print_blob=True,
+    phases=[Phase.explicit, Phase.generate],  # no shrinking: a failure is reported as found
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+settings.load_profile("motocontrol")
+
+PAPER = MotorcycleParameters.paper()
+_TIRE_DAMPING = ("c_theta_r", "c_vr", "c_lr", "c_tvr", "c_theta_f", "c_vf", "c_lf", "c_tvf")
+_SCALED = [n for n in PARAMETER_INFO if n not in _TIRE_DAMPING + ("b", "x_saddle")]
+# Upper ends of the random tire damping [N m s/rad or N s/m]: a few times what
+# published rigid-ring tire models use (torsional tens, radial hundreds).
+_DAMPING_MAX = {"c_theta_r": 50.0, "c_theta_f": 50.0, "c_vr": 1500.0, "c_vf": 1500.0,
+                "c_lr": 1500.0, "c_lf": 1500.0, "c_tvr": 1500.0, "c_tvf": 1500.0}
+
+scale = st.floats(0.5, 1.5)
+fraction = st.floats(0.0, 1.0)
+
+
+@st.composite
+def parameter_sets(draw, min_damping: float = 0.0):
+    """A physical set within +-50 % of the paper's, random tire damping and saddle."""
+    values = {n: getattr(PAPER, n) * draw(scale) for n in _SCALED}
+    p = values["p"]
+    values["b"] = p * draw(st.floats(0.25, 0.75))  # the paper's b/p is 0.42
+    for n in _TIRE_DAMPING:
+        lo = min_damping * _DAMPING_MAX[n]
+        values[n] = lo + (_DAMPING_MAX[n] - lo) * draw(fraction)
+    values["x_saddle"] = -values["b"] + p * draw(fraction)
+    values["x_saddle"] = min(max(values["x_saddle"], -values["b"]), p - values["b"])
+    return MotorcycleParameters(**values)
+
+
+couplings = st.sampled_from(mc.COUPLINGS)
+
+
+# ---------------------------------------------------------------- matrices
+@settings(max_examples=40)
+@given(parameter_sets(), couplings)
+def test_mass_stiffness_positive_definite_damping_semidefinite(par, coupling):
+    model = mc.build_model(par, coupling=coupling)
+    for name, a in (("M", model.M), ("K", model.K), ("C", model.C)):
+        assert np.array_equal(a, a.T), f"{name} not symmetric"
+    np.linalg.cholesky(model.M)  # raises unless positive definite
+    np.linalg.cholesky(model.K)
+    c = np.linalg.eigvalsh(model.C)
+    assert c.min() >= -1e-12 * np.abs(c).max()
+
+
+@settings(max_examples=40)
+@given(parameter_sets(), couplings)
+def test_poles_in_the_closed_left_half_plane(par, coupling):
+    model = mc.build_model(par, coupling=coupling)
+    _, A, _, _, _, _ = model.realization(["z"])
+    lam = np.linalg.eigvals(A)
+    assert np.all(lam.real <= 1e-9 * np.abs(lam).max())
+
+
+# --------------------------------------------------- frequency response vs mpmath
+_OUTPUTS = ["z_ddot", "z_saddle_ddot", "mu", "z_tf", "z_tr_ddot", "F_tire_f", "defl_r_dot",
+            "phi_tf_dot"]
+_FREQS_HZ = [0.3, 2.0, 17.0, 95.0, 1000.0]  # <= 1 kHz (module notes)
+# Relative to the channel peak. The modal method meets 1e-10 up to 100 Hz here
+# but only ~2e-9 at 1 kHz on the ring accelerations (z_tr_ddot); the issue's
+# target, 1e-9 over the whole accepted range, is the frequency helper's fix
+# (tests/test_frequency_hardening.py); tighten this to 1e-9 once it is merged.
+FRF_RTOL = 1e-8
+
+
+def _mp_frf(A, B, C, D, E, w, dps=40):
+    """C (j w I - A)^-1 B + D + j w E in ``dps``-digit arithmetic (mpmath LU).
+
+    ``j w I - A`` is solved per diagonal block of A's own sparsity pattern
+    (exact: the off-block entries are zero), which keeps the 40-digit LU cheap.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    n = A.shape[0]
+    ncomp, labels = connected_components(csr_matrix((A != 0) | (A.T != 0)), directed=False)
+    H = np.empty((C.shape[0], B.shape[1]), complex)
+    with mpmath.workdps(dps):
+        jw = mpmath.mpc(0, w)
+        X = [[mpmath.mpf(0)] * n for _ in range(B.shape[1])]  # X[j][k]
+        for c in range(ncomp):
+            idx = np.flatnonzero(labels == c)
+            M = mpmath.matrix(len(idx), len(idx))
+            for a, i in enumerate(idx):
+                for b, k in enumerate(idx):
+                    M[a, b] = (jw if i == k else 0) - mpmath.mpf(float(A[i, k]))
+            for j in range(B.shape[1]):
+                if not np.any(B[idx, j]):
+                    continue
+                x = mpmath.lu_solve(M, mpmath.matrix([mpmath.mpf(float(B[i, j])) for i in idx]))
+                for a, i in enumerate(idx):  # one LU per block (cached on M)
+                    X[j][i] = x[a]
+        for o in range(C.shape[0]):
+            for j in range(B.shape[1]):
+                acc = mpmath.mpf(float(D[o, j])) + jw * mpmath.mpf(float(E[o, j]))
+                for k in np.flatnonzero(C[o]):
+                    acc += mpmath.mpf(float(C[o, k])) * X[j][k]
+                H[o, j] = complex(acc)
+    return H
+
+
+@settings(max_examples=6)
+@given(parameter_sets(), couplings)
+def test_frequency_response_equals_a_40_digit_solve(par, coupling):
+    model = mc.build_model(par, coupling=coupling)
+    names, A, B, C, D, E = model.realization(_OUTPUTS)
+    w = 2 * np.pi * np.array(_FREQS_HZ)
+    H, _, _ = frf_array(model, w, list(names), list(INPUTS))
+    ref = np.stack([_mp_frf(A, B, C, D, E, wk) for wk in w], axis=-1)
+    peak = np.abs(ref).max(axis=-1, keepdims=True)  # per (output, input) channel
+    err = np.abs(H - ref)
+    bad = err > FRF_RTOL * peak + 1e-300
+    assert not bad.any(), (
+        f"max relative error {np.max(err / np.where(peak > 0, peak, 1)):.3g} at "
+        f"{[(names[o], INPUTS[i], _FREQS_HZ[k]) for o, i, k in zip(*np.nonzero(bad))][:5]}")
+
+
+# --------------------------------------------------- steady state from Eqs 21-28
+def _eq26_line(a, b, k):
+    """c_k of Delta R = sqrt(a^2 b^2/(b^2 cos^2 + a^2 sin^2)) - b at 2 k Omega, by quadrature."""
+    with mpmath.workdps(30):
+        a, b = mpmath.mpf(a), mpmath.mpf(b)
+
+        def dr(x):
+            return mpmath.sqrt(a * a * b * b / (b * b * mpmath.cos(x) ** 2
+                                                + a * a * mpmath.sin(x) ** 2)) - b
+        # Delta R is even and pi-periodic: c_k = (2/pi) int_0^pi dR cos(2 k x) dx (k >= 1)
+        val = mpmath.quad(lambda x: dr(x) * mpmath.cos(2 * k * x), [0, mpmath.pi / 2, mpmath.pi])
+        return float(val / mpmath.pi * (1 if k == 0 else 2))
+
+
+@settings(max_examples=25)
+@given(parameter_sets(), couplings, st.floats(2.0, 60.0), st.floats(0.0, 1.0),
+       st.floats(-math.pi, math.pi), st.floats(0.0, 1.0), st.floats(-math.pi, math.pi),
+       st.floats(0.0, 0.03), st.sampled_from(["rear", "front"]))
+def test_steady_state_is_the_frequency_response_times_eqs_21_28(
+        par, coupling, U, mfrac, theta, zfrac, alpha, ecc, wheel):
+    model = mc.build_model(par, coupling=coupling)
+    s = "r" if wheel == "rear" else "f"
+    R, kv, mt = getattr(par, f"R_{s}"), getattr(par, f"k_v{s}"), getattr(par, f"m_t{s}")
+    m_imb = 0.1 * mfrac * (getattr(par, f"m_w{s}") + mt)
+    Ze = 0.1 * zfrac * R
+    a, b = (1 + ecc) * R, R
+    exc = [mc.MassImbalance(m_imb, wheel, theta), mc.Eccentricity(Ze, wheel, alpha),
+           mc.OutOfRoundness(a, b, wheel, n_harmonics=3)]
+    outs = ["z_ddot", "z_saddle_ddot", "mu_ddot", f"F_tire_{s}", f"phi_t{s}"]
+    ss = mc.steady_state(model, exc, U, outs)
+    W = U / R
+    # The input lines written out from the paper's equations:
+    lines = {0: {}, 1: {}, 2: {}, 3: {}}  # by multiple of Omega ... 0, W, 2W, 4W, 6W
+    lines[1] = {f"T_t{s}": -1j * m_imb * R**2 * W**2 * np.exp(1j * theta),  # Eq 21
+                f"F_t{s}": -m_imb * R * W**2 * np.exp(1j * theta),  # Eq 22
+                f"e_{s}": Ze * np.exp(-1j * alpha)}  # Eq 23
+    force = {k: (kv + mt * W**2) * _eq26_line(a, b, k) for k in range(4)}  # Eqs 26-28
+    expected_omega = np.array([0.0, W, 2 * W, 4 * W, 6 * W])
+    amps = [{f"F_t{s}": force[0]}, lines[1], {f"F_t{s}": force[1]}, {f"F_t{s}": force[2]},
+            {f"F_t{s}": force[3]}]
+    np.testing.assert_allclose(ss.omega, expected_omega, rtol=1e-14)
+    H, _, _ = frf_array(model, expected_omega, outs, list(INPUTS))
+    Y = np.zeros((len(outs), len(expected_omega)), complex)
+    for k, amp in enumerate(amps):
+        for name, v in amp.items():
+            Y[:, k] += H[:, INPUTS.index(name), k] * v
+    scale_ = np.abs(Y).max(axis=1, keepdims=True) + 1e-300
+    # Eq 26 lines by quadrature agree with the FFT of the exact waveform to ~1e-15 of a - b.
+    assert np.all(np.abs(ss.amplitudes - Y) <= 1e-12 * scale_ + 1e-15 * np.abs(H).max()
+                  * (kv + mt * W**2) * (a - b))
+
+
+# ---------------------------------------------------------------- TOML round trip
+finite_in_range = st.floats(1e-6, 1e8, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=15)
+@given(parameter_sets(), st.lists(st.tuples(st.sampled_from(_SCALED), finite_in_range),
+                                  max_size=4), st.text(max_size=40))
+def test_toml_round_trip_is_exact(par, changes, note):
+    try:
+        par = par.replace(**dict(changes))
+    except ValueError:
+        return  # e.g. p below b: not a set to round-trip
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "bike.toml"
+        par.to_toml(path, note=note)
+        back = MotorcycleParameters.from_toml(path)
+    assert back == par
+    assert all(math.copysign(1, getattr(back, n)) == math.copysign(1, getattr(par, n))
+               for n in PARAMETER_INFO)  # -0.0 stays -0.0
+
+
+# -------------------------------------------------- long simulation -> steady state
+@settings(max_examples=4)
+@given(parameter_sets(min_damping=0.2), couplings, st.floats(8.0, 40.0),
+       st.sampled_from(["rear", "front"]), st.floats(-math.pi, math.pi))
+def test_long_simulation_from_rest_converges_to_the_steady_state(par, coupling, U, wheel, ang):
+    model = mc.build_model(par, coupling=coupling)
+    s = "r" if wheel == "rear" else "f"
+    R = getattr(par, f"R_{s}")
+    exc = [mc.Eccentricity(0.002, wheel, ang), mc.MassImbalance(0.1, wheel, -ang),
+           mc.OutOfRoundness(1.005 * R, R, wheel)]
+    outs = ["z_ddot", "mu", f"z_t{s}"]
+    # Slowest decay rate of the modes in the blocks the excitation reaches.
+    sigma = min(float(np.min(-blk[1].real)) for blk in model.modal_blocks)
+    assert sigma > 0
+    T = min(14.0 / sigma, 40.0)
+    dt = 2e-4
+    t = np.arange(0.0, T + dt / 2, dt)
+    ss = mc.steady_state(model, exc, U, outs)
+    tail = t >= T - 2 * math.pi / (U / R)  # the last wheel revolution
+    res = mc.simulate(model, exc, U, t, outputs=outs)
+    want = ss.signal(t[tail])
+    got = res.outputs[:, tail]
+    peak = np.abs(want).max(axis=1, keepdims=True)
+    assert np.all(np.abs(got - want) <= 1e-3 * peak), np.max(np.abs(got - want) / peak)
+
+
+# ------------------------------------------------------------------ fuzz
+BAD_VALUES = {
+    "negative": -1.0, "zero": 0.0, "nan": math.nan, "inf": math.inf, "-inf": -math.inf,
+    "huge int": 10**400, "1e300": 1e300, "1e-300": 1e-300, "str": "1.0", "bool": True,
+    "None": None, "list": [1.0],
+}
+
+
+def _accepted_is_finite(par):
+    """Build both couplings, the modal table and one steady state; all finite."""
+    for coupling in mc.COUPLINGS:
+        try:
+            model = mc.build_model(par, coupling=coupling)
+        except ValueError as exc:  # a degenerate set is refused naming its culprits
+            assert "numerically degenerate" in str(exc)
+            continue
+        table = mc.modal_table(model)
+        assert np.all(np.isfinite(table.frequencies_hz))
+        ss = mc.steady_state(model, mc.MassImbalance(0.1, "front"), 22.2)
+        assert np.all(np.isfinite(ss.amplitudes)) and np.all(np.isfinite(ss.rms))
+
+
+def _check_field_value(base, name, value):
+    try:
+        par = base.replace(**{name: value})
+    except (TypeError, ValueError) as exc:
+        msg = str(exc)
+        assert f"'{name}'" in msg, msg
+        kind = TypeError if isinstance(value, (bool, str, type(None), list)) else ValueError
+        assert isinstance(exc, kind), (name, value, exc)
+        return
+    assert not isinstance(value, (bool, str, type(None), list)), (name, value)
+    _accepted_is_finite(par)
+
+
+@pytest.mark.parametrize("what", list(BAD_VALUES))
+def test_fuzz_every_field(what):
+    """Every field with every bad value, exhaustively (37 x 12 cases)."""
+    for name in PARAMETER_INFO:
+        _check_field_value(PAPER, name, BAD_VALUES[what])
+
+
+any_value = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.integers(min_value=-(10**500), max_value=10**500),
+    st.sampled_from(list(BAD_VALUES.values())),
+    st.text(max_size=5), st.booleans(), st.none(), st.lists(st.floats(), max_size=2),
+    st.floats(1e-40, 1e40).map(lambda v: v * 1.0),
+)
+
+
+@settings(max_examples=60)
+@given(parameter_sets(), st.sampled_from(list(PARAMETER_INFO)), any_value)
+def test_fuzz_random_field_and_value(par, name, value):
+    _check_field_value(par, name, value)
