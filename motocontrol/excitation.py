@@ -620,9 +620,9 @@ class OutOfRoundness(Excitation):
         Evaluated in the algebraically equal form
         ``b (a - b)(a + b) cos^2 / (sqrt(D) (a + sqrt(D)))``,
         ``D = b^2 cos^2 + a^2 sin^2``, which avoids the cancellation of
-        ``a b/sqrt(D) - b`` (exactly 0 for a round tire), with the axes
-        scaled by ``a`` so that no square over- or underflows (finite for
-        every accepted ``a``, ``b``).
+        ``a b/sqrt(D) - b`` (exactly 0 for a round tire); for axes whose
+        squares would over- or underflow (below 1e-150 or above 1e150 m)
+        with the axes scaled by ``a`` (finite for every accepted ``a``, ``b``).
 
         Parameters
         ----------
@@ -635,9 +635,12 @@ class OutOfRoundness(Excitation):
             Delta R [m], the shape of ``angle``: between 0 (radius b) and
             a - b (radius a).
         """
-        a = self.a
-        r = self.b / a  # in [1/2, 1]: the constructor keeps a <= 2 b
+        a, b = self.a, self.b
         c, s = np.cos(angle), np.sin(angle)
+        if 1e-150 < b and a < 1e150:  # the squares neither under- nor overflow
+            root = np.sqrt(b * b * c * c + a * a * s * s)
+            return b * (a - b) * (a + b) * c * c / (root * (a + root))
+        r = b / a  # in [1/2, 1]: the constructor keeps a <= 2 b
         root = np.sqrt(r * r * c * c + s * s)  # sqrt(D)/a, in [1/2, 1]
         return a * (r * (1.0 - r) * (1.0 + r) * c * c / (root * (1.0 + root)))
 

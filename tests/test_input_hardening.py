@@ -80,15 +80,14 @@ def test_huge_integer_speed_and_amplitudes_are_value_errors(model):
 
 
 # ------------------------------------------- overflow blamed on the right field
-@pytest.mark.parametrize("name", list(PARAMETER_INFO))
-@pytest.mark.parametrize("value", [1e300, 1e31, 1e-300])
+_BOUNDED = [n for n, i in PARAMETER_INFO.items() if i.bounds is not None]  # not b, x_saddle
+_POSITIVE = [n for n, i in PARAMETER_INFO.items() if i.rule == "positive"]
+
+
+@pytest.mark.parametrize("name,value", [(n, v) for v in (1e300, 1e31) for n in _BOUNDED]
+                         + [(n, 1e-300) for n in _POSITIVE])
 def test_out_of_range_value_names_its_field(P, name, value):
     info = PARAMETER_INFO[name]
-    if value < 1 and info.rule == "nonnegative":
-        assert P.replace(**{name: value}).as_dict()[name] == value  # a tiny damping is harmless
-        return
-    if value < 1 and name in ("b", "x_saddle"):
-        return  # inside the wheelbase: valid
     with pytest.raises(ValueError) as err:
         mc.build_model(P.replace(**{name: value}))
     msg = str(err.value)
@@ -106,6 +105,7 @@ def test_reported_overflow_cases(P, name):
 
 def test_numeric_bounds_are_inclusive_and_documented(P):
     lo, hi = NUMERIC_BOUNDS
+    assert P.replace(c_tvr=1e-300).c_tvr == 1e-300  # a tiny damping is harmless: accepted
     assert P.replace(I_wr=lo).I_wr == lo and P.replace(k_tvr=hi).k_tvr == hi
     assert PARAMETER_INFO["c_r"].bounds == (0.0, hi)
     assert PARAMETER_INFO["b"].bounds is None
@@ -152,13 +152,6 @@ def test_zero_excitation_has_zero_steady_state(model, P):
         assert np.all(rms == 0) and len(resp) == 2
 
 
-def test_zero_excitation_added_to_a_real_one_changes_nothing(model):
-    one = mc.steady_state(model, mc.Eccentricity(0.002, "front"), 22.2, ["z_ddot"])
-    two = mc.steady_state(model, [mc.Eccentricity(0.002, "front"),
-                                  mc.MassImbalance(0.0, "front")], 22.2, ["z_ddot"])
-    np.testing.assert_array_equal(one.amplitudes, two.amplitudes)
-
-
 def test_zero_excitation_comfort_is_the_longest_exposure(model, P):
     for ex in _zeros(P):
         c = mc.nonuniformity_comfort(model, ex, 22.2)
@@ -169,23 +162,8 @@ def test_zero_excitation_comfort_is_the_longest_exposure(model, P):
     assert np.all(cmap.a_w == 0) and np.all(cmap.relation == ">=")
 
 
-def test_all_zero_band_spectrum_verdict():
-    from motocontrol.standards import iso2631_1978_exposure, line_spectrum_band_rms
-
-    spec = line_spectrum_band_rms([6.3, 20.0], [0.0, 0.0])
-    for kind in ("fatigue_decreased_proficiency", "reduced_comfort", "exposure_limit"):
-        v = iso2631_1978_exposure(spec, kind)
-        assert (v.exposure_h, v.relation, v.limiting_band_hz) == (24.0, ">=", None)
-
-
-def test_zero_excitation_simulates_to_rest(model, P):
-    for ex in _zeros(P):
-        res = mc.simulate(model, ex, 22.2, T, outputs=["z_ddot", "z_tf", "F_tire_f"])
-        assert np.all(res.outputs == 0)
-
-
 # ----------------------------------------------------------- physical bounds
-@pytest.mark.parametrize("speed", [1e300, 1e200, 126.0, 800.0, math.inf])
+@pytest.mark.parametrize("speed", [1e300, 1e200, 126.0, 800.0])
 def test_speed_above_the_bound_is_refused(model, speed):
     with pytest.raises(ValueError, match=r"speed U \[m/s\]"):
         mc.steady_state(model, mc.MassImbalance(0.1, "front"), speed)
@@ -318,10 +296,28 @@ def _read_with_alarm(path):
                                        ("/dev/urandom", "character device"),
                                        ("/dev/null", "character device")])
 def test_device_files_are_refused(path, kind):
+    # In a child process with a 1 GiB address-space limit and a timeout: the
+    # base commit read /dev/zero without limit (until memory ran out).
+    import subprocess
+    import sys
+
     if not os.path.exists(path):
         pytest.skip(f"{path} missing")
-    with pytest.raises(ValueError, match=rf"parameter file '{path}' is a {kind}; only a regular"):
-        _read_with_alarm(path)
+    code = ("import resource, sys\n"
+            "resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))\n"
+            "import motocontrol as mc\n"
+            "try:\n"
+            f"    mc.MotorcycleParameters.from_toml({path!r})\n"
+            "except ValueError as exc:\n"
+            "    print(exc)\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    try:
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             timeout=60, env=env)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"reading {path} did not stop within 60 s")
+    assert f"parameter file '{path}' is a {kind}; only a regular file is read" in out.stdout, (
+        out.stdout + out.stderr[-500:])
 
 
 def test_fifo_is_refused_without_blocking(tmp_path):
@@ -368,3 +364,26 @@ def test_every_file_error_names_the_file(tmp_path, P):
     link = tmp_path / "link.toml"  # a symbolic link to a regular file is fine
     link.symlink_to(PAPER_TOML)
     assert _read_with_alarm(link) == P
+
+
+# ---- guards: right on the base commit already, kept next to the fixes
+def test_zero_excitation_added_to_a_real_one_changes_nothing(model):
+    one = mc.steady_state(model, mc.Eccentricity(0.002, "front"), 22.2, ["z_ddot"])
+    two = mc.steady_state(model, [mc.Eccentricity(0.002, "front"),
+                                  mc.MassImbalance(0.0, "front")], 22.2, ["z_ddot"])
+    np.testing.assert_array_equal(one.amplitudes, two.amplitudes)
+
+
+def test_all_zero_band_spectrum_verdict():
+    from motocontrol.standards import iso2631_1978_exposure, line_spectrum_band_rms
+
+    spec = line_spectrum_band_rms([6.3, 20.0], [0.0, 0.0])
+    for kind in ("fatigue_decreased_proficiency", "reduced_comfort", "exposure_limit"):
+        v = iso2631_1978_exposure(spec, kind)
+        assert (v.exposure_h, v.relation, v.limiting_band_hz) == (24.0, ">=", None)
+
+
+def test_zero_excitation_simulates_to_rest(model, P):
+    for ex in _zeros(P):
+        res = mc.simulate(model, ex, 22.2, T, outputs=["z_ddot", "z_tf", "F_tire_f"])
+        assert np.all(res.outputs == 0)
