@@ -154,7 +154,23 @@ def test_pade_order_and_sections_bounded():
 
 
 # ------------------------------------------------------------- Pade default
-@pytest.mark.parametrize("kmh", [20.0, 50.0, 80.0, 140.0, 200.0])
+def test_wheelbase_system_default_at_low_speed_meets_the_delay_tolerance():
+    # At 20 km/h the default needs 32 sections (212 states); the output check below
+    # is too slow there for the suite (dense solves of a 212-state cascade), so this
+    # checks the rule itself: the delay error within PADE_TOL over the band, with
+    # the fewest sections (Reference: pade_error, the closed form of the delay error).
+    model = mc.build_model()
+    U = mc.kmh(20.0)
+    sys = mc.wheelbase_system(model, U, outputs=["z_saddle_ddot"])
+    rep = sys.pade_error
+    w = 2 * np.pi * np.logspace(np.log10(PADE_BAND_HZ[0]), np.log10(PADE_BAND_HZ[1]), 400)
+    tau = model.params.p / U
+    assert mc.pade_error(tau, 6, w, sections=rep.delay.sections).max_error <= PADE_TOL
+    assert mc.pade_error(tau, 6, w, sections=rep.delay.sections - 1).max_error > PADE_TOL
+    assert sys.nstates == 20 + 6 * rep.delay.sections
+
+
+@pytest.mark.parametrize("kmh", [50.0, 80.0, 140.0, 200.0])
 def test_wheelbase_system_default_meets_its_tolerance(kmh):
     # Fails on the base commit: order 6, one section, 12 % of the peak at 80 km/h.
     # Reference: the exact Eq 19 response (wheelbase_frf) over the stated band.
