@@ -6,20 +6,147 @@ everything was written; on any exception, ``KeyboardInterrupt`` included, the
 temporary folder and every parent folder the call created are removed and the
 destination is left as it was. Results are never overwritten: the
 destination must be absent or an empty folder.
+
+Stopping the program leaves nothing behind either:
+
+* the command line turns SIGTERM and SIGHUP (and SIGINT) into exceptions
+  through :func:`interrupt`, so the temporary folder is removed like on any
+  error; the steps that must not be cut in half (creating the temporary
+  folder, the final move, the removal) run in :func:`critical`, which holds a
+  signal back until the step is done;
+* a temporary folder left by a process that could not clean up (SIGKILL, a
+  power cut) carries the creating process's id in its name; the next
+  :class:`StagedDir` writing into the same parent folder removes those whose
+  process no longer runs (only folders of this library's own prefix and of
+  this host).
 """
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import os
+import re
 import shutil
+import socket
 import tempfile
 from pathlib import Path
 
-__all__ = ["StagedDir", "check_out_dir"]
+__all__ = ["StagedDir", "check_out_dir", "critical", "interrupt", "remove_stale"]
 
-#: Prefix of the temporary folders (short, so that a long legal destination
-#: name still fits the file system's name limit once the suffix is added).
+#: Prefix of the temporary folders. Their names do not depend on the
+#: destination's name, so any legal destination name works; the full name is
+#: ``TMP_PREFIX + "<host>-<pid>-" + random`` (see :func:`remove_stale`).
 TMP_PREFIX = ".motocontrol-tmp-"
+_STALE = re.compile(re.escape(TMP_PREFIX) + r"([0-9a-f]{8})-([0-9]+)-[A-Za-z0-9_]+\Z")
+
+
+def _host_tag() -> str:
+    """8 hex digits naming this host (process ids mean something only on their host)."""
+    return hashlib.sha1(socket.gethostname().encode("utf-8", "replace")).hexdigest()[:8]
+
+
+# ------------------------------------------------------------- signals
+_depth = 0        # nesting of critical()
+_pending = None   # the exception a signal raised inside critical(), raised at its end
+
+
+def interrupt(exc: BaseException) -> None:
+    """Raise ``exc`` now, or at the end of the current :func:`critical` step.
+
+    Signal handlers call this (e.g. the command line's, with
+    ``KeyboardInterrupt()`` for SIGINT): a signal then unwinds the program
+    like an error, and every :class:`StagedDir` removes its temporary folder,
+    but never in the middle of creating, moving or removing one.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The exception to raise. Inside :func:`critical` only the first one is
+        kept.
+    """
+    global _pending
+    if _depth:
+        if _pending is None:
+            _pending = exc
+        return
+    raise exc
+
+
+@contextlib.contextmanager
+def critical():
+    """A step that a signal (through :func:`interrupt`) must not cut in half.
+
+    Yields
+    ------
+    None
+        Inside, :func:`interrupt` holds its exception back; it is raised when
+        the outermost critical step ends.
+    """
+    global _depth, _pending
+    _depth += 1
+    try:
+        yield
+    finally:
+        _depth -= 1
+        if _depth == 0 and _pending is not None:
+            exc, _pending = _pending, None
+            raise exc
+
+
+def _process_gone(pid: int) -> bool:
+    """Whether no process ``pid`` runs on this host (False when unsure)."""
+    if os.name != "posix" or pid <= 0:
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except OSError:  # e.g. PermissionError: it runs, as another user
+        return False
+    return False
+
+
+def remove_stale(parent) -> list[Path]:
+    """Remove the temporary folders in ``parent`` left by processes that are gone.
+
+    Only folders named like this library's own (:data:`TMP_PREFIX`, this
+    host's tag and a process id) are considered, and only those whose
+    process no longer runs are removed; a folder of a running process, of
+    another host, or named otherwise is left alone. Errors are ignored (the
+    folder stays for a later run).
+
+    Parameters
+    ----------
+    parent : str or os.PathLike
+        The folder to clean up.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The folders removed.
+    """
+    removed = []
+    host = _host_tag()
+    try:
+        entries = list(os.scandir(parent))
+    except OSError:
+        return removed
+    for entry in entries:
+        match = _STALE.match(entry.name)
+        if match is None or match.group(1) != host:
+            continue
+        try:
+            if not entry.is_dir(follow_symlinks=False):
+                continue
+        except OSError:
+            continue
+        if _process_gone(int(match.group(2))):
+            with critical():
+                shutil.rmtree(entry.path, ignore_errors=True)
+            if not os.path.lexists(entry.path):
+                removed.append(Path(entry.path))
+    return removed
 
 
 def check_out_dir(out, *, name: str = "out_dir",
@@ -102,30 +229,48 @@ class StagedDir:
         self.path: Path | None = None
 
     def __enter__(self) -> "StagedDir":
+        if self.out.absolute().parent.is_dir():
+            remove_stale(self.out.absolute().parent)  # left by a process that was killed
+        try:
+            with critical():  # a signal here: after the folder exists, then removed below
+                self._create()
+        except OSError as exc:
+            self._discard()
+            raise ValueError(f"{self.name} {self.out}: cannot write in {exc.filename}: "
+                             f"{exc.strerror}") from None
+        except BaseException:
+            self._discard()
+            raise
+        return self
+
+    def _create(self) -> None:
         parent = self.out.absolute().parent
         missing = []
         while not parent.exists():
             missing.append(parent)
             parent = parent.parent
-        try:
-            for d in reversed(missing):
+        for d in reversed(missing):
+            try:
                 d.mkdir()
-                self._created.append(d)
-            self._tmp = Path(tempfile.mkdtemp(prefix=TMP_PREFIX, dir=self.out.absolute().parent))
+            except OSError as exc:
+                raise OSError(exc.errno, exc.strerror, str(parent)) from None
+            self._created.append(d)
+        parent = self.out.absolute().parent
+        try:
+            self._tmp = Path(tempfile.mkdtemp(prefix=f"{TMP_PREFIX}{_host_tag()}-{os.getpid()}-",
+                                              dir=parent))
         except OSError as exc:
-            self._remove_created()
-            raise ValueError(f"{self.name} {self.out}: cannot write in {parent}: "
-                             f"{exc.strerror}") from None
+            raise OSError(exc.errno, exc.strerror, str(parent)) from None
         mask = os.umask(0)
         os.umask(mask)
         self._tmp.chmod(0o777 & ~mask)  # mkdtemp made it private (0700)
         self.path = self._tmp
-        return self
 
     def __exit__(self, exc_type, exc, tb) -> bool:
         try:
             if exc_type is None:
-                self._commit()
+                with critical():
+                    self._commit()
         except BaseException:
             self._discard()
             raise
@@ -156,10 +301,11 @@ class StagedDir:
         self._tmp = None
 
     def _discard(self) -> None:
-        if self._tmp is not None:
-            shutil.rmtree(self._tmp, ignore_errors=True)
-            self._tmp = None
-        self._remove_created()
+        with critical():  # a signal now waits until everything is removed
+            if self._tmp is not None:
+                shutil.rmtree(self._tmp, ignore_errors=True)
+                self._tmp = None
+            self._remove_created()
 
     def _remove_created(self) -> None:
         for d in reversed(self._created):

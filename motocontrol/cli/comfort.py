@@ -7,7 +7,7 @@ import math
 
 from .common import (STUDY_EPILOG, UsageError, add_excitation_options, add_model_options,
                      add_out_option, build_cli_model, build_excitations, excitation_specs,
-                     library_choice, new_figure, out_stage, positive, suggest, to_json,
+                     check_speed_kmh, library_choice, new_figure, out_stage, suggest, to_json,
                      write_csv, written)
 
 __all__ = ["add_arguments", "run", "parse_speeds",
@@ -102,6 +102,7 @@ def parse_speeds(text: str):
                          f"20, 30, ..., 160 km/h") from None
     if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
         raise UsageError(f"--speeds {text!r}: need 0 < FROM < TO [km/h]")
+    check_speed_kmh(f"--speeds {text!r}: TO", hi)
     if not 2 <= n <= 10_000:
         raise UsageError(f"--speeds {text!r}: N (the number of speeds) must be between 2 and "
                          f"10000, got {n}")
@@ -226,9 +227,9 @@ def run(args: argparse.Namespace) -> int:
     if args.speeds is not None:
         speeds = parse_speeds(args.speeds)
     elif args.speed:
-        speeds = np.array([positive("--speed", v, "km/h") for v in args.speed])
+        speeds = np.array([check_speed_kmh("--speed", v) for v in args.speed])
     elif study is not None and study.speed_kmh is not None:
-        speeds = np.array([positive(f"speed_kmh in {args.study}", study.speed_kmh, "km/h")])
+        speeds = np.array([check_speed_kmh(f"speed_kmh in {args.study}", study.speed_kmh)])
     else:
         speeds = np.array(PAPER_SPEEDS_KMH)
     if args.road is not None:

@@ -17,11 +17,12 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
-__all__ = ["UsageError", "OUT_HINT", "SHIPPED_PARAMS", "load_params", "build_cli_model",
+__all__ = ["UsageError", "Terminated", "OUT_HINT", "SHIPPED_PARAMS", "load_params", "build_cli_model",
            "add_model_options", "add_out_option", "add_excitation_options", "library_choice",
            "positive", "speed_ms", "status", "to_json", "write_csv", "new_figure",
            "check_names", "suggest", "out_stage", "written", "unit_suffix", "with_unit", "paren",
-           "tidy_numbers", "one_line", "STUDY_EPILOG", "excitation_specs",
+           "tidy_numbers", "one_line", "STUDY_EPILOG", "excitation_specs", "check_input_file", "MAX_INPUT_BYTES",
+           "check_speed_kmh", "max_speed_kmh", "check_band_hz",
            "build_excitations"]
 
 #: What an error about ``--out`` tells the user to do.
@@ -32,6 +33,33 @@ SHIPPED_PARAMS = "motocontrol/data/pirelli_paper.toml"
 
 class UsageError(Exception):
     """A user error: reported in one line, exit status 2."""
+
+
+class Terminated(BaseException):
+    """SIGTERM or SIGHUP, raised like ``KeyboardInterrupt`` so everything unwinds cleanly.
+
+    A ``BaseException`` (not an ``Exception``), so that no ``except
+    Exception`` on the way swallows it.
+
+    Parameters
+    ----------
+    signum : int
+        The signal's number.
+    """
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = int(signum)
+
+    @property
+    def name(self) -> str:
+        """The signal's name (``"SIGTERM"``)."""
+        import signal
+
+        try:
+            return signal.Signals(self.signum).name
+        except ValueError:
+            return f"signal {self.signum}"
 
 
 # ------------------------------------------------------------ parameters
@@ -60,6 +88,7 @@ def load_params(path: str | None):
     if Path(path).is_dir():
         raise UsageError(f"--params {path}: is a folder; give a parameter file (TOML, e.g. "
                          f"from 'motocontrol params --template my_bike.toml')")
+    check_input_file("--params", path, "parameter file")
     try:
         return MotorcycleParameters.from_toml(path)
     except FileNotFoundError as exc:
@@ -69,7 +98,55 @@ def load_params(path: str | None):
     except OSError as exc:
         raise UsageError(f"--params {path}: cannot read it: {exc.strerror or exc}") from None
     except (ValueError, TypeError) as exc:
-        raise UsageError(f"--params {path}: {exc}") from None
+        raise UsageError(f"--params {path}: {one_line(exc)}") from None
+    except (ArithmeticError, MemoryError) as exc:  # e.g. a 400-digit integer
+        raise UsageError(f"--params {path}: a value is out of range ({type(exc).__name__}: "
+                         f"{one_line(exc)})") from None
+
+
+#: Largest input file (parameter or study file) the command line reads [bytes].
+MAX_INPUT_BYTES = 1 << 20
+
+
+def check_input_file(option: str, path, what: str) -> None:
+    """Refuse, before reading it, an input file that is not a small regular file.
+
+    A FIFO would block forever, ``/dev/zero`` never ends; a parameter or
+    study file is a few kilobytes.
+
+    Parameters
+    ----------
+    option : str
+        The option that named it (``"--params"``).
+    path : str or os.PathLike
+        The file.
+    what : str
+        What it is, for the message (``"parameter file"``).
+
+    Raises
+    ------
+    UsageError
+        If it exists and is not a regular file, or is larger than
+        :data:`MAX_INPUT_BYTES`. A missing file is left to the reader (whose
+        message says so).
+    """
+    import os
+    import stat
+
+    try:
+        st = os.stat(path)
+    except OSError:
+        return
+    if stat.S_ISDIR(st.st_mode):
+        raise UsageError(f"{option} {path}: is a folder; give a {what}")
+    if not stat.S_ISREG(st.st_mode):
+        kind = ("a named pipe (FIFO)" if stat.S_ISFIFO(st.st_mode) else
+                "a device" if stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode) else
+                "a socket" if stat.S_ISSOCK(st.st_mode) else "not a regular file")
+        raise UsageError(f"{option} {path}: is {kind}, not a regular file; give a {what}")
+    if st.st_size > MAX_INPUT_BYTES:
+        raise UsageError(f"{option} {path}: is {st.st_size} bytes, more than the "
+                         f"{MAX_INPUT_BYTES} bytes (1 MiB) a {what} may have")
 
 
 def build_cli_model(args: argparse.Namespace):
@@ -251,8 +328,57 @@ def positive(option: str, value: float | None, unit: str) -> float | None:
     return float(value)
 
 
+#: Largest forward speed [m/s] when the library states none (the library's
+#: ``motocontrol._validate.MAX_SPEED`` is used when it exists): 125 m/s =
+#: 450 km/h, above any motorcycle's top speed.
+_FALLBACK_MAX_SPEED = 125.0
+
+
+def max_speed_kmh() -> float:
+    """The largest forward speed the command line accepts [km/h].
+
+    Returns
+    -------
+    float
+        The library's largest accepted speed (``MAX_SPEED`` [m/s] of
+        :mod:`motocontrol._validate`) in km/h; 450 km/h if the library states
+        none.
+    """
+    from .. import _validate
+
+    return 3.6 * float(getattr(_validate, "MAX_SPEED", _FALLBACK_MAX_SPEED))
+
+
+def check_speed_kmh(option: str, value: float) -> float:
+    """A speed option [km/h], checked: positive, finite, at most :func:`max_speed_kmh`.
+
+    Parameters
+    ----------
+    option : str
+        Where the speed was given, for the error message.
+    value : float
+        The speed [km/h].
+
+    Returns
+    -------
+    float
+        The speed [km/h].
+
+    Raises
+    ------
+    UsageError
+        If the speed is not positive and finite or above the largest speed.
+    """
+    value = positive(option, value, "km/h")
+    top = max_speed_kmh()
+    if value > top:
+        raise UsageError(f"{option} {value:g} km/h is above the largest accepted speed, "
+                         f"{top:g} km/h ({top / 3.6:g} m/s); speeds are in km/h")
+    return value
+
+
 def speed_ms(option: str, kmh_value: float) -> float:
-    """A positive speed option [km/h] in m/s.
+    """A speed option [km/h] in m/s, checked by :func:`check_speed_kmh`.
 
     Parameters
     ----------
@@ -268,7 +394,48 @@ def speed_ms(option: str, kmh_value: float) -> float:
     """
     from ..units import kmh
 
-    return kmh(positive(option, kmh_value, "km/h"))
+    return kmh(check_speed_kmh(option, kmh_value))
+
+
+def check_band_hz(fmin: float, fmax: float) -> tuple[float, float]:
+    """``--fmin`` and ``--fmax`` [Hz], checked against each other and the library's range.
+
+    Parameters
+    ----------
+    fmin, fmax : float
+        The band's ends [Hz].
+
+    Returns
+    -------
+    (float, float)
+        ``fmin``, ``fmax`` [Hz].
+
+    Raises
+    ------
+    UsageError
+        If either is not positive and finite, ``fmin >= fmax``, or the library
+        refuses the frequency (above ``MAX_FREQUENCY_HZ`` of
+        :mod:`motocontrol.frequency`, when it states one: the range answered
+        to its stated accuracy).
+    """
+    import math
+
+    from .. import frequency
+
+    fmin = positive("--fmin", fmin, "Hz")
+    fmax = positive("--fmax", fmax, "Hz")
+    if not fmin < fmax:
+        raise UsageError(f"--fmin {fmin:g} Hz must be below --fmax {fmax:g} Hz")
+    top = getattr(frequency, "MAX_FREQUENCY_HZ", None)
+    if top is not None and fmax > top:
+        raise UsageError(f"--fmax {fmax:g} Hz is above {float(top):g} Hz, the highest frequency "
+                         f"the library answers accurately")
+    for option, f in (("--fmin", fmin), ("--fmax", fmax)):
+        try:
+            frequency.check_omega([2 * math.pi * f])
+        except (ValueError, TypeError) as exc:
+            raise UsageError(f"{option} {f:g} Hz: {one_line(exc)}") from None
+    return fmin, fmax
 
 
 def suggest(name: str, known: Sequence[str]) -> str:

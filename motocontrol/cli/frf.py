@@ -6,11 +6,12 @@ import argparse
 import math
 
 from .common import (UsageError, add_model_options, add_out_option, build_cli_model,
-                     check_names, new_figure, out_stage, paren, positive, speed_ms, to_json,
-                     unit_suffix, write_csv, written)
+                     check_band_hz, check_names, check_speed_kmh, new_figure, out_stage, paren,
+                     speed_ms, to_json, unit_suffix, write_csv, written)
 
 __all__ = ["add_arguments", "run",
-           "MAX_POINTS", "PADE_TOL", "MAX_BODE_CHANNELS", "MAX_PADE_SECTIONS"]
+           "MAX_POINTS", "PADE_TOL", "MAX_BODE_CHANNELS", "MAX_PADE_SECTIONS", "MAX_PADE_ORDER",
+           "MAX_PADE_STATES"]
 
 NAME = "frf"
 HELP = "frequency responses (Eq 16), with the exact or Pade wheelbase delay (Eq 19)"
@@ -37,7 +38,23 @@ MAX_POINTS = 100_000
 #: MAX_PADE_SECTIONS) whose delay error ``max |exp(-j w tau) - P(j w)|`` over
 #: the band is within this tolerance.
 PADE_TOL = 1e-2
+#: Most cascaded Pade sections (``--pade-sections``, and the automatic choice).
 MAX_PADE_SECTIONS = 64
+#: Highest Pade order per section (``--pade-order``). The state-space
+#: realization of one section loses accuracy with the order: against the
+#: rational function evaluated in 50-digit arithmetic (mpmath), its error over
+#: 0.5-100 Hz is below 1e-11 up to order 20 for every delay from 1.2 m at
+#: 450 km/h to 1.2 m at 1 km/h, then grows tenfold every two orders (3e-10 at
+#: 30, 1e-5 at 50, order 1 at 80), and above about 75 the coefficients of
+#: :func:`control.pade` underflow (ZeroDivisionError). Past order 10 more
+#: sections buy more accuracy than a higher order.
+MAX_PADE_ORDER = 20
+#: Most delay states, order x sections. The cost grows with the cube of the
+#: states: 384 (6 x 64, the automatic choice's largest) takes about 2 s,
+#: 512 about 3.5 s, 1280 (20 x 64) 40 s and 1200 (6 x 200) 44 s and 0.8 GB
+#: for the default 500 points (measured on two cores); 1000 sections ran out
+#: of memory after a minute.
+MAX_PADE_STATES = 512
 #: Most channels one Bode figure holds.
 MAX_BODE_CHANNELS = 16
 
@@ -68,11 +85,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="wheelbase delay: exact (Eq 19), pade, or none (default: exact with "
                         "--speed, none without)")
     p.add_argument("--pade-order", type=int, metavar="N",
-                   help="Pade order per section with --delay pade (default 6)")
+                   help=f"Pade order per section with --delay pade, 1 to {MAX_PADE_ORDER} "
+                        f"(default 6)")
     p.add_argument("--pade-sections", type=int, metavar="N",
-                   help=f"cascaded Pade sections with --delay pade (default: the fewest, up to "
-                        f"{MAX_PADE_SECTIONS}, that keep the delay error within {PADE_TOL:g} "
-                        f"over the band)")
+                   help=f"cascaded Pade sections with --delay pade, 1 to {MAX_PADE_SECTIONS}, "
+                        f"order x sections at most {MAX_PADE_STATES} (default: the fewest "
+                        f"that keep the delay error within {PADE_TOL:g} over the band)")
     p.add_argument("--json", action="store_true", help="print the whole table as JSON")
     add_out_option(p, "frf.csv and bode.png")
 
@@ -105,13 +123,13 @@ def run(args: argparse.Namespace) -> int:
     from ..signals import INPUT_UNITS, INPUTS, ROAD_INPUT, signal_unit
 
     stage = out_stage(args.out)
-    model = build_cli_model(args)
-    fmin = positive("--fmin", args.fmin, "Hz")
-    fmax = positive("--fmax", args.fmax, "Hz")
-    if not fmin < fmax:
-        raise UsageError(f"--fmin {fmin:g} Hz must be below --fmax {fmax:g} Hz")
+    fmin, fmax = check_band_hz(args.fmin, args.fmax)
     if not 2 <= args.points <= MAX_POINTS:
         raise UsageError(f"--points must be between 2 and {MAX_POINTS}, got {args.points}")
+    if args.speed is not None:
+        check_speed_kmh("--speed", args.speed)
+    _check_pade_options(args)
+    model = build_cli_model(args)
     outputs = check_names("--output", args.output or ["z_saddle_ddot"], model.outputs.names,
                           "output")
     delay = args.delay or ("exact" if args.speed is not None else "none")
@@ -135,10 +153,6 @@ def run(args: argparse.Namespace) -> int:
                          f"choose fewer (--json prints any number)")
     if delay != "pade" and (args.pade_order is not None or args.pade_sections is not None):
         raise UsageError("--pade-order and --pade-sections apply with --delay pade only")
-    for option, value in (("--pade-order", args.pade_order),
-                          ("--pade-sections", args.pade_sections)):
-        if value is not None and value < 1:
-            raise UsageError(f"{option} must be an integer >= 1, got {value}")
     f = np.logspace(math.log10(fmin), math.log10(fmax), args.points)
     w = 2 * np.pi * f
     H, what, pade = _responses(model, w, outputs, inputs, delay, args)
@@ -183,6 +197,21 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_pade_options(args: argparse.Namespace) -> None:
+    """``--pade-order`` and ``--pade-sections`` within their bounds."""
+    for option, value, top in (("--pade-order", args.pade_order, MAX_PADE_ORDER),
+                               ("--pade-sections", args.pade_sections, MAX_PADE_SECTIONS)):
+        if value is not None and not 1 <= value <= top:
+            raise UsageError(f"{option} must be an integer from 1 to {top}, got {value}")
+    if args.pade_order is not None and args.pade_sections is not None:
+        states = args.pade_order * args.pade_sections
+        if states > MAX_PADE_STATES:
+            raise UsageError(f"--pade-order {args.pade_order} x --pade-sections "
+                             f"{args.pade_sections} = {states} delay states, more than "
+                             f"{MAX_PADE_STATES} (the cost grows with their cube); lower one "
+                             f"of them, or use --delay exact")
+
+
 def _responses(model, w, outputs, inputs, delay, args):
     """The responses H (outputs x inputs x frequencies), a description, the Pade summary."""
     import control
@@ -201,7 +230,7 @@ def _responses(model, w, outputs, inputs, delay, args):
     order = 6 if args.pade_order is None else args.pade_order
     tau = model.params.p / U
     if args.pade_sections is None:  # fewest sections meeting the tolerance over the band
-        for sections in range(1, MAX_PADE_SECTIONS + 1):
+        for sections in range(1, min(MAX_PADE_SECTIONS, MAX_PADE_STATES // order) + 1):
             err = pade_error(tau, order, w, sections=sections)
             if err.max_error <= PADE_TOL:
                 break

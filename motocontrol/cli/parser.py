@@ -13,10 +13,12 @@ import os
 import signal
 import sys
 import textwrap
+from pathlib import Path
 from typing import Sequence
 
+from .. import _staging
 from . import comfort, frf, modes, paper, params, simulate
-from .common import UsageError, one_line
+from .common import Terminated, UsageError, one_line
 
 __all__ = ["build_parser", "main", "COMMANDS"]
 
@@ -89,6 +91,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _nothing_written(out: str | None) -> str:
+    """``"; nothing was written to --out X"`` when that is so, else ``""``."""
+    if not out:
+        return ""
+    try:
+        path = Path(out)
+        if path.is_dir() and any(path.iterdir()):
+            return ""  # it existed and held files, or the results were just moved in
+    except OSError:
+        return ""
+    return f"; nothing was written to --out {out}"
+
+
 def interrupted(out: str | None = None) -> int:
     """Report a Ctrl-C in one line on stderr.
 
@@ -103,9 +118,102 @@ def interrupted(out: str | None = None) -> int:
     int
         The exit status, 130.
     """
-    where = f"; nothing was written to --out {out}" if out else ""
-    print(f"motocontrol: interrupted{where}", file=sys.stderr)
+    print(f"motocontrol: interrupted{_nothing_written(out)}", file=sys.stderr)
     return 130
+
+
+def terminated(exc: Terminated, out: str | None = None) -> int:
+    """Report a SIGTERM or SIGHUP in one line on stderr.
+
+    Parameters
+    ----------
+    exc : Terminated
+        The signal, as raised by the handler.
+    out : str, optional
+        The ``--out`` folder of the command, if any.
+
+    Returns
+    -------
+    int
+        The exit status, 128 + the signal's number (143 for SIGTERM, 129 for
+        SIGHUP), as a shell reports a process ended by that signal.
+    """
+    print(f"motocontrol: terminated by {exc.name}{_nothing_written(out)}", file=sys.stderr)
+    return 128 + exc.signum
+
+
+#: The signals that stop a command cleanly (those the system knows).
+STOP_SIGNALS = tuple(getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP")
+                     if hasattr(signal, n))
+_stopping = False  # a stop signal was raised: later ones are ignored while unwinding
+
+
+def _on_stop_signal(signum, frame) -> None:
+    """Turn a stop signal into an exception (held back in a critical step)."""
+    global _stopping
+    if _stopping:
+        return  # already unwinding: a second Ctrl-C must not cut the cleanup short
+    _stopping = True
+    _staging.interrupt(KeyboardInterrupt() if signum == signal.SIGINT else Terminated(signum))
+
+
+def _install_signal_handlers() -> dict:
+    """Handle SIGINT, SIGTERM and SIGHUP; return the handlers replaced.
+
+    A signal that is ignored (``nohup``, a background job's SIGINT) stays
+    ignored. Outside the main thread nothing is installed.
+    """
+    global _stopping
+    _stopping = False
+    saved = {}
+    for signum in STOP_SIGNALS:
+        try:
+            old = signal.getsignal(signum)
+            if old is signal.SIG_IGN:
+                continue
+            signal.signal(signum, _on_stop_signal)
+        except (ValueError, OSError):  # not the main thread
+            continue
+        saved[signum] = old
+    return saved
+
+
+def _restore_signal_handlers(saved: dict) -> None:
+    for signum, old in saved.items():
+        try:
+            signal.signal(signum, signal.SIG_DFL if old is None else old)
+        except (ValueError, OSError):
+            pass
+
+
+def _error(exc: BaseException) -> str:
+    """The one-line message of a user error."""
+    if isinstance(exc, OSError) and exc.strerror and exc.filename:
+        return f"{exc.filename}: {exc.strerror}"
+    if isinstance(exc, MemoryError):
+        return ("not enough memory for what was asked (MemoryError); ask for less (e.g. fewer "
+                "--points, a shorter --duration, a larger --dt)")
+    if isinstance(exc, ArithmeticError):
+        return (f"a value given is too large or too small to compute with ({type(exc).__name__}"
+                f": {one_line(exc)}); check the values of the options and the parameter file")
+    return one_line(exc)
+
+
+def _internal_error(exc: BaseException) -> str:
+    """The one-line report of an unexpected exception: a bug, with where it was raised."""
+    import traceback
+
+    frames = traceback.extract_tb(exc.__traceback__)
+    where = ""
+    for frame in reversed(frames):  # the innermost frame in motocontrol itself
+        parts = Path(frame.filename).parts
+        if "motocontrol" in parts:
+            rel = Path(*parts[len(parts) - 1 - parts[::-1].index("motocontrol"):])
+            where = f" at {rel.as_posix()}:{frame.lineno}"
+            break
+    return (f"motocontrol: internal error{where}: {type(exc).__name__}: {one_line(exc)} (a bug "
+            f"in motocontrol, not in what you gave: please report it with the command line; "
+            f"MOTOCONTROL_TRACEBACK=1 shows the traceback)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -119,20 +227,24 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        The exit status: 0 on success, 2 for an error in what the user gave
+        The exit status: 0 on success; 2 for an error in what the user gave
         (one line ``motocontrol: error: ...`` on stderr; set
-        ``MOTOCONTROL_TRACEBACK=1`` for a traceback), 130 after Ctrl-C (one
-        line; nothing partial is left in ``--out``), 1 for a closed pipe.
+        ``MOTOCONTROL_TRACEBACK=1`` for a traceback), including a
+        ValueError, TypeError, OverflowError, ZeroDivisionError or
+        MemoryError raised by the library; 130 after Ctrl-C and 128 + the
+        signal's number after SIGTERM (143) or SIGHUP (129), with one line,
+        nothing partial left in ``--out`` and the temporary folder removed;
+        1 for a closed pipe, and 1 for an internal error (a bug: one line
+        ``motocontrol: internal error at FILE:LINE: ...`` asking for a
+        report; ``MOTOCONTROL_TRACEBACK=1`` shows the traceback).
 
     See Also
     --------
     build_parser : the parser, with every command's options.
     """
     args = None
+    saved = _install_signal_handlers()
     try:
-        if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
-            # From here on Ctrl-C is a KeyboardInterrupt: output folders clean up.
-            signal.signal(signal.SIGINT, signal.default_int_handler)
         parser = build_parser()
         argv = list(sys.argv[1:] if argv is None else argv)
         args, extra = parser.parse_known_args(argv)
@@ -153,12 +265,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     except KeyboardInterrupt:
         return interrupted(getattr(args, "out", None))
-    except (UsageError, ValueError, TypeError, OSError) as exc:
+    except Terminated as exc:
+        return terminated(exc, getattr(args, "out", None))
+    except (UsageError, ValueError, TypeError, OSError, ArithmeticError, MemoryError) as exc:
         if os.environ.get("MOTOCONTROL_TRACEBACK"):
             raise
-        if isinstance(exc, OSError) and exc.strerror and exc.filename:
-            message = f"{exc.filename}: {exc.strerror}"
-        else:
-            message = one_line(exc)
-        print(f"motocontrol: error: {message}", file=sys.stderr)
+        print(f"motocontrol: error: {_error(exc)}", file=sys.stderr)
         return 2
+    except Exception as exc:  # noqa: BLE001 - a bug: one line and a hint, not a traceback
+        if os.environ.get("MOTOCONTROL_TRACEBACK"):
+            raise
+        print(_internal_error(exc), file=sys.stderr)
+        return 1
+    finally:
+        _restore_signal_handlers(saved)
