@@ -751,6 +751,7 @@ def excitation_specs(args: argparse.Namespace, *, allow_road: bool):
             "road", {"class": road, "seed": args.seed, "dx": 0.05}, f"--road {road}"))
     study = None
     if args.study is not None:
+        check_input_file("--study", args.study, "study file")
         try:
             study = studyfile.read_study(args.study)
         except (FileNotFoundError, ValueError, TypeError) as exc:

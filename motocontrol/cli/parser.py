@@ -13,6 +13,7 @@ import os
 import signal
 import sys
 import textwrap
+import warnings
 from pathlib import Path
 from typing import Sequence
 
@@ -193,22 +194,28 @@ def _error(exc: BaseException) -> str:
     if isinstance(exc, MemoryError):
         return ("not enough memory for what was asked (MemoryError); ask for less (e.g. fewer "
                 "--points, a shorter --duration, a larger --dt)")
-    if isinstance(exc, ArithmeticError):
+    if isinstance(exc, (ArithmeticError, RuntimeWarning)):
         return (f"a value given is too large or too small to compute with ({type(exc).__name__}"
                 f": {one_line(exc)}); check the values of the options and the parameter file")
     return one_line(exc)
+
+
+#: The messages of numpy's floating-point warnings, which the commands raise as errors.
+_FP_WARNINGS = r"(overflow|invalid value|divide by zero|underflow) encountered"
 
 
 def _internal_error(exc: BaseException) -> str:
     """The one-line report of an unexpected exception: a bug, with where it was raised."""
     import traceback
 
-    frames = traceback.extract_tb(exc.__traceback__)
+    package = Path(__file__).resolve().parent.parent  # the motocontrol folder
     where = ""
-    for frame in reversed(frames):  # the innermost frame in motocontrol itself
-        parts = Path(frame.filename).parts
-        if "motocontrol" in parts:
-            rel = Path(*parts[len(parts) - 1 - parts[::-1].index("motocontrol"):])
+    for frame in reversed(traceback.extract_tb(exc.__traceback__)):  # innermost in motocontrol
+        try:
+            rel = Path(frame.filename).resolve().relative_to(package.parent)
+        except (ValueError, OSError):
+            continue
+        if rel.parts[:1] == (package.name,):
             where = f" at {rel.as_posix()}:{frame.lineno}"
             break
     return (f"motocontrol: internal error{where}: {type(exc).__name__}: {one_line(exc)} (a bug "
@@ -258,7 +265,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             (parser if before else parser.commands[args.command]).error(_unknown(extra))
         if args.command is None:
             parser.error(f"no COMMAND given; one of {', '.join(parser.commands)}")
-        return args.func(args)
+        with warnings.catch_warnings():
+            # numpy's floating-point warnings (an overflow, 0/0) mean a value out of
+            # range: an error in one line, not a warning and a wrong number
+            warnings.filterwarnings("error", category=RuntimeWarning, message=_FP_WARNINGS)
+            return args.func(args)
     except BrokenPipeError:  # e.g. piped into 'head': stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
@@ -267,7 +278,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return interrupted(getattr(args, "out", None))
     except Terminated as exc:
         return terminated(exc, getattr(args, "out", None))
-    except (UsageError, ValueError, TypeError, OSError, ArithmeticError, MemoryError) as exc:
+    except (UsageError, ValueError, TypeError, OSError, ArithmeticError, MemoryError,
+            RuntimeWarning) as exc:
         if os.environ.get("MOTOCONTROL_TRACEBACK"):
             raise
         print(f"motocontrol: error: {_error(exc)}", file=sys.stderr)

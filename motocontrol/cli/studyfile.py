@@ -165,7 +165,11 @@ def _number(where: str, key: str, value: Any, meaning: str | None = None) -> flo
     what = f"'{key}'" + (f" ({meaning})" if meaning else "")
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{where}: {what} must be a number, got {value!r}")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        raise ValueError(f"{where}: {what} must be finite, got an integer of "
+                         f"{len(str(abs(value)))} digits") from None
     if not math.isfinite(value):
         raise ValueError(f"{where}: {what} must be finite, got {value:g}")
     return value
@@ -272,6 +276,10 @@ def parse_option(type_: str, text: str) -> ExcitationSpec:
     return ExcitationSpec(type_, _check_values(type_, given, where), where)
 
 
+#: Largest study file read [bytes].
+MAX_STUDY_BYTES = 1 << 20
+
+
 def read_study(path: str | Path) -> Study:
     """Read and check a study file (schema in the module docstring).
 
@@ -293,7 +301,16 @@ def read_study(path: str | Path) -> Study:
     path = Path(path)
     try:
         with path.open("rb") as fh:
-            doc = tomllib.load(fh)
+            data = fh.read(MAX_STUDY_BYTES + 1)
+        if len(data) > MAX_STUDY_BYTES:
+            raise ValueError(f"study file {str(path)!r} is larger than {MAX_STUDY_BYTES} bytes "
+                             f"(1 MiB)")
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise ValueError(f"study file {str(path)!r} is not UTF-8 text (byte "
+                             f"{data[exc.start]:#04x} at position {exc.start})") from None
+        doc = tomllib.loads(text)
     except FileNotFoundError:
         raise FileNotFoundError(f"study file {str(path)!r} does not exist") from None
     except IsADirectoryError:

@@ -1,0 +1,465 @@
+"""Command-line hardening (issue 11): every user error one line and exit 2, clean stops.
+
+The reference for each case is the rule of the house (CONTRACT11): a user
+error prints exactly one line ``motocontrol: error: ...`` on stderr and
+exits with status 2, never a traceback; a stop signal leaves nothing behind.
+The numeric test of the Pade bound compares with the Pade rational function
+evaluated in 50-digit arithmetic (mpmath).
+"""
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import motocontrol as mc
+from motocontrol import _staging
+from motocontrol.cli import frf as frf_cmd
+from motocontrol.cli import main
+from motocontrol.cli import modes as modes_cmd
+from motocontrol.cli.common import Terminated
+
+ROOT = Path(__file__).resolve().parent.parent
+POSIX = pytest.mark.skipif(os.name != "posix", reason="POSIX signals and FIFOs")
+
+
+def _env():
+    return {**os.environ, "MPLBACKEND": "Agg",
+            "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+
+
+def _run(*argv, timeout=120):
+    return subprocess.run([sys.executable, "-m", "motocontrol", *argv], capture_output=True,
+                          text=True, timeout=timeout, env=_env())
+
+
+def _one_error(err: str, *fragments, prefix="motocontrol: error: "):
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith(prefix), err
+    assert "Traceback" not in err
+    for f in fragments:
+        assert f in lines[0], (f, err)
+    return lines[0]
+
+
+def _huge_toml(tmp_path, field="m_wr"):
+    path = tmp_path / "huge.toml"
+    mc.MotorcycleParameters.paper().to_toml(path)
+    lines = path.read_text(encoding="utf-8").splitlines()
+    for i, line in enumerate(lines):
+        if line.split("=")[0].strip() == field:
+            lines[i] = f"{field} = 1{'0' * 400}"
+            break
+    else:
+        raise AssertionError(f"{field} not in the parameter file")
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+# ------------------------------------------------ user errors: one line, exit 2
+def test_huge_integer_in_params_file_is_one_line_in_a_real_process(tmp_path):
+    # base commit: 27-line OverflowError traceback, exit 1
+    path = _huge_toml(tmp_path)
+    res = _run("modes", "--params", str(path))
+    assert res.returncode == 2, res.stderr
+    _one_error(res.stderr, f"--params {path}")
+
+
+def test_huge_integer_in_study_file_names_the_key(tmp_path):
+    study = tmp_path / "study.toml"
+    study.write_text(f'speed_kmh = 1{"0" * 400}\n[[excitation]]\ntype = "eccentricity"\n'
+                     f'amplitude = 0.002\n', encoding="utf-8")
+    for command in ("simulate", "comfort"):
+        res = _run(command, "--study", str(study))
+        assert res.returncode == 2, res.stderr
+        _one_error(res.stderr, "speed_kmh", "401 digits")
+
+
+def test_non_utf8_files_name_the_file(tmp_path, capsys):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(b"\xff\xfe speed_kmh = 80\n")
+    assert main(["modes", "--params", str(path)]) == 2
+    _one_error(capsys.readouterr().err, str(path))
+    assert main(["simulate", "--study", str(path)]) == 2
+    _one_error(capsys.readouterr().err, str(path), "not UTF-8")
+
+
+@POSIX
+@pytest.mark.parametrize("option,command", [("--params", "modes"), ("--study", "simulate")])
+def test_fifo_and_devices_are_refused_not_read(tmp_path, option, command):
+    # base commit: a FIFO blocks forever, /dev/zero is read without limit
+    fifo = tmp_path / "pipe.toml"
+    os.mkfifo(fifo)
+    for path, kind in ((fifo, "named pipe"), ("/dev/zero", "device")):
+        res = _run(command, option, str(path), timeout=30)
+        assert res.returncode == 2, res.stderr
+        _one_error(res.stderr, f"{option} {path}", kind, "not a regular file")
+
+
+def test_oversized_input_file_is_refused(tmp_path, capsys):
+    from motocontrol.cli.common import MAX_INPUT_BYTES
+
+    path = tmp_path / "big.toml"
+    path.write_bytes(b"#" * (MAX_INPUT_BYTES + 1))
+    assert main(["modes", "--params", str(path)]) == 2
+    _one_error(capsys.readouterr().err, str(path), "1 MiB")
+
+
+@pytest.mark.parametrize("argv,fragments", [
+    (["frf", "--speed", "80", "--delay", "pade", "--pade-order", "1000"],
+     ["--pade-order", f"1 to {frf_cmd.MAX_PADE_ORDER}", "1000"]),   # was ZeroDivisionError
+    (["frf", "--speed", "80", "--delay", "pade", "--pade-sections", "1000"],
+     ["--pade-sections", f"1 to {frf_cmd.MAX_PADE_SECTIONS}"]),     # was MemoryError
+    (["frf", "--speed", "80", "--delay", "pade", "--pade-order", "20", "--pade-sections", "64"],
+     ["1280 delay states", str(frf_cmd.MAX_PADE_STATES)]),
+    (["frf", "--speed", "80", "--delay", "pade", "--pade-order", "0"], ["--pade-order"]),
+    (["comfort", "--speed", "1e300"], ["--speed 1e+300 km/h", "largest accepted speed"]),
+    (["comfort", "--speeds", "20:1e300:3"], ["--speeds", "largest accepted speed"]),
+    (["simulate", "--eccentricity", "0.002", "--speed", "800"], ["--speed 800 km/h"]),
+    (["frf", "--speed", "800"], ["--speed 800 km/h"]),
+])
+def test_out_of_range_options_are_one_specific_line(capsys, argv, fragments):
+    t0 = time.perf_counter()
+    assert main(argv) == 2
+    _one_error(capsys.readouterr().err, *fragments)
+    assert time.perf_counter() - t0 < 30  # refused up front, not after a minute
+
+
+def test_the_speed_bound_is_the_librarys():
+    from motocontrol import _validate
+    from motocontrol.cli.common import max_speed_kmh
+
+    assert max_speed_kmh() == pytest.approx(3.6 * getattr(_validate, "MAX_SPEED", 125.0))
+
+
+def test_cli_pade_bounds_within_the_librarys():
+    from motocontrol import frequency
+
+    assert frf_cmd.MAX_PADE_ORDER <= getattr(frequency, "MAX_PADE_ORDER", math.inf)
+    assert frf_cmd.MAX_PADE_SECTIONS <= getattr(frequency, "MAX_PADE_SECTIONS", math.inf)
+    assert frf_cmd.MAX_PADE_STATES >= 6 * frf_cmd.MAX_PADE_SECTIONS // 2  # the default order
+
+
+@pytest.mark.parametrize("tau", [1.2 / 125.0, 1.2 / (1 / 3.6)])  # 450 km/h and 1 km/h
+def test_highest_pade_order_is_realized_accurately(tau):
+    """The state space of one section of order MAX_PADE_ORDER against mpmath (50 digits)."""
+    import control
+    import mpmath as mp
+    import numpy as np
+
+    n = frf_cmd.MAX_PADE_ORDER
+    num, den = control.pade(tau, n)
+    sys_ = control.ss(control.tf(num, den))
+    w = 2 * np.pi * np.logspace(math.log10(0.5), math.log10(100), 30)
+    H = np.asarray(control.frequency_response(sys_, w).frdata).ravel()
+    mp.mp.dps = 50
+
+    def pade(s):  # [n/n] Pade of exp(-s tau), exact coefficients
+        c = [mp.factorial(2 * n - k) * mp.factorial(n)
+             / (mp.factorial(2 * n) * mp.factorial(k) * mp.factorial(n - k)) for k in range(n + 1)]
+        x = s * mp.mpf(tau)
+        return sum(ck * (-x) ** k for k, ck in enumerate(c)) / sum(ck * x ** k
+                                                                  for k, ck in enumerate(c))
+
+    exact = np.array([complex(pade(mp.mpc(0, wi))) for wi in w])
+    assert np.max(np.abs(H - exact)) < 1e-10  # |P| = 1: absolute = relative to the peak
+
+
+def test_automatic_pade_sections_respect_the_state_bound(capsys):
+    assert main(["frf", "--speed", "20", "--delay", "pade", "--pade-order", "20",
+                 "--json"]) == 0
+    pade = json.loads(capsys.readouterr().out)["pade"]
+    assert pade["order"] * pade["sections"] <= frf_cmd.MAX_PADE_STATES
+
+
+def test_fmax_above_the_librarys_range_is_refused(monkeypatch, capsys):
+    from motocontrol import frequency
+
+    monkeypatch.setattr(frequency, "MAX_FREQUENCY_HZ", 1000.0, raising=False)
+    assert main(["frf", "--fmin", "1", "--fmax", "2000"]) == 2
+    _one_error(capsys.readouterr().err, "--fmax 2000 Hz", "1000 Hz")
+
+    def refuse(omega, **kw):
+        raise ValueError("omega [rad/s] is beyond the accurate range")
+
+    monkeypatch.setattr(frequency, "MAX_FREQUENCY_HZ", None, raising=False)
+    monkeypatch.setattr(frequency, "check_omega", refuse)
+    assert main(["frf", "--fmin", "1", "--fmax", "2000"]) == 2
+    _one_error(capsys.readouterr().err, "--fmin 1 Hz", "beyond the accurate range")
+
+
+def test_fmax_case_of_the_issue():
+    from motocontrol import frequency
+
+    top = getattr(frequency, "MAX_FREQUENCY_HZ", None)
+    if top is None or top >= 1e6:
+        pytest.skip("the library states no frequency limit below 1 MHz")
+    res = _run("frf", "--coupling", "absolute", "--output", "z_ddot", "--fmin", "1e5",
+               "--fmax", "1e6", "--points", "2", "--json")
+    assert res.returncode == 2 and res.stdout == ""
+    _one_error(res.stderr, "--fmax")
+
+
+def _library_refuses_big_eccentricity():
+    m = mc.build_model()
+    try:
+        mc.steady_state(m, mc.Eccentricity(2.0, "front"), mc.kmh(80))
+    except (ValueError, TypeError):
+        return True
+    return False
+
+
+def test_absurd_eccentricity_is_one_line():
+    if not _library_refuses_big_eccentricity():
+        pytest.skip("the library's physical bound on the run-out is not merged yet")
+    res = _run("simulate", "--eccentricity", "2", "--speed", "80")
+    assert res.returncode == 2
+    _one_error(res.stderr, "--eccentricity")
+
+
+def test_zero_eccentricity_is_a_zero_response():
+    m = mc.build_model()
+    try:
+        mc.steady_state(m, mc.Eccentricity(0.0, "front"), mc.kmh(80))
+    except ValueError:
+        pytest.skip("the library's zero-amplitude fix is not merged yet")
+    res = _run("simulate", "--eccentricity", "0", "--speed", "80", "--json")
+    assert res.returncode == 0, res.stderr
+    rows = json.loads(res.stdout)["outputs"]
+    assert all(r["rms_last_half"] == 0 and r["peak"] == 0 for r in rows)
+
+
+@pytest.mark.parametrize("argv", [
+    ["simulate", "--speed", "80", "--imbalance", "1e308"],
+    ["simulate", "--speed", "80", "--out-of-roundness", "1e300:0.35"],
+    ["comfort", "--speed", "80", "--imbalance", "1e308"],
+])
+def test_values_that_overflow_are_one_line_not_nan(tmp_path, argv):
+    # base commit: RuntimeWarnings and NaN results, exit 0
+    out = tmp_path / "out"
+    res = _run(*argv, "--out", str(out))
+    assert res.returncode == 2, res.stderr
+    _one_error(res.stderr)
+    assert list(tmp_path.iterdir()) == []
+
+
+# -------------------------------------------------------------- the safety net
+@pytest.mark.parametrize("exc", [OverflowError("int too large to convert to float"),
+                                 ZeroDivisionError("float division by zero"),
+                                 MemoryError(), ValueError("bad\nvalue"), TypeError("t")])
+def test_library_errors_are_one_line_exit_2(monkeypatch, capsys, exc):
+    def run(args):
+        raise exc
+
+    monkeypatch.setattr(modes_cmd, "run", run)
+    assert main(["modes"]) == 2
+    line = _one_error(capsys.readouterr().err)
+    if isinstance(exc, MemoryError):
+        assert "not enough memory" in line
+    elif isinstance(exc, ArithmeticError):
+        assert type(exc).__name__ in line and str(exc) in line
+
+
+def test_internal_error_is_one_line_exit_1_with_a_hint(monkeypatch, capsys):
+    def run(args):
+        return {}["missing"]
+
+    monkeypatch.setattr(modes_cmd, "run", run)
+    assert main(["modes"]) == 1
+    line = _one_error(capsys.readouterr().err, prefix="motocontrol: internal error")
+    assert "KeyError" in line and "please report" in line and "MOTOCONTROL_TRACEBACK=1" in line
+    monkeypatch.setenv("MOTOCONTROL_TRACEBACK", "1")
+    with pytest.raises(KeyError):
+        main(["modes"])
+
+
+def test_internal_error_names_where_in_motocontrol(monkeypatch, capsys):
+    def broken(*args, **kwargs):
+        raise AttributeError("no such thing")
+
+    from motocontrol import modal
+
+    monkeypatch.setattr(modal, "modal_table", broken)
+    assert main(["modes"]) == 1
+    line = _one_error(capsys.readouterr().err, prefix="motocontrol: internal error at ")
+    assert "motocontrol/cli/modes.py:" in line
+
+
+def test_terminated_in_process_is_one_line_128_plus_signum(monkeypatch, capsys):
+    for signum, name in ((signal.SIGTERM, "SIGTERM"), (getattr(signal, "SIGHUP", 1), "SIGHUP")):
+        def run(args, signum=signum):
+            raise Terminated(signum)
+
+        monkeypatch.setattr(modes_cmd, "run", run)
+        assert main(["modes"]) == 128 + signum
+        assert capsys.readouterr().err.strip().splitlines() == [
+            f"motocontrol: terminated by {name}"]
+
+
+def test_handlers_are_restored_after_main(capsys):
+    before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    assert main(["params", "--show"]) == 0
+    assert {s: signal.getsignal(s) for s in before} == before
+
+
+def test_long_out_name_works(tmp_path, capsys):
+    # base commit: "File name too long" (the temporary folder was named after --out)
+    out = tmp_path / ("x" * 240)
+    assert main(["frf", "--points", "3", "--out", str(out)]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["bode.png", "frf.csv"]
+    assert [p.name for p in tmp_path.iterdir()] == [out.name]
+
+
+# ---------------------------------------------------------------------- signals
+def _tmp_folders(parent: Path):
+    try:
+        return [p for p in parent.iterdir() if p.name.startswith(_staging.TMP_PREFIX)]
+    except FileNotFoundError:
+        return []
+
+
+def _stop_paper(tmp_path, signum, moment):
+    """Run ``motocontrol paper --out X``, send ``signum`` at ``moment``; (rc, stderr)."""
+    out = tmp_path / "X"
+    proc = subprocess.Popen([sys.executable, "-m", "motocontrol", "paper", "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env=_env())
+    deadline = time.monotonic() + 120
+    try:
+        while time.monotonic() < deadline and proc.poll() is None:
+            tmp = _tmp_folders(tmp_path)
+            if moment == "computing" and time.monotonic() > deadline - 120 + 1.5:
+                break
+            if moment == "staging" and tmp:
+                break
+            if moment == "writing" and tmp and sum(1 for _ in tmp[0].rglob("*")) >= 4:
+                break
+            time.sleep(0.002)
+        assert proc.poll() is None, "the paper run ended before the signal"
+        if moment == "computing":
+            assert not _tmp_folders(tmp_path)
+        proc.send_signal(signum)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    return proc.returncode, err
+
+
+@POSIX
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGHUP"])
+@pytest.mark.parametrize("moment", ["computing", "staging", "writing"])
+def test_stop_signal_during_paper_leaves_nothing(tmp_path, signame, moment):
+    # base commit: SIGTERM/SIGHUP killed the process and left .motocontrol-tmp-* with files
+    signum = getattr(signal, signame)
+    rc, err = _stop_paper(tmp_path, signum, moment)
+    assert rc == 128 + signum, err
+    lines = [ln for ln in err.splitlines() if not ln.startswith("motocontrol paper: [")]
+    assert lines == [f"motocontrol: terminated by {signame}; nothing was written to --out "
+                     f"{tmp_path / 'X'}"], err
+    assert "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []
+
+
+_SELF_SIGNAL = """
+import os, signal, sys
+from motocontrol.cli import common
+write = common.write_csv
+def write_then_stop(path, *a, **k):
+    write(path, *a, **k)                    # a file in the staged folder, then the signal
+    os.kill(os.getpid(), signal.{sig})
+    import time; time.sleep(5)              # the handler raises here
+    print("not stopped", file=sys.stderr)
+common.write_csv = write_then_stop
+for name in ("frf", "simulate", "comfort"):
+    mod = __import__("motocontrol.cli." + name, fromlist=["write_csv"])
+    mod.write_csv = write_then_stop
+from motocontrol.cli import main
+sys.exit(main({argv!r}))
+"""
+
+
+@POSIX
+@pytest.mark.parametrize("signame", ["SIGTERM", "SIGHUP", "SIGINT"])
+@pytest.mark.parametrize("argv", [
+    ["frf", "--points", "5"],
+    ["simulate", "--speed", "80", "--eccentricity", "0.002", "--duration", "0.1"],
+    ["comfort", "--speed", "80"],
+])
+def test_stop_signal_while_writing_out_leaves_nothing(tmp_path, signame, argv):
+    out = tmp_path / "sub" / "out"  # its parent is created, and removed again
+    code = _SELF_SIGNAL.format(sig=signame, argv=[*argv, "--out", str(out)])
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=120, env=_env())
+    signum = getattr(signal, signame)
+    word = "interrupted" if signame == "SIGINT" else f"terminated by {signame}"
+    assert res.returncode == 128 + signum, res.stderr
+    assert res.stderr.strip().splitlines() == [
+        f"motocontrol: {word}; nothing was written to --out {out}"], res.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+@POSIX
+def test_sigkill_leftover_is_removed_by_the_next_run(tmp_path):
+    out = tmp_path / "X"
+    proc = subprocess.Popen([sys.executable, "-m", "motocontrol", "paper", "--out", str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=_env())
+    try:
+        deadline = time.monotonic() + 120
+        while not (_tmp_folders(tmp_path) and
+                   sum(1 for _ in _tmp_folders(tmp_path)[0].rglob("*")) >= 3):
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.002)
+        proc.kill()
+        proc.wait(30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    left = _tmp_folders(tmp_path)
+    assert len(left) == 1 and str(proc.pid) in left[0].name  # what a hard kill leaves
+    res = _run("frf", "--points", "3", "--out", str(tmp_path / "Y"))
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["Y"]
+
+
+def test_remove_stale_keeps_what_is_not_a_dead_process_of_this_host(tmp_path):
+    host = _staging._host_tag()
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    dead_pid = int(dead.stdout)
+    keep = [f"{_staging.TMP_PREFIX}{host}-{os.getpid()}-abc_1",   # this (running) process
+            f"{_staging.TMP_PREFIX}00000000-{dead_pid}-abc",       # another host
+            f"{_staging.TMP_PREFIX}abc123",                        # no process id
+            f".other-tmp-{host}-{dead_pid}-abc",                   # not our prefix
+            "results"]
+    gone = f"{_staging.TMP_PREFIX}{host}-{dead_pid}-xyz9"
+    for name in keep + [gone]:
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "partial.csv").write_text("1,2\n")
+    link = tmp_path / f"{_staging.TMP_PREFIX}{host}-{dead_pid}-link"
+    link.symlink_to(tmp_path / "results")  # a symbolic link is never followed or removed
+    if os.name == "posix":
+        assert _staging.remove_stale(tmp_path) == [tmp_path / gone]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(keep + [link.name])
+    assert (tmp_path / "results" / "partial.csv").exists()
+
+
+def test_interrupt_is_held_back_inside_a_critical_step():
+    seen = []
+    with pytest.raises(KeyboardInterrupt):
+        with _staging.critical():
+            _staging.interrupt(KeyboardInterrupt())
+            _staging.interrupt(Terminated(signal.SIGTERM))  # only the first is kept
+            seen.append("finished")
+    assert seen == ["finished"]
+    with pytest.raises(Terminated):
+        _staging.interrupt(Terminated(signal.SIGTERM))  # outside: at once
