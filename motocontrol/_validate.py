@@ -12,8 +12,10 @@ import numbers
 
 import numpy as np
 
+from .limits import MAX_SPEED
+
 __all__ = ["plain", "real_array", "check_speed", "wheel_suffix", "positive_finite",
-           "signal_array", "readonly", "count", "MAX_SPEED", "number_text", "real_number",
+           "signal_array", "readonly", "count", "number_text", "real_number",
            "check_names", "check_finite_result", "check_continuous"]
 
 
@@ -274,12 +276,6 @@ def count(name: str, value) -> int:
     return int(value)
 
 
-#: Largest forward speed U [m/s] accepted anywhere (125 m/s = 450 km/h): above
-#: the top speed of every production and racing motorcycle (about 400 km/h for
-#: the fastest track-only machines, 370 km/h in MotoGP), so no real ride is
-#: refused, while a speed in the wrong unit (800 "m/s" meant as km/h) or an
-#: absurd one (1e300 m/s, whose spin rates and excitation forces overflow) is.
-MAX_SPEED = 125.0
 
 
 def number_text(value) -> str:

@@ -55,7 +55,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ._validate import MAX_SPEED, check_speed, count, plain, real_array, real_number, wheel_suffix
+from ._validate import check_speed, count, plain, real_array, real_number, wheel_suffix
+from .limits import IMBALANCE_FRACTION, MAX_SPEED, RUNOUT_FRACTION
 from .signals import GROUND_INPUTS, INPUTS
 from .parameters import MotorcycleParameters
 
@@ -72,19 +73,9 @@ __all__ = [
     "collect_harmonics",
     "same_position_angles",
     "check_time_grid",
-    "RUNOUT_FRACTION",
-    "IMBALANCE_FRACTION",
     "MAX_SPEED",
 ]
 
-#: Largest run-out as a fraction of the tire radius R [-]: an eccentricity
-#: amplitude and the deviation of either out-of-roundness semi-axis from R
-#: (module notes).
-RUNOUT_FRACTION = 0.1
-
-#: Largest imbalance mass as a fraction of the wheel's tire-wheel mass
-#: m_W + m_T [-] (module notes).
-IMBALANCE_FRACTION = 0.1
 
 
 @dataclass(frozen=True)

@@ -71,6 +71,8 @@ import numpy as np
 import scipy.sparse
 
 from ._validate import check_continuous, check_names, check_speed, count, plain, readonly, real_array
+from .limits import (MAX_FREQUENCY_HZ, MAX_OMEGA, MAX_PADE_ORDER, MAX_PADE_SECTIONS, PADE_BAND_HZ,
+                     PADE_ORDER, PADE_TOL)
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
@@ -88,40 +90,11 @@ __all__ = [
     "pade_error",
     "pade_sections",
     "select_pade_order",
-    "MAX_FREQUENCY_HZ",
-    "MAX_OMEGA",
-    "PADE_ORDER",
-    "PADE_TOL",
-    "PADE_BAND_HZ",
-    "MAX_PADE_ORDER",
-    "MAX_PADE_SECTIONS",
 ]
 
 
 _COND_LIMIT = 1e8
 
-#: Highest frequency the frequency-domain functions accept [Hz] (100 MHz,
-#: six decades above the model's fastest mode): every channel is exact to
-#: round-off up to it (module notes).
-MAX_FREQUENCY_HZ = 1e8
-#: :data:`MAX_FREQUENCY_HZ` in rad/s, the largest ``omega`` accepted.
-MAX_OMEGA = 2 * math.pi * MAX_FREQUENCY_HZ
-
-#: Default Pade order per section of :func:`wheelbase_system`.
-PADE_ORDER = 6
-#: Default tolerance of the wheelbase Pade delay: the fewest sections with
-#: ``max |exp(-j w tau) - P(j w)| <= PADE_TOL`` over the band are used
-#: (:func:`pade_sections`), so each output is within ``PADE_TOL`` times the
-#: peak of its rear-input response ``|H_r|`` of the exact Eq 19 response.
-PADE_TOL = 1e-2
-#: Default band of that tolerance [Hz]: the frequency-response band of the
-#: plots and the command line (0.5-100 Hz, covering ISO 2631 and the modes).
-PADE_BAND_HZ = (0.5, 100.0)
-#: Highest Pade order per section (:func:`control.pade` fails near 100; a
-#: section of order 20 is already exact to round-off for w tau/sections < 10).
-MAX_PADE_ORDER = 20
-#: Most cascaded Pade sections (each adds ``order`` states).
-MAX_PADE_SECTIONS = 64
 
 # A modal sum sum_m R_m/(j w - lambda_m) is accepted at a frequency only if
 # the sum of the magnitudes of its terms is at most this multiple of the

@@ -44,6 +44,7 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 import tomli_w
 
 from ._validate import check_speed, number_text, wheel_suffix
+from .limits import MAX_FILE_BYTES, NUMERIC_BOUNDS
 
 __all__ = [
     "MotorcycleParameters",
@@ -51,23 +52,12 @@ __all__ = [
     "PARAMETER_INFO",
     "MEASURED_INFO",
     "GRAVITY",
-    "MAX_FILE_BYTES",
-    "NUMERIC_BOUNDS",
     "parameter_table",
 ]
 
 #: Standard gravity [m/s^2] (used for static wheel loads given in kg).
 GRAVITY = 9.80665
 
-#: The accepted magnitude range of a positive parameter in SI units, (1e-30, 1e30)
-#: (a damping: 0 ... 1e30). Within it every product the model forms (a value times
-#: a length squared, divided by a mass: at most 1e120) and its square stay far
-#: below the double-precision overflow at 1.8e308; outside it a value is refused
-#: naming the field, before anything overflows. See :class:`ParameterInfo`.
-NUMERIC_BOUNDS = (1e-30, 1e30)
-
-#: Largest parameter file accepted [bytes] (1 MiB; the shipped files are about 3 kB).
-MAX_FILE_BYTES = 1 << 20
 
 
 def read_text_file(path: Path, what: str, limit: int = MAX_FILE_BYTES) -> str:

@@ -5,11 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from ._validate import real_array
+from .limits import KMH_PER_M_S
 
-__all__ = ["kmh", "to_kmh", "KMH_PER_M_S"]
-
-#: Kilometres per hour in one metre per second (3600 s / 1000 m).
-KMH_PER_M_S = 3.6
+__all__ = ["kmh", "to_kmh"]
 
 
 def _speeds(v, what: str) -> np.ndarray:

@@ -17,8 +17,8 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import control as cd
-from motocontrol.frequency import (MAX_FREQUENCY_HZ, MAX_OMEGA, PADE_BAND_HZ, PADE_TOL,
-                                   lti_frf, pade_sections)
+from motocontrol.frequency import lti_frf, pade_sections
+from motocontrol.limits import MAX_FREQUENCY_HZ, MAX_OMEGA, PADE_BAND_HZ, PADE_TOL
 
 mpmath = pytest.importorskip("mpmath")
 

@@ -13,7 +13,6 @@ spectrum is the standard's longest time, 24 h, as a lower bound.
 
 from __future__ import annotations
 
-import math
 import os
 import signal
 
@@ -22,9 +21,8 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import PARAMETER_INFO, MotorcycleParameters
-from motocontrol.excitation import IMBALANCE_FRACTION, RUNOUT_FRACTION
-from motocontrol.parameters import MAX_FILE_BYTES, NUMERIC_BOUNDS
-from motocontrol._validate import MAX_SPEED
+from motocontrol.limits import (IMBALANCE_FRACTION, MAX_FILE_BYTES, MAX_SPEED, NUMERIC_BOUNDS,
+                                RUNOUT_FRACTION)
 from motocontrol.frequency import frf_array
 
 PAPER_TOML = os.path.join(os.path.dirname(mc.__file__), "data", "pirelli_paper.toml")

@@ -165,7 +165,11 @@ def _number(where: str, key: str, value: Any, meaning: str | None = None) -> flo
     what = f"'{key}'" + (f" ({meaning})" if meaning else "")
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{where}: {what} must be a number, got {value!r}")
-    value = float(value)
+    try:
+        value = float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        raise ValueError(f"{where}: {what} must be finite, got an integer of "
+                         f"{len(str(abs(value)))} digits") from None
     if not math.isfinite(value):
         raise ValueError(f"{where}: {what} must be finite, got {value:g}")
     return value
@@ -290,16 +294,16 @@ def read_study(path: str | Path) -> Study:
     FileNotFoundError, ValueError, TypeError
         With the file name and the offending key.
     """
+    from ..parameters import read_text_file
+
     path = Path(path)
+    text = read_text_file(path, "study file")  # a small regular UTF-8 file, errors naming it
     try:
-        with path.open("rb") as fh:
-            doc = tomllib.load(fh)
-    except FileNotFoundError:
-        raise FileNotFoundError(f"study file {str(path)!r} does not exist") from None
-    except IsADirectoryError:
-        raise ValueError(f"study file {str(path)!r} is a folder, not a file") from None
+        doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"study file {str(path)!r} is not valid TOML: {exc}") from None
+    except ValueError as exc:  # e.g. an integer too long to convert
+        raise ValueError(f"study file {str(path)!r}: {exc}") from None
     where = f"study file {str(path)!r}"
     unknown = [k for k in doc if k not in STUDY_KEYS]
     if unknown:
@@ -402,6 +406,7 @@ def build_excitation(spec: ExcitationSpec, params, speed: float | None = None,
             n = math.ceil(max(travel, _MIN_ROAD_LENGTH) / dx)
             ex = road_profile(v["class"], n * dx, dx, v["seed"])
             text = f"ISO 8608 class {v['class']} road (seed {v['seed']})"
+        ex.check_fit(params)  # its physical bound on this wheel, named with its source
     except (ValueError, TypeError) as exc:
         raise type(exc)(f"{spec.source}: {exc}") from None
     return ex, text
