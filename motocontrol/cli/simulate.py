@@ -15,7 +15,8 @@ __all__ = ["add_arguments", "run",
 
 NAME = "simulate"
 HELP = "forced time response to nonuniformities or a road (CSV and a plot)"
-DESCRIPTION = ("Time response from rest (control.forced_response) to tire nonuniformities "
+DESCRIPTION = ("Time response from rest (exact for inputs linear between samples, as "
+               "control.forced_response) to tire nonuniformities "
                "and/or an ISO 8608 road at a forward speed. Prints the RMS of each output "
                "over the last half of the record next to the exact steady-state RMS (no "
                "time stepping) for periodic excitations. With the paper's zero tire damping "

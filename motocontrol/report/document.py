@@ -315,7 +315,8 @@ def document_blocks(study, files: Sequence[str], command: str) -> list:
     case_list = "; ".join(f"{c[0].kind} " + " and ".join(x.label for x in c) + f" ({f})"
                           for f, c in by_fig.items())
     b.append(("p", f"Front-tire cases at {speeds_txt}: {case_list}. Forced response from rest "
-                   f"with `control.forced_response`, {DURATION_S:g} s at a "
+                   f"(`motocontrol.simulate`, exact for inputs linear between samples), "
+                   f"{DURATION_S:g} s at a "
                    f"{1e3 * TIME_STEP_S:g} ms step, output z_ddot (sprung-mass centre of "
                    f"gravity). The amplitudes compared are the steady-state peak amplitudes "
                    f"of the fundamental line (exact, no time stepping); the table also gives "
@@ -525,7 +526,9 @@ def document_blocks(study, files: Sequence[str], command: str) -> list:
         "standard is superseded by ISO 2631-1:1997; its boundaries here are the standard's "
         "fatigue-decreased proficiency plateau values and frequency law, reduced comfort = "
         "FDP / 3.15 (`motocontrol.standards.ISO2631_1978_SOURCE` names the source).",
-        "**Time integration.** `control.forced_response` holds inputs linear between samples; "
+        "**Time integration.** `motocontrol.simulate` holds inputs linear between samples, as "
+        "`control.forced_response` does, and steps each mode exactly (it agrees with "
+        "`control.forced_response` to 1e-9 of each output's peak); "
         f"a {1e3 * TIME_STEP_S:g} ms step is far below the shortest period of interest.",
         f"**Fig 2 speed.** Not stated in the paper: {study.fig2.speed_kmh:g} km/h here.",
     ]))
