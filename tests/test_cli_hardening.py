@@ -463,3 +463,26 @@ def test_interrupt_is_held_back_inside_a_critical_step():
     assert seen == ["finished"]
     with pytest.raises(Terminated):
         _staging.interrupt(Terminated(signal.SIGTERM))  # outside: at once
+
+
+@POSIX
+def test_a_stop_signal_turned_into_an_error_by_other_code_is_still_the_stop(monkeypatch, capsys):
+    # A signal can arrive while a C extension calls back into Python (matplotlib
+    # drawing a figure): the handler's exception is then replaced by the
+    # extension's own error ("Invalid affine transformation matrix"). The command
+    # line must still report the stop (exit 128 + 15, one line), not a user error.
+    from motocontrol.cli import parser as cli_parser
+
+    def run(args):
+        try:
+            cli_parser._on_stop_signal(signal.SIGTERM, None)
+        except Terminated:
+            raise ValueError("Invalid affine transformation matrix") from None
+        return 0
+
+    monkeypatch.setattr(modes_cmd, "run", run)
+    assert main(["modes"]) == 128 + signal.SIGTERM
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "terminated by SIGTERM" in err
+    assert main(["modes", "--json"]) == 128 + signal.SIGTERM  # the next command starts afresh
+    capsys.readouterr()

@@ -147,15 +147,29 @@ def terminated(exc: Terminated, out: str | None = None) -> int:
 STOP_SIGNALS = tuple(getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP")
                      if hasattr(signal, n))
 _stopping = False  # a stop signal was raised: later ones are ignored while unwinding
+#: The exception a stop signal raised, kept: code the signal interrupts (a C
+#: extension calling back into Python, e.g. matplotlib while it draws) may turn
+#: it into an error of its own, which must still be reported as the stop.
+_received: BaseException | None = None
 
 
 def _on_stop_signal(signum, frame) -> None:
     """Turn a stop signal into an exception (held back in a critical step)."""
-    global _stopping
+    global _stopping, _received
     if _stopping:
         return  # already unwinding: a second Ctrl-C must not cut the cleanup short
     _stopping = True
-    _staging.interrupt(KeyboardInterrupt() if signum == signal.SIGINT else Terminated(signum))
+    _received = KeyboardInterrupt() if signum == signal.SIGINT else Terminated(signum)
+    _staging.interrupt(_received)
+
+
+def _stopped(args) -> int | None:
+    """The exit status of a stop signal received during the command, or None."""
+    if isinstance(_received, KeyboardInterrupt):
+        return interrupted(getattr(args, "out", None))
+    if isinstance(_received, Terminated):
+        return terminated(_received, getattr(args, "out", None))
+    return None
 
 
 def _install_signal_handlers() -> dict:
@@ -164,8 +178,8 @@ def _install_signal_handlers() -> dict:
     A signal that is ignored (``nohup``, a background job's SIGINT) stays
     ignored. Outside the main thread nothing is installed.
     """
-    global _stopping
-    _stopping = False
+    global _stopping, _received
+    _stopping, _received = False, None
     saved = {}
     for signum in STOP_SIGNALS:
         try:
@@ -280,11 +294,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         return terminated(exc, getattr(args, "out", None))
     except (UsageError, ValueError, TypeError, OSError, ArithmeticError, MemoryError,
             RuntimeWarning) as exc:
+        stopped = _stopped(args)  # the stop signal, turned into this error by other code
+        if stopped is not None:
+            return stopped
         if os.environ.get("MOTOCONTROL_TRACEBACK"):
             raise
         print(f"motocontrol: error: {_error(exc)}", file=sys.stderr)
         return 2
     except Exception as exc:  # noqa: BLE001 - a bug: one line and a hint, not a traceback
+        stopped = _stopped(args)
+        if stopped is not None:
+            return stopped
         if os.environ.get("MOTOCONTROL_TRACEBACK"):
             raise
         print(_internal_error(exc), file=sys.stderr)
