@@ -16,6 +16,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import motocontrol as mc
@@ -195,16 +196,21 @@ def test_fmax_above_the_librarys_range_is_refused(monkeypatch, capsys):
     _one_error(capsys.readouterr().err, "--fmin 1 Hz", "beyond the accurate range")
 
 
-def test_fmax_case_of_the_issue():
-    from motocontrol import frequency
-
-    top = getattr(frequency, "MAX_FREQUENCY_HZ", None)
-    if top is None or top >= 1e6:
-        pytest.skip("the library states no frequency limit below 1 MHz")
+def test_the_high_frequency_case_is_answered_exactly():
+    # Printed 1.26e-8 at 1 MHz before (the modal sum cancelled); the exact value
+    # is 6.19e-11. Reference: a 60-digit mpmath solve of C (jwI - A)^-1 B + D gives
+    # 6.1904284e-11 (tests/test_frequency_hardening.py holds such solves); here the
+    # direct solve of the model (method="solve"), which has no cancellation.
     res = _run("frf", "--coupling", "absolute", "--output", "z_ddot", "--fmin", "1e5",
                "--fmax", "1e6", "--points", "2", "--json")
-    assert res.returncode == 2 and res.stdout == ""
-    _one_error(res.stderr, "--fmax")
+    assert res.returncode == 0, res.stderr
+    doc = json.loads(res.stdout)
+    (ch,) = doc["channels"]
+    model = mc.build_model(coupling="absolute")
+    w = 2 * np.pi * np.array(doc["frequency_hz"])
+    ref = np.abs(mc.frf_array(model, w, ["z_ddot"], ["zg_f"], method="solve")[0][0, 0])
+    np.testing.assert_allclose(ch["magnitude"], ref, rtol=1e-9)
+    assert ch["magnitude"][1] == pytest.approx(6.1904284e-11, rel=1e-7)
 
 
 def _library_refuses_big_eccentricity():
