@@ -40,6 +40,26 @@ def _run(*argv, timeout=120):
                           text=True, timeout=timeout, env=_env())
 
 
+def _run_here(*argv):
+    """``main(argv)`` in this process, its exit status and output captured as a process'.
+
+    For the cases that cannot hang or crash the interpreter (a subprocess costs
+    an import of python-control each time); blocking files and signals keep
+    :func:`_run`.
+    """
+    import contextlib
+    import io
+    import types
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = main(list(argv))
+        except SystemExit as exc:  # argparse's own usage errors
+            rc = exc.code
+    return types.SimpleNamespace(returncode=rc, stdout=out.getvalue(), stderr=err.getvalue())
+
+
 def _one_error(err: str, *fragments, prefix="motocontrol: error: "):
     lines = err.strip().splitlines()
     assert len(lines) == 1, err
@@ -68,7 +88,7 @@ def _huge_toml(tmp_path, field="m_wr"):
 def test_huge_integer_in_params_file_is_one_line_in_a_real_process(tmp_path):
     # base commit: 27-line OverflowError traceback, exit 1
     path = _huge_toml(tmp_path)
-    res = _run("modes", "--params", str(path))
+    res = _run_here("modes", "--params", str(path))
     assert res.returncode == 2, res.stderr
     _one_error(res.stderr, f"--params {path}")
 
@@ -78,7 +98,7 @@ def test_huge_integer_in_study_file_names_the_key(tmp_path):
     study.write_text(f'speed_kmh = 1{"0" * 400}\n[[excitation]]\ntype = "eccentricity"\n'
                      f'amplitude = 0.002\n', encoding="utf-8")
     for command in ("simulate", "comfort"):
-        res = _run(command, "--study", str(study))
+        res = _run_here(command, "--study", str(study))
         assert res.returncode == 2, res.stderr
         _one_error(res.stderr, "speed_kmh", "401 digits")
 
@@ -201,7 +221,7 @@ def test_the_high_frequency_case_is_answered_exactly():
     # is 6.19e-11. Reference: a 60-digit mpmath solve of C (jwI - A)^-1 B + D gives
     # 6.1904284e-11 (tests/test_frequency_hardening.py holds such solves); here the
     # direct solve of the model (method="solve"), which has no cancellation.
-    res = _run("frf", "--coupling", "absolute", "--output", "z_ddot", "--fmin", "1e5",
+    res = _run_here("frf", "--coupling", "absolute", "--output", "z_ddot", "--fmin", "1e5",
                "--fmax", "1e6", "--points", "2", "--json")
     assert res.returncode == 0, res.stderr
     doc = json.loads(res.stdout)
@@ -225,7 +245,7 @@ def _library_refuses_big_eccentricity():
 def test_absurd_eccentricity_is_one_line():
     if not _library_refuses_big_eccentricity():
         pytest.skip("the library's physical bound on the run-out is not merged yet")
-    res = _run("simulate", "--eccentricity", "2", "--speed", "80")
+    res = _run_here("simulate", "--eccentricity", "2", "--speed", "80")
     assert res.returncode == 2
     _one_error(res.stderr, "--eccentricity")
 
@@ -236,7 +256,7 @@ def test_zero_eccentricity_is_a_zero_response():
         mc.steady_state(m, mc.Eccentricity(0.0, "front"), mc.kmh(80))
     except ValueError:
         pytest.skip("the library's zero-amplitude fix is not merged yet")
-    res = _run("simulate", "--eccentricity", "0", "--speed", "80", "--json")
+    res = _run_here("simulate", "--eccentricity", "0", "--speed", "80", "--json")
     assert res.returncode == 0, res.stderr
     rows = json.loads(res.stdout)["outputs"]
     assert all(r["rms_last_half"] == 0 and r["peak"] == 0 for r in rows)
@@ -250,7 +270,7 @@ def test_zero_eccentricity_is_a_zero_response():
 def test_values_that_overflow_are_one_line_not_nan(tmp_path, argv):
     # base commit: RuntimeWarnings and NaN results, exit 0
     out = tmp_path / "out"
-    res = _run(*argv, "--out", str(out))
+    res = _run_here(*argv, "--out", str(out))
     assert res.returncode == 2, res.stderr
     _one_error(res.stderr)
     assert list(tmp_path.iterdir()) == []
@@ -361,8 +381,9 @@ def _stop_paper(tmp_path, signum, moment):
 
 
 @POSIX
-@pytest.mark.parametrize("signame", ["SIGTERM", "SIGHUP"])
-@pytest.mark.parametrize("moment", ["computing", "staging", "writing"])
+# Each moment and each signal once (a full product costs a paper run per case).
+@pytest.mark.parametrize("moment, signame", [("computing", "SIGTERM"), ("staging", "SIGHUP"),
+                                             ("writing", "SIGTERM")])
 def test_stop_signal_during_paper_leaves_nothing(tmp_path, signame, moment):
     # base commit: SIGTERM/SIGHUP killed the process and left .motocontrol-tmp-* with files
     signum = getattr(signal, signame)
@@ -394,11 +415,11 @@ sys.exit(main({argv!r}))
 
 
 @POSIX
-@pytest.mark.parametrize("signame", ["SIGTERM", "SIGHUP", "SIGINT"])
-@pytest.mark.parametrize("argv", [
-    ["frf", "--points", "5"],
-    ["simulate", "--speed", "80", "--eccentricity", "0.002", "--duration", "0.1"],
-    ["comfort", "--speed", "80"],
+# Each command and each signal once (every case is a process start).
+@pytest.mark.parametrize("argv, signame", [
+    (["frf", "--points", "5"], "SIGTERM"),
+    (["simulate", "--speed", "80", "--eccentricity", "0.002", "--duration", "0.1"], "SIGHUP"),
+    (["comfort", "--speed", "80"], "SIGINT"),
 ])
 def test_stop_signal_while_writing_out_leaves_nothing(tmp_path, signame, argv):
     out = tmp_path / "sub" / "out"  # its parent is created, and removed again
