@@ -24,12 +24,9 @@ Stopping the program leaves nothing behind either:
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import os
 import re
 import shutil
-import socket
-import tempfile
 from pathlib import Path
 
 __all__ = ["StagedDir", "check_out_dir", "critical", "interrupt", "remove_stale"]
@@ -43,6 +40,9 @@ _STALE = re.compile(re.escape(TMP_PREFIX) + r"([0-9a-f]{8})-([0-9]+)-[A-Za-z0-9_
 
 def _host_tag() -> str:
     """8 hex digits naming this host (process ids mean something only on their host)."""
+    import hashlib
+    import socket
+
     return hashlib.sha1(socket.gethostname().encode("utf-8", "replace")).hexdigest()[:8]
 
 
@@ -256,6 +256,8 @@ class StagedDir:
                 raise OSError(exc.errno, exc.strerror, str(parent)) from None
             self._created.append(d)
         parent = self.out.absolute().parent
+        import tempfile  # here: the command line imports this module at start-up
+
         try:
             self._tmp = Path(tempfile.mkdtemp(prefix=f"{TMP_PREFIX}{_host_tag()}-{os.getpid()}-",
                                               dir=parent))
