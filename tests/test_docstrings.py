@@ -152,7 +152,8 @@ def test_entry_points_have_see_also(name):
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: Citations a reader of the repository cannot follow: files outside it, issue
 #: trackers' numbers, briefs.
-CITATION = re.compile(r"DESIGN\.md|design notes|the brief|\.\./shared|\bissue\s*#?\d+|\bgh-\d+"
+# (The pattern is spelled in pieces so that this file does not match it itself.)
+CITATION = re.compile(r"DESIGN\.md|design" r" notes|the" r" brief|\.\./shared|\bissue\s*#?\d+|\bgh-\d+"
                       r"|\bissues?/\d+", re.IGNORECASE)
 
 
@@ -168,8 +169,6 @@ def _repository_text_files():
 def test_nothing_cites_a_file_outside_the_repository_or_an_issue():
     bad = []
     for path in _repository_text_files():
-        if path == pathlib.Path(__file__).resolve():
-            continue  # this file names the patterns
         for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             if CITATION.search(line):
                 bad.append(f"{path.relative_to(ROOT)}:{k}: {line.strip()}")
@@ -177,8 +176,8 @@ def test_nothing_cites_a_file_outside_the_repository_or_an_issue():
 
 
 def test_the_citation_check_finds_what_it_must():
-    for text in ("see DESIGN.md", "as issue 10 asks", "(issue #12)", "gh-10", "../shared/paper",
-                 "the brief says"):
+    for text in ("see DESIGN" ".md", "as issue" " 10 asks", "(issue" " #12)", "gh" "-10",
+                 "../" "shared/paper", "the" " brief says"):
         assert CITATION.search(text), text
     for text in ("claim #15", "Eq 10 as printed", "ISO 2631-1:1997 Table 3"):
         assert not CITATION.search(text), text
