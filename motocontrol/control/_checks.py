@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import math
-import numbers
 
 import numpy as np
+
+from .._validate import real_number
 
 #: Wheel suffixes of the per-wheel signals, rear first.
 WHEELS = ("r", "f")
@@ -43,9 +44,7 @@ def gain(name: str, unit: str, value) -> float:
     ValueError
         If it is negative, NaN or infinite.
     """
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} [{unit}] must be a real number, got {type(value).__name__}")
-    value = float(value)
+    value = real_number(value, name, unit)  # the shared type check (huge integers too)
     if not math.isfinite(value) or value < 0:
         raise ValueError(f"{name} [{unit}] must be non-negative and finite, got {value!r}")
     return value
