@@ -110,7 +110,7 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     > 1e5: repeated or nearly defective eigenvalues) is stepped in complex
     Schur coordinates instead. The two methods agree to round-off, measured
     2e-11 of each output's peak at worst (tests/test_simulate_fast.py checks
-    1e-9); ``"exact"`` was measured 4-10 times faster than
+    1e-9); ``"exact"`` was measured 11-17 times faster than
     :func:`control.forced_response` on 20-200 s at 2 kHz, with less peak
     memory (benchmarks/README.md).
     Outputs that respond to the input rate (nonzero tread damping) get
@@ -215,6 +215,10 @@ _PHI_TERMS = 26
 #: Time samples per chunk of the output products (bounds their temporaries).
 _CHUNK = 32768
 
+#: Time samples per chunk of the modal recursions (bounds the modal
+#: coordinates held at once; small enough to stay in cache).
+_STEP_CHUNK = 8192
+
 #: The ``method`` values of :func:`simulate`.
 SIMULATION_METHODS = ("exact", "forced_response")
 
@@ -249,7 +253,8 @@ class _BlockStep:
     """Exact first-order-hold stepping of one uncoupled block of states.
 
     The block's states are ``x_b = T @ r`` with ``r`` real rows (real and
-    imaginary parts of complex coordinates); :meth:`run` fills ``r``.
+    imaginary parts of complex coordinates); :meth:`fill` writes them into
+    the state array.
     """
 
     rows: np.ndarray  # the block's state indices
@@ -261,11 +266,27 @@ class _BlockStep:
     def n_r(self) -> int:
         return self.T.shape[1]
 
-    def run(self, u: np.ndarray, r: np.ndarray) -> None:
+    def fill(self, u: np.ndarray, x: np.ndarray) -> None:
+        """The block's states into ``x[rows]`` for the inputs ``u`` (m x N)."""
+        N = u.shape[1]
         if self.kind == "modal":
-            _run_modal(*self.data, u, r)
-        else:
-            _run_schur(*self.data, u, r)
+            # In time chunks, each mode's recursion carried from one chunk to
+            # the next (lfilter's final state is the next chunk's initial
+            # one, the same arithmetic as one run): only one chunk of the
+            # modal coordinates is alive.
+            W, p, g0, g1, z0 = self.data
+            carry = [None] * p.size
+            r = np.empty((self.n_r, min(N, _STEP_CHUNK)))
+            for a in range(0, N, _STEP_CHUNK):
+                b = min(N, a + _STEP_CHUNK)
+                rc = r[:, :b - a]
+                _run_modal(W, p, g0, g1, z0, u[:, a:b], rc, carry)
+                x[self.rows, a:b] = self.T @ rc
+            return
+        r = np.empty((self.n_r, N))
+        _run_schur(*self.data, u, r)
+        for a in range(0, N, _CHUNK):
+            x[self.rows, a:a + _CHUNK] = self.T @ r[:, a:a + _CHUNK]
 
 
 def _modal_step(rows, Ab, Bb, x0b, h) -> _BlockStep | None:
@@ -289,8 +310,12 @@ def _modal_step(rows, Ab, Bb, x0b, h) -> _BlockStep | None:
                       (np.vstack([Bt.real, Bt.imag]), np.exp(zh), g0, g1, z0))
 
 
-def _run_modal(W, p, g0, g1, z0, u, r) -> None:
-    """Modal coordinates into ``r`` (real parts, then imaginary parts), in place."""
+def _run_modal(W, p, g0, g1, z0, u, r, carry) -> None:
+    """One time chunk of the modal coordinates into ``r`` (real parts, then imaginary).
+
+    ``carry[j]`` is mode j's recursion state at the end of the previous
+    chunk (None before the first chunk); it is updated in place.
+    """
     k = p.size
     np.matmul(W, u, out=r)  # the modal forcing Bt u, overwritten mode by mode
     for j in range(k):
@@ -301,8 +326,8 @@ def _run_modal(W, p, g0, g1, z0, u, r) -> None:
         # y[0] = z0, y[i+1] = p y[i] + g0 v[i] + g1 v[i+1]. Direct form II
         # transposed: y[i] = g1 v[i] + s[i-1], s[i] = g0 v[i] + p y[i]; the
         # initial state s[-1] = z0 - g1 v[0] makes y[0] = z0.
-        zj, _ = scipy.signal.lfilter([g1[j], g0[j]], [1.0, -p[j]], v,
-                                     zi=[z0[j] - g1[j] * v[0]])
+        zi = [z0[j] - g1[j] * v[0]] if carry[j] is None else carry[j]
+        zj, carry[j] = scipy.signal.lfilter([g1[j], g0[j]], [1.0, -p[j]], v, zi=zi)
         r[j] = zj.real
         r[k + j] = zj.imag
 
@@ -413,15 +438,11 @@ def _foh_states(A, B, u, x0, dt: float, blocks=None, *, modal: bool = True) -> n
             continue  # at rest and not driven: stays zero
         step = _modal_step(rows, Ab, Bb, x0b, dt) if modal else None
         steps.append(step if step is not None else _schur_step(rows, Ab, Bb, x0b, dt))
-    # Block by block: its coordinates R (real rows), then x_b = T_b R in column
-    # chunks, so only one block's R and no full-length temporary are alive.
+    # Block by block, in time chunks for the modal route, so that no
+    # full-length temporary is alive besides x itself.
     x = np.zeros((n, N))
     for s in steps:
-        R = np.empty((s.n_r, N))
-        s.run(u, R)
-        for a in range(0, N, _CHUNK):
-            x[s.rows, a:a + _CHUNK] = s.T @ R[:, a:a + _CHUNK]
-        del R
+        s.fill(u, x)
     x[:, 0] = x0  # exactly (the transform returns it to round-off)
     return x
 

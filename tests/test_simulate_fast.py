@@ -213,3 +213,29 @@ def test_grid_not_starting_at_zero_and_coarse_step():
     gcols = [INPUTS.index(n) for n in GROUND_INPUTS]
     _assert_close_to_peak(res.outputs, ref.outputs + E[:, gcols] @ sig.rate_matrix(GROUND_INPUTS),
                           1e-9, names)
+
+
+def test_record_longer_than_a_step_chunk_equals_forced_response():
+    # 30 001 points span several of the exact path's time chunks (each mode's
+    # recursion is carried across them); reference: control.forced_response on
+    # the same grid, within 1e-9 of each output's peak.
+    model = MODELS[("damped", "paper")]
+    t = np.arange(30_001) * 5e-4
+    ex = EXCITATIONS["all"]()
+    names, ref, xref = _reference(model, ex, t)
+    res = mc.simulate(model, ex, SPEED, t)
+    _assert_close_to_peak(res.outputs, ref, 1e-9, names)
+    _assert_close_to_peak(res.states, xref, 1e-9, model.state_names)
+
+
+def test_simulation_is_causal_across_chunks():
+    # A response up to time t cannot depend on the grid beyond t: the first
+    # 10 000 samples of a 30 001-point run equal a 10 000-point run, to
+    # round-off of each output's peak (closed-form property of causal stepping).
+    model = MODELS[("paper", "absolute")]
+    t = np.arange(30_001) * 5e-4
+    ex = EXCITATIONS["all"]()
+    long = mc.simulate(model, ex, SPEED, t)
+    short = mc.simulate(model, ex, SPEED, t[:10_000])
+    _assert_close_to_peak(long.outputs[:, :10_000], short.outputs, 1e-13,
+                          long.output_labels)
