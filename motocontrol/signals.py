@@ -31,6 +31,7 @@ if TYPE_CHECKING:
     import numpy
 
 __all__ = ["COORDINATES", "GROUND_INPUTS", "FORCE_INPUTS", "INPUTS", "ROAD_INPUT",
+           "GROUND_RATE_INPUTS", "VELOCITY_INPUTS", "RATE_OF",
            "SignalInfo", "SIGNALS", "INPUT_UNITS", "signal_unit", "SPRUNG_POINTS",
            "point_outputs", "point_position"]
 
@@ -42,6 +43,14 @@ GROUND_INPUTS = ("zg_r", "zg_f", "e_r", "e_f")
 FORCE_INPUTS = ("F_tr", "T_tr", "F_tf", "T_tf", "u_r", "u_f")
 #: All inputs of :meth:`MotorcycleModel.state_space`, in order.
 INPUTS = GROUND_INPUTS + FORCE_INPUTS
+#: Rates of the displacement inputs [m/s]: the inputs of the velocity-input
+#: realization, in which the tread damping's direct response to the ground
+#: and run-out rates is a proper feedthrough.
+GROUND_RATE_INPUTS = tuple(f"{n}_dot" for n in GROUND_INPUTS)
+#: All inputs of the velocity-input realization, in order.
+VELOCITY_INPUTS = GROUND_RATE_INPUTS + FORCE_INPUTS
+#: Rate input name -> the displacement input it is the rate of.
+RATE_OF = MappingProxyType(dict(zip(GROUND_RATE_INPUTS, GROUND_INPUTS)))
 #: Name of the single road input of the wheelbase-filtered system (Eq 19):
 #: the road height under the front tire [m], seen by the rear one p/U later.
 ROAD_INPUT = "zg"
@@ -101,6 +110,12 @@ def _table() -> dict[str, SignalInfo]:
     for s, side in (("r", "rear"), ("f", "front")):
         t[f"e_{s}"] = SignalInfo("m", f"radial run-out of the {side} tire", "input")
     for s, side in (("r", "rear"), ("f", "front")):
+        t[f"zg_{s}_dot"] = SignalInfo("m/s", f"rate of the ground displacement under the "
+                                             f"{side} tire", "input")
+    for s, side in (("r", "rear"), ("f", "front")):
+        t[f"e_{s}_dot"] = SignalInfo("m/s", f"rate of the radial run-out of the {side} tire",
+                                     "input")
+    for s, side in (("r", "rear"), ("f", "front")):
         t[f"F_t{s}"] = SignalInfo("N", f"vertical force on the {side} tire ring", "input")
         t[f"T_t{s}"] = SignalInfo("N m", f"torque on the {side} tire ring", "input")
     for s, side in (("r", "rear"), ("f", "front")):
@@ -114,7 +129,8 @@ def _table() -> dict[str, SignalInfo]:
 #: Every signal of the model: name -> :class:`SignalInfo` (read-only).
 SIGNALS = MappingProxyType(_table())
 #: Unit of each input of :meth:`MotorcycleModel.state_space` and of the road input.
-INPUT_UNITS = MappingProxyType({n: SIGNALS[n].unit for n in INPUTS + (ROAD_INPUT,)})
+INPUT_UNITS = MappingProxyType({n: SIGNALS[n].unit
+                                for n in INPUTS + GROUND_RATE_INPUTS + (ROAD_INPUT,)})
 
 
 def signal_unit(name: str) -> str:
