@@ -399,7 +399,9 @@ def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
         discrete systems are not supported yet).
     """
     if isinstance(system, MotorcycleModel):
-        return system.state_space(), system.params
+        # the position form's outputs, named (with tread damping the outputs
+        # driven by the input rate have no position-input form)
+        return system.state_space(system.proper_outputs), system.params
     method = getattr(system, "ride_system", None)
     if not callable(method):
         raise TypeError(f"system must be a MotorcycleModel or a linear system of the model "

@@ -44,6 +44,27 @@ tread damping is nonzero: the ring accelerations ``z_tr_ddot``, ``z_tf_ddot``
 and the tire contact forces ``F_tire_r``, ``F_tire_f``. :meth:`~MotorcycleModel.state_space`
 leaves them out in that case (asking for them raises); the frequency-domain
 functions evaluate them exactly.
+
+The velocity realization
+------------------------
+``state_space(road_input="velocity")`` takes the ground and run-out *rates*
+``zg_r_dot, zg_f_dot, e_r_dot, e_f_dot`` (:data:`~motocontrol.signals.GROUND_RATE_INPUTS`)
+as inputs, and every output is proper in it, whatever the tread damping. Its
+states are the coordinates relative to their static response to the road,
+``q - T w`` with ``T = K^-1 K_w`` (named ``<coordinate>_rel``), the true rates
+``q'`` (``<coordinate>_dot``), and an integrator state per road input that an
+output depends on statically (named after the input, ``zg_r`` ...; its
+state equation is ``w' = w_dot``). Because ``K T = K_w``::
+
+    M q'' + C q' + K (q - T w) = C_w w' + B_f f
+    y = Yq (q - T w) + Yv q' + (Cq T + Dw) w + Ywd w' + Yf f
+
+with ``Yq, Yv, Ywd, Yf`` the output map with ``q''`` eliminated; the direct
+rate term ``Ywd`` of the position form becomes a feed-through, and the
+static gain ``Cq T + Dw`` (zero for accelerations, rates, deflections and
+tire forces) is what needs the integrators. The relative states have the
+same dynamics as the position form (the same state matrix), so a loop on
+translation-invariant signals has no integrator and the same poles.
 """
 
 from __future__ import annotations
@@ -58,10 +79,12 @@ import scipy.linalg
 
 from ._validate import check_names
 from .parameters import MotorcycleParameters
-from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, SIGNALS
+from .signals import (COORDINATES, FORCE_INPUTS, GROUND_INPUTS, GROUND_RATE_INPUTS, INPUTS,
+                      SIGNALS)
 
 __all__ = [
     "COUPLINGS",
+    "ROAD_INPUT_FORMS",
     "EnergyElement",
     "OutputMap",
     "MotorcycleModel",
@@ -72,11 +95,18 @@ __all__ = [
 
 #: Accepted values of ``coupling``.
 COUPLINGS = ("paper", "absolute")
+#: Accepted values of ``road_input`` (:meth:`MotorcycleModel.state_space`).
+ROAD_INPUT_FORMS = ("position", "velocity")
 _IDX = {name: i for i, name in enumerate(COORDINATES)}
 
 # Relative accuracy [-] to which the slowest eigenvalue of the model must be
 # resolved in double precision (MotorcycleModel._check_resolvable).
 _RESOLUTION = 1e-4
+
+# Relative size [-] below which a static output gain Cq T + Dw of the velocity
+# realization is rounding of an exact zero (a translation-invariant output:
+# deflections and tire forces, whose terms cancel for the rigid static motion).
+_STATIC_RTOL = 1e-9
 
 
 def _outlier(values: np.ndarray) -> int:
@@ -526,29 +556,112 @@ class MotorcycleModel:
         E = np.hstack([Ywd[idx], np.zeros((len(idx), nf))])
         return tuple(outputs), A, np.hstack([Bw, Bf]), C, D, E
 
+    @property
+    def proper_outputs(self) -> tuple[str, ...]:
+        """The outputs the position-input realization has: all but :attr:`improper_outputs`.
+
+        Pass it as ``outputs`` to :meth:`state_space` for a model with tread
+        damping in the position form (or use ``road_input="velocity"``, which
+        has every output).
+        """
+        improper = self.improper_outputs
+        return tuple(n for n in self.outputs.names if n not in improper)
+
+    def _check_position_outputs(self, outputs, allowed, where: str) -> list[str]:
+        """Outputs of a position-input realization: the default, or the given names, checked."""
+        improper = self.improper_outputs
+        if outputs is None:
+            if improper:
+                raise ValueError(
+                    f"with tread damping c_tvr, c_tvf [N s/m] > 0 the output(s) "
+                    f"{list(improper)} respond directly to the rate of the ground/run-out input "
+                    f"and have no position-input realization, so the default output list of "
+                    f"{where} would leave them out and shift the others; use "
+                    f"road_input='velocity' (every output, rate inputs) or pass the outputs "
+                    f"explicitly (outputs=model.proper_outputs)")
+            return list(allowed)
+        outputs = list(self.check_outputs(outputs))
+        bad = [n for n in outputs if n in improper]
+        if bad:
+            raise ValueError(
+                f"output(s) {bad} respond directly to the rate of the ground/run-out input "
+                f"through the tread damping c_tv [N s/m] > 0 and have no proper position-input "
+                f"form; use road_input='velocity', the frequency-domain functions, or set "
+                f"c_tvr = c_tvf = 0")
+        return outputs
+
+    def _velocity_system(self, outputs, keep, name: str) -> control.StateSpace:
+        """The velocity-input realization on the states ``keep`` (module notes)."""
+        n = len(COORDINATES)
+        coords = np.asarray([i for i in keep if i < n])
+        rows = [self.outputs.names.index(o) for o in outputs]
+        Minv, Yq, Yv, _, Ywd, Yf = self._second_order()
+        o = self.outputs
+        # Static response of the coordinates to the road heights, K T = K_w
+        # (the torsional blocks have no road input: their rows of T are 0).
+        T = np.linalg.solve(self.K, self.K_w)
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ self.K, -Minv @ self.C]])
+        Bw = np.vstack([-T, Minv @ self.C_w])
+        Bf = np.vstack([np.zeros((n, len(FORCE_INPUTS))), Minv @ self.B_f])
+        G0 = o.Cq[rows][:, coords] @ T[coords] + o.Dw[rows]
+        # each output's scale: the largest sum of its static terms over the road inputs
+        size = (np.abs(o.Cq[rows][:, coords]) @ np.abs(T[coords])
+                + np.abs(o.Dw[rows])).max(axis=1, keepdims=True)
+        G0 = np.where(np.abs(G0) <= _STATIC_RTOL * size, 0.0, G0)
+        wcols = [j for j in range(len(GROUND_INPUTS)) if np.any(Bw[keep, j])]
+        fcols = [j for j in range(len(FORCE_INPUTS)) if np.any(Bf[keep, j])]
+        ints = [j for j in wcols if np.any(G0[:, j])]
+        ni = len(ints)
+        Av = scipy.linalg.block_diag(A[np.ix_(keep, keep)], np.zeros((ni, ni)))
+        Bv = np.block([[Bw[np.ix_(keep, wcols)], Bf[np.ix_(keep, fcols)]],
+                       [np.eye(len(wcols))[[wcols.index(j) for j in ints]],
+                        np.zeros((ni, len(fcols)))]])
+        C = np.hstack([Yq, Yv])[np.ix_(rows, keep)]
+        Cv = np.hstack([C, G0[:, ints]])
+        Dv = np.hstack([Ywd[np.ix_(rows, wcols)], Yf[np.ix_(rows, fcols)]])
+        states = [f"{COORDINATES[i]}_rel" if i < n else self.state_names[i] for i in keep]
+        states += [GROUND_INPUTS[j] for j in ints]
+        inputs = [GROUND_RATE_INPUTS[j] for j in wcols] + [FORCE_INPUTS[j] for j in fcols]
+        return control.ss(Av, Bv, Cv, Dv, inputs=inputs, outputs=list(outputs), states=states,
+                          name=name)
+
     def state_space(self, outputs: Sequence[str] | None = None,
-                    name: str = "motorcycle") -> control.StateSpace:
-        """The model as a named 20-state :class:`control.StateSpace`.
+                    name: str = "motorcycle", *,
+                    road_input: str = "position") -> control.StateSpace:
+        """The model as a named :class:`control.StateSpace`.
 
         Parameters
         ----------
         outputs : sequence of str, optional
-            Output names to include, in this order (default: every output
-            with a proper realization, see :attr:`improper_outputs`).
+            Output names to include, in this order (default: every output,
+            :attr:`output_names`).
         name : str
             System name for :func:`control.interconnect`.
+        road_input : {"position", "velocity"}
+            ``"position"``: inputs :data:`INPUTS` (ground and run-out
+            displacements [m] and the forces), 20 states
+            :attr:`state_names`. ``"velocity"``: inputs
+            :data:`~motocontrol.signals.VELOCITY_INPUTS` (ground and
+            run-out rates [m/s] and the forces), 20 states (coordinates
+            relative to their static response to the road, ``<c>_rel``,
+            and the true rates) plus an integrator state per road input
+            that a chosen output depends on statically (module notes);
+            every output has this form, whatever the tread damping.
 
         Returns
         -------
         control.StateSpace
-            Inputs :data:`INPUTS`, states :attr:`state_names`, the chosen
-            outputs.
+            The chosen inputs, states and outputs.
 
         Raises
         ------
         ValueError
-            For an unknown output name, or an output that responds to the
-            ground-input rate (nonzero tread damping).
+            For an unknown output name or ``road_input``; in the position
+            form, for an output that responds to the ground-input rate
+            (nonzero tread damping), and for the default output list of a
+            model with tread damping (which would leave those out and shift
+            the others: use ``road_input="velocity"`` or
+            ``outputs=model.proper_outputs``).
 
         Examples
         --------
@@ -558,24 +671,22 @@ class MotorcycleModel:
         (20, 10)
         >>> sys.input_labels[:4]
         ['zg_r', 'zg_f', 'e_r', 'e_f']
+        >>> vel = build_model().state_space(road_input="velocity")
+        >>> vel.nstates, vel.input_labels[:2], vel.state_labels[-4:]
+        (24, ['zg_r_dot', 'zg_f_dot'], ['zg_r', 'zg_f', 'e_r', 'e_f'])
         """
-        improper = self.improper_outputs
-        if outputs is None:
-            outputs = [n for n in self.outputs.names if n not in improper]
-        else:
-            outputs = list(self.check_outputs(outputs))
-            bad = [n for n in outputs if n in improper]
-            if bad:
-                raise ValueError(
-                    f"output(s) {bad} respond directly to the rate of the ground/run-out input "
-                    f"through the tread damping c_tv [N s/m] > 0 and have no proper state-space "
-                    f"form; use the frequency-domain functions or set c_tvr = c_tvf = 0")
+        _check_road_input(road_input)
+        if road_input == "velocity":
+            outputs = self.outputs.names if outputs is None else self.check_outputs(outputs)
+            return self._velocity_system(outputs, np.arange(2 * len(COORDINATES)), name)
+        outputs = self._check_position_outputs(outputs, self.outputs.names, "state_space()")
         names, A, B, C, D, _ = self.realization(outputs)
         return control.ss(A, B, C, D, inputs=list(INPUTS), outputs=list(names),
                           states=list(self.state_names), name=name)
 
     def ride_state_space(self, outputs: Sequence[str] | None = None,
-                         name: str = "motorcycle_ride") -> control.StateSpace:
+                         name: str = "motorcycle_ride", *,
+                         road_input: str = "position") -> control.StateSpace:
         """The vertical/pitch subsystem: the model without its torsional blocks.
 
         The torsional pairs (phi_w, phi_t) of each wheel share no mass,
@@ -591,38 +702,49 @@ class MotorcycleModel:
         ----------
         outputs : sequence of str, optional
             Outputs that do not involve a torsional coordinate (default:
-            all such proper outputs).
+            all such outputs, in :attr:`output_names` order).
         name : str
             System name.
+        road_input : {"position", "velocity"}
+            As in :meth:`state_space`: ``"velocity"`` takes the rates
+            ``zg_r_dot, zg_f_dot, e_r_dot, e_f_dot`` and has every ride
+            output whatever the tread damping (12 states plus the road
+            integrators the chosen outputs need: none for accelerations,
+            rates, deflections and tire forces).
 
         Returns
         -------
         control.StateSpace
-            12 states, the inputs that reach the ride block, the chosen
+            The inputs that reach the ride block, its states, the chosen
             outputs.
 
         Raises
         ------
         ValueError
-            For an unknown output, or one that involves a torsional
-            coordinate or the input rate.
+            For an unknown output or ``road_input``, an output that involves
+            a torsional coordinate, or, in the position form, one that
+            responds to the input rate (and the default list of a model with
+            tread damping, as in :meth:`state_space`).
         """
+        _check_road_input(road_input)
         n = len(COORDINATES)
         block = next(b for b in self.modal_blocks if _IDX["z"] in b[0])[0]
         keep = np.concatenate([block, block + n])
-        improper = self.improper_outputs
         _, A, B, C, D, E = self.realization(None)
         drop = np.setdiff1d(np.arange(2 * n), keep)
         ok = np.all(C[:, drop] == 0, axis=1)
-        allowed = [o for o, k in zip(self.outputs.names, ok) if k and o not in improper]
-        if outputs is None:
-            outputs = allowed
-        else:
-            outputs = list(self.check_outputs(outputs))
-            bad = [o for o in outputs if o not in allowed]
+        ride = [o for o, k in zip(self.outputs.names, ok) if k]
+        if outputs is not None:
+            bad = [o for o in self.check_outputs(outputs) if o not in ride]
             if bad:
-                raise ValueError(f"output(s) {bad} involve the torsional coordinates or respond "
-                                 f"to the input rate and are not outputs of the ride subsystem")
+                raise ValueError(f"output(s) {bad} involve the torsional coordinates and are "
+                                 f"not outputs of the ride subsystem")
+        if road_input == "velocity":
+            outputs = ride if outputs is None else self.check_outputs(outputs)
+            return self._velocity_system(outputs, keep, name)
+        improper = self.improper_outputs
+        outputs = self._check_position_outputs(
+            outputs, [o for o in ride if o not in improper], "ride_state_space()")
         inputs = [u for j, u in enumerate(INPUTS) if np.any(B[keep, j])]
         cols = [INPUTS.index(u) for u in inputs]
         rows = [self.outputs.names.index(o) for o in outputs]
@@ -767,6 +889,12 @@ def check_model(model) -> "MotorcycleModel":
 def _check_coupling(coupling: str) -> None:
     if coupling not in COUPLINGS:
         raise ValueError(f"coupling must be one of {COUPLINGS}, got {coupling!r}")
+
+
+def _check_road_input(road_input: str) -> None:
+    if road_input not in ROAD_INPUT_FORMS:
+        raise ValueError(f"road_input must be one of {ROAD_INPUT_FORMS} (ground and run-out "
+                         f"displacements [m] or their rates [m/s]), got {road_input!r}")
 
 
 def _is_diagonal(a: np.ndarray) -> bool:

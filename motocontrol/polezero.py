@@ -225,7 +225,7 @@ def channel_pole_zero(system, output: str | None = None, input: str | None = Non
     rtol = _check_rtol(rtol, "rtol", allow_none=True)
     origin_rtol = _check_rtol(origin_rtol, "origin_rtol", allow_none=False)
     if isinstance(system, MotorcycleModel):
-        full = system.state_space()
+        full = system.state_space(system.proper_outputs)  # the poles; outputs by name
         siso = None
         if output is not None:
             if input not in INPUTS:

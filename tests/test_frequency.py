@@ -43,7 +43,7 @@ def test_frf_matches_control_frequency_response(model, damped_model):
     # at deep antiresonances measures round-off of either method, not accuracy).
     omega = 2 * np.pi * np.logspace(-1, 2.5, 400)
     for m in (model, damped_model):
-        sys = m.state_space()
+        sys = m.state_space(m.proper_outputs)
         ref = control.frequency_response(sys, omega).complex
         got = mc.frf(m, omega, outputs=sys.output_labels).complex
         peak = np.abs(ref).max(axis=2, keepdims=True)

@@ -317,7 +317,8 @@ def test_state_space_poles_are_roots_of_lagrange_pencil(coupling, par):
     A_pen = np.block([[np.zeros((n, n)), np.eye(n)], [-ref["K"], -ref["C"]]])
     B_pen = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), ref["M"]]])
     lam_ref = _sorted_eigs(scipy.linalg.eig(A_pen, B_pen, right=False))
-    sys = build_model(par, coupling=coupling).state_space()
+    model = build_model(par, coupling=coupling)
+    sys = model.state_space(model.proper_outputs)
     assert sys.nstates == 20
     lam_lib = _sorted_eigs(np.linalg.eigvals(sys.A))
     # Tolerance: both are backward stable eigen-solvers, so each eigenvalue has an
@@ -340,7 +341,8 @@ def test_state_space_frequency_response_matches_lagrange(coupling, index):
     # realization, incl. the c_tv w' term that the library realizes by a state shift).
     par = MotorcycleParameters.paper() if index == "paper" else RANDOM_SETS[index]
     ref = reference_matrices(par, coupling)
-    sys = build_model(par, coupling=coupling).state_space()
+    model = build_model(par, coupling=coupling)
+    sys = model.state_space(model.proper_outputs)
     labels = list(sys.output_labels)
     # With tread damping c_tv != 0 the ring accelerations z_tr'', z_tf'' have a
     # direct term in w'' (improper): only those two may be missing from the outputs.

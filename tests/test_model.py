@@ -91,7 +91,7 @@ def test_tread_rate_term_against_eq16(damped, coupling):
     # The state shift must realize the c_tv zdot term exactly: agreement to
     # round-off (1e-9 relative of the largest entry per frequency).
     model = build_model(damped, coupling=coupling)
-    sys = model.state_space()
+    sys = model.state_space(model.proper_outputs)
     omega = 2 * np.pi * np.logspace(-0.5, 2.5, 60)
     ref = _eq16(model, omega)
     coords = [c for c in COORDINATES]
@@ -111,7 +111,8 @@ def test_tread_rate_term_against_eq16(damped, coupling):
 
 def test_run_out_enters_like_ground(damped):
     # Eq 25: run-out acts through k_tv and c_tv exactly as ground displacement.
-    sys = build_model(damped).state_space()
+    model = build_model(damped)
+    sys = model.state_space(model.proper_outputs)
     omega = 2 * np.pi * np.array([1.0, 10.0, 50.0])
     outs = ["z_ddot", "mu_ddot", "defl_f", "z_wf_dot"]
     g = _ss_frf(sys, outs, ["zg_r", "zg_f"], omega)
@@ -186,7 +187,13 @@ def test_improper_outputs_with_tread_damping(damped, paper):
     assert build_model(paper).improper_outputs == ()
     model = build_model(damped)
     assert set(model.improper_outputs) == {"z_tr_ddot", "z_tf_ddot", "F_tire_r", "F_tire_f"}
-    sys = model.state_space()
+    # The default output list would leave them out and shift every later
+    # output: it raises, naming them and the two ways out.
+    with pytest.raises(ValueError, match=r"'F_tire_r'.*road_input='velocity'.*proper_outputs"):
+        model.state_space()
+    with pytest.raises(ValueError, match=r"'F_tire_f'.*road_input='velocity'"):
+        model.ride_state_space()
+    sys = model.state_space(model.proper_outputs)
     assert "F_tire_r" not in sys.output_labels and "z_ddot" in sys.output_labels
     with pytest.raises(ValueError, match=r"F_tire_r.*tread damping c_tv \[N s/m\]"):
         model.state_space(outputs=["z_ddot", "F_tire_r"])
