@@ -25,7 +25,7 @@ from ..excitation import collect_harmonics, input_signals
 from ..frequency import lti_frf
 from .._validate import check_continuous
 from ..model import MotorcycleModel, check_model
-from ..signals import INPUTS
+from ..signals import GROUND_INPUTS, INPUTS, RATE_OF
 from ._checks import ControlDesignError, check_stable
 
 __all__ = [
@@ -122,14 +122,41 @@ class ClosedLoop:
 
 
 def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
-    """Ride subsystem with the performance outputs, extra outputs and the controller's reads."""
-    outs = list(PERFORMANCE_OUTPUTS)
-    if "F_tire_r" not in model.improper_outputs:
-        outs += ["F_tire_r", "F_tire_f"]
+    """Ride subsystem with the performance outputs, extra outputs and the controller's reads.
+
+    With tread damping the plant is the velocity-input form (road and
+    run-out rates as inputs), in which the tire forces are proper.
+    """
+    outs = list(PERFORMANCE_OUTPUTS) + ["F_tire_r", "F_tire_f"]
     for o in list(outputs or ()) + [r for r in reads if r in model.outputs.names]:
         if o not in outs:
             outs.append(o)
-    return model.ride_state_space(outs)
+    form = "velocity" if model.improper_outputs else "position"
+    return model.ride_state_space(outs, road_input=form)
+
+
+def _road_integrators(sys) -> np.ndarray:
+    """States of a loop that integrate a road rate input: the road heights.
+
+    The velocity-input plant carries an integrator ``w' = w_dot`` (named
+    after the road input) for each road height an output depends on
+    statically; its row of the loop's A is zero, so it adds an eigenvalue
+    0 that no controller moves. They belong to the exogenous road, and the
+    loop's stability is that of the other states (exact: a zero row of A
+    splits off an eigenvalue 0).
+    """
+    rates = [j for j, u in enumerate(sys.input_labels) if u in RATE_OF]
+    idx = [i for i, x in enumerate(sys.state_labels)
+           if any(x == g or x.endswith("_" + g) for g in GROUND_INPUTS)
+           and not np.any(sys.A[i]) and np.any(sys.B[i, rates])
+           and not np.any(np.delete(sys.B[i], rates))]
+    return np.asarray(idx, dtype=int)
+
+
+def _loop_poles(sys) -> np.ndarray:
+    """Eigenvalues of a linear loop without its road integrators (:func:`_road_integrators`)."""
+    keep = np.setdiff1d(np.arange(sys.nstates), _road_integrators(sys))
+    return np.linalg.eigvals(sys.A[np.ix_(keep, keep)])
 
 
 def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
@@ -216,12 +243,12 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     if linear:
         sys = control.ss(sys)  # a plain StateSpace keeps the signal names
         if check:
-            check_stable(name, np.linalg.eigvals(sys.A))
+            check_stable(name, _loop_poles(sys))
     elif check:
         # A nonlinear controller: its loop must at least be stable at rest
         # (the linearization about zero state and input).
         lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
-        check_stable(f"{name} (linearized at rest)", np.linalg.eigvals(lin.A))
+        check_stable(f"{name} (linearized at rest)", _loop_poles(control.ss(lin)))
     return ClosedLoop(name, sys, model, controller, linear)
 
 
@@ -335,8 +362,19 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     if missing:
         raise ValueError(f"unknown output name(s) {missing}; the loop has {sys.output_labels}")
     omega, amp = collect_harmonics(excitations, loop.model.params, speed)
-    cols = [INPUTS.index(u) for u in sys.input_labels]
+    cols = [INPUTS.index(RATE_OF.get(u, u)) for u in sys.input_labels]
+    rate = np.array([u in RATE_OF for u in sys.input_labels])
+    U = np.where(rate[:, None], 1j * omega * amp[cols], amp[cols])  # a rate input: j w amp
     rows = [sys.output_labels.index(o) for o in outputs]
-    H = lti_frf(sys.A, sys.B, sys.C[rows], sys.D[rows], omega)  # (out, in, lines)
-    Y = np.einsum("oik,ik->ok", H, amp[cols])
+    H = np.empty((len(rows), sys.ninputs, omega.size), complex)
+    keep = np.setdiff1d(np.arange(sys.nstates), _road_integrators(sys))
+    for dc in (False, True):
+        # the line at w = 0: no road rate, so the road integrators stay at
+        # rest; the loop without them is regular there
+        at = (omega == 0) if dc else (omega != 0)
+        k = keep if dc else np.arange(sys.nstates)
+        if at.any():
+            H[..., at] = lti_frf(sys.A[np.ix_(k, k)], sys.B[k], sys.C[np.ix_(rows, k)],
+                                 sys.D[rows], omega[at])
+    Y = np.einsum("oik,ik->ok", H, U)
     return omega, Y

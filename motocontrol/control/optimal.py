@@ -198,16 +198,18 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
         raise ValueError("travel_scale [m] and force_scale [N] must be positive")
     if weighting not in standards.WEIGHTING_NAMES:
         raise ValueError(f"weighting must be one of {standards.WEIGHTING_NAMES}, got {weighting!r}")
-    if "F_tire_r" in model.improper_outputs:
-        raise ControlDesignError("lqr_design reads the tire forces, which need zero tread "
-                                 "damping c_tvr = c_tvf = 0 [N s/m]")
     P = model.params
     coords = _ride_coordinates(model)
     rates = [f"{c}_dot" for c in coords]
     tire = ["F_tire_r", "F_tire_f"]
-    plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f"] + tire + coords + rates)
+    # The design plant: in the velocity-input form (tread damping) its states
+    # are the coordinates relative to their static response to the road and
+    # the rates; in the position form (no tread damping) the absolute ones,
+    # with the same dynamics from u (the same A, B_u, C).
+    form = "velocity" if model.improper_outputs else "position"
+    plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f"] + tire, road_input=form)
     states = list(plant.state_labels)
-    if states != coords + rates:  # the controller reads the state through these outputs
+    if [s.removesuffix("_rel") for s in states] != coords + rates:
         raise ControlDesignError(f"unexpected ride state order {states}")
     Wf = control.ss(standards.weighting_filter(weighting), inputs=["z_saddle_ddot"],
                     outputs=["a_w"], name=weighting)
@@ -230,31 +232,63 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     ix = [G.state_labels.index(f"{plant.name}_{s}") for s in states]  # interconnect's names
     fx = [i for i in range(G.nstates) if i not in ix]
     Kx, Kf = K[:, ix], K[:, fx]
-    # Road height under each tire from the model's tire-force output equation
-    # F = C_F x + D_F w (w = zg + e): w = D_F^-1 (F - C_F x); static response
-    # of the positions to it: T = DC gain of the coordinates w.r.t. zg.
-    road = ["zg_r", "zg_f"]
-    iF = [plant.output_labels.index(o) for o in tire]
-    ir = [plant.input_labels.index(u) for u in road]
-    DF_inv = np.linalg.inv(plant.D[np.ix_(iF, ir)])
-    T = np.asarray(plant[coords, road].dcgain()).reshape(len(coords), 2)
-    X_road = np.vstack([T, np.zeros((len(rates), 2))]) @ DF_inv   # x_road = X_road (F - C_F x)
-    # u = -Kx (x - x_road) - Kf x_f on inputs x_in = [x; F_tire]
-    Kin = np.hstack([Kx + Kx @ X_road @ plant.C[iF], -Kx @ X_road])
-    # The controller's copy of the filter is driven by the saddle
-    # acceleration of the model's output equation a = C_a x + D_aw w + D_au u,
-    # with w from the tire forces and u the controller's own output (reading
-    # z_saddle_ddot itself would close an algebraic loop through D_au).
-    ia = plant.output_labels.index("z_saddle_ddot")
-    iu = [plant.input_labels.index(u) for u in ("u_r", "u_f")]
-    Daw, Dau = plant.D[ia, ir], plant.D[[ia]][:, iu]
-    Ca_in = np.concatenate([plant.C[ia] - Daw @ DF_inv @ plant.C[iF], Daw @ DF_inv])[None, :]
-    ctrl = control.ss(Wf.A - Wf.B @ Dau @ Kf, Wf.B @ (Ca_in - Dau @ Kin), -Kf, -Kin,
-                      inputs=states + tire, outputs=["u_r", "u_f"],
-                      states=[f"{weighting}_{i}" for i in range(Wf.nstates)], name=name)
+    ctrl = _lqr_controller(model, plant, Wf, Kx, Kf, coords, name)
     return LQRDesign(ctrl, np.hstack([Kx, Kf]), G,
                      {"comfort": qa, "travel": qd, "tire": qt, "force": r},
                      {"travel": d0, "tire": tuple(loads), "force": u0}, E)
+
+
+def _lqr_controller(model, plant, Wf, Kx, Kf, coords, name) -> control.StateSpace:
+    """The implemented LQR law ``u = -Kx (x - x_road) - Kf x_f`` from measured signals.
+
+    Joined by :func:`control.interconnect` from small named blocks:
+
+    * the road height under each tire, ``w = zg + e``, from the tread's force
+      law ``F = k (w - z_T) + c (w' - z_T')`` (Eqs 8, 11 with Eq 25):
+      ``(k + c s) w = F + k z_T + c z_T'``; for ``c = 0`` a static gain, for
+      ``c > 0`` the first-order filter ``1/(k + c s)`` (its pole ``-k/c``
+      cancels against the road, so its estimate equals ``w``);
+    * the state relative to the road, ``x - [T w; 0]``, with ``T`` the static
+      response of the coordinates to the road (the position form's DC gain);
+    * the comfort filter's copy, driven by the saddle acceleration of the
+      model's output equation ``a = C_a (x - x_road) + D_au u`` (reading
+      ``z_saddle_ddot`` itself would close an algebraic loop through
+      ``D_au``), with its states as outputs;
+    * the gain.
+    """
+    P = model.params
+    rates = [f"{c}_dot" for c in coords]
+    rel = [f"{c}_rel" for c in coords + rates]  # the signals of the relative state
+    road = ["zg_r", "zg_f"]
+    T = np.asarray(model.ride_state_space(coords)[:, road].dcgain()).reshape(len(coords), 2)
+    blocks = []
+    for j, s in enumerate(("r", "f")):
+        k, c = getattr(P, f"k_tv{s}"), getattr(P, f"c_tv{s}")
+        ins = [f"F_tire_{s}", f"z_t{s}", f"z_t{s}_dot"]
+        if c > 0:
+            est = control.ss([[-k / c]], [[1 / c, k / c, 1.0]], [[1.0]], [[0.0, 0.0, 0.0]])
+        else:
+            est = control.ss([], [], [], [[1 / k, 1.0, 0.0]])
+        blocks.append(control.ss(est, inputs=ins, outputs=[f"w_{s}"],
+                                 states=["w"] if c > 0 else [], name=f"road_{s}"))
+    X = np.vstack([T, np.zeros((len(rates), 2))])
+    blocks.append(control.ss([], [], [], np.hstack([np.eye(len(rel)), -X]),
+                             inputs=coords + rates + ["w_r", "w_f"], outputs=rel,
+                             name="relative"))
+    ia = plant.output_labels.index("z_saddle_ddot")
+    iu = [plant.input_labels.index(u) for u in ("u_r", "u_f")]
+    blocks.append(control.ss([], [], [], np.hstack([plant.C[[ia]], plant.D[[ia]][:, iu]]),
+                             inputs=rel + ["u_r", "u_f"], outputs=["a_model"], name="accel"))
+    nf = Wf.nstates
+    xf = [f"{Wf.name}_{i}" for i in range(nf)]
+    blocks.append(control.ss(Wf.A, Wf.B, np.eye(nf), np.zeros((nf, 1)), inputs=["a_model"],
+                             outputs=xf, states=[str(i) for i in range(nf)], name=Wf.name))
+    blocks.append(control.ss([], [], [], -np.hstack([Kx, Kf]), inputs=rel + xf,
+                             outputs=["u_r", "u_f"], name="gain"))
+    tire = ["F_tire_r", "F_tire_f"]
+    return control.ss(control.interconnect(blocks, inputs=coords + rates + tire,
+                                           outputs=["u_r", "u_f"], name=name,
+                                           check_unused=False))
 
 
 @dataclass(frozen=True)
