@@ -505,9 +505,6 @@ def test_comparison_refuses_ambiguous_loops(model, loops):
     other = mc.build_model(coupling="absolute")
     with pytest.raises(ValueError, match="different model"):
         cd.compare_controllers(other, [loops["skyhook"]], road_classes=())
-    damped = mc.build_model(model.params.replace(c_tvr=10.0, c_tvf=10.0))
-    with pytest.raises(cd.ControlDesignError, match="tread damping"):
-        cd.compare_controllers(damped, [], road_classes=())
 
 
 def test_semi_active_asked_to_add_energy(model):

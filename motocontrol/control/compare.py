@@ -397,8 +397,6 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
 
     Raises
     ------
-    ControlDesignError
-        If the model has tread damping.
     ValueError
         If two loops share a name, a loop is named "passive", a loop comes
         from another model, or the road is too short for the warm-up.
@@ -428,9 +426,6 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     z_e 2 mm            0.405    0.400
     """
     model = check_model(model)
-    if "F_tire_r" in model.improper_outputs:
-        raise ControlDesignError("compare_controllers reports dynamic tire loads, which need "
-                                 "zero tread damping c_tvr = c_tvf = 0 [N s/m]")
     if progress is not None and not callable(progress):
         raise TypeError(f"progress must be a callable progress(step, total, message) or None, "
                         f"got {type(progress).__name__}")

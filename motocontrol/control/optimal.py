@@ -24,6 +24,7 @@ import numpy as np
 
 from .. import standards
 from ..model import MotorcycleModel, check_model
+from ..reduction import Reduction, reduce_system
 from ._checks import WHEELS, ControlDesignError, check_stable, gain
 
 __all__ = ["LQRDesign", "lqr_design", "HinfDesign", "hinf_design", "HINF_MEASUREMENTS"]
@@ -324,6 +325,8 @@ class HinfDesign:
     generalized_plant: control.StateSpace
     weighted_closed_loop: control.StateSpace
     weights: Mapping
+    full_controller: control.StateSpace | None = None
+    reduction: Reduction | None = None
 
     @property
     def controller_stable(self) -> bool:
@@ -373,7 +376,7 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
                 road_corner_hz: float = 0.1, travel_scale: float = 0.02,
                 force_scale: float = 1000.0, noise_deflection: float = 1e-3,
                 noise_acceleration: float = 0.1, suboptimality: float = 1.05,
-                name: str = "hinf") -> HinfDesign:
+                order: int | None = None, name: str = "hinf") -> HinfDesign:
     """Output-feedback H-infinity design with an ISO 2631-1 Wk comfort objective.
 
     Generalized plant (all built by :func:`control.interconnect` on named
@@ -459,17 +462,24 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
     if gain("suboptimality", "-", suboptimality) < 1:
         raise ValueError(f"suboptimality [-] must be at least 1 (gamma below the optimum has "
                          f"no controller), got {suboptimality!r}")
-    if "F_tire_r" in model.improper_outputs:
-        raise ControlDesignError("hinf_design needs proper tire-force outputs: set the tread "
-                                 "damping c_tvr = c_tvf = 0 [N s/m] in the design model")
+    if order is not None and (isinstance(order, bool) or not isinstance(order, (int, np.integer))
+                              or order < 0):
+        raise ValueError(f"order must be a non-negative integer (controller states) or None, "
+                         f"got {order!r}")
     P = model.params
+    # With tread damping the tire forces are proper only in the velocity-input
+    # form: the road shaping then delivers the rate s road_scale/(s + eps) w.
+    velocity = bool(model.improper_outputs)
     plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f", "F_tire_r", "F_tire_f",
-                                    "z_susp_r_ddot", "z_susp_f_ddot"])
+                                    "z_susp_r_ddot", "z_susp_f_ddot"],
+                                   road_input="velocity" if velocity else "position")
     eps = 2 * np.pi * road_corner_hz
     blocks = [plant]
     for s in WHEELS:
-        blocks.append(control.ss([[-eps]], [[1.0]], [[road_scale]], [[0.0]], inputs=[f"w_{s}"],
-                                 outputs=[f"zg_{s}"], name=f"road_{s}"))
+        c, d = (-eps * road_scale, road_scale) if velocity else (road_scale, 0.0)
+        blocks.append(control.ss([[-eps]], [[1.0]], [[c]], [[d]], inputs=[f"w_{s}"],
+                                 outputs=[f"zg_{s}_dot" if velocity else f"zg_{s}"],
+                                 name=f"road_{s}"))
     Wk = control.ss(standards.weighting_filter("Wk"))
     blocks.append(control.ss(Wk.A, Wk.B, qa * Wk.C, qa * Wk.D, inputs=["z_saddle_ddot"],
                              outputs=["p_comfort"], name="Wk"))
@@ -505,13 +515,19 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
                       name=name)
     opt = control.ss(K0.A, K0.B, K0.C, K0.D, inputs=list(HINF_MEASUREMENTS),
                      outputs=["u_r", "u_f"], name=f"{name}_optimal")
-    k_y = control.ss(Ak, Bk, Ck, Dk, inputs=meas, outputs=["u_r", "u_f"], name=name)
+    full, red = ctrl, None
+    if order is not None:
+        red = reduce_system(ctrl, order)
+        ctrl = control.ss(red.system, name=name)
+    k_y = control.ss(ctrl.A, ctrl.B, ctrl.C, ctrl.D, inputs=meas, outputs=["u_r", "u_f"],
+                     name=name)
     CL = control.ss(control.interconnect([Pg, k_y], inputs=w_in, outputs=perf,
                                          name=f"{name}_weighted", check_unused=False))
-    check_stable(name, np.linalg.eigvals(CL.A))
+    check_stable(name if red is None else f"{name} (reduced to order {ctrl.nstates})",
+                 np.linalg.eigvals(CL.A))
     return HinfDesign(ctrl, gam, float(gam0), opt, Pg, CL,
                       {"comfort": qa, "travel": qd, "tire": qt, "force": qu,
                        "road_scale": road_scale, "road_corner_hz": road_corner_hz,
                        "noise_deflection": noise_deflection,
                        "noise_acceleration": noise_acceleration,
-                       "suboptimality": float(suboptimality)})
+                       "suboptimality": float(suboptimality)}, full, red)

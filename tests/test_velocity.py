@@ -1,0 +1,249 @@
+"""The velocity-input realization, controllers with tread damping, and model reduction."""
+
+import control
+import numpy as np
+import pytest
+
+import motocontrol as mc
+from motocontrol import control as cd
+from motocontrol.reduction import reduce_system
+from motocontrol.signals import GROUND_RATE_INPUTS, INPUTS, RATE_OF
+
+W = 2 * np.pi * np.logspace(-0.5, 2.5, 40)  # 0.3 Hz to 300 Hz [rad/s]
+
+
+@pytest.fixture(scope="module")
+def model():
+    return mc.build_model()
+
+
+@pytest.fixture(scope="module")
+def damped():
+    # the tread damping of the measured case
+    return mc.build_model(mc.MotorcycleParameters.paper().replace(c_tvr=200.0, c_tvf=200.0))
+
+
+@pytest.fixture(scope="module")
+def hinf_damped(damped):
+    # one H-infinity design (the slow part of these tests): with tread
+    # damping, and reduced to order 6
+    return cd.hinf_design(damped, order=6)
+
+
+def _rate_reference(m, sys, w, outputs):
+    """The open model's exact FRF (E handled exactly) in the columns of ``sys``'s inputs.
+
+    A rate input's column is the displacement's column divided by j w.
+    """
+    H = np.asarray(mc.frf(m, w, outputs=list(outputs)).complex).reshape(len(outputs),
+                                                                      len(INPUTS), len(w))
+    cols = [INPUTS.index(RATE_OF.get(u, u)) for u in sys.input_labels]
+    scale = np.array([1 / (1j * w) if u in RATE_OF else np.ones_like(w) for u in sys.input_labels])
+    return H[:, cols] * scale[None]
+
+
+def _assert_frf_close(got, ref, rtol):
+    peak = np.abs(ref).max(axis=2, keepdims=True)
+    assert np.all(np.abs(got - ref) <= rtol * peak + 1e-300)
+
+
+# ------------------------------------------------------------ velocity form
+def test_velocity_form_keeps_every_output_in_place(model, damped):
+    # The measured case: with c_tvr = c_tvf = 200 the position form lost the
+    # tire forces and ring accelerations (41 outputs instead of 45, later
+    # positions shifted). The velocity form has all 45, in the undamped order.
+    for m in (model, damped):
+        sys = m.state_space(road_input="velocity")
+        assert sys.output_labels == list(model.output_names) and sys.noutputs == 45
+        assert sys.input_labels[:4] == list(GROUND_RATE_INPUTS)
+        assert sys.state_labels[-4:] == ["zg_r", "zg_f", "e_r", "e_f"]
+        # Reference: the model's exact frequency response (modal path with the
+        # input-rate term E exactly), road/run-out columns divided by j w;
+        # 1e-9 of each channel's peak (round-off of either method).
+        _assert_frf_close(control.frequency_response(sys, W).complex,
+                          _rate_reference(m, sys, W, m.output_names), 1e-9)
+
+
+def test_velocity_ride_form_and_its_integrators(damped):
+    outs = ["z_saddle_ddot", "F_tire_r", "F_tire_f", "z_tr_ddot", "defl_f", "z"]
+    sys = damped.ride_state_space(outs, road_input="velocity")
+    assert sys.input_labels == ["zg_r_dot", "zg_f_dot", "e_r_dot", "e_f_dot",
+                                "F_tr", "F_tf", "u_r", "u_f"]
+    # Only the coordinate z depends statically on the road: 12 states plus
+    # one integrator per road input; translation-invariant outputs need none.
+    assert sys.nstates == 16
+    assert damped.ride_state_space(outs[:-1], road_input="velocity").nstates == 12
+    # Reference as above (the exact FRF of the whole open model / j w). 1e-7
+    # of the channel peak: the cross channels (a front input to the rear ring
+    # acceleration) are 1e3-1e4 below the direct ones of the same output, and
+    # both methods carry round-off of the direct ones (measured 1e-8 at most).
+    _assert_frf_close(control.frequency_response(sys, W).complex,
+                      _rate_reference(damped, sys, W, outs), 1e-7)
+    # The ride states have the position form's dynamics (same poles).
+    pos = damped.ride_state_space(["z"])
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(sys.A[:12, :12])),
+                               np.sort_complex(np.linalg.eigvals(pos.A)), rtol=1e-12)
+
+
+def test_position_form_refuses_a_silent_shift(damped):
+    with pytest.raises(ValueError, match=r"F_tire_r.*road_input='velocity'"):
+        damped.state_space()
+    with pytest.raises(ValueError, match="road_input must be one of"):
+        damped.state_space(road_input="rate")
+    assert len(damped.proper_outputs) == 41
+
+
+# ------------------------------------------------- controllers with damping
+def _closed_loop_reference(m, ctrl, outputs, w):
+    """Loop FRF from [zg_r, zg_f] by the feedback formula on the open model's exact FRF.
+
+    y = Pyw w + Pyu u, m = Pmw w + Pmu u, u = K m: u = (I - K Pmu)^-1 K Pmw w.
+    Independent of the velocity realization and of control.interconnect.
+    """
+    reads = list(ctrl.input_labels)
+    names = list(outputs) + [r for r in reads if r not in outputs]
+    H = np.asarray(mc.frf(m, w, outputs=names, inputs=["zg_r", "zg_f", "u_r", "u_f"]).complex)
+    H = np.concatenate([H[:len(outputs)], H[[names.index(r) for r in reads]]])
+    K = control.frequency_response(ctrl, w).complex  # (2, reads, w)
+    ny = len(outputs)
+    out = np.empty((ny, 2, len(w)), complex)
+    for k in range(len(w)):
+        Pyw, Pyu = H[:ny, :2, k], H[:ny, 2:, k]
+        Pmw, Pmu = H[ny:, :2, k], H[ny:, 2:, k]
+        Kk = K[:, :, k]
+        u = np.linalg.solve(np.eye(2) - Kk @ Pmu, Kk @ Pmw)
+        out[:, :, k] = Pyw + Pyu @ u
+    return out
+
+
+def _loop_rate_frf(loop, outputs, w):
+    sys = loop.system
+    rows = [sys.output_labels.index(o) for o in outputs]
+    cols = [sys.input_labels.index(u) for u in ("zg_r_dot", "zg_f_dot")]
+    return control.frequency_response(sys[rows, cols], w).complex * (1j * w)
+
+
+def test_lqr_with_tread_damping(damped):
+    # The measured case: lqr_design raised with tread damping.
+    d = cd.lqr_design(damped)
+    loop = cd.close_loop(damped, d.controller)  # checks stability
+    assert loop.system.input_labels[:2] == ["zg_r_dot", "zg_f_dot"]
+    # Reference poles: control.lqr's closed loop of the design model, plus the
+    # tread-force road estimate's poles -k_tv/c_tv (Eqs 8, 11), plus the four
+    # road-height integrators at 0 (the loop reads the absolute coordinates).
+    P = damped.params
+    want = np.concatenate([d.closed_loop_poles, [-P.k_tvr / P.c_tvr, -P.k_tvf / P.c_tvf],
+                           np.zeros(4)])
+    got = loop.poles()
+    key = lambda p: (round(p.real, 3), round(p.imag, 3))  # noqa: E731
+    np.testing.assert_allclose(sorted(got, key=key), sorted(want, key=key), rtol=1e-7,
+                               atol=1e-9 * np.abs(want).max())
+    # Reference FRF: the feedback formula on the open model's exact FRF; the
+    # loop's road-rate response times j w is the road-height response;
+    # 1e-8 of each channel's peak.
+    outs = ["z_saddle_ddot", "F_tire_r", "F_tire_f", "defl_r"]
+    _assert_frf_close(_loop_rate_frf(loop, outs, W),
+                      _closed_loop_reference(damped, d.controller, outs, W), 1e-8)
+
+
+def test_hinf_with_tread_damping_reduced(damped, hinf_damped):
+    # The measured case: hinf_design raised with tread damping; the full
+    # H-infinity controller has order 22.
+    h = hinf_damped
+    assert h.full_controller.nstates == 22 and h.controller.nstates == 6
+    assert h.controller.input_labels == list(cd.HINF_MEASUREMENTS)
+    assert np.all(np.linalg.eigvals(h.weighted_closed_loop.A).real < 0)
+    loop = cd.close_loop(damped, h.controller)  # stability checked
+    outs = ["z_saddle_ddot", "F_tire_f"]
+    _assert_frf_close(_loop_rate_frf(loop, outs, W),
+                      _closed_loop_reference(damped, h.controller, outs, W), 1e-8)
+    # The reduced controller stays within the a-priori bound of the full one.
+    # Reference: the full controller's FRF (control.frequency_response, not
+    # the reduction); grid over its bandwidth.
+    w = 2 * np.pi * np.logspace(-2, 3.5, 300)
+    diff = (control.frequency_response(h.full_controller, w).complex
+            - control.frequency_response(h.controller, w).complex)
+    worst = max(np.linalg.norm(diff[:, :, k], 2) for k in range(len(w)))
+    assert 0 < worst <= h.reduction.error_bound * (1 + 1e-9)
+    hsv = h.reduction.hankel_singular_values
+    np.testing.assert_allclose(h.reduction.error_bound, 2 * hsv[6:].sum(), rtol=1e-12)
+
+
+def test_comparison_with_tread_damping(damped):
+    # The measured case: compare_controllers raised with tread damping. The
+    # passive row's periodic steady state must equal the open model's exact
+    # steady state (simulation.steady_state, an independent path through the
+    # model's FRF with the rate term E), 1e-9 of the amplitude peak.
+    ecc = mc.Eccentricity(0.002, "front")
+    om, Y = cd.loop_steady_state(cd.passive_loop(damped), ecc, 22.2,
+                                 ["z_saddle_ddot", "F_tire_f"])
+    ref = mc.steady_state(damped, ecc, 22.2, outputs=["z_saddle_ddot", "F_tire_f"])
+    np.testing.assert_allclose(om, ref.omega, rtol=1e-12)
+    ref_amp = np.asarray(ref.amplitudes)
+    assert np.abs(Y - ref_amp).max() <= 1e-9 * np.abs(ref_amp).max()
+    comp = cd.compare_controllers(damped, [cd.close_loop(damped, cd.skyhook(2000.0))],
+                                  road_classes=(), speeds_kmh=(80.0,),
+                                  nonuniformities={"z_e 2 mm": ecc})
+    assert {r.controller for r in comp.rows} == {"passive", "skyhook"}
+
+
+# --------------------------------------------------------------- reduction
+def test_reduction_of_the_road_channel(model):
+    # The measured case: control.balred(model channel, 8) returned a zero
+    # system (largest gain 5e-19 against 6.9e3), kept the unreachable
+    # torsional modes, and lost the names.
+    red = reduce_system(model.state_space(), 8, inputs=["zg_f"], outputs=["z_saddle_ddot"])
+    sys = red.system
+    assert sys.input_labels == ["zg_f"] and sys.output_labels == ["z_saddle_ddot"]
+    assert sys.nstates == 8 and sys.state_labels[0] == "x_red[0]"
+    assert set(red.removed_states) == {f"phi_{k}{s}{d}" for k in "wt" for s in "rf"
+                                       for d in ("", "_dot")}
+    # Reference HSVs: python-control's own routine on the 12-state ride channel
+    # (asymptotically stable, built independently of the separation).
+    ride = model.ride_state_space(["z_saddle_ddot"])[:, "zg_f"]
+    # 1e-10 of the largest (both are backward stable: round-off of the largest).
+    ref = control.hankel_singular_values(ride)
+    np.testing.assert_allclose(red.hankel_singular_values, ref, rtol=0, atol=1e-10 * ref[0])
+    # Reference FRF: the model's exact modal FRF of the full 20-state model.
+    w = 2 * np.pi * np.logspace(-1, 3, 400)
+    full = np.asarray(mc.frf(model, w, outputs=["z_saddle_ddot"], inputs=["zg_f"]).complex).ravel()
+    got = control.frequency_response(sys, w).complex.ravel()
+    assert np.abs(got).max() == pytest.approx(np.abs(full).max(), rel=0.01)
+    assert np.abs(got - full).max() <= red.error_bound * (1 + 1e-9)
+    assert red.error_bound == pytest.approx(2 * red.discarded.sum())
+
+
+def test_reduction_keeps_the_marginal_part_exactly(model):
+    # Velocity form: the coordinate z integrates the road rate (a pole at 0,
+    # reachable): it is kept exactly, the stable rest balanced; the other
+    # road integrators are unreachable from zg_f_dot and removed.
+    sys = model.state_space(["z"], road_input="velocity")
+    red = reduce_system(sys, 7, inputs=["zg_f_dot"])
+    assert red.kept_exactly == 1 and red.order == 7
+    assert {"zg_r", "e_r", "e_f"} <= set(red.removed_states)
+    w = 2 * np.pi * np.logspace(-1, 2, 60)
+    ref = control.frequency_response(sys[:, "zg_f_dot"], w).complex.ravel()
+    got = control.frequency_response(red.system, w).complex.ravel()
+    assert np.abs(got - ref).max() <= red.error_bound * (1 + 1e-9)
+    # A tolerance picks the order: the bound within tol times the largest HSV.
+    by_tol = reduce_system(sys, inputs=["zg_f_dot"], tol=1e-3)
+    assert by_tol.error_bound <= 1e-3 * by_tol.hankel_singular_values[0]
+
+
+def test_reduction_refuses_bad_arguments(model):
+    sys = model.state_space(["z_ddot"])
+    with pytest.raises(ValueError, match="order must be a non-negative integer"):
+        reduce_system(sys, -1)
+    with pytest.raises(ValueError, match="not both"):
+        reduce_system(sys, 4, tol=1e-3)
+    with pytest.raises(ValueError, match=r"unknown input name 'zg'"):
+        reduce_system(sys, 4, inputs=["zg"])
+    with pytest.raises(ValueError, match=r"tol \[-\] must be a positive"):
+        reduce_system(sys, tol=0.0)
+    with pytest.raises(TypeError, match="control.StateSpace"):
+        reduce_system(control.tf([1], [1, 1]), 1)
+    vel = model.state_space(["z"], road_input="velocity")
+    with pytest.raises(ValueError, match="marginally stable or unstable"):
+        reduce_system(vel, 0, inputs=["zg_f_dot"])
+    with pytest.raises(ValueError, match="order must be a non-negative integer"):
+        cd.hinf_design(model, order=2.5)
