@@ -26,7 +26,8 @@ from numpydoc.docscrape import FunctionDoc
 import motocontrol
 
 ENTRY_POINTS = ["motocontrol.model.build_model", "motocontrol.modal.modal_table",
-                "motocontrol.frequency.frf", "motocontrol.frequency.wheelbase_frf",
+                "motocontrol.frequency.frf", "motocontrol.reduction.reduce_system",
+                "motocontrol.frequency.wheelbase_frf",
                 "motocontrol.simulation.simulate", "motocontrol.simulation.steady_state",
                 "motocontrol.ride.road_response", "motocontrol.ride.random_road_comfort",
                 "motocontrol.ride.nonuniformity_comfort", "motocontrol.ride.comfort_map",

@@ -24,7 +24,7 @@ from ..model import MotorcycleModel, check_model
 from ..ride import road_response
 from ..simulation import line_spectrum_rms, line_spectrum_waveform
 from ..units import kmh
-from ._checks import ControlDesignError, gain
+from ._checks import gain
 from .loop import ClosedLoop, loop_steady_state, passive_loop, simulate_closed_loop
 
 __all__ = ["ComparisonRow", "Comparison", "compare_controllers"]

@@ -7,6 +7,10 @@ damping they are undamped and would make every closed loop only marginally
 stable). :func:`close_loop` joins a controller to it with
 :func:`control.interconnect`; the closed loop keeps the plant's input and
 output names and exposes the actuator forces ``u_r``, ``u_f`` as outputs.
+With tread damping the tire forces respond to the road rate directly, and
+the plant is the velocity-input ride subsystem
+(``ride_state_space(road_input="velocity")``): the loop's road and run-out
+inputs are then the rates ``zg_r_dot, zg_f_dot, e_r_dot, e_f_dot`` [m/s].
 
 Sign conventions: the actuator force ``u`` acts between the sprung mass and
 the wheel, positive pushing them apart, along the suspension deflection
@@ -54,7 +58,9 @@ class ClosedLoop:
     system : control.InputOutputSystem
         The closed loop (a :class:`control.StateSpace` when linear). Inputs:
         the plant's inputs the controller does not drive (``zg_r, zg_f, e_r,
-        e_f, F_tr, F_tf``, and an actuator input the controller leaves free);
+        e_f, F_tr, F_tf``, and an actuator input the controller leaves free;
+        with tread damping the rates ``zg_r_dot ... e_f_dot`` in place of the
+        road and run-out heights, see :func:`close_loop`);
         outputs: the plant outputs and the controller's ``u_r``/``u_f``.
     model : MotorcycleModel
         The model the plant comes from (gives the wheelbase).
@@ -178,7 +184,10 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     check : bool
         Raise :class:`ControlDesignError` if a linear loop is not
         asymptotically stable, or a nonlinear one is not at rest (its
-        linearization about zero state and input).
+        linearization about zero state and input). The road-height
+        integrators of a velocity-input plant (states ``zg_r`` ..., present
+        when the controller reads a coordinate) are the road's, not the
+        loop's: their eigenvalues 0 are left out of the check.
 
     Returns
     -------

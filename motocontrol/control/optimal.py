@@ -53,8 +53,9 @@ class LQRDesign:
         Inputs: the 12 ride state signals (coordinates and rates, read from
         the plant outputs of the same names) and the tire forces
         ``F_tire_r``, ``F_tire_f``; states: the comfort filter's, driven by
-        the saddle acceleration of the model's output equation; outputs
-        ``u_r, u_f``.
+        the saddle acceleration of the model's output equation (and, with
+        tread damping, the road-height filter of each tire,
+        ``road_r_w``, ``road_f_w``); outputs ``u_r, u_f``.
     K : numpy.ndarray
         State-feedback gain on [ride states relative to the road; filter
         states] (2 x (12 + filter order)).
@@ -140,14 +141,20 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     the ride coordinates and rates and the tire forces (the road height under
     each tire follows from the model's own tire-force output equation) and
     runs its copy of the weighting filter on the saddle acceleration of the
-    model's output equation.
+    model's output equation. With tread damping the tread force also holds
+    the road *rate*, ``F = k (w - z_T) + c (w' - z_T')``, and the controller
+    recovers the road height by the first-order filter
+    ``w = (F + k z_T + c z_T')/(k + c s)`` (one state per tire, pole
+    ``-k/c``, cancelled against the road); the design model is then the
+    velocity-input ride plant, and the loop's exogenous inputs are the road
+    rates.
     Full-state feedback: on a vehicle the coordinates would come from an
     estimator; :func:`hinf_design` uses measurable signals only.
 
     Parameters
     ----------
     model : MotorcycleModel
-        Needs zero tread damping (the tire forces must be proper outputs).
+        The plant (any tread damping).
     comfort_weight, travel_weight, tire_weight, force_weight : float
         Non-negative multipliers [-]; ``force_weight`` must be positive.
     weighting : {"Wk", "Wd"}
@@ -169,8 +176,7 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     Raises
     ------
     ControlDesignError
-        If the Riccati equation has no stabilizing solution or the tread
-        damping is nonzero.
+        If the Riccati equation has no stabilizing solution.
 
     Notes
     -----
@@ -316,6 +322,13 @@ class HinfDesign:
         P closed with ``controller`` by :func:`control.interconnect`
         (named disturbance inputs and performance outputs).
     weights : dict
+        The weights as passed.
+    full_controller : control.StateSpace
+        The central controller before any reduction (``controller`` itself
+        when no ``order`` was asked for).
+    reduction : motocontrol.reduction.Reduction or None
+        The reduction to ``order`` (Hankel singular values, error bound), or
+        None.
     """
 
     controller: control.StateSpace
@@ -402,10 +415,23 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
     one hinfsyn calls, in its sub-optimal mode). With the default weights it
     is itself stable; :attr:`HinfDesign.controller_stable` says whether it is.
 
+    With tread damping the plant is the velocity-input ride subsystem (its
+    tire forces are proper there) and the road shaping delivers the road
+    rate, ``road_scale s/(s + 2 pi road_corner_hz)``: the same disturbance.
+
+    With ``order``, the delivered controller is the central one reduced by
+    :func:`motocontrol.reduction.reduce_system` (balanced truncation: the
+    Hankel singular values and the a-priori bound ``2 sum`` of the
+    discarded ones on the controller's error are in
+    :attr:`HinfDesign.reduction`), and the weighted closed loop is checked
+    stable with it; ``gamma`` stays the bound of the full controller
+    (:attr:`HinfDesign.full_controller`), which the reduced one need not
+    meet.
+
     Parameters
     ----------
     model : MotorcycleModel
-        Needs zero tread damping (the tire forces must be proper outputs).
+        The plant (any tread damping).
     comfort_weight, travel_weight, tire_weight, force_weight : float
         Non-negative multipliers [-]; ``force_weight`` positive.
     road_scale : float
@@ -423,6 +449,9 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
     suboptimality : float
         ``gamma / gamma_optimal`` [-], at least 1 (1 returns hinfsyn's
         optimal controller).
+    order : int, optional
+        States of the delivered controller (default: the full order, 22
+        with the default weights).
     name : str
         Controller name.
 
@@ -437,7 +466,11 @@ def hinf_design(model: MotorcycleModel, *, comfort_weight: float = 3.0,
     ------
     ControlDesignError
         If the synthesis fails or the weighted closed loop (plant, weights
-        and controller) is not asymptotically stable.
+        and the delivered controller, reduced or not) is not asymptotically
+        stable.
+    ValueError
+        For a weight out of range or an ``order`` that is not a
+        non-negative integer.
 
     See Also
     --------
