@@ -41,9 +41,11 @@ all of them when ``c_tv = 0``, the paper's case) ``v`` is the plain rate; the
 outputs ``*_dot`` are always the true rates. Two kinds of output then respond
 to the input *rate* directly and have no proper state-space form when the
 tread damping is nonzero: the ring accelerations ``z_tr_ddot``, ``z_tf_ddot``
-and the tire contact forces ``F_tire_r``, ``F_tire_f``. :meth:`~MotorcycleModel.state_space`
-leaves them out in that case (asking for them raises); the frequency-domain
-functions evaluate them exactly.
+and the tire contact forces ``F_tire_r``, ``F_tire_f``. The position-input
+:meth:`~MotorcycleModel.state_space` refuses them in that case (and its
+default output list refuses the model, rather than leaving them out and
+shifting the later outputs); the frequency-domain functions evaluate them
+exactly, and the velocity realization has them.
 
 The velocity realization
 ------------------------
