@@ -187,6 +187,25 @@ def test_comparison_with_tread_damping(damped):
     assert {r.controller for r in comp.rows} == {"passive", "skyhook"}
 
 
+def test_simulated_damped_loop_is_driven_by_the_rates(damped):
+    # Reference: the open model's exact simulation (simulation.simulate, FOH
+    # with the rate term E). The velocity-input loop starts at the static
+    # position on the initial run-out, the open model at rest with the tire
+    # deflected: the two differ by that start transient, decayed after 5.5 s
+    # (slowest pole -1.9 1/s), and by the sampling: forced_response
+    # interpolates the sampled rates linearly, the exact FOH the heights, a
+    # difference second order in the step (measured 3.7e-3 of the tire-force
+    # peak at 1 ms, 9e-4 at 0.5 ms); 1e-2 of each output's peak.
+    ecc = mc.Eccentricity(0.002, "front")
+    t = np.arange(0.0, 6.5, 1e-3)
+    outs = ["z_saddle_ddot", "F_tire_f"]
+    got = cd.simulate_closed_loop(cd.passive_loop(damped), ecc, 22.2, t, outputs=outs).outputs
+    ref = mc.simulate(damped, ecc, 22.2, t, outputs=outs).outputs
+    late = t >= 5.5
+    err = np.abs(got[:, late] - ref[:, late]).max(axis=1)
+    assert np.all(err <= 1e-2 * np.abs(ref[:, late]).max(axis=1))
+
+
 # --------------------------------------------------------------- reduction
 def test_reduction_of_the_road_channel(model):
     # The measured case: control.balred(model channel, 8) returned a zero

@@ -305,10 +305,22 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
     -------
     control.TimeResponseData
         Outputs named as the loop's, inputs the loop's exogenous inputs.
+
+    Notes
+    -----
+    A velocity-input loop (tread damping) is driven by the excitations'
+    rates and starts with the motorcycle at its static position on the road
+    and run-out as they are at the first time point (its coordinate outputs
+    are relative to that); a position-input loop starts at rest with the
+    tires deflected by any initial road or run-out height. The two agree
+    once that start transient has decayed.
     """
     sys = loop.system
     sig = input_signals(excitations, loop.model.params, speed, timepts)
     u = sig.matrix(sys.input_labels)
+    rate = [i for i, n in enumerate(sys.input_labels) if n in RATE_OF]
+    if rate:  # a velocity-input loop (tread damping) is driven by the rates
+        u[rate] = sig.rate_matrix([RATE_OF[sys.input_labels[i]] for i in rate])
     if loop.linear:
         res = control.forced_response(sys, sig.time, u)
     else:
