@@ -734,20 +734,22 @@ def test_out_under_a_file_is_one_clear_line(tmp_path, capsys, command):
     assert base.read_text() == "x" and [p.name for p in tmp_path.iterdir()] == ["base.toml"]
 
 
-def test_paper_with_an_excitation_outside_the_bands(tmp_path, capsys):
+def test_paper_with_an_excitation_outside_the_bands():
     # R_f = 0.06 m: the out-of-roundness of the 80 km/h claim is at 2 U/(2 pi R_f) = 118 Hz,
     # outside the 1-80 Hz of ISO 2631:1978. It used to crash (ZeroDivisionError, exit 1).
-    path = tmp_path / "small_wheel.toml"
-    MotorcycleParameters.paper().replace(R_f=0.06).to_toml(path)
-    out = tmp_path / "out"
-    assert main(["paper", "--params", str(path), "--out", str(out)]) == 0
-    # the real run end to end: where the report is, the progress, nothing left over
-    cap = capsys.readouterr()
-    assert str(out / "report.html") in cap.out
-    assert (out / "report.html").is_file() and (out / "report.md").is_file()
-    assert "[8/8]" in cap.err
-    _no_leftovers(tmp_path)
-    md = (out / "report.md").read_text(encoding="utf-8")
+    # Every stage of `motocontrol paper` but the file writing (which the paper_run
+    # fixture and test_paper_wiring cover): the study, each figure, the report text.
+    import matplotlib.pyplot as plt
+
+    from motocontrol.paper import PAPER_FIGURES, paper_figure, paper_study
+    from motocontrol.report import document_blocks, to_markdown
+
+    study = paper_study(MotorcycleParameters.paper().replace(R_f=0.06))
+    for name in PAPER_FIGURES:
+        fig = paper_figure(study, name).figure
+        fig.canvas.draw()  # laid out and drawn, as saving does
+        plt.close(fig)
+    md = to_markdown(document_blocks(study, ["report.md"], "motocontrol paper --params FILE"))
     assert "outside the 1-80 Hz range of ISO 2631:1978" in md
     assert "[a_f 1.01 R_f at 80 km/h]" in md
 

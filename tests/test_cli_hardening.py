@@ -1,6 +1,6 @@
 """Command-line hardening: every user error one line and exit 2, clean stops.
 
-The reference for each case is the rule of the house (CONTRACT11): a user
+The reference for each case is the project's command-line rule: a user
 error prints exactly one line ``motocontrol: error: ...`` on stderr and
 exits with status 2, never a traceback; a stop signal leaves nothing behind.
 The numeric test of the Pade bound compares with the Pade rational function
@@ -112,6 +112,23 @@ def test_non_utf8_files_name_the_file(tmp_path, capsys):
     _one_error(capsys.readouterr().err, str(path), "not UTF-8")
 
 
+def _run_here_or_hang(*argv, timeout=30.0):
+    """:func:`_run_here` in a daemon thread: a command that blocks fails the test.
+
+    In this process (a subprocess would cost an import of python-control);
+    a blocked read leaves the thread behind, which cannot keep the test run
+    alive (daemon).
+    """
+    import threading
+
+    box = {}
+    th = threading.Thread(target=lambda: box.update(res=_run_here(*argv)), daemon=True)
+    th.start()
+    th.join(timeout)
+    assert not th.is_alive(), f"motocontrol {' '.join(argv)} blocked for {timeout:g} s"
+    return box["res"]
+
+
 @POSIX
 @pytest.mark.parametrize("option,command", [("--params", "modes"), ("--study", "simulate")])
 def test_fifo_and_devices_are_refused_not_read(tmp_path, option, command):
@@ -119,7 +136,7 @@ def test_fifo_and_devices_are_refused_not_read(tmp_path, option, command):
     fifo = tmp_path / "pipe.toml"
     os.mkfifo(fifo)
     for path, kind in ((fifo, "named pipe"), ("/dev/zero", "device")):
-        res = _run(command, option, str(path), timeout=30)
+        res = _run_here_or_hang(command, option, str(path))
         assert res.returncode == 2, res.stderr
         _one_error(res.stderr, f"{option} {path}", kind, "only a regular file")
 
@@ -453,7 +470,7 @@ def test_sigkill_leftover_is_removed_by_the_next_run(tmp_path):
             proc.wait()
     left = _tmp_folders(tmp_path)
     assert len(left) == 1 and str(proc.pid) in left[0].name  # what a hard kill leaves
-    res = _run("frf", "--points", "3", "--out", str(tmp_path / "Y"))
+    res = _run_here("frf", "--points", "3", "--out", str(tmp_path / "Y"))  # the next run
     assert res.returncode == 0, res.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["Y"]
 
