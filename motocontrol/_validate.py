@@ -432,7 +432,7 @@ def check_finite_result(values, what: str, inputs: str) -> None:
 
 
 def check_continuous(system, what: str = "system"):
-    """Refuse a discrete-time python-control system (they are not supported yet).
+    """Refuse a discrete-time python-control system where only continuous time is supported.
 
     Parameters
     ----------
@@ -460,5 +460,5 @@ def check_continuous(system, what: str = "system"):
     shown = "True (unspecified sample time)" if dt is True else f"{plain(dt)} s"
     raise ValueError(
         f"{what} is discrete-time (dt = {shown}); motocontrol evaluates continuous-time "
-        f"systems only (dt = 0): pass the continuous-time system (before control.c2d), "
+        f"systems only here (dt = 0): pass the continuous-time system (before control.c2d), "
         f"or design it in continuous time")

@@ -75,12 +75,19 @@ from .limits import (MAX_FREQUENCY_HZ, MAX_OMEGA, MAX_PADE_ORDER, MAX_PADE_SECTI
                      PADE_ORDER, PADE_TOL)
 from .model import MotorcycleModel
 from .parameters import MotorcycleParameters
-from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS, ROAD_INPUT
+from .signals import (COORDINATES, FORCE_INPUTS, GROUND_INPUTS, GROUND_RATE_INPUTS, INPUTS,
+                      ROAD_INPUT)
 from .model import check_model as _check_model
 
 __all__ = [
     "lti_frf",
     "ride_system",
+    "as_ride_system",
+    "RideSystem",
+    "sample_time",
+    "system_frf",
+    "SYSTEM_INPUTS",
+    "TORSIONAL_INPUTS",
     "frf",
     "frf_array",
     "wheelbase_frf",
@@ -366,72 +373,333 @@ def _solved_coordinates(model: MotorcycleModel, s: np.ndarray, jcol) -> np.ndarr
     return Q.transpose(1, 2, 0)
 
 
-def ride_system(system) -> tuple[control.StateSpace, MotorcycleParameters]:
-    """The named linear system and the plant's parameters of a model or a ride system.
+#: Inputs that an excitation may drive but a ride system may lack: the ring
+#: torques reach only the torsional blocks (the rotational coordinates of the
+#: rims and rings), which the ride subsystem and every closed loop leave out
+#: (:meth:`~motocontrol.MotorcycleModel.ride_state_space`); a system without
+#: them is taken to be such a system, so they change none of its outputs.
+TORSIONAL_INPUTS = ("T_tr", "T_tf")
 
-    The ride analyses (:mod:`motocontrol.ride`) take the open model or any
-    object that carries the model's signal names and says which plant it
-    belongs to, through a method ``ride_system()`` returning ``(sys,
-    params)``: a ``control.StateSpace`` with the model's input and output
-    names and the :class:`~motocontrol.parameters.MotorcycleParameters` of
-    the plant (for the wheelbase delay and the wheel spin). A closed loop
-    of :mod:`motocontrol.control` is such an object.
+#: The input names a linear system of the model may have: the model's inputs
+#: and the ground and run-out rate inputs (:data:`~motocontrol.signals.RATE_OF`).
+SYSTEM_INPUTS = tuple(INPUTS) + tuple(GROUND_RATE_INPUTS)
+
+
+def ride_system(system, params: MotorcycleParameters | None = None, *,
+                allow_discrete: bool = True) -> tuple[control.StateSpace, MotorcycleParameters]:
+    """The named linear system and the plant's parameters of any linear system of the model.
+
+    The protocol through which every analysis (:func:`frf`,
+    :func:`wheelbase_frf`, :func:`wheelbase_system`,
+    :func:`~motocontrol.simulation.steady_state`,
+    :func:`~motocontrol.simulation.simulate`, :mod:`motocontrol.ride` ...)
+    takes a system other than the open model. Accepted:
+
+    * a :class:`~motocontrol.MotorcycleModel`: ``(model.state_space(),
+      model.params)`` (the analyses themselves keep their fast modal paths
+      for a model and do not call this);
+    * any object with a method ``ride_system()`` returning ``(sys, params)``,
+      a ``control.StateSpace`` with the model's signal names and the
+      :class:`~motocontrol.parameters.MotorcycleParameters` of its plant (a
+      closed loop of :mod:`motocontrol.control` is one);
+    * a python-control LTI system (a ``StateSpace``; a ``TransferFunction``
+      is realized, names kept), e.g. a user's :func:`control.interconnect`
+      result, whose input and output labels are model signal names. It
+      carries no plant parameters: ``params`` is then required (the
+      wheelbase for the Eq 19 delay, the wheel radii and spin of the
+      nonuniformities).
+
+    Every input label must be a model input (:data:`~motocontrol.INPUTS`) or
+    a ground/run-out rate input (``zg_r_dot, zg_f_dot, e_r_dot, e_f_dot``,
+    :data:`~motocontrol.signals.GROUND_RATE_INPUTS`); a rate input is driven
+    by the excitation's rate (``j omega`` times the line amplitude; the
+    signal's time derivative in a simulation). Inputs the system lacks are
+    not driven: asking for one is an error, except the ring torques
+    :data:`TORSIONAL_INPUTS`, which reach only the torsional blocks that a
+    ride system leaves out.
+
+    Discrete-time systems (``dt`` > 0, e.g. a sampled-data closed loop or a
+    :func:`control.c2d` result) are accepted: their responses are
+    evaluated at ``z = exp(j omega dt)`` and they are simulated on their
+    sample grid. A discrete system with an unspecified sample time
+    (``dt=True``) is refused: its frequency responses and time grid are
+    undefined.
 
     Parameters
     ----------
-    system : MotorcycleModel or object with ``ride_system()``
+    system : MotorcycleModel, object with ``ride_system()``, or control.LTI
         The system.
+    params : MotorcycleParameters, optional
+        The plant's parameters, required for a raw LTI system and refused
+        otherwise (a model or a loop carries its own).
+    allow_discrete : bool
+        Accept discrete-time systems (default); False refuses them (an
+        analysis that has no discrete form).
 
     Returns
     -------
     sys : control.StateSpace
-        The named linear system.
+        The named linear system (continuous, or discrete with ``dt`` > 0).
     params : MotorcycleParameters
         The plant's parameters.
 
     Raises
     ------
     TypeError
-        If ``system`` is neither.
+        If ``system`` is none of these, ``params`` is missing for a raw
+        LTI system or given with a model or a loop, or is not a
+        :class:`~motocontrol.parameters.MotorcycleParameters`.
     ValueError
-        If the system has no linear form (``ride_system()`` says why), or is
-        discrete-time (``dt`` > 0, e.g. built with :func:`control.c2d`:
-        discrete systems are not supported yet).
+        If the system has no linear form (``ride_system()`` says why), has
+        an input label that is not a model input (named in the message), or
+        is discrete with ``dt=True`` (or at all, with ``allow_discrete=False``).
     """
-    if isinstance(system, MotorcycleModel):
-        return system.state_space(), system.params
-    method = getattr(system, "ride_system", None)
-    if not callable(method):
-        raise TypeError(f"system must be a MotorcycleModel or a linear system of the model "
-                        f"(an object with a ride_system() method, such as a closed loop), "
-                        f"got {type(system).__name__}")
-    sys, params = method()
-    if not isinstance(sys, control.StateSpace) or not isinstance(params, MotorcycleParameters):
-        raise TypeError(f"{type(system).__name__}.ride_system() must return (control.StateSpace, "
-                        f"MotorcycleParameters), got ({type(sys).__name__}, "
-                        f"{type(params).__name__})")
-    check_continuous(sys, f"{type(system).__name__}.ride_system() system {sys.name!r}")
+    if isinstance(system, MotorcycleModel) or callable(getattr(system, "ride_system", None)):
+        if params is not None:
+            raise TypeError(f"params must not be given with a {type(system).__name__}: its "
+                            f"parameters come from its plant (params is for a raw "
+                            f"python-control system)")
+        if isinstance(system, MotorcycleModel):
+            return system.state_space(), system.params
+        sys, params = system.ride_system()
+        what = f"{type(system).__name__}.ride_system() system {sys.name!r}"
+        if not isinstance(sys, control.StateSpace) or not isinstance(params,
+                                                                     MotorcycleParameters):
+            raise TypeError(f"{type(system).__name__}.ride_system() must return "
+                            f"(control.StateSpace, MotorcycleParameters), got "
+                            f"({type(sys).__name__}, {type(params).__name__})")
+    elif isinstance(system, control.LTI):
+        what = f"system {system.name!r}"
+        if params is None:
+            raise TypeError(f"params (the plant's MotorcycleParameters) is required for a raw "
+                            f"python-control system ({what}): it gives the wheelbase and the "
+                            f"wheel geometry; pass params=model.params")
+        if not isinstance(params, MotorcycleParameters):
+            raise TypeError(f"params must be a MotorcycleParameters, got "
+                            f"{type(params).__name__}")
+        if isinstance(system, control.StateSpace):
+            sys = system
+        elif isinstance(system, control.TransferFunction):
+            sys = control.ss(system, name=system.name)  # realized, names kept
+        else:
+            raise TypeError(f"system must be a StateSpace or TransferFunction, got "
+                            f"{type(system).__name__} (a frequency response has no "
+                            f"realization)")
+    else:
+        raise TypeError(f"system must be a MotorcycleModel, a linear system of the model "
+                        f"(an object with a ride_system() method, such as a closed loop), or "
+                        f"a python-control LTI system with the model's signal names, got "
+                        f"{type(system).__name__}")
+    dt = sys.dt
+    if dt is True:
+        raise ValueError(f"{what} is discrete-time with an unspecified sample time (dt = "
+                         f"True); give it a sample time dt [s] > 0")
+    if not allow_discrete:
+        check_continuous(sys, what)
+    unknown = [u for u in sys.input_labels if u not in SYSTEM_INPUTS]
+    if unknown:
+        raise ValueError(f"{what} has input(s) {unknown} that are not model inputs; its inputs "
+                         f"must be among {', '.join(SYSTEM_INPUTS)}")
     return sys, params
 
 
-def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
-    """Frequency response C (j w I - A)^-1 B + D of any continuous-time realization.
+@dataclass(frozen=True)
+class RideSystem:
+    """A linear system of the model as the analyses use it (:func:`as_ride_system`).
+
+    Attributes
+    ----------
+    system : control.StateSpace
+        The named system (continuous, or discrete with ``dt`` > 0).
+    params : MotorcycleParameters
+        The plant's parameters.
+    response : callable or None
+        The object's own frequency response, ``response(omega, outputs,
+        inputs)`` (its ``ride_response`` method: a sampled-data closed loop
+        answers exactly at the sample instants), or None: the realization
+        is evaluated (:func:`lti_frf`).
+    """
+
+    system: control.StateSpace
+    params: MotorcycleParameters
+    response: object = None
+
+    def frf(self, omega, outputs: Sequence[str], inputs: Sequence[str], *,
+            torsional_zero: bool = False) -> np.ndarray:
+        """Response per unit of the model's inputs (:func:`system_frf`).
+
+        Parameters
+        ----------
+        omega : numpy.ndarray
+            Angular frequencies [rad/s], >= 0.
+        outputs : sequence of str
+            Output labels of the system.
+        inputs : sequence of str
+            Model input names or the system's own input labels.
+        torsional_zero : bool
+            As in :func:`system_frf`.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex response, shape (len(outputs), len(inputs), len(omega)).
+        """
+        return system_frf(self.system, omega, outputs, inputs, torsional_zero=torsional_zero,
+                          response=self.response)
+
+
+def as_ride_system(system, params: MotorcycleParameters | None = None) -> RideSystem:
+    """:func:`ride_system` as a :class:`RideSystem`, with the object's own response if any.
+
+    An object of the protocol may define, besides ``ride_system()``, a
+    method ``ride_response(omega, outputs, inputs)`` returning its complex
+    response (outputs, inputs, omega) to its own input labels; the analyses
+    then use it instead of evaluating the realization (a sampled-data
+    closed loop gives its exact sample-instant response that way).
+
+    Parameters
+    ----------
+    system : MotorcycleModel, object with ``ride_system()``, or control.LTI
+        The system.
+    params : MotorcycleParameters, optional
+        As in :func:`ride_system`.
+
+    Returns
+    -------
+    RideSystem
+        The named system, the plant's parameters and the response method.
+    """
+    sys, prm = ride_system(system, params)
+    response = getattr(system, "ride_response", None)
+    return RideSystem(sys, prm, response if callable(response) else None)
+
+
+def sample_time(sys) -> float:
+    """Sample time of a python-control system: 0 for continuous time.
+
+    Parameters
+    ----------
+    sys : control.InputOutputSystem
+        The system.
+
+    Returns
+    -------
+    float
+        ``dt`` [s]: 0 for a continuous (or timebase-free, ``dt`` None)
+        system, else the sample time.
+    """
+    dt = sys.dt
+    if dt is True:
+        raise ValueError(f"system {sys.name!r} has an unspecified sample time (dt = True)")
+    return 0.0 if dt is None else float(dt)
+
+
+def system_frf(sys: control.StateSpace, omega, outputs: Sequence[str],
+               inputs: Sequence[str], *, torsional_zero: bool = False,
+               response=None) -> np.ndarray:
+    """Response of a named linear system per unit of the model's inputs.
+
+    Column ``n`` (a model input name) is the system's response to its input
+    ``n`` plus ``j omega`` times its response to the rate input ``n_dot``
+    (the rate of a ground or run-out input, :data:`~motocontrol.signals.RATE_OF`),
+    whichever it has: per metre of that ground input, whatever realization
+    the system uses. Continuous systems are evaluated by :func:`lti_frf`,
+    discrete ones at ``z = exp(j omega dt)``.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A system of :func:`ride_system` (named inputs and outputs).
+    omega : numpy.ndarray
+        Angular frequencies [rad/s], >= 0 (checked by the caller).
+    outputs : sequence of str
+        Output labels of ``sys``.
+    inputs : sequence of str
+        Model input names (:data:`~motocontrol.INPUTS`) or the system's own
+        input labels.
+    torsional_zero : bool
+        Give a zero column for a ring torque (:data:`TORSIONAL_INPUTS`) the
+        system lacks (an excitation drives it; it reaches only the
+        torsional blocks, which a ride system leaves out) instead of raising.
+    response : callable, optional
+        ``response(omega, outputs, inputs)`` giving the response of
+        ``sys``'s outputs to its own input labels, shape (outputs, inputs,
+        omega), used instead of evaluating the realization (the
+        ``ride_response`` method of an object of the protocol,
+        :class:`RideSystem`).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex response, shape (len(outputs), len(inputs), len(omega)), in
+        output unit per input unit.
+
+    Raises
+    ------
+    ValueError
+        For an output the system lacks, or an input it has neither directly
+        nor as a rate (named in the message).
+    """
+    labels_in, labels_out = list(sys.input_labels), list(sys.output_labels)
+    missing = [o for o in outputs if o not in labels_out]
+    if missing:
+        raise ValueError(f"unknown output name(s) {missing}; system {sys.name!r} has "
+                         f"{', '.join(labels_out)}")
+    # (column, input label index, multiply by j omega)
+    parts = []
+    for c, n in enumerate(inputs):
+        found = False
+        if n in labels_in:
+            parts.append((c, labels_in.index(n), False))
+            found = True
+        rate = f"{n}_dot"
+        if n in GROUND_INPUTS and rate in labels_in:
+            parts.append((c, labels_in.index(rate), True))
+            found = True
+        if not found and not (torsional_zero and n in TORSIONAL_INPUTS):
+            raise ValueError(f"system {sys.name!r} has no input {n!r} (nor its rate); its "
+                             f"inputs are {', '.join(labels_in)}")
+    w = np.asarray(omega, dtype=float)
+    H = np.zeros((len(outputs), len(inputs), w.size), complex)
+    if not parts:
+        return H
+    used = sorted({k for _, k, _ in parts})
+    rows = [labels_out.index(o) for o in outputs]
+    if response is not None:
+        G = np.asarray(response(w, [labels_out[r] for r in rows], [labels_in[k] for k in used]))
+    else:
+        G = lti_frf(sys.A, sys.B[:, used], sys.C[rows], sys.D[np.ix_(rows, used)], w,
+                    dt=sample_time(sys))
+    for c, k, rate in parts:
+        g = G[:, used.index(k)]
+        H[:, c] += g * (1j * w)[None, :] if rate else g
+    return H
+
+
+def lti_frf(A, B, C, D, w: np.ndarray, dt: float = 0.0) -> np.ndarray:
+    """Frequency response C (j w I - A)^-1 B + D of any realization (or at z = exp(j w dt)).
 
     Modal superposition when the eigenvector matrix is well conditioned
     (condition number under the same limit as :func:`frf_array` uses),
     with batched linear solves at the frequencies where the modal sum
     cancels (the same check as :func:`frf_array`, module notes); batched
     solves everywhere otherwise. Exact to round-off at every frequency up
-    to :data:`MAX_OMEGA`.
+    to :data:`MAX_OMEGA`. A discrete-time realization (``dt`` > 0) is
+    evaluated the same way with ``j w`` replaced by ``z = exp(j w dt)``,
+    ``C (z I - A)^-1 B + D``: its response to the sampled sinusoid
+    ``exp(j w k dt)`` (what :meth:`control.StateSpace.frequency_response`
+    gives).
 
     Parameters
     ----------
     A, B, C, D : numpy.ndarray
-        State-space matrices (n x n, n x m, p x n, p x m) of a
-        continuous-time system.
+        State-space matrices (n x n, n x m, p x n, p x m).
     w : numpy.ndarray
         Angular frequencies [rad/s] (checked by the callers, see
         :func:`check_omega`).
+    dt : float
+        Sample time [s] of a discrete-time realization; 0 (default) for
+        continuous time.
 
     Returns
     -------
@@ -440,7 +708,7 @@ def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
     """
     A, B, C, D = (np.asarray(X, dtype=float) for X in (A, B, C, D))
     w = np.asarray(w, dtype=float)
-    s = 1j * w
+    s = np.exp(1j * w * dt) if dt else 1j * w
     p, m, n = C.shape[0], B.shape[1], A.shape[0]
     if n == 0:
         return np.broadcast_to(D[..., None], (p, m, len(w))).astype(complex)
@@ -466,24 +734,34 @@ def lti_frf(A, B, C, D, w: np.ndarray) -> np.ndarray:
 
 def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
         inputs: Sequence[str] | None = None, *, method: str = "auto",
-        name: str = "motorcycle") -> control.FrequencyResponseData:
+        name: str = "motorcycle", params: MotorcycleParameters | None = None
+        ) -> control.FrequencyResponseData:
     """Frequency response of the model, exact, as named FrequencyResponseData.
 
     Eq 16 generalized: any outputs (accelerations, deflections, tire forces,
-    the improper ones included) against any inputs.
+    the improper ones included) against any inputs. Any other linear system
+    of the model (a closed loop, a user's :func:`control.interconnect`
+    result with ``params``; :func:`ride_system`) is evaluated by
+    :func:`system_frf`: a discrete-time one at ``z = exp(j omega dt)``, and
+    an input ``zg_f`` of a system driven by the rate ``zg_f_dot`` as ``j
+    omega`` times that response (per metre of ``zg_f``).
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it (:func:`ride_system`).
     omega : array_like
         Angular frequencies [rad/s], positive.
     outputs, inputs : sequence of str, optional
-        Default: every output, every input.
+        Default: every output, every input (of the system).
     method : {"auto", "modal", "solve"}
-        See :func:`frf_array`.
+        See :func:`frf_array` (a model only; other systems take "auto").
     name : str
         System name of the result.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -508,8 +786,35 @@ def frf(model: MotorcycleModel, omega, outputs: Sequence[str] | None = None,
     (['z_ddot'], ['zg_f'])
     """
     w = check_omega(omega)
-    H, outs, ins = frf_array(model, w, outputs, inputs, method=method)
+    generic = _generic(model, params)
+    if generic is None:
+        H, outs, ins = frf_array(model, w, outputs, inputs, method=method)
+    else:
+        if method != "auto":
+            raise ValueError(f"method must be 'auto' for a system other than a model, got "
+                             f"{method!r}")
+        sys = generic.system
+        outs = list(sys.output_labels) if outputs is None else _names(outputs, "outputs")
+        ins = list(sys.input_labels) if inputs is None else _names(inputs, "inputs")
+        H = generic.frf(w, outs, ins)
     return control.FrequencyResponseData(H, w, inputs=list(ins), outputs=list(outs), name=name)
+
+
+def _generic(system, params) -> RideSystem | None:
+    """None for a model without ``params`` (its own fast paths), else :func:`as_ride_system`."""
+    if isinstance(system, MotorcycleModel) and params is None:
+        return None
+    return as_ride_system(system, params)
+
+
+def _names(names, what: str) -> list[str]:
+    if isinstance(names, str):
+        names = [names]
+    names = list(names)
+    if not names or not all(isinstance(n, str) for n in names):
+        raise TypeError(f"{what} must be a non-empty sequence of signal names (str), got "
+                        f"{plain(names)}")
+    return names
 
 
 def _pade_counts(order, sections) -> tuple[int, int]:
@@ -529,22 +834,29 @@ def _road_delay(model: MotorcycleModel, speed) -> float:
 
 
 def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
-                  outputs: Sequence[str] | None = None) -> control.FrequencyResponseData:
+                  outputs: Sequence[str] | None = None, *,
+                  params: MotorcycleParameters | None = None) -> control.FrequencyResponseData:
     """Eq 19: response to one road profile, front tire at t, rear at t - p/U.
 
     ``H = H_f + H_r exp(-j omega p/U)``, with H_f, H_r the responses to
-    ``zg_f`` and ``zg_r``; exact (no delay approximation).
+    ``zg_f`` and ``zg_r``; exact (no delay approximation). Any linear
+    system of the model is accepted (:func:`ride_system`, evaluated by
+    :func:`system_frf`: a discrete one at ``z = exp(j omega dt)``).
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it.
     omega : array_like
         Angular frequencies [rad/s], positive.
     speed : float
         Forward speed U [m/s], positive.
     outputs : sequence of str, optional
         Default every output.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -560,8 +872,15 @@ def wheelbase_frf(model: MotorcycleModel, omega, speed: float,
     motocontrol.ride.random_road_comfort : Ride comfort on an ISO 8608 random road.
     """
     w = check_omega(omega)
-    tau = _road_delay(model, speed)
-    H, outs, _ = frf_array(model, w, outputs, ["zg_r", "zg_f"])
+    generic = _generic(model, params)
+    if generic is None:
+        tau = _road_delay(model, speed)
+        H, outs, _ = frf_array(model, w, outputs, ["zg_r", "zg_f"])
+    else:
+        tau = generic.params.p / check_speed(speed)
+        sys = generic.system
+        outs = list(sys.output_labels) if outputs is None else _names(outputs, "outputs")
+        H = generic.frf(w, outs, ["zg_r", "zg_f"])
     Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * tau)[None, :]
     return control.FrequencyResponseData(Hs[:, None, :], w, inputs=[ROAD_INPUT],
                                          outputs=list(outs), name="wheelbase")
@@ -579,8 +898,19 @@ def _pade_ss(delay: float, order: int, sections: int) -> control.StateSpace:
 def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORDER,
                      outputs: Sequence[str] | None = None, *, sections: int | None = None,
                      tol: float = PADE_TOL, band_hz: tuple[float, float] = PADE_BAND_HZ,
-                     minimal: bool = False, name: str | None = None) -> control.StateSpace:
+                     minimal: bool = False, name: str | None = None,
+                     params: MotorcycleParameters | None = None) -> control.StateSpace:
     """The model driven by one road profile, the wheelbase delay as a Pade system.
+
+    Any linear system of the model with the ground inputs ``zg_r``, ``zg_f``
+    is accepted (a closed loop; a raw python-control system with
+    ``params``; :func:`ride_system`), its other inputs kept. For a
+    discrete-time system (sample time ``dt``) the Pade delay is discretized
+    with a first-order hold (:func:`control.c2d`, ``"foh"``, the hold the
+    sampled-data loops of :mod:`motocontrol.control` use for the road) and
+    the reported error is evaluated at ``z = exp(j omega dt)``. A system
+    driven by the ground rates (``zg_r_dot``, ``zg_f_dot``) is refused: use
+    :func:`wheelbase_frf`.
 
     The road height ``zg`` (under the front tire) goes straight to ``zg_f``
     and through ``sections`` equal Pade approximants of order ``order`` of
@@ -626,6 +956,9 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORD
         which the road cannot excite (needed for H2 norms).
     name : str, optional
         System name.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -659,9 +992,13 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORD
     >>> e.delay.order, e.delay.sections, bool(e.delay.max_error <= e.tol)
     (6, 7, True)
     """
-    model = _check_model(model)
+    generic = _generic(model, params)
+    if generic is None:
+        model = _check_model(model)
+        tau = _road_delay(model, speed)
+    else:
+        tau = generic.params.p / check_speed(speed)
     order, _ = _pade_counts(order, 1)
-    tau = _road_delay(model, speed)
     band = _check_band(band_hz)
     w_band = 2 * np.pi * np.logspace(np.log10(band[0]), np.log10(band[1]), 400)
     if sections is None:
@@ -671,28 +1008,41 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORD
         _, sections = _pade_counts(order, sections)
         _check_tol(tol)
         err = pade_error(tau, order, w_band, sections=sections)
-    plant = model.state_space(outputs)
+    if generic is None:
+        plant = model.state_space(outputs)
+        others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
+        dt = 0
+    else:
+        plant, others = _road_plant(generic.system, outputs)
+        dt = plant.dt
     out_names = tuple(plant.output_labels)
-    others = [n for n in INPUTS if n not in ("zg_r", "zg_f")]
     if minimal:
         road = plant[:, ["zg_r", "zg_f"]]
         red = control.minreal(road, verbose=False)
         plant = control.ss(red.A, red.B, red.C, red.D, inputs=["zg_r", "zg_f"],
-                           outputs=plant.output_labels, name="motorcycle_road")
+                           outputs=plant.output_labels, name="motorcycle_road", dt=dt)
         others = []
     delay = _pade_ss(tau, order, sections)
+    if dt:
+        delay = control.c2d(delay, dt, "foh")
     delay = control.ss(delay.A, delay.B, delay.C, delay.D, inputs=[ROAD_INPUT],
-                       outputs=["zg_r"], name="wheelbase_delay")
+                       outputs=["zg_r"], name="wheelbase_delay", dt=dt)
     front = control.ss([], [], [], [[1.0]], inputs=[ROAD_INPUT], outputs=["zg_f"],
-                       name="front_road")
+                       name="front_road", dt=dt)
     sys = control.interconnect(
         [plant, delay, front], inputs=[ROAD_INPUT] + others, outputs=plant.output_labels,
         name=name or "wheelbase_pade")
     # The Pade system is H_f + H_r P: its error against Eq 19 is exactly H_r (P - e^{-jw tau}).
-    H, _, _ = frf_array(model, w_band, out_names, ["zg_r", "zg_f"])
     s_ = 1j * w_band
-    num, den = control.pade(tau / sections, order)
-    P = (np.polyval(num, s_) / np.polyval(den, s_)) ** sections
+    if generic is None:
+        H, _, _ = frf_array(model, w_band, out_names, ["zg_r", "zg_f"])
+    else:
+        H = system_frf(plant, w_band, out_names, ["zg_r", "zg_f"])
+    if dt:  # the discretized delay at z = exp(j w dt)
+        P = lti_frf(delay.A, delay.B, delay.C, delay.D, w_band, dt=dt)[0, 0]
+    else:
+        num, den = control.pade(tau / sections, order)
+        P = (np.polyval(num, s_) / np.polyval(den, s_)) ** sections
     exact = np.abs(H[:, 1] + H[:, 0] * np.exp(-s_ * tau))
     diff = np.abs(H[:, 0] * (P - np.exp(-s_ * tau)))
     peak_r = np.abs(H[:, 0]).max(axis=1)
@@ -702,6 +1052,24 @@ def wheelbase_system(model: MotorcycleModel, speed: float, order: int = PADE_ORD
         delay=err, band_hz=band, tol=float(tol), outputs=out_names,
         output_error=readonly(rel), rear_peak=readonly(peak_r), peak=readonly(peak))
     return sys
+
+
+def _road_plant(sys: control.StateSpace, outputs) -> tuple[control.StateSpace, list[str]]:
+    """The chosen outputs of a ride system with ground inputs, and its other inputs."""
+    outs = list(sys.output_labels) if outputs is None else _names(outputs, "outputs")
+    missing = [o for o in outs if o not in sys.output_labels]
+    if missing:
+        raise ValueError(f"unknown output name(s) {missing}; system {sys.name!r} has "
+                         f"{', '.join(sys.output_labels)}")
+    lacking = [n for n in ("zg_r", "zg_f") if n not in sys.input_labels]
+    if lacking:
+        raise ValueError(f"system {sys.name!r} has no ground input(s) {lacking} (its inputs: "
+                         f"{', '.join(sys.input_labels)}); the Pade wheelbase system needs "
+                         f"zg_r and zg_f; use wheelbase_frf for the exact response")
+    rows = [list(sys.output_labels).index(o) for o in outs]
+    plant = control.ss(sys.A, sys.B, sys.C[rows], sys.D[rows], inputs=list(sys.input_labels),
+                       outputs=outs, dt=sys.dt, name=sys.name)
+    return plant, [n for n in sys.input_labels if n not in ("zg_r", "zg_f")]
 
 
 def _check_tol(tol) -> float:

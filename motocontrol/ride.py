@@ -46,7 +46,7 @@ import numpy as np
 
 from ._validate import check_speed
 from . import standards
-from .frequency import frf_array, lti_frf, ride_system, wheelbase_system
+from .frequency import as_ride_system, frf_array, ride_system, sample_time, wheelbase_system
 from .model import MotorcycleModel, check_model as _check_model
 from .signals import SPRUNG_POINTS, point_outputs
 from ._figures import new_figure
@@ -199,44 +199,52 @@ class RoadResponse:
         return control.ControlPlot(lines, axes, fig)
 
 
-def _road_frf(system, w: np.ndarray, outputs):
+def _road_frf(system, w: np.ndarray, outputs, params=None):
     """(H over [zg_r, zg_f], output names, wheelbase [m]) of a model or of a ride system.
 
     A :class:`MotorcycleModel` takes the fast modal path; anything else goes
-    through :func:`~motocontrol.frequency.ride_system` (a closed loop, or
-    any object with a ``ride_system()`` method).
+    through :func:`~motocontrol.frequency.ride_system` (a closed loop, any
+    object with a ``ride_system()`` method, a python-control system with
+    ``params``) and :func:`~motocontrol.frequency.system_frf` (a discrete
+    system at ``z = exp(j w dt)``, rate inputs times ``j w``).
     """
-    if isinstance(system, MotorcycleModel):
+    if isinstance(system, MotorcycleModel) and params is None:
         H, names, _ = frf_array(system, w, outputs, ["zg_r", "zg_f"])
         return H, names, system.params.p
-    sys, params = ride_system(system)
-    missing = [o for o in outputs if o not in sys.output_labels]
-    if missing:
-        raise ValueError(f"unknown output name(s) {missing}; the system has "
-                         f"{', '.join(sys.output_labels)}")
-    rows = [sys.output_labels.index(o) for o in outputs]
-    cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
-    A, B = sys.A, sys.B[:, cols]
-    C, D = sys.C[rows], sys.D[np.ix_(rows, cols)]
-    return lti_frf(A, B, C, D, w), tuple(outputs), params.p
+    rs = as_ride_system(system, params)
+    return rs.frf(w, list(outputs), ["zg_r", "zg_f"]), tuple(outputs), rs.params.p
 
 
-def _eigenvalues(system) -> np.ndarray:
-    if isinstance(system, MotorcycleModel):
+def _eigenvalues(system, params=None) -> np.ndarray:
+    """Continuous-time (s-plane) eigenvalues [1/s]; a discrete system's as log(z)/dt."""
+    if isinstance(system, MotorcycleModel) and params is None:
         return np.concatenate([b[1] for b in system.modal_blocks])
-    # through ride_system(): checks the protocol and refuses discrete-time systems
-    return np.linalg.eigvals(ride_system(system)[0].A)
+    sys = ride_system(system, params)[0]
+    lam = np.linalg.eigvals(sys.A)
+    dt = sample_time(sys)
+    if dt:
+        lam = lam[lam != 0]  # pure delays (z = 0) have no resonance
+        lam = np.log(lam.astype(complex)) / dt
+    return lam
 
 
 def road_response(model, road_class: str, speed: float,
                   outputs: Sequence[str] = ("z_saddle_ddot",), *, weighting: str | None = None,
-                  n_range=standards.ISO8608_N_RANGE, frequencies_hz=None) -> RoadResponse:
+                  n_range=standards.ISO8608_N_RANGE, frequencies_hz=None,
+                  params=None) -> RoadResponse:
     """RMS of model outputs on an ISO 8608 random road, exactly in the wheelbase delay.
+
+    Any linear system of the model is accepted
+    (:func:`~motocontrol.frequency.ride_system`): a closed loop, a raw
+    python-control system with ``params``; a discrete-time one is
+    evaluated at ``z = exp(j omega dt)`` (its grid refined around the
+    equivalent s-plane poles ``log(z)/dt``).
 
     Parameters
     ----------
-    model : MotorcycleModel or ClosedLoop
-        The model, or a linear closed loop (:mod:`motocontrol.control`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model, a linear closed loop (:mod:`motocontrol.control`) or
+        any linear system of the model.
     road_class : str
         ISO 8608 class "A" ... "H".
     speed : float
@@ -253,6 +261,9 @@ def road_response(model, road_class: str, speed: float,
     frequencies_hz : array_like, optional
         Integration grid [Hz] (default: log grid 0.001-1000 Hz cut to the band,
         refined around every mode).
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -283,7 +294,7 @@ def road_response(model, road_class: str, speed: float,
         outputs = [outputs]
     if frequencies_hz is None:
         lo, hi = (1e-3, 1e3) if n_range is None else (n_range[0] * U, n_range[1] * U)
-        f = _frequency_grid(_eigenvalues(model), lo, hi)
+        f = _frequency_grid(_eigenvalues(model, params), lo, hi)
     else:
         f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
         if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(
@@ -293,7 +304,7 @@ def road_response(model, road_class: str, speed: float,
         if n_range is not None:
             f = f[(f >= n_range[0] * U) & (f <= n_range[1] * U)]
     w = 2 * np.pi * f
-    H, names, wheelbase = _road_frf(model, w, list(outputs))
+    H, names, wheelbase = _road_frf(model, w, list(outputs), params)
     Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * wheelbase / U)[None, :]
     if weighting is not None:
         Hs = Hs * standards.weighting_response(weighting, w)[None, :]
@@ -385,14 +396,19 @@ def _weighting_over_s(name: str) -> control.TransferFunction:
 
 def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
                         output: str = "z_saddle_ddot", *, weighting: str = "Wk",
-                        n_range=standards.ISO8608_N_RANGE, h2: bool = True, pade_order: int = 8,
-                        pade_sections: int | None = None) -> RandomRoadComfort:
+                        n_range=standards.ISO8608_N_RANGE, h2: bool | None = None,
+                        pade_order: int = 8, pade_sections: int | None = None,
+                        params=None) -> RandomRoadComfort:
     """ISO 2631-1 weighted a_w of an acceleration output on an ISO 8608 road.
+
+    Any linear system of the model is accepted (a closed loop, a raw
+    python-control system with ``params``), as in :func:`road_response`.
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it (:func:`~motocontrol.frequency.ride_system`).
     road_class : str
         "A" ... "H".
     speed : float
@@ -405,13 +421,19 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
         ISO 2631-1 frequency weighting (Wk vertical, Wd horizontal).
     n_range : (float, float)
         Road band [cycles/m] of the headline ``a_w``.
-    h2 : bool
-        Also compute the Lyapunov/H2 route with a Pade delay.
+    h2 : bool, optional
+        Also compute the Lyapunov/H2 route with a Pade delay. Default: for
+        continuous-time systems. A discrete-time system has no such route
+        (its H2 norm is that of a sampled noise, not of the road's
+        continuous white velocity): ``h2=True`` is refused for one.
     pade_order : int
         Pade order per section for the H2 route.
     pade_sections : int, optional
         Sections for the H2 route; default enough that each section's delay
         times the top of the weighting band (100 Hz) stays below 4 rad.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -433,20 +455,36 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
         model's output table, e.g. ``defl_f`` [m] or ``mu_ddot``
         [rad/s^2]), or on a bad road class, speed, weighting or band.
     """
-    model = _check_model(model)
+    if isinstance(model, MotorcycleModel) and params is None:
+        model = _check_model(model)
+        prm, discrete = model.params, False
+    else:
+        sys, prm = ride_system(model, params)
+        discrete = sample_time(sys) > 0
     U = check_speed(speed)
     standards.check_weighting(weighting)
-    _check_acceleration_output(model, output)
-    banded = road_response(model, road_class, U, [output], weighting=weighting, n_range=n_range)
-    full = road_response(model, road_class, U, [output], weighting=weighting, n_range=None)
+    if h2 is None:
+        h2 = not discrete
+    elif h2 and discrete:
+        raise ValueError("h2=True: a discrete-time system has no H2 route to the road's "
+                         "continuous white velocity; use h2=False (a_w comes from the exact "
+                         "frequency-domain integral)")
+    if isinstance(model, MotorcycleModel) and params is None:
+        _check_acceleration_output(model, output)
+    else:
+        _check_system_acceleration(sys, output)
+    banded = road_response(model, road_class, U, [output], weighting=weighting, n_range=n_range,
+                           params=params)
+    full = road_response(model, road_class, U, [output], weighting=weighting, n_range=None,
+                         params=params)
     a_w, a_w_full = float(banded.rms[0]), float(full.rms[0])
     a_h2 = None
     sections = None
     if h2:
-        tau = model.params.p / U
+        tau = prm.p / U
         sections = pade_sections or max(1, math.ceil(tau * 2 * np.pi * 100.0 / 4.0))
         plant = wheelbase_system(model, U, pade_order, [output], sections=sections,
-                                 minimal=True)
+                                 minimal=True, params=params)
         shaped = control.series(plant, control.ss(_weighting_over_s(weighting)))
         phi0 = 4 * np.pi**2 * standards.ISO8608_N0**2 * standards.ISO8608_GD_N0[road_class] * U
         # unit-intensity white noise has a one-sided PSD of 2 per Hz
@@ -454,6 +492,22 @@ def random_road_comfort(model: MotorcycleModel, road_class: str, speed: float,
     return RandomRoadComfort(road_class, U, output, weighting, a_w, a_w_full, a_h2,
                              pade_order if h2 else None, sections,
                              standards.comfort_reaction(a_w))
+
+
+def _check_system_acceleration(sys, output) -> str:
+    """Return ``output`` if it is an output of ``sys`` and an acceleration [m/s^2]."""
+    if not isinstance(output, str):
+        raise TypeError(f"output must be an output name (str), got {type(output).__name__}")
+    if output not in sys.output_labels:
+        raise ValueError(f"unknown output {output!r}; system {sys.name!r} has "
+                         f"{', '.join(sys.output_labels)}")
+    unit = SIGNALS[output].unit if output in SIGNALS else None
+    if unit != "m/s^2":
+        raise ValueError(
+            f"output {output!r} [{unit or 'unknown unit'}] is not an acceleration [m/s^2]: the "
+            f"ISO 2631-1 weighting and a_w apply to accelerations (e.g. "
+            f"{', '.join(SPRUNG_POINTS)})")
+    return output
 
 
 def _check_acceleration_output(model: MotorcycleModel, output) -> str:
@@ -622,13 +676,19 @@ def _lines_comfort(U, point, f, a, bands, kind, weighting) -> NonuniformityComfo
 
 def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
                           point="z_ddot", kind: str = "reduced_comfort",
-                          weighting: str = "Wk") -> NonuniformityComfort:
+                          weighting: str = "Wk", params=None) -> NonuniformityComfort:
     """ISO 2631 comfort of periodic nonuniformities at one speed (exact steady state).
+
+    Any linear system of the model is accepted (a closed loop, a raw
+    python-control system with ``params``), its steady state by
+    :func:`~motocontrol.simulation.steady_state` (whose Notes say how the
+    ring torques are treated; a discrete system at ``z = exp(j omega dt)``).
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it (:func:`~motocontrol.frequency.ride_system`).
     excitations : Excitation or list
         Periodic excitations.
     speed : float
@@ -643,6 +703,9 @@ def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
         ``"fatigue_decreased_proficiency"``, ``"exposure_limit"``).
     weighting : {"Wk", "Wd"}
         For ``a_w``.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -665,7 +728,7 @@ def nonuniformity_comfort(model: MotorcycleModel, excitations, speed: float, *,
         outside the wheelbase; on a bad kind or weighting.
     """
     return comfort_map(model, {"case": excitations}, [speed], point=point, kind=kind,
-                       weighting=weighting).results[0][0]
+                       weighting=weighting, params=params).results[0][0]
 
 
 @dataclass(frozen=True)
@@ -893,19 +956,26 @@ def _comfort_map_figure(cmap, *, extra_a_w, names, title, fig):
 
 def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
                 point="z_ddot", kind: str = "reduced_comfort",
-                weighting: str = "Wk") -> ComfortMap:
+                weighting: str = "Wk", params=None) -> ComfortMap:
     """Allowed exposure time and a_w over speed, all in closed form.
+
+    Any linear system of the model is accepted, as in
+    :func:`nonuniformity_comfort`.
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it (:func:`~motocontrol.frequency.ride_system`).
     cases : mapping of str to Excitation or list of Excitation
         Nonuniformity sets by label.
     speeds : array_like
         Forward speeds U [m/s], positive.
     point, kind, weighting
         As in :func:`nonuniformity_comfort`.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -934,19 +1004,30 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     >>> cmap.exposure_h.shape
     (1, 2)
     """
-    model = _check_model(model)
+    if isinstance(model, MotorcycleModel) and params is None:
+        model = _check_model(model)
+        geometry = model
+    else:
+        prm = ride_system(model, params)[1]
+        geometry = None
     if not isinstance(cases, Mapping) or not cases:
         raise ValueError("cases must be a non-empty mapping of label -> excitation(s)")
     if kind not in standards.ISO2631_1978_KINDS:
         raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
     standards.check_weighting(weighting)
-    names, _ = point_outputs(point, model)
+    names, combo = point_outputs(point, geometry)
+    if geometry is None and combo is not None and not -prm.b <= combo[1] <= prm.p - prm.b:
+        raise ValueError(f"point {point!r} [m] lies outside the wheelbase, {-prm.b:.4g} to "
+                         f"{prm.p - prm.b:.4g} m (rear to front axle); point must be a "
+                         f"sprung-mass vertical acceleration [m/s^2], one of "
+                         f"{', '.join(SPRUNG_POINTS)}, or a position x [m] forward of the "
+                         f"centre of gravity within the wheelbase")
     U = np.atleast_1d(np.asarray(speeds, dtype=float))
     bands = standards.third_octave_bands(*standards.ISO2631_1978_RANGE_HZ)
     rows = []
     for label, ex in cases.items():
-        _, resp = steady_state_sweep(model, ex, U, names)
-        lines = sprung_point_lines(resp, point, model=model)
+        _, resp = steady_state_sweep(model, ex, U, names, params=params)
+        lines = sprung_point_lines(resp, point, model=geometry)
         rows.append(tuple(_lines_comfort(u, point, f, a, bands, kind, weighting)
                           for u, (f, a) in zip(U, lines)))
     exp = np.array([[r.exposure.exposure_h for r in row] for row in rows])

@@ -32,9 +32,10 @@ import scipy.signal
 from ._validate import check_finite_result, check_speed, real_array
 from .units import to_kmh
 from .excitation import check_time_grid, collect_harmonics, input_signals
-from .frequency import frf_array
+from .frequency import TORSIONAL_INPUTS, as_ride_system, frf_array, sample_time
 from .model import MotorcycleModel
-from .signals import GROUND_INPUTS, INPUTS, SIGNALS
+from .parameters import MotorcycleParameters
+from .signals import GROUND_INPUTS, INPUTS, RATE_OF, SIGNALS
 from .model import check_model as _check_model
 
 __all__ = ["simulate", "steady_state", "steady_state_sweep", "SteadyStateResponse",
@@ -49,24 +50,44 @@ def _default_outputs(model: MotorcycleModel, outputs):
 
 def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
              outputs: Sequence[str] | None = None, x0=None, *,
-             method: str = "exact") -> control.TimeResponseData:
+             method: str = "exact",
+             params: MotorcycleParameters | None = None) -> control.TimeResponseData:
     """Forced time response to excitations at a forward speed.
+
+    Any linear system of the model is accepted (a closed loop, a raw
+    python-control system with ``params``;
+    :func:`~motocontrol.frequency.ride_system`). A continuous one is
+    stepped exactly for inputs linear between samples, as the model (the
+    modal route, Schur where that is ill-conditioned); a discrete-time one
+    (sample time ``dt``) on its own sample grid, ``x[k+1] = A x[k] + B
+    u[k]``, each mode a first-order :func:`scipy.signal.lfilter` recursion
+    (no Python loop over time; ``method="forced_response"`` runs
+    :func:`control.forced_response` instead). Rate inputs (``zg_f_dot``
+    ...) get the excitations' analytic rates
+    (:meth:`~motocontrol.excitation.InputSignals.rate_matrix`); the ring
+    torques are left out of a system without them (the Notes of
+    :func:`steady_state`).
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it.
     excitations : Excitation or list of Excitation
         Nonuniformities and/or a road profile; their signals add.
     speed : float
         Forward speed U [m/s], positive.
     timepts : array_like
-        Evenly spaced, increasing time points [s].
+        Evenly spaced, increasing time points [s]; for a discrete-time
+        system the spacing must be a whole multiple of its ``dt`` (the
+        system is stepped at every sample from ``timepts[0]`` on and the
+        result kept at ``timepts``).
     outputs : sequence of str, optional
-        Output names (default: every output of the model).
+        Output names (default: every output of the system).
     x0 : array_like, optional
         Initial state (20 values, the state vector of
-        :meth:`~motocontrol.MotorcycleModel.state_space`); default rest.
+        :meth:`~motocontrol.MotorcycleModel.state_space`, or the system's
+        own states); default rest.
     method : {"exact", "forced_response"}
         How the states are stepped; both give the exact response to inputs
         that are linear between the samples (first-order hold), to round-off.
@@ -76,6 +97,9 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
         ``"forced_response"`` calls :func:`control.forced_response` (a Python
         loop over the time steps, several times slower), kept as a
         cross-check.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -132,15 +156,18 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
     >>> res.output_labels, res.outputs.shape
     (['z_ddot'], (1, 1000))
     """
-    model = _check_model(model)
+    # a sampled-data loop's state at rest depends on the initial inputs (its rest_state())
+    rest = None if isinstance(model, MotorcycleModel) else getattr(model, "rest_state", None)
+    model, prm, outputs = _analysis_system(model, params, outputs)
     U = check_speed(speed)
     t = check_time_grid(timepts)
-    outputs = _default_outputs(model, outputs)
     if not isinstance(method, str):
         raise TypeError(f"method must be a str, one of {SIMULATION_METHODS}, got "
                         f"{type(method).__name__}")
     if method not in SIMULATION_METHODS:
         raise ValueError(f"method must be one of {SIMULATION_METHODS}, got {method!r}")
+    if not isinstance(model, MotorcycleModel):
+        return _simulate_system(model.system, prm, excitations, U, t, outputs, x0, method, rest)
     names, A, B, C, D, E = model.realization(outputs)
     n = A.shape[0]
     if x0 is None:
@@ -182,6 +209,90 @@ def simulate(model: MotorcycleModel, excitations, speed: float, timepts,
         sysname=f"motorcycle at {to_kmh(U):.4g} km/h",
         title=f"Forced response at U = {to_kmh(U):.4g} km/h ({U:.4g} m/s)",
         issiso=False, squeeze=False, return_x=True)
+
+
+def _simulate_system(sys, prm, excitations, U, t, outputs, x0, method, rest=None):
+    """:func:`simulate` of a named linear system (continuous or discrete).
+
+    ``rest``: the system object's ``rest_state(u0)`` method, if it has one
+    (the default initial state for the initial input values ``u0``).
+    """
+    n = sys.nstates
+    if x0 is not None:
+        x0 = real_array(x0, "x0 (initial state)").astype(float)
+        if x0.shape != (n,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"x0 must be {n} finite state values (the states of system "
+                             f"{sys.name!r}), got shape {x0.shape}")
+    dt = sample_time(sys)
+    step = (t[-1] - t[0]) / (t.size - 1)  # the step control.forced_response uses
+    every = 1
+    tf = t
+    if dt:
+        every = int(round(step / dt))
+        if every < 1 or abs(step - every * dt) > 1e-9 * step:
+            raise ValueError(f"timepts [s] must be spaced by a whole multiple of the sample "
+                             f"time dt = {dt:g} s of the discrete-time system {sys.name!r}, "
+                             f"got a spacing of {step:g} s")
+        tf = t[0] + dt * np.arange((t.size - 1) * every + 1)
+    sig = input_signals(excitations, prm, U, tf)
+    labels = list(sys.input_labels)
+    for nm in INPUTS:
+        v = sig.values.get(nm)
+        if (v is not None and np.any(v != 0) and nm not in labels and f"{nm}_dot" not in labels
+                and nm not in TORSIONAL_INPUTS):
+            raise ValueError(f"the excitations drive the input {nm!r}, which system "
+                             f"{sys.name!r} does not have (its inputs: {', '.join(labels)})")
+    u = np.empty((len(labels), tf.size))
+    for i, nm in enumerate(labels):
+        u[i] = sig.rate_matrix([RATE_OF[nm]])[0] if nm in RATE_OF else sig.matrix([nm])[0]
+    del sig
+    if x0 is None:
+        x0 = np.zeros(n) if not callable(rest) else np.asarray(rest(u[:, 0]), dtype=float)
+    rows = [list(sys.output_labels).index(o) for o in outputs]
+    C, D = sys.C[rows], sys.D[rows]
+    if method == "forced_response":
+        res = control.forced_response(sys, tf, u, initial_state=x0, return_states=True)
+        x = np.atleast_2d(res.states)
+        del res
+    elif dt:
+        x = _discrete_states(sys.A, sys.B, u, x0)
+    else:
+        x = _foh_states(sys.A, sys.B, u, x0, step)
+    if every > 1:
+        x, u = x[:, ::every], u[:, ::every]
+    y = C @ x + D @ u
+    check_finite_result(y, "simulated outputs",
+                        f"the excitations {excitations!r} at U = {U:g} m/s on {sys.name!r}")
+    return _time_response(
+        t, y, x, u, output_labels=list(outputs), state_labels=list(sys.state_labels),
+        input_labels=labels, sysname=f"{sys.name} at {to_kmh(U):.4g} km/h",
+        title=f"Forced response of {sys.name} at U = {to_kmh(U):.4g} km/h ({U:.4g} m/s)",
+        issiso=False, squeeze=False, return_x=True)
+
+
+def _discrete_states(A, B, u, x0) -> np.ndarray:
+    """States of ``x[k+1] = A x[k] + B u[k]`` from ``x[0] = x0``, shape (n, N).
+
+    Modal coordinates (``A = V diag(p) V^-1``), each mode the first-order
+    recursion ``z[k+1] = p z[k] + (V^-1 B u)[k]`` run by
+    :func:`scipy.signal.lfilter` (the blocks of :func:`_foh_states` with the
+    hold weights 1 on ``u[k]`` and 0 on ``u[k+1]``); complex Schur
+    coordinates where the eigenvector matrix is ill-conditioned (repeated
+    eigenvalues, e.g. the zero poles of one-sample delays).
+    """
+    A = np.asarray(A, dtype=float)
+    B = np.asarray(B, dtype=float)
+    x0 = np.asarray(x0, dtype=float)
+    n, N = A.shape[0], u.shape[1]
+    x = np.zeros((n, N))
+    if n:
+        rows = np.arange(n)
+        step = _modal_step(rows, A, B, x0, 1.0, discrete=True)
+        if step is None:
+            step = _schur_step(rows, A, B, x0, 1.0, discrete=True)
+        step.fill(u, x)
+        x[:, 0] = x0
+    return x
 
 
 def _time_response(t, y, x, u, **kwargs) -> control.TimeResponseData:
@@ -289,8 +400,12 @@ class _BlockStep:
             x[self.rows, a:a + _CHUNK] = self.T @ r[:, a:a + _CHUNK]
 
 
-def _modal_step(rows, Ab, Bb, x0b, h) -> _BlockStep | None:
-    """The block by its eigen-decomposition, or None if that is ill-conditioned."""
+def _modal_step(rows, Ab, Bb, x0b, h, *, discrete: bool = False) -> _BlockStep | None:
+    """The block by its eigen-decomposition, or None if that is ill-conditioned.
+
+    ``discrete``: ``Ab``, ``Bb`` are a discrete-time system's (step factor
+    ``lambda``, weight 1 on ``u[k]``, 0 on ``u[k+1]``; ``h`` unused).
+    """
     lam, V = np.linalg.eig(Ab)
     if not np.all(np.isfinite(lam)) or np.linalg.cond(V) > _MODAL_COND_LIMIT:
         return None
@@ -301,13 +416,18 @@ def _modal_step(rows, Ab, Bb, x0b, h) -> _BlockStep | None:
     sel = np.flatnonzero(upper | real)
     Bt = np.linalg.solve(V, Bb)[sel]  # modal input map (modes x inputs)
     z0 = np.linalg.solve(V, x0b.astype(complex))[sel]
-    zh = lam[sel] * h
-    phi1, phi2 = _foh_phi(zh)
-    g1 = h * phi2  # weight of u[k+1] (input linear over the step)
-    g0 = h * phi1 - g1  # weight of u[k]
+    if discrete:
+        p = lam[sel]
+        g0, g1 = np.ones(sel.size, complex), np.zeros(sel.size, complex)
+    else:
+        zh = lam[sel] * h
+        phi1, phi2 = _foh_phi(zh)
+        g1 = h * phi2  # weight of u[k+1] (input linear over the step)
+        g0 = h * phi1 - g1  # weight of u[k]
+        p = np.exp(zh)
     Vs = V[:, sel] * np.where(upper[sel], 2.0, 1.0)  # x_b = Re(sum_m w_m V_m z_m)
     return _BlockStep(rows, np.hstack([Vs.real, -Vs.imag]), "modal",
-                      (np.vstack([Bt.real, Bt.imag]), np.exp(zh), g0, g1, z0))
+                      (np.vstack([Bt.real, Bt.imag]), p, g0, g1, z0))
 
 
 def _run_modal(W, p, g0, g1, z0, u, r, carry) -> None:
@@ -332,7 +452,7 @@ def _run_modal(W, p, g0, g1, z0, u, r, carry) -> None:
         r[k + j] = zj.imag
 
 
-def _schur_step(rows, Ab, Bb, x0b, h) -> _BlockStep:
+def _schur_step(rows, Ab, Bb, x0b, h, *, discrete: bool = False) -> _BlockStep:
     """The block in complex Schur coordinates (any eigenstructure).
 
     ``A_b = Q T Q^H`` with Q unitary and T upper triangular; the exact
@@ -351,6 +471,10 @@ def _schur_step(rows, Ab, Bb, x0b, h) -> _BlockStep:
     T, Q = scipy.linalg.schur(Abal, output="complex")
     Q = dscale[:, None] * Q  # x = D Q s
     QH = Q.conj().T / (dscale * dscale)[None, :]  # (D Q)^-1 = Q^H D^-1
+    if discrete:  # s[k+1] = T s[k] + Q^H B u[k]: T itself is the triangular step
+        G0 = QH @ Bb
+        return _BlockStep(rows, np.hstack([Q.real, -Q.imag]), "schur",
+                          (T, G0, np.zeros_like(G0), QH @ x0b))
     aug = np.zeros((nb + 2 * m, nb + 2 * m), complex)
     aug[:nb, :nb] = T * h
     aug[:nb, nb:nb + m] = (QH @ Bb) * h
@@ -675,19 +799,31 @@ def line_spectrum_rms(omega, amplitudes) -> np.ndarray:
 
 
 def steady_state(model: MotorcycleModel, excitations, speed: float,
-                 outputs: Sequence[str] | None = None) -> SteadyStateResponse:
+                 outputs: Sequence[str] | None = None, *,
+                 params: MotorcycleParameters | None = None) -> SteadyStateResponse:
     """Exact steady-state response to periodic excitations, without time stepping.
+
+    Any linear system of the model is accepted (a closed loop, a raw
+    python-control system with ``params``;
+    :func:`~motocontrol.frequency.ride_system`): its response is
+    evaluated at the lines by :func:`~motocontrol.frequency.system_frf`
+    (a discrete-time system at ``z = exp(j omega dt)``, the steady state
+    at its sample instants; a rate input by ``j omega`` times the line).
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it.
     excitations : Excitation or list of Excitation
         Periodic ones (MassImbalance, Eccentricity, OutOfRoundness).
     speed : float
         Forward speed U [m/s], positive.
     outputs : sequence of str, optional
         Default: every output (the improper ones included, exactly).
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -702,6 +838,15 @@ def steady_state(model: MotorcycleModel, excitations, speed: float,
     motocontrol.frequency.frf_array : The frequency responses evaluated at the lines.
     motocontrol.ride.nonuniformity_comfort : Ride comfort of the steady state (ISO 2631).
 
+    Notes
+    -----
+    The nonuniformities drive the ring torques ``T_tr``, ``T_tf`` too. A
+    system without these inputs (the ride subsystem, every closed loop) is
+    taken not to contain the torsional blocks, the only ones they reach
+    (:meth:`~motocontrol.MotorcycleModel.ride_state_space`): they change
+    none of its outputs and are left out. Any other driven input the
+    system lacks is an error.
+
     Examples
     --------
     >>> import motocontrol as mc
@@ -710,10 +855,9 @@ def steady_state(model: MotorcycleModel, excitations, speed: float,
     >>> round(float(ss.frequencies_hz[1]), 2)   # twice the wheel spin
     20.14
     """
-    model = _check_model(model)
+    model, prm, outputs = _analysis_system(model, params, outputs)
     U = check_speed(speed)
-    outputs = _default_outputs(model, outputs)
-    omega, amp_in = collect_harmonics(excitations, model.params, U)
+    omega, amp_in = collect_harmonics(excitations, prm, U)
     Y = _line_response(model, omega, amp_in, outputs)
     check_finite_result(Y, "steady-state amplitudes", _inputs_text(model, excitations, U))
     return SteadyStateResponse(U, tuple(outputs), omega, Y)
@@ -724,8 +868,31 @@ def _line_response(model, omega, amp_in, outputs) -> np.ndarray:
     used = np.flatnonzero(np.any(amp_in != 0, axis=1))
     if omega.size == 0 or used.size == 0:  # no lines, or zero-amplitude excitations only
         return np.zeros((len(outputs), omega.size), complex)
-    H, _, _ = frf_array(model, omega, outputs, [INPUTS[i] for i in used])  # (out, in, line)
+    names = [INPUTS[i] for i in used]
+    if isinstance(model, MotorcycleModel):
+        H, _, _ = frf_array(model, omega, outputs, names)  # (out, in, line)
+    else:  # a RideSystem (the ring torques: the Notes of steady_state)
+        H = model.frf(omega, outputs, names, torsional_zero=True)
     return np.einsum("oik,ik->ok", H, amp_in[used])
+
+
+def _analysis_system(system, params, outputs):
+    """(model or RideSystem, plant parameters, output names) of an analysis's system."""
+    if isinstance(system, MotorcycleModel) and params is None:
+        model = _check_model(system)
+        return model, model.params, _default_outputs(model, outputs)
+    rs = as_ride_system(system, params)
+    sys, prm = rs.system, rs.params
+    if outputs is None:
+        return rs, prm, tuple(sys.output_labels)
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    outputs = tuple(outputs)
+    missing = [o for o in outputs if o not in sys.output_labels]
+    if missing:
+        raise ValueError(f"unknown output name(s) {missing}; system {sys.name!r} has "
+                         f"{', '.join(sys.output_labels)}")
+    return rs, prm, outputs
 
 
 def _inputs_text(model, excitations, speed) -> str:
@@ -734,19 +901,27 @@ def _inputs_text(model, excitations, speed) -> str:
 
 
 def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
-                       outputs: Sequence[str] | None = None) -> tuple[np.ndarray, list]:
+                       outputs: Sequence[str] | None = None, *,
+                       params: MotorcycleParameters | None = None) -> tuple[np.ndarray, list]:
     """Steady states over many speeds, all lines in one frequency-response evaluation.
+
+    Any linear system of the model is accepted, as in :func:`steady_state`
+    (its Notes: the ring torques).
 
     Parameters
     ----------
-    model : MotorcycleModel
-        The model (see :func:`~motocontrol.model.build_model`).
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        The model (see :func:`~motocontrol.model.build_model`), or any
+        linear system of it.
     excitations : Excitation or list of Excitation
         Periodic ones.
     speeds : array_like
         Forward speeds U [m/s], positive.
     outputs : sequence of str, optional
         Default: every output (the improper ones included, exactly).
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system (required
+        for one, refused otherwise).
 
     Returns
     -------
@@ -760,12 +935,11 @@ def steady_state_sweep(model: MotorcycleModel, excitations, speeds,
     motocontrol.simulation.steady_state : The steady state at one speed.
     motocontrol.ride.comfort_map : Ride comfort of nonuniformities over speed.
     """
-    model = _check_model(model)
+    model, prm, outputs = _analysis_system(model, params, outputs)
     U = np.atleast_1d(real_array(speeds, "speeds [m/s]").astype(float))
     if U.ndim != 1 or U.size == 0:
         raise ValueError("speeds [m/s] must be a non-empty 1-D array")
-    outputs = _default_outputs(model, outputs)
-    per = [collect_harmonics(excitations, model.params, check_speed(float(u))) for u in U]
+    per = [collect_harmonics(excitations, prm, check_speed(float(u))) for u in U]
     counts = [p[0].size for p in per]
     if sum(counts) == 0:
         empty = np.zeros((len(outputs), 0), complex)

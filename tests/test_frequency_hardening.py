@@ -238,22 +238,25 @@ def loops():
 DT_MESSAGE = r"is discrete-time \(dt = 0\.001 s\); motocontrol evaluates continuous-time"
 
 
-def test_close_loop_refuses_discrete_controller(loops):
+def test_close_loop_refuses_unspecified_sample_time(loops):
+    # Discrete controllers with a sample time are accepted (sampled-data loops,
+    # tests/test_protocol.py); dt = True has no sample time and is refused.
     model, sky, _ = loops
-    with pytest.raises(ValueError, match=DT_MESSAGE):
-        cd.close_loop(model, control.c2d(sky, 0.001))
     with pytest.raises(ValueError, match=r"dt = True"):
         cd.close_loop(model, control.ss([], [], [], np.zeros((2, 1)), dt=True,
                                         inputs=["z_ddot"], outputs=["u_r", "u_f"]))
 
 
-def test_closed_loop_holding_discrete_system_refused(loops):
-    # Fails on the base commit: road_response of such a loop gave |H| 54.6 instead of 408.
+def test_closed_loop_holding_discrete_system_is_evaluated_at_z(loops):
+    # On the base commit such a loop was evaluated as continuous (|H| 54.6 instead
+    # of 408); now it is evaluated at z = exp(j w dt). Reference: python-control's
+    # own frequency response of the same discrete system.
     _, _, loop = loops
-    with pytest.raises(ValueError, match=DT_MESSAGE):
-        dataclasses.replace(loop, system=control.c2d(loop.system, 0.001))
-    with pytest.raises(ValueError, match=DT_MESSAGE):
-        dataclasses.replace(loop, controller=control.c2d(loop.controller, 0.001))
+    dloop = dataclasses.replace(loop, system=control.c2d(loop.system, 0.001))
+    w = np.array([2 * np.pi * 3.0])
+    H = mc.frf(dloop, w, ["z_ddot"], ["zg_f"]).frdata[0, 0, 0]
+    ref = dloop.system[["z_ddot"], ["zg_f"]](np.exp(1j * w[0] * 0.001))
+    assert abs(H - ref) <= 1e-10 * abs(ref)
 
 
 class _DiscreteRide:
@@ -264,12 +267,13 @@ class _DiscreteRide:
         return control.c2d(self.loop.system, 0.001), self.loop.model.params
 
 
-def test_ride_system_and_road_response_refuse_discrete(loops):
+def test_ride_system_accepts_discrete_refuses_unspecified(loops):
     _, _, loop = loops
+    sys, _ = mc.frequency.ride_system(_DiscreteRide(loop))
+    assert sys.dt == 0.001
+    assert np.isfinite(mc.road_response(_DiscreteRide(loop), "C", 22.2).rms).all()
     with pytest.raises(ValueError, match=DT_MESSAGE):
-        mc.frequency.ride_system(_DiscreteRide(loop))
-    with pytest.raises(ValueError, match=DT_MESSAGE):
-        mc.road_response(_DiscreteRide(loop), "C", 22.2)
+        mc.frequency.ride_system(_DiscreteRide(loop), allow_discrete=False)
 
 
 def test_plots_and_pole_zero_refuse_discrete(loops):

@@ -94,3 +94,24 @@ def check_stable(name: str, poles: np.ndarray) -> None:
         raise ControlDesignError(
             f"the {name} design does not stabilize the loop: closed-loop pole(s) "
             f"{', '.join(f'{p:.4g}' for p in bad[:6])} [1/s] have non-negative real part")
+
+
+def check_stable_discrete(name: str, poles: np.ndarray) -> None:
+    """Raise :class:`ControlDesignError` unless every z-plane pole lies inside the unit circle.
+
+    Parameters
+    ----------
+    name : str
+        Design name for the message.
+    poles : numpy.ndarray
+        Closed-loop poles of a discrete-time loop (z-plane) [-].
+
+    Returns
+    -------
+    None
+    """
+    bad = poles[np.abs(poles) >= 1.0 - 1e-9]
+    if bad.size:
+        raise ControlDesignError(
+            f"the {name} design does not stabilize the sampled-data loop: closed-loop "
+            f"pole(s) {', '.join(f'{p:.4g}' for p in bad[:6])} (z-plane) have |z| >= 1")

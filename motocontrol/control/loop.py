@@ -11,22 +11,36 @@ output names and exposes the actuator forces ``u_r``, ``u_f`` as outputs.
 Sign conventions: the actuator force ``u`` acts between the sprung mass and
 the wheel, positive pushing them apart, along the suspension deflection
 ``defl`` (positive in extension).
+
+Sampled-data loops: a discrete-time controller (sample time T, e.g. from
+:func:`control.c2d` or :func:`control.dlqr`) is joined to the plant
+sampled at T: the actuator forces held constant over each sample (zero-order
+hold, the DAC), the exogenous inputs (road, run-out, tire forces) linear
+between samples (first-order hold, what :func:`motocontrol.simulate`
+assumes), optionally with a one-sample computation delay on each
+controller output. The loop is one discrete :class:`control.StateSpace`
+(``dt = T``) with all names kept; every analysis evaluates it at ``z =
+exp(j omega T)`` and simulates it on its sample grid (:func:`close_loop`,
+Notes).
 """
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 import control
 import numpy as np
+import scipy.linalg
 
 from ..excitation import collect_harmonics, input_signals
-from ..frequency import lti_frf
-from .._validate import check_continuous
+from ..frequency import as_ride_system, lti_frf, sample_time
+from .._validate import check_continuous, plain
 from ..model import MotorcycleModel, check_model
 from ..signals import INPUTS
-from ._checks import ControlDesignError, check_stable
+from ..simulation import simulate
+from ._checks import ControlDesignError, check_stable, check_stable_discrete
 
 __all__ = [
     "ControlDesignError",
@@ -63,7 +77,13 @@ class ClosedLoop:
     linear : bool
         Whether ``system`` is a :class:`control.StateSpace`.
     info : dict
-        Design data (gains, gamma, weights, the semi-active law).
+        Design data (gains, gamma, weights, the semi-active law). A
+        sampled-data loop adds ``sample_time`` (T [s]),
+        ``computation_delay`` (bool), ``plant`` (the continuous plant it
+        samples, :meth:`ride_response`) and ``rest_map`` (the state at rest
+        per initial input value, :meth:`rest_state`); its ``controller`` is
+        the discrete controller as joined (with the one-sample delay, if
+        any).
     """
 
     name: str
@@ -74,10 +94,18 @@ class ClosedLoop:
     info: Mapping = field(default_factory=dict)
 
     def __post_init__(self):
-        # Discrete-time systems are not supported yet: every analysis of a
-        # loop (poles, road_response, steady state, simulation) assumes dt = 0.
-        check_continuous(self.system, f"closed loop {self.name!r}")
-        check_continuous(self.controller, f"the controller of closed loop {self.name!r}")
+        # A linear loop may be discrete-time (a sampled-data loop): every
+        # analysis evaluates it at z = exp(j w dt). A nonlinear one must be
+        # continuous (it is simulated by an ODE solver), and no system may
+        # have an unspecified sample time (dt = True).
+        for what, sys in ((f"closed loop {self.name!r}", self.system),
+                          (f"the controller of closed loop {self.name!r}", self.controller)):
+            dt = getattr(sys, "dt", 0)
+            if dt is True:
+                raise ValueError(f"{what} is discrete-time with an unspecified sample time "
+                                 f"(dt = True); give it a sample time dt [s] > 0")
+            if not self.linear:
+                check_continuous(sys, f"{what} (nonlinear)")
 
     def poles(self) -> np.ndarray:
         """Closed-loop poles of a linear loop.
@@ -85,7 +113,10 @@ class ClosedLoop:
         Returns
         -------
         numpy.ndarray
-            Eigenvalues of the loop's A matrix [1/s].
+            Eigenvalues of the loop's A matrix: [1/s] (s-plane) for a
+            continuous loop; for a discrete (sampled-data) loop the z-plane
+            poles [-], stable when ``|z| < 1`` (``log(z)/T`` is the
+            equivalent s-plane pole).
 
         Raises
         ------
@@ -120,6 +151,166 @@ class ClosedLoop:
                              f"closed form; simulate it instead")
         return self.system, self.model.params
 
+    def ride_response(self, omega, outputs: Sequence[str], inputs: Sequence[str]) -> np.ndarray:
+        """Frequency response of a linear loop, exact at the sample instants of a sampled-data one.
+
+        The protocol method through which the analyses
+        (:func:`motocontrol.frequency.as_ride_system`) evaluate a loop. A
+        continuous loop: its realization (:func:`~motocontrol.frequency.lti_frf`).
+        A sampled-data loop (sample time T): the response at the sample
+        instants ``t = k T`` to the exogenous sinusoid ``exp(j omega t)``
+        itself, not to its linear interpolation between samples (what its
+        discrete ``system`` at ``z = exp(j omega T)`` gives): with the
+        continuous plant's response ``P_w(j omega)`` from the exogenous
+        inputs, the zero-order-hold plant ``P_u(z)`` from the actuators and
+        the controller ``K(z)``, ``z = exp(j omega T)``,
+        ``u = (I - K P_um)^-1 K P_wm w`` and ``y = P_w w + P_u u`` (``m``:
+        the rows the controller reads). The state at the sample instants
+        obeys ``x[k+1] = Phi x[k] + Gamma_w(j omega) w[k] + Gamma_u u[k]``
+        exactly, ``Gamma_w = (j omega I - A)^-1 (exp(j omega T) I - Phi)
+        B_w``, whose solution is this. The interpolated system differs from
+        it by about ``(omega T)^2/12`` relative (:func:`close_loop`, Notes).
+        The ripple between samples is not part of it.
+
+        Parameters
+        ----------
+        omega : array_like
+            Angular frequencies [rad/s], >= 0.
+        outputs : sequence of str
+            Loop output labels.
+        inputs : sequence of str
+            Loop input labels.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex response, shape (len(outputs), len(inputs), len(omega)),
+            output unit per input unit.
+
+        Raises
+        ------
+        ValueError
+            If the loop is nonlinear.
+        """
+        sys, _ = self.ride_system()
+        w = np.asarray(omega, dtype=float)
+        rows = [list(sys.output_labels).index(o) for o in outputs]
+        cols = [list(sys.input_labels).index(u) for u in inputs]
+        dt = sample_time(sys)
+        plant = self.info.get("plant") if isinstance(self.info, Mapping) else None
+        if not dt or plant is None:
+            return lti_frf(sys.A, sys.B[:, cols], sys.C[rows], sys.D[np.ix_(rows, cols)], w,
+                           dt=dt)
+        K = self.controller
+        p_in, p_out = list(plant.input_labels), list(plant.output_labels)
+        act = list(K.output_labels)
+        held = [u for u in inputs if u in ("u_r", "u_f")]  # free actuators: held too
+        cont = [u for u in inputs if u not in held]
+        pu = control.c2d(plant[:, act + held], dt, "zoh")
+        Gz = lti_frf(pu.A, pu.B, pu.C, pu.D, w, dt=dt)  # (plant outputs, act + held, w)
+        Gw = np.empty((len(p_out), len(inputs), w.size), complex)
+        if cont:
+            jc = [p_in.index(u) for u in cont]
+            Gw[:, [inputs.index(u) for u in cont]] = lti_frf(plant.A, plant.B[:, jc], plant.C,
+                                                             plant.D[:, jc], w)
+        for u in held:
+            Gw[:, inputs.index(u)] = Gz[:, len(act) + held.index(u)]
+        Gu = Gz[:, :len(act)]
+        Kz = lti_frf(K.A, K.B, K.C, K.D, w, dt=dt)  # (act, reads, w)
+        m = [p_out.index(r) for r in K.input_labels]
+        L = np.eye(len(act))[None] - np.einsum("amf,mbf->fab", Kz, Gu[m])
+        Uf = np.linalg.solve(L, np.einsum("amf,mif->fai", Kz, Gw[m]))  # (w, act, inputs)
+        Y = Gw + np.einsum("oaf,fai->oif", Gu, Uf)
+        out = np.empty((len(outputs), len(inputs), w.size), complex)
+        for i, o in enumerate(outputs):
+            out[i] = Y[p_out.index(o)] if o in p_out else Uf[:, act.index(o)].T
+        return out
+
+    def rest_state(self, inputs) -> np.ndarray:
+        """The loop's state at rest for given initial values of its inputs.
+
+        Zero for a continuous loop. A sampled-data loop's plant state is the
+        first-order-hold state ``xi = x - Gamma1 w`` (:func:`close_loop`,
+        Notes), so a plant at rest (``x = 0``) with nonzero initial
+        exogenous inputs ``w`` has ``xi = -Gamma1 w``; the simulations
+        start there.
+
+        Parameters
+        ----------
+        inputs : array_like
+            Initial values of the loop's inputs, in ``system.input_labels``
+            order (their units).
+
+        Returns
+        -------
+        numpy.ndarray
+            The initial state, ``system.nstates`` values.
+        """
+        rest = self.info.get("rest_map") if isinstance(self.info, Mapping) else None
+        if rest is None:
+            return np.zeros(self.system.nstates)
+        return np.asarray(rest) @ np.asarray(inputs, dtype=float)
+
+
+def _controller_time(controller, computation_delay) -> float:
+    """The controller's sample time T [s] (0: continuous), checked."""
+    if not isinstance(computation_delay, bool):
+        raise TypeError(f"computation_delay must be True or False, got "
+                        f"{plain(computation_delay)}")
+    dt = controller.dt
+    if dt is True:
+        raise ValueError(f"controller {controller.name!r} is discrete-time with an unspecified "
+                         f"sample time (dt = True); give it a sample time dt [s] > 0 (e.g. "
+                         f"control.c2d(K, 1e-3))")
+    dt = 0.0 if dt is None else dt
+    if not isinstance(dt, numbers.Real) or not (np.isfinite(dt) and dt >= 0):
+        raise ValueError(f"controller {controller.name!r} has a bad sample time dt = {dt!r} s")
+    if dt and not isinstance(controller, control.LTI):
+        raise ValueError(f"controller {controller.name!r} is a discrete-time nonlinear system "
+                         f"(dt = {dt:g} s); sampled-data loops take linear controllers only")
+    if computation_delay and not dt:
+        raise ValueError("computation_delay (one sample) needs a discrete-time controller "
+                         "(dt > 0), e.g. control.c2d(K, 1e-3)")
+    return float(dt)
+
+
+def _sampled_data(plant: control.StateSpace, controller: control.StateSpace, dt: float,
+                  computation_delay: bool):
+    """The plant sampled at dt (actuators ZOH, exogenous inputs FOH), the controller delayed.
+
+    Returns the discrete plant (names kept), the controller (with a z^-1 on
+    each output if ``computation_delay``) and the rest map of the plant
+    states, ``-Gamma1`` per exogenous input (zero for the actuators).
+    """
+    act = [u for u in plant.input_labels if u in ("u_r", "u_f")]
+    exo = [u for u in plant.input_labels if u not in act]
+    pw = control.c2d(plant[:, exo], dt, "foh")
+    pu = control.c2d(plant[:, act], dt, "zoh")
+    cols = [exo.index(u) if u in exo else None for u in plant.input_labels]
+    B = np.column_stack([pw.B[:, c] if c is not None else pu.B[:, act.index(u)]
+                         for u, c in zip(plant.input_labels, cols)])
+    D = np.column_stack([pw.D[:, c] if c is not None else pu.D[:, act.index(u)]
+                         for u, c in zip(plant.input_labels, cols)])
+    sampled = control.ss(pw.A, B, pw.C, D, dt, inputs=list(plant.input_labels),
+                         outputs=list(plant.output_labels), states=list(plant.state_labels),
+                         name=plant.name)
+    # Gamma1 (the weight of w[k+1] in x[k+1] = Phi x[k] + Gamma0 w[k] + Gamma1 w[k+1]):
+    # the FOH state is xi = x - Gamma1 w. c2d does not return it; it is the
+    # same block of the same augmented exponential (scipy's cont2discrete "foh").
+    n, m = plant.nstates, len(exo)
+    em = np.zeros((n + 2 * m, n + 2 * m))
+    em[:n, :n] = plant.A * dt
+    em[:n, n:n + m] = plant.B[:, [list(plant.input_labels).index(u) for u in exo]] * dt
+    em[n:n + m, n + m:] = np.eye(m)
+    gamma1 = scipy.linalg.expm(em)[:n, n + m:]
+    if computation_delay:
+        k = controller.noutputs
+        delay = control.ss(np.zeros((k, k)), np.eye(k), np.eye(k), np.zeros((k, k)), dt)
+        d = control.series(controller, delay)
+        controller = control.ss(d.A, d.B, d.C, d.D, dt, inputs=list(controller.input_labels),
+                                outputs=list(controller.output_labels), name=controller.name)
+    return sampled, controller, exo, gamma1
+
 
 def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
     """Ride subsystem with the performance outputs, extra outputs and the controller's reads."""
@@ -133,7 +324,8 @@ def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
 
 
 def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
-               outputs: Sequence[str] | None = None, check: bool = True) -> ClosedLoop:
+               outputs: Sequence[str] | None = None, check: bool = True,
+               computation_delay: bool = False) -> ClosedLoop:
     """Join a controller to the model's ride subsystem by signal names.
 
     Parameters
@@ -150,8 +342,12 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         Extra plant outputs to expose (ride outputs only).
     check : bool
         Raise :class:`ControlDesignError` if a linear loop is not
-        asymptotically stable, or a nonlinear one is not at rest (its
-        linearization about zero state and input).
+        asymptotically stable (``|z| < 1`` for a sampled-data loop), or a
+        nonlinear one is not at rest (its linearization about zero state
+        and input).
+    computation_delay : bool
+        For a discrete-time controller: its outputs reach the actuators one
+        sample later (a ``z^-1`` on each; the computation takes a sample).
 
     Returns
     -------
@@ -166,11 +362,34 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         If ``controller`` is not a python-control system.
     ValueError
         If the controller names a signal the plant does not have, drives
-        an input other than ``u_r``, ``u_f``, or is discrete-time (``dt`` > 0,
-        e.g. from :func:`control.c2d`: not supported yet, the message names
-        ``dt``).
+        an input other than ``u_r``, ``u_f``, has an unspecified sample time
+        (``dt=True``), is discrete and nonlinear, or ``computation_delay``
+        is asked of a continuous controller.
     ControlDesignError
         If ``check`` and the loop is not stable.
+
+    Notes
+    -----
+    A discrete-time controller (sample time T) gives a sampled-data loop:
+    the continuous plant sampled at T with the actuator forces ``u_r``,
+    ``u_f`` held by a zero-order hold (the DAC) and the exogenous inputs
+    (road, run-out, tire forces) by a first-order hold (linear between
+    samples, as :func:`motocontrol.simulate` assumes), both by
+    :func:`control.c2d`; the plant's outputs are read at the sample
+    instants. The loop is one discrete :class:`control.StateSpace`, ``dt =
+    T``, with the names of a continuous loop; its plant states are the
+    first-order-hold states ``xi = x - Gamma1 w`` (:meth:`ClosedLoop.rest_state`).
+    Its frequency responses are those at ``z = exp(j omega T)``: the
+    response at the sample instants to the sampled sinusoid, with the road
+    interpolated linearly between samples. Against the exact sample-instant
+    response to a true sinusoid (continuous plant response for the
+    exogenous path) that interpolation errs by about ``(omega T)^2/12``
+    relative (the fundamental of the linear interpolant, ``sinc^2(omega
+    T/2)``): 3e-4 at 10 Hz at 1 kHz sampling, 3 % at 10 Hz at 100 Hz.
+    The output between samples (the ripple of the held forces) is not
+    represented. Measured on the skyhook (c = 2000 N s/m, class C road,
+    80 km/h, saddle a_w): 1 kHz within 0.1 % of the continuous loop, 100
+    Hz sampling a few per cent off (tests/test_protocol.py prints both).
 
     See Also
     --------
@@ -193,7 +412,7 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     if not isinstance(controller, control.InputOutputSystem):
         raise TypeError(f"controller must be a python-control system, got "
                         f"{type(controller).__name__}")
-    check_continuous(controller, f"controller {controller.name!r}")
+    dt = _controller_time(controller, computation_delay)
     if isinstance(controller, control.LTI) and not isinstance(controller, control.StateSpace):
         # e.g. a TransferFunction: realize it (names kept) so it is checked as linear
         controller = control.ss(controller, name=controller.name)
@@ -211,18 +430,29 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     exo = [u for u in plant.input_labels if u not in controller.output_labels]
     outs = plant.output_labels + list(controller.output_labels)
     linear = isinstance(controller, control.StateSpace)
+    info = {}
+    if dt:
+        continuous_plant = plant
+        plant, controller, held, gamma1 = _sampled_data(plant, controller, dt, computation_delay)
     sys = control.interconnect([plant, controller], inputs=exo, outputs=outs,
                                name=name, check_unused=False)
     if linear:
         sys = control.ss(sys)  # a plain StateSpace keeps the signal names
+        if dt:  # plant states first (interconnect keeps the system order)
+            rest = np.zeros((sys.nstates, len(exo)))
+            for j, u in enumerate(exo):
+                if u in held:
+                    rest[:plant.nstates, j] = -gamma1[:, held.index(u)]
+            info = {"sample_time": dt, "computation_delay": computation_delay,
+                    "plant": continuous_plant, "rest_map": rest}
         if check:
-            check_stable(name, np.linalg.eigvals(sys.A))
+            (check_stable_discrete if dt else check_stable)(name, np.linalg.eigvals(sys.A))
     elif check:
         # A nonlinear controller: its loop must at least be stable at rest
         # (the linearization about zero state and input).
         lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
         check_stable(f"{name} (linearized at rest)", np.linalg.eigvals(lin.A))
-    return ClosedLoop(name, sys, model, controller, linear)
+    return ClosedLoop(name, sys, model, controller, linear, info)
 
 
 def passive_loop(model: MotorcycleModel) -> ClosedLoop:
@@ -249,7 +479,10 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
 
     Linear loops use :func:`control.forced_response`; nonlinear ones
     :func:`control.input_output_response` (explicit RK45, the step bounded by
-    the sample spacing, output at ``timepts``).
+    the sample spacing, output at ``timepts``); a sampled-data loop is
+    simulated on its sample grid by :func:`motocontrol.simulate` (``timepts``
+    spaced by a multiple of its sample time), from rest
+    (:meth:`ClosedLoop.rest_state`).
 
     Parameters
     ----------
@@ -271,6 +504,13 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
         Outputs named as the loop's, inputs the loop's exogenous inputs.
     """
     sys = loop.system
+    if loop.linear and sample_time(sys):
+        # on the loop's sample grid, from rest (motocontrol.simulate)
+        res = simulate(loop, excitations, speed, timepts, outputs)
+        return control.TimeResponseData(res.time, res.outputs, None, res.inputs,
+                                        output_labels=res.output_labels,
+                                        input_labels=res.input_labels, issiso=False,
+                                        squeeze=False, sysname=loop.name)
     sig = input_signals(excitations, loop.model.params, speed, timepts)
     u = sig.matrix(sys.input_labels)
     if loop.linear:
@@ -336,7 +576,7 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
         raise ValueError(f"unknown output name(s) {missing}; the loop has {sys.output_labels}")
     omega, amp = collect_harmonics(excitations, loop.model.params, speed)
     cols = [INPUTS.index(u) for u in sys.input_labels]
-    rows = [sys.output_labels.index(o) for o in outputs]
-    H = lti_frf(sys.A, sys.B, sys.C[rows], sys.D[rows], omega)  # (out, in, lines)
+    # continuous: lti_frf; a sampled-data loop exactly at its sample instants (ride_response)
+    H = as_ride_system(loop).frf(omega, list(outputs), list(sys.input_labels))  # (out, in, lines)
     Y = np.einsum("oik,ik->ok", H, amp[cols])
     return omega, Y
