@@ -379,17 +379,22 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     instants. The loop is one discrete :class:`control.StateSpace`, ``dt =
     T``, with the names of a continuous loop; its plant states are the
     first-order-hold states ``xi = x - Gamma1 w`` (:meth:`ClosedLoop.rest_state`).
-    Its frequency responses are those at ``z = exp(j omega T)``: the
-    response at the sample instants to the sampled sinusoid, with the road
-    interpolated linearly between samples. Against the exact sample-instant
-    response to a true sinusoid (continuous plant response for the
-    exogenous path) that interpolation errs by about ``(omega T)^2/12``
-    relative (the fundamental of the linear interpolant, ``sinc^2(omega
-    T/2)``): 3e-4 at 10 Hz at 1 kHz sampling, 3 % at 10 Hz at 100 Hz.
-    The output between samples (the ripple of the held forces) is not
-    represented. Measured on the skyhook (c = 2000 N s/m, class C road,
-    80 km/h, saddle a_w): 1 kHz within 0.1 % of the continuous loop, 100
-    Hz sampling a few per cent off (tests/test_protocol.py prints both).
+    The analyses evaluate it exactly at the sample instants
+    (:meth:`ClosedLoop.ride_response`: the continuous plant's response to
+    the exogenous sinusoid itself, the actuators through the zero-order
+    hold, the controller at ``z = exp(j omega T)``); the loop's discrete
+    ``system`` evaluated at ``z`` instead answers for the road interpolated
+    linearly between samples, which errs by about ``(omega T)^2/12``
+    relative where the plant is smooth around the images ``2 pi/T -+
+    omega`` (measured 2e-4 at 8 Hz for 1 kHz sampling) and by far more where
+    an image meets a lightly damped mode (100 Hz sampling: 5 % at 1 Hz, 31
+    % at 8 Hz, the images near the tire-ring modes at 80-100 Hz). The
+    simulations step that discrete system on its grid (the same hold as
+    :func:`motocontrol.simulate` assumes for continuous systems); the
+    ripple between samples is in neither. Measured on the skyhook (c =
+    2000 N s/m, class C road, 80 km/h, Wk-weighted saddle a_w against the
+    continuous loop's): 1 kHz -0.28 % (+0.84 % with the computation
+    delay), 100 Hz -5.6 % (+6.2 %) (tests/test_protocol.py).
 
     See Also
     --------
@@ -402,11 +407,20 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
 
     Examples
     --------
+    >>> import control
     >>> import motocontrol as mc
     >>> from motocontrol import control as cd
     >>> loop = cd.close_loop(mc.build_model(), cd.skyhook(2000.0))
     >>> loop.linear, loop.system.input_labels
     (True, ['zg_r', 'zg_f', 'e_r', 'e_f', 'F_tr', 'F_tf'])
+    >>> sampled = cd.close_loop(loop.model, control.c2d(cd.skyhook(2000.0), 1e-2),
+    ...                         computation_delay=True)
+    >>> sampled.system.dt, bool(max(abs(sampled.poles())) < 1)
+    (0.01, True)
+    >>> aw = [mc.road_response(x, "C", 22.2, weighting="Wk")["z_saddle_ddot"]
+    ...       for x in (loop, sampled)]
+    >>> round(aw[1] / aw[0] - 1, 3)  # a 100 Hz controller with a one-sample delay
+    0.062
     """
     model = check_model(model)
     if not isinstance(controller, control.InputOutputSystem):
