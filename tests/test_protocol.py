@@ -302,5 +302,12 @@ def test_discrete_evaluation_and_simulation_match_python_control(model, sky, non
     # effect (the force held over 1 ms), measured 0.8 % of the peak
     cont = mc.simulate(cd.close_loop(model, sky), nonuniform, U, t, ["z_saddle_ddot"]).outputs
     assert _rel(res.outputs[0], cont[0]) < 0.03
+    # with the computation delay (repeated zero poles: the Schur route)
+    dd = cd.close_loop(model, control.c2d(sky, T), computation_delay=True)
+    res = mc.simulate(dd, nonuniform, U, tf, ["z_saddle_ddot"])
+    u = sig.matrix(dd.system.input_labels)
+    fr = control.forced_response(dd.system, tf, u, X0=dd.rest_state(u[:, 0]))
+    yref = fr.outputs[dd.system.output_labels.index("z_saddle_ddot")]
+    assert _rel(res.outputs[0], yref) < 1e-9
     with pytest.raises(ValueError, match="whole multiple"):
         mc.simulate(dl, nonuniform, U, np.arange(0.0, 0.01, 1.5e-3))
