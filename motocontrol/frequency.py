@@ -54,6 +54,12 @@
   within :data:`PADE_TOL` (1e-2) over :data:`PADE_BAND_HZ` (0.5-100 Hz)
   (:func:`pade_sections`, also the command line's rule) and reports the
   achieved error on the result (``sys.pade_error``).
+* :func:`ride_system` / :func:`as_ride_system` are the protocol through which
+  every analysis takes a system other than the open model: a closed loop
+  (an object with ``ride_system()``, optionally ``ride_response()``), or a
+  python-control LTI system with the model's signal names and ``params``.
+  :func:`system_frf` evaluates one per unit of the model's inputs (rate
+  inputs times ``j omega``, a discrete system at ``z = exp(j omega dt)``).
 * :func:`pade_error` and :func:`select_pade_order` report the Pade error
   against the exact delay and pick the lowest order meeting a tolerance;
   :func:`pade_sections` picks the fewest sections.
@@ -420,8 +426,9 @@ def ride_system(system, params: MotorcycleParameters | None = None, *,
 
     Discrete-time systems (``dt`` > 0, e.g. a sampled-data closed loop or a
     :func:`control.c2d` result) are accepted: their responses are
-    evaluated at ``z = exp(j omega dt)`` and they are simulated on their
-    sample grid. A discrete system with an unspecified sample time
+    evaluated at ``z = exp(j omega dt)`` (a sampled-data closed loop through
+    its own ``ride_response()``, exact at the sample instants;
+    :func:`as_ride_system`) and they are simulated on their sample grid. A discrete system with an unspecified sample time
     (``dt=True``) is refused: its frequency responses and time grid are
     undefined.
 
