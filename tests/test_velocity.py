@@ -6,6 +6,7 @@ import pytest
 
 import motocontrol as mc
 from motocontrol import control as cd
+from motocontrol.excitation import collect_harmonics
 from motocontrol.reduction import reduce_system
 from motocontrol.signals import GROUND_RATE_INPUTS, INPUTS, RATE_OF
 
@@ -94,22 +95,33 @@ def test_position_form_refuses_a_silent_shift(damped):
 
 
 # ------------------------------------------------- controllers with damping
-def _closed_loop_reference(m, ctrl, outputs, w):
-    """Loop FRF from [zg_r, zg_f] by the feedback formula on the open model's exact FRF.
+def _closed_loop_reference(m, ctrl, outputs, w, exo=("zg_r", "zg_f")):
+    """Loop FRF from ``exo`` by the feedback formula on the open model's exact FRF.
 
     y = Pyw w + Pyu u, m = Pmw w + Pmu u, u = K m: u = (I - K Pmu)^-1 K Pmw w.
     Independent of the velocity realization and of control.interconnect.
     """
     reads = list(ctrl.input_labels)
     names = list(outputs) + [r for r in reads if r not in outputs]
-    H = np.asarray(mc.frf(m, w, outputs=names, inputs=["zg_r", "zg_f", "u_r", "u_f"]).complex)
+    ne = len(exo)
+    ins = list(exo) + ["u_r", "u_f"]
+    if np.all(w == 0):
+        # at rest: K q = K_w w + B_f f (Eq 14), y = Cq q + Dw w + Df f
+        o, idx = m.outputs, [m.output_names.index(n) for n in names]
+        cols = [INPUTS.index(u) for u in ins]
+        static = (o.Cq[idx] @ np.linalg.solve(m.K, np.hstack([m.K_w, m.B_f]))
+                  + np.hstack([o.Dw, o.Df])[idx])
+        H = np.repeat(static[:, cols, None], len(w), axis=2).astype(complex)
+    else:
+        H = np.asarray(mc.frf(m, w, outputs=names, inputs=ins).complex)
+    H = H.reshape(len(names), ne + 2, len(w))
     H = np.concatenate([H[:len(outputs)], H[[names.index(r) for r in reads]]])
-    K = control.frequency_response(ctrl, w).complex  # (2, reads, w)
+    K = np.asarray(control.frequency_response(ctrl, w).complex).reshape(2, len(reads), len(w))
     ny = len(outputs)
-    out = np.empty((ny, 2, len(w)), complex)
+    out = np.empty((ny, ne, len(w)), complex)
     for k in range(len(w)):
-        Pyw, Pyu = H[:ny, :2, k], H[:ny, 2:, k]
-        Pmw, Pmu = H[ny:, :2, k], H[ny:, 2:, k]
+        Pyw, Pyu = H[:ny, :ne, k], H[:ny, ne:, k]
+        Pmw, Pmu = H[ny:, :ne, k], H[ny:, ne:, k]
         Kk = K[:, :, k]
         u = np.linalg.solve(np.eye(2) - Kk @ Pmu, Kk @ Pmw)
         out[:, :, k] = Pyw + Pyu @ u
@@ -144,6 +156,21 @@ def test_lqr_with_tread_damping(damped):
     outs = ["z_saddle_ddot", "F_tire_r", "F_tire_f", "defl_r"]
     _assert_frf_close(_loop_rate_frf(loop, outs, W),
                       _closed_loop_reference(damped, d.controller, outs, W), 1e-8)
+    # The loop reads the coordinates, so it carries the road heights as
+    # integrators, and its realization is singular at w = 0: the steady state
+    # of an out-of-round tire (a line at w = 0) uses the static response.
+    # Reference: the feedback formula at w = 0 on the open model's static
+    # response (its equilibrium K q = K_w w + B_f f, nonsingular), per unit
+    # of the line's input amplitudes; 1e-9 of the largest amplitude.
+    oor = mc.OutOfRoundness(0.3523, 0.3503, "front")
+    om, Y = cd.loop_steady_state(loop, oor, 22.2, outs)
+    _, amp = collect_harmonics(oor, P, 22.2)
+    assert om[0] == 0 and np.all(np.isfinite(Y))
+    exo = ["zg_r", "zg_f", "e_r", "e_f", "F_tr", "F_tf"]
+    ref = _closed_loop_reference(damped, d.controller, outs, np.zeros(1), exo)[..., 0]
+    want = ref @ amp[[INPUTS.index(u) for u in exo], 0]
+    assert np.abs(Y[:, 0] - want).max() <= 1e-9 * np.abs(want).max()
+    assert np.abs(want).max() > 0
 
 
 def test_hinf_with_tread_damping_reduced(damped, hinf_damped):
@@ -182,9 +209,20 @@ def test_comparison_with_tread_damping(damped):
     ref_amp = np.asarray(ref.amplitudes)
     assert np.abs(Y - ref_amp).max() <= 1e-9 * np.abs(ref_amp).max()
     comp = cd.compare_controllers(damped, [cd.close_loop(damped, cd.skyhook(2000.0))],
-                                  road_classes=(), speeds_kmh=(80.0,),
+                                  road_classes=("C",), speeds_kmh=(80.0,),
                                   nonuniformities={"z_e 2 mm": ecc})
     assert {r.controller for r in comp.rows} == {"passive", "skyhook"}
+    # Road rows: the passive loop's tire load and a_w against the open damped
+    # model's road_response (its exact modal path with the rate term E, not
+    # the velocity realization), 1e-8 relative (the same frequency grid; the
+    # two FRF methods differ by round-off, measured 1.1e-9).
+    P = damped.params
+    row = next(r for r in comp.rows if r.controller == "passive" and "8608" in r.condition)
+    ref = mc.road_response(damped, "C", mc.kmh(80.0), ["F_tire_r", "F_tire_f"]).rms
+    np.testing.assert_allclose(np.array(row.tire_load_rms) * [P.static_load_r, P.static_load_f],
+                               ref, rtol=1e-8)
+    a_w = mc.road_response(damped, "C", mc.kmh(80.0), ["z_saddle_ddot"], weighting="Wk").rms[0]
+    assert row.a_w == pytest.approx(a_w, rel=1e-8)
 
 
 def test_simulated_damped_loop_is_driven_by_the_rates(damped):

@@ -350,6 +350,31 @@ def _road_integrators(sys) -> np.ndarray:
     return np.asarray(idx, dtype=int)
 
 
+def _static_response(sys, ints: np.ndarray, outputs) -> np.ndarray:
+    """Static response (outputs, inputs) of a loop with road integrators, per unit input height.
+
+    At rest the integrators hold the road heights ``w`` (their rates are
+    zero) and the other states ``x_r`` settle at ``A_rr x_r + A_ri w + B_r f
+    = 0``; a rate input's column is per metre of its height. The loop's
+    realization is singular there (the integrators' eigenvalues 0), its
+    frequency response undefined at ``w = 0``.
+    """
+    rows = [sys.output_labels.index(o) for o in outputs]
+    rest = np.setdiff1d(np.arange(sys.nstates), ints)
+    A, B, C, D = sys.A, sys.B, sys.C[rows], sys.D[rows]
+    H = np.zeros((len(rows), sys.ninputs))
+    for j, u in enumerate(sys.input_labels):
+        i = [k for k in ints if B[k, j] != 0]
+        if u in RATE_OF and i:  # the height's integrator: w = 1
+            drive, direct = A[rest][:, i[0]] / B[i[0], j], C[:, i[0]] / B[i[0], j]
+        elif u in RATE_OF:  # no static path from this height
+            continue
+        else:
+            drive, direct = B[rest, j], D[:, j]
+        H[:, j] = direct - C[:, rest] @ np.linalg.solve(A[np.ix_(rest, rest)], drive)
+    return H
+
+
 def _loop_poles(sys) -> np.ndarray:
     """Eigenvalues of a linear loop without its road integrators (:func:`_road_integrators`)."""
     keep = np.setdiff1d(np.arange(sys.nstates), _road_integrators(sys))
@@ -639,7 +664,12 @@ def loop_steady_state(loop: ClosedLoop, excitations, speed: float,
     omega, amp = collect_harmonics(excitations, loop.model.params, speed)
     names = [RATE_OF.get(u, u) for u in sys.input_labels]  # a rate input: per m of its height
     cols = [INPUTS.index(u) for u in names]
+    ints = _road_integrators(sys) if not sample_time(sys) else np.zeros(0, int)
+    dc = (omega == 0) if ints.size else np.zeros(omega.size, bool)
+    H = np.empty((len(outputs), len(names), omega.size), complex)
     # continuous: lti_frf; a sampled-data loop exactly at its sample instants (ride_response)
-    H = as_ride_system(loop).frf(omega, list(outputs), names)  # (out, in, lines)
+    H[..., ~dc] = as_ride_system(loop).frf(omega[~dc], list(outputs), names)  # (out, in, lines)
+    if dc.any():
+        H[..., dc] = _static_response(sys, ints, outputs)[..., None]
     Y = np.einsum("oik,ik->ok", H, amp[cols])
     return omega, Y
