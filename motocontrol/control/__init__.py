@@ -32,6 +32,13 @@ The modules (all their public names are here):
   output-feedback H-infinity (:func:`control.hinfsyn`, slycot) from
   suspension deflections and sprung-mass accelerations, with a Wk-weighted
   comfort objective.
+* ``lqg``: :func:`lqg_design`, the LQR of :func:`lqr_design` on a Kalman
+  filter (:func:`control.lqe`) of suspension deflections and high-passed
+  sprung-mass accelerometers, checked by :func:`input_disk_margin`
+  (:func:`control.disk_margins`) and :func:`static_compliance_ratio`.
+* ``preview``: :func:`wheelbase_preview`, the rear actuator driven by the
+  road height at the front through the wheelbase delay (a controller may
+  read the plant's exogenous inputs).
 * ``compare``: :func:`compare_controllers`, passive
   vs closed loops on comfort, travel, road holding (with the share of time a
   tire would lift off) and force, on ISO 8608 roads and on the
@@ -44,9 +51,12 @@ linear controllers in any LTI form are checked.
 from ._checks import ControlDesignError
 from .compare import Comparison, ComparisonRow, compare_controllers
 from .hooks import groundhook, hybrid_hook, skyhook
+from .lqg import (LQG_MEASUREMENTS, LQGDesign, input_disk_margin, lqg_design,
+                  static_compliance_ratio)
 from .loop import (PERFORMANCE_OUTPUTS, ClosedLoop, close_loop, loop_steady_state, passive_loop,
                    simulate_closed_loop)
 from .optimal import HINF_MEASUREMENTS, HinfDesign, LQRDesign, hinf_design, lqr_design
+from .preview import wheelbase_preview
 from .semi_active import SemiActiveDamper, semi_active_skyhook
 
 __all__ = [
@@ -66,6 +76,12 @@ __all__ = [
     "HinfDesign",
     "hinf_design",
     "HINF_MEASUREMENTS",
+    "LQGDesign",
+    "lqg_design",
+    "LQG_MEASUREMENTS",
+    "input_disk_margin",
+    "static_compliance_ratio",
+    "wheelbase_preview",
     "loop_steady_state",
     "ComparisonRow",
     "Comparison",

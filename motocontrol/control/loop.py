@@ -27,6 +27,7 @@ from .._validate import check_continuous
 from ..model import MotorcycleModel, check_model
 from ..signals import INPUTS
 from ._checks import ControlDesignError, check_stable
+from ._pickling import PicklesSystems
 
 __all__ = [
     "ControlDesignError",
@@ -44,8 +45,14 @@ PERFORMANCE_OUTPUTS = ("z_saddle_ddot", "z_ddot", "mu_ddot", "z_susp_r_ddot", "z
 
 
 @dataclass(frozen=True)
-class ClosedLoop:
+class ClosedLoop(PicklesSystems):
     """A closed loop of the model with a controller.
+
+    A linear loop pickles (its systems are stored as their matrices, ``dt``
+    and signal names and rebuilt on unpickling); a nonlinear loop pickles
+    when ``info["rebuild"]`` is a picklable callable that rebuilds it (as
+    :func:`~motocontrol.control.semi_active_skyhook` stores), else pickling
+    raises :class:`TypeError`.
 
     Attributes
     ----------
@@ -63,7 +70,9 @@ class ClosedLoop:
     linear : bool
         Whether ``system`` is a :class:`control.StateSpace`.
     info : dict
-        Design data (gains, gamma, weights, the semi-active law).
+        Design data (gains, gamma, weights, the semi-active law; for a
+        nonlinear loop, ``"rebuild"``: a callable with no arguments that
+        builds the loop again, used to pickle it).
     """
 
     name: str
@@ -78,6 +87,33 @@ class ClosedLoop:
         # loop (poles, road_response, steady state, simulation) assumes dt = 0.
         check_continuous(self.system, f"closed loop {self.name!r}")
         check_continuous(self.controller, f"the controller of closed loop {self.name!r}")
+
+    def __reduce_ex__(self, protocol):
+        """Pickle a linear loop by its fields, a nonlinear one by its rebuild callable.
+
+        Parameters
+        ----------
+        protocol : int
+            Pickle protocol.
+
+        Returns
+        -------
+        tuple
+            The reduce value.
+
+        Raises
+        ------
+        TypeError
+            If the loop is nonlinear and has no ``info["rebuild"]``.
+        """
+        if self.linear:
+            return object.__reduce_ex__(self, protocol)
+        rebuild = self.info.get("rebuild")
+        if not callable(rebuild):
+            raise TypeError(f"closed loop {self.name!r} is nonlinear (a control.nlsys with "
+                            f"python callbacks) and has no info['rebuild'] callable: it cannot "
+                            f"be pickled; pickle the parameters it is built from")
+        return (rebuild, ())
 
     def poles(self) -> np.ndarray:
         """Closed-loop poles of a linear loop.
@@ -141,7 +177,11 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     model : MotorcycleModel
         The plant's model.
     controller : control.InputOutputSystem
-        Inputs: plant output names; outputs: ``u_r`` and/or ``u_f``. Any LTI
+        Inputs: plant output names, or the plant's exogenous inputs
+        (``zg_r, zg_f, e_r, e_f, F_tr, F_tf``: a preview controller, e.g.
+        :func:`~motocontrol.control.wheelbase_preview`; the loop input then
+        drives both the plant and the controller); outputs: ``u_r`` and/or
+        ``u_f``. Any LTI
         form (a transfer function is realized, names kept) or a
         :func:`control.nlsys`.
     name : str, optional
@@ -199,11 +239,15 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         controller = control.ss(controller, name=controller.name)
     plant = _plant(model, outputs, controller.input_labels)
     name = name or controller.name
-    unknown = [s for s in controller.input_labels if s not in plant.output_labels]
+    # A controller may also read the plant's exogenous inputs (a preview of
+    # the road: the loop input then feeds both the plant and the controller).
+    readable = plant.output_labels + [u for u in plant.input_labels if u not in ("u_r", "u_f")]
+    unknown = [s for s in controller.input_labels if s not in readable]
     if unknown:
         raise ValueError(
             f"controller {controller.name!r} reads signal(s) {unknown} that the plant does not "
-            f"have; plant outputs are: {', '.join(plant.output_labels)}")
+            f"have; it may read the plant outputs {', '.join(plant.output_labels)} and the "
+            f"exogenous inputs {', '.join(readable[len(plant.output_labels):])}")
     drives = [s for s in controller.output_labels if s not in ("u_r", "u_f")]
     if drives:
         raise ValueError(f"controller {controller.name!r} outputs {drives}; a suspension "

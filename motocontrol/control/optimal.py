@@ -25,6 +25,7 @@ import numpy as np
 from .. import standards
 from ..model import MotorcycleModel, check_model
 from ._checks import WHEELS, ControlDesignError, check_stable, gain
+from ._pickling import PicklesSystems
 
 __all__ = ["LQRDesign", "lqr_design", "HinfDesign", "hinf_design", "HINF_MEASUREMENTS"]
 
@@ -43,7 +44,7 @@ def _ride_coordinates(model: MotorcycleModel) -> list[str]:
 
 
 @dataclass(frozen=True)
-class LQRDesign:
+class LQRDesign(PicklesSystems):
     """An LQR suspension design.
 
     Attributes
@@ -104,6 +105,88 @@ class LQRDesign:
             "least_damping_ratio": float(zeta[k]),
             "least_damped_hz": float(freq[k]),
         }])
+
+
+def lqr_gain(model, comfort_weight, travel_weight, tire_weight, force_weight, weighting,
+             travel_scale, force_scale, name, extra_outputs=()) -> dict:
+    """The LQR of :func:`lqr_design`, arguments checked: its gain on the design model.
+
+    Shared by :func:`lqr_design` and :func:`~motocontrol.control.lqg_design`
+    (which puts an estimator in front of the same gain).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        Zero tread damping.
+    comfort_weight, travel_weight, tire_weight, force_weight : float
+        The weights [-] of :func:`lqr_design`.
+    weighting : {"Wk", "Wd"}
+        Comfort weighting.
+    travel_scale : float
+        Travel normalization [m].
+    force_scale : float
+        Force normalization [N].
+    name : str
+        Design name for messages and system names.
+    extra_outputs : sequence of str
+        Further ride outputs of the returned ``plant``.
+
+    Returns
+    -------
+    dict
+        ``plant`` (the ride subsystem: the outputs the design reads, then
+        ``extra_outputs``), ``Wf`` (the weighting filter), ``G`` (the design
+        model), ``K`` (the gain on ``G``'s states), ``E`` (the poles of
+        ``G`` under ``u = -K x``), ``coords``, ``rates``, ``tire``,
+        ``states``, ``loads`` [N], ``weights``, ``scales``.
+    """
+    model = check_model(model)
+    qa = gain("comfort_weight", "-", comfort_weight)
+    qd = gain("travel_weight", "-", travel_weight)
+    qt = gain("tire_weight", "-", tire_weight)
+    r = gain("force_weight", "-", force_weight)
+    if r == 0:
+        raise ValueError("force_weight [-] must be positive (the LQR needs R > 0)")
+    d0 = gain("travel_scale", "m", travel_scale)
+    u0 = gain("force_scale", "N", force_scale)
+    if d0 == 0 or u0 == 0:
+        raise ValueError("travel_scale [m] and force_scale [N] must be positive")
+    if weighting not in standards.WEIGHTING_NAMES:
+        raise ValueError(f"weighting must be one of {standards.WEIGHTING_NAMES}, got {weighting!r}")
+    if "F_tire_r" in model.improper_outputs:
+        raise ControlDesignError("lqr_design reads the tire forces, which need zero tread "
+                                 "damping c_tvr = c_tvf = 0 [N s/m]")
+    P = model.params
+    coords = _ride_coordinates(model)
+    rates = [f"{c}_dot" for c in coords]
+    tire = ["F_tire_r", "F_tire_f"]
+    outs = ["z_saddle_ddot", "defl_r", "defl_f"] + tire + coords + rates
+    plant = model.ride_state_space(outs + [o for o in extra_outputs if o not in outs])
+    states = list(plant.state_labels)
+    if states != coords + rates:  # the controller reads the state through these outputs
+        raise ControlDesignError(f"unexpected ride state order {states}")
+    Wf = control.ss(standards.weighting_filter(weighting), inputs=["z_saddle_ddot"],
+                    outputs=["a_w"], name=weighting)
+    perf = ["a_w", "defl_r", "defl_f"] + tire
+    G = control.interconnect([plant, Wf], inputs=["u_r", "u_f"], outputs=perf,
+                             name=f"{name}_design", check_unused=False)
+    G = control.ss(G)
+    loads = np.array([P.static_load_r, P.static_load_f])
+    scale = np.diag(np.concatenate(([math.sqrt(qa)], [math.sqrt(qd) / d0] * 2,
+                                    math.sqrt(qt) / loads)))
+    Cz, Dz = scale @ G.C, scale @ G.D
+    Q, N = Cz.T @ Cz, Cz.T @ Dz
+    R = Dz.T @ Dz + (r / u0**2) * np.eye(2)
+    try:
+        K, _, E = control.lqr(G.A, G.B, Q, R, N)
+    except Exception as exc:  # slycot/scipy raise several types
+        raise ControlDesignError(f"LQR design failed: {exc}") from None
+    E = np.asarray(E)
+    check_stable(name, E)
+    return {"plant": plant, "Wf": Wf, "G": G, "K": K, "E": E, "coords": coords, "rates": rates,
+            "tire": tire, "states": states, "loads": loads,
+            "weights": {"comfort": qa, "travel": qd, "tire": qt, "force": r},
+            "scales": {"travel": d0, "tire": tuple(loads), "force": u0}}
 
 
 def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
@@ -185,48 +268,10 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     motocontrol.control.compare_controllers : the design against the passive suspension.
     control.lqr : the Riccati solver used.
     """
-    model = check_model(model)
-    qa = gain("comfort_weight", "-", comfort_weight)
-    qd = gain("travel_weight", "-", travel_weight)
-    qt = gain("tire_weight", "-", tire_weight)
-    r = gain("force_weight", "-", force_weight)
-    if r == 0:
-        raise ValueError("force_weight [-] must be positive (the LQR needs R > 0)")
-    d0 = gain("travel_scale", "m", travel_scale)
-    u0 = gain("force_scale", "N", force_scale)
-    if d0 == 0 or u0 == 0:
-        raise ValueError("travel_scale [m] and force_scale [N] must be positive")
-    if weighting not in standards.WEIGHTING_NAMES:
-        raise ValueError(f"weighting must be one of {standards.WEIGHTING_NAMES}, got {weighting!r}")
-    if "F_tire_r" in model.improper_outputs:
-        raise ControlDesignError("lqr_design reads the tire forces, which need zero tread "
-                                 "damping c_tvr = c_tvf = 0 [N s/m]")
-    P = model.params
-    coords = _ride_coordinates(model)
-    rates = [f"{c}_dot" for c in coords]
-    tire = ["F_tire_r", "F_tire_f"]
-    plant = model.ride_state_space(["z_saddle_ddot", "defl_r", "defl_f"] + tire + coords + rates)
-    states = list(plant.state_labels)
-    if states != coords + rates:  # the controller reads the state through these outputs
-        raise ControlDesignError(f"unexpected ride state order {states}")
-    Wf = control.ss(standards.weighting_filter(weighting), inputs=["z_saddle_ddot"],
-                    outputs=["a_w"], name=weighting)
-    perf = ["a_w", "defl_r", "defl_f"] + tire
-    G = control.interconnect([plant, Wf], inputs=["u_r", "u_f"], outputs=perf,
-                             name=f"{name}_design", check_unused=False)
-    G = control.ss(G)
-    loads = np.array([P.static_load_r, P.static_load_f])
-    scale = np.diag(np.concatenate(([math.sqrt(qa)], [math.sqrt(qd) / d0] * 2,
-                                    math.sqrt(qt) / loads)))
-    Cz, Dz = scale @ G.C, scale @ G.D
-    Q, N = Cz.T @ Cz, Cz.T @ Dz
-    R = Dz.T @ Dz + (r / u0**2) * np.eye(2)
-    try:
-        K, _, E = control.lqr(G.A, G.B, Q, R, N)
-    except Exception as exc:  # slycot/scipy raise several types
-        raise ControlDesignError(f"LQR design failed: {exc}") from None
-    E = np.asarray(E)
-    check_stable(name, E)
+    d = lqr_gain(model, comfort_weight, travel_weight, tire_weight, force_weight, weighting,
+                  travel_scale, force_scale, name)
+    plant, Wf, G, K, E = d["plant"], d["Wf"], d["G"], d["K"], d["E"]
+    coords, rates, tire, states = d["coords"], d["rates"], d["tire"], d["states"]
     ix = [G.state_labels.index(f"{plant.name}_{s}") for s in states]  # interconnect's names
     fx = [i for i in range(G.nstates) if i not in ix]
     Kx, Kf = K[:, ix], K[:, fx]
@@ -252,13 +297,11 @@ def lqr_design(model: MotorcycleModel, *, comfort_weight: float = 1.0,
     ctrl = control.ss(Wf.A - Wf.B @ Dau @ Kf, Wf.B @ (Ca_in - Dau @ Kin), -Kf, -Kin,
                       inputs=states + tire, outputs=["u_r", "u_f"],
                       states=[f"{weighting}_{i}" for i in range(Wf.nstates)], name=name)
-    return LQRDesign(ctrl, np.hstack([Kx, Kf]), G,
-                     {"comfort": qa, "travel": qd, "tire": qt, "force": r},
-                     {"travel": d0, "tire": tuple(loads), "force": u0}, E)
+    return LQRDesign(ctrl, np.hstack([Kx, Kf]), G, d["weights"], d["scales"], E)
 
 
 @dataclass(frozen=True)
-class HinfDesign:
+class HinfDesign(PicklesSystems):
     """An output-feedback H-infinity suspension design.
 
     Attributes

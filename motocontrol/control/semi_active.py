@@ -9,6 +9,8 @@ The loop is nonlinear and is simulated with
 
 from __future__ import annotations
 
+from functools import partial
+
 import math
 import numbers
 from dataclasses import dataclass
@@ -173,4 +175,6 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     ctrl = control.nlsys(None, out, inputs=list(HOOK_INPUTS), outputs=["u_r", "u_f"],
                          name=name)
     loop = close_loop(model, ctrl, name=name, outputs=outputs)
-    return ClosedLoop(loop.name, loop.system, model, ctrl, False, {"law": law})
+    rebuild = partial(semi_active_skyhook, model, c_sky, c_min, c_max, outputs=outputs, name=name)
+    return ClosedLoop(loop.name, loop.system, model, ctrl, False,
+                      {"law": law, "rebuild": rebuild})

@@ -1,0 +1,459 @@
+"""Output feedback: the LQR of :func:`~motocontrol.control.lqr_design` on a Kalman filter.
+
+:func:`lqg_design` estimates the design state of the LQR (the ride states
+relative to the road, the comfort filter's states) from measurable signals,
+suspension deflections and sprung-mass accelerometers, with a Kalman filter
+(:func:`control.lqe`) driven by the road velocity (white for the ISO 8608
+``n^-2`` road) and sensor noise; the accelerometers are high-passed as on a
+vehicle. The design is checked for robustness at the plant input: the MIMO
+disk margin (:func:`control.disk_margins`) and the static compliance against
+the passive suspension.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import control
+import numpy as np
+
+from .. import standards
+from ..model import MotorcycleModel, check_model
+from ..units import kmh
+from ._checks import ControlDesignError, check_stable, gain
+from ._pickling import PicklesSystems
+from .loop import ClosedLoop, close_loop
+from .optimal import lqr_gain
+
+__all__ = ["LQG_MEASUREMENTS", "LQGDesign", "lqg_design", "input_disk_margin",
+           "static_compliance_ratio"]
+
+#: Default measurements of :func:`lqg_design`: suspension deflections [m] and
+#: sprung-mass accelerations at the suspensions [m/s^2].
+LQG_MEASUREMENTS = ("defl_r", "defl_f", "z_susp_r_ddot", "z_susp_f_ddot")
+
+#: Frequencies of the margin checks [rad/s]: 0.01 to 300 Hz (beyond the
+#: tire-ring modes near 80-100 Hz).
+_MARGIN_OMEGA = 2 * np.pi * np.logspace(-2, math.log10(300.0), 300)
+
+
+def input_disk_margin(model: MotorcycleModel, controller: control.StateSpace,
+                      omega=None) -> float:
+    """MIMO disk margin at the plant input (``u_r``, ``u_f``) of a linear controller.
+
+    The loop broken at the actuators, ``L = -K P`` with ``P`` the ride
+    subsystem from ``u_r, u_f`` to the controller's inputs and ``K`` the
+    controller, evaluated by :func:`control.disk_margins` (balanced, skew
+    0) on ``omega``.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The plant's model.
+    controller : control.StateSpace
+        Reads plant outputs, drives ``u_r`` and ``u_f``.
+    omega : array_like, optional
+        Frequencies [rad/s] (default: 300 points from 0.01 to 300 Hz).
+
+    Returns
+    -------
+    float
+        The smallest disk margin over ``omega`` [-] (1 or more: a loop
+        robust to simultaneous gain changes of a factor 2 at every actuator).
+    """
+    model = check_model(model)
+    w = _MARGIN_OMEGA if omega is None else np.asarray(omega, dtype=float)
+    plant = model.ride_state_space(list(controller.input_labels))
+    Pyu = plant[list(controller.input_labels), ["u_r", "u_f"]]
+    K = controller[["u_r", "u_f"], list(controller.input_labels)]
+    L = -(K * Pyu)
+    dm, _, _ = control.disk_margins(L, w)
+    return float(dm)
+
+
+def static_compliance_ratio(model: MotorcycleModel, controller: control.StateSpace
+                            ) -> tuple[float, float]:
+    """Static sag of each suspension under a static load, closed loop over passive.
+
+    The load is a constant force ``d`` between the sprung mass and the wheel
+    at each suspension (along the actuator, added to the controller's
+    ``u``); the sag is the deflection it makes at rest. With the DC gains
+    ``P_y`` (``u`` to the controller's inputs), ``P_d`` (``u`` to ``defl``)
+    and ``K0`` of the controller, ``defl = P_d (I - K0 P_y)^-1 d``, against
+    ``P_d d`` for the passive suspension.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The plant's model.
+    controller : control.StateSpace
+        Reads plant outputs, drives ``u_r`` and ``u_f``.
+
+    Returns
+    -------
+    tuple of float
+        (rear, front): diagonal entries of the closed-loop static compliance
+        over the passive one [-]; above 1 the loop is softer than the passive
+        suspension, 0 for a controller with integral action.
+    """
+    model = check_model(model)
+    ins = list(controller.input_labels)
+    plant = model.ride_state_space(list(dict.fromkeys(ins + ["defl_r", "defl_f"])))
+    P0 = np.asarray(plant[ins + ["defl_r", "defl_f"], ["u_r", "u_f"]].dcgain(), float)
+    P0 = P0.reshape(len(ins) + 2, 2)
+    Py, Pd = P0[:-2], P0[-2:]
+    K = controller[["u_r", "u_f"], ins]
+    if K.nstates and np.linalg.matrix_rank(K.A) < K.nstates:
+        return (0.0, 0.0)   # integral action: no static sag
+    K0 = np.asarray(K.dcgain(), float).reshape(2, len(ins))
+    closed = Pd @ np.linalg.solve(np.eye(2) - K0 @ Py, np.eye(2))
+    return float(closed[0, 0] / Pd[0, 0]), float(closed[1, 1] / Pd[1, 1])
+
+
+@dataclass(frozen=True)
+class LQGDesign(PicklesSystems):
+    """An LQG suspension design: the LQR of :func:`lqr_design` on a Kalman filter.
+
+    Attributes
+    ----------
+    controller : control.StateSpace
+        Inputs: the measurements (plant output names, raw: the controller
+        holds the accelerometer high-pass filters); outputs ``u_r, u_f``.
+    loop : ClosedLoop
+        The controller joined to the model (:func:`close_loop`).
+    K : numpy.ndarray
+        LQR gain on the estimator model's states (zero on the high-pass
+        filters' states).
+    L : numpy.ndarray
+        Kalman gain (estimator states x measurements).
+    estimator_model : control.StateSpace
+        The model the filter is designed on, in road-relative states:
+        inputs ``u_r, u_f`` then the road velocities ``zg_r_dot, zg_f_dot``
+        (the process noise); outputs the measurements as the filter sees
+        them (accelerometers high-passed, named ``<name>_hp``).
+    process_noise : float
+        Two-sided intensity of each road velocity [m^2/s].
+    sensor_noise : dict
+        Measurement name to its two-sided noise intensity [unit^2 s].
+    lqr_poles, estimator_poles : numpy.ndarray
+        Eigenvalues of ``A - B K`` and ``A - L C`` of the estimator model
+        [1/s]; the loop's poles are their union without the comfort filter's
+        own poles (separation principle; the filter is an estimator state
+        only).
+    controller_poles : numpy.ndarray
+        Eigenvalues of the controller [1/s].
+    disk_margin : float
+        MIMO disk margin at the plant input [-] (:func:`input_disk_margin`).
+    static_compliance : tuple of float
+        (rear, front) static sag closed loop over passive [-]
+        (:func:`static_compliance_ratio`).
+    weights : dict
+        The LQR weights and the settings of the filter.
+    """
+
+    controller: control.StateSpace
+    loop: ClosedLoop
+    K: np.ndarray
+    L: np.ndarray
+    estimator_model: control.StateSpace
+    process_noise: float
+    sensor_noise: Mapping
+    lqr_poles: np.ndarray
+    estimator_poles: np.ndarray
+    controller_poles: np.ndarray
+    disk_margin: float
+    static_compliance: tuple
+    weights: Mapping
+
+    @property
+    def controller_stable(self) -> bool:
+        """Whether the controller itself is asymptotically stable."""
+        return bool(np.all(self.controller_poles.real < 0))
+
+    def to_pandas(self):
+        """The design in one row: weights, checks and pole figures.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row: ``controller``, ``controller_order``,
+            ``controller_stable``, ``disk_margin`` [-],
+            ``static_compliance_r``, ``static_compliance_f`` [-],
+            ``slowest_estimator_pole_re_1_s``, ``slowest_lqr_pole_re_1_s``
+            [1/s], then the weights and settings as passed.
+        """
+        import pandas as pd
+
+        return pd.DataFrame([{
+            "controller": self.controller.name,
+            "controller_order": int(self.controller.nstates),
+            "controller_stable": self.controller_stable,
+            "disk_margin": float(self.disk_margin),
+            "static_compliance_r": float(self.static_compliance[0]),
+            "static_compliance_f": float(self.static_compliance[1]),
+            "slowest_estimator_pole_re_1_s": float(self.estimator_poles.real.max()),
+            "slowest_lqr_pole_re_1_s": float(self.lqr_poles.real.max()),
+            **{k: v for k, v in self.weights.items()},
+        }])
+
+
+def _noise(measurements, sensor_noise, accels):
+    """Per-measurement one-sided noise density, checked."""
+    dens = {}
+    given = dict(sensor_noise or {})
+    unknown = [k for k in given if k not in measurements]
+    if unknown:
+        raise ValueError(f"sensor_noise names {unknown}, which are not measurements "
+                         f"({list(measurements)})")
+    for m in measurements:
+        acc = m in accels
+        unit = "m/s^2/sqrt(Hz)" if acc else "unit/sqrt(Hz)"
+        v = gain(f"sensor_noise[{m!r}]", unit,
+                 given.get(m, _ACCEL_NOISE if acc else _DEFLECTION_NOISE))
+        if v == 0:
+            raise ValueError(f"sensor_noise[{m!r}] [{unit}] must be positive (the Kalman "
+                             f"filter needs a positive definite measurement noise)")
+        dens[m] = v
+    return dens
+
+
+#: Default noise density of an accelerometer [m/s^2/sqrt(Hz)].
+_ACCEL_NOISE = 0.4
+#: Default noise density of any other measurement, e.g. a deflection [m/sqrt(Hz)].
+_DEFLECTION_NOISE = 1e-3
+
+
+def lqg_design(model: MotorcycleModel, measurements: Sequence[str] = LQG_MEASUREMENTS, *,
+               sensor_noise: Mapping[str, float] | None = None,
+               accel_highpass_hz: float | None = 0.5, road_class: str = "C",
+               speed: float = kmh(80.0), min_disk_margin: float = 0.3,
+               max_static_softening: float = 3.0, comfort_weight: float = 1.0,
+               travel_weight: float = 1.0, tire_weight: float = 1.0,
+               force_weight: float = 1.0, weighting: str = "Wk",
+               travel_scale: float = 0.02, force_scale: float = 1000.0,
+               load_noise: float = 1e6, name: str = "lqg") -> LQGDesign:
+    """LQG: the LQR of :func:`lqr_design` on a Kalman filter of measurable signals.
+
+    The state feedback is exactly :func:`lqr_design`'s (same weights, same
+    design model: ride states relative to the road plus the comfort
+    filter). The Kalman filter (:func:`control.lqe`) estimates that state
+    from ``measurements``:
+
+    * the estimator model is the ride subsystem and the comfort filter in
+      road-relative states, ``x_rel' = A x_rel + B u - X zg'`` with ``X``
+      the static state response to the road heights; every measurement
+      must be translation-invariant (a deflection, an acceleration, a tire
+      force), so the road *velocity* is the only disturbance;
+    * process noise: the road velocity under each tire, white for the ISO
+      8608 ``n^-2`` road, two-sided intensity ``2 pi^2 Gd(n0) n0^2 U``
+      [m^2/s] (the one-sided temporal PSD of the road velocity is ``4 pi^2
+      Gd(n0) n0^2 U``); the two tires are treated as independent (the
+      wheelbase delay is not modelled);
+    * measurement noise: white, of one-sided density ``sensor_noise[m]``
+      (two-sided intensity half its square);
+    * a static load at each suspension (a force along the actuator, a
+      random walk of rate intensity ``load_noise``): the filter then
+      explains a steady deflection by a load instead of by a state it
+      would drive back, and the loop is no softer than the passive
+      suspension (0 leaves it out);
+    * every measurement named ``*_ddot`` (an accelerometer) passes a
+      first-order high-pass ``s/(s + 2 pi f_c)`` before the filter, as a
+      vehicle's accelerometer chain does (an accelerometer cannot hold a
+      DC position: offset and gravity are filtered out); the filter
+      models it, the controller holds it; its noise is added after it.
+
+    The design is then checked: the closed loop stable (:func:`close_loop`),
+    the MIMO disk margin at the plant input (:func:`input_disk_margin`) at
+    least ``min_disk_margin``, the static sag under a load at most
+    ``max_static_softening`` times the passive one
+    (:func:`static_compliance_ratio`); the controller's own poles are
+    reported (it need not be stable).
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        Needs zero tread damping (as :func:`lqr_design`).
+    measurements : sequence of str
+        Translation-invariant ride outputs (default
+        :data:`LQG_MEASUREMENTS`).
+    sensor_noise : mapping, optional
+        Measurement name to one-sided noise density (accelerometers
+        [m/s^2/sqrt(Hz)], default 0.4; others in their
+        unit per sqrt(Hz), e.g. deflections [m/sqrt(Hz)], default
+        1e-3).
+    accel_highpass_hz : float or None
+        Accelerometer high-pass cutoff [Hz], positive; None for none.
+    road_class : str
+        ISO 8608 class of the process noise.
+    speed : float
+        Forward speed of the process noise [m/s].
+    load_noise : float
+        Two-sided intensity of the rate of the static load at each
+        suspension [N^2/s] (0: no load model).
+    min_disk_margin : float
+        Smallest accepted disk margin [-] (0 accepts any).
+    max_static_softening : float
+        Largest accepted static compliance ratio [-] (``inf`` accepts any).
+    comfort_weight, travel_weight, tire_weight, force_weight : float
+        LQR weights [-], as :func:`lqr_design`.
+    weighting : {"Wk", "Wd"}
+        ISO 2631-1 weighting of the comfort term.
+    travel_scale : float
+        Suspension travel normalization [m].
+    force_scale : float
+        Actuator force normalization [N].
+    name : str
+        Controller name.
+
+    Returns
+    -------
+    LQGDesign
+        Controller, loop, gains, poles and checks.
+
+    Raises
+    ------
+    ValueError
+        For an unknown or absolute (road-height dependent) measurement, or a
+        bad noise, cutoff, speed or threshold.
+    ControlDesignError
+        If a design step fails, the loop is unstable, or the disk margin or
+        the static compliance fails its threshold (the message names it).
+
+    Notes
+    -----
+    With the defaults (class C, 80 km/h) the loop's disk margin is 0.36
+    (the full-state LQR's is 0.76), the controller is stable, the static
+    sag is 0.43 / 0.29 times the passive one (rear / front) and the
+    Wk-weighted saddle ``a_w`` on the class C road at 80 km/h is 0.65 times
+    the passive value (the full-state LQR reaches 0.44).
+
+    What makes an LQG fragile here: precise deflection sensors
+    (``1e-5`` m/sqrt(Hz)) with no load model give a disk margin of 0.004
+    and 670 / 550 times the passive static sag. The filter then believes
+    the deflections exactly; a steady deflection, which no road velocity
+    can hold in the road-relative model, is attributed to a state the
+    regulator drives back, so the controller nearly cancels the suspension
+    spring at DC, and its gains at the 30 Hz wheel band leave almost no
+    margin (an LQG has no guaranteed margin, Doyle 1978, "Guaranteed
+    margins for LQG regulators", IEEE Trans. Autom. Control 23(4)). The
+    load model removes the softening; noise densities of 1 mm/sqrt(Hz) and
+    0.4 m/s^2/sqrt(Hz) keep the filter slow enough for the margin. Such a
+    design is refused by the checks.
+
+    See Also
+    --------
+    lqr_design : the state feedback used.
+    hinf_design : output feedback by H-infinity synthesis.
+    motocontrol.control.close_loop : how the loop is joined.
+    control.lqe : the Kalman filter gain.
+    control.disk_margins : the margin check.
+    """
+    model = check_model(model)
+    measurements = list(measurements)
+    if not measurements or len(set(measurements)) != len(measurements):
+        raise ValueError(f"measurements must be distinct plant output names, got "
+                         f"{measurements}")
+    bad = [m for m in measurements if m not in model.outputs.names or m in ("u_r", "u_f")]
+    if bad:
+        raise ValueError(f"unknown measurement(s) {bad}: use ride outputs of the model such as "
+                         f"{', '.join(LQG_MEASUREMENTS)}")
+    accels = [m for m in measurements if m.endswith("_ddot")]
+    dens = _noise(measurements, sensor_noise, accels)
+    fc = None
+    if accel_highpass_hz is not None:
+        fc = gain("accel_highpass_hz", "Hz", accel_highpass_hz)
+        if fc == 0:
+            raise ValueError("accel_highpass_hz [Hz] must be positive (None for no high-pass)")
+    U = gain("speed", "m/s", speed)
+    if U == 0:
+        raise ValueError("speed [m/s] must be positive")
+    gd = standards.gd_n0(road_class)
+    q_load = gain("load_noise", "N^2/s", load_noise)
+    dm_min = gain("min_disk_margin", "-", min_disk_margin)
+    soft_max = float(max_static_softening)
+    if not soft_max > 0:
+        raise ValueError(f"max_static_softening [-] must be positive, got "
+                         f"{max_static_softening!r}")
+    d = lqr_gain(model, comfort_weight, travel_weight, tire_weight, force_weight, weighting,
+                 travel_scale, force_scale, name, extra_outputs=measurements)
+    plant, Wf, G = d["plant"], d["Wf"], d["G"]
+    blocks, seen = [plant, Wf], []
+    for m in measurements:
+        if m in accels and fc is not None:
+            wc = 2 * math.pi * fc
+            blocks.append(control.ss([[-wc]], [[1.0]], [[-wc]], [[1.0]], inputs=[m],
+                                     outputs=[f"{m}_hp"], name=f"{m}_highpass"))
+            seen.append(f"{m}_hp")
+        else:
+            seen.append(m)
+    Ga = control.ss(control.interconnect(blocks, inputs=["u_r", "u_f", "zg_r", "zg_f"],
+                                         outputs=seen, check_unused=False))
+    iu, iz = [0, 1], [2, 3]
+    A, Bu, Bz, C, Du, Dz = Ga.A, Ga.B[:, iu], Ga.B[:, iz], Ga.C, Ga.D[:, iu], Ga.D[:, iz]
+    X = -np.linalg.solve(A, Bz)              # static state response to the road heights
+    leak = C @ X + Dz                        # a translation-invariant output has none
+    scale = np.abs(C).max(axis=1) * max(np.abs(X).max(), 1.0) + np.abs(Dz).max(axis=1) + 1e-300
+    absolute = [m for m, e, s in zip(measurements, np.abs(leak).max(axis=1), scale)
+                if e > 1e-8 * s]
+    if absolute:
+        raise ValueError(f"measurement(s) {absolute} depend on the absolute road height; "
+                         f"lqg_design estimates road-relative states and needs "
+                         f"translation-invariant measurements (deflections, accelerations, "
+                         f"tire forces)")
+    # LQR gain onto the estimator model's states (by the interconnect's names)
+    Kf = np.zeros((2, Ga.nstates))
+    for j, lab in enumerate(G.state_labels):
+        Kf[:, Ga.state_labels.index(lab)] = d["K"][:, j]
+    W = 2 * math.pi**2 * gd * standards.ISO8608_N0**2 * U     # [m^2/s] per road velocity
+    labels = list(Ga.state_labels)
+    Gn, Wn = -X, [W, W]
+    if q_load > 0:
+        # a static load at each suspension: a random walk added to u
+        n = len(A)
+        A = np.block([[A, Bu], [np.zeros((2, n + 2))]])
+        C = np.hstack([C, Du])
+        Bu = np.vstack([Bu, np.zeros((2, 2))])
+        X = np.vstack([X, np.zeros((2, 2))])
+        Kf = np.hstack([Kf, np.zeros((2, 2))])
+        Gn = np.hstack([-X, np.vstack([np.zeros((n, 2)), np.eye(2)])])
+        Wn = [W, W, q_load, q_load]
+        labels += ["load_r", "load_f"]
+    V = np.diag([dens[m] ** 2 / 2 for m in measurements])
+    try:
+        Qn = Gn @ np.diag(Wn) @ Gn.T   # formed here: lqe's own symmetry check is too strict
+        L, _, Eest = control.lqe(A, np.eye(len(A)), C, (Qn + Qn.T) / 2, V)
+    except Exception as exc:  # slycot/scipy raise several types
+        raise ControlDesignError(f"Kalman filter design failed: {exc}") from None
+    Eest = np.asarray(Eest)
+    check_stable(f"{name} estimator", Eest)
+    est = control.ss(A - Bu @ Kf - L @ (C - Du @ Kf), L, -Kf, np.zeros((2, len(seen))),
+                     inputs=seen, outputs=["u_r", "u_f"],
+                     states=[f"est_{s}" for s in labels], name=f"{name}_estimator")
+    ctrl = control.ss(control.interconnect(blocks[2:] + [est], inputs=measurements,
+                                           outputs=["u_r", "u_f"], name=name,
+                                           check_unused=False), name=name)
+    loop = close_loop(model, ctrl, name=name)
+    dm = input_disk_margin(model, ctrl)
+    if dm < dm_min:
+        raise ControlDesignError(f"the {name} design has a MIMO disk margin of {dm:.3g} at the "
+                                 f"plant input, below min_disk_margin = {dm_min:g}: it is "
+                                 f"fragile (raise the sensor noise or the high-pass cutoff)")
+    comp = static_compliance_ratio(model, ctrl)
+    if max(comp) > soft_max:
+        raise ControlDesignError(f"the {name} design sags {max(comp):.3g} times the passive "
+                                 f"suspension under a static load, above max_static_softening "
+                                 f"= {soft_max:g}")
+    emodel = control.ss(A, np.hstack([Bu, Gn]), C, np.zeros((len(seen), 2 + Gn.shape[1])),
+                        inputs=["u_r", "u_f", "zg_r_dot", "zg_f_dot"]
+                        + (["load_r_dot", "load_f_dot"] if q_load > 0 else []),
+                        outputs=seen, states=labels, name=f"{name}_estimator_model")
+    emodel.D[:, :2] = Du
+    return LQGDesign(ctrl, loop, Kf, np.asarray(L), emodel, W,
+                     {m: dens[m] ** 2 / 2 for m in measurements},
+                     np.linalg.eigvals(A - Bu @ Kf), Eest,
+                     np.linalg.eigvals(ctrl.A) if ctrl.nstates else np.zeros(0), dm, comp,
+                     {**{f"{k}_weight": v for k, v in d["weights"].items()},
+                      "accel_highpass_hz": fc, "road_class": road_class, "speed_m_s": U,
+                      **{f"noise_{m}": dens[m] for m in measurements}})
