@@ -178,3 +178,185 @@ def test_lqg_bad_input(model):
         cd.lqg_design(model, accel_highpass_hz=0.0)
     with pytest.raises(ValueError, match="unknown measurement"):
         cd.lqg_design(model, measurements=["nope"])
+
+
+# --- pickling ------------------------------------------------------------------
+
+
+def _same(a, b, path="obj"):
+    """Equality as pickling promises it, field by field (raises AssertionError).
+
+    Python-control systems: the same class, matrices bit for bit, dt, name and
+    signal names (a nonlinear system: the same names and the same
+    linearization at rest); arrays and data frames: bit for bit; dataclasses,
+    mappings, sequences, other objects' attributes: element by element; a
+    model: equal parameters and coupling and the same state-space matrices;
+    anything else: ``==``.
+    """
+    import dataclasses
+    import functools
+
+    assert type(a) is type(b), (path, type(a), type(b))
+    if isinstance(a, control.StateSpace):
+        for x in "ABCD":
+            assert np.array_equal(getattr(a, x), getattr(b, x)), (path, x)
+        assert a.dt == b.dt and a.name == b.name, path
+        assert (a.input_labels, a.output_labels, a.state_labels) == (
+            b.input_labels, b.output_labels, b.state_labels), path
+    elif isinstance(a, control.InputOutputSystem) and not isinstance(a, control.LTI):
+        assert (a.name, a.input_labels, a.output_labels, a.nstates) == (
+            b.name, b.input_labels, b.output_labels, b.nstates), path
+        la, lb = (control.linearize(s, np.zeros(s.nstates), np.zeros(s.ninputs)) for s in (a, b))
+        for x in "ABCD":
+            assert np.array_equal(getattr(la, x), getattr(lb, x)), (path, "linearized", x)
+    elif isinstance(a, control.TimeResponseData):
+        for f in ("time", "outputs", "inputs"):
+            _same(getattr(a, f), getattr(b, f), f"{path}.{f}")
+        assert a.output_labels == b.output_labels and a.input_labels == b.input_labels, path
+    elif isinstance(a, mc.MotorcycleModel):
+        assert a.params == b.params and a.coupling == b.coupling, path
+        _same(a.ride_state_space(), b.ride_state_space(), path + ".ride_state_space()")
+    elif hasattr(a, "equals") and hasattr(a, "columns"):   # a pandas DataFrame
+        assert a.equals(b) and list(a.columns) == list(b.columns), path
+    elif isinstance(a, np.ndarray):
+        assert a.shape == b.shape and np.array_equal(a, b, equal_nan=a.dtype.kind in "fc"), path
+    elif dataclasses.is_dataclass(a):
+        for f in dataclasses.fields(a):
+            _same(getattr(a, f.name), getattr(b, f.name), f"{path}.{f.name}")
+    elif isinstance(a, functools.partial):
+        assert a.func is b.func, path
+        _same(a.args, b.args, path + ".args")
+        _same(a.keywords, b.keywords, path + ".keywords")
+    elif isinstance(a, dict):
+        assert list(a) == list(b), path
+        for k in a:
+            _same(a[k], b[k], f"{path}[{k!r}]")
+    elif isinstance(a, (list, tuple)):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            _same(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) and math.isnan(a):
+        assert math.isnan(b), path
+    elif hasattr(a, "__dict__") and not callable(a):   # a plain class: its attributes
+        _same(vars(a), vars(b), path)
+    else:
+        assert a == b, path
+
+
+@pytest.fixture(scope="module")
+def pickled_objects(model, lqg):
+    sky = cd.close_loop(model, cd.skyhook(2000.0))
+    ecc = mc.Eccentricity(0.002, "front")
+    t = np.arange(0.0, 0.05, 1e-3)
+    return {
+        "model": model,
+        "loop": sky,
+        "semi_active": cd.semi_active_skyhook(model),
+        "lqr": cd.lqr_design(model),
+        # hinf_design takes seconds: a HinfDesign of small systems pickles the same way
+        "hinf": cd.HinfDesign(sky.controller, 1.1, 1.0, sky.controller, sky.system,
+                              sky.system, {"comfort": 3.0}),
+        "tradeoff": cd.lqr_tradeoff(model, (1.0,)),
+        "lqg": lqg,
+        "comparison": cd.compare_controllers(model, [sky], road_classes=("C",),
+                                             speeds_kmh=(80.0,), progress=False),
+        "road_response": mc.road_response(sky, "C", U80, ["z_saddle_ddot"]),
+        "random_road_comfort": mc.random_road_comfort(model, "C", U80),
+        "nonuniformity_comfort": mc.nonuniformity_comfort(model, ecc, U80),
+        "steady_state": mc.steady_state(model, ecc, U80),
+        "simulation": mc.simulate(model, ecc, U80, t),
+        "closed_loop_simulation": cd.simulate_closed_loop(sky, ecc, U80, t),
+        "modal_table": mc.modal_table(model),
+    }
+
+
+def test_models_loops_and_results_pickle_to_equal_objects(pickled_objects):
+    # Measured: a loop did not pickle (a python-control StateSpace holds a
+    # lambda). Reference: the original object, compared field by field.
+    import pickle
+
+    for name, obj in pickled_objects.items():
+        back = pickle.loads(pickle.dumps(obj))
+        _same(obj, back, name)
+
+
+def test_a_nonlinear_loop_without_a_rebuild_does_not_pickle(model):
+    import pickle
+
+    semi = cd.semi_active_skyhook(model)
+    bare = cd.ClosedLoop(semi.name, semi.system, model, semi.controller, False, {})
+    with pytest.raises(TypeError, match="cannot be pickled"):
+        pickle.dumps(bare)
+
+
+def test_a_loop_is_evaluated_in_a_process_pool(model, pickled_objects):
+    # Reference: the same evaluation in this process (same code, same
+    # arithmetic: equal to round-off).
+    from concurrent.futures import ProcessPoolExecutor
+
+    loop = pickled_objects["loop"]
+    with ProcessPoolExecutor(2) as pool:
+        there = pool.submit(mc.road_response, loop, "C", U80, ["z_saddle_ddot"]).result()
+    here = mc.road_response(loop, "C", U80, ["z_saddle_ddot"])
+    np.testing.assert_allclose(there.rms, here.rms, rtol=1e-12)
+
+
+# --- the comparison: progress and a compact table --------------------------------
+
+
+def test_comparison_shows_progress_and_a_compact_table(model, capsys):
+    # Measured: compare_controllers printed nothing while it ran, and its
+    # table had 96 rows. Now: one progress line per row on stderr when asked
+    # (the default on a terminal), and one table line per loop and speed,
+    # within 100 columns; every row stays in to_pandas().
+    from motocontrol.paper import nonuniformity_cases
+
+    loops = [cd.close_loop(model, cd.skyhook(2000.0)), cd.close_loop(model, cd.groundhook(500.0)),
+             cd.close_loop(model, cd.hybrid_hook(2000.0, 0.7))]
+    comp = cd.compare_controllers(model, loops, nonuniformities=nonuniformity_cases(model.params),
+                                  progress=True)
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == len(comp.rows) == 4 * 3 * 8   # loops x speeds x (2 roads + 6 cases)
+    assert err[0].startswith("[1/96] passive: ISO 8608 class B at 50 km/h")
+    lines = comp.table().splitlines()
+    assert max(map(len, lines)) <= 100 and len(lines) <= 30
+    assert len(comp.table(full=True).splitlines()) == 96 + 2     # header and rule
+    assert len(comp.to_pandas()) == 96
+    # the compact line's a_w per class and worst travel are the rows' figures
+    sky80 = [ln for ln in lines if ln.startswith("skyhook ") and " 80 " in ln][0].split()
+    rows = comp.select("skyhook", speed_kmh=80.0)
+    b, c = (comp.select("skyhook", f"ISO 8608 class {k}", 80.0)[0].a_w for k in "BC")
+    assert sky80[2] == f"{b:.3f}/{c:.3f}"
+    assert sky80[4] == f"{1e3 * max(max(r.travel_rms) for r in rows):.1f}"
+    cd.compare_controllers(model, loops[:1], road_classes=("C",), speeds_kmh=(80.0,),
+                           progress=False)
+    assert capsys.readouterr().err == ""
+    with pytest.raises(TypeError, match="progress"):
+        cd.compare_controllers(model, loops[:1], progress="yes")
+
+
+# --- the LQR trade-off -----------------------------------------------------------
+
+
+def test_lqr_tradeoff_buys_comfort_with_the_comfort_weight(model):
+    # More comfort weight, lower a_w (the optimum of a cost weighting a_w more
+    # cannot have more a_w); the passive figures are the open model's own
+    # road response (an independent route, round-off agreement).
+    import matplotlib
+
+    matplotlib.use("Agg")
+    tr = cd.lqr_tradeoff(model, (0.1, 1.0, 10.0))
+    df = tr.to_pandas()
+    assert list(df.comfort_weight) == [0.1, 1.0, 10.0]
+    assert np.all(np.diff(df.a_w_m_s2) < 0)
+    direct = mc.road_response(model, "C", U80, ["z_saddle_ddot"], weighting="Wk").rms[0]
+    assert tr.passive["a_w_m_s2"] == pytest.approx(direct, rel=1e-7)
+    assert np.all(df.a_w_m_s2 < tr.passive["a_w_m_s2"])
+    cp = tr.plot()
+    assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (1, 2)
+    np.testing.assert_allclose(cp.lines[0, 0][0].get_ydata(), df.a_w_m_s2)
+    import matplotlib.pyplot as plt
+
+    plt.close(cp.figure)
+    with pytest.raises(ValueError, match="comfort_weights"):
+        cd.lqr_tradeoff(model, [])

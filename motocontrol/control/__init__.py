@@ -39,6 +39,8 @@ The modules (all their public names are here):
 * ``preview``: :func:`wheelbase_preview`, the rear actuator driven by the
   road height at the front through the wheelbase delay (a controller may
   read the plant's exogenous inputs).
+* ``tradeoff``: :func:`lqr_tradeoff`, the LQR over its comfort weight on
+  one road (comfort against travel and tire load, with a plot).
 * ``compare``: :func:`compare_controllers`, passive
   vs closed loops on comfort, travel, road holding (with the share of time a
   tire would lift off) and force, on ISO 8608 roads and on the
@@ -58,6 +60,7 @@ from .loop import (PERFORMANCE_OUTPUTS, ClosedLoop, close_loop, loop_steady_stat
 from .optimal import HINF_MEASUREMENTS, HinfDesign, LQRDesign, hinf_design, lqr_design
 from .preview import wheelbase_preview
 from .semi_active import SemiActiveDamper, semi_active_skyhook
+from .tradeoff import LQRTradeoff, lqr_tradeoff
 
 __all__ = [
     "ControlDesignError",
@@ -82,6 +85,8 @@ __all__ = [
     "input_disk_margin",
     "static_compliance_ratio",
     "wheelbase_preview",
+    "LQRTradeoff",
+    "lqr_tradeoff",
     "loop_steady_state",
     "ComparisonRow",
     "Comparison",

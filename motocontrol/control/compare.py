@@ -10,6 +10,7 @@ in closed form for linear loops and by simulation for nonlinear ones. The
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterable
 from dataclasses import dataclass
 from math import erfc, sqrt
@@ -98,22 +99,57 @@ class Comparison:
     rows: tuple[ComparisonRow, ...]
     poles: Mapping[str, np.ndarray]
 
-    def table(self) -> str:
-        """Text table of the rows.
+    def table(self, full: bool = False) -> str:
+        """Text table: compact (one line per loop and speed) or every row.
+
+        Parameters
+        ----------
+        full : bool
+            False (default): one line per loop, evaluation method and speed,
+            the random-road ``a_w`` per road class, the largest ``a_w``
+            under the nonuniformities and the worst travel, tire load,
+            lift-off and force over the conditions and both wheels (it fits
+            100 columns; 6 loops at 3 speeds make 18 lines). True: one line
+            per row, as :meth:`to_pandas` has them.
 
         Returns
         -------
         str
-            One line per row: travel in mm, lift-off in percent.
+            The table (travel in mm, lift-off in percent).
         """
-        head = ("controller", "condition", "U [km/h]", "a_w [m/s^2]", "travel r/f [mm]",
-                "tire load r/f [-]", "lift-off r/f [%]", "force r/f [N]", "method")
-        rows = [(r.controller, r.condition, f"{r.speed_kmh:.0f}", f"{r.a_w:.3f}",
-                 "/".join(f"{1e3 * v:.1f}" for v in r.travel_rms),
-                 "/".join(f"{v:.3f}" for v in r.tire_load_rms),
-                 "/".join(f"{100 * v:.1f}" for v in r.contact_loss),
-                 "/".join(f"{v:.0f}" for v in r.force_rms), r.method) for r in self.rows]
-        return text_table(head, rows)
+        if full:
+            head = ("controller", "condition", "U [km/h]", "a_w [m/s^2]", "travel r/f [mm]",
+                    "tire load r/f [-]", "lift-off r/f [%]", "force r/f [N]", "method")
+            rows = [(r.controller, r.condition, f"{r.speed_kmh:.0f}", f"{r.a_w:.3f}",
+                     "/".join(f"{1e3 * v:.1f}" for v in r.travel_rms),
+                     "/".join(f"{v:.3f}" for v in r.tire_load_rms),
+                     "/".join(f"{100 * v:.1f}" for v in r.contact_loss),
+                     "/".join(f"{v:.0f}" for v in r.force_rms), r.method) for r in self.rows]
+            return text_table(head, rows)
+        roads = list(dict.fromkeys(r.condition for r in self.rows
+                                   if r.condition.startswith(_ROAD_PREFIX)))
+        classes = "/".join(c[len(_ROAD_PREFIX):] for c in roads)
+        groups: dict = {}
+        for r in self.rows:
+            groups.setdefault((r.controller, r.method, r.speed_kmh), []).append(r)
+        head = ("controller", "km/h", f"a_w {classes}" if roads else "a_w road", "a_w NU",
+                "travel", "tire", "lift", "force", "method")
+        rows = []
+        for (ctrl, method, v), rs in groups.items():
+            by = {r.condition: r for r in rs}
+            nu = [r.a_w for r in rs if not r.condition.startswith(_ROAD_PREFIX)]
+            rows.append((ctrl, f"{v:.0f}",
+                         "/".join(f"{by[c].a_w:.3f}" if c in by else "-" for c in roads) or "-",
+                         f"{max(nu):.3f}" if nu else "-",
+                         f"{1e3 * max(max(r.travel_rms) for r in rs):.1f}",
+                         f"{max(max(r.tire_load_rms) for r in rs):.3f}",
+                         f"{100 * max(max(r.contact_loss) for r in rs):.1f}",
+                         f"{max(max(r.force_rms) for r in rs):.0f}", method))
+        note = ("a_w [m/s^2]: Wk-weighted saddle, per road class; NU: the largest under the "
+                "nonuniformities.\nWorst over conditions and wheels: travel [mm], tire: dynamic "
+                "load / static [-],\nlift: time off the road [%], force [N]. Every row: "
+                "table(full=True), to_pandas().")
+        return text_table(head, rows, right=range(1, 8)) + "\n" + note
 
     def poles_table(self) -> str:
         """Text table of the closed-loop poles of each linear loop.
@@ -287,6 +323,7 @@ class Comparison:
         return control.ControlPlot(lines, axes, fig, legend=legend)
 
 
+_ROAD_PREFIX = "ISO 8608 class "
 _SIM_DT = 1e-3          # sample spacing of simulated comparisons [s]
 _WARM_UP_S = 1.0        # start-up transient discarded from simulated records [s]
 _PERIODIC_SIM_S = 2.0   # length of a simulated nonuniformity record [s]
@@ -306,6 +343,11 @@ def _lines_waveform(omega, Y) -> np.ndarray:
     n = periods * max(256, 16 * int(np.ceil(ratio.max())))
     t = np.arange(n) * (2 * np.pi / np.min(w) * periods / n)
     return line_spectrum_waveform(omega, Y, t)
+
+
+def _print_progress(step: int, total: int, message: str) -> None:
+    """One progress line on standard error, flushed."""
+    print(f"[{step + 1}/{total}] {message}", file=sys.stderr, flush=True)
 
 
 def _cases(nonuniformities) -> dict:
@@ -341,7 +383,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                         road_classes: Sequence[str] = ("B", "C"),
                         speeds_kmh: Sequence[float] = (50.0, 80.0, 120.0),
                         road_length_m: float = 400.0, seed: int = 1,
-                        progress: Callable[[int, int, str], object] | None = None
+                        progress: Callable[[int, int, str], object] | bool | None = None
                         ) -> Comparison:
     """Compare the passive suspension with closed loops on comfort, travel and road holding.
 
@@ -384,10 +426,13 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
         Synthetic road length for simulated loops [m].
     seed : int
         Seed of that road.
-    progress : callable, optional
+    progress : callable or bool, optional
         ``progress(step, total, message)``, called before each row is
         computed (``step`` from 0; a simulated row takes seconds, a
-        closed-form one milliseconds).
+        closed-form one milliseconds); True: one line per row on standard
+        error (``[step/total] loop: condition at speed (method)``, flushed);
+        False: silent; None (default): True when standard error is a
+        terminal.
 
     Returns
     -------
@@ -431,9 +476,13 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     if "F_tire_r" in model.improper_outputs:
         raise ControlDesignError("compare_controllers reports dynamic tire loads, which need "
                                  "zero tread damping c_tvr = c_tvf = 0 [N s/m]")
-    if progress is not None and not callable(progress):
-        raise TypeError(f"progress must be a callable progress(step, total, message) or None, "
-                        f"got {type(progress).__name__}")
+    if progress is None:
+        progress = bool(getattr(sys.stderr, "isatty", lambda: False)())
+    if isinstance(progress, bool):
+        progress = _print_progress if progress else None
+    elif not callable(progress):
+        raise TypeError(f"progress must be a callable progress(step, total, message), a bool "
+                        f"or None, got {type(progress).__name__}")
     names = []
     for lp in loops:
         if not isinstance(lp, ClosedLoop):
