@@ -117,6 +117,7 @@ def test_lqg_poles_obey_the_separation_principle(model, lqg):
     expected = np.concatenate([lqr.closed_loop_poles, hp, E])
     got = np.concatenate([lqg.loop.poles(), wk])
     assert _match(got, expected, 1e-5) < 1e-5
+    assert _match(lqg.lqr_poles, np.concatenate([lqr.closed_loop_poles, hp]), 1e-5) < 1e-6
     assert np.all(lqg.estimator_poles.real < 0)
 
 

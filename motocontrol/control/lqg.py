@@ -137,11 +137,15 @@ class LQGDesign(PicklesSystems):
         Two-sided intensity of each road velocity [m^2/s].
     sensor_noise : dict
         Measurement name to its two-sided noise intensity [unit^2 s].
-    lqr_poles, estimator_poles : numpy.ndarray
-        Eigenvalues of ``A - B K`` and ``A - L C`` of the estimator model
-        [1/s]; the loop's poles are their union without the comfort filter's
-        own poles (separation principle; the filter is an estimator state
-        only).
+    lqr_poles : numpy.ndarray
+        Eigenvalues of ``A - B K`` [1/s] on the estimator model without its
+        load states (which ``u`` cannot move): the LQR's closed-loop poles
+        and the accelerometer high-pass poles.
+    estimator_poles : numpy.ndarray
+        Eigenvalues of ``A - L C`` of the estimator model [1/s]. The loop's
+        poles together with the comfort filter's own poles (an estimator
+        state only, which no measurement sees) are the union of the two
+        sets (separation principle).
     controller_poles : numpy.ndarray
         Eigenvalues of the controller [1/s].
     disk_margin : float
@@ -408,6 +412,7 @@ def lqg_design(model: MotorcycleModel, measurements: Sequence[str] = LQG_MEASURE
         Kf[:, Ga.state_labels.index(lab)] = d["K"][:, j]
     W = 2 * math.pi**2 * gd * standards.ISO8608_N0**2 * U     # [m^2/s] per road velocity
     labels = list(Ga.state_labels)
+    lqr_poles = np.linalg.eigvals(A - Bu @ Kf)   # before the load states, which u cannot move
     Gn, Wn = -X, [W, W]
     if q_load > 0:
         # a static load at each suspension: a random walk added to u
@@ -452,7 +457,7 @@ def lqg_design(model: MotorcycleModel, measurements: Sequence[str] = LQG_MEASURE
     emodel.D[:, :2] = Du
     return LQGDesign(ctrl, loop, Kf, np.asarray(L), emodel, W,
                      {m: dens[m] ** 2 / 2 for m in measurements},
-                     np.linalg.eigvals(A - Bu @ Kf), Eest,
+                     lqr_poles, Eest,
                      np.linalg.eigvals(ctrl.A) if ctrl.nstates else np.zeros(0), dm, comp,
                      {**{f"{k}_weight": v for k, v in d["weights"].items()},
                       "accel_highpass_hz": fc, "road_class": road_class, "speed_m_s": U,
