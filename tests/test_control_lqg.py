@@ -252,6 +252,7 @@ def pickled_objects(model, lqg):
     return {
         "model": model,
         "loop": sky,
+        "sampled_data_loop": cd.close_loop(model, control.c2d(cd.skyhook(2000.0), 1e-3)),
         "semi_active": cd.semi_active_skyhook(model),
         "lqr": cd.lqr_design(model),
         # hinf_design takes seconds: a HinfDesign of small systems pickles the same way
