@@ -135,11 +135,14 @@ def test_lqg_defaults_are_robust_and_help(model, lqg):
     assert row.loc[0, "disk_margin"] == lqg.disk_margin and len(row) == 1
 
 
-def test_input_disk_margin_of_the_lqr(model):
-    # Reference: the disk margin of the package LQR measured by hand with
-    # control.disk_margins on the loop broken at u (0.76).
+def test_input_disk_margin_of_the_lqr_and_the_skyhook(model):
+    # Reference: the disk margins measured by hand with control.disk_margins
+    # on the loop broken at u: package LQR 0.76, skyhook 2000 N s/m 1.52.
     assert cd.input_disk_margin(model, cd.lqr_design(model).controller) == pytest.approx(
         0.76, abs=0.01)
+    assert cd.input_disk_margin(model, cd.skyhook(2000.0)) == pytest.approx(1.52, abs=0.01)
+    with pytest.raises(ValueError, match="continuous-time"):
+        cd.input_disk_margin(model, control.c2d(cd.skyhook(2000.0), 1e-3))
 
 
 def test_static_compliance_of_a_spring(model):
@@ -152,6 +155,9 @@ def test_static_compliance_of_a_spring(model):
                    outputs=["u_r", "u_f"])
     r, f = cd.static_compliance_ratio(model, k)
     assert r == pytest.approx(0.5, rel=1e-9) and f == pytest.approx(0.5, rel=1e-9)
+    # a pure damper (the skyhook) holds no static force: the passive sag
+    np.testing.assert_allclose(cd.static_compliance_ratio(model, cd.skyhook(2000.0)), 1.0,
+                               rtol=1e-9)
 
 
 FRAGILE = {"defl_r": 1e-5, "defl_f": 1e-5, "z_susp_r_ddot": 0.05, "z_susp_f_ddot": 0.05}

@@ -39,6 +39,17 @@ LQG_MEASUREMENTS = ("defl_r", "defl_f", "z_susp_r_ddot", "z_susp_f_ddot")
 _MARGIN_OMEGA = 2 * np.pi * np.logspace(-2, math.log10(300.0), 300)
 
 
+def _check_controller(controller, what):
+    """A continuous linear controller, as a StateSpace."""
+    if not isinstance(controller, control.LTI):
+        raise TypeError(f"{what} needs a linear python-control controller, got "
+                        f"{type(controller).__name__}")
+    if controller.dt:
+        raise ValueError(f"{what} takes a continuous-time controller; {controller.name!r} has "
+                         f"dt = {controller.dt!r} s")
+    return control.ss(controller)
+
+
 def input_disk_margin(model: MotorcycleModel, controller: control.StateSpace,
                       omega=None) -> float:
     """MIMO disk margin at the plant input (``u_r``, ``u_f``) of a linear controller.
@@ -62,8 +73,16 @@ def input_disk_margin(model: MotorcycleModel, controller: control.StateSpace,
     float
         The smallest disk margin over ``omega`` [-] (1 or more: a loop
         robust to simultaneous gain changes of a factor 2 at every actuator).
+
+    Raises
+    ------
+    TypeError
+        If the controller is not linear.
+    ValueError
+        If it is discrete-time.
     """
     model = check_model(model)
+    controller = _check_controller(controller, "input_disk_margin")
     w = _MARGIN_OMEGA if omega is None else np.asarray(omega, dtype=float)
     plant = model.ride_state_space(list(controller.input_labels))
     Pyu = plant[list(controller.input_labels), ["u_r", "u_f"]]
@@ -99,6 +118,7 @@ def static_compliance_ratio(model: MotorcycleModel, controller: control.StateSpa
         suspension, 0 for a controller with integral action.
     """
     model = check_model(model)
+    controller = _check_controller(controller, "static_compliance_ratio")
     ins = list(controller.input_labels)
     plant = model.ride_state_space(list(dict.fromkeys(ins + ["defl_r", "defl_f"])))
     P0 = np.asarray(plant[ins + ["defl_r", "defl_f"], ["u_r", "u_f"]].dcgain(), float)
