@@ -1,5 +1,7 @@
 """The velocity-input realization, controllers with tread damping, and model reduction."""
 
+import pickle
+
 import control
 import numpy as np
 import pytest
@@ -192,6 +194,9 @@ def test_hinf_with_tread_damping_reduced(damped, hinf_damped):
             - control.frequency_response(h.controller, w).complex)
     worst = max(np.linalg.norm(diff[:, :, k], 2) for k in range(len(w)))
     assert 0 < worst <= h.reduction.error_bound * (1 + 1e-9)
+    back = pickle.loads(pickle.dumps(h))  # the design with its reduction pickles
+    np.testing.assert_array_equal(back.reduction.system.A, h.reduction.system.A)
+    np.testing.assert_array_equal(back.full_controller.A, h.full_controller.A)
     hsv = h.reduction.hankel_singular_values
     np.testing.assert_allclose(h.reduction.error_bound, 2 * hsv[6:].sum(), rtol=1e-12)
 
@@ -268,6 +273,11 @@ def test_reduction_of_the_road_channel(model):
     assert np.abs(got).max() == pytest.approx(np.abs(full).max(), rel=0.01)
     assert np.abs(got - full).max() <= red.error_bound * (1 + 1e-9)
     assert red.error_bound == pytest.approx(2 * red.discarded.sum())
+    # It pickles (a StateSpace alone does not): the same matrices and names.
+    back = pickle.loads(pickle.dumps(red))
+    for x in "ABCD":
+        np.testing.assert_array_equal(getattr(back.system, x), getattr(sys, x))
+    assert back.system.state_labels == sys.state_labels and back.removed_states == red.removed_states
 
 
 def test_reduction_keeps_the_marginal_part_exactly(model):
