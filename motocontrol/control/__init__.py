@@ -35,13 +35,26 @@ The modules (all their public names are here):
 * ``compare``: :func:`compare_controllers`, passive
   vs closed loops on comfort, travel, road holding (with the share of time a
   tire would lift off) and force, on ISO 8608 roads and on the
-  nonuniformity cases passed in.
+  nonuniformity cases passed in, with each loop's margins.
+* ``diagnostics``: :func:`loop_diagnostics` (:class:`LoopDiagnostics`,
+  :class:`ActuatorMargins`), loop-at-a-time and MIMO disk margins at the
+  plant input (:func:`loop_transfer`), the peaks of S and T, the static
+  compliance against the passive bike (:func:`static_compliance`) and the
+  controller's own stability; :func:`check_disk_margin` (what
+  ``close_loop(..., min_disk_margin=...)`` uses).
+* ``norms``: :func:`road_norms` (:class:`RoadNorms`), H2 and H-infinity
+  norms from the road velocity (white for an ISO 8608 road) to the
+  Wk-weighted saddle acceleration, travel, tire and actuator forces, with
+  the exact wheelbase delay on a grid and a Pade delay in state space.
 
 Designs that do not stabilize the loop raise :class:`ControlDesignError`;
 linear controllers in any LTI form are checked.
 """
 
 from ._checks import ControlDesignError
+from .diagnostics import (ActuatorMargins, LoopDiagnostics, check_disk_margin, loop_diagnostics,
+                          loop_transfer, static_compliance)
+from .norms import NORM_OUTPUTS, RoadNorms, road_norms
 from .compare import Comparison, ComparisonRow, compare_controllers
 from .hooks import groundhook, hybrid_hook, skyhook
 from .loop import (PERFORMANCE_OUTPUTS, ClosedLoop, close_loop, loop_steady_state, passive_loop,
@@ -70,4 +83,13 @@ __all__ = [
     "ComparisonRow",
     "Comparison",
     "compare_controllers",
+    "ActuatorMargins",
+    "LoopDiagnostics",
+    "loop_diagnostics",
+    "loop_transfer",
+    "static_compliance",
+    "check_disk_margin",
+    "NORM_OUTPUTS",
+    "RoadNorms",
+    "road_norms",
 ]

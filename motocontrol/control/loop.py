@@ -27,6 +27,7 @@ from .._validate import check_continuous
 from ..model import MotorcycleModel, check_model
 from ..signals import INPUTS
 from ._checks import ControlDesignError, check_stable
+from .diagnostics import check_disk_margin
 
 __all__ = [
     "ControlDesignError",
@@ -133,7 +134,8 @@ def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
 
 
 def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
-               outputs: Sequence[str] | None = None, check: bool = True) -> ClosedLoop:
+               outputs: Sequence[str] | None = None, check: bool = True,
+               min_disk_margin: float | None = None) -> ClosedLoop:
     """Join a controller to the model's ride subsystem by signal names.
 
     Parameters
@@ -152,6 +154,12 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         Raise :class:`ControlDesignError` if a linear loop is not
         asymptotically stable, or a nonlinear one is not at rest (its
         linearization about zero state and input).
+    min_disk_margin : float, optional
+        Least MIMO balanced disk margin [-] at the plant input (u_r, u_f),
+        in (0, 2]: a linear loop below it raises
+        :class:`ControlDesignError` naming the value, the bound and the
+        loop (:func:`~motocontrol.control.check_disk_margin`). Default:
+        not checked.
 
     Returns
     -------
@@ -170,10 +178,12 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         e.g. from :func:`control.c2d`: not supported yet, the message names
         ``dt``).
     ControlDesignError
-        If ``check`` and the loop is not stable.
+        If ``check`` and the loop is not stable, or its disk margin is
+        below ``min_disk_margin``.
 
     See Also
     --------
+    motocontrol.control.loop_diagnostics : margins, S/T peaks, static compliance.
     passive_loop : the loop with the actuators held at zero.
     motocontrol.control.skyhook : an ideal damper law to join.
     motocontrol.control.lqr_design : a full-state optimal controller to join.
@@ -222,7 +232,10 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         # (the linearization about zero state and input).
         lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
         check_stable(f"{name} (linearized at rest)", np.linalg.eigvals(lin.A))
-    return ClosedLoop(name, sys, model, controller, linear)
+    loop = ClosedLoop(name, sys, model, controller, linear)
+    if min_disk_margin is not None:
+        check_disk_margin(loop, min_disk_margin)
+    return loop
 
 
 def passive_loop(model: MotorcycleModel) -> ClosedLoop:

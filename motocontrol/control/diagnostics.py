@@ -1,0 +1,615 @@
+"""Loop diagnostics at the plant input: margins, sensitivity peaks, static compliance.
+
+The loop is broken at the plant input, the actuator forces ``u_r``,
+``u_f``. The controller's output is added to the plant input directly
+(``u = K y``, positive feedback in :func:`~motocontrol.control.close_loop`),
+so the negative-feedback loop transfer there is ``L = -K P`` with ``P`` the
+plant from the actuator forces to the signals the controller reads
+(:func:`loop_transfer`). From it:
+
+* loop-at-a-time margins at each actuator, the other loop closed
+  (:func:`control.stability_margins`): gain and phase margins, the
+  crossover frequencies, the least distance to -1;
+* the MIMO disk margin (balanced, skew 0; :func:`control.disk_margins`,
+  the structured-singular-value bound of slycot's AB13MD for two loops):
+  the loop stays stable for simultaneous independent gain and phase
+  changes at both actuators inside the disk of that size (Seiler, Packard
+  and Gahinet, "An introduction to disk margins", IEEE Control Systems
+  Magazine 40(5), 2020);
+* the peaks of the largest singular values of ``S = (I + L)^-1`` and
+  ``T = L (I + L)^-1`` and their frequencies;
+* the static compliance: the sag of the sprung mass's centre of gravity
+  (coordinate ``z``) per newton of a static vertical load on it, closed
+  loop and passive, and their ratio (a controller that cancels the springs'
+  static stiffness makes the bike sink under a passenger);
+* the controller's own poles and whether it is stable by itself.
+
+The frequency grid (:func:`loop_diagnostics`, ``frequencies_hz``):
+0.01 Hz to 1 kHz (or the Nyquist frequency of a discrete controller),
+100 log-spaced points per decade, plus 41 points over +- 12 half-power
+bandwidths around every lightly damped pole of the closed loop and of
+``L``, and the disk margin's worst frequency refined by 41 more points
+between its grid neighbours. At a lightly damped resonance the grid
+spacing is 0.6 half-power bandwidth, so the sampled peak of a resonance is
+within about 10 % of its true peak; the refinement brings the minimum of
+the disk margin to within 1e-3 relative of its grid-free minimum (tested
+against the closed form of a first-order loop).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from .._text import text_table
+from ..model import MotorcycleModel
+from ..signals import COORDINATES
+from ._checks import ControlDesignError
+from ._grid import refined_grid
+
+__all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnostics",
+           "static_compliance", "check_disk_margin"]
+
+#: The plant inputs a controller may drive, in order.
+ACTUATORS = ("u_r", "u_f")
+_F_LO, _F_HI = 1e-2, 1e3
+
+
+def _parts(loop):
+    """(model, controller, name) of a linear closed loop (duck-typed: no import of loop)."""
+    model = getattr(loop, "model", None)
+    controller = getattr(loop, "controller", None)
+    if not isinstance(model, MotorcycleModel) or not isinstance(controller,
+                                                                 control.InputOutputSystem):
+        raise TypeError(f"loop must be a closed loop of motocontrol.control (close_loop), got "
+                        f"{type(loop).__name__}")
+    name = getattr(loop, "name", controller.name)
+    if not isinstance(controller, control.StateSpace):
+        raise ValueError(f"closed loop {name!r} has a nonlinear controller: it has no loop "
+                         f"transfer, margins or static compliance (linearize it first)")
+    return model, controller, name
+
+
+def _dt(controller) -> float:
+    dt = controller.dt
+    if dt is True:
+        raise ValueError(f"controller {controller.name!r} is discrete-time with an "
+                         f"unspecified sample time dt = True: give dt [s]")
+    return 0.0 if dt is None else float(dt)
+
+
+def _plant(model: MotorcycleModel, reads, actuators, *, load: bool = False,
+           extra=()) -> control.StateSpace:
+    """Ride plant from the actuators (and a static load on ``z``) to the reads.
+
+    A read that is a plant input, not an output (a preview of the road), does
+    not depend on the actuators: its row is zero. ``load`` adds the input
+    ``F_z`` [N], a vertical force on the sprung mass at its centre of gravity:
+    its generalized force is the unit vector of coordinate ``z`` (virtual
+    work), entering ``q'' = M^-1 (... + e_z F_z)`` (the model's own M) and the
+    acceleration outputs through their ``Ca`` rows.
+    """
+    outs = list(model.outputs.names)
+    rows = [r for r in list(reads) + list(extra) if r in outs]
+    rows = list(dict.fromkeys(rows))
+    ride = model.ride_state_space(rows)
+    cols = [ride.input_labels.index(a) for a in actuators]
+    A, B = ride.A, ride.B[:, cols]
+    C, D = ride.C, ride.D[:, cols]
+    inputs = list(actuators)
+    if load:
+        Minv = np.linalg.inv(model.M)
+        acc = Minv[:, COORDINATES.index("z")]
+        b = np.zeros((ride.nstates, 1))
+        for k, s in enumerate(ride.state_labels):
+            if s.endswith("_dot"):
+                b[k, 0] = acc[COORDINATES.index(s[:-4])]
+        Ca = model.outputs.Ca[[outs.index(r) for r in rows]]
+        B = np.hstack([B, b])
+        D = np.hstack([D, (Ca @ acc)[:, None]])
+        inputs.append("F_z")
+    names = list(dict.fromkeys(list(reads) + list(extra)))
+    Cf = np.zeros((len(names), A.shape[0]))
+    Df = np.zeros((len(names), B.shape[1]))
+    for i, r in enumerate(names):
+        if r in rows:
+            Cf[i], Df[i] = C[rows.index(r)], D[rows.index(r)]
+    return control.ss(A, B, Cf, Df, inputs=inputs, outputs=names, name="plant")
+
+
+def loop_transfer(loop) -> control.StateSpace:
+    """The negative-feedback loop transfer at the plant input, ``L = -K P``.
+
+    ``P`` is the ride plant from the actuator forces the controller drives
+    to the signals it reads, ``K`` the controller; with ``u = K y`` added to
+    the plant input, breaking the loop at ``u`` gives the return ``-K P``
+    in the negative-feedback convention of :func:`control.stability_margins`
+    and :func:`control.disk_margins`. A discrete controller (``dt`` > 0)
+    sees the plant discretized by zero-order hold at its sample time
+    (:func:`control.c2d`), without any computation delay.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A linear closed loop (:func:`~motocontrol.control.close_loop`).
+
+    Returns
+    -------
+    control.StateSpace
+        Inputs the broken actuator inputs (``u_r``, ``u_f``), outputs the
+        controller's return ``-u_r``, ``-u_f`` named ``L_u_r``, ``L_u_f``,
+        the controller's sample time.
+
+    Raises
+    ------
+    TypeError
+        If ``loop`` is not a closed loop.
+    ValueError
+        If its controller is nonlinear, or discrete with ``dt = True``.
+
+    See Also
+    --------
+    loop_diagnostics : margins, sensitivity peaks and static compliance from it.
+    """
+    model, K, _ = _parts(loop)
+    dt = _dt(K)
+    acts = list(K.output_labels)
+    P = _plant(model, K.input_labels, acts)
+    if dt > 0:
+        P = control.c2d(P, dt, "zoh")
+    L = -(K * P)
+    return control.ss(L.A, L.B, L.C, L.D, L.dt, inputs=acts, outputs=[f"L_{a}" for a in acts],
+                      name=f"L_{K.name}")
+
+
+@dataclass(frozen=True)
+class ActuatorMargins:
+    """Loop-at-a-time margins at one actuator, the other loop closed.
+
+    Attributes
+    ----------
+    actuator : str
+        ``"u_r"`` or ``"u_f"``.
+    gain_margin : float
+        Gain margin [-] (factor; ``inf`` when the phase never crosses
+        -180 deg).
+    phase_margin_deg : float
+        Phase margin [deg] (``inf`` when the gain never crosses 1).
+    stability_margin : float
+        Least distance of the loop's Nyquist curve to -1 [-].
+    phase_crossover_hz : float or None
+        Frequency of the gain margin [Hz] (None without a crossing).
+    gain_crossover_hz : float or None
+        Frequency of the phase margin [Hz] (None without a crossing).
+    """
+
+    actuator: str
+    gain_margin: float
+    phase_margin_deg: float
+    stability_margin: float
+    phase_crossover_hz: float | None
+    gain_crossover_hz: float | None
+
+    @property
+    def gain_margin_db(self) -> float:
+        """The gain margin in dB (``inf`` when it is infinite)."""
+        return 20 * math.log10(self.gain_margin) if math.isfinite(self.gain_margin) else math.inf
+
+
+@dataclass(frozen=True)
+class LoopDiagnostics:
+    """Margins, sensitivity peaks and static compliance of a closed loop.
+
+    Attributes
+    ----------
+    name : str
+        Loop name.
+    margins : tuple of ActuatorMargins
+        Loop-at-a-time margins, one per driven actuator.
+    disk_margin : float
+        MIMO balanced disk margin at the plant input [-] (alpha: the loop
+        is stable for simultaneous gain and phase changes in the disk of
+        that size at every actuator; 2 is the most a loop can have).
+    disk_gain_margin_db : float
+        Its gain margin [dB].
+    disk_phase_margin_deg : float
+        Its phase margin [deg].
+    disk_margin_hz : float
+        Frequency of the smallest disk margin [Hz].
+    sensitivity_peak : float
+        Peak of the largest singular value of ``S = (I + L)^-1`` [-].
+    sensitivity_peak_hz : float
+        Its frequency [Hz].
+    complementary_peak : float
+        Peak of the largest singular value of ``T = L (I + L)^-1`` [-].
+    complementary_peak_hz : float
+        Its frequency [Hz].
+    static_compliance : float
+        Static sag of the sprung mass's centre of gravity per newton of a
+        static vertical load on it, closed loop [m/N].
+    passive_compliance : float
+        The same of the passive suspension [m/N].
+    controller_poles : numpy.ndarray
+        The controller's own poles ([1/s], or z-plane for a discrete one).
+    controller_stable : bool
+        Whether the controller is stable by itself (every pole with a
+        negative real part, or inside the unit circle; a static gain is).
+    controller_dt : float
+        The controller's sample time [s] (0: continuous).
+    frequencies_hz : numpy.ndarray
+        The evaluation grid [Hz].
+    sensitivity, complementary : numpy.ndarray
+        Largest singular values of S and T on the grid [-].
+    disk_margins : numpy.ndarray
+        Balanced disk margin per frequency on the grid [-].
+    """
+
+    name: str
+    margins: tuple
+    disk_margin: float
+    disk_gain_margin_db: float
+    disk_phase_margin_deg: float
+    disk_margin_hz: float
+    sensitivity_peak: float
+    sensitivity_peak_hz: float
+    complementary_peak: float
+    complementary_peak_hz: float
+    static_compliance: float
+    passive_compliance: float
+    controller_poles: np.ndarray
+    controller_stable: bool
+    controller_dt: float
+    frequencies_hz: np.ndarray
+    sensitivity: np.ndarray
+    complementary: np.ndarray
+    disk_margins: np.ndarray
+
+    @property
+    def compliance_ratio(self) -> float:
+        """Closed-loop over passive static compliance [-] (> 1: softer than the passive bike)."""
+        return self.static_compliance / self.passive_compliance
+
+    def margin(self, actuator: str) -> ActuatorMargins:
+        """The loop-at-a-time margins at one actuator.
+
+        Parameters
+        ----------
+        actuator : {"u_r", "u_f"}
+            A driven actuator.
+
+        Returns
+        -------
+        ActuatorMargins
+            Its margins.
+        """
+        for m in self.margins:
+            if m.actuator == actuator:
+                return m
+        raise ValueError(f"actuator {actuator!r} is not driven by {self.name!r}; it drives "
+                         f"{[m.actuator for m in self.margins]}")
+
+    def table(self) -> str:
+        """Text table: one line per actuator, then the MIMO figures.
+
+        Returns
+        -------
+        str
+            Loop-at-a-time gain [dB] and phase [deg] margins per actuator,
+            the disk margin, the S and T peaks, the compliance ratio.
+        """
+        head = ("actuator", "GM [dB]", "PM [deg]", "at [Hz]", "min |1+L|")
+        rows = [(m.actuator, f"{m.gain_margin_db:.1f}", f"{m.phase_margin_deg:.1f}",
+                 "-" if m.gain_crossover_hz is None else f"{m.gain_crossover_hz:.2f}",
+                 f"{m.stability_margin:.3f}") for m in self.margins]
+        cp = self.controller_poles
+        worst = ("-" if cp.size == 0 else
+                 f"{(np.abs(cp).max() if self.controller_dt > 0 else cp.real.max()):.4g}")
+        lines = [text_table(head, rows, right=(1, 2, 3, 4)), "",
+                 f"disk margin {self.disk_margin:.3f} (+-{self.disk_gain_margin_db:.1f} dB, "
+                 f"+-{self.disk_phase_margin_deg:.1f} deg) at {self.disk_margin_hz:.2f} Hz",
+                 f"peak |S| {self.sensitivity_peak:.3f} at {self.sensitivity_peak_hz:.2f} Hz, "
+                 f"peak |T| {self.complementary_peak:.3f} at {self.complementary_peak_hz:.2f} Hz",
+                 f"static compliance {self.static_compliance:.4g} m/N, "
+                 f"{self.compliance_ratio:.3g} x passive",
+                 f"controller {'stable' if self.controller_stable else 'UNSTABLE'} "
+                 f"({cp.size} poles, worst {worst})"]
+        return "\n".join(lines)
+
+    def to_pandas(self):
+        """The figures as a one-row data frame (units in the column names).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``controller``, ``disk_margin``, ``disk_gain_margin_db``,
+            ``disk_phase_margin_deg``, ``disk_margin_hz``, ``s_peak``,
+            ``s_peak_hz``, ``t_peak``, ``t_peak_hz``,
+            ``static_compliance_m_per_n``, ``passive_compliance_m_per_n``,
+            ``compliance_ratio``, ``controller_stable``, then per actuator
+            ``gain_margin_db_<u>``, ``phase_margin_deg_<u>``,
+            ``gain_crossover_hz_<u>`` (NaN without a crossing),
+            ``stability_margin_<u>``.
+        """
+        import pandas as pd
+
+        row = {"controller": self.name, "disk_margin": self.disk_margin,
+               "disk_gain_margin_db": self.disk_gain_margin_db,
+               "disk_phase_margin_deg": self.disk_phase_margin_deg,
+               "disk_margin_hz": self.disk_margin_hz, "s_peak": self.sensitivity_peak,
+               "s_peak_hz": self.sensitivity_peak_hz, "t_peak": self.complementary_peak,
+               "t_peak_hz": self.complementary_peak_hz,
+               "static_compliance_m_per_n": self.static_compliance,
+               "passive_compliance_m_per_n": self.passive_compliance,
+               "compliance_ratio": self.compliance_ratio,
+               "controller_stable": self.controller_stable}
+        for m in self.margins:
+            row[f"gain_margin_db_{m.actuator}"] = m.gain_margin_db
+            row[f"phase_margin_deg_{m.actuator}"] = m.phase_margin_deg
+            row[f"gain_crossover_hz_{m.actuator}"] = (np.nan if m.gain_crossover_hz is None
+                                                      else m.gain_crossover_hz)
+            row[f"stability_margin_{m.actuator}"] = m.stability_margin
+        return pd.DataFrame([row])
+
+    def plot(self, *, fig=None) -> control.ControlPlot:
+        """Largest singular values of S and T, and the disk margin, against frequency.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure, optional
+            An empty figure to draw in.
+
+        Returns
+        -------
+        control.ControlPlot
+            Two axes in a column: ``sigma_max(S)`` and ``sigma_max(T)``
+            [-] (log-log), and the disk margin [-] per frequency with its
+            minimum marked.
+        """
+        from .._figures import new_figure
+
+        fig = new_figure(fig, (7.5, 6.0))
+        axes = np.atleast_2d(fig.subplots(2, 1, sharex=True, squeeze=False))
+        lines = np.empty(axes.shape, dtype=object)
+        f = self.frequencies_hz
+        ax = axes[0, 0]
+        lines[0, 0] = (ax.loglog(f, self.sensitivity, label=f"S, peak {self.sensitivity_peak:.3g}")
+                       + ax.loglog(f, self.complementary,
+                                   label=f"T, peak {self.complementary_peak:.3g}"))
+        ax.set_ylabel("largest singular value [-]")
+        ax.legend(fontsize="small")
+        ax.grid(True, which="both", alpha=0.25)
+        ax = axes[1, 0]
+        lines[1, 0] = (ax.semilogx(f, self.disk_margins, label="disk margin")
+                       + ax.semilogx([self.disk_margin_hz], [self.disk_margin], "o",
+                                     label=f"min {self.disk_margin:.3g} at "
+                                           f"{self.disk_margin_hz:.3g} Hz"))
+        ax.set_ylabel("balanced disk margin [-]")
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylim(0, min(2.5, max(1.2 * float(np.max(self.disk_margins)), 0.1)))
+        ax.legend(fontsize="small")
+        ax.grid(True, which="both", alpha=0.25)
+        fig.suptitle(f"{self.name}: loop at the plant input (u_r, u_f)")
+        return control.ControlPlot(lines, axes, fig)
+
+
+def _grid(L, closed_poles, dt: float, frequencies_hz) -> np.ndarray:
+    f_hi = _F_HI if dt == 0 else min(_F_HI, 0.5 / dt * (1 - 1e-6))
+    if frequencies_hz is not None:
+        f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
+        if (f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0)
+                or np.any(np.diff(f) <= 0)):
+            raise ValueError("frequencies_hz [Hz] must be a 1-D, positive, finite, strictly "
+                             "increasing grid of at least 2 points")
+        if dt > 0 and f[-1] >= 0.5 / dt:
+            raise ValueError(f"frequencies_hz [Hz] must stay below the Nyquist frequency "
+                             f"{0.5 / dt:g} Hz of the discrete controller")
+        return f
+    poles = np.concatenate([np.asarray(closed_poles), L.poles()])
+    if dt > 0:  # z-plane poles to s-plane
+        poles = np.log(poles[poles != 0].astype(complex)) / dt
+    return refined_grid(poles, _F_LO, f_hi)
+
+
+def _disk(L, f: np.ndarray, refine: bool = True):
+    """Balanced disk margin on the grid, its minimum refined between grid neighbours."""
+    w = 2 * np.pi * f
+    dm, dgm, dpm = control.disk_margins(L, w, skew=0.0, returnall=True)
+    k = int(np.argmin(dm))
+    if refine and f.size > 2:
+        lo, hi = f[max(k - 1, 0)], f[min(k + 1, f.size - 1)]
+        fr = np.linspace(lo, hi, 41)
+        d2, g2, p2 = control.disk_margins(L, 2 * np.pi * fr, skew=0.0, returnall=True)
+        j = int(np.argmin(d2))
+        if d2[j] < dm[k]:
+            return float(d2[j]), float(g2[j]), float(p2[j]), float(fr[j]), dm
+    return float(dm[k]), float(dgm[k]), float(dpm[k]), float(f[k]), dm
+
+
+def _closed_poles(model, K, dt):
+    P = _plant(model, K.input_labels, list(K.output_labels))
+    if dt > 0:
+        P = control.c2d(P, dt, "zoh")
+    cl = control.interconnect([P, K], inputs=[], outputs=list(K.output_labels),
+                              check_unused=False)
+    return np.linalg.eigvals(cl.A) if cl.nstates else np.zeros(0)
+
+
+def check_disk_margin(loop, min_disk_margin) -> float:
+    """Raise :class:`ControlDesignError` if a loop's disk margin is below a bound.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A linear closed loop.
+    min_disk_margin : float
+        The least balanced disk margin accepted [-], in (0, 2].
+
+    Returns
+    -------
+    float
+        The loop's disk margin [-] (at least ``min_disk_margin``).
+
+    Raises
+    ------
+    TypeError
+        If the bound is not a real number.
+    ValueError
+        If the bound is outside (0, 2].
+    ControlDesignError
+        If the loop's disk margin is below the bound (the message names
+        the value, the bound, the loop and the frequency).
+
+    See Also
+    --------
+    loop_diagnostics : the disk margin with the other figures.
+    """
+    if isinstance(min_disk_margin, bool) or not isinstance(min_disk_margin, (int, float,
+                                                                             np.floating,
+                                                                             np.integer)):
+        raise TypeError(f"min_disk_margin [-] must be a real number, got "
+                        f"{type(min_disk_margin).__name__}")
+    bound = float(min_disk_margin)
+    if not (math.isfinite(bound) and 0 < bound <= 2):
+        raise ValueError(f"min_disk_margin [-] must lie in (0, 2] (a balanced disk margin is "
+                         f"at most 2), got {bound:g}")
+    model, K, name = _parts(loop)
+    dt = _dt(K)
+    L = loop_transfer(loop)
+    f = _grid(L, _closed_poles(model, K, dt), dt, None)
+    dm, _, _, f_at, _ = _disk(L, f)
+    if dm < bound:
+        raise ControlDesignError(
+            f"closed loop {name!r} has a disk margin of {dm:.3g} at the plant input (u_r, u_f; "
+            f"smallest at {f_at:.3g} Hz), below min_disk_margin = {bound:g}: a fragile design")
+    return dm
+
+
+def static_compliance(model: MotorcycleModel, controller=None) -> float:
+    """Static sag of the sprung mass per newton of a static vertical load on it.
+
+    The DC gain (:func:`control.dcgain`) from a vertical force ``F_z`` on
+    the sprung mass at its centre of gravity to the displacement ``z`` of
+    that point, the ride plant closed by ``controller`` (joined by signal
+    names with :func:`control.interconnect`), or passive without one.
+
+    Parameters
+    ----------
+    model : MotorcycleModel
+        The plant's model.
+    controller : control.StateSpace, optional
+        A linear controller (plant output names in, ``u_r``/``u_f`` out);
+        None for the passive suspension.
+
+    Returns
+    -------
+    float
+        The DC gain ``z/F_z`` [m/N] (both positive upward): a downward
+        static load of 1 N sags the centre of gravity by this much.
+
+    Raises
+    ------
+    ValueError
+        If the loop has no finite static response (a pole at the origin).
+    """
+    if controller is None:
+        P = _plant(model, (), ("u_r",), load=True, extra=("z",))
+        g = control.dcgain(P[["z"], ["F_z"]])
+    else:
+        dt = _dt(controller)
+        acts = list(controller.output_labels)
+        P = _plant(model, controller.input_labels, acts, load=True, extra=("z",))
+        if dt > 0:
+            P = control.c2d(P, dt, "zoh")
+        cl = control.interconnect([P, controller], inputs=["F_z"], outputs=["z"],
+                                  check_unused=False)
+        g = control.dcgain(cl)
+    g = float(np.real(np.squeeze(g)))
+    if not math.isfinite(g):
+        raise ValueError("the loop has no finite static response to a load on the sprung mass "
+                         "(a pole at the origin): its static compliance is infinite")
+    return g
+
+
+def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
+    """Margins at the plant input, S/T peaks, static compliance and controller stability.
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        A linear closed loop (:func:`~motocontrol.control.close_loop`).
+    frequencies_hz : array_like, optional
+        Evaluation grid [Hz] (default the refined grid of the module notes:
+        0.01 Hz - 1 kHz, 100 points per decade, 41 points around every
+        lightly damped pole, the disk margin's minimum refined).
+
+    Returns
+    -------
+    LoopDiagnostics
+        With ``disk_margin``, the per-actuator :class:`ActuatorMargins`,
+        the S and T peaks, the static compliance against the passive bike
+        and the controller's poles; ``table()``, ``to_pandas()``, ``plot()``.
+
+    Raises
+    ------
+    TypeError
+        If ``loop`` is not a closed loop.
+    ValueError
+        If its controller is nonlinear, or the grid is bad.
+
+    See Also
+    --------
+    loop_transfer : the loop transfer the margins are computed on.
+    motocontrol.control.close_loop : ``min_disk_margin`` refuses a fragile design.
+    motocontrol.control.compare_controllers : shows these figures per loop.
+    control.disk_margins, control.stability_margins : the python-control routines used.
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> from motocontrol import control as cd
+    >>> d = cd.loop_diagnostics(cd.close_loop(mc.build_model(), cd.skyhook(2000.0)))
+    >>> round(d.disk_margin, 2), round(d.margin("u_r").phase_margin_deg)
+    (1.51, 107)
+    """
+    model, K, name = _parts(loop)
+    dt = _dt(K)
+    acts = list(K.output_labels)
+    L = loop_transfer(loop)
+    f = _grid(L, _closed_poles(model, K, dt), dt, frequencies_hz)
+    w = 2 * np.pi * f
+    margins = []
+    n = len(acts)
+    for i, a in enumerate(acts):
+        sel = np.zeros((n, n))
+        for j in range(n):
+            if j != i:
+                sel[j, j] = 1.0
+        Li = control.feedback(L, control.ss([], [], [], sel, dt=L.dt), sign=-1)[i, i]
+        gm, pm, sm, wpc, wgc, _ = control.stability_margins(Li)
+
+        def hz(x):
+            return None if x is None or not np.isfinite(x) else float(x) / (2 * np.pi)
+        margins.append(ActuatorMargins(a, float(gm), float(pm), float(sm), hz(wpc), hz(wgc)))
+    dm, dgm, dpm, f_dm, dm_curve = _disk(L, f, refine=frequencies_hz is None)
+    I = control.ss([], [], [], np.eye(n), dt=L.dt)
+    S = I.feedback(L)
+    mag, phase, _ = S.frequency_response(w)
+    Sjw = np.moveaxis(np.asarray(mag).reshape(n, n, -1) *
+                      np.exp(1j * np.asarray(phase).reshape(n, n, -1)), -1, 0)
+    sv_S = np.linalg.svd(Sjw, compute_uv=False)[:, 0]
+    sv_T = np.linalg.svd(np.eye(n)[None] - Sjw, compute_uv=False)[:, 0]
+    kS, kT = int(np.argmax(sv_S)), int(np.argmax(sv_T))
+    poles = np.asarray(K.poles()) if K.nstates else np.zeros(0, complex)
+    if poles.size == 0:
+        stable = True
+    elif dt > 0:
+        stable = bool(np.abs(poles).max() < 1.0)
+    else:
+        stable = bool(poles.real.max() < 0.0)
+    return LoopDiagnostics(
+        name, tuple(margins), dm, dgm, dpm, f_dm, float(sv_S[kS]), float(f[kS]),
+        float(sv_T[kT]), float(f[kT]), static_compliance(model, K), static_compliance(model),
+        poles, stable, dt, f, sv_S, sv_T, np.asarray(dm_curve, float))

@@ -1,0 +1,500 @@
+"""H2 and H-infinity norms from an ISO 8608 road to comfort, travel, road holding and force.
+
+With the ISO 8608 waviness w = 2 the road height under the front tire has
+the one-sided temporal PSD ``G(f) = Gd(n0) n0^2 U / f^2`` (ISO 8608:2016,
+``Gd(n) = Gd(n0) (n/n0)^-2``, ``n0 = 0.1`` cycles/m, at the speed U), so the
+road *velocity* ``zg'`` is white with the one-sided PSD
+
+    phi0 = 4 pi^2 n0^2 Gd(n0) U   [(m/s)^2/Hz],
+
+a two-sided intensity ``phi0/2``. The rear tire sees the same road ``p/U``
+later (the paper's Eq 19). For an output y the transfer from the road
+velocity is ``G_y(s) = W(s) (H_f(s) + H_r(s) exp(-s p/U)) / s`` (W the ISO
+2631-1 Wk weighting for the saddle acceleration, 1 otherwise), and
+
+    y_rms = sqrt(phi0/2) ||G_y||_2,   ||G_y||_2^2 = 2 int_0^inf |G_y(j 2 pi f)|^2 df.
+
+:func:`road_norms` gives, per output:
+
+* grid H2 and H-infinity with the exact delay, over a stated band (default
+  the ISO 2631-1 range :data:`~motocontrol.standards.ISO2631_1_RANGE_HZ`,
+  0.5-80 Hz) and unlimited (1e-3 Hz up to ``f_max_hz``, default 10 kHz,
+  the part below 1e-3 Hz taken at the grid's first value, the part above
+  ``f_max_hz`` from the asymptotic slope of ``|W| (|H_f| + |H_r|)/omega``,
+  reported as ``tail``); the grid is log-spaced, 100 points per decade,
+  plus 41 points over +- 12 half-power bandwidths of every lightly damped
+  pole (trapezoidal rule);
+* the H2 norm of a state-space realization with the delay replaced by
+  Pade sections (:func:`control.norm`, a Lyapunov solve over all
+  frequencies) and its error bound: by the triangle inequality in L2,
+  ``| ||G_pade||_2 - ||G||_2 | <= ||W H_r (P - exp(-s p/U)) / s||_2``,
+  evaluated on the same grid; and :func:`control.norm` with ``p="inf"`` of
+  the same realization as a cross-check of the grid H-infinity norm.
+
+The state-space realization of ``H(s)/s`` is written by hand because
+python-control has no realization of an integrator in front of a system
+whose static road gain vanishes: with ``H(s) = C (sI - A)^-1 B + D``,
+``(H(s) - H(0))/s = C (sI - A)^-1 A^-1 B`` exactly, and since the road
+moves the bike rigidly at zero frequency, ``H_f(0) + H_r(0) = 0`` for the
+outputs here, so ``G = Hhat_f + Hhat_r P + H_r(0) (P - 1)/s`` with
+``(P - 1)/s`` realized the same way from the Pade system (``P(0) = 1``):
+stable and strictly proper, so its H2 norm is finite.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from .. import standards
+from .._text import text_table
+from .._validate import check_speed
+from ..frequency import lti_frf, pade_sections, ride_system
+from ..limits import PADE_BAND_HZ, PADE_ORDER, PADE_TOL
+from ..model import MotorcycleModel
+from ..signals import SIGNALS
+from ..units import to_kmh
+from ._grid import refined_grid, trapezoid
+
+__all__ = ["NORM_OUTPUTS", "RoadNorms", "road_norms"]
+
+#: The outputs :func:`road_norms` reports: ``a_w`` is the Wk-weighted
+#: ``z_saddle_ddot``; the tire forces and actuator forces when the system has them.
+NORM_OUTPUTS = ("a_w", "defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f")
+_F_LO = 1e-3
+
+
+@dataclass(frozen=True)
+class RoadNorms:
+    """H2 / H-infinity norms and RMS values from an ISO 8608 road velocity.
+
+    Arrays have one entry per output of :attr:`outputs`.
+
+    Attributes
+    ----------
+    name : str
+        System name.
+    road_class : str
+        ISO 8608 class.
+    speed : float
+        Forward speed U [m/s].
+    road_velocity_psd : float
+        One-sided PSD of the white road velocity, ``4 pi^2 n0^2 Gd(n0) U``
+        [(m/s)^2/Hz].
+    band_hz : (float, float)
+        The stated band [Hz].
+    f_max_hz : float
+        Top of the unlimited grid [Hz].
+    outputs : tuple of str
+        Output names (``a_w``: Wk-weighted saddle acceleration).
+    units : tuple of str
+        Their units.
+    h2_band, h2_unlimited : numpy.ndarray
+        Grid H2 norms with the exact delay, in the band and unlimited
+        [unit/(m/s) Hz^0.5].
+    rms_band, rms_unlimited : numpy.ndarray
+        The RMS values they give, ``sqrt(phi0/2) ||G||_2`` [unit].
+    tail : numpy.ndarray
+        Share of ``rms_unlimited^2`` outside the grid (below 1e-3 Hz and
+        above ``f_max_hz``) [-].
+    hinf_band, hinf_unlimited : numpy.ndarray
+        Grid peak ``max |G(j omega)|`` in the band and unlimited [unit/(m/s)].
+    hinf_band_hz, hinf_unlimited_hz : numpy.ndarray
+        Their frequencies [Hz].
+    h2_pade : numpy.ndarray
+        H2 norm of the Pade realization (:func:`control.norm`) [unit/(m/s) Hz^0.5].
+    rms_pade : numpy.ndarray
+        Its RMS [unit].
+    rms_pade_bound : numpy.ndarray
+        Bound of ``|rms_pade - rms_unlimited|`` from the Pade error [unit].
+    hinf_pade : numpy.ndarray
+        H-infinity norm of the Pade realization (:func:`control.norm`) [unit/(m/s)].
+    pade_order, pade_sections : int
+        Pade order per section and sections.
+    pade_delay_error : float
+        ``max |P(j omega) - exp(-j omega p/U)|`` over the Pade band [-].
+    static_loads : (float, float)
+        Static tire loads (rear, front) [N] (Eq 30 inverted).
+    """
+
+    name: str
+    road_class: str
+    speed: float
+    road_velocity_psd: float
+    band_hz: tuple
+    f_max_hz: float
+    outputs: tuple
+    units: tuple
+    h2_band: np.ndarray
+    h2_unlimited: np.ndarray
+    rms_band: np.ndarray
+    rms_unlimited: np.ndarray
+    tail: np.ndarray
+    hinf_band: np.ndarray
+    hinf_band_hz: np.ndarray
+    hinf_unlimited: np.ndarray
+    hinf_unlimited_hz: np.ndarray
+    h2_pade: np.ndarray
+    rms_pade: np.ndarray
+    rms_pade_bound: np.ndarray
+    hinf_pade: np.ndarray
+    pade_order: int
+    pade_sections: int
+    pade_delay_error: float
+    static_loads: tuple
+
+    def _index(self, output: str) -> int:
+        if output not in self.outputs:
+            raise ValueError(f"unknown output {output!r}; this result has {self.outputs}")
+        return self.outputs.index(output)
+
+    def rms(self, output: str, which: str = "band") -> float:
+        """The RMS of one output.
+
+        Parameters
+        ----------
+        output : str
+            A name of :attr:`outputs`.
+        which : {"band", "unlimited", "pade"}
+            Grid in the band, grid unlimited, or the Pade H2 route.
+
+        Returns
+        -------
+        float
+            RMS [unit of the output].
+        """
+        arrays = {"band": self.rms_band, "unlimited": self.rms_unlimited, "pade": self.rms_pade}
+        if which not in arrays:
+            raise ValueError(f"which must be one of {list(arrays)}, got {which!r}")
+        return float(arrays[which][self._index(output)])
+
+    def tire_load_percent(self, which: str = "band") -> tuple:
+        """RMS dynamic tire loads in percent of the static loads.
+
+        Parameters
+        ----------
+        which : {"band", "unlimited", "pade"}
+            As for :meth:`rms`.
+
+        Returns
+        -------
+        tuple of float
+            (rear, front) [%].
+        """
+        return tuple(100 * self.rms(f"F_tire_{s}", which) / n
+                     for s, n in zip("rf", self.static_loads))
+
+    def to_pandas(self):
+        """One row per output, the norms and RMS values, units in the names.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``output``, ``unit``, ``rms_band``, ``rms_unlimited``,
+            ``rms_pade``, ``rms_pade_bound``, ``tail``, ``h2_band``,
+            ``h2_unlimited``, ``h2_pade``, ``hinf_band``, ``hinf_band_hz``,
+            ``hinf_unlimited``, ``hinf_unlimited_hz``, ``hinf_pade``,
+            ``percent_static_band`` and ``percent_static_unlimited`` (tire
+            forces: RMS over the static load [%], NaN for the others);
+            ``df.attrs`` holds the road, speed, band and Pade figures.
+        """
+        import pandas as pd
+
+        pct_b = np.full(len(self.outputs), np.nan)
+        pct_u = np.full(len(self.outputs), np.nan)
+        for s, n in zip("rf", self.static_loads):
+            if f"F_tire_{s}" in self.outputs:
+                i = self.outputs.index(f"F_tire_{s}")
+                pct_b[i], pct_u[i] = 100 * self.rms_band[i] / n, 100 * self.rms_unlimited[i] / n
+        df = pd.DataFrame({
+            "output": self.outputs, "unit": self.units, "rms_band": self.rms_band,
+            "rms_unlimited": self.rms_unlimited, "rms_pade": self.rms_pade,
+            "rms_pade_bound": self.rms_pade_bound, "tail": self.tail, "h2_band": self.h2_band,
+            "h2_unlimited": self.h2_unlimited, "h2_pade": self.h2_pade,
+            "hinf_band": self.hinf_band, "hinf_band_hz": self.hinf_band_hz,
+            "hinf_unlimited": self.hinf_unlimited, "hinf_unlimited_hz": self.hinf_unlimited_hz,
+            "hinf_pade": self.hinf_pade, "percent_static_band": pct_b,
+            "percent_static_unlimited": pct_u})
+        df.attrs.update(name=self.name, road_class=self.road_class,
+                        speed_kmh=to_kmh(self.speed), band_hz=self.band_hz,
+                        f_max_hz=self.f_max_hz, road_velocity_psd=self.road_velocity_psd,
+                        pade_order=self.pade_order, pade_sections=self.pade_sections,
+                        pade_delay_error=self.pade_delay_error)
+        return df
+
+    def table(self) -> str:
+        """Text table, one line per output.
+
+        Returns
+        -------
+        str
+            RMS in the band, unlimited and by the Pade route (with its
+            bound), and the grid H-infinity norm in the band with its
+            frequency.
+        """
+        head = ("output", "unit", "RMS band", "RMS unlimited", "RMS Pade", "+-", "Hinf band",
+                "at [Hz]")
+        rows = []
+        for i, o in enumerate(self.outputs):
+            rows.append((o, self.units[i], f"{self.rms_band[i]:.4g}",
+                         f"{self.rms_unlimited[i]:.4g}", f"{self.rms_pade[i]:.4g}",
+                         f"{self.rms_pade_bound[i]:.2g}", f"{self.hinf_band[i]:.4g}",
+                         f"{self.hinf_band_hz[i]:.3g}"))
+        title = (f"{self.name}: ISO 8608 class {self.road_class} at {to_kmh(self.speed):.4g} "
+                 f"km/h, band {self.band_hz[0]:g}-{self.band_hz[1]:g} Hz, unlimited to "
+                 f"{self.f_max_hz:g} Hz, Pade {self.pade_order} x {self.pade_sections}")
+        return title + "\n" + text_table(head, rows, right=(2, 3, 4, 5, 6, 7))
+
+    def plot(self, *, fig=None) -> control.ControlPlot:
+        """Bars: each output's RMS in the band, unlimited and by the Pade route.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure, optional
+            An empty figure to draw in.
+
+        Returns
+        -------
+        control.ControlPlot
+            One axes per output in a row, three bars each (the tire forces
+            in percent of the static load).
+        """
+        from .._figures import new_figure
+
+        n = len(self.outputs)
+        fig = new_figure(fig, (2.2 * n + 1.0, 3.4))
+        axes = np.atleast_2d(fig.subplots(1, n, squeeze=False))
+        lines = np.empty(axes.shape, dtype=object)
+        for i, o in enumerate(self.outputs):
+            ax = axes[0, i]
+            vals = np.array([self.rms_band[i], self.rms_unlimited[i], self.rms_pade[i]])
+            unit = self.units[i]
+            if o.startswith("F_tire_"):
+                vals = 100 * vals / self.static_loads["rf".index(o[-1])]
+                unit = "% static"
+            lines[0, i] = [ax.bar([0, 1, 2], vals, color=["C0", "C1", "C2"])]
+            ax.set_xticks([0, 1, 2], ["band", "unlim.", "Pade"], fontsize="small")
+            ax.set_title(f"{o} [{unit}]", fontsize="small")
+            ax.grid(True, axis="y", alpha=0.3)
+        fig.suptitle(f"{self.name}: RMS on ISO 8608 class {self.road_class} at "
+                     f"{to_kmh(self.speed):.4g} km/h (band {self.band_hz[0]:g}-"
+                     f"{self.band_hz[1]:g} Hz)")
+        fig.tight_layout()
+        return control.ControlPlot(lines, axes, fig)
+
+
+def _system(loop):
+    """(ride StateSpace with zg_r, zg_f inputs, params, name) of a model or a ride system."""
+    if isinstance(loop, MotorcycleModel):
+        outs = [o for o in ("z_saddle_ddot", "defl_r", "defl_f", "F_tire_r", "F_tire_f")
+                if o not in loop.improper_outputs]
+        return loop.ride_state_space(outs), loop.params, "passive"
+    sys, params = ride_system(loop)
+    return sys, params, getattr(loop, "name", sys.name)
+
+
+def _check_band(band_hz):
+    try:
+        lo, hi = (float(v) for v in band_hz)
+    except (TypeError, ValueError):
+        raise TypeError(f"band_hz [Hz] must be a pair (low, high), got {band_hz!r}") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
+        raise ValueError(f"band_hz [Hz] must satisfy 0 < low < high, got {band_hz!r}")
+    return lo, hi
+
+
+def _envelope_tail(env_hi: np.ndarray, env_mid: np.ndarray, f_max: float, names) -> np.ndarray:
+    """Integral of env^2 above f_max for env ~ f^-m, m from env at f_max/2 and f_max."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        m = np.log(env_mid / env_hi) / math.log(2.0)
+    out = np.zeros(env_hi.shape)
+    for i, (e, s) in enumerate(zip(env_hi, m)):
+        if e == 0:
+            continue
+        if not s > 0.75:
+            raise ValueError(f"the response of {names[i]} to the road velocity does not fall "
+                             f"fast enough at f_max_hz = {f_max:g} Hz (slope {s:.2g}) for a "
+                             f"bounded tail: raise f_max_hz")
+        out[i] = e ** 2 * f_max / (2 * s - 1)
+    return out
+
+
+def road_norms(loop, speed: float, road_class: str = "C", *,
+               band_hz=standards.ISO2631_1_RANGE_HZ, f_max_hz: float = 1e4,
+               outputs=None, pade_order: int = PADE_ORDER, pade_tol: float = PADE_TOL,
+               pade_band_hz=PADE_BAND_HZ) -> RoadNorms:
+    """H2 and H-infinity norms from the ISO 8608 road velocity to comfort, travel, tires, force.
+
+    See the module notes for the road model (white road velocity), the
+    Eq 19 delay, the grids and the Pade route with its error bound.
+
+    Parameters
+    ----------
+    loop : ClosedLoop, MotorcycleModel or object with ``ride_system()``
+        A linear closed loop (:func:`~motocontrol.control.close_loop`), the
+        open model (its ride subsystem) or any ride system.
+    speed : float
+        Forward speed U [m/s].
+    road_class : str
+        ISO 8608 class "A" ... "H" (gives ``Gd(n0)`` and so the road
+        velocity intensity).
+    band_hz : (float, float)
+        The stated band [Hz] (default the ISO 2631-1 range, 0.5-80 Hz).
+    f_max_hz : float
+        Top of the unlimited grid [Hz] (above ``band_hz``).
+    outputs : sequence of str, optional
+        A subset of :data:`NORM_OUTPUTS` (default all the system has).
+    pade_order : int
+        Pade order per section of the H2 route.
+    pade_tol : float
+        Delay error [-] the fewest sections must meet over ``pade_band_hz``
+        (:func:`~motocontrol.frequency.pade_sections`).
+    pade_band_hz : (float, float)
+        Band of that rule [Hz].
+
+    Returns
+    -------
+    RoadNorms
+        Per output: H2 (band, unlimited, Pade with its bound), the RMS
+        values, the H-infinity norms (grid and Pade) and the tire loads
+        against the static loads.
+
+    Raises
+    ------
+    TypeError
+        If ``loop`` is not a system of the model.
+    ValueError
+        For a bad speed, class, band or output, a system without
+        ``z_saddle_ddot`` or the deflections, or an output whose response
+        to a static road height does not vanish (its unlimited H2 norm is
+        infinite: leave it out with ``outputs``).
+
+    See Also
+    --------
+    motocontrol.road_response : RMS of any outputs on the ISO 8608 band, exact delay.
+    motocontrol.random_road_comfort : a_w with the H2 cross-check.
+    motocontrol.control.loop_diagnostics : margins of the same loop.
+
+    Examples
+    --------
+    >>> import motocontrol as mc
+    >>> from motocontrol import control as cd
+    >>> n = cd.road_norms(cd.close_loop(mc.build_model(), cd.skyhook(2000.0)), mc.kmh(80), "C")
+    >>> bool(abs(n.rms("a_w", "pade") - n.rms("a_w", "unlimited"))
+    ...      <= n.rms_pade_bound[0] + 1e-3 * n.rms("a_w", "unlimited"))
+    True
+    """
+    U = check_speed(speed)
+    gd0 = standards.gd_n0(road_class)
+    band = _check_band(band_hz)
+    if (isinstance(f_max_hz, bool) or not isinstance(f_max_hz, (int, float))
+            or not math.isfinite(f_max_hz) or f_max_hz <= band[1]):
+        raise ValueError(f"f_max_hz [Hz] must be a finite number above the band's top "
+                         f"{band[1]:g} Hz, got {f_max_hz!r}")
+    sys, params, name = _system(loop)
+    have = list(sys.output_labels)
+    for need in ("z_saddle_ddot", "defl_r", "defl_f"):
+        if need not in have:
+            raise ValueError(f"the system has no output {need!r}; it has {have}")
+    avail = [o for o in NORM_OUTPUTS if (o == "a_w" or o in have)]
+    if outputs is None:
+        outs = avail
+    else:
+        outs = [outputs] if isinstance(outputs, str) else list(outputs)
+        bad = [o for o in outs if o not in avail]
+        if bad or not outs:
+            raise ValueError(f"outputs must be a non-empty subset of {avail}, got {outputs!r}")
+    rows = [have.index("z_saddle_ddot" if o == "a_w" else o) for o in outs]
+    units = tuple(SIGNALS["z_saddle_ddot" if o == "a_w" else o].unit for o in outs)
+    weighted = np.array([o == "a_w" for o in outs])
+    cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
+    A, B = np.asarray(sys.A), np.asarray(sys.B)[:, cols]
+    C, D = np.asarray(sys.C)[rows], np.asarray(sys.D)[np.ix_(rows, cols)]
+    lam = np.linalg.eigvals(A)
+    if lam.size and lam.real.max() >= 0:
+        raise ValueError(f"system {name!r} is not asymptotically stable: its road norms are "
+                         f"infinite")
+    tau = params.p / U
+    phi0 = 4 * math.pi ** 2 * standards.ISO8608_N0 ** 2 * gd0 * U
+    H0 = D - C @ np.linalg.solve(A, B)
+
+    def response(f):
+        w = 2 * np.pi * f
+        H = lti_frf(A, B, C, D, w)  # (out, [r, f], w)
+        W = np.where(weighted[:, None], standards.weighting_response("Wk", w)[None, :], 1.0)
+        delay = np.exp(-1j * w * tau)
+        G = W * (H[:, 1] + H[:, 0] * delay[None]) / (1j * w)[None]
+        return G, W, H, w
+
+    # band and unlimited grids
+    f_band = refined_grid(lam, band[0], band[1])
+    Gb, _, _, _ = response(f_band)
+    f_all = refined_grid(lam, _F_LO, float(f_max_hz))
+    Ga, Wa, Ha, wa = response(f_all)
+    # the static road gain must vanish (the road moves the bike rigidly), else the
+    # transfer from the road velocity has a pole at zero frequency
+    peak = np.abs(Ha[:, 1] + Ha[:, 0] * np.exp(-1j * wa * tau)[None]).max(axis=1)
+    moving = np.abs(H0.sum(axis=1)) > 1e-6 * peak
+    if np.any(moving):
+        bad = [o for o, m in zip(outs, moving) if m]
+        raise ValueError(f"output(s) {bad} respond to a static road height: the road velocity "
+                         f"to them has a pole at zero frequency and an infinite H2 norm; "
+                         f"leave them out with outputs=")
+    h2b = np.sqrt(2 * trapezoid(np.abs(Gb) ** 2, f_band))
+    core = 2 * trapezoid(np.abs(Ga) ** 2, f_all)
+    low = 2 * np.abs(Ga[:, 0]) ** 2 * f_all[0]
+    Gm, Wm, Hm, wm = response(np.array([f_max_hz / 2, f_max_hz]))
+    env = np.abs(Wm) * (np.abs(Hm[:, 0]) + np.abs(Hm[:, 1])) / wm[None]
+    high = 2 * _envelope_tail(env[:, 1], env[:, 0], float(f_max_hz), outs)
+    h2u = np.sqrt(core + low + high)
+    tail = np.divide(low + high, h2u ** 2, out=np.zeros(len(outs)), where=h2u > 0)
+    kb, ka = np.argmax(np.abs(Gb), axis=1), np.argmax(np.abs(Ga), axis=1)
+    hinf_b = np.abs(Gb)[np.arange(len(outs)), kb]
+    hinf_a = np.abs(Ga)[np.arange(len(outs)), ka]
+
+    # Pade route
+    w_rule = 2 * np.pi * np.logspace(math.log10(pade_band_hz[0]), math.log10(pade_band_hz[1]),
+                                     400)
+    perr = pade_sections(tau, w_rule, pade_tol, order=pade_order)
+    num, den = control.pade(tau / perr.sections, perr.order)
+    part = control.ss(control.tf(num, den))
+    Pd = part
+    for _ in range(perr.sections - 1):
+        Pd = control.series(Pd, part)
+    Ap, Bp, Cp, Dp = (np.asarray(X) for X in (Pd.A, Pd.B, Pd.C, Pd.D))
+    # outputs P (the delay) and (P - 1)/s = Cp (sI - Ap)^-1 Ap^-1 Bp
+    PP = control.ss(Ap, Bp, np.vstack([Cp, Cp @ np.linalg.inv(Ap)]),
+                    np.vstack([Dp, np.zeros_like(Dp)]))
+    AiB = np.linalg.solve(A, B)
+    h2p = np.empty(len(outs))
+    hinfp = np.empty(len(outs))
+    Wk = control.ss(standards.weighting_filter("Wk"))
+    for i in range(len(outs)):
+        c = C[i:i + 1]
+        Hf = control.ss(A, AiB[:, 1:2], c, [[0.0]])
+        Hr2 = control.ss(A, np.hstack([AiB[:, 0:1], np.zeros((A.shape[0], 1))]), c,
+                         [[0.0, H0[i, 0]]])
+        G = Hf + Hr2 * PP
+        if weighted[i]:
+            G = Wk * G
+        h2p[i] = float(control.norm(G, p=2))
+        hinfp[i] = float(control.norm(G, p="inf"))
+    # Pade error bound: || W H_r (P - e^{-s tau}) / s ||_2 on the grid, tail with |P - e| <= 2
+    s_ = 1j * wa
+    P_jw = (np.polyval(num, s_) / np.polyval(den, s_)) ** perr.sections
+    E = Wa * Ha[:, 0] * (P_jw - np.exp(-s_ * tau))[None] / s_[None]
+    env_r = np.abs(Wm) * np.abs(Hm[:, 0]) / wm[None]
+    e_tail = 2 * 4 * _envelope_tail(env_r[:, 1], env_r[:, 0], float(f_max_hz), outs)
+    bound = np.sqrt(2 * trapezoid(np.abs(E) ** 2, f_all) + e_tail)
+    k = math.sqrt(phi0 / 2)
+    values = [h2b, h2u, k * h2b, k * h2u, tail, hinf_b, hinf_a, h2p, k * h2p, k * bound, hinfp]
+    if not all(np.all(np.isfinite(v)) for v in values):
+        raise ValueError(f"the road norms of {name!r} came out non-finite")
+    return RoadNorms(
+        name, road_class, U, phi0, band, float(f_max_hz), tuple(outs), units, h2b, h2u,
+        k * h2b, k * h2u, tail, hinf_b, f_band[kb], hinf_a, f_all[ka], h2p, k * h2p,
+        k * bound, hinfp, perr.order, perr.sections, perr.max_error,
+        (params.static_load_r, params.static_load_f))
