@@ -35,6 +35,12 @@ ENTRY_POINTS = ["motocontrol.model.build_model", "motocontrol.modal.modal_table"
                 "motocontrol.standards.iso2631_1997.weighted_vibration",
                 "motocontrol.standards.iso8608.road_profile",
                 "motocontrol.control.loop.close_loop", "motocontrol.control.compare.compare_controllers",
+                "motocontrol.control.diagnostics.loop_diagnostics",
+                "motocontrol.control.diagnostics.loop_transfer",
+                "motocontrol.control.diagnostics.disk_margin",
+                "motocontrol.control.diagnostics.static_compliance",
+                "motocontrol.control.diagnostics.check_disk_margin",
+                "motocontrol.control.norms.road_norms",
                 "motocontrol.paper.study.paper_study", "motocontrol.paper.fig9.fig9_study",
                 "motocontrol.report.write.reproduce_paper", "motocontrol.report.write.write_report"]
 

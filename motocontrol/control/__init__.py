@@ -40,7 +40,8 @@ The modules (all their public names are here):
   :class:`ActuatorMargins`), loop-at-a-time and MIMO disk margins at the
   plant input (:func:`loop_transfer`), the peaks of S and T, the static
   compliance against the passive bike (:func:`static_compliance`) and the
-  controller's own stability; :func:`check_disk_margin` (what
+  controller's own stability; :func:`disk_margin` of any loop transfer;
+  :func:`check_disk_margin` (what
   ``close_loop(..., min_disk_margin=...)`` uses).
 * ``norms``: :func:`road_norms` (:class:`RoadNorms`), H2 and H-infinity
   norms from the road velocity (white for an ISO 8608 road) to the
@@ -52,8 +53,8 @@ linear controllers in any LTI form are checked.
 """
 
 from ._checks import ControlDesignError
-from .diagnostics import (ActuatorMargins, LoopDiagnostics, check_disk_margin, loop_diagnostics,
-                          loop_transfer, static_compliance)
+from .diagnostics import (ActuatorMargins, LoopDiagnostics, check_disk_margin, disk_margin,
+                          loop_diagnostics, loop_transfer, static_compliance)
 from .norms import NORM_OUTPUTS, RoadNorms, road_norms
 from .compare import Comparison, ComparisonRow, compare_controllers
 from .hooks import groundhook, hybrid_hook, skyhook
@@ -87,6 +88,7 @@ __all__ = [
     "LoopDiagnostics",
     "loop_diagnostics",
     "loop_transfer",
+    "disk_margin",
     "static_compliance",
     "check_disk_margin",
     "NORM_OUTPUTS",

@@ -11,7 +11,7 @@ in closed form for linear loops and by simulation for nonlinear ones. The
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from math import erfc, sqrt
 from typing import Callable, Mapping, Sequence
 
@@ -25,6 +25,7 @@ from ..ride import road_response
 from ..simulation import line_spectrum_rms, line_spectrum_waveform
 from ..units import kmh
 from ._checks import ControlDesignError, gain
+from .diagnostics import LoopDiagnostics, loop_diagnostics
 from .loop import ClosedLoop, loop_steady_state, passive_loop, simulate_closed_loop
 
 __all__ = ["ComparisonRow", "Comparison", "compare_controllers"]
@@ -93,10 +94,49 @@ class Comparison:
         simulated loop's rows follow its closed-form ones.
     poles : dict of str to numpy.ndarray
         Closed-loop poles [1/s] of each linear loop.
+    diagnostics : dict of str to LoopDiagnostics
+        Margins at the plant input, S/T peaks and static compliance of
+        each linear loop (:func:`~motocontrol.control.loop_diagnostics`).
     """
 
     rows: tuple[ComparisonRow, ...]
     poles: Mapping[str, np.ndarray]
+    diagnostics: Mapping[str, LoopDiagnostics] = field(default_factory=dict)
+
+    def margins_table(self) -> str:
+        """Text table of each linear loop's margins at the plant input.
+
+        Returns
+        -------
+        str
+            Per loop: the MIMO disk margin [-], the loop-at-a-time phase
+            margins at u_r/u_f [deg], the peaks of S and T [-], the static
+            compliance over the passive bike's [-] and whether the
+            controller is stable by itself.
+        """
+        head = ("controller", "disk margin", "PM r/f [deg]", "peak |S|", "peak |T|",
+                "compliance / passive", "controller")
+        rows = []
+        for name, d in self.diagnostics.items():
+            pm = "/".join(f"{m.phase_margin_deg:.0f}" for m in d.margins)
+            rows.append((name, f"{d.disk_margin:.3f}", pm, f"{d.sensitivity_peak:.2f}",
+                         f"{d.complementary_peak:.2f}", f"{d.compliance_ratio:.3g}",
+                         "stable" if d.controller_stable else "UNSTABLE"))
+        return text_table(head, rows, right=(1, 2, 3, 4, 5))
+
+    def margins_to_pandas(self):
+        """Each linear loop's margins as a data frame, one row per loop.
+
+        Returns
+        -------
+        pandas.DataFrame
+            The columns of :meth:`LoopDiagnostics.to_pandas`, one row per
+            loop (passive first).
+        """
+        import pandas as pd
+
+        frames = [d.to_pandas() for d in self.diagnostics.values()]
+        return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
 
     def table(self) -> str:
         """Text table of the rows.
@@ -393,7 +433,11 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     -------
     Comparison
         Its :meth:`~Comparison.table`, :meth:`~Comparison.to_pandas` and
-        :meth:`~Comparison.plot` present the rows.
+        :meth:`~Comparison.plot` present the rows;
+        :meth:`~Comparison.margins_table` and
+        :meth:`~Comparison.margins_to_pandas` each linear loop's disk
+        margin, S/T peaks and static compliance
+        (:func:`~motocontrol.control.loop_diagnostics`).
 
     Raises
     ------
@@ -517,4 +561,5 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                 if loop in simulated:
                     simulate_row(loop, label, v, ex, _PERIODIC_SIM_S)
     poles = {lp.name: lp.poles() for lp in all_loops if lp.linear}
-    return Comparison(tuple(rows), poles)
+    diagnostics = {lp.name: loop_diagnostics(lp) for lp in all_loops if lp.linear}
+    return Comparison(tuple(rows), poles, diagnostics)

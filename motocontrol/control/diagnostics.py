@@ -7,9 +7,14 @@ so the negative-feedback loop transfer there is ``L = -K P`` with ``P`` the
 plant from the actuator forces to the signals the controller reads
 (:func:`loop_transfer`). From it:
 
-* loop-at-a-time margins at each actuator, the other loop closed
-  (:func:`control.stability_margins`): gain and phase margins, the
-  crossover frequencies, the least distance to -1;
+* loop-at-a-time margins at each actuator, the other loop closed: gain
+  and phase margins, the crossover frequencies, the least distance to -1
+  (the frequency-data algorithm of :func:`control.stability_margins` run
+  on the loop's exact response, crossings found on a grid of 100 points per
+  decade refined at the resonances and solved by
+  :func:`scipy.optimize.brentq`: python-control's polynomial route
+  overflows for high-order controllers, its spline fit fails on such
+  grids);
 * the MIMO disk margin (balanced, skew 0; :func:`control.disk_margins`,
   the structured-singular-value bound of slycot's AB13MD for two loops):
   the loop stays stable for simultaneous independent gain and phase
@@ -26,14 +31,14 @@ plant from the actuator forces to the signals the controller reads
 
 The frequency grid (:func:`loop_diagnostics`, ``frequencies_hz``):
 0.01 Hz to 1 kHz (or the Nyquist frequency of a discrete controller),
-100 log-spaced points per decade, plus 41 points over +- 12 half-power
-bandwidths around every lightly damped pole of the closed loop and of
-``L``, and the disk margin's worst frequency refined by 41 more points
-between its grid neighbours. At a lightly damped resonance the grid
-spacing is 0.6 half-power bandwidth, so the sampled peak of a resonance is
-within about 10 % of its true peak; the refinement brings the minimum of
-the disk margin to within 1e-3 relative of its grid-free minimum (tested
-against the closed form of a first-order loop).
+50 log-spaced points per decade, plus 21 evenly spaced points over +- 12
+half-power bandwidths around every lightly damped pole of the closed loop
+and of ``L`` and 21 more tangent-spaced ones, densest at the resonance
+(0.15 bandwidth apart: the sampled peak of a resonance of S or T is within
+0.3 % of its true peak), and the disk margin's worst frequency refined by
+41 more points between its grid neighbours; the refinement brings the minimum of
+the disk margin to within 1e-4 relative of its grid-free minimum (tested
+against the closed form ``2/sqrt(1 + 4k)`` of ``L = k/(s (s + 1))``).
 """
 
 from __future__ import annotations
@@ -51,7 +56,7 @@ from ._checks import ControlDesignError
 from ._grid import refined_grid
 
 __all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnostics",
-           "static_compliance", "check_disk_margin"]
+           "disk_margin", "static_compliance", "check_disk_margin"]
 
 #: The plant inputs a controller may drive, in order.
 ACTUATORS = ("u_r", "u_f")
@@ -395,7 +400,7 @@ class LoopDiagnostics:
         return control.ControlPlot(lines, axes, fig)
 
 
-def _grid(L, closed_poles, dt: float, frequencies_hz) -> np.ndarray:
+def _grid(L, dt: float, frequencies_hz, dense: bool = False) -> np.ndarray:
     f_hi = _F_HI if dt == 0 else min(_F_HI, 0.5 / dt * (1 - 1e-6))
     if frequencies_hz is not None:
         f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
@@ -407,10 +412,75 @@ def _grid(L, closed_poles, dt: float, frequencies_hz) -> np.ndarray:
             raise ValueError(f"frequencies_hz [Hz] must stay below the Nyquist frequency "
                              f"{0.5 / dt:g} Hz of the discrete controller")
         return f
-    poles = np.concatenate([np.asarray(closed_poles), L.poles()])
+    n = L.ninputs
+    closed = control.ss([], [], [], np.eye(n), dt=L.dt).feedback(L)
+    poles = np.concatenate([closed.poles(), L.poles()]) if L.nstates else np.zeros(0)
     if dt > 0:  # z-plane poles to s-plane
         poles = np.log(poles[poles != 0].astype(complex)) / dt
-    return refined_grid(poles, _F_LO, f_hi)
+    if dense:
+        return refined_grid(poles, _F_LO, f_hi)
+    return refined_grid(poles, _F_LO, f_hi, per_decade=50, points=21, centre_points=21)
+
+
+def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargins:
+    """Gain, phase and stability margins of a SISO loop, crossings refined on the exact response.
+
+    The algorithm of :func:`control.stability_margins` for frequency data
+    (sign changes on the grid, :func:`scipy.optimize.brentq` /
+    :func:`scipy.optimize.minimize_scalar` between neighbours, the same
+    selection: the gain margin closest to 1 in log, the phase margin
+    smallest in magnitude), evaluated on the loop's exact response instead
+    of a spline through sampled data: python-control's polynomial route
+    overflows for loops of high order (an H-infinity controller) and its
+    spline fit fails on grids refined around sharp resonances.
+    """
+    import scipy.optimize
+
+    def ev(w):
+        w = np.asarray(w, dtype=float)
+        x = np.exp(1j * w * dt) if dt > 0 else 1j * w
+        return np.asarray(Li(x.ravel(), warn_infinite=False), complex).reshape(w.shape)
+
+    w = 2 * np.pi * f
+    H = ev(w)
+
+    def arg(x):
+        return float(np.angle(-ev(x)))
+
+    def mod(x):
+        return float(np.abs(ev(x)) - 1.0)
+
+    def dist(x):
+        return float(np.abs(ev(x) + 1.0))
+
+    a = np.angle(-H)
+    k = np.where((np.diff(np.sign(a)) != 0) & (np.abs(np.diff(a)) < np.pi)
+                 & (H.real[:-1] <= 0))[0]
+    w180 = np.array([scipy.optimize.brentq(arg, w[i], w[i + 1]) for i in k])
+    m = np.abs(H) - 1.0
+    k = np.where(np.diff(np.sign(m)) != 0)[0]
+    wc = np.array([scipy.optimize.brentq(mod, w[i], w[i + 1]) for i in k])
+    d = np.abs(H + 1.0)
+    j = int(np.argmin(d))
+    lo, hi = w[max(j - 1, 0)], w[min(j + 1, w.size - 1)]
+    sm = float(d[j])
+    if hi > lo:
+        res = scipy.optimize.minimize_scalar(dist, bounds=(lo, hi), method="bounded")
+        sm = min(sm, float(res.fun))
+    with np.errstate(divide="ignore"):
+        gm = 1.0 / np.abs(ev(w180)) if w180.size else np.zeros(0)
+    pm = np.remainder(np.angle(ev(wc), deg=True), 360.0) - 180.0 if wc.size else np.zeros(0)
+    if gm.size:
+        g = int(np.argmin(np.abs(np.log(gm))))
+        gain, wpc = float(gm[g]), float(w180[g]) / (2 * np.pi)
+    else:
+        gain, wpc = math.inf, None
+    if pm.size:
+        p = int(np.argmin(np.abs(pm)))
+        phase, wgc = float(pm[p]), float(wc[p]) / (2 * np.pi)
+    else:
+        phase, wgc = math.inf, None
+    return ActuatorMargins(actuator, gain, phase, sm, wpc, wgc)
 
 
 def _disk(L, f: np.ndarray, refine: bool = True):
@@ -428,13 +498,51 @@ def _disk(L, f: np.ndarray, refine: bool = True):
     return float(dm[k]), float(dgm[k]), float(dpm[k]), float(f[k]), dm
 
 
-def _closed_poles(model, K, dt):
-    P = _plant(model, K.input_labels, list(K.output_labels))
-    if dt > 0:
-        P = control.c2d(P, dt, "zoh")
-    cl = control.interconnect([P, K], inputs=[], outputs=list(K.output_labels),
-                              check_unused=False)
-    return np.linalg.eigvals(cl.A) if cl.nstates else np.zeros(0)
+def disk_margin(L, *, frequencies_hz=None) -> tuple:
+    """Balanced (skew 0) disk margin of a square loop transfer on a trusted grid.
+
+    :func:`control.disk_margins` on the grid of the module notes (from the
+    poles of ``L`` and of its closed loop ``(I + L)^-1``), the minimum
+    refined by 41 points between its grid neighbours.
+
+    Parameters
+    ----------
+    L : control.StateSpace
+        Square negative-feedback loop transfer (continuous, or discrete
+        with a sample time).
+    frequencies_hz : array_like, optional
+        Use this grid [Hz] instead (no refinement).
+
+    Returns
+    -------
+    alpha : float
+        The disk margin [-] (0 to 2).
+    gain_margin_db : float
+        Its symmetric gain margin [dB].
+    phase_margin_deg : float
+        Its phase margin [deg].
+    frequency_hz : float
+        Where it is smallest [Hz].
+
+    Raises
+    ------
+    ValueError
+        If ``L`` is not square or the grid is bad.
+
+    See Also
+    --------
+    loop_diagnostics : the disk margin of a closed loop at the plant input.
+    """
+    if not isinstance(L, control.StateSpace):
+        L = control.ss(L)
+    if L.ninputs != L.noutputs:
+        raise ValueError(f"L must be square, got {L.noutputs} outputs x {L.ninputs} inputs")
+    dt = 0.0 if not L.dt else (None if L.dt is True else float(L.dt))
+    if dt is None:
+        raise ValueError("L is discrete-time with an unspecified sample time dt = True")
+    f = _grid(L, dt, frequencies_hz)
+    dm, dgm, dpm, f_at, _ = _disk(L, f, refine=frequencies_hz is None)
+    return dm, dgm, dpm, f_at
 
 
 def check_disk_margin(loop, min_disk_margin) -> float:
@@ -475,11 +583,8 @@ def check_disk_margin(loop, min_disk_margin) -> float:
     if not (math.isfinite(bound) and 0 < bound <= 2):
         raise ValueError(f"min_disk_margin [-] must lie in (0, 2] (a balanced disk margin is "
                          f"at most 2), got {bound:g}")
-    model, K, name = _parts(loop)
-    dt = _dt(K)
-    L = loop_transfer(loop)
-    f = _grid(L, _closed_poles(model, K, dt), dt, None)
-    dm, _, _, f_at, _ = _disk(L, f)
+    _, _, name = _parts(loop)
+    dm, _, _, f_at = disk_margin(loop_transfer(loop))
     if dm < bound:
         raise ControlDesignError(
             f"closed loop {name!r} has a disk margin of {dm:.3g} at the plant input (u_r, u_f; "
@@ -513,6 +618,10 @@ def static_compliance(model: MotorcycleModel, controller=None) -> float:
     ------
     ValueError
         If the loop has no finite static response (a pole at the origin).
+
+    See Also
+    --------
+    loop_diagnostics : reports it against the passive bike's.
     """
     if controller is None:
         P = _plant(model, (), ("u_r",), load=True, extra=("z",))
@@ -542,7 +651,7 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
         A linear closed loop (:func:`~motocontrol.control.close_loop`).
     frequencies_hz : array_like, optional
         Evaluation grid [Hz] (default the refined grid of the module notes:
-        0.01 Hz - 1 kHz, 100 points per decade, 41 points around every
+        0.01 Hz - 1 kHz, 50 points per decade, 42 points around every
         lightly damped pole, the disk margin's minimum refined).
 
     Returns
@@ -578,7 +687,8 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
     dt = _dt(K)
     acts = list(K.output_labels)
     L = loop_transfer(loop)
-    f = _grid(L, _closed_poles(model, K, dt), dt, frequencies_hz)
+    f = _grid(L, dt, frequencies_hz)
+    f_margin = f if frequencies_hz is not None else _grid(L, dt, None, dense=True)
     w = 2 * np.pi * f
     margins = []
     n = len(acts)
@@ -588,11 +698,7 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
             if j != i:
                 sel[j, j] = 1.0
         Li = control.feedback(L, control.ss([], [], [], sel, dt=L.dt), sign=-1)[i, i]
-        gm, pm, sm, wpc, wgc, _ = control.stability_margins(Li)
-
-        def hz(x):
-            return None if x is None or not np.isfinite(x) else float(x) / (2 * np.pi)
-        margins.append(ActuatorMargins(a, float(gm), float(pm), float(sm), hz(wpc), hz(wgc)))
+        margins.append(_siso_margins(a, Li, f_margin, dt))
     dm, dgm, dpm, f_dm, dm_curve = _disk(L, f, refine=frequencies_hz is None)
     I = control.ss([], [], [], np.eye(n), dt=L.dt)
     S = I.feedback(L)

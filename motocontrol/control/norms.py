@@ -22,8 +22,9 @@ velocity is ``G_y(s) = W(s) (H_f(s) + H_r(s) exp(-s p/U)) / s`` (W the ISO
   the part below 1e-3 Hz taken at the grid's first value, the part above
   ``f_max_hz`` from the asymptotic slope of ``|W| (|H_f| + |H_r|)/omega``,
   reported as ``tail``); the grid is log-spaced, 100 points per decade,
-  plus 41 points over +- 12 half-power bandwidths of every lightly damped
-  pole (trapezoidal rule);
+  plus 41 evenly spaced and 21 tangent-spaced points (densest at the
+  resonance) over +- 12 half-power bandwidths of every lightly damped
+  pole of the system (trapezoidal rule);
 * the H2 norm of a state-space realization with the delay replaced by
   Pade sections (:func:`control.norm`, a Lyapunov solve over all
   frequencies) and its error bound: by the triangle inequality in L2,
@@ -432,7 +433,7 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
     # band and unlimited grids
     f_band = refined_grid(lam, band[0], band[1])
     Gb, _, _, _ = response(f_band)
-    f_all = refined_grid(lam, _F_LO, float(f_max_hz))
+    f_all = np.union1d(refined_grid(lam, _F_LO, float(f_max_hz)), f_band)
     Ga, Wa, Ha, wa = response(f_all)
     # the static road gain must vanish (the road moves the bike rigidly), else the
     # transfer from the road velocity has a pole at zero frequency

@@ -1,0 +1,188 @@
+"""Loop diagnostics at the plant input and road norms of closed loops.
+
+References: closed forms (the disk margin of ``k/(s (s + 1))``, the static
+deflection of the ride block ``K q = e_z``), python-control's own routines
+on loops built here independently (:func:`control.stability_margins`,
+:func:`control.disk_margins`), and the package's other random-road path
+(:func:`motocontrol.road_response`).
+"""
+
+import math
+
+import control
+import numpy as np
+import pytest
+
+import motocontrol as mc
+from motocontrol import control as cd
+
+
+@pytest.fixture(scope="module")
+def model():
+    return mc.build_model()
+
+
+@pytest.fixture(scope="module")
+def sky(model):
+    return cd.close_loop(model, cd.skyhook(2000.0))
+
+
+def _lqg(model):
+    """An LQG (LQR on the ride states + Kalman filter) from deflections and accelerations.
+
+    Built here with control.lqr / control.lqe: a tight comfort LQR (small
+    control weight) and a filter trusting its sensors, the classic fragile
+    combination (Doyle, "Guaranteed margins for LQG regulators", IEEE TAC
+    23(4), 1978: LQG loops have no guaranteed margins).
+    """
+    meas = ["defl_r", "defl_f", "z_susp_r_ddot", "z_susp_f_ddot"]
+    P = model.ride_state_space(meas + ["z_saddle_ddot"])
+    iu = [P.input_labels.index(u) for u in ("u_r", "u_f")]
+    iw = [P.input_labels.index(u) for u in ("zg_r", "zg_f")]
+    A, Bu, Bw = P.A, P.B[:, iu], P.B[:, iw]
+    Cy, Dy, Ca = P.C[:4], P.D[:4][:, iu], P.C[4:5]
+    Kx, _, _ = control.lqr(A, Bu, Ca.T @ Ca + 1e-2 * np.eye(12), 1e-6 * np.eye(2))
+    Lk, _, _ = control.lqe(A, Bw, Cy, np.eye(2), 1e-6 * np.eye(4))
+    Ac = A - Bu @ Kx - Lk @ (Cy - Dy @ Kx)
+    return control.ss(Ac, Lk, -Kx, np.zeros((2, 4)), inputs=meas, outputs=["u_r", "u_f"],
+                      name="lqg")
+
+
+def test_disk_margin_closed_form_first_order_with_integrator():
+    # L = k/(s (s + 1)): |S - 1/2|^2 = ((k + w^2)^2 + w^2)/((k - w^2)^2 + w^2) peaks
+    # at w^2 = k with value 1 + 4k, so alpha = 2/sqrt(1 + 4k) at w = sqrt(k)
+    # (derivative of w^2/((k - w^2)^2 + w^2) vanishes at w^2 = k).
+    k = 2.0
+    L = control.ss(control.tf([k], [1.0, 1.0, 0.0]))
+    alpha, _, _, f_at = cd.disk_margin(L)
+    assert alpha == pytest.approx(2 / math.sqrt(1 + 4 * k), rel=1e-4)
+    assert f_at == pytest.approx(math.sqrt(k) / (2 * math.pi), rel=2e-2)
+
+
+def test_skyhook_margins_against_an_independent_loop(model, sky):
+    d = cd.loop_diagnostics(sky)
+    # independent loop: plant by name, the skyhook law u = -c z_susp_dot written here,
+    # L = -K P with python-control's series/feedback and its polynomial margins
+    reads = ["z_susp_r_dot", "z_susp_f_dot"]
+    P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
+    L = control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
+    for i, a in enumerate(("u_r", "u_f")):
+        other = np.diag([0.0, 1.0] if i == 0 else [1.0, 0.0])
+        Li = control.feedback(L, control.ss([], [], [], other))[i, i]
+        gm, pm, sm, wpc, wgc, _ = control.stability_margins(Li)
+        m = d.margin(a)
+        # the grid FRD interpolation against the polynomial route: 0.05 deg, 0.1 %
+        assert m.phase_margin_deg == pytest.approx(pm, abs=0.05)
+        assert m.gain_crossover_hz == pytest.approx(wgc / (2 * np.pi), rel=1e-3)
+        assert m.stability_margin == pytest.approx(sm, rel=2e-3)
+    # the figures measured by hand: phase margins 106 / 100 deg, disk margin 1.52
+    assert round(d.margin("u_r").phase_margin_deg) == 107
+    assert round(d.margin("u_f").phase_margin_deg) == 100
+    # python-control's disk margin on a dense grid around its minimum (14.5 Hz)
+    dense = control.disk_margins(L, 2 * np.pi * np.linspace(12.0, 17.0, 500))[0]
+    assert d.disk_margin == pytest.approx(dense, rel=1e-4)
+    assert d.disk_margin == pytest.approx(1.52, abs=0.01)
+    # a static gain: stable by itself; reads only velocities: no static force
+    assert d.controller_stable and d.controller_poles.size == 0
+    assert d.compliance_ratio == pytest.approx(1.0, rel=1e-9)
+    assert d.sensitivity_peak >= 1.0 and 0 < d.complementary_peak
+    df = d.to_pandas()
+    assert df.loc[0, "disk_margin"] == d.disk_margin and "phase_margin_deg_u_f" in df
+    assert "disk margin" in d.table()
+
+
+def test_static_compliance_equals_the_static_solve(model):
+    # K_ride q = e_z F: the static deflection of the ride block under a unit force on z
+    ride = [mc.COORDINATES.index(c) for c in ("z_wr", "z_tr", "z_wf", "z_tf", "z", "mu")]
+    Kr = np.asarray(model.K)[np.ix_(ride, ride)]
+    e = np.zeros(len(ride))
+    e[4] = 1.0
+    ref = np.linalg.solve(Kr, e)[4]
+    assert cd.static_compliance(model) == pytest.approx(ref, rel=1e-9)
+
+
+def test_fragile_lqg_is_refused_by_min_disk_margin(model):
+    K = _lqg(model)
+    loop = cd.close_loop(model, K)  # stable, so accepted without the bound
+    d = cd.loop_diagnostics(loop)
+    assert d.disk_margin < 0.01
+    assert not d.controller_stable
+    assert d.compliance_ratio > 1.5  # softer than the passive bike under a static load
+    with pytest.raises(cd.ControlDesignError, match=r"disk margin of .* below min_disk_margin"
+                                                    r" = 0.3"):
+        cd.close_loop(model, K, min_disk_margin=0.3)
+
+
+def test_min_disk_margin_bound(model):
+    K = cd.skyhook(2000.0)
+    assert cd.close_loop(model, K, min_disk_margin=1.0).name == "skyhook"
+    with pytest.raises(cd.ControlDesignError, match="skyhook"):
+        cd.close_loop(model, K, min_disk_margin=1.6)
+    for bad in (0.0, 2.5, float("nan")):
+        with pytest.raises(ValueError, match="min_disk_margin"):
+            cd.close_loop(model, K, min_disk_margin=bad)
+    with pytest.raises(TypeError, match="min_disk_margin"):
+        cd.close_loop(model, K, min_disk_margin="1")
+
+
+def test_passive_band_norm_equals_road_response(model):
+    loop = cd.passive_loop(model)
+    U = mc.kmh(80)
+    n = cd.road_norms(loop, U, "C", outputs=["a_w", "defl_r", "F_tire_f"])
+    lo, hi = n.band_hz
+    # the other path: ride.road_response over the same band as a road wavenumber band
+    ref = mc.road_response(loop, "C", U, ["z_saddle_ddot"], weighting="Wk",
+                           n_range=(lo / U, hi / U)).rms[0]
+    # two trapezoidal rules on different refined grids: 1e-3
+    assert n.rms("a_w") == pytest.approx(ref, rel=1e-3)
+    ref_u = mc.road_response(loop, "C", U, ["z_saddle_ddot"], weighting="Wk",
+                             n_range=None).rms[0]
+    assert n.rms("a_w", "unlimited") == pytest.approx(ref_u, rel=1e-3)
+    ref_d = mc.road_response(loop, "C", U, ["defl_r"], n_range=(lo / U, hi / U)).rms[0]
+    assert n.rms("defl_r") == pytest.approx(ref_d, rel=1e-3)
+
+
+def test_pade_h2_within_its_bound_and_tire_band(model, sky):
+    U = mc.kmh(80)
+    n = cd.road_norms(sky, U, "C")
+    for i, o in enumerate(n.outputs):
+        # Pade route (Lyapunov) against the exact-delay grid: within the L2 bound of the
+        # delay error plus the quadrature's 1e-3
+        assert abs(n.rms_pade[i] - n.rms_unlimited[i]) <= (n.rms_pade_bound[i]
+                                                           + 1e-3 * n.rms_unlimited[i])
+        # H-infinity: control.norm on the Pade system against the grid peak (5 %)
+        assert n.hinf_pade[i] == pytest.approx(n.hinf_unlimited[i], rel=5e-2)
+        assert n.hinf_band[i] <= n.hinf_unlimited[i] * (1 + 1e-12)
+    # the band decides the tire load: the tire forces fall only as k_t/omega above the
+    # wheel hop (the road under a stiff tire), so most of the unlimited H2 lies above 80 Hz
+    band, full = n.tire_load_percent("band"), n.tire_load_percent("unlimited")
+    assert all(f > 1.5 * b for b, f in zip(band, full))
+    # static loads M g (p - b)/p, M g b/p from the masses (lever rule about the tires)
+    P = model.params
+    M = P.m + P.m_wr + P.m_tr + P.m_wf + P.m_tf
+    assert n.static_loads[0] == pytest.approx(M * 9.80665 * (P.p - P.b) / P.p, rel=1e-12)
+    i = n.outputs.index("F_tire_f")
+    assert band[1] == pytest.approx(100 * n.rms_band[i] / (M * 9.80665 * P.b / P.p),
+                                    rel=1e-12)
+    # the white road velocity of ISO 8608 (w = 2): 4 pi^2 n0^2 Gd(n0) U
+    assert n.road_velocity_psd == pytest.approx(4 * np.pi ** 2 * 0.01 * 256e-6 * U, rel=1e-12)
+    df = n.to_pandas()
+    assert list(df["output"]) == list(n.outputs)
+
+
+def test_compare_shows_margins(model, sky):
+    comp = cd.compare_controllers(model, [sky], road_classes=("C",), speeds_kmh=(80.0,))
+    d = comp.diagnostics["skyhook"]
+    assert d.disk_margin == pytest.approx(cd.loop_diagnostics(sky).disk_margin, rel=1e-12)
+    assert "skyhook" in comp.margins_table() and "passive" in comp.margins_table()
+    df = comp.margins_to_pandas()
+    assert list(df["controller"]) == ["passive", "skyhook"]
+
+
+def test_bad_inputs(model, sky):
+    with pytest.raises(TypeError, match="closed loop"):
+        cd.loop_diagnostics(model)
+    with pytest.raises(ValueError, match="outputs"):
+        cd.road_norms(sky, 20.0, "C", outputs=["z_ddot"])
+    with pytest.raises(ValueError, match="f_max_hz"):
+        cd.road_norms(sky, 20.0, "C", f_max_hz=50.0)
