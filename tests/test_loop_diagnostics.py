@@ -8,6 +8,7 @@ on loops built here independently (:func:`control.stability_margins`,
 """
 
 import math
+import types
 
 import control
 import numpy as np
@@ -89,6 +90,27 @@ def test_skyhook_margins_against_an_independent_loop(model, sky):
     df = d.to_pandas()
     assert df.loc[0, "disk_margin"] == d.disk_margin and "phase_margin_deg_u_f" in df
     assert "disk margin" in d.table()
+
+
+def test_sampled_skyhook_loses_the_half_sample_of_the_hold(model, sky):
+    # A 1 kHz static skyhook on the zero-order-hold plant: the hold acts as a delay of
+    # T/2 (Franklin, Powell and Workman, Digital Control of Dynamic Systems, the ZOH
+    # e^{-sT/2} approximation), so each phase margin drops by 360 f_c T/2 degrees.
+    # Duck-typed loop: what a sampled-data closed loop carries (model, controller, name).
+    K = cd.skyhook(2000.0)
+    T = 1e-3
+    Kd = control.ss([], [], [], K.D, dt=T, inputs=K.input_labels, outputs=K.output_labels,
+                    name="sky_1khz")
+    d = cd.loop_diagnostics(types.SimpleNamespace(model=model, controller=Kd, name="sky_1khz"))
+    c = cd.loop_diagnostics(sky)
+    for a in ("u_r", "u_f"):
+        mc_, md = c.margin(a), d.margin(a)
+        assert md.phase_margin_deg == pytest.approx(
+            mc_.phase_margin_deg - 360 * mc_.gain_crossover_hz * T / 2, abs=0.15)
+    assert d.disk_margin < c.disk_margin and d.disk_margin == pytest.approx(c.disk_margin,
+                                                                             rel=0.05)
+    assert d.frequencies_hz[-1] < 0.5 / T and d.controller_dt == T
+    assert d.compliance_ratio == pytest.approx(1.0, rel=1e-9)
 
 
 def test_static_compliance_equals_the_static_solve(model):
@@ -182,6 +204,11 @@ def test_compare_shows_margins(model, sky):
 def test_bad_inputs(model, sky):
     with pytest.raises(TypeError, match="closed loop"):
         cd.loop_diagnostics(model)
+    pushes = control.ss([], [], [], [[5e5, 0.0], [0.0, 5e5]], inputs=["defl_r", "defl_f"],
+                        outputs=["u_r", "u_f"], name="pushes")
+    unstable = cd.close_loop(model, pushes, check=False)
+    with pytest.raises(cd.ControlDesignError, match="pushes"):
+        cd.loop_diagnostics(unstable)
     with pytest.raises(ValueError, match="outputs"):
         cd.road_norms(sky, 20.0, "C", outputs=["z_ddot"])
     with pytest.raises(ValueError, match="f_max_hz"):

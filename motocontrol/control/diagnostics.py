@@ -33,10 +33,12 @@ The frequency grid (:func:`loop_diagnostics`, ``frequencies_hz``):
 0.01 Hz to 1 kHz (or the Nyquist frequency of a discrete controller),
 50 log-spaced points per decade, plus 21 evenly spaced points over +- 12
 half-power bandwidths around every lightly damped pole of the closed loop
-and of ``L`` and 21 more tangent-spaced ones, densest at the resonance
-(0.15 bandwidth apart: the sampled peak of a resonance of S or T is within
-0.3 % of its true peak), and the disk margin's worst frequency refined by
-41 more points between its grid neighbours; the refinement brings the minimum of
+and 21 more tangent-spaced ones, densest at the resonance (0.15 bandwidth
+apart: the sampled peak of a resonance of S or T is within 0.3 % of its
+true peak), and the disk margin's worst frequency refined by 41 more
+points between its grid neighbours (the crossings of the loop-at-a-time
+margins are found on a denser grid, 100 points per decade and 62 around
+every lightly damped pole of the closed loop and of ``L``); the refinement brings the minimum of
 the disk margin to within 1e-4 relative of its grid-free minimum (tested
 against the closed form ``2/sqrt(1 + 4k)`` of ``L = k/(s (s + 1))``).
 """
@@ -52,7 +54,7 @@ import numpy as np
 from .._text import text_table
 from ..model import MotorcycleModel
 from ..signals import COORDINATES
-from ._checks import ControlDesignError
+from ._checks import ControlDesignError, check_stable
 from ._grid import refined_grid
 
 __all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnostics",
@@ -414,7 +416,11 @@ def _grid(L, dt: float, frequencies_hz, dense: bool = False) -> np.ndarray:
         return f
     n = L.ninputs
     closed = control.ss([], [], [], np.eye(n), dt=L.dt).feedback(L)
-    poles = np.concatenate([closed.poles(), L.poles()]) if L.nstates else np.zeros(0)
+    # S, T and the disk margin peak at the closed loop's resonances; the crossings
+    # of the loop-at-a-time margins also need the loop's own
+    poles = np.zeros(0)
+    if L.nstates:
+        poles = np.concatenate([closed.poles(), L.poles()]) if dense else closed.poles()
     if dt > 0:  # z-plane poles to s-plane
         poles = np.log(poles[poles != 0].astype(complex)) / dt
     if dense:
@@ -545,6 +551,21 @@ def disk_margin(L, *, frequencies_hz=None) -> tuple:
     return dm, dgm, dpm, f_at
 
 
+def _check_nominal(L, name: str) -> None:
+    """Margins are of a stable loop: raise if ``(I + L)^-1`` is not stable."""
+    if not L.nstates:
+        return
+    closed = control.ss([], [], [], np.eye(L.ninputs), dt=L.dt).feedback(L).poles()
+    if L.dt:
+        bad = closed[np.abs(closed) >= 1.0]
+        if bad.size:
+            raise ControlDesignError(f"closed loop {name!r} is not stable (z-plane pole(s) "
+                                     f"{', '.join(f'{p:.4g}' for p in bad[:6])} on or outside "
+                                     f"the unit circle): it has no stability margins")
+    else:
+        check_stable(f"{name} (at the plant input)", closed)
+
+
 def check_disk_margin(loop, min_disk_margin) -> float:
     """Raise :class:`ControlDesignError` if a loop's disk margin is below a bound.
 
@@ -568,7 +589,8 @@ def check_disk_margin(loop, min_disk_margin) -> float:
         If the bound is outside (0, 2].
     ControlDesignError
         If the loop's disk margin is below the bound (the message names
-        the value, the bound, the loop and the frequency).
+        the value, the bound, the loop and the frequency), or the loop is
+        not stable.
 
     See Also
     --------
@@ -584,7 +606,9 @@ def check_disk_margin(loop, min_disk_margin) -> float:
         raise ValueError(f"min_disk_margin [-] must lie in (0, 2] (a balanced disk margin is "
                          f"at most 2), got {bound:g}")
     _, _, name = _parts(loop)
-    dm, _, _, f_at = disk_margin(loop_transfer(loop))
+    L = loop_transfer(loop)
+    _check_nominal(L, name)
+    dm, _, _, f_at = disk_margin(L)
     if dm < bound:
         raise ControlDesignError(
             f"closed loop {name!r} has a disk margin of {dm:.3g} at the plant input (u_r, u_f; "
@@ -667,6 +691,9 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
         If ``loop`` is not a closed loop.
     ValueError
         If its controller is nonlinear, or the grid is bad.
+    ControlDesignError
+        If the loop is not stable (built with ``check=False``): margins
+        are those of a stable loop.
 
     See Also
     --------
@@ -687,6 +714,7 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
     dt = _dt(K)
     acts = list(K.output_labels)
     L = loop_transfer(loop)
+    _check_nominal(L, name)
     f = _grid(L, dt, frequencies_hz)
     f_margin = f if frequencies_hz is not None else _grid(L, dt, None, dense=True)
     w = 2 * np.pi * f

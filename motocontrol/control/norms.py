@@ -27,9 +27,10 @@ velocity is ``G_y(s) = W(s) (H_f(s) + H_r(s) exp(-s p/U)) / s`` (W the ISO
   pole of the system (trapezoidal rule);
 * the H2 norm of a state-space realization with the delay replaced by
   Pade sections (:func:`control.norm`, a Lyapunov solve over all
-  frequencies) and its error bound: by the triangle inequality in L2,
-  ``| ||G_pade||_2 - ||G||_2 | <= ||W H_r (P - exp(-s p/U)) / s||_2``,
-  evaluated on the same grid; and :func:`control.norm` with ``p="inf"`` of
+  frequencies) and its error bound: by the reverse triangle inequality,
+  ``| ||G_pade||_2 - ||G||_2 | <= || |G_pade| - |G| ||_2`` (at most
+  ``||W H_r (P - exp(-s p/U)) / s||_2``), evaluated on the same grid, above
+  ``f_max_hz`` bounded by the envelope tail; and :func:`control.norm` with ``p="inf"`` of
   the same realization as a cross-check of the grid H-infinity norm.
 
 The state-space realization of ``H(s)/s`` is written by hand because
@@ -483,13 +484,13 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
             G = Wk * G
         h2p[i] = float(control.norm(G, p=2))
         hinfp[i] = float(control.norm(G, p="inf"))
-    # Pade error bound: || W H_r (P - e^{-s tau}) / s ||_2 on the grid, tail with |P - e| <= 2
+    # Pade error bound: | ||G_p||_2 - ||G||_2 | <= || |G_p| - |G| ||_2 (reverse triangle
+    # inequality, pointwise and in L2) on the grid; above f_max both are below the
+    # envelope |W| (|H_f| + |H_r|)/omega, so their difference is too
     s_ = 1j * wa
     P_jw = (np.polyval(num, s_) / np.polyval(den, s_)) ** perr.sections
-    E = Wa * Ha[:, 0] * (P_jw - np.exp(-s_ * tau))[None] / s_[None]
-    env_r = np.abs(Wm) * np.abs(Hm[:, 0]) / wm[None]
-    e_tail = 2 * 4 * _envelope_tail(env_r[:, 1], env_r[:, 0], float(f_max_hz), outs)
-    bound = np.sqrt(2 * trapezoid(np.abs(E) ** 2, f_all) + e_tail)
+    Gp = Wa * (Ha[:, 1] + Ha[:, 0] * P_jw[None]) / s_[None]
+    bound = np.sqrt(2 * trapezoid((np.abs(Gp) - np.abs(Ga)) ** 2, f_all) + high)
     k = math.sqrt(phi0 / 2)
     values = [h2b, h2u, k * h2b, k * h2u, tail, hinf_b, hinf_a, h2p, k * h2p, k * bound, hinfp]
     if not all(np.all(np.isfinite(v)) for v in values):
