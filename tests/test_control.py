@@ -525,3 +525,12 @@ def test_nonlinear_loop_has_no_closed_form(model):
         mc.road_response(loop, "C", U80, ["z_saddle_ddot"])
     with pytest.raises(cd.ControlDesignError, match="nonlinear"):
         loop.poles()
+
+
+def test_package_designs_disk_margins_at_the_plant_input(loops):
+    # The disk margins measured by hand at the plant input (L = -K P built with
+    # python-control glue): LQR 0.76, H-infinity 0.35; both controllers stable.
+    for name, expected in (("lqr", 0.76), ("hinf", 0.35)):
+        d = cd.loop_diagnostics(loops[name])
+        assert d.disk_margin == pytest.approx(expected, abs=0.01), name
+        assert d.controller_stable, name

@@ -192,6 +192,29 @@ def test_pade_h2_within_its_bound_and_tire_band(model, sky):
     assert list(df["output"]) == list(n.outputs)
 
 
+def test_model_norms_equal_the_passive_loop(model):
+    # the open model's ride subsystem and the passive loop are the same plant
+    U = mc.kmh(50)
+    a = cd.road_norms(model, U, "B", outputs=["a_w", "F_tire_r"])
+    b = cd.road_norms(cd.passive_loop(model), U, "B", outputs=["a_w", "F_tire_r"])
+    np.testing.assert_allclose(a.rms_band, b.rms_band, rtol=1e-9)
+    np.testing.assert_allclose(a.rms_pade, b.rms_pade, rtol=1e-6)
+
+
+@pytest.mark.usefixtures("no_show_and_close")
+def test_plots_are_control_plots(model, sky):
+    d = cd.loop_diagnostics(sky)
+    cp = d.plot()
+    assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (2, 1)
+    # the S curve drawn is the largest singular value on the grid
+    np.testing.assert_array_equal(cp.lines[0, 0][0].get_ydata(), d.sensitivity)
+    n = cd.road_norms(sky, mc.kmh(80), "C", outputs=["a_w", "F_tire_r", "F_tire_f"])
+    cp = n.plot()
+    assert cp.axes.shape == (1, 3)
+    heights = [b.get_height() for b in cp.lines[0, 2][0]]
+    assert heights[1] == pytest.approx(n.tire_load_percent("unlimited")[1], rel=1e-12)
+
+
 def test_compare_shows_margins(model, sky):
     comp = cd.compare_controllers(model, [sky], road_classes=("C",), speeds_kmh=(80.0,))
     d = comp.diagnostics["skyhook"]

@@ -185,7 +185,15 @@ class RoadNorms:
         -------
         tuple of float
             (rear, front) [%].
+
+        Raises
+        ------
+        ValueError
+            If the result lacks a tire force.
         """
+        if not {"F_tire_r", "F_tire_f"} <= set(self.outputs):
+            raise ValueError(f"tire_load_percent needs both tire forces F_tire_r, F_tire_f; "
+                             f"this result has {self.outputs}")
         return tuple(100 * self.rms(f"F_tire_{s}", which) / n
                      for s, n in zip("rf", self.static_loads))
 
@@ -284,7 +292,6 @@ class RoadNorms:
         fig.suptitle(f"{self.name}: RMS on ISO 8608 class {self.road_class} at "
                      f"{to_kmh(self.speed):.4g} km/h (band {self.band_hz[0]:g}-"
                      f"{self.band_hz[1]:g} Hz)")
-        fig.tight_layout()
         return control.ControlPlot(lines, axes, fig)
 
 
