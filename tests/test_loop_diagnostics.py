@@ -236,3 +236,9 @@ def test_bad_inputs(model, sky):
         cd.road_norms(sky, 20.0, "C", outputs=["z_ddot"])
     with pytest.raises(ValueError, match="f_max_hz"):
         cd.road_norms(sky, 20.0, "C", f_max_hz=50.0)
+    with pytest.raises(ValueError, match="band_hz"):
+        cd.road_norms(sky, 20.0, "C", band_hz=(80.0, 0.5))
+    with pytest.raises(TypeError, match="pade_band_hz"):
+        cd.road_norms(sky, 20.0, "C", pade_band_hz=3.0)
+    with pytest.raises(ValueError, match="nonlinear"):
+        cd.loop_diagnostics(cd.semi_active_skyhook(model))

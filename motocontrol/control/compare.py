@@ -10,6 +10,7 @@ in closed form for linear loops and by simulation for nonlinear ones. The
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from math import erfc, sqrt
@@ -94,14 +95,25 @@ class Comparison:
         simulated loop's rows follow its closed-form ones.
     poles : dict of str to numpy.ndarray
         Closed-loop poles [1/s] of each linear loop.
-    diagnostics : dict of str to LoopDiagnostics
-        Margins at the plant input, S/T peaks and static compliance of
-        each linear loop (:func:`~motocontrol.control.loop_diagnostics`).
+    loops : tuple of ClosedLoop
+        The loops compared, passive first (not part of equality).
     """
 
     rows: tuple[ComparisonRow, ...]
     poles: Mapping[str, np.ndarray]
-    diagnostics: Mapping[str, LoopDiagnostics] = field(default_factory=dict)
+    loops: tuple = field(default=(), repr=False, compare=False)
+
+    @functools.cached_property
+    def diagnostics(self) -> Mapping[str, LoopDiagnostics]:
+        """Margins, S/T peaks and static compliance of each linear loop (computed once, on use).
+
+        Returns
+        -------
+        dict of str to LoopDiagnostics
+            :func:`~motocontrol.control.loop_diagnostics` of each linear loop
+            of :attr:`loops`, by name, passive first.
+        """
+        return {lp.name: loop_diagnostics(lp) for lp in self.loops if lp.linear}
 
     def margins_table(self) -> str:
         """Text table of each linear loop's margins at the plant input.
@@ -437,7 +449,7 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
         :meth:`~Comparison.margins_table` and
         :meth:`~Comparison.margins_to_pandas` each linear loop's disk
         margin, S/T peaks and static compliance
-        (:func:`~motocontrol.control.loop_diagnostics`).
+        (:attr:`~Comparison.diagnostics`, computed on first use).
 
     Raises
     ------
@@ -561,5 +573,4 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                 if loop in simulated:
                     simulate_row(loop, label, v, ex, _PERIODIC_SIM_S)
     poles = {lp.name: lp.poles() for lp in all_loops if lp.linear}
-    diagnostics = {lp.name: loop_diagnostics(lp) for lp in all_loops if lp.linear}
-    return Comparison(tuple(rows), poles, diagnostics)
+    return Comparison(tuple(rows), poles, tuple(all_loops))

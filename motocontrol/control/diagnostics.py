@@ -50,7 +50,9 @@ from dataclasses import dataclass
 
 import control
 import numpy as np
+import scipy.optimize
 
+from .._figures import new_figure
 from .._text import text_table
 from ..model import MotorcycleModel
 from ..signals import COORDINATES
@@ -375,8 +377,6 @@ class LoopDiagnostics:
             [-] (log-log), and the disk margin [-] per frequency with its
             minimum marked.
         """
-        from .._figures import new_figure
-
         fig = new_figure(fig, (7.5, 6.0))
         axes = np.atleast_2d(fig.subplots(2, 1, sharex=True, squeeze=False))
         lines = np.empty(axes.shape, dtype=object)
@@ -440,8 +440,6 @@ def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargin
     overflows for loops of high order (an H-infinity controller) and its
     spline fit fails on grids refined around sharp resonances.
     """
-    import scipy.optimize
-
     def ev(w):
         w = np.asarray(w, dtype=float)
         x = np.exp(1j * w * dt) if dt > 0 else 1j * w

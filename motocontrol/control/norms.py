@@ -52,6 +52,7 @@ import control
 import numpy as np
 
 from .. import standards
+from .._figures import new_figure
 from .._text import text_table
 from .._validate import check_speed
 from ..frequency import lti_frf, pade_sections, ride_system
@@ -272,8 +273,6 @@ class RoadNorms:
             One axes per output in a row, three bars each (the tire forces
             in percent of the static load).
         """
-        from .._figures import new_figure
-
         n = len(self.outputs)
         fig = new_figure(fig, (2.2 * n + 1.0, 3.4))
         axes = np.atleast_2d(fig.subplots(1, n, squeeze=False))
@@ -305,13 +304,13 @@ def _system(loop):
     return sys, params, getattr(loop, "name", sys.name)
 
 
-def _check_band(band_hz):
+def _check_band(band_hz, what: str = "band_hz"):
     try:
         lo, hi = (float(v) for v in band_hz)
     except (TypeError, ValueError):
-        raise TypeError(f"band_hz [Hz] must be a pair (low, high), got {band_hz!r}") from None
+        raise TypeError(f"{what} [Hz] must be a pair (low, high), got {band_hz!r}") from None
     if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi):
-        raise ValueError(f"band_hz [Hz] must satisfy 0 < low < high, got {band_hz!r}")
+        raise ValueError(f"{what} [Hz] must satisfy 0 < low < high, got {band_hz!r}")
     return lo, hi
 
 
@@ -465,8 +464,8 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
     hinf_a = np.abs(Ga)[np.arange(len(outs)), ka]
 
     # Pade route
-    w_rule = 2 * np.pi * np.logspace(math.log10(pade_band_hz[0]), math.log10(pade_band_hz[1]),
-                                     400)
+    p_lo, p_hi = _check_band(pade_band_hz, "pade_band_hz")
+    w_rule = 2 * np.pi * np.logspace(math.log10(p_lo), math.log10(p_hi), 400)
     perr = pade_sections(tau, w_rule, pade_tol, order=pade_order)
     num, den = control.pade(tau / perr.sections, perr.order)
     part = control.ss(control.tf(num, den))
