@@ -242,3 +242,12 @@ def test_bad_inputs(model, sky):
         cd.road_norms(sky, 20.0, "C", pade_band_hz=3.0)
     with pytest.raises(ValueError, match="nonlinear"):
         cd.loop_diagnostics(cd.semi_active_skyhook(model))
+    # a force on the absolute height: a static road height (which lifts the bike) gets a
+    # standing force and so a standing deflection: road velocity -> force and deflection
+    # have a pole at zero frequency (the acceleration and, internal force, the tire loads not)
+    height = control.ss([], [], [], [[-100.0], [-100.0]], inputs=["z"], outputs=["u_r", "u_f"],
+                        name="height")
+    loop = cd.close_loop(model, height)
+    with pytest.raises(ValueError, match=r"\['defl_r', 'defl_f', 'u_r', 'u_f'\] respond"):
+        cd.road_norms(loop, 20.0, "C")
+    assert cd.road_norms(loop, 20.0, "C", outputs=["a_w", "F_tire_f"]).rms("a_w") > 0

@@ -375,10 +375,10 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
     TypeError
         If ``loop`` is not a system of the model.
     ValueError
-        For a bad speed, class, band or output, a system without
-        ``z_saddle_ddot`` or the deflections, or an output whose response
-        to a static road height does not vanish (its unlimited H2 norm is
-        infinite: leave it out with ``outputs``).
+        For a bad speed, class, band or output, a discrete-time system, a
+        system without ``z_saddle_ddot`` or the deflections, or an output
+        whose response to a static road height does not vanish (its
+        unlimited H2 norm is infinite: leave it out with ``outputs``).
 
     See Also
     --------
@@ -403,6 +403,10 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
         raise ValueError(f"f_max_hz [Hz] must be a finite number above the band's top "
                          f"{band[1]:g} Hz, got {f_max_hz!r}")
     sys, params, name = _system(loop)
+    if sys.dt not in (0, None):
+        # the grid and the Lyapunov route below are those of a continuous-time system
+        raise ValueError(f"system {name!r} is discrete-time (dt = {sys.dt}): road_norms "
+                         f"takes continuous-time systems only")
     have = list(sys.output_labels)
     for need in ("z_saddle_ddot", "defl_r", "defl_f"):
         if need not in have:
