@@ -38,9 +38,10 @@ apart: the sampled peak of a resonance of S or T is within 0.3 % of its
 true peak), and the disk margin's worst frequency refined by 41 more
 points between its grid neighbours (the crossings of the loop-at-a-time
 margins are found on a denser grid, 100 points per decade and 62 around
-every lightly damped pole of the closed loop and of ``L``); the refinement brings the minimum of
-the disk margin to within 1e-4 relative of its grid-free minimum (tested
-against the closed form ``2/sqrt(1 + 4k)`` of ``L = k/(s (s + 1))``).
+every lightly damped pole of the closed loop and of ``L``). The refinement
+brings the minimum of the disk margin to within 1e-4 relative of its
+grid-free minimum (tested against the closed form ``2/sqrt(1 + 4k)`` of
+``L = k/(s (s + 1))``).
 """
 
 from __future__ import annotations
