@@ -38,6 +38,12 @@ ENTRY_POINTS = ["motocontrol.model.build_model", "motocontrol.modal.modal_table"
                 "motocontrol.control.loop.close_loop", "motocontrol.control.compare.compare_controllers",
                 "motocontrol.control.lqg.lqg_design", "motocontrol.control.preview.wheelbase_preview",
                 "motocontrol.control.tradeoff.lqr_tradeoff",
+                "motocontrol.control.diagnostics.loop_diagnostics",
+                "motocontrol.control.diagnostics.loop_transfer",
+                "motocontrol.control.diagnostics.disk_margin",
+                "motocontrol.control.diagnostics.static_compliance",
+                "motocontrol.control.diagnostics.check_disk_margin",
+                "motocontrol.control.norms.road_norms",
                 "motocontrol.paper.study.paper_study", "motocontrol.paper.fig9.fig9_study",
                 "motocontrol.report.write.reproduce_paper", "motocontrol.report.write.write_report"]
 

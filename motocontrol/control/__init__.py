@@ -34,8 +34,8 @@ The modules (all their public names are here):
   comfort objective.
 * ``lqg``: :func:`lqg_design`, the LQR of :func:`lqr_design` on a Kalman
   filter (:func:`control.lqe`) of suspension deflections and high-passed
-  sprung-mass accelerometers, checked by :func:`input_disk_margin`
-  (:func:`control.disk_margins`) and :func:`static_compliance_ratio`.
+  sprung-mass accelerometers, checked by the disk margin at the plant input
+  and the static compliance of ``diagnostics``.
 * ``preview``: :func:`wheelbase_preview`, the rear actuator driven by the
   road height at the front through the wheelbase delay (a controller may
   read the plant's exogenous inputs).
@@ -44,17 +44,30 @@ The modules (all their public names are here):
 * ``compare``: :func:`compare_controllers`, passive
   vs closed loops on comfort, travel, road holding (with the share of time a
   tire would lift off) and force, on ISO 8608 roads and on the
-  nonuniformity cases passed in.
+  nonuniformity cases passed in, with each loop's margins.
+* ``diagnostics``: :func:`loop_diagnostics` (:class:`LoopDiagnostics`,
+  :class:`ActuatorMargins`), loop-at-a-time and MIMO disk margins at the
+  plant input (:func:`loop_transfer`), the peaks of S and T, the static
+  compliance against the passive bike (:func:`static_compliance`) and the
+  controller's own stability; :func:`disk_margin` of any loop transfer;
+  :func:`check_disk_margin` (what
+  ``close_loop(..., min_disk_margin=...)`` uses).
+* ``norms``: :func:`road_norms` (:class:`RoadNorms`), H2 and H-infinity
+  norms from the road velocity (white for an ISO 8608 road) to the
+  Wk-weighted saddle acceleration, travel, tire and actuator forces, with
+  the exact wheelbase delay on a grid and a Pade delay in state space.
 
 Designs that do not stabilize the loop raise :class:`ControlDesignError`;
 linear controllers in any LTI form are checked.
 """
 
 from ._checks import ControlDesignError
+from .diagnostics import (ActuatorMargins, LoopDiagnostics, check_disk_margin, disk_margin,
+                          loop_diagnostics, loop_transfer, static_compliance)
+from .norms import NORM_OUTPUTS, RoadNorms, road_norms
 from .compare import Comparison, ComparisonRow, compare_controllers
 from .hooks import groundhook, hybrid_hook, skyhook
-from .lqg import (LQG_MEASUREMENTS, LQGDesign, input_disk_margin, lqg_design,
-                  static_compliance_ratio)
+from .lqg import LQG_MEASUREMENTS, LQGDesign, lqg_design
 from .loop import (PERFORMANCE_OUTPUTS, ClosedLoop, close_loop, loop_steady_state, passive_loop,
                    simulate_closed_loop)
 from .optimal import HINF_MEASUREMENTS, HinfDesign, LQRDesign, hinf_design, lqr_design
@@ -82,8 +95,6 @@ __all__ = [
     "LQGDesign",
     "lqg_design",
     "LQG_MEASUREMENTS",
-    "input_disk_margin",
-    "static_compliance_ratio",
     "wheelbase_preview",
     "LQRTradeoff",
     "lqr_tradeoff",
@@ -91,4 +102,14 @@ __all__ = [
     "ComparisonRow",
     "Comparison",
     "compare_controllers",
+    "ActuatorMargins",
+    "LoopDiagnostics",
+    "loop_diagnostics",
+    "loop_transfer",
+    "disk_margin",
+    "static_compliance",
+    "check_disk_margin",
+    "NORM_OUTPUTS",
+    "RoadNorms",
+    "road_norms",
 ]

@@ -46,6 +46,7 @@ from ..signals import GROUND_INPUTS, INPUTS, RATE_OF
 from ..simulation import simulate
 from ._checks import ControlDesignError, check_stable, check_stable_discrete
 from ._pickling import PicklesSystems
+from .diagnostics import check_disk_margin
 
 __all__ = [
     "ControlDesignError",
@@ -419,7 +420,8 @@ def _loop_poles(sys) -> np.ndarray:
 
 def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
                outputs: Sequence[str] | None = None, check: bool = True,
-               computation_delay: bool = False) -> ClosedLoop:
+               computation_delay: bool = False,
+               min_disk_margin: float | None = None) -> ClosedLoop:
     """Join a controller to the model's ride subsystem by signal names.
 
     Parameters
@@ -449,6 +451,12 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     computation_delay : bool
         For a discrete-time controller: its outputs reach the actuators one
         sample later (a ``z^-1`` on each; the computation takes a sample).
+    min_disk_margin : float, optional
+        Least MIMO balanced disk margin [-] at the plant input (u_r, u_f),
+        in (0, 2]: a linear loop below it raises
+        :class:`ControlDesignError` naming the value, the bound and the
+        loop (:func:`~motocontrol.control.check_disk_margin`). Default:
+        not checked.
 
     Returns
     -------
@@ -467,7 +475,8 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         (``dt=True``), is discrete and nonlinear, or ``computation_delay``
         is asked of a continuous controller.
     ControlDesignError
-        If ``check`` and the loop is not stable.
+        If ``check`` and the loop is not stable, or its disk margin is
+        below ``min_disk_margin``.
 
     Notes
     -----
@@ -499,6 +508,7 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
 
     See Also
     --------
+    motocontrol.control.loop_diagnostics : margins, S/T peaks, static compliance.
     passive_loop : the loop with the actuators held at zero.
     motocontrol.control.skyhook : an ideal damper law to join.
     motocontrol.control.lqr_design : a full-state optimal controller to join.
@@ -571,7 +581,10 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         # (the linearization about zero state and input).
         lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
         check_stable(f"{name} (linearized at rest)", _loop_poles(control.ss(lin)))
-    return ClosedLoop(name, sys, model, controller, linear, info)
+    loop = ClosedLoop(name, sys, model, controller, linear, info)
+    if min_disk_margin is not None:
+        check_disk_margin(loop, min_disk_margin)
+    return loop
 
 
 def passive_loop(model: MotorcycleModel) -> ClosedLoop:

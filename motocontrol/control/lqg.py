@@ -24,113 +24,15 @@ from ..model import MotorcycleModel, check_model
 from ..units import kmh
 from ._checks import ControlDesignError, check_stable, gain
 from ._pickling import PicklesSystems
+from .diagnostics import disk_margin, loop_transfer, static_compliance
 from .loop import ClosedLoop, close_loop
 from .optimal import lqr_gain
 
-__all__ = ["LQG_MEASUREMENTS", "LQGDesign", "lqg_design", "input_disk_margin",
-           "static_compliance_ratio"]
+__all__ = ["LQG_MEASUREMENTS", "LQGDesign", "lqg_design"]
 
 #: Default measurements of :func:`lqg_design`: suspension deflections [m] and
 #: sprung-mass accelerations at the suspensions [m/s^2].
 LQG_MEASUREMENTS = ("defl_r", "defl_f", "z_susp_r_ddot", "z_susp_f_ddot")
-
-#: Frequencies of the margin checks [rad/s]: 0.01 to 300 Hz (beyond the
-#: tire-ring modes near 80-100 Hz).
-_MARGIN_OMEGA = 2 * np.pi * np.logspace(-2, math.log10(300.0), 300)
-
-
-def _check_controller(controller, what):
-    """A continuous linear controller, as a StateSpace."""
-    if not isinstance(controller, control.LTI):
-        raise TypeError(f"{what} needs a linear python-control controller, got "
-                        f"{type(controller).__name__}")
-    if controller.dt:
-        raise ValueError(f"{what} takes a continuous-time controller; {controller.name!r} has "
-                         f"dt = {controller.dt!r} s")
-    return control.ss(controller)
-
-
-def input_disk_margin(model: MotorcycleModel, controller: control.StateSpace,
-                      omega=None) -> float:
-    """MIMO disk margin at the plant input (``u_r``, ``u_f``) of a linear controller.
-
-    The loop broken at the actuators, ``L = -K P`` with ``P`` the ride
-    subsystem from ``u_r, u_f`` to the controller's inputs and ``K`` the
-    controller, evaluated by :func:`control.disk_margins` (balanced, skew
-    0) on ``omega``.
-
-    Parameters
-    ----------
-    model : MotorcycleModel
-        The plant's model.
-    controller : control.StateSpace
-        Reads plant outputs, drives ``u_r`` and ``u_f``.
-    omega : array_like, optional
-        Frequencies [rad/s] (default: 300 points from 0.01 to 300 Hz).
-
-    Returns
-    -------
-    float
-        The smallest disk margin over ``omega`` [-] (1 or more: a loop
-        robust to simultaneous gain changes of a factor 2 at every actuator).
-
-    Raises
-    ------
-    TypeError
-        If the controller is not linear.
-    ValueError
-        If it is discrete-time.
-    """
-    model = check_model(model)
-    controller = _check_controller(controller, "input_disk_margin")
-    w = _MARGIN_OMEGA if omega is None else np.asarray(omega, dtype=float)
-    plant = model.ride_state_space(list(controller.input_labels))
-    Pyu = plant[list(controller.input_labels), ["u_r", "u_f"]]
-    K = controller[["u_r", "u_f"], list(controller.input_labels)]
-    L = -(K * Pyu)
-    dm, _, _ = control.disk_margins(L, w)
-    return float(dm)
-
-
-def static_compliance_ratio(model: MotorcycleModel, controller: control.StateSpace
-                            ) -> tuple[float, float]:
-    """Static sag of each suspension under a static load, closed loop over passive.
-
-    The load is a constant force ``d`` between the sprung mass and the wheel
-    at each suspension (along the actuator, added to the controller's
-    ``u``); the sag is the deflection it makes at rest. With the DC gains
-    ``P_y`` (``u`` to the controller's inputs), ``P_d`` (``u`` to ``defl``)
-    and ``K0`` of the controller, ``defl = P_d (I - K0 P_y)^-1 d``, against
-    ``P_d d`` for the passive suspension.
-
-    Parameters
-    ----------
-    model : MotorcycleModel
-        The plant's model.
-    controller : control.StateSpace
-        Reads plant outputs, drives ``u_r`` and ``u_f``.
-
-    Returns
-    -------
-    tuple of float
-        (rear, front): diagonal entries of the closed-loop static compliance
-        over the passive one [-]; above 1 the loop is softer than the passive
-        suspension, 0 for a controller with integral action.
-    """
-    model = check_model(model)
-    controller = _check_controller(controller, "static_compliance_ratio")
-    ins = list(controller.input_labels)
-    plant = model.ride_state_space(list(dict.fromkeys(ins + ["defl_r", "defl_f"])))
-    P0 = np.asarray(plant[ins + ["defl_r", "defl_f"], ["u_r", "u_f"]].dcgain(), float)
-    P0 = P0.reshape(len(ins) + 2, 2)
-    Py, Pd = P0[:-2], P0[-2:]
-    K = controller[["u_r", "u_f"], ins]
-    if K.nstates and np.linalg.matrix_rank(K.A) < K.nstates:
-        return (0.0, 0.0)   # integral action: no static sag
-    K0 = np.asarray(K.dcgain(), float).reshape(2, len(ins))
-    closed = Pd @ np.linalg.solve(np.eye(2) - K0 @ Py, np.eye(2))
-    return float(closed[0, 0] / Pd[0, 0]), float(closed[1, 1] / Pd[1, 1])
-
 
 @dataclass(frozen=True)
 class LQGDesign(PicklesSystems):
@@ -169,10 +71,12 @@ class LQGDesign(PicklesSystems):
     controller_poles : numpy.ndarray
         Eigenvalues of the controller [1/s].
     disk_margin : float
-        MIMO disk margin at the plant input [-] (:func:`input_disk_margin`).
-    static_compliance : tuple of float
-        (rear, front) static sag closed loop over passive [-]
-        (:func:`static_compliance_ratio`).
+        MIMO disk margin at the plant input [-]
+        (:func:`~motocontrol.control.disk_margin` of
+        :func:`~motocontrol.control.loop_transfer`).
+    static_compliance : float
+        Static sag of the sprung mass under a static load on it, closed
+        loop over passive [-] (:func:`~motocontrol.control.static_compliance`).
     weights : dict
         The LQR weights and the settings of the filter.
     """
@@ -188,7 +92,7 @@ class LQGDesign(PicklesSystems):
     estimator_poles: np.ndarray
     controller_poles: np.ndarray
     disk_margin: float
-    static_compliance: tuple
+    static_compliance: float
     weights: Mapping
 
     @property
@@ -204,7 +108,7 @@ class LQGDesign(PicklesSystems):
         pandas.DataFrame
             One row: ``controller``, ``controller_order``,
             ``controller_stable``, ``disk_margin`` [-],
-            ``static_compliance_r``, ``static_compliance_f`` [-],
+            ``static_compliance_ratio`` [-],
             ``slowest_estimator_pole_re_1_s``, ``slowest_lqr_pole_re_1_s``
             [1/s], then the weights and settings as passed.
         """
@@ -215,8 +119,7 @@ class LQGDesign(PicklesSystems):
             "controller_order": int(self.controller.nstates),
             "controller_stable": self.controller_stable,
             "disk_margin": float(self.disk_margin),
-            "static_compliance_r": float(self.static_compliance[0]),
-            "static_compliance_f": float(self.static_compliance[1]),
+            "static_compliance_ratio": float(self.static_compliance),
             "slowest_estimator_pole_re_1_s": float(self.estimator_poles.real.max()),
             "slowest_lqr_pole_re_1_s": float(self.lqr_poles.real.max()),
             **{k: v for k, v in self.weights.items()},
@@ -289,10 +192,12 @@ def lqg_design(model: MotorcycleModel, measurements: Sequence[str] = LQG_MEASURE
       models it, the controller holds it; its noise is added after it.
 
     The design is then checked: the closed loop stable (:func:`close_loop`),
-    the MIMO disk margin at the plant input (:func:`input_disk_margin`) at
-    least ``min_disk_margin``, the static sag under a load at most
-    ``max_static_softening`` times the passive one
-    (:func:`static_compliance_ratio`); the controller's own poles are
+    the MIMO disk margin at the plant input
+    (:func:`~motocontrol.control.disk_margin` of
+    :func:`~motocontrol.control.loop_transfer`) at least
+    ``min_disk_margin``, the static sag of the sprung mass under a static
+    load on it at most ``max_static_softening`` times the passive one
+    (:func:`~motocontrol.control.static_compliance`); the controller's own poles are
     reported (it need not be stable).
 
     Parameters
@@ -349,13 +254,13 @@ def lqg_design(model: MotorcycleModel, measurements: Sequence[str] = LQG_MEASURE
     -----
     With the defaults (class C, 80 km/h) the loop's disk margin is 0.36
     (the full-state LQR's is 0.76), the controller is stable, the static
-    sag is 0.43 / 0.29 times the passive one (rear / front) and the
+    sag of the sprung mass is 0.47 times the passive one and the
     Wk-weighted saddle ``a_w`` on the class C road at 80 km/h is 0.65 times
     the passive value (the full-state LQR reaches 0.44).
 
     What makes an LQG fragile here: precise deflection sensors
     (``1e-5`` m/sqrt(Hz)) with no load model give a disk margin of 0.004
-    and 670 / 550 times the passive static sag. The filter then believes
+    and 810 times the passive static sag. The filter then believes
     the deflections exactly; a steady deflection, which no road velocity
     can hold in the road-relative model, is attributed to a state the
     regulator drives back, so the controller nearly cancels the suspension
@@ -460,14 +365,14 @@ def lqg_design(model: MotorcycleModel, measurements: Sequence[str] = LQG_MEASURE
                                            outputs=["u_r", "u_f"], name=name,
                                            check_unused=False), name=name)
     loop = close_loop(model, ctrl, name=name)
-    dm = input_disk_margin(model, ctrl)
+    dm = float(disk_margin(loop_transfer(loop))[0])
     if dm < dm_min:
         raise ControlDesignError(f"the {name} design has a MIMO disk margin of {dm:.3g} at the "
                                  f"plant input, below min_disk_margin = {dm_min:g}: it is "
                                  f"fragile (raise the sensor noise or the high-pass cutoff)")
-    comp = static_compliance_ratio(model, ctrl)
-    if max(comp) > soft_max:
-        raise ControlDesignError(f"the {name} design sags {max(comp):.3g} times the passive "
+    comp = static_compliance(model, ctrl) / static_compliance(model)
+    if comp > soft_max:
+        raise ControlDesignError(f"the {name} design sags {comp:.3g} times the passive "
                                  f"suspension under a static load, above max_static_softening "
                                  f"= {soft_max:g}")
     emodel = control.ss(A, np.hstack([Bu, Gn]), C, np.zeros((len(seen), 2 + Gn.shape[1])),
