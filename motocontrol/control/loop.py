@@ -243,13 +243,26 @@ def passive_loop(model: MotorcycleModel) -> ClosedLoop:
     return close_loop(model, zero, name="passive")
 
 
+#: The ``method`` values of :func:`simulate_closed_loop`.
+SIMULATION_METHODS = ("auto", "nlsys")
+
+
 def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *,
-                         outputs: Sequence[str] | None = None) -> control.TimeResponseData:
+                         outputs: Sequence[str] | None = None, method: str = "auto",
+                         solve_ivp_kwargs: Mapping | None = None) -> control.TimeResponseData:
     """Time response of a closed loop (linear or not) to excitations.
 
-    Linear loops use :func:`control.forced_response`; nonlinear ones
-    :func:`control.input_output_response` (explicit RK45, the step bounded by
-    the sample spacing, output at ``timepts``).
+    The inputs are linear between the samples (first-order hold) on every
+    route. ``method="auto"``: a linear loop by :func:`control.forced_response`
+    (exact); a piecewise-linear loop (the semi-active skyhook,
+    :func:`~motocontrol.control.semi_active_skyhook`, or a force-limited
+    actuator, :class:`~motocontrol.control.Actuator`) exactly between
+    switching instants, each instant the root of the exactly propagated
+    switching function (Notes); any other nonlinear loop by
+    :func:`control.input_output_response`. ``method="nlsys"`` forces
+    :func:`control.input_output_response` on the loop's ``system`` (explicit
+    RK45, the step bounded by the sample spacing, rtol 1e-4, atol 1e-7
+    unless ``solve_ivp_kwargs`` says otherwise): the cross-check.
 
     Parameters
     ----------
@@ -264,25 +277,69 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
         Evenly spaced time points [s].
     outputs : sequence of str, optional
         Output names to keep (default all).
+    method : {"auto", "nlsys"}
+        The route (above).
+    solve_ivp_kwargs : mapping, optional
+        With ``method="nlsys"`` (or a nonlinear loop without an exact
+        route): options of :func:`scipy.integrate.solve_ivp` replacing the
+        defaults ``{"method": "RK45", "max_step": dt, "rtol": 1e-4,
+        "atol": 1e-7}``. To agree with the exact route within 1e-6 of each
+        output's peak, pass ``{"rtol": 1e-10, "atol": 1e-14}`` (measured
+        1e-7 of the peak from a DOP853 and an LSODA solve, several seconds
+        per simulated 0.1 s).
 
     Returns
     -------
     control.TimeResponseData
         Outputs named as the loop's, inputs the loop's exogenous inputs.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method`` or output name, or ``solve_ivp_kwargs``
+        with a route that integrates nothing.
+
+    Notes
+    -----
+    The piecewise-linear route: between switching instants the loop is an
+    LTI system; each combination of damper (or saturation) regions gets its
+    exact first-order-hold discretization (:func:`scipy.linalg.expm`) when
+    first entered, and a sample step that ends with a switching function of
+    another sign is redone in modal form, where the state at any instant is
+    closed form; the instant is found by safeguarded Newton to 1e-12 of the
+    step and the step continues in the new mode. It agrees with the
+    ``"nlsys"`` route at rtol 1e-10 within 1e-7 of each output's peak on a
+    nonuniformity case, and is 100-300 times faster (benchmarks/README.md).
+
+    See Also
+    --------
+    close_loop : the loops.
+    motocontrol.control.semi_active_skyhook : a piecewise-linear loop.
+    motocontrol.control.actuator_power : power and energy of a simulated actuator.
     """
+    if not isinstance(method, str) or method not in SIMULATION_METHODS:
+        raise ValueError(f"method must be one of {SIMULATION_METHODS}, got {method!r}")
     sys = loop.system
     sig = input_signals(excitations, loop.model.params, speed, timepts)
     u = sig.matrix(sys.input_labels)
-    if loop.linear:
-        res = control.forced_response(sys, sig.time, u)
+    step = float(sig.time[1] - sig.time[0])
+    fast = loop.info.get("piecewise") if method == "auto" else None
+    ode = method == "nlsys" or not (loop.linear or fast is not None)
+    if solve_ivp_kwargs is not None and not ode:
+        raise ValueError("solve_ivp_kwargs applies to method='nlsys' (or a nonlinear loop "
+                         "without an exact route); this route integrates nothing")
+    if fast is not None:
+        y = fast.simulate(u, step)[0]
+    elif not ode:
+        y = np.atleast_2d(control.forced_response(sys, sig.time, u).outputs)
     else:
-        # explicit RK45; the step is bounded by the sample spacing so that no
-        # input sample is skipped (the ring modes near 100 Hz set the stiffness)
-        step = float(sig.time[1] - sig.time[0])
-        res = control.input_output_response(
-            sys, sig.time, u, solve_ivp_kwargs={"method": "RK45", "max_step": step,
-                                                "rtol": 1e-4, "atol": 1e-7})
-    y = np.atleast_2d(res.outputs)
+        # explicit RK45 by default; the step is bounded by the sample spacing
+        # so that no input sample is skipped (the ring modes near 100 Hz set
+        # the stiffness)
+        opts = {"method": "RK45", "max_step": step, "rtol": 1e-4, "atol": 1e-7}
+        opts.update(solve_ivp_kwargs or {})
+        res = control.input_output_response(sys, sig.time, u, solve_ivp_kwargs=opts)
+        y = np.atleast_2d(res.outputs)
     names = list(sys.output_labels)
     if outputs is not None:
         missing = [o for o in outputs if o not in names]

@@ -1,10 +1,16 @@
-"""Semi-active suspension: a clipped skyhook on a controllable damper, as a control.nlsys.
+"""Semi-active suspension: a clipped skyhook on a controllable damper.
 
 A controllable damper can only dissipate: its force is ``u = -c(t) defl'``
 with ``c(t)`` in ``[c_min, c_max]``, so ``u defl' <= 0`` at every instant.
-The loop is nonlinear and is simulated with
-:func:`control.input_output_response`
-(:func:`~motocontrol.control.simulate_closed_loop`).
+The loop is nonlinear. It is a :func:`control.nlsys` (for composition, and
+simulated with :func:`control.input_output_response` by
+``simulate_closed_loop(..., method="nlsys")``), and it is piecewise linear:
+in each region of ``(z_s', defl')`` the force is ``-c_min defl'``,
+``-c_sky z_s'`` or ``-c_max defl'``, the regions bounded by the lines
+``defl' = 0``, ``c_sky z_s' = c_min defl'`` and ``c_sky z_s' = c_max defl'``.
+:func:`~motocontrol.control.simulate_closed_loop` (``method="auto"``) steps
+it exactly between switching instants and locates each instant as the root
+of the exactly propagated switching function.
 """
 
 from __future__ import annotations
@@ -19,6 +25,8 @@ import numpy as np
 
 from ..model import MotorcycleModel
 from ._checks import ControlDesignError
+from ._piecewise import PiecewiseLinearLoop, SwitchedChannel
+from ._checks import WHEELS
 from .hooks import HOOK_INPUTS
 from .loop import ClosedLoop, close_loop
 
@@ -151,9 +159,13 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     Returns
     -------
     ClosedLoop
-        Nonlinear (``linear=False``); simulate with
-        :func:`~motocontrol.control.simulate_closed_loop`. ``info["law"]``
-        is the :class:`SemiActiveDamper`.
+        Nonlinear (``linear=False``); ``system`` is the
+        :func:`control.interconnect` of the plant and the law (a
+        :func:`control.nlsys`, for composition). Simulate with
+        :func:`~motocontrol.control.simulate_closed_loop`: by default its
+        exact piecewise-linear route (``info["piecewise"]``), or with
+        ``method="nlsys"`` by :func:`control.input_output_response`.
+        ``info["law"]`` is the :class:`SemiActiveDamper`.
 
     Raises
     ------
@@ -173,4 +185,13 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     ctrl = control.nlsys(None, out, inputs=list(HOOK_INPUTS), outputs=["u_r", "u_f"],
                          name=name)
     loop = close_loop(model, ctrl, name=name, outputs=outputs)
-    return ClosedLoop(loop.name, loop.system, model, ctrl, False, {"law": law})
+    sys = loop.system
+    # The same loop cut at the damper forces: the plant, whose outputs the
+    # law reads (no direct feedthrough from the forces to the rates).
+    plant = model.ride_state_space([o for o in sys.output_labels if o not in ("u_r", "u_f")])
+    channels = tuple(SwitchedChannel("clipped_skyhook", (f"z_susp_{w}_dot", f"defl_{w}_dot"),
+                                     f"u_{w}", (law.c_sky, law.c_min, law.c_max))
+                     for w in WHEELS)
+    fast = PiecewiseLinearLoop(plant, tuple(sys.input_labels), channels,
+                               tuple(sys.output_labels))
+    return ClosedLoop(loop.name, sys, model, ctrl, False, {"law": law, "piecewise": fast})
