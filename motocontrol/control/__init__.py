@@ -24,8 +24,12 @@ The modules (all their public names are here):
   :class:`ClosedLoop`, :func:`simulate_closed_loop`, :func:`loop_steady_state`.
 * ``semi_active``: :func:`semi_active_skyhook`,
   clipped skyhook on a controllable damper, a :func:`control.nlsys` that can
-  only dissipate (``u defl' <= 0``), simulated with
-  :func:`control.input_output_response`.
+  only dissipate (``u defl' <= 0``); piecewise linear, simulated exactly
+  between switching instants by :func:`simulate_closed_loop` (or with
+  :func:`control.input_output_response`, ``method="nlsys"``).
+* ``actuator``: :class:`Actuator` (force and stroke limits, first-order
+  bandwidth, ``close_loop(..., actuator=...)``) and :func:`actuator_power`
+  (power ``u defl'``, mean, peak and energy of a simulated record).
 * ``optimal``: :func:`lqr_design`, full-state LQR
   (:func:`control.lqr`) on the ride states, taken relative to the road, plus
   an ISO 2631-1 Wk filter on the saddle acceleration; :func:`hinf_design`,
@@ -42,6 +46,7 @@ linear controllers in any LTI form are checked.
 """
 
 from ._checks import ControlDesignError
+from .actuator import Actuator, ActuatorPower, actuator_power
 from .compare import Comparison, ComparisonRow, compare_controllers
 from .hooks import groundhook, hybrid_hook, skyhook
 from .loop import (PERFORMANCE_OUTPUTS, ClosedLoop, close_loop, loop_steady_state, passive_loop,
@@ -58,6 +63,9 @@ __all__ = [
     "groundhook",
     "close_loop",
     "passive_loop",
+    "Actuator",
+    "ActuatorPower",
+    "actuator_power",
     "SemiActiveDamper",
     "semi_active_skyhook",
     "simulate_closed_loop",

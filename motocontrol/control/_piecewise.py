@@ -150,7 +150,8 @@ class _Mode:
     ``Re(GV e^(lambda t) c) + GPw w(t) + GPd w'``.
     """
 
-    __slots__ = ("A", "Bt", "step", "forcing", "lam", "C0", "VG", "PP", "GQ", "AB")
+    __slots__ = ("A", "Bt", "step", "forcing", "lam", "C0", "VG", "PP", "GQ", "AB", "GA",
+                 "gd0", "Vx", "Px")
 
     def __init__(self, A, Bt, G, Gw, h, w, gw):
         n, q = Bt.shape
@@ -164,11 +165,17 @@ class _Mode:
         Phi = E[:n, :n]
         g1 = E[:n, n + q:]
         g0 = E[:n, n:n + q] - g1
-        # the next state and its switching functions in one product:
-        # [x; g][k+1] = step @ x[k] + forcing[k]
-        self.step = np.vstack([Phi, G @ Phi])
+        # the next state, its switching functions and their rates:
+        # [x; g; g'][k+1] = step @ x[k] + forcing[k]
+        # and the rates g' = G (A x + Bt w) + Gw w' at the step's end
+        GA = G @ A
+        self.GA = GA
+        self.step = (Phi, G @ Phi, GA @ Phi)
         f = w[:-1] @ g0.T + w[1:] @ g1.T
-        self.forcing = np.hstack([f, f @ G.T + gw[1:]])
+        wd = (w[1:] - w[:-1]) @ (Gw.T / h)  # Gw w' of each step
+        GB = G @ Bt
+        self.forcing = (f, f @ G.T + gw[1:], f @ GA.T + w[1:] @ GB.T + wd)
+        self.gd0 = w[:-1] @ GB.T + wd  # g' at each step's start is GA x + gd0
         lam, V = np.linalg.eig(A)
         if np.linalg.cond(V) > 1e8:
             raise np.linalg.LinAlgError("a mode matrix of the loop is nearly defective")
@@ -181,6 +188,7 @@ class _Mode:
         # [x; g](t) = Re(VG @ (e^(lambda t) c)) + PP @ [w(t); w']
         self.VG = np.vstack([V, G @ V])
         self.PP = np.block([[Pa, Pd], [G @ Pa + Gw, G @ Pd]])
+        self.Vx, self.Px = V, self.PP[:n]
         GV = G @ V
         # (k, 3, n): the modal rows of g, g' and g''
         self.GQ = np.stack([GV, GV * lam, GV * lam * lam], axis=1)
@@ -265,6 +273,21 @@ class PiecewiseLinearLoop:
                                             blocks=self_blocks, nu=nu, rows=rows,
                                             C=cut.C, Dw=cut.D[:, wi], Du=cut.D[:, ui]))
 
+    def mode_matrix(self, key) -> np.ndarray:
+        """The state matrix of the loop in one combination of regions.
+
+        Parameters
+        ----------
+        key : tuple of int
+            A region index per channel (:meth:`SwitchedChannel.laws`).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``A + Bu K Cm`` (n x n) [1/s].
+        """
+        return self._mode_matrices(tuple(key))[0]
+
     def _mode_matrices(self, key):
         m = self._m
         K = np.zeros((m["nu"], m["Cm"].shape[0]))
@@ -322,19 +345,73 @@ class PiecewiseLinearLoop:
         keys = [key] * N
         md = mode(key)
         switches = 0
+        kg = G.shape[0]
+        # [x; g - h g'; g + h g'] in one product; with the signs s, a negative
+        # flag row s (g -+ h g') marks a sign change or a possible excursion
+        # beyond a surface and back within a step (a minimum of s g inside a
+        # step lies at most about h |g'| / 2 below its value at the step's
+        # end or start)
+        flags: dict = {}
+
+        def flag_step(key):
+            st = flags.get(key)
+            if st is None:
+                md = mode(key)
+                (Sx, Sg, Sd), (fx, fg, fd) = md.step, md.forcing
+                st = flags[key] = (np.vstack([Sx, Sg - dt * Sd, Sg + dt * Sd]),
+                                   np.hstack([fx, fg - dt * fd, fg + dt * fd]))
+            return st
+
+        S, F = flag_step(key)
+        sig2 = np.concatenate([sig, sig])
+        near_prev = True
+        rows_prev = None  # the flag rows of the previous step (None after a switch)
+        calm = [0.0] * (2 * kg)
         for k in range(N - 1):
-            z = md.step @ x + md.forcing[k]
+            z = S @ x + F[k]
             x = z[:n]
-            g = z[n:]
-            if (g * sig).min() < 0.0:
+            fl = z[n:] * sig2
+            near = fl.min() < 0.0
+            if near or near_prev:
+                near_prev = near
+                r = fl.tolist()
+                dips = ()
+                if min(r[j] + r[kg + j] for j in range(kg)) >= 0.0:  # no sign change
+                    # an excursion can start near the step's end (a row s g -
+                    # h s g' < 0) or near its start (the previous step's
+                    # s g + h s g' < 0); it needs s g' < 0 at the start
+                    cand = [j for j in range(kg) if r[j] < 0.0 or rows_prev is None
+                            or rows_prev[kg + j] < 0.0]
+                    if cand:
+                        gd0 = (sig * (md.GA @ X[k] + md.gd0[k])).tolist()
+                        dips = [j for j in cand if gd0[j] < 0.0 < r[kg + j] - r[j]]
+                    if not dips:
+                        X[k + 1] = x
+                        keys[k + 1] = key
+                        rows_prev = r
+                        continue
+                rows_prev = r
+                g = 0.5 * (z[n:n + kg] + z[n + kg:])  # g at the step's end
                 # The first step starts from rest, where switching functions
                 # are exactly zero: the modal form's round-off (relative to
                 # the particular solution) would then decide their sign;
                 # the Taylor series of the state is exact there.
-                stepper = self._taylor_step if k == 0 else self._switched_step
-                x, key, sig, ns = stepper(X[k], g, key, sig, wt[k], wt[k + 1], dt, mode)
-                switches += ns
-                md = mode(key)
+                if k == 0:
+                    x, key, sig, ns = self._taylor_step(X[k], g, key, sig, wt[k], wt[k + 1], dt,
+                                                        mode)
+                else:
+                    x, key, sig, ns = self._switched_step(X[k], g, key, sig, wt[k], wt[k + 1],
+                                                          dt, mode, dips)
+                if ns:
+                    switches += ns
+                    md = mode(key)
+                    S, F = flag_step(key)
+                    sig2 = np.concatenate([sig, sig])
+                    x = x.copy()
+                    near_prev = True
+                    rows_prev = None
+            else:
+                rows_prev = calm  # every flag row non-negative
             X[k + 1] = x
             keys[k + 1] = key
         X = X.T
@@ -443,11 +520,13 @@ class PiecewiseLinearLoop:
             key = self._key(sig)
             ns += 1
 
-    def _switched_step(self, x, ge, key, sig, wk, wk1, h, mode):
+    def _switched_step(self, x, ge, key, sig, wk, wk1, h, mode, dips=()):
         """One sample step with switches, in the modal form of each mode in turn.
 
         ``ge`` are the switching functions at the step's end in the mode
-        ``key`` (some of another sign than ``sig``).
+        ``key`` (some of another sign than ``sig``, or ``dips``: those whose
+        ``sig g`` has a minimum inside the step, checked for an excursion
+        across the surface and back).
         """
         n = x.size
         table = self._m["table"]
@@ -457,36 +536,130 @@ class PiecewiseLinearLoop:
         wend = np.concatenate([wk1, wdot])
         t_a, xa, wa, ns = 0.0, x, wk, 0
         xe = None
+        jlast = -1
         while True:
             md = mode(key)
             lam = md.lam
-            c = md.C0 @ np.concatenate([xa, wa, wdot])
+            v = np.concatenate([xa, wa, wdot])
+            c = md.C0 @ v
             L = h - t_a
             if ns:
                 z = (md.VG @ (np.exp(lam * L) * c)).real + md.PP @ wend
                 xe, ge = z[:n], z[n:]
-                if ns >= _MAX_SWITCHES or (ge * sig).min() >= 0.0:
+                gs = (ge * sig).tolist()
+                if ns >= _MAX_SWITCHES or min(gs) >= 0.0:
                     return xe, key, sig, ns
+            else:
+                gs = (ge * sig).tolist()
             best, jbest = L, -1
             # g_j(t) = Re(Q[0] . e^(lambda t)) + alpha + beta t on this sub-interval
-            ab = (md.AB @ np.concatenate([wa, wdot])).tolist()
+            ab = (md.AB @ v[n:]).tolist()
             kg = len(ab) // 2
-            for j, v in enumerate((ge * sig).tolist()):
-                if v < 0.0:
-                    tau = _root(md.GQ[j] * c, lam, ab[j], ab[kg + j], sig[j], L, ge[j], h)
+            for j, gv in enumerate(gs):
+                if gv < 0.0:
+                    Q = md.GQ[j] * c
+                    if j == jlast:
+                        # it starts on its surface (just crossed): the crossing
+                        # back is bracketed on a grid, not decided by round-off
+                        tau = _root_after_start(Q, lam, ab[j], ab[kg + j], sig[j], L, ge[j], h)
+                    else:
+                        tau = _root(Q, lam, ab[j], ab[kg + j], sig[j], L, ge[j], h)
                     if jbest < 0 or tau < best:
                         best, jbest = tau, j
+            if not ns:
+                for j in dips:
+                    # the minimum of sig g_j (a zero of g_j'), and its value
+                    Q = md.GQ[j] * c
+                    tm, gm = _minimum(Q, lam, ab[j], ab[kg + j], sig[j], L, h)
+                    if sig[j] * gm < 0.0:
+                        tau = _root(Q, lam, ab[j], ab[kg + j], sig[j], tm, gm, h)
+                        if jbest < 0 or tau < best:
+                            best, jbest = tau, j
+                if jbest < 0:
+                    return _end_state(md, c, lam, L, wend, n)[0], key, sig, ns
             wa = wa + wdot * best
-            xa = (md.VG[:n] @ (np.exp(lam * best) * c)).real + md.PP[:n] @ np.concatenate(
-                [wa, wdot])
+            v[n:n + wa.size] = wa
+            xa = (md.Vx @ (np.exp(lam * best) * c)).real + md.Px @ v[n:]
             t_a += best
             sig[jbest] = -sig[jbest]
             bits ^= 1 << int(jbest)
             key = table[bits]
+            jlast = jbest
             ns += 1
 
 
-def _root(Q, lam, alpha, beta, s, L, gL, h) -> float:
+def _end_state(md, c, lam, L, wend, n):
+    """State and switching functions at the end of a sub-interval (modal form).
+
+    Parameters
+    ----------
+    md : _Mode
+        The mode.
+    c : numpy.ndarray
+        Modal constants of the sub-interval.
+    lam : numpy.ndarray
+        The mode's eigenvalues [1/s].
+    L : float
+        Sub-interval length [s].
+    wend : numpy.ndarray
+        ``[w(end); w']``.
+    n : int
+        Number of states.
+
+    Returns
+    -------
+    x : numpy.ndarray
+        The state.
+    g : numpy.ndarray
+        The switching functions.
+    """
+    z = (md.VG @ (np.exp(lam * L) * c)).real + md.PP @ wend
+    return z[:n], z[n:]
+
+
+def _minimum(Q, lam, alpha, beta, s, L, h) -> tuple[float, float]:
+    """Where ``s g`` is least inside [0, L] (a zero of g', bisected) and g there.
+
+    ``s g'`` is negative at 0 and positive at L.
+    """
+    lo, hi = 0.0, L
+    while hi - lo > 1e-9 * h:
+        mid = 0.5 * (lo + hi)
+        d = (Q[1] @ np.exp(lam * mid)).real + beta
+        if s * d < 0.0:
+            lo = mid
+        else:
+            hi = mid
+    t = 0.5 * (lo + hi)
+    return t, float((Q[0] @ np.exp(lam * t)).real + alpha + beta * t)
+
+
+#: Grid of a search for the crossing back of a switching function that
+#: starts on its surface (fractions of the sub-interval).
+_BACK_GRID = np.linspace(0.0, 1.0, 17)[1:]
+
+
+def _root_after_start(Q, lam, alpha, beta, s, L, gL, h) -> float:
+    """First zero in (0, L] of g after it leaves its surface at 0 on the side s.
+
+    ``s g`` is sampled on a grid; the root is refined (:func:`_root`) in the
+    first grid interval where it turns negative after being positive. An
+    excursion shorter than the grid spacing is taken as none (the crossing
+    back at 0: a trajectory grazing the surface).
+    """
+    tg = L * _BACK_GRID
+    vals = s * ((Q[0] @ np.exp(np.outer(lam, tg))).real + alpha + beta * tg)
+    neg = np.flatnonzero(vals < 0.0)
+    i = int(neg[0]) if neg.size else tg.size - 1
+    if i == 0:
+        return 0.0
+    lo = float(tg[i - 1])
+    return lo + _root(Q * np.exp(lam * lo), lam, alpha + beta * lo, beta, s, L - lo,
+                      s * float(vals[i]) if neg.size else float(gL), h,
+                      hi=float(tg[i]) - lo)
+
+
+def _root(Q, lam, alpha, beta, s, L, gL, h, hi=None) -> float:
     """First zero in [0, L] of ``g(t) = Re(Q[0] . e^(lam t)) + alpha + beta t``.
 
     ``Q[1] = Q[0] lam`` and ``Q[2] = Q[0] lam^2`` give the derivatives;
@@ -499,8 +672,10 @@ def _root(Q, lam, alpha, beta, s, L, gL, h) -> float:
     g0 = Q[0].sum().real + alpha
     if s * g0 <= 0.0:
         return 0.0
-    lo, hi = 0.0, L
-    t = L * g0 / (g0 - gL)
+    if hi is None:
+        hi = L
+    lo = 0.0
+    t = hi * g0 / (g0 - gL)
     tol = _TAU_TOL * h
     for _ in range(_MAX_NEWTON):
         v, d, d2 = (Q @ np.exp(lam * t)).real.tolist()

@@ -27,6 +27,8 @@ from .._validate import check_continuous
 from ..model import MotorcycleModel, check_model
 from ..signals import INPUTS
 from ._checks import ControlDesignError, check_stable
+from ._piecewise import PiecewiseLinearLoop, SwitchedChannel
+from .actuator import Actuator
 
 __all__ = [
     "ControlDesignError",
@@ -133,7 +135,8 @@ def _plant(model: MotorcycleModel, outputs=(), reads=()) -> control.StateSpace:
 
 
 def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
-               outputs: Sequence[str] | None = None, check: bool = True) -> ClosedLoop:
+               outputs: Sequence[str] | None = None, check: bool = True,
+               actuator: Actuator | None = None) -> ClosedLoop:
     """Join a controller to the model's ride subsystem by signal names.
 
     Parameters
@@ -152,13 +155,23 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         Raise :class:`ControlDesignError` if a linear loop is not
         asymptotically stable, or a nonlinear one is not at rest (its
         linearization about zero state and input).
+    actuator : Actuator, optional
+        The device behind the controller's forces (a linear controller):
+        its ``bandwidth_hz`` puts a first-order lag after each command (the
+        loop stays a :class:`control.StateSpace`), its ``force_limit`` clips
+        each command to ``[-F, F]`` before the lag (the loop becomes
+        nonlinear, piecewise linear: simulated exactly by
+        :func:`simulate_closed_loop`); its ``stroke_limit`` is reported
+        (:func:`~motocontrol.control.actuator_power`, the comparison).
+        Kept in ``info["actuator"]``.
 
     Returns
     -------
     ClosedLoop
         Inputs: the plant inputs the controller does not drive; outputs:
         :data:`PERFORMANCE_OUTPUTS`, the tire loads, the extra outputs and
-        the controller's reads, then the actuator forces.
+        the controller's reads, then the actuator forces (with an actuator,
+        the forces the device applies).
 
     Raises
     ------
@@ -170,11 +183,16 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         e.g. from :func:`control.c2d`: not supported yet, the message names
         ``dt``).
     ControlDesignError
-        If ``check`` and the loop is not stable.
+        If ``check`` and the loop is not stable; if an actuator with a lag
+        or a force limit is given with a nonlinear controller; if a force
+        limit without a bandwidth meets a controller reading a signal the
+        force drives directly (an acceleration: an algebraic loop through
+        the saturation).
 
     See Also
     --------
     passive_loop : the loop with the actuators held at zero.
+    motocontrol.control.Actuator : force and stroke limits, bandwidth.
     motocontrol.control.skyhook : an ideal damper law to join.
     motocontrol.control.lqr_design : a full-state optimal controller to join.
     motocontrol.control.hinf_design : an output-feedback controller to join.
@@ -211,6 +229,17 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     exo = [u for u in plant.input_labels if u not in controller.output_labels]
     outs = plant.output_labels + list(controller.output_labels)
     linear = isinstance(controller, control.StateSpace)
+    if actuator is not None:
+        if not isinstance(actuator, Actuator):
+            raise TypeError(f"actuator must be an Actuator or None, got "
+                            f"{type(actuator).__name__}")
+        if actuator.bandwidth_hz is not None or actuator.force_limit is not None:
+            if not linear:
+                raise ControlDesignError(
+                    f"controller {controller.name!r} is nonlinear: an actuator lag or force "
+                    f"limit applies to linear controllers (a semi-active damper takes only a "
+                    f"stroke limit)")
+            return _actuated_loop(model, plant, controller, exo, outs, name, actuator, check)
     sys = control.interconnect([plant, controller], inputs=exo, outputs=outs,
                                name=name, check_unused=False)
     if linear:
@@ -222,7 +251,54 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         # (the linearization about zero state and input).
         lin = control.linearize(sys, np.zeros(sys.nstates), np.zeros(sys.ninputs))
         check_stable(f"{name} (linearized at rest)", np.linalg.eigvals(lin.A))
-    return ClosedLoop(name, sys, model, controller, linear)
+    return ClosedLoop(name, sys, model, controller, linear,
+                      {} if actuator is None else {"actuator": actuator})
+
+
+def _actuated_loop(model, plant, controller, exo, outs, name, actuator, check) -> ClosedLoop:
+    """The loop with the actuator's lag and force limit between controller and plant."""
+    drive = list(controller.output_labels)
+    cmd = [f"{u}_cmd" for u in drive]
+    ctrl = control.ss(controller.A, controller.B, controller.C, controller.D,
+                      inputs=list(controller.input_labels), outputs=cmd,
+                      states=list(controller.state_labels), name=controller.name)
+    lagged = actuator.bandwidth_hz is not None
+    # the (clipped) command into the lag, or into the plant without a lag
+    into = [f"{u}_sat" if lagged else u for u in drive] if not actuator.linear else cmd
+    blocks = [plant, ctrl] + ([actuator.lag(i, u) for i, u in zip(into, drive)] if lagged
+                              else [])
+    info = {"actuator": actuator}
+    if actuator.linear:  # a lag only: linear
+        if not lagged:
+            blocks.append(control.ss([], [], [], np.eye(len(drive)), inputs=cmd, outputs=drive))
+        sys = control.ss(control.interconnect(blocks, inputs=exo, outputs=outs, name=name,
+                                              check_unused=False))
+        if check:
+            check_stable(name, np.linalg.eigvals(sys.A))
+        return ClosedLoop(name, sys, model, controller, True, info)
+    limit = [actuator.force_limit[0 if u == "u_r" else 1] for u in drive]
+    lo, hi = -np.asarray(limit), np.asarray(limit)
+    sat = control.nlsys(None, lambda t, x, u, p: np.clip(u, lo, hi), inputs=cmd, outputs=into,
+                        name="force_limit")
+    sys = control.interconnect(blocks + [sat], inputs=exo, outputs=outs, name=name,
+                               check_unused=False)
+    # the same loop cut at the clipped commands, for the exact piecewise-linear route
+    cut_outs = [o for o in outs if o not in into] + cmd
+    cut = control.ss(control.interconnect(blocks, inputs=exo + into, outputs=cut_outs,
+                                          check_unused=False))
+    channels = tuple(SwitchedChannel("saturation", (c,), i, (F,))
+                     for c, i, F in zip(cmd, into, limit))
+    try:
+        info["piecewise"] = PiecewiseLinearLoop(cut, tuple(exo), channels, tuple(outs))
+    except ValueError as err:
+        raise ControlDesignError(
+            f"a force limit without bandwidth_hz on controller {controller.name!r}, which reads "
+            f"a signal the actuator force drives directly, makes an algebraic loop through the "
+            f"saturation; give the Actuator a bandwidth_hz") from err
+    if check:  # unsaturated, the loop is the linear one
+        A = info["piecewise"].mode_matrix(tuple(0 for _ in drive))
+        check_stable(f"{name} (unsaturated)", np.linalg.eigvals(A))
+    return ClosedLoop(name, sys, model, controller, False, info)
 
 
 def passive_loop(model: MotorcycleModel) -> ClosedLoop:
@@ -328,8 +404,16 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
     if solve_ivp_kwargs is not None and not ode:
         raise ValueError("solve_ivp_kwargs applies to method='nlsys' (or a nonlinear loop "
                          "without an exact route); this route integrates nothing")
+    y = None
     if fast is not None:
-        y = fast.simulate(u, step)[0]
+        try:
+            y = fast.simulate(u, step)[0]
+        except np.linalg.LinAlgError:
+            # a region whose dynamics have no modal form (a controller with an
+            # integrator held at a saturated force): integrate instead
+            ode = True
+    if y is not None:
+        pass
     elif not ode:
         y = np.atleast_2d(control.forced_response(sys, sig.time, u).outputs)
     else:

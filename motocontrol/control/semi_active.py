@@ -28,6 +28,7 @@ from ._checks import ControlDesignError
 from ._piecewise import PiecewiseLinearLoop, SwitchedChannel
 from ._checks import WHEELS
 from .hooks import HOOK_INPUTS
+from .actuator import Actuator
 from .loop import ClosedLoop, close_loop
 
 __all__ = ["SemiActiveDamper", "semi_active_skyhook"]
@@ -139,7 +140,8 @@ class SemiActiveDamper:
 
 def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: float = 100.0,
                         c_max: float = 3000.0, *, outputs: Sequence[str] | None = None,
-                        name: str = "semi_active") -> ClosedLoop:
+                        name: str = "semi_active",
+                        actuator: Actuator | None = None) -> ClosedLoop:
     """Clipped skyhook on a controllable damper at each wheel, as a control.nlsys loop.
 
     Parameters
@@ -155,6 +157,11 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
         :func:`~motocontrol.control.close_loop`).
     name : str
         Loop and controller name.
+    actuator : Actuator, optional
+        Only its ``stroke_limit`` (reported). A lag on the damper force is
+        refused: a lagged force ``u`` no longer follows ``-c defl'`` and
+        would inject power (``u defl' > 0``) whenever ``defl'`` changes sign
+        within the lag; a force limit is the damper's ``c_max`` already.
 
     Returns
     -------
@@ -170,7 +177,8 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     Raises
     ------
     ControlDesignError
-        If ``c_min`` or ``c_max`` is negative (the device would add energy).
+        If ``c_min`` or ``c_max`` is negative (the device would add energy),
+        or the actuator has a bandwidth or a force limit.
 
     See Also
     --------
@@ -178,6 +186,15 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     motocontrol.control.compare_controllers : simulated against a simulated passive baseline.
     """
     law = SemiActiveDamper(c_sky, c_min, c_max)
+    if actuator is not None:
+        if not isinstance(actuator, Actuator):
+            raise TypeError(f"actuator must be an Actuator or None, got "
+                            f"{type(actuator).__name__}")
+        if actuator.bandwidth_hz is not None or actuator.force_limit is not None:
+            raise ControlDesignError(
+                "a semi-active damper takes only an Actuator stroke_limit: a lag on its force "
+                "would inject power (u defl' > 0) when defl' changes sign within the lag, and "
+                "its force limit is c_max defl'")
 
     def out(t, x, u, params):
         return np.array([law.scalar_force(u[0], u[1]), law.scalar_force(u[2], u[3])])
@@ -194,4 +211,7 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
                      for w in WHEELS)
     fast = PiecewiseLinearLoop(plant, tuple(sys.input_labels), channels,
                                tuple(sys.output_labels))
-    return ClosedLoop(loop.name, sys, model, ctrl, False, {"law": law, "piecewise": fast})
+    info = {"law": law, "piecewise": fast}
+    if actuator is not None:
+        info["actuator"] = actuator
+    return ClosedLoop(loop.name, sys, model, ctrl, False, info)
