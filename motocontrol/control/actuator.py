@@ -69,6 +69,8 @@ class Actuator:
             v = getattr(self, name)
             if v is None:
                 continue
+            if isinstance(v, np.ndarray) and v.ndim == 0:
+                v = v.item()  # a 0-d array is one value for both wheels
             v = pair(name, unit, v)
             if min(v) <= 0:
                 raise ValueError(f"{name} [{unit}] must be positive, got {v!r}; leave it None "

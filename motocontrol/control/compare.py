@@ -20,6 +20,7 @@ import numpy as np
 
 from .. import standards
 from .._text import text_table
+from ..frequency import lti_frf
 from ..model import MotorcycleModel, check_model
 from ..ride import road_response
 from ..simulation import line_spectrum_rms, line_spectrum_waveform
@@ -59,6 +60,19 @@ class ComparisonRow:
         being physical. Random road in closed form: the Gaussian tail
         ``P(F < -N) = erfc(N/(sqrt(2) sigma))/2``; nonuniformities: the
         periodic steady-state waveform; simulations: the samples.
+    power_mean : tuple of float
+        Mean actuator power ``u defl'`` (rear, front) [W]: positive, the
+        actuator delivers power; negative, it absorbs it (a semi-active
+        damper only absorbs). Random road in closed form: the integral of
+        the cross-spectrum of ``u`` and ``defl'``; nonuniformities: the
+        line spectra, ``sum Re(U_k conj(V_k)) / 2``; simulations: the
+        samples.
+    stroke_exceedance : tuple of float
+        Share of the time the deflection ``|defl|`` exceeds the loop's
+        :class:`~motocontrol.control.Actuator` ``stroke_limit`` (rear,
+        front) [-]; 0 without a stroke limit. Random road: the Gaussian
+        tail ``erfc(L/(sqrt(2) sigma))``; nonuniformities: the periodic
+        waveform, its mean included; simulations: the samples.
     """
 
     controller: str
@@ -70,6 +84,8 @@ class ComparisonRow:
     force_rms: tuple
     method: str
     contact_loss: tuple = (0.0, 0.0)
+    power_mean: tuple = (0.0, 0.0)
+    stroke_exceedance: tuple = (0.0, 0.0)
 
 
 #: Quantities :meth:`Comparison.plot` draws: row field, scale, axis label.
@@ -172,7 +188,10 @@ class Comparison:
             ``a_w_m_s2``, ``travel_rms_r_m``, ``travel_rms_f_m``,
             ``tire_load_rms_r``, ``tire_load_rms_f`` (per static load [-]),
             ``contact_loss_r``, ``contact_loss_f`` (fraction of time [-]),
-            ``force_rms_r_n``, ``force_rms_f_n``.
+            ``force_rms_r_n``, ``force_rms_f_n``, ``power_mean_r_w``,
+            ``power_mean_f_w`` (mean actuator power [W]),
+            ``stroke_exceedance_r``, ``stroke_exceedance_f`` (fraction of
+            time beyond the stroke limit [-]).
 
             :meth:`pandas.DataFrame.pivot_table` gives one value per
             controller and condition (see :func:`compare_controllers`).
@@ -181,9 +200,11 @@ class Comparison:
 
         cols = ["controller", "condition", "speed_kmh", "method", "a_w_m_s2", "travel_rms_r_m",
                 "travel_rms_f_m", "tire_load_rms_r", "tire_load_rms_f", "contact_loss_r",
-                "contact_loss_f", "force_rms_r_n", "force_rms_f_n"]
+                "contact_loss_f", "force_rms_r_n", "force_rms_f_n", "power_mean_r_w",
+                "power_mean_f_w", "stroke_exceedance_r", "stroke_exceedance_f"]
         data = [(r.controller, r.condition, r.speed_kmh, r.method, r.a_w, *r.travel_rms,
-                 *r.tire_load_rms, *r.contact_loss, *r.force_rms) for r in self.rows]
+                 *r.tire_load_rms, *r.contact_loss, *r.force_rms, *r.power_mean,
+                 *r.stroke_exceedance) for r in self.rows]
         return pd.DataFrame(data, columns=cols)
 
     def plot(self, quantities: str | Sequence[str] = "a_w", *,
@@ -306,6 +327,40 @@ def _lines_waveform(omega, Y) -> np.ndarray:
     n = periods * max(256, 16 * int(np.ceil(ratio.max())))
     t = np.arange(n) * (2 * np.pi / np.min(w) * periods / n)
     return line_spectrum_waveform(omega, Y, t)
+
+
+def _road_mean_power(loop, rr, U) -> tuple:
+    """Mean ``u defl'`` (rear, front) [W] of a linear loop on a random road.
+
+    The integral of the one-sided cross-spectrum ``Re(H_u conj(H_v)) G`` on
+    the grid of the road response ``rr`` (the same exact wheelbase delay,
+    the rear tire seeing the front's road ``p / U`` later).
+    """
+    sys = loop.system
+    f = rr.frequencies_hz
+    w = 2 * np.pi * f
+    cols = [sys.input_labels.index("zg_r"), sys.input_labels.index("zg_f")]
+    rows = [sys.output_labels.index(o) for o in ("u_r", "u_f", "defl_r_dot", "defl_f_dot")]
+    H = lti_frf(sys.A, sys.B[:, cols], sys.C[rows], sys.D[np.ix_(rows, cols)], w)
+    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * loop.model.params.p / U)[None, :]
+    G = standards.road_temporal_psd(f, rr.road_class, U)
+    cross = np.real(Hs[:2] * np.conj(Hs[2:])) * G[None, :]
+    return tuple(float(v) for v in 0.5 * ((cross[:, 1:] + cross[:, :-1]) * np.diff(f)).sum(axis=1))
+
+
+def _stroke_share(loop, defl, sd=None) -> tuple:
+    """Share of the time beyond the loop's stroke limit (rear, front) [-].
+
+    ``defl`` holds the samples (2, n); or, with ``sd`` the standard
+    deviations, the Gaussian tail of a zero-mean deflection.
+    """
+    act = loop.info.get("actuator")
+    if act is None or act.stroke_limit is None:
+        return (0.0, 0.0)
+    lim = np.asarray(act.stroke_limit)
+    if sd is not None:
+        return tuple(float(erfc(L / (sqrt(2) * s))) if s > 0 else 0.0 for L, s in zip(lim, sd))
+    return tuple(float(v) for v in np.mean(np.abs(defl) > lim[:, None], axis=1))
 
 
 def _cases(nonuniformities) -> dict:
@@ -457,7 +512,8 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
     road_len = gain("road_length_m", "m", road_length_m)
     P = model.params
     loads = np.array([P.static_load_r, P.static_load_f])
-    outs = ["defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f"]
+    outs = ["defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f", "defl_r_dot",
+            "defl_f_dot"]
     rows: list[ComparisonRow] = []
     n_cond = len(road_classes) + len(cases)
     total = sum(len(speeds_kmh) * n_cond * (int(lp.linear) + int(lp in simulated))
@@ -469,9 +525,10 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
             progress(step[0], total, f"{loop.name}: {cond} at {v:g} km/h ({method})")
         step[0] += 1
 
-    def add(loop, cond, v, a_w, travel, tire, force, method, lift):
+    def add(loop, cond, v, a_w, travel, tire, force, method, lift, power, stroke):
         rows.append(ComparisonRow(loop.name, cond, float(v), float(a_w), tuple(travel),
-                                  tuple(tire / loads), tuple(force), method, tuple(lift)))
+                                  tuple(tire / loads), tuple(force), method, tuple(lift),
+                                  tuple(float(p) for p in power), tuple(stroke)))
 
     def simulate_row(loop, cond, v, excitation, t_end):
         tick(loop, cond, v, "simulation")
@@ -487,7 +544,9 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
         dyn = np.sqrt(np.mean((y[1:5] - y[1:5].mean(axis=1, keepdims=True)) ** 2, axis=1))
         force = np.sqrt(np.mean(y[5:7] ** 2, axis=1))
         lift = np.mean(y[3:5] < -loads[:, None], axis=1)
-        add(loop, cond, v, a_w, dyn[:2], dyn[2:4], force, "simulation", lift)
+        power = np.mean(y[5:7] * y[7:9], axis=1)
+        add(loop, cond, v, a_w, dyn[:2], dyn[2:4], force, "simulation", lift, power,
+            _stroke_share(loop, y[1:3]))
 
     for loop in all_loops:
         for v in speeds_kmh:
@@ -497,10 +556,12 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                 if loop.linear:
                     tick(loop, cond, v, "closed form")
                     a_w = road_response(loop, rc, U, ["z_saddle_ddot"], weighting="Wk").rms[0]
-                    r = road_response(loop, rc, U, outs).rms
+                    rr = road_response(loop, rc, U, outs)
+                    r = rr.rms
                     lift = [0.5 * erfc(n / (sqrt(2) * sd)) if sd > 0 else 0.0
                             for n, sd in zip(loads, r[2:4])]
-                    add(loop, cond, v, a_w, r[:2], r[2:4], r[4:6], "closed form", lift)
+                    add(loop, cond, v, a_w, r[:2], r[2:4], r[4:6], "closed form", lift,
+                        _road_mean_power(loop, rr, U), _stroke_share(loop, None, r[:2]))
                 if loop in simulated:
                     simulate_row(loop, cond, v, standards.road_profile(rc, road_len, 0.05, seed),
                                  road_len / U)
@@ -512,8 +573,11 @@ def compare_controllers(model: MotorcycleModel, loops: Sequence[ClosedLoop], *,
                     a_w = float(line_spectrum_rms(om, np.where(om > 0, wr, 0.0) * Y[0]))
                     dyn = line_spectrum_rms(om, Y[1:5] * np.where(om > 0, 1.0, 0.0))
                     lift = np.mean(_lines_waveform(om, Y[3:5]) < -loads[:, None], axis=1)
+                    power = (np.where(om > 0, 0.5, 1.0) * np.real(Y[5:7] * np.conj(Y[7:9]))).sum(
+                        axis=1)
                     add(loop, label, v, a_w, dyn[:2], dyn[2:4], line_spectrum_rms(om, Y[5:7]),
-                        "closed form", lift)
+                        "closed form", lift, power,
+                        _stroke_share(loop, _lines_waveform(om, Y[1:3])))
                 if loop in simulated:
                     simulate_row(loop, label, v, ex, _PERIODIC_SIM_S)
     poles = {lp.name: lp.poles() for lp in all_loops if lp.linear}
