@@ -359,7 +359,8 @@ def test_comparison_to_pandas_and_cases(model, loops):
     assert list(df.columns) == ["controller", "condition", "speed_kmh", "method", "a_w_m_s2",
                                 "travel_rms_r_m", "travel_rms_f_m", "tire_load_rms_r",
                                 "tire_load_rms_f", "contact_loss_r", "contact_loss_f",
-                                "force_rms_r_n", "force_rms_f_n"]
+                                "force_rms_r_n", "force_rms_f_n", "power_mean_r_w",
+                                "power_mean_f_w", "stroke_exceedance_r", "stroke_exceedance_f"]
     assert len(df) == len(comp.rows)
     for r, (_, d) in zip(comp.rows, df.iterrows()):
         assert (d.controller, d.condition, d.speed_kmh, d.method) == (

@@ -35,6 +35,8 @@ ENTRY_POINTS = ["motocontrol.model.build_model", "motocontrol.modal.modal_table"
                 "motocontrol.standards.iso2631_1997.weighted_vibration",
                 "motocontrol.standards.iso8608.road_profile",
                 "motocontrol.control.loop.close_loop", "motocontrol.control.compare.compare_controllers",
+                "motocontrol.control.loop.simulate_closed_loop",
+                "motocontrol.control.actuator.actuator_power",
                 "motocontrol.paper.study.paper_study", "motocontrol.paper.fig9.fig9_study",
                 "motocontrol.report.write.reproduce_paper", "motocontrol.report.write.write_report"]
 
