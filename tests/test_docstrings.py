@@ -44,6 +44,8 @@ ENTRY_POINTS = ["motocontrol.model.build_model", "motocontrol.modal.modal_table"
                 "motocontrol.control.diagnostics.static_compliance",
                 "motocontrol.control.diagnostics.check_disk_margin",
                 "motocontrol.control.norms.road_norms",
+                "motocontrol.control.loop.simulate_closed_loop",
+                "motocontrol.control.actuator.actuator_power",
                 "motocontrol.paper.study.paper_study", "motocontrol.paper.fig9.fig9_study",
                 "motocontrol.report.write.reproduce_paper", "motocontrol.report.write.write_report"]
 

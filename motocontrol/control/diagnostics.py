@@ -139,7 +139,11 @@ def loop_transfer(loop) -> control.StateSpace:
     in the negative-feedback convention of :func:`control.stability_margins`
     and :func:`control.disk_margins`. A discrete controller (``dt`` > 0)
     sees the plant discretized by zero-order hold at its sample time
-    (:func:`control.c2d`), without any computation delay.
+    (:func:`control.c2d`); a loop's one-sample computation delay is part of
+    its controller (``loop.controller``). An actuator bandwidth
+    (:class:`~motocontrol.control.Actuator`) puts its first-order lag
+    between the controller and the plant; of a force-limited loop, the
+    unsaturated (small-signal) loop is given.
 
     Parameters
     ----------
@@ -170,6 +174,10 @@ def loop_transfer(loop) -> control.StateSpace:
     P = _plant(model, K.input_labels, acts)
     if dt > 0:
         P = control.c2d(P, dt, "zoh")
+    info = getattr(loop, "info", None) or {}
+    act = info.get("actuator")
+    if getattr(act, "bandwidth_hz", None) is not None:
+        K = control.append(*[act.lag(a, a) for a in acts]) * K
     L = -(K * P)
     return control.ss(L.A, L.B, L.C, L.D, L.dt, inputs=acts, outputs=[f"L_{a}" for a in acts],
                       name=f"L_{K.name}")

@@ -31,6 +31,7 @@ Notes).
 from __future__ import annotations
 
 import numbers
+from functools import partial
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
@@ -45,7 +46,9 @@ from ..model import MotorcycleModel, check_model
 from ..signals import GROUND_INPUTS, INPUTS, RATE_OF
 from ..simulation import simulate
 from ._checks import ControlDesignError, check_stable, check_stable_discrete
-from ._pickling import PicklesSystems
+from ._pickling import PicklesSystems, pack, unpack
+from ._piecewise import PiecewiseLinearLoop, SwitchedChannel
+from .actuator import Actuator
 from .diagnostics import check_disk_margin
 
 __all__ = [
@@ -421,7 +424,8 @@ def _loop_poles(sys) -> np.ndarray:
 def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
                outputs: Sequence[str] | None = None, check: bool = True,
                computation_delay: bool = False,
-               min_disk_margin: float | None = None) -> ClosedLoop:
+               min_disk_margin: float | None = None,
+               actuator: Actuator | None = None) -> ClosedLoop:
     """Join a controller to the model's ride subsystem by signal names.
 
     Parameters
@@ -457,13 +461,23 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         :class:`ControlDesignError` naming the value, the bound and the
         loop (:func:`~motocontrol.control.check_disk_margin`). Default:
         not checked.
+    actuator : Actuator, optional
+        The device behind the controller's forces (a continuous linear
+        controller): its ``bandwidth_hz`` puts a first-order lag after each
+        command (the loop stays a :class:`control.StateSpace`), its
+        ``force_limit`` clips each command to ``[-F, F]`` before the lag
+        (the loop becomes nonlinear, piecewise linear: simulated exactly by
+        :func:`simulate_closed_loop`); its ``stroke_limit`` is reported
+        (:func:`~motocontrol.control.actuator_power`, the comparison).
+        Kept in ``info["actuator"]``.
 
     Returns
     -------
     ClosedLoop
         Inputs: the plant inputs the controller does not drive; outputs:
         :data:`PERFORMANCE_OUTPUTS`, the tire loads, the extra outputs and
-        the controller's reads, then the actuator forces.
+        the controller's reads, then the actuator forces (with an actuator,
+        the forces the device applies).
 
     Raises
     ------
@@ -476,7 +490,11 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
         is asked of a continuous controller.
     ControlDesignError
         If ``check`` and the loop is not stable, or its disk margin is
-        below ``min_disk_margin``.
+        below ``min_disk_margin``; if an actuator with a lag or a force
+        limit is given with a nonlinear or a discrete-time controller; if
+        a force limit without a bandwidth meets a controller reading a
+        signal the force drives directly (an acceleration: an algebraic
+        loop through the saturation).
 
     Notes
     -----
@@ -510,6 +528,7 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     --------
     motocontrol.control.loop_diagnostics : margins, S/T peaks, static compliance.
     passive_loop : the loop with the actuators held at zero.
+    motocontrol.control.Actuator : force and stroke limits, bandwidth.
     motocontrol.control.skyhook : an ideal damper law to join.
     motocontrol.control.lqr_design : a full-state optimal controller to join.
     motocontrol.control.hinf_design : an output-feedback controller to join.
@@ -560,6 +579,30 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     outs = plant.output_labels + list(controller.output_labels)
     linear = isinstance(controller, control.StateSpace)
     info = {}
+    if actuator is not None:
+        if not isinstance(actuator, Actuator):
+            raise TypeError(f"actuator must be an Actuator or None, got "
+                            f"{type(actuator).__name__}")
+        if actuator.bandwidth_hz is not None or actuator.force_limit is not None:
+            if not linear:
+                raise ControlDesignError(
+                    f"controller {controller.name!r} is nonlinear: an actuator lag or force "
+                    f"limit applies to linear controllers (a semi-active damper takes only a "
+                    f"stroke limit)")
+            if dt:
+                raise ControlDesignError(
+                    f"controller {controller.name!r} is discrete-time (dt = {dt} s): an "
+                    f"actuator lag or force limit applies to continuous-time controllers "
+                    f"(put a sampled actuator model into the controller itself)")
+            rebuild = partial(_rebuild_loop, model, pack(controller),
+                              {"name": name, "outputs": outputs, "check": check,
+                               "actuator": actuator})
+            loop = _actuated_loop(model, plant, controller, exo, outs, name, actuator, check,
+                                  rebuild)
+            if min_disk_margin is not None:
+                check_disk_margin(loop, min_disk_margin)
+            return loop
+        info["actuator"] = actuator
     if dt:
         continuous_plant = plant
         plant, controller, held, gamma1 = _sampled_data(plant, controller, dt, computation_delay)
@@ -572,8 +615,8 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
             for j, u in enumerate(exo):
                 if u in held:
                     rest[:plant.nstates, j] = -gamma1[:, held.index(u)]
-            info = {"sample_time": dt, "computation_delay": computation_delay,
-                    "plant": continuous_plant, "rest_map": rest}
+            info.update({"sample_time": dt, "computation_delay": computation_delay,
+                         "plant": continuous_plant, "rest_map": rest})
         if check:
             (check_stable_discrete if dt else check_stable)(name, _loop_poles(sys))
     elif check:
@@ -585,6 +628,63 @@ def close_loop(model: MotorcycleModel, controller, *, name: str | None = None,
     if min_disk_margin is not None:
         check_disk_margin(loop, min_disk_margin)
     return loop
+
+
+def _rebuild_loop(model, packed, kwargs) -> ClosedLoop:
+    """:func:`close_loop` again from a packed controller (unpickling a nonlinear loop)."""
+    return close_loop(model, unpack(packed), **kwargs)
+
+
+def _actuated_loop(model, plant, controller, exo, outs, name, actuator, check,
+                   rebuild) -> ClosedLoop:
+    """The loop with the actuator's lag and force limit between controller and plant.
+
+    ``rebuild`` (no arguments) builds it again: a force-limited loop is
+    nonlinear and pickles by it.
+    """
+    drive = list(controller.output_labels)
+    cmd = [f"{u}_cmd" for u in drive]
+    ctrl = control.ss(controller.A, controller.B, controller.C, controller.D,
+                      inputs=list(controller.input_labels), outputs=cmd,
+                      states=list(controller.state_labels), name=controller.name)
+    lagged = actuator.bandwidth_hz is not None
+    # the (clipped) command into the lag, or into the plant without a lag
+    into = [f"{u}_sat" if lagged else u for u in drive] if not actuator.linear else cmd
+    blocks = [plant, ctrl] + ([actuator.lag(i, u) for i, u in zip(into, drive)] if lagged
+                              else [])
+    info = {"actuator": actuator}
+    if actuator.linear:  # a lag only: linear
+        if not lagged:
+            blocks.append(control.ss([], [], [], np.eye(len(drive)), inputs=cmd, outputs=drive))
+        sys = control.ss(control.interconnect(blocks, inputs=exo, outputs=outs, name=name,
+                                              check_unused=False))
+        if check:
+            check_stable(name, _loop_poles(sys))
+        return ClosedLoop(name, sys, model, controller, True, info)
+    limit = [actuator.force_limit[0 if u == "u_r" else 1] for u in drive]
+    lo, hi = -np.asarray(limit), np.asarray(limit)
+    sat = control.nlsys(None, lambda t, x, u, p: np.clip(u, lo, hi), inputs=cmd, outputs=into,
+                        name="force_limit")
+    sys = control.interconnect(blocks + [sat], inputs=exo, outputs=outs, name=name,
+                               check_unused=False)
+    # the same loop cut at the clipped commands, for the exact piecewise-linear route
+    cut_outs = [o for o in outs if o not in into] + cmd
+    cut = control.ss(control.interconnect(blocks, inputs=exo + into, outputs=cut_outs,
+                                          check_unused=False))
+    channels = tuple(SwitchedChannel("saturation", (c,), i, (F,))
+                     for c, i, F in zip(cmd, into, limit))
+    try:
+        info["piecewise"] = PiecewiseLinearLoop(cut, tuple(exo), channels, tuple(outs))
+    except ValueError as err:
+        raise ControlDesignError(
+            f"a force limit without bandwidth_hz on controller {controller.name!r}, which reads "
+            f"a signal the actuator force drives directly, makes an algebraic loop through the "
+            f"saturation; give the Actuator a bandwidth_hz") from err
+    info["rebuild"] = rebuild
+    if check:  # unsaturated, the loop is the linear one
+        A = info["piecewise"].mode_matrix(tuple(0 for _ in drive))
+        check_stable(f"{name} (unsaturated)", np.linalg.eigvals(A))
+    return ClosedLoop(name, sys, model, controller, False, info)
 
 
 def passive_loop(model: MotorcycleModel) -> ClosedLoop:
@@ -605,16 +705,30 @@ def passive_loop(model: MotorcycleModel) -> ClosedLoop:
     return close_loop(model, zero, name="passive")
 
 
+#: The ``method`` values of :func:`simulate_closed_loop`.
+SIMULATION_METHODS = ("auto", "nlsys")
+
+
 def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *,
-                         outputs: Sequence[str] | None = None) -> control.TimeResponseData:
+                         outputs: Sequence[str] | None = None, method: str = "auto",
+                         solve_ivp_kwargs: Mapping | None = None) -> control.TimeResponseData:
     """Time response of a closed loop (linear or not) to excitations.
 
-    Linear loops use :func:`control.forced_response`; nonlinear ones
-    :func:`control.input_output_response` (explicit RK45, the step bounded by
-    the sample spacing, output at ``timepts``); a sampled-data loop is
-    simulated on its sample grid by :func:`motocontrol.simulate` (``timepts``
-    spaced by a multiple of its sample time), from rest
-    (:meth:`ClosedLoop.rest_state`).
+    The inputs are linear between the samples (first-order hold) on every
+    route. ``method="auto"``: a linear loop by :func:`control.forced_response`
+    (exact); a sampled-data loop on its sample grid by
+    :func:`motocontrol.simulate` (``timepts`` spaced by a multiple of its
+    sample time), from rest (:meth:`ClosedLoop.rest_state`); a
+    piecewise-linear loop (the semi-active skyhook,
+    :func:`~motocontrol.control.semi_active_skyhook`, or a force-limited
+    actuator, :class:`~motocontrol.control.Actuator`) exactly between
+    switching instants, each instant the root of the exactly propagated
+    switching function (Notes); any other nonlinear loop by
+    :func:`control.input_output_response`. ``method="nlsys"`` forces
+    :func:`control.input_output_response` on the loop's ``system`` (explicit
+    RK45, the step bounded by the sample spacing, rtol 1e-4, atol 1e-7
+    unless ``solve_ivp_kwargs`` says otherwise): the cross-check (a
+    sampled-data loop has only its own route).
 
     Parameters
     ----------
@@ -629,11 +743,27 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
         Evenly spaced time points [s].
     outputs : sequence of str, optional
         Output names to keep (default all).
+    method : {"auto", "nlsys"}
+        The route (above).
+    solve_ivp_kwargs : mapping, optional
+        With ``method="nlsys"`` (or a nonlinear loop without an exact
+        route): options of :func:`scipy.integrate.solve_ivp` replacing the
+        defaults ``{"method": "RK45", "max_step": dt, "rtol": 1e-4,
+        "atol": 1e-7}``. To agree with the exact route within 1e-6 of each
+        output's peak, pass ``{"rtol": 1e-10, "atol": 1e-14}`` (measured
+        1e-7 of the peak from a DOP853 and an LSODA solve, several seconds
+        per simulated 0.1 s).
 
     Returns
     -------
     control.TimeResponseData
         Outputs named as the loop's, inputs the loop's exogenous inputs.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method`` or output name, or ``solve_ivp_kwargs``
+        with a route that integrates nothing.
 
     Notes
     -----
@@ -643,9 +773,31 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
     are relative to that); a position-input loop starts at rest with the
     tires deflected by any initial road or run-out height. The two agree
     once that start transient has decayed.
+
+    The piecewise-linear route: between switching instants the loop is an
+    LTI system; each combination of damper (or saturation) regions gets its
+    exact first-order-hold discretization (:func:`scipy.linalg.expm`) when
+    first entered, and a sample step that ends with a switching function of
+    another sign is redone in modal form, where the state at any instant is
+    closed form; the instant is found by safeguarded Newton to 1e-12 of the
+    step and the step continues in the new mode. It agrees with the
+    ``"nlsys"`` route at rtol 1e-10 within 1e-7 of each output's peak on a
+    nonuniformity case, and is 100-300 times faster (benchmarks/README.md).
+
+    See Also
+    --------
+    close_loop : the loops.
+    motocontrol.control.semi_active_skyhook : a piecewise-linear loop.
+    motocontrol.control.actuator_power : power and energy of a simulated actuator.
     """
+    if not isinstance(method, str) or method not in SIMULATION_METHODS:
+        raise ValueError(f"method must be one of {SIMULATION_METHODS}, got {method!r}")
     sys = loop.system
     if loop.linear and sample_time(sys):
+        if method != "auto" or solve_ivp_kwargs is not None:
+            raise ValueError(f"loop {loop.name!r} is sampled-data (dt = {sample_time(sys)} s): "
+                             f"it is stepped on its sample grid; method='nlsys' and "
+                             f"solve_ivp_kwargs do not apply")
         # on the loop's sample grid, from rest (motocontrol.simulate)
         res = simulate(loop, excitations, speed, timepts, outputs)
         return control.TimeResponseData(res.time, res.outputs, None, res.inputs,
@@ -657,16 +809,32 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
     rate = [i for i, n in enumerate(sys.input_labels) if n in RATE_OF]
     if rate:  # a velocity-input loop (tread damping) is driven by the rates
         u[rate] = sig.rate_matrix([RATE_OF[sys.input_labels[i]] for i in rate])
-    if loop.linear:
-        res = control.forced_response(sys, sig.time, u)
+    step = float(sig.time[1] - sig.time[0])
+    fast = loop.info.get("piecewise") if method == "auto" else None
+    ode = method == "nlsys" or not (loop.linear or fast is not None)
+    if solve_ivp_kwargs is not None and not ode:
+        raise ValueError("solve_ivp_kwargs applies to method='nlsys' (or a nonlinear loop "
+                         "without an exact route); this route integrates nothing")
+    y = None
+    if fast is not None:
+        try:
+            y = fast.simulate(u, step)[0]
+        except np.linalg.LinAlgError:
+            # a region whose dynamics have no modal form (a controller with an
+            # integrator held at a saturated force): integrate instead
+            ode = True
+    if y is not None:
+        pass
+    elif not ode:
+        y = np.atleast_2d(control.forced_response(sys, sig.time, u).outputs)
     else:
-        # explicit RK45; the step is bounded by the sample spacing so that no
-        # input sample is skipped (the ring modes near 100 Hz set the stiffness)
-        step = float(sig.time[1] - sig.time[0])
-        res = control.input_output_response(
-            sys, sig.time, u, solve_ivp_kwargs={"method": "RK45", "max_step": step,
-                                                "rtol": 1e-4, "atol": 1e-7})
-    y = np.atleast_2d(res.outputs)
+        # explicit RK45 by default; the step is bounded by the sample spacing
+        # so that no input sample is skipped (the ring modes near 100 Hz set
+        # the stiffness)
+        opts = {"method": "RK45", "max_step": step, "rtol": 1e-4, "atol": 1e-7}
+        opts.update(solve_ivp_kwargs or {})
+        res = control.input_output_response(sys, sig.time, u, solve_ivp_kwargs=opts)
+        y = np.atleast_2d(res.outputs)
     names = list(sys.output_labels)
     if outputs is not None:
         missing = [o for o in outputs if o not in names]

@@ -1,10 +1,16 @@
-"""Semi-active suspension: a clipped skyhook on a controllable damper, as a control.nlsys.
+"""Semi-active suspension: a clipped skyhook on a controllable damper.
 
 A controllable damper can only dissipate: its force is ``u = -c(t) defl'``
 with ``c(t)`` in ``[c_min, c_max]``, so ``u defl' <= 0`` at every instant.
-The loop is nonlinear and is simulated with
-:func:`control.input_output_response`
-(:func:`~motocontrol.control.simulate_closed_loop`).
+The loop is nonlinear. It is a :func:`control.nlsys` (for composition, and
+simulated with :func:`control.input_output_response` by
+``simulate_closed_loop(..., method="nlsys")``), and it is piecewise linear:
+in each region of ``(z_s', defl')`` the force is ``-c_min defl'``,
+``-c_sky z_s'`` or ``-c_max defl'``, the regions bounded by the lines
+``defl' = 0``, ``c_sky z_s' = c_min defl'`` and ``c_sky z_s' = c_max defl'``.
+:func:`~motocontrol.control.simulate_closed_loop` (``method="auto"``) steps
+it exactly between switching instants and locates each instant as the root
+of the exactly propagated switching function.
 """
 
 from __future__ import annotations
@@ -21,7 +27,10 @@ import numpy as np
 
 from ..model import MotorcycleModel
 from ._checks import ControlDesignError
+from ._piecewise import PiecewiseLinearLoop, SwitchedChannel
+from ._checks import WHEELS
 from .hooks import HOOK_INPUTS
+from .actuator import Actuator
 from .loop import ClosedLoop, close_loop
 
 __all__ = ["SemiActiveDamper", "semi_active_skyhook"]
@@ -133,7 +142,8 @@ class SemiActiveDamper:
 
 def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: float = 100.0,
                         c_max: float = 3000.0, *, outputs: Sequence[str] | None = None,
-                        name: str = "semi_active") -> ClosedLoop:
+                        name: str = "semi_active",
+                        actuator: Actuator | None = None) -> ClosedLoop:
     """Clipped skyhook on a controllable damper at each wheel, as a control.nlsys loop.
 
     Parameters
@@ -149,18 +159,28 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
         :func:`~motocontrol.control.close_loop`).
     name : str
         Loop and controller name.
+    actuator : Actuator, optional
+        Only its ``stroke_limit`` (reported). A lag on the damper force is
+        refused: a lagged force ``u`` no longer follows ``-c defl'`` and
+        would inject power (``u defl' > 0``) whenever ``defl'`` changes sign
+        within the lag; a force limit is the damper's ``c_max`` already.
 
     Returns
     -------
     ClosedLoop
-        Nonlinear (``linear=False``); simulate with
-        :func:`~motocontrol.control.simulate_closed_loop`. ``info["law"]``
-        is the :class:`SemiActiveDamper`.
+        Nonlinear (``linear=False``); ``system`` is the
+        :func:`control.interconnect` of the plant and the law (a
+        :func:`control.nlsys`, for composition). Simulate with
+        :func:`~motocontrol.control.simulate_closed_loop`: by default its
+        exact piecewise-linear route (``info["piecewise"]``), or with
+        ``method="nlsys"`` by :func:`control.input_output_response`.
+        ``info["law"]`` is the :class:`SemiActiveDamper`.
 
     Raises
     ------
     ControlDesignError
-        If ``c_min`` or ``c_max`` is negative (the device would add energy).
+        If ``c_min`` or ``c_max`` is negative (the device would add energy),
+        or the actuator has a bandwidth or a force limit.
 
     See Also
     --------
@@ -168,6 +188,15 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     motocontrol.control.compare_controllers : simulated against a simulated passive baseline.
     """
     law = SemiActiveDamper(c_sky, c_min, c_max)
+    if actuator is not None:
+        if not isinstance(actuator, Actuator):
+            raise TypeError(f"actuator must be an Actuator or None, got "
+                            f"{type(actuator).__name__}")
+        if actuator.bandwidth_hz is not None or actuator.force_limit is not None:
+            raise ControlDesignError(
+                "a semi-active damper takes only an Actuator stroke_limit: a lag on its force "
+                "would inject power (u defl' > 0) when defl' changes sign within the lag, and "
+                "its force limit is c_max defl'")
 
     def out(t, x, u, params):
         return np.array([law.scalar_force(u[0], u[1]), law.scalar_force(u[2], u[3])])
@@ -175,6 +204,18 @@ def semi_active_skyhook(model: MotorcycleModel, c_sky: float = 2500.0, c_min: fl
     ctrl = control.nlsys(None, out, inputs=list(HOOK_INPUTS), outputs=["u_r", "u_f"],
                          name=name)
     loop = close_loop(model, ctrl, name=name, outputs=outputs)
-    rebuild = partial(semi_active_skyhook, model, c_sky, c_min, c_max, outputs=outputs, name=name)
-    return ClosedLoop(loop.name, loop.system, model, ctrl, False,
-                      {"law": law, "rebuild": rebuild})
+    sys = loop.system
+    # The same loop cut at the damper forces: the plant, whose outputs the
+    # law reads (no direct feedthrough from the forces to the rates).
+    plant = model.ride_state_space([o for o in sys.output_labels if o not in ("u_r", "u_f")])
+    channels = tuple(SwitchedChannel("clipped_skyhook", (f"z_susp_{w}_dot", f"defl_{w}_dot"),
+                                     f"u_{w}", (law.c_sky, law.c_min, law.c_max))
+                     for w in WHEELS)
+    fast = PiecewiseLinearLoop(plant, tuple(sys.input_labels), channels,
+                               tuple(sys.output_labels))
+    rebuild = partial(semi_active_skyhook, model, c_sky, c_min, c_max, outputs=outputs, name=name,
+                      actuator=actuator)
+    info = {"law": law, "piecewise": fast, "rebuild": rebuild}
+    if actuator is not None:
+        info["actuator"] = actuator
+    return ClosedLoop(loop.name, sys, model, ctrl, False, info)
