@@ -140,20 +140,19 @@ class SwitchedChannel:
         return 2 if s_low < 0 else 0
 
 
-class _Mode:
-    """The exact discretization and modal form of one combination of regions.
+class _ModeCore:
+    """The input-independent part of :class:`_Mode` (kept across simulations).
 
-    Within a sample step ``w(t) = w_a + w' t`` and the state is
-    ``x(t) = Re(V e^(lambda t) c) + Pa w(t) + Pd w'`` with the particular
-    solution ``Pa = -A^-1 Bt``, ``Pd = -A^-2 Bt`` and ``c = V^-1 (x(0) -
-    Pa w_a - Pd w')``; the switching functions ``g = G x + Gw w`` follow as
-    ``Re(GV e^(lambda t) c) + GPw w(t) + GPd w'``.
+    The exact first-order-hold discretization of one combination of regions
+    at one sample spacing, and its modal form; computed once per loop, mode
+    and spacing (matrix exponentials and eigen-decompositions are most of a
+    short simulation's set-up).
     """
 
-    __slots__ = ("A", "Bt", "step", "forcing", "lam", "C0", "VG", "PP", "GQ", "AB", "GA",
-                 "gd0", "Vx", "Px")
+    __slots__ = ("A", "Bt", "g0", "g1", "step", "GA", "GB", "lam", "C0", "VG", "PP", "GQ",
+                 "AB", "Vx", "Px")
 
-    def __init__(self, A, Bt, G, Gw, h, w, gw):
+    def __init__(self, A, Bt, G, Gw, h):
         n, q = Bt.shape
         self.A, self.Bt = A, Bt
         # exact FOH: expm of [[A, B, 0], [0, 0, I/h], [0, 0, 0]] * h
@@ -163,19 +162,15 @@ class _Mode:
         M[n:n + q, n + q:] = np.eye(q)
         E = scipy.linalg.expm(M)
         Phi = E[:n, :n]
-        g1 = E[:n, n + q:]
-        g0 = E[:n, n:n + q] - g1
+        self.g1 = E[:n, n + q:]
+        self.g0 = E[:n, n:n + q] - self.g1
         # the next state, its switching functions and their rates:
         # [x; g; g'][k+1] = step @ x[k] + forcing[k]
         # and the rates g' = G (A x + Bt w) + Gw w' at the step's end
         GA = G @ A
         self.GA = GA
         self.step = (Phi, G @ Phi, GA @ Phi)
-        f = w[:-1] @ g0.T + w[1:] @ g1.T
-        wd = (w[1:] - w[:-1]) @ (Gw.T / h)  # Gw w' of each step
-        GB = G @ Bt
-        self.forcing = (f, f @ G.T + gw[1:], f @ GA.T + w[1:] @ GB.T + wd)
-        self.gd0 = w[:-1] @ GB.T + wd  # g' at each step's start is GA x + gd0
+        self.GB = G @ Bt
         lam, V = np.linalg.eig(A)
         if np.linalg.cond(V) > 1e8:
             raise np.linalg.LinAlgError("a mode matrix of the loop is nearly defective")
@@ -195,6 +190,30 @@ class _Mode:
         # [alpha; beta] = AB @ [w_a; w']: g's particular part alpha + beta t
         k = G.shape[0]
         self.AB = np.block([[G @ Pa + Gw, G @ Pd], [np.zeros((k, q)), G @ Pa + Gw]])
+
+
+class _Mode:
+    """The exact discretization and modal form of one combination of regions.
+
+    Within a sample step ``w(t) = w_a + w' t`` and the state is
+    ``x(t) = Re(V e^(lambda t) c) + Pa w(t) + Pd w'`` with the particular
+    solution ``Pa = -A^-1 Bt``, ``Pd = -A^-2 Bt`` and ``c = V^-1 (x(0) -
+    Pa w_a - Pd w')``; the switching functions ``g = G x + Gw w`` follow as
+    ``Re(GV e^(lambda t) c) + GPw w(t) + GPd w'``. The input-independent
+    matrices are those of a :class:`_ModeCore`; the forcing of each step is
+    this simulation's.
+    """
+
+    __slots__ = ("A", "Bt", "step", "forcing", "lam", "C0", "VG", "PP", "GQ", "AB", "GA",
+                 "gd0", "Vx", "Px")
+
+    def __init__(self, core, G, Gw, h, w, gw):
+        for name in ("A", "Bt", "step", "lam", "C0", "VG", "PP", "GQ", "AB", "GA", "Vx", "Px"):
+            setattr(self, name, getattr(core, name))
+        f = w[:-1] @ core.g0.T + w[1:] @ core.g1.T
+        wd = (w[1:] - w[:-1]) @ (Gw.T / h)  # Gw w' of each step
+        self.forcing = (f, f @ G.T + gw[1:], f @ core.GA.T + w[1:] @ core.GB.T + wd)
+        self.gd0 = w[:-1] @ core.GB.T + wd  # g' at each step's start is GA x + gd0
 
 
 @dataclass(frozen=True, eq=False)
@@ -271,7 +290,8 @@ class PiecewiseLinearLoop:
             table.append(tuple(c.region(sg[b[0]]) for c, b in zip(self.channels, self_blocks)))
         object.__setattr__(self, "_m", dict(table=table, weights=weights, A=A, Bw=Bw, Bu=Bu, Cm=Cm, Dmw=Dmw, G=G, Gw=Gw,
                                             blocks=self_blocks, nu=nu, rows=rows,
-                                            C=cut.C, Dw=cut.D[:, wi], Du=cut.D[:, ui]))
+                                            C=cut.C, Dw=cut.D[:, wi], Du=cut.D[:, ui],
+                                            cores={}))
 
     def mode_matrix(self, key) -> np.ndarray:
         """The state matrix of the loop in one combination of regions.
@@ -329,12 +349,16 @@ class PiecewiseLinearLoop:
         G, Gw = m["G"], m["Gw"]
         gw = wt @ Gw.T  # input part of the switching functions at the samples
         modes: dict = {}
+        cores = m["cores"]
 
         def mode(key):
             md = modes.get(key)
             if md is None:
-                A, Bt, _, _ = self._mode_matrices(key)
-                md = modes[key] = _Mode(A, Bt, G, Gw, dt, wt, gw)
+                core = cores.get((key, dt))
+                if core is None:
+                    A, Bt, _, _ = self._mode_matrices(key)
+                    core = cores.setdefault((key, dt), _ModeCore(A, Bt, G, Gw, dt))
+                md = modes[key] = _Mode(core, G, Gw, dt, wt, gw)
             return md
 
         X = np.empty((N, n))

@@ -777,12 +777,14 @@ def simulate_closed_loop(loop: ClosedLoop, excitations, speed: float, timepts, *
     The piecewise-linear route: between switching instants the loop is an
     LTI system; each combination of damper (or saturation) regions gets its
     exact first-order-hold discretization (:func:`scipy.linalg.expm`) when
-    first entered, and a sample step that ends with a switching function of
+    first entered (kept with the loop for later simulations at the same
+    sample spacing), and a sample step that ends with a switching function of
     another sign is redone in modal form, where the state at any instant is
     closed form; the instant is found by safeguarded Newton to 1e-12 of the
     step and the step continues in the new mode. It agrees with the
-    ``"nlsys"`` route at rtol 1e-10 within 1e-7 of each output's peak on a
-    nonuniformity case, and is 100-300 times faster (benchmarks/README.md).
+    ``"nlsys"`` route at rtol 1e-10 within 3e-7 of each output's peak on a
+    nonuniformity case, and is 20-30 times faster than the ``"nlsys"``
+    route at its default tolerances (benchmarks/README.md).
 
     See Also
     --------
