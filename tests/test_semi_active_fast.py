@@ -226,3 +226,19 @@ def test_force_limited_loop_pickles(model):
     b = cd.simulate_closed_loop(back, ex, U80, t)
     assert back.name == "limited" and back.info["actuator"] == loop.info["actuator"]
     assert np.array_equal(a.outputs, b.outputs)
+
+
+def test_kept_discretizations_give_the_same_simulation(model):
+    # The damper modes' discretizations are kept with the loop: a repeated
+    # simulation is bit-identical to the first, and one at another sample
+    # spacing equals that of a freshly built loop (nothing reused across
+    # spacings).
+    ex = mc.Eccentricity(0.002, "front")
+    loop = cd.semi_active_skyhook(model)
+    t1, t2 = np.arange(0.0, 0.3, 1e-3), np.arange(0.0, 0.3, 5e-4)
+    first = cd.simulate_closed_loop(loop, ex, U80, t1)
+    again = cd.simulate_closed_loop(loop, ex, U80, t1)
+    other = cd.simulate_closed_loop(loop, ex, U80, t2)
+    fresh = cd.simulate_closed_loop(cd.semi_active_skyhook(model), ex, U80, t2)
+    assert np.array_equal(first.outputs, again.outputs)
+    assert np.array_equal(other.outputs, fresh.outputs)
