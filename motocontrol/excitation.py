@@ -300,6 +300,36 @@ class Excitation(ABC):
             If the excitation is not periodic (:class:`RoadProfile`).
         """
 
+    def lines(self, params, spin) -> list[tuple[int, dict]]:
+        """The spectral lines as multiples of the spin rate, for given parameters.
+
+        The formulas of :meth:`harmonics` without its checks, for scalar or
+        array-valued parameters (one value per parameter set of a batch,
+        :class:`~motocontrol.batch.ModelBatch`): :meth:`harmonics` is this
+        at ``spin = U/R`` of one checked parameter set.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters or object
+            The motorcycle's fields the excitation needs, as attributes
+            (floats, or arrays broadcasting with ``spin``).
+        spin : float or numpy.ndarray
+            Spin rate Omega of the excitation's wheel [rad/s].
+
+        Returns
+        -------
+        list of (int, dict of str to complex or numpy.ndarray)
+            Per line, the multiple ``k`` of Omega (the line is at ``k Omega``
+            [rad/s]) and the complex amplitude per model input, in the
+            input's unit (m, N or N m).
+
+        Raises
+        ------
+        ValueError
+            If the excitation is not periodic (:class:`RoadProfile`).
+        """
+        raise ValueError(f"{type(self).__name__} is not periodic: it has no spectral lines")
+
     def spin(self, params: MotorcycleParameters, speed: float) -> float:
         """Wheel spin Omega_0i = U/R_i [rad/s].
 
@@ -455,12 +485,32 @@ class MassImbalance(Excitation):
         list of Harmonic
             One line at Omega [rad/s]: torque [N m] and force [N] amplitudes.
         """
-        s, R, W = self._amp(params, speed)
+        W = self.spin(params, speed)  # checks params, speed and the bound first
+        return [Harmonic(k * W, amps, source=type(self).__name__)
+                for k, amps in self.lines(params, W)]
+
+    def lines(self, params, spin):
+        """The one line of the imbalance (:meth:`Excitation.lines`), at the spin rate.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters or object
+            The wheel radius ``R_r``/``R_f`` [m] (float or array).
+        spin : float or numpy.ndarray
+            Spin rate Omega [rad/s].
+
+        Returns
+        -------
+        list of (int, dict)
+            ``[(1, {"T_t*": torque [N m], "F_t*": force [N]})]`` (Eqs 21-22).
+        """
+        s = self.suffix
+        R = getattr(params, f"R_{s}")
         e = np.exp(1j * self.angle)
         m = self.mass
         # sin(x) = Re(-j e^{jx}); -cos(x) = Re(-e^{jx})
-        return [Harmonic(W, {f"T_t{s}": -1j * m * R**2 * W**2 * e,
-                             f"F_t{s}": -m * R * W**2 * e}, source=type(self).__name__)]
+        return [(1, {f"T_t{s}": -1j * m * R**2 * spin**2 * e,
+                     f"F_t{s}": -m * R * spin**2 * e})]
 
 
 @dataclass(frozen=True)
@@ -554,8 +604,26 @@ class Eccentricity(Excitation):
             One line at Omega [rad/s]: run-out amplitude Z_e e^{-j alpha} [m].
         """
         W = self.spin(params, speed)
-        return [Harmonic(W, {f"e_{self.suffix}": self.amplitude * np.exp(-1j * self.angle)},
-                         source=type(self).__name__)]
+        return [Harmonic(k * W, amps, source=type(self).__name__)
+                for k, amps in self.lines(params, W)]
+
+    def lines(self, params, spin):
+        """The one line of the eccentricity (:meth:`Excitation.lines`), at the spin rate.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters or object
+            Not used (the run-out does not depend on the motorcycle).
+        spin : float or numpy.ndarray
+            Spin rate Omega [rad/s] (not used: the amplitude is the same at
+            every speed).
+
+        Returns
+        -------
+        list of (int, dict)
+            ``[(1, {"e_*": Z_e e^{-j alpha} [m]})]`` (Eq 23).
+        """
+        return [(1, {f"e_{self.suffix}": self.amplitude * np.exp(-1j * self.angle)})]
 
 
 @dataclass(frozen=True)
@@ -727,10 +795,30 @@ class OutOfRoundness(Excitation):
             ``n_harmonics + 1`` lines (the constant part first), force amplitudes
             [N] from :meth:`delta_r_harmonics`.
         """
-        s, W, g = self._gain(params, speed)
-        c = self._delta_r_lines
-        return [Harmonic(2 * k * W, {f"F_t{s}": g * ck}, source=type(self).__name__)
-                for k, ck in enumerate(c)]
+        W = self.spin(params, speed)
+        return [Harmonic(k * W, amps, source=type(self).__name__)
+                for k, amps in self.lines(params, W)]
+
+    def lines(self, params, spin):
+        """The lines of the ring force (:meth:`Excitation.lines`), at 0, 2, 4, ... Omega.
+
+        Parameters
+        ----------
+        params : MotorcycleParameters or object
+            The tire's ``k_vr``/``k_vf`` [N/m] and ``m_tr``/``m_tf`` [kg]
+            (floats or arrays).
+        spin : float or numpy.ndarray
+            Spin rate Omega [rad/s].
+
+        Returns
+        -------
+        list of (int, dict)
+            ``n_harmonics + 1`` lines ``(2 k, {"F_t*": (k_v + m_T Omega^2) c_k})``
+            [N] (Eq 28, :meth:`delta_r_harmonics`), the constant part first.
+        """
+        s = self.suffix
+        g = getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * spin**2  # Eq 28
+        return [(2 * k, {f"F_t{s}": g * ck}) for k, ck in enumerate(self._delta_r_lines)]
 
 
 @dataclass(frozen=True, eq=False)

@@ -93,6 +93,8 @@ __all__ = [
     "build_model",
     "check_model",
     "energy_elements",
+    "output_map",
+    "suspension_coefficients",
 ]
 
 #: Accepted values of ``coupling``.
@@ -160,17 +162,26 @@ class EnergyElement:
     g: np.ndarray
 
 
-def _vec(**coeffs: float) -> np.ndarray:
-    v = np.zeros(len(COORDINATES))
-    for name, c in coeffs.items():
-        v[_IDX[name]] = c
-    return v
+def _vec(**coeffs) -> np.ndarray:
+    """Coefficients over :data:`COORDINATES`, shape ``(..., 10)``.
+
+    A coefficient may be an array (one value per parameter set of a batch):
+    the leading shape is the broadcast shape of the coefficients, ``()`` for
+    scalars.
+    """
+    return _coefficients(COORDINATES, coeffs)
 
 
-def _gvec(**coeffs: float) -> np.ndarray:
-    v = np.zeros(len(GROUND_INPUTS))
+def _gvec(**coeffs) -> np.ndarray:
+    """Coefficients over :data:`GROUND_INPUTS`, shape ``(..., 4)`` (as :func:`_vec`)."""
+    return _coefficients(GROUND_INPUTS, coeffs)
+
+
+def _coefficients(names, coeffs) -> np.ndarray:
+    shape = np.broadcast_shapes(*(np.shape(c) for c in coeffs.values()))
+    v = np.zeros(shape + (len(names),))
     for name, c in coeffs.items():
-        v[GROUND_INPUTS.index(name)] = c
+        v[..., names.index(name)] = c
     return v
 
 
@@ -281,6 +292,67 @@ class OutputMap:
     Dw: np.ndarray
     Dwd: np.ndarray
     Df: np.ndarray
+
+
+def output_map(params, susp: dict[str, np.ndarray]) -> OutputMap:
+    """Every named output in second-order form (:class:`OutputMap`).
+
+    Parameters
+    ----------
+    params : MotorcycleParameters or object
+        The motorcycle (``x_saddle``, ``b``, ``p`` [m], ``k_tv*`` [N/m],
+        ``c_tv*`` [N s/m]); an object whose attributes are arrays (one value
+        per parameter set of a batch) gives arrays with that leading shape.
+    susp : dict of str to numpy.ndarray
+        The suspension deflection coefficients
+        (:func:`suspension_coefficients` of the same parameters).
+
+    Returns
+    -------
+    OutputMap
+        Arrays of shape ``(..., n_outputs, 10)`` (coordinates) and
+        ``(..., n_outputs, 4)`` (ground inputs), leading shape ``()`` for
+        one parameter set.
+    """
+    P = params
+    shape = np.broadcast_shapes(*(np.shape(getattr(P, f)) for f in
+                                  ("x_saddle", "b", "p", "k_tvr", "k_tvf", "c_tvr", "c_tvf")))
+    n, ng, nf = len(COORDINATES), len(GROUND_INPUTS), len(FORCE_INPUTS)
+    rows = []  # (name, Cq, Cv, Ca, Dw, Dwd); units and descriptions from SIGNALS
+    Z = np.zeros(n)
+    Zg = np.zeros(ng)
+    for c in COORDINATES:
+        rows.append((c, _vec(**{c: 1.0}), Z, Z, Zg, Zg))
+    for c in COORDINATES:
+        rows.append((f"{c}_dot", Z, _vec(**{c: 1.0}), Z, Zg, Zg))
+    for c in COORDINATES:
+        rows.append((f"{c}_ddot", Z, Z, _vec(**{c: 1.0}), Zg, Zg))
+    for name, x in (("z_saddle", P.x_saddle), ("z_susp_r", -P.b), ("z_susp_f", P.p - P.b)):
+        a = _vec(z=1.0, mu=x)
+        rows.append((name, a, Z, Z, Zg, Zg))
+        rows.append((f"{name}_dot", Z, a, Z, Zg, Zg))
+        rows.append((f"{name}_ddot", Z, Z, a, Zg, Zg))
+    for s in ("r", "f"):
+        a = susp[s]
+        rows.append((f"defl_{s}", a, Z, Z, Zg, Zg))
+        rows.append((f"defl_{s}_dot", Z, a, Z, Zg, Zg))
+    for s in ("r", "f"):
+        k = np.asarray(getattr(P, f"k_tv{s}"), float)[..., None]
+        c = np.asarray(getattr(P, f"c_tv{s}"), float)[..., None]
+        a = _vec(**{f"z_t{s}": 1.0})
+        g = _gvec(**{f"zg_{s}": 1.0, f"e_{s}": 1.0})
+        rows.append((f"F_tire_{s}", -k * a, -c * a, Z, k * g, c * g))
+    names = tuple(r[0] for r in rows)
+
+    def stack(j, width):
+        return np.stack([np.broadcast_to(r[j], shape + (width,)) for r in rows], axis=-2)
+
+    return OutputMap(
+        names=names, units=tuple(SIGNALS[nm].unit for nm in names),
+        descriptions=tuple(SIGNALS[nm].description for nm in names),
+        Cq=stack(1, n), Cv=stack(2, n), Ca=stack(3, n), Dw=stack(4, ng), Dwd=stack(5, ng),
+        Df=np.zeros(shape + (len(names), nf)),
+    )
 
 
 class MotorcycleModel:
@@ -455,39 +527,7 @@ class MotorcycleModel:
 
     # ----------------------------------------------------------------- outputs
     def _output_map(self) -> OutputMap:
-        P = self.params
-        n, ng, nf = len(COORDINATES), len(GROUND_INPUTS), len(FORCE_INPUTS)
-        rows = []  # (name, Cq, Cv, Ca, Dw, Dwd); units and descriptions from SIGNALS
-        Z = np.zeros(n)
-        Zg = np.zeros(ng)
-        for c in COORDINATES:
-            rows.append((c, _vec(**{c: 1.0}), Z, Z, Zg, Zg))
-        for c in COORDINATES:
-            rows.append((f"{c}_dot", Z, _vec(**{c: 1.0}), Z, Zg, Zg))
-        for c in COORDINATES:
-            rows.append((f"{c}_ddot", Z, Z, _vec(**{c: 1.0}), Zg, Zg))
-        for name, x in (("z_saddle", P.x_saddle), ("z_susp_r", -P.b), ("z_susp_f", P.p - P.b)):
-            a = _vec(z=1.0, mu=x)
-            rows.append((name, a, Z, Z, Zg, Zg))
-            rows.append((f"{name}_dot", Z, a, Z, Zg, Zg))
-            rows.append((f"{name}_ddot", Z, Z, a, Zg, Zg))
-        for s in ("r", "f"):
-            a = self._susp[s]
-            rows.append((f"defl_{s}", a, Z, Z, Zg, Zg))
-            rows.append((f"defl_{s}_dot", Z, a, Z, Zg, Zg))
-        for s in ("r", "f"):
-            k, c = getattr(P, f"k_tv{s}"), getattr(P, f"c_tv{s}")
-            a = _vec(**{f"z_t{s}": 1.0})
-            g = _gvec(**{f"zg_{s}": 1.0, f"e_{s}": 1.0})
-            rows.append((f"F_tire_{s}", -k * a, -c * a, Z, k * g, c * g))
-        names, Cq, Cv, Ca, Dw, Dwd = zip(*rows)
-        units = tuple(SIGNALS[n].unit for n in names)
-        desc = tuple(SIGNALS[n].description for n in names)
-        return OutputMap(
-            names=tuple(names), units=tuple(units), descriptions=tuple(desc),
-            Cq=np.array(Cq), Cv=np.array(Cv), Ca=np.array(Ca), Dw=np.array(Dw),
-            Dwd=np.array(Dwd), Df=np.zeros((len(names), nf)),
-        )
+        return output_map(self.params, self._susp)
 
     @property
     def output_names(self) -> tuple[str, ...]:
