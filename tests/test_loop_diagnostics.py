@@ -7,6 +7,7 @@ on loops built here independently (:func:`control.stability_margins`,
 (:func:`motocontrol.road_response`).
 """
 
+import dataclasses
 import math
 import types
 
@@ -90,6 +91,88 @@ def test_skyhook_margins_against_an_independent_loop(model, sky):
     df = d.to_pandas()
     assert df.loc[0, "disk_margin"] == d.disk_margin and "phase_margin_deg_u_f" in df
     assert "disk margin" in d.table()
+
+
+def _assert_all_finite(d):
+    """Every number a LoopDiagnostics carries is finite or None (never inf or NaN)."""
+    for obj in (d, *d.margins):
+        for f in dataclasses.fields(obj):
+            v = getattr(obj, f.name)
+            if isinstance(v, np.ndarray):
+                assert np.all(np.isfinite(v)), f.name
+            elif isinstance(v, float):
+                assert math.isfinite(v), f.name
+    for m in d.margins:
+        assert m.gain_margin_db is None or math.isfinite(m.gain_margin_db)
+    assert math.isfinite(d.compliance_ratio)
+    df = d.to_pandas()
+    num = df.select_dtypes("number").astype(float).to_numpy()
+    assert not np.isinf(num).any()  # missing values are <NA>, not inf
+    text = d.table()
+    assert "inf" not in text and "nan" not in text
+
+
+def test_passive_loop_has_unbounded_margins_and_finite_figures(model):
+    # A zero controller: L = -K P = 0, so S = I at every frequency. No gain or phase
+    # crossover (None); ||S - I/2|| = 1/2 gives the balanced disk margin alpha = 2
+    # exactly, whose disk holds the whole positive real axis (gain margin None) and
+    # meets the unit circle at +-2 atan(alpha/2) = +-90 deg (closed forms).
+    zero = control.ss([], [], [], np.zeros((2, 2)), inputs=["z_susp_r_dot", "z_susp_f_dot"],
+                      outputs=["u_r", "u_f"], name="zero")
+    for loop in (cd.close_loop(model, zero), cd.passive_loop(model)):
+        d = cd.loop_diagnostics(loop)
+        for m in d.margins:
+            assert m.gain_margin is None and m.gain_margin_db is None
+            assert m.phase_margin_deg is None
+            assert m.phase_crossover_hz is None and m.gain_crossover_hz is None
+            assert m.stability_margin == pytest.approx(1.0, abs=1e-12)  # |1 + 0|
+        assert d.disk_margin == pytest.approx(2.0, rel=1e-12)
+        assert d.disk_gain_margin_db is None
+        assert d.disk_phase_margin_deg == pytest.approx(90.0, abs=1e-9)
+        assert d.sensitivity_peak == pytest.approx(1.0, abs=1e-12)
+        assert d.complementary_peak == pytest.approx(0.0, abs=1e-12)
+        _assert_all_finite(d)
+        assert "none" in d.table()
+        df = d.to_pandas()
+        assert df["disk_gain_margin_db"].isna().all() and df["phase_margin_deg_u_r"].isna().all()
+    alpha, gain_db, phase_deg, _ = cd.disk_margin(cd.loop_transfer(cd.close_loop(model, zero)))
+    assert (alpha, gain_db) == (pytest.approx(2.0, rel=1e-12), None)
+    assert phase_deg == pytest.approx(90.0, abs=1e-9)
+
+
+def test_skyhook_disk_figures_against_python_control(model, sky):
+    d = cd.loop_diagnostics(sky)
+    _assert_all_finite(d)
+    # reference: a dense evaluation of the loop transfer built independently (as above).
+    # Its Nyquist curve meets the negative real axis only at the loop's zeros on the
+    # imaginary axis (undamped modes), where it passes through the origin: no finite gain
+    # takes it to -1, so there is no gain margin (None)
+    reads = ["z_susp_r_dot", "z_susp_f_dot"]
+    P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
+    L = control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
+    w = 2 * np.pi * np.logspace(-3, 4, 140001)  # 5e-3 % apart
+    for i, a in enumerate(("u_r", "u_f")):
+        other = np.diag([0.0, 1.0] if i == 0 else [1.0, 0.0])
+        Li = control.feedback(L, control.ss([], [], [], other))[i, i]
+        H = Li(1j * w)
+        k = np.where((np.diff(np.sign(H.imag)) != 0) & (H.real[:-1] < 0))[0]
+        z = Li.zeros()
+        on_axis = np.abs(z[np.abs(z.real) < 1e-9 * np.abs(z)].imag)
+        for wk in w[k]:  # each crossing within two grid steps of such a zero
+            assert np.min(np.abs(on_axis - wk)) < 2e-4 * wk
+        assert d.margin(a).gain_margin is None and d.margin(a).phase_crossover_hz is None
+    # measured values: phase margins 106.5 / 99.7 deg, disk margin 1.515
+    assert d.margin("u_r").phase_margin_deg == pytest.approx(106.5, abs=0.05)
+    assert d.margin("u_f").phase_margin_deg == pytest.approx(99.7, abs=0.05)
+    # control.disk_margins on a dense grid around the minimum (14.5 Hz, 5 mHz apart):
+    # alpha agrees to 1e-4 relative, so the disk gain margin to 20 log10 e * 4/(4 - alpha^2)
+    # * d alpha = 3e-3 dB and the phase margin to (180/pi)/(1 + alpha^2/4) * d alpha
+    # = 6e-3 deg
+    dm, dgm, dpm = control.disk_margins(L, 2 * np.pi * np.linspace(12.0, 17.0, 1001))
+    assert d.disk_margin == pytest.approx(dm, rel=1e-4)
+    assert d.disk_margin == pytest.approx(1.515, abs=5e-4)
+    assert d.disk_gain_margin_db == pytest.approx(dgm, abs=5e-3)
+    assert d.disk_phase_margin_deg == pytest.approx(dpm, abs=1e-2)
 
 
 def test_sampled_skyhook_loses_the_half_sample_of_the_hold(model, sky):
@@ -220,8 +303,13 @@ def test_compare_shows_margins(model, sky):
     d = comp.diagnostics["skyhook"]
     assert d.disk_margin == pytest.approx(cd.loop_diagnostics(sky).disk_margin, rel=1e-12)
     assert "skyhook" in comp.margins_table() and "passive" in comp.margins_table()
+    # the passive loop has no crossover: its phase margins show as none, not inf
+    passive_row = [r for r in comp.margins_table().splitlines() if r.startswith("passive")][0]
+    assert "none/none" in passive_row and "inf" not in comp.margins_table()
     df = comp.margins_to_pandas()
     assert list(df["controller"]) == ["passive", "skyhook"]
+    assert df["phase_margin_deg_u_r"].isna().tolist() == [True, False]
+    assert not np.isinf(df.select_dtypes("number").astype(float).to_numpy()).any()
 
 
 def test_bad_inputs(model, sky):

@@ -139,7 +139,8 @@ class Comparison:
         -------
         str
             Per loop: the MIMO disk margin [-], the loop-at-a-time phase
-            margins at u_r/u_f [deg], the peaks of S and T [-], the static
+            margins at u_r/u_f [deg] (``none`` without a gain crossover,
+            as for the passive loop), the peaks of S and T [-], the static
             compliance over the passive bike's [-] and whether the
             controller is stable by itself.
         """
@@ -147,7 +148,8 @@ class Comparison:
                 "compliance / passive", "controller")
         rows = []
         for name, d in self.diagnostics.items():
-            pm = "/".join(f"{m.phase_margin_deg:.0f}" for m in d.margins)
+            pm = "/".join("none" if m.phase_margin_deg is None else f"{m.phase_margin_deg:.0f}"
+                          for m in d.margins)
             rows.append((name, f"{d.disk_margin:.3f}", pm, f"{d.sensitivity_peak:.2f}",
                          f"{d.complementary_peak:.2f}", f"{d.compliance_ratio:.3g}",
                          "stable" if d.controller_stable else "UNSTABLE"))
@@ -160,12 +162,18 @@ class Comparison:
         -------
         pandas.DataFrame
             The columns of :meth:`LoopDiagnostics.to_pandas`, one row per
-            loop (passive first).
+            loop (passive first); a value a loop lacks (an unbounded
+            margin, an actuator it does not drive) is ``<NA>`` in a
+            nullable ``Float64`` column, never NaN or inf.
         """
         import pandas as pd
 
         frames = [d.to_pandas() for d in self.diagnostics.values()]
-        return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+        if not frames:
+            return pd.DataFrame()
+        df = pd.concat(frames, ignore_index=True)
+        gaps = [c for c in df.columns if df[c].dtype == float and df[c].isna().any()]
+        return df.astype({c: "Float64" for c in gaps})
 
     def table(self, full: bool = False) -> str:
         """Text table: compact (one line per loop and speed) or every row.

@@ -191,11 +191,13 @@ class ActuatorMargins:
     ----------
     actuator : str
         ``"u_r"`` or ``"u_f"``.
-    gain_margin : float
-        Gain margin [-] (factor; ``inf`` when the phase never crosses
-        -180 deg).
-    phase_margin_deg : float
-        Phase margin [deg] (``inf`` when the gain never crosses 1).
+    gain_margin : float or None
+        Gain margin [-] (factor). None: no phase crossover (the phase of
+        the loop never reaches -180 deg on the grid), the gain may grow
+        without bound.
+    phase_margin_deg : float or None
+        Phase margin [deg]. None: no gain crossover (``|L|`` never
+        crosses 1), the phase may change without bound.
     stability_margin : float
         Least distance of the loop's Nyquist curve to -1 [-].
     phase_crossover_hz : float or None
@@ -205,16 +207,16 @@ class ActuatorMargins:
     """
 
     actuator: str
-    gain_margin: float
-    phase_margin_deg: float
+    gain_margin: float | None
+    phase_margin_deg: float | None
     stability_margin: float
     phase_crossover_hz: float | None
     gain_crossover_hz: float | None
 
     @property
-    def gain_margin_db(self) -> float:
-        """The gain margin in dB (``inf`` when it is infinite)."""
-        return 20 * math.log10(self.gain_margin) if math.isfinite(self.gain_margin) else math.inf
+    def gain_margin_db(self) -> float | None:
+        """The gain margin in dB (None: no phase crossover, the gain may grow without bound)."""
+        return None if self.gain_margin is None else 20 * math.log10(self.gain_margin)
 
 
 @dataclass(frozen=True)
@@ -230,11 +232,16 @@ class LoopDiagnostics:
     disk_margin : float
         MIMO balanced disk margin at the plant input [-] (alpha: the loop
         is stable for simultaneous gain and phase changes in the disk of
-        that size at every actuator; 2 is the most a loop can have).
-    disk_gain_margin_db : float
-        Its gain margin [dB].
+        that size at every actuator; 2 is the most a loop can have whose
+        return vanishes at some frequency, as a strictly proper one does).
+    disk_gain_margin_db : float or None
+        Its symmetric gain margin [dB], ``20 log10((2 + alpha)/(2 -
+        alpha))``. None: unbounded (a disk margin of 2 or more, e.g. the
+        passive loop ``L = 0``: the disk then holds the whole positive
+        real axis, any gain factor in (0, inf) is tolerated).
     disk_phase_margin_deg : float
-        Its phase margin [deg].
+        Its phase margin [deg], ``2 atan(alpha/2)``: finite for every
+        disk margin (90 at 2, below 180 above).
     disk_margin_hz : float
         Frequency of the smallest disk margin [Hz].
     sensitivity_peak : float
@@ -268,7 +275,7 @@ class LoopDiagnostics:
     name: str
     margins: tuple
     disk_margin: float
-    disk_gain_margin_db: float
+    disk_gain_margin_db: float | None
     disk_phase_margin_deg: float
     disk_margin_hz: float
     sensitivity_peak: float
@@ -316,18 +323,20 @@ class LoopDiagnostics:
         -------
         str
             Loop-at-a-time gain [dB] and phase [deg] margins per actuator,
-            the disk margin, the S and T peaks, the compliance ratio.
+            the disk margin, the S and T peaks, the compliance ratio; an
+            unbounded margin (no crossover, or a disk margin of 2 or more)
+            shows as ``none``.
         """
         head = ("actuator", "GM [dB]", "PM [deg]", "at [Hz]", "min |1+L|")
-        rows = [(m.actuator, f"{m.gain_margin_db:.1f}", f"{m.phase_margin_deg:.1f}",
+        rows = [(m.actuator, _fmt(m.gain_margin_db, ".1f"), _fmt(m.phase_margin_deg, ".1f"),
                  "-" if m.gain_crossover_hz is None else f"{m.gain_crossover_hz:.2f}",
                  f"{m.stability_margin:.3f}") for m in self.margins]
         cp = self.controller_poles
         worst = ("-" if cp.size == 0 else
                  f"{(np.abs(cp).max() if self.controller_dt > 0 else cp.real.max()):.4g}")
         lines = [text_table(head, rows, right=(1, 2, 3, 4)), "",
-                 f"disk margin {self.disk_margin:.3f} (+-{self.disk_gain_margin_db:.1f} dB, "
-                 f"+-{self.disk_phase_margin_deg:.1f} deg) at {self.disk_margin_hz:.2f} Hz",
+                 f"disk margin {self.disk_margin:.3f} (+-{_fmt(self.disk_gain_margin_db, '.1f')}"
+                 f" dB, +-{self.disk_phase_margin_deg:.1f} deg) at {self.disk_margin_hz:.2f} Hz",
                  f"peak |S| {self.sensitivity_peak:.3f} at {self.sensitivity_peak_hz:.2f} Hz, "
                  f"peak |T| {self.complementary_peak:.3f} at {self.complementary_peak_hz:.2f} Hz",
                  f"static compliance {self.static_compliance:.4g} m/N, "
@@ -348,8 +357,11 @@ class LoopDiagnostics:
             ``static_compliance_m_per_n``, ``passive_compliance_m_per_n``,
             ``compliance_ratio``, ``controller_stable``, then per actuator
             ``gain_margin_db_<u>``, ``phase_margin_deg_<u>``,
-            ``gain_crossover_hz_<u>`` (NaN without a crossing),
-            ``stability_margin_<u>``.
+            ``gain_crossover_hz_<u>``, ``stability_margin_<u>``. The
+            columns that may lack a value (``disk_gain_margin_db``, the
+            per-actuator gain and phase margins and the crossover
+            frequency) have pandas' nullable ``Float64`` type, ``<NA>`` for
+            an unbounded margin or a missing crossing.
         """
         import pandas as pd
 
@@ -366,10 +378,13 @@ class LoopDiagnostics:
         for m in self.margins:
             row[f"gain_margin_db_{m.actuator}"] = m.gain_margin_db
             row[f"phase_margin_deg_{m.actuator}"] = m.phase_margin_deg
-            row[f"gain_crossover_hz_{m.actuator}"] = (np.nan if m.gain_crossover_hz is None
-                                                      else m.gain_crossover_hz)
+            row[f"gain_crossover_hz_{m.actuator}"] = m.gain_crossover_hz
             row[f"stability_margin_{m.actuator}"] = m.stability_margin
-        return pd.DataFrame([row])
+        df = pd.DataFrame([row])
+        optional = ["disk_gain_margin_db"] + [f"{c}_{m.actuator}" for m in self.margins
+                                              for c in ("gain_margin_db", "phase_margin_deg",
+                                                        "gain_crossover_hz")]
+        return df.astype({c: "Float64" for c in optional})
 
     def plot(self, *, fig=None) -> control.ControlPlot:
         """Largest singular values of S and T, and the disk margin, against frequency.
@@ -409,6 +424,11 @@ class LoopDiagnostics:
         ax.grid(True, which="both", alpha=0.25)
         fig.suptitle(f"{self.name}: loop at the plant input (u_r, u_f)")
         return control.ControlPlot(lines, axes, fig)
+
+
+def _fmt(value, spec: str) -> str:
+    """A margin for a table: ``none`` when it is unbounded (None)."""
+    return "none" if value is None else format(value, spec)
 
 
 def _grid(L, dt: float, frequencies_hz, dense: bool = False) -> np.ndarray:
@@ -482,33 +502,60 @@ def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargin
         sm = min(sm, float(res.fun))
     with np.errstate(divide="ignore"):
         gm = 1.0 / np.abs(ev(w180)) if w180.size else np.zeros(0)
+    # a phase "crossing" where |L| vanishes is no crossover (no gain reaches -1 there)
+    finite = np.isfinite(gm)
+    gm, w180 = gm[finite], w180[finite]
     pm = np.remainder(np.angle(ev(wc), deg=True), 360.0) - 180.0 if wc.size else np.zeros(0)
+    gain = phase = wpc = wgc = None  # None: no crossover, the margin is unbounded
     if gm.size:
         g = int(np.argmin(np.abs(np.log(gm))))
         gain, wpc = float(gm[g]), float(w180[g]) / (2 * np.pi)
-    else:
-        gain, wpc = math.inf, None
     if pm.size:
         p = int(np.argmin(np.abs(pm)))
         phase, wgc = float(pm[p]), float(wc[p]) / (2 * np.pi)
-    else:
-        phase, wgc = math.inf, None
     return ActuatorMargins(actuator, gain, phase, sm, wpc, wgc)
+
+
+#: Relative tolerance below 2 at which a balanced disk margin counts as 2 (unbounded gain).
+_DISK_TWO_RTOL = 1e-9
+
+
+def _disk_gain_phase(alpha: float) -> tuple:
+    """Symmetric gain margin [dB] (None if unbounded) and phase margin [deg] of a balanced disk.
+
+    The balanced disk of size ``alpha`` (skew 0) meets the real axis at
+    ``(2 - alpha)/(2 + alpha)`` and ``(2 + alpha)/(2 - alpha)`` and the unit
+    circle at the phases ``+- 2 atan(alpha/2)`` (Seiler, Packard and
+    Gahinet 2020; what :func:`control.disk_margins` gives for ``alpha < 2``).
+    From ``alpha = 2`` on, the disk holds the whole positive real axis: every
+    gain factor is tolerated (None); the phase margin stays finite, 90 deg at
+    2 and below 180 deg above.
+    """
+    phase = math.degrees(2 * math.atan(alpha / 2))
+    if alpha >= 2 * (1 - _DISK_TWO_RTOL):
+        return None, phase
+    return 20 * math.log10((2 + alpha) / (2 - alpha)), phase
 
 
 def _disk(L, f: np.ndarray, refine: bool = True):
     """Balanced disk margin on the grid, its minimum refined between grid neighbours."""
     w = 2 * np.pi * f
-    dm, dgm, dpm = control.disk_margins(L, w, skew=0.0, returnall=True)
+    dm = np.asarray(control.disk_margins(L, w, skew=0.0, returnall=True)[0], float)
     k = int(np.argmin(dm))
+    alpha, f_at = float(dm[k]), float(f[k])
     if refine and f.size > 2:
         lo, hi = f[max(k - 1, 0)], f[min(k + 1, f.size - 1)]
         fr = np.linspace(lo, hi, 41)
-        d2, g2, p2 = control.disk_margins(L, 2 * np.pi * fr, skew=0.0, returnall=True)
+        d2 = np.asarray(control.disk_margins(L, 2 * np.pi * fr, skew=0.0, returnall=True)[0])
         j = int(np.argmin(d2))
-        if d2[j] < dm[k]:
-            return float(d2[j]), float(g2[j]), float(p2[j]), float(fr[j]), dm
-    return float(dm[k]), float(dgm[k]), float(dpm[k]), float(f[k]), dm
+        if d2[j] < alpha:
+            alpha, f_at = float(d2[j]), float(fr[j])
+    if not math.isfinite(alpha):
+        # ||S - I/2|| = 0 at every grid frequency: a loop L = I, not a plant of the model
+        raise ValueError("the balanced disk margin of the loop is infinite on the grid "
+                         "(S = (I + L)^-1 equals I/2 at every frequency): no margin to report")
+    gain_db, phase_deg = _disk_gain_phase(alpha)
+    return alpha, gain_db, phase_deg, f_at, dm
 
 
 def disk_margin(L, *, frequencies_hz=None) -> tuple:
@@ -529,18 +576,22 @@ def disk_margin(L, *, frequencies_hz=None) -> tuple:
     Returns
     -------
     alpha : float
-        The disk margin [-] (0 to 2).
-    gain_margin_db : float
-        Its symmetric gain margin [dB].
+        The disk margin [-] (0 to 2 for a loop whose return vanishes at
+        some frequency, as a strictly proper one does).
+    gain_margin_db : float or None
+        Its symmetric gain margin [dB], ``20 log10((2 + alpha)/(2 -
+        alpha))``; None from ``alpha = 2`` on (every gain factor in (0,
+        inf) is tolerated).
     phase_margin_deg : float
-        Its phase margin [deg].
+        Its phase margin [deg], ``2 atan(alpha/2)`` (90 at ``alpha = 2``).
     frequency_hz : float
         Where it is smallest [Hz].
 
     Raises
     ------
     ValueError
-        If ``L`` is not square or the grid is bad.
+        If ``L`` is not square, the grid is bad, or the disk margin is
+        infinite (``(I + L)^-1 = I/2`` at every grid frequency).
 
     See Also
     --------
