@@ -289,8 +289,10 @@ def test_plots_are_control_plots(model, sky):
     d = cd.loop_diagnostics(sky)
     cp = d.plot()
     assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (2, 1)
-    # the S curve drawn is the largest singular value on the grid
-    np.testing.assert_array_equal(cp.lines[0, 0][0].get_ydata(), d.sensitivity)
+    # the S curve drawn is the largest singular value on the grid's positive frequencies
+    # (the static point, first on the grid, has no place on the log axis)
+    assert d.frequencies_hz[0] == 0 and np.all(d.frequencies_hz[1:] > 0)
+    np.testing.assert_array_equal(cp.lines[0, 0][0].get_ydata(), d.sensitivity[1:])
     n = cd.road_norms(sky, mc.kmh(80), "C", outputs=["a_w", "F_tire_r", "F_tire_f"])
     cp = n.plot()
     assert cp.axes.shape == (1, 3)
@@ -339,3 +341,59 @@ def test_bad_inputs(model, sky):
     with pytest.raises(ValueError, match=r"\['defl_r', 'defl_f', 'u_r', 'u_f'\] respond"):
         cd.road_norms(loop, 20.0, "C")
     assert cd.road_norms(loop, 20.0, "C", outputs=["a_w", "F_tire_f"]).rms("a_w") > 0
+
+
+@pytest.fixture(scope="module")
+def hinf6_loop(model):
+    return cd.close_loop(model, cd.hinf_design(model, order=6).controller)
+
+
+def test_grid_reaches_dc_where_the_hinf_extremum_lies(model, hinf6_loop):
+    d = cd.loop_diagnostics(hinf6_loop)
+    _assert_all_finite(d)
+    assert d.frequencies_hz[0] == 0.0  # no integrator in the loop: the static point is on it
+    # reference: the loop transfer built here (-K P, python-control's series) evaluated
+    # independently on a dense grid, 1e-5 Hz to 1 kHz (400 points per decade), plus w = 0
+    K = hinf6_loop.controller
+    reads = list(K.input_labels)
+    L = -(K * model.ride_state_space(reads)[reads, ["u_r", "u_f"]])
+    f = np.concatenate([[0.0], np.logspace(-5, 3, 3201)])
+    dm = control.disk_margins(L, 2 * np.pi * f, skew=0.0, returnall=True)[0]
+    S = control.feedback(control.ss([], [], [], np.eye(2)), L)
+    sv = np.linalg.svd(np.moveaxis(S(2j * np.pi * f), -1, 0), compute_uv=False)[:, 0]
+    # both extrema are static; 0 Hz is on both grids, so they agree to the round-off of
+    # the two evaluations (1e-9), and the dense grid finds nothing lower / higher
+    assert f[np.argmin(dm)] == 0.0 and f[np.argmax(sv)] == 0.0
+    assert d.disk_margin_hz == 0.0 and d.sensitivity_peak_hz == 0.0
+    assert d.disk_margin == pytest.approx(dm.min(), rel=1e-9)
+    assert d.sensitivity_peak == pytest.approx(sv.max(), rel=1e-9)
+    # the old grid from 0.01 Hz put the minimum on its edge, 2e-4 relative too high
+    # ((0.01 Hz / 0.6 Hz)^2, the controller's slowest pole -3.9 rad/s)
+    old = cd.loop_diagnostics(hinf6_loop, frequencies_hz=np.logspace(-2, 3, 251))
+    assert old.disk_margin_hz == pytest.approx(0.01, rel=1e-12)
+    assert old.disk_margin / d.disk_margin - 1 == pytest.approx(2e-4, rel=0.1)
+    # the loop at u_r (u_f closed) is real negative at DC: a gain 1/|L_r(0)| moves a real
+    # closed-loop pole through the origin. Reference: the DC gain of the loop built here
+    Lr = control.feedback(L, control.ss([], [], [], np.diag([0.0, 1.0])))[0, 0]
+    L0 = complex(Lr(0))
+    assert L0.real < 0 and abs(L0.imag) < 1e-12
+    m = d.margin("u_r")
+    assert m.phase_crossover_hz == 0.0
+    assert m.gain_margin == pytest.approx(-1 / L0.real, rel=1e-9)
+    assert m.gain_margin_db == pytest.approx(4.7, abs=0.05)
+    assert m.stability_margin == pytest.approx(min(np.abs(1 + Lr(2j * np.pi * f))), rel=1e-9)
+
+
+def test_low_edge_below_the_slowest_pole():
+    from motocontrol.control._grid import LOW_FLOOR_HZ, low_edge
+
+    # two decades below a pole at 1e-3 Hz; none at the origin, so DC is kept
+    assert low_edge([-2 * np.pi * 1e-3, -2 * np.pi * 5.0], 1e-2) == (pytest.approx(1e-5), True)
+    # poles above 1 Hz leave the nominal edge; an integrator drops the static point
+    assert low_edge([-2 * np.pi * 3.0, 0.0], 1e-2) == (1e-2, False)
+    assert low_edge([], 1e-2) == (1e-2, True)
+    assert low_edge([-1e-12], 1e-2) == (1e-2, False)  # an integrator does not lower it
+    # a pole slower than the floor counts as one at the origin (no DC); a faster one
+    # sets the edge, not lower than the floor
+    assert low_edge([-2 * np.pi * 1e-7], 1e-2) == (1e-2, False)
+    assert low_edge([-2 * np.pi * 1e-5], 1e-2) == (LOW_FLOOR_HZ, True)

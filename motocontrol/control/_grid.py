@@ -56,6 +56,47 @@ def refined_grid(poles, f_lo: float, f_hi: float, *, per_decade: int = 100,
     return np.unique(np.concatenate(grids))
 
 
+#: Lowest frequency [Hz] a grid reaches below its nominal edge; a pole slower than this
+#: counts as a pole at zero frequency (an integrator: no static value).
+LOW_FLOOR_HZ = 1e-6
+
+
+def low_edge(poles, f_lo: float, *, decades_below: float = 2.0) -> tuple:
+    """The lower edge [Hz] of a grid that reaches below every pole, and whether DC is finite.
+
+    A response is flat, up to ``(f/f_p)^2`` relative, far below its slowest
+    pole ``f_p``; its magnitude is a function of ``omega^2``, so between
+    zero and an edge ``decades_below`` decades under the slowest pole it
+    moves monotonically to that order, and an extremum there lies at one
+    end. The grid then runs from ``min(f_lo, f_p 10^-decades_below)``
+    (not below :data:`LOW_FLOOR_HZ`), and the static point ``f = 0`` is
+    added when no pole lies at zero frequency (slower than
+    :data:`LOW_FLOOR_HZ`: an integrator, whose static value is infinite).
+
+    Parameters
+    ----------
+    poles : array_like
+        Poles [1/s] (s-plane) of the responses the grid samples.
+    f_lo : float
+        Nominal lower edge [Hz], > 0.
+    decades_below : float
+        How far under the slowest pole the edge goes [decades].
+
+    Returns
+    -------
+    f_edge : float
+        The lower edge [Hz], in ``[LOW_FLOOR_HZ, f_lo]``.
+    static : bool
+        True if no pole lies at zero frequency: the grid may include 0.
+    """
+    fp = np.abs(np.asarray(poles, complex).ravel()) / (2 * np.pi)
+    fp = fp[np.isfinite(fp)]
+    static = not np.any(fp < LOW_FLOOR_HZ)
+    slow = fp[fp >= LOW_FLOOR_HZ]
+    edge = f_lo if slow.size == 0 else min(f_lo, float(slow.min()) * 10.0 ** -decades_below)
+    return max(edge, LOW_FLOOR_HZ), static
+
+
 def trapezoid(y: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Trapezoidal rule along the last axis.
 

@@ -30,7 +30,16 @@ plant from the actuator forces to the signals the controller reads
 * the controller's own poles and whether it is stable by itself.
 
 The frequency grid (:func:`loop_diagnostics`, ``frequencies_hz``):
-0.01 Hz to 1 kHz (or the Nyquist frequency of a discrete controller),
+0 Hz (the static point, left out when ``L`` has a pole at zero frequency:
+an integrator, slower than 1e-6 Hz), then from 0.01 Hz, or two decades
+below the slowest pole of ``S`` (the closed loop's poles and, its zeros,
+the loop's; at the least 1e-6 Hz) if that is lower, to 1 kHz (or the
+Nyquist frequency of a discrete controller): below its slowest pole a
+response moves as ``(f/f_p)^2``, monotonically, so an extremum under the
+grid's first positive frequency is at 0 Hz, which the grid holds (an
+H-infinity design's disk margin and ``|S|`` peak are static: at the old
+0.01 Hz edge they were 2e-4 off, and the loop-at-a-time gain margin, a
+real pole crossing the origin, was missed). On it,
 50 log-spaced points per decade, plus 21 evenly spaced points over +- 12
 half-power bandwidths around every lightly damped pole of the closed loop
 and 21 more tangent-spaced ones, densest at the resonance (0.15 bandwidth
@@ -58,7 +67,7 @@ from .._text import text_table
 from ..model import MotorcycleModel
 from ..signals import COORDINATES
 from ._checks import ControlDesignError, check_stable
-from ._grid import refined_grid
+from ._grid import low_edge, refined_grid
 
 __all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnostics",
            "disk_margin", "static_compliance", "check_disk_margin"]
@@ -66,6 +75,10 @@ __all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnost
 #: The plant inputs a controller may drive, in order.
 ACTUATORS = ("u_r", "u_f")
 _F_LO, _F_HI = 1e-2, 1e3
+#: |L| below this share of its peak on the grid is a zero of the loop, not a crossover.
+_ZERO_LOOP_RTOL = 1e-8
+#: Relative tolerance below 2 at which a balanced disk margin counts as 2 (unbounded gain).
+_DISK_TWO_RTOL = 1e-9
 
 
 def _parts(loop):
@@ -201,7 +214,9 @@ class ActuatorMargins:
     stability_margin : float
         Least distance of the loop's Nyquist curve to -1 [-].
     phase_crossover_hz : float or None
-        Frequency of the gain margin [Hz] (None without a crossing).
+        Frequency of the gain margin [Hz] (None without a crossing; 0
+        when the loop is real negative at DC: a real closed-loop pole
+        crosses the origin at that gain).
     gain_crossover_hz : float or None
         Frequency of the phase margin [Hz] (None without a crossing).
     """
@@ -243,7 +258,7 @@ class LoopDiagnostics:
         Its phase margin [deg], ``2 atan(alpha/2)``: finite for every
         disk margin (90 at 2, below 180 above).
     disk_margin_hz : float
-        Frequency of the smallest disk margin [Hz].
+        Frequency of the smallest disk margin [Hz] (0: the static point).
     sensitivity_peak : float
         Peak of the largest singular value of ``S = (I + L)^-1`` [-].
     sensitivity_peak_hz : float
@@ -265,7 +280,8 @@ class LoopDiagnostics:
     controller_dt : float
         The controller's sample time [s] (0: continuous).
     frequencies_hz : numpy.ndarray
-        The evaluation grid [Hz].
+        The evaluation grid [Hz]: by default from 0 (the static point,
+        unless the loop has an integrator; module notes).
     sensitivity, complementary : numpy.ndarray
         Largest singular values of S and T on the grid [-].
     disk_margins : numpy.ndarray
@@ -399,24 +415,28 @@ class LoopDiagnostics:
         control.ControlPlot
             Two axes in a column: ``sigma_max(S)`` and ``sigma_max(T)``
             [-] (log-log), and the disk margin [-] per frequency with its
-            minimum marked.
+            minimum marked; the grid's positive frequencies (a minimum at
+            the static point 0 Hz is marked at the lowest of them).
         """
         fig = new_figure(fig, (7.5, 6.0))
         axes = np.atleast_2d(fig.subplots(2, 1, sharex=True, squeeze=False))
         lines = np.empty(axes.shape, dtype=object)
-        f = self.frequencies_hz
+        pos = self.frequencies_hz > 0  # the static point (0 Hz) has no place on a log axis
+        f = self.frequencies_hz[pos]
         ax = axes[0, 0]
-        lines[0, 0] = (ax.loglog(f, self.sensitivity, label=f"S, peak {self.sensitivity_peak:.3g}")
-                       + ax.loglog(f, self.complementary,
+        lines[0, 0] = (ax.loglog(f, self.sensitivity[pos],
+                                 label=f"S, peak {self.sensitivity_peak:.3g}")
+                       + ax.loglog(f, self.complementary[pos],
                                    label=f"T, peak {self.complementary_peak:.3g}"))
         ax.set_ylabel("largest singular value [-]")
         ax.legend(fontsize="small")
         ax.grid(True, which="both", alpha=0.25)
         ax = axes[1, 0]
-        lines[1, 0] = (ax.semilogx(f, self.disk_margins, label="disk margin")
-                       + ax.semilogx([self.disk_margin_hz], [self.disk_margin], "o",
-                                     label=f"min {self.disk_margin:.3g} at "
-                                           f"{self.disk_margin_hz:.3g} Hz"))
+        at = "0 Hz (static, drawn at the lowest frequency)" if self.disk_margin_hz == 0 else \
+            f"{self.disk_margin_hz:.3g} Hz"
+        lines[1, 0] = (ax.semilogx(f, self.disk_margins[pos], label="disk margin")
+                       + ax.semilogx([max(self.disk_margin_hz, f[0])], [self.disk_margin], "o",
+                                     label=f"min {self.disk_margin:.3g} at {at}"))
         ax.set_ylabel("balanced disk margin [-]")
         ax.set_xlabel("frequency [Hz]")
         ax.set_ylim(0, min(2.5, max(1.2 * float(np.max(self.disk_margins)), 0.1)))
@@ -447,14 +467,21 @@ def _grid(L, dt: float, frequencies_hz, dense: bool = False) -> np.ndarray:
     closed = control.ss([], [], [], np.eye(n), dt=L.dt).feedback(L)
     # S, T and the disk margin peak at the closed loop's resonances; the crossings
     # of the loop-at-a-time margins also need the loop's own
-    poles = np.zeros(0)
-    if L.nstates:
-        poles = np.concatenate([closed.poles(), L.poles()]) if dense else closed.poles()
+    closed_poles = closed.poles() if L.nstates else np.zeros(0)
+    loop_poles = L.poles() if L.nstates else np.zeros(0)
     if dt > 0:  # z-plane poles to s-plane
-        poles = np.log(poles[poles != 0].astype(complex)) / dt
+        closed_poles, loop_poles = (np.log(p[p != 0].astype(complex)) / dt
+                                    for p in (closed_poles, loop_poles))
+    # S = (I + L)^-1 has the closed loop's poles and, as zeros, the loop's: the grid
+    # reaches two decades below the slowest of them and includes DC unless L has
+    # an integrator (the extremum of a curve flat at low frequency is then at 0 Hz)
+    f_lo, static = low_edge(np.concatenate([closed_poles, loop_poles]), _F_LO)
+    poles = np.concatenate([closed_poles, loop_poles]) if dense else closed_poles
     if dense:
-        return refined_grid(poles, _F_LO, f_hi)
-    return refined_grid(poles, _F_LO, f_hi, per_decade=50, points=21, centre_points=21)
+        f = refined_grid(poles, f_lo, f_hi)
+    else:
+        f = refined_grid(poles, f_lo, f_hi, per_decade=50, points=21, centre_points=21)
+    return np.concatenate([[0.0], f]) if static else f
 
 
 def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargins:
@@ -500,11 +527,12 @@ def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargin
     if hi > lo:
         res = scipy.optimize.minimize_scalar(dist, bounds=(lo, hi), method="bounded")
         sm = min(sm, float(res.fun))
-    with np.errstate(divide="ignore"):
-        gm = 1.0 / np.abs(ev(w180)) if w180.size else np.zeros(0)
-    # a phase "crossing" where |L| vanishes is no crossover (no gain reaches -1 there)
-    finite = np.isfinite(gm)
-    gm, w180 = gm[finite], w180[finite]
+    # a phase "crossing" where the curve passes through the origin (a zero of the loop on
+    # the imaginary axis or at DC, |L| at round-off, below 1e-8 of its peak on the grid)
+    # is no crossover: no finite gain takes that point to -1
+    mag180 = np.abs(ev(w180)) if w180.size else np.zeros(0)
+    keep = mag180 > _ZERO_LOOP_RTOL * float(np.abs(H).max())
+    gm, w180 = 1.0 / mag180[keep], w180[keep]
     pm = np.remainder(np.angle(ev(wc), deg=True), 360.0) - 180.0 if wc.size else np.zeros(0)
     gain = phase = wpc = wgc = None  # None: no crossover, the margin is unbounded
     if gm.size:
@@ -514,10 +542,6 @@ def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargin
         p = int(np.argmin(np.abs(pm)))
         phase, wgc = float(pm[p]), float(wc[p]) / (2 * np.pi)
     return ActuatorMargins(actuator, gain, phase, sm, wpc, wgc)
-
-
-#: Relative tolerance below 2 at which a balanced disk margin counts as 2 (unbounded gain).
-_DISK_TWO_RTOL = 1e-9
 
 
 def _disk_gain_phase(alpha: float) -> tuple:
@@ -732,9 +756,11 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
     loop : ClosedLoop
         A linear closed loop (:func:`~motocontrol.control.close_loop`).
     frequencies_hz : array_like, optional
-        Evaluation grid [Hz] (default the refined grid of the module notes:
-        0.01 Hz - 1 kHz, 50 points per decade, 42 points around every
-        lightly damped pole, the disk margin's minimum refined).
+        Evaluation grid [Hz], positive (default the refined grid of the
+        module notes: 0 Hz unless the loop has an integrator, then 0.01 Hz
+        or two decades below the slowest pole - 1 kHz, 50 points per
+        decade, 42 points around every lightly damped pole, the disk
+        margin's minimum refined).
 
     Returns
     -------
