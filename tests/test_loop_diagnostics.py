@@ -9,6 +9,7 @@ on loops built here independently (:func:`control.stability_margins`,
 
 import dataclasses
 import math
+import re
 import types
 
 import control
@@ -397,3 +398,66 @@ def test_low_edge_below_the_slowest_pole():
     # sets the edge, not lower than the floor
     assert low_edge([-2 * np.pi * 1e-7], 1e-2) == (1e-2, False)
     assert low_edge([-2 * np.pi * 1e-5], 1e-2) == (LOW_FLOOR_HZ, True)
+
+
+def test_sampled_skyhook_band_norms_near_the_continuous_ones(model, sky):
+    U = mc.kmh(80)
+    cont = cd.road_norms(sky, U, "C")
+    T = 1e-3
+    loop = cd.close_loop(model, control.c2d(cd.skyhook(2000.0), T))
+    n = cd.road_norms(loop, U, "C")
+    assert n.sample_time == T and n.nyquist_hz == pytest.approx(500.0, rel=1e-12)
+    assert n.outputs == cont.outputs and n.band_hz == cont.band_hz
+    # reference: the continuous loop's band norms. The zero-order hold delays the force by
+    # about T/2, a phase error of 2 pi f T/2: 0.016 rad at the 5 Hz of the skyhook's
+    # crossovers, 0.05 rad at the 15 Hz of its disk-margin minimum, where the damper
+    # shapes the response and the band RMS accrues; the error is that phase times the
+    # controller's share of the response, so 1 % bounds it (measured up to 0.43 % for the
+    # RMS, 0.86 % for the peaks: F_tire_r's at the band's top, 80 Hz, where the phase
+    # error is 0.25 rad but the damper's share small)
+    np.testing.assert_allclose(n.rms_band, cont.rms_band, rtol=1e-2)
+    np.testing.assert_allclose(n.hinf_band, cont.hinf_band, rtol=1e-2)
+    np.testing.assert_allclose(n.h2_band, cont.h2_band, rtol=1e-2)
+    # the same sample-instant response through the package's other random-road path
+    # (road_response over the band as a wavenumber band): two trapezoidal rules, 1e-3
+    lo, hi = n.band_hz
+    ref = mc.road_response(loop, "C", U, ["z_saddle_ddot"], weighting="Wk",
+                           n_range=(lo / U, hi / U)).rms[0]
+    assert n.rms("a_w") == pytest.approx(ref, rel=1e-3)
+    # with a one-sample computation delay (1.5 samples in all) the a_w error grows
+    late = cd.road_norms(cd.close_loop(model, control.c2d(cd.skyhook(2000.0), T),
+                                       computation_delay=True), U, "C")
+    assert (abs(late.rms("a_w") / cont.rms("a_w") - 1)
+            > abs(n.rms("a_w") / cont.rms("a_w") - 1))
+    # band figures only: the others are None, refused by name, <NA> in the frame
+    for v in (n.rms_unlimited, n.h2_pade, n.tail, n.hinf_unlimited, n.f_max_hz):
+        assert v is None
+    with pytest.raises(ValueError, match="band norms only"):
+        n.rms("a_w", "unlimited")
+    with pytest.raises(ValueError, match="band norms only"):
+        n.tire_load_percent("pade")
+    assert all(math.isfinite(v) for v in n.tire_load_percent("band"))
+    df = n.to_pandas()
+    assert df["rms_unlimited"].isna().all() and not df["rms_band"].isna().any()
+    assert df.attrs["sample_time_s"] == T
+    assert "Nyquist 500 Hz" in n.table() and not re.search(r"\b(inf|nan)\b", n.table())
+
+
+def test_sampled_norms_refuse_what_needs_frequencies_above_nyquist(model):
+    U = mc.kmh(80)
+    slow = cd.close_loop(model, control.c2d(cd.skyhook(2000.0), 1e-2))  # Nyquist 50 Hz
+    with pytest.raises(ValueError, match=r"band_hz .* above the Nyquist frequency 50 Hz"):
+        cd.road_norms(slow, U, "C")  # the default band ends at 80 Hz
+    n = cd.road_norms(slow, U, "C", band_hz=(0.5, 50.0))
+    assert n.band_hz == (0.5, 50.0) and np.all(np.isfinite(n.rms_band))
+    with pytest.raises(ValueError, match="f_max_hz"):
+        cd.road_norms(slow, U, "C", band_hz=(0.5, 50.0), f_max_hz=1e3)
+
+
+@pytest.mark.usefixtures("no_show_and_close")
+def test_sampled_norms_plot_the_band_only(model):
+    n = cd.road_norms(cd.close_loop(model, control.c2d(cd.skyhook(2000.0), 1e-3)),
+                      mc.kmh(80), "C", outputs=["a_w", "F_tire_r"])
+    cp = n.plot()
+    bars = list(cp.lines[0, 0][0])
+    assert len(bars) == 1 and bars[0].get_height() == pytest.approx(n.rms("a_w"), rel=1e-12)

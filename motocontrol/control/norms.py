@@ -33,6 +33,20 @@ velocity is ``G_y(s) = W(s) (H_f(s) + H_r(s) exp(-s p/U)) / s`` (W the ISO
   ``f_max_hz`` bounded by the envelope tail; and :func:`control.norm` with ``p="inf"`` of
   the same realization as a cross-check of the grid H-infinity norm.
 
+A sampled-data closed loop (a discrete controller, sample time T,
+:func:`~motocontrol.control.close_loop`) has band norms only: its exact
+response at the sample instants (:meth:`~motocontrol.control.ClosedLoop.ride_response`:
+the continuous plant's response to the road, the actuators through the
+zero-order hold, the controller at ``z = exp(j omega T)``) on the band's
+grid (refined around the loop's poles ``log(z)/T`` and the continuous
+plant's), so they are the H2 and H-infinity norms of the road's content in
+the band as seen at the sample instants (the ripple between samples is not
+in them). The band must end at or below the Nyquist frequency ``1/(2 T)``,
+where the controller's action ends and its sampled signals alias. The
+unlimited norms would need the response above it and beyond any grid, and
+the Pade route is a continuous-time realization: both are None in the
+result (:meth:`RoadNorms.rms` refuses them with the reason).
+
 The state-space realization of ``H(s)/s`` is written by hand because
 python-control has no realization of an integrator in front of a system
 whose static road gain vanishes: with ``H(s) = C (sI - A)^-1 B + D``,
@@ -46,6 +60,7 @@ stable and strictly proper, so its H2 norm is finite.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import control
@@ -55,7 +70,7 @@ from .. import standards
 from .._figures import new_figure
 from .._text import text_table
 from .._validate import check_speed
-from ..frequency import lti_frf, pade_sections, ride_system
+from ..frequency import as_ride_system, lti_frf, pade_sections, ride_system, sample_time
 from ..limits import PADE_BAND_HZ, PADE_ORDER, PADE_TOL
 from ..model import MotorcycleModel
 from ..signals import SIGNALS
@@ -68,6 +83,7 @@ __all__ = ["NORM_OUTPUTS", "RoadNorms", "road_norms"]
 #: ``z_saddle_ddot``; the tire forces and actuator forces when the system has them.
 NORM_OUTPUTS = ("a_w", "defl_r", "defl_f", "F_tire_r", "F_tire_f", "u_r", "u_f")
 _F_LO = 1e-3
+_F_MAX = 1e4
 
 
 @dataclass(frozen=True)
@@ -89,8 +105,9 @@ class RoadNorms:
         [(m/s)^2/Hz].
     band_hz : (float, float)
         The stated band [Hz].
-    f_max_hz : float
-        Top of the unlimited grid [Hz].
+    f_max_hz : float or None
+        Top of the unlimited grid [Hz] (None: a sampled-data loop, which
+        has band norms only; every unlimited and Pade figure is then None).
     outputs : tuple of str
         Output names (``a_w``: Wk-weighted saddle acceleration).
     units : tuple of str
@@ -121,6 +138,8 @@ class RoadNorms:
         ``max |P(j omega) - exp(-j omega p/U)|`` over the Pade band [-].
     static_loads : (float, float)
         Static tire loads (rear, front) [N] (Eq 30 inverted).
+    sample_time : float
+        Sample time T of a sampled-data loop [s] (0: continuous time).
     """
 
     name: str
@@ -148,6 +167,12 @@ class RoadNorms:
     pade_sections: int
     pade_delay_error: float
     static_loads: tuple
+    sample_time: float = 0.0
+
+    @property
+    def nyquist_hz(self) -> float | None:
+        """The Nyquist frequency ``1/(2 T)`` of a sampled-data loop [Hz] (None: continuous)."""
+        return 0.5 / self.sample_time if self.sample_time > 0 else None
 
     def _index(self, output: str) -> int:
         if output not in self.outputs:
@@ -168,10 +193,21 @@ class RoadNorms:
         -------
         float
             RMS [unit of the output].
+
+        Raises
+        ------
+        ValueError
+            For an unknown output or ``which``, or ``"unlimited"`` /
+            ``"pade"`` of a sampled-data loop (band norms only).
         """
         arrays = {"band": self.rms_band, "unlimited": self.rms_unlimited, "pade": self.rms_pade}
         if which not in arrays:
             raise ValueError(f"which must be one of {list(arrays)}, got {which!r}")
+        if arrays[which] is None:
+            raise ValueError(f"{self.name!r} is a sampled-data loop (T = {self.sample_time:g} s): "
+                             f"it has band norms only, up to its Nyquist frequency "
+                             f"{self.nyquist_hz:g} Hz; which={which!r} is not available "
+                             f"(use which='band')")
         return float(arrays[which][self._index(output)])
 
     def tire_load_percent(self, which: str = "band") -> tuple:
@@ -209,31 +245,42 @@ class RoadNorms:
             ``h2_unlimited``, ``h2_pade``, ``hinf_band``, ``hinf_band_hz``,
             ``hinf_unlimited``, ``hinf_unlimited_hz``, ``hinf_pade``,
             ``percent_static_band`` and ``percent_static_unlimited`` (tire
-            forces: RMS over the static load [%], NaN for the others);
-            ``df.attrs`` holds the road, speed, band and Pade figures.
+            forces: RMS over the static load [%], ``<NA>`` for the others),
+            in pandas' nullable ``Float64`` type; a sampled-data loop's
+            unlimited and Pade columns are ``<NA>``. ``df.attrs`` holds the
+            road, speed, band, sample time and Pade figures.
         """
         import pandas as pd
 
-        pct_b = np.full(len(self.outputs), np.nan)
-        pct_u = np.full(len(self.outputs), np.nan)
+        n_out = len(self.outputs)
+
+        def col(values):
+            if values is None:
+                return pd.array([None] * n_out, dtype="Float64")
+            return pd.array(np.asarray(values, float), dtype="Float64")
+
+        pct_b, pct_u = [None] * n_out, [None] * n_out
         for s, n in zip("rf", self.static_loads):
             if f"F_tire_{s}" in self.outputs:
                 i = self.outputs.index(f"F_tire_{s}")
-                pct_b[i], pct_u[i] = 100 * self.rms_band[i] / n, 100 * self.rms_unlimited[i] / n
+                pct_b[i] = 100 * self.rms_band[i] / n
+                if self.rms_unlimited is not None:
+                    pct_u[i] = 100 * self.rms_unlimited[i] / n
         df = pd.DataFrame({
-            "output": self.outputs, "unit": self.units, "rms_band": self.rms_band,
-            "rms_unlimited": self.rms_unlimited, "rms_pade": self.rms_pade,
-            "rms_pade_bound": self.rms_pade_bound, "tail": self.tail, "h2_band": self.h2_band,
-            "h2_unlimited": self.h2_unlimited, "h2_pade": self.h2_pade,
-            "hinf_band": self.hinf_band, "hinf_band_hz": self.hinf_band_hz,
-            "hinf_unlimited": self.hinf_unlimited, "hinf_unlimited_hz": self.hinf_unlimited_hz,
-            "hinf_pade": self.hinf_pade, "percent_static_band": pct_b,
-            "percent_static_unlimited": pct_u})
+            "output": self.outputs, "unit": self.units, "rms_band": col(self.rms_band),
+            "rms_unlimited": col(self.rms_unlimited), "rms_pade": col(self.rms_pade),
+            "rms_pade_bound": col(self.rms_pade_bound), "tail": col(self.tail),
+            "h2_band": col(self.h2_band), "h2_unlimited": col(self.h2_unlimited),
+            "h2_pade": col(self.h2_pade), "hinf_band": col(self.hinf_band),
+            "hinf_band_hz": col(self.hinf_band_hz), "hinf_unlimited": col(self.hinf_unlimited),
+            "hinf_unlimited_hz": col(self.hinf_unlimited_hz), "hinf_pade": col(self.hinf_pade),
+            "percent_static_band": pd.array(pct_b, dtype="Float64"),
+            "percent_static_unlimited": pd.array(pct_u, dtype="Float64")})
         df.attrs.update(name=self.name, road_class=self.road_class,
                         speed_kmh=to_kmh(self.speed), band_hz=self.band_hz,
                         f_max_hz=self.f_max_hz, road_velocity_psd=self.road_velocity_psd,
                         pade_order=self.pade_order, pade_sections=self.pade_sections,
-                        pade_delay_error=self.pade_delay_error)
+                        pade_delay_error=self.pade_delay_error, sample_time_s=self.sample_time)
         return df
 
     def table(self) -> str:
@@ -244,8 +291,17 @@ class RoadNorms:
         str
             RMS in the band, unlimited and by the Pade route (with its
             bound), and the grid H-infinity norm in the band with its
-            frequency.
+            frequency; of a sampled-data loop the band figures only.
         """
+        if self.sample_time > 0:
+            head = ("output", "unit", "RMS band", "Hinf band", "at [Hz]")
+            rows = [(o, self.units[i], f"{self.rms_band[i]:.4g}", f"{self.hinf_band[i]:.4g}",
+                     f"{self.hinf_band_hz[i]:.3g}") for i, o in enumerate(self.outputs)]
+            title = (f"{self.name}: ISO 8608 class {self.road_class} at "
+                     f"{to_kmh(self.speed):.4g} km/h, band {self.band_hz[0]:g}-"
+                     f"{self.band_hz[1]:g} Hz, sampled at {self.sample_time:g} s (Nyquist "
+                     f"{self.nyquist_hz:g} Hz): band norms only")
+            return title + "\n" + text_table(head, rows, right=(2, 3, 4))
         head = ("output", "unit", "RMS band", "RMS unlimited", "RMS Pade", "+-", "Hinf band",
                 "at [Hz]")
         rows = []
@@ -271,21 +327,26 @@ class RoadNorms:
         -------
         control.ControlPlot
             One axes per output in a row, three bars each (the tire forces
-            in percent of the static load).
+            in percent of the static load); one, the band's, for a
+            sampled-data loop.
         """
         n = len(self.outputs)
         fig = new_figure(fig, (2.2 * n + 1.0, 3.4))
         axes = np.atleast_2d(fig.subplots(1, n, squeeze=False))
         lines = np.empty(axes.shape, dtype=object)
+        kinds = [k for k, v in (("band", self.rms_band), ("unlim.", self.rms_unlimited),
+                                ("Pade", self.rms_pade)) if v is not None]
         for i, o in enumerate(self.outputs):
             ax = axes[0, i]
-            vals = np.array([self.rms_band[i], self.rms_unlimited[i], self.rms_pade[i]])
+            vals = np.array([v[i] for v in (self.rms_band, self.rms_unlimited, self.rms_pade)
+                             if v is not None])
             unit = self.units[i]
             if o.startswith("F_tire_"):
                 vals = 100 * vals / self.static_loads["rf".index(o[-1])]
                 unit = "% static"
-            lines[0, i] = [ax.bar([0, 1, 2], vals, color=["C0", "C1", "C2"])]
-            ax.set_xticks([0, 1, 2], ["band", "unlim.", "Pade"], fontsize="small")
+            x = list(range(len(kinds)))
+            lines[0, i] = [ax.bar(x, vals, color=[f"C{k}" for k in x])]
+            ax.set_xticks(x, kinds, fontsize="small")
             ax.set_title(f"{o} [{unit}]", fontsize="small")
             ax.grid(True, axis="y", alpha=0.3)
         fig.suptitle(f"{self.name}: RMS on ISO 8608 class {self.road_class} at "
@@ -330,29 +391,79 @@ def _envelope_tail(env_hi: np.ndarray, env_mid: np.ndarray, f_max: float, names)
     return out
 
 
+def _sampled_band_norms(loop, sys, params, name, dt, U, road_class, gd0, band, f_max_hz,
+                        outs, units, weighted) -> RoadNorms:
+    """Band norms of a sampled-data loop on its exact sample-instant response (module notes)."""
+    nyquist = 0.5 / dt
+    if band[1] > nyquist:
+        raise ValueError(f"band_hz [Hz] = ({band[0]:g}, {band[1]:g}) reaches above the Nyquist "
+                         f"frequency {nyquist:g} Hz of the sampled-data loop {name!r} (T = "
+                         f"{dt:g} s): give band_hz ending at or below {nyquist:g} Hz")
+    if f_max_hz is not None:
+        raise ValueError(f"f_max_hz [Hz] = {f_max_hz!r} is for the unlimited norms, which the "
+                         f"sampled-data loop {name!r} (T = {dt:g} s) does not have (they need "
+                         f"its response above the Nyquist frequency {nyquist:g} Hz): leave "
+                         f"f_max_hz out")
+    z = np.linalg.eigvals(np.asarray(sys.A))
+    if z.size and np.abs(z).max() >= 1.0:
+        raise ValueError(f"sampled-data loop {name!r} is not asymptotically stable (a z-plane "
+                         f"pole on or outside the unit circle): its road norms are infinite")
+    lam = np.log(z[z != 0].astype(complex)) / dt
+    info = getattr(loop, "info", None)
+    plant = info.get("plant") if isinstance(info, Mapping) else None
+    if isinstance(plant, control.StateSpace) and plant.nstates:
+        lam = np.concatenate([lam, np.linalg.eigvals(np.asarray(plant.A))])
+    f = refined_grid(lam, band[0], band[1])
+    w = 2 * np.pi * f
+    rows = ["z_saddle_ddot" if o == "a_w" else o for o in outs]
+    H = as_ride_system(loop).frf(w, rows, ["zg_r", "zg_f"])  # (out, [r, f], w)
+    W = np.where(weighted[:, None], standards.weighting_response("Wk", w)[None, :], 1.0)
+    G = W * (H[:, 1] + H[:, 0] * np.exp(-1j * w * params.p / U)[None]) / (1j * w)[None]
+    h2b = np.sqrt(2 * trapezoid(np.abs(G) ** 2, f))
+    kb = np.argmax(np.abs(G), axis=1)
+    hinf_b = np.abs(G)[np.arange(len(outs)), kb]
+    phi0 = 4 * math.pi ** 2 * standards.ISO8608_N0 ** 2 * gd0 * U
+    k = math.sqrt(phi0 / 2)
+    if not all(np.all(np.isfinite(v)) for v in (h2b, hinf_b)):
+        raise ValueError(f"the road norms of {name!r} came out non-finite")
+    return RoadNorms(
+        name, road_class, U, phi0, band, None, outs, units, h2b, None, k * h2b, None, None,
+        hinf_b, f[kb], None, None, None, None, None, None, None, None, None,
+        (params.static_load_r, params.static_load_f), dt)
+
+
 def road_norms(loop, speed: float, road_class: str = "C", *,
-               band_hz=standards.ISO2631_1_RANGE_HZ, f_max_hz: float = 1e4,
+               band_hz=standards.ISO2631_1_RANGE_HZ, f_max_hz: float | None = None,
                outputs=None, pade_order: int = PADE_ORDER, pade_tol: float = PADE_TOL,
                pade_band_hz=PADE_BAND_HZ) -> RoadNorms:
     """H2 and H-infinity norms from the ISO 8608 road velocity to comfort, travel, tires, force.
 
     See the module notes for the road model (white road velocity), the
-    Eq 19 delay, the grids and the Pade route with its error bound.
+    Eq 19 delay, the grids and the Pade route with its error bound. A
+    sampled-data closed loop (a discrete controller) gets the band norms
+    only, on its exact sample-instant response, with the band at or below
+    its Nyquist frequency (module notes): its unlimited and Pade figures
+    are None.
 
     Parameters
     ----------
     loop : ClosedLoop, MotorcycleModel or object with ``ride_system()``
-        A linear closed loop (:func:`~motocontrol.control.close_loop`), the
-        open model (its ride subsystem) or any ride system.
+        A linear closed loop (:func:`~motocontrol.control.close_loop`,
+        continuous or sampled-data), the open model (its ride subsystem)
+        or any continuous-time ride system.
     speed : float
         Forward speed U [m/s].
     road_class : str
         ISO 8608 class "A" ... "H" (gives ``Gd(n0)`` and so the road
         velocity intensity).
     band_hz : (float, float)
-        The stated band [Hz] (default the ISO 2631-1 range, 0.5-80 Hz).
-    f_max_hz : float
-        Top of the unlimited grid [Hz] (above ``band_hz``).
+        The stated band [Hz] (default the ISO 2631-1 range, 0.5-80 Hz); of
+        a sampled-data loop, ending at or below its Nyquist frequency
+        ``1/(2 T)``.
+    f_max_hz : float, optional
+        Top of the unlimited grid [Hz] (above ``band_hz``; default 10
+        kHz). Refused for a sampled-data loop, which has no unlimited
+        norms.
     outputs : sequence of str, optional
         A subset of :data:`NORM_OUTPUTS` (default all the system has).
     pade_order : int
@@ -368,17 +479,21 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
     RoadNorms
         Per output: H2 (band, unlimited, Pade with its bound), the RMS
         values, the H-infinity norms (grid and Pade) and the tire loads
-        against the static loads.
+        against the static loads; of a sampled-data loop the band figures
+        (``sample_time`` > 0, the others None).
 
     Raises
     ------
     TypeError
         If ``loop`` is not a system of the model.
     ValueError
-        For a bad speed, class, band or output, a discrete-time system, a
-        system without ``z_saddle_ddot`` or the deflections, or an output
-        whose response to a static road height does not vanish (its
-        unlimited H2 norm is infinite: leave it out with ``outputs``).
+        For a bad speed, class, band or output, a discrete-time system
+        that is not a sampled-data closed loop, a sampled-data loop with a
+        band above its Nyquist frequency or with ``f_max_hz``, an unstable
+        system, a system without ``z_saddle_ddot`` or the deflections, or
+        (continuous time) an output whose response to a static road height
+        does not vanish (its unlimited H2 norm is infinite: leave it out
+        with ``outputs``).
 
     See Also
     --------
@@ -394,19 +509,31 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
     >>> bool(abs(n.rms("a_w", "pade") - n.rms("a_w", "unlimited"))
     ...      <= n.rms_pade_bound[0] + 1e-3 * n.rms("a_w", "unlimited"))
     True
+    >>> import control
+    >>> s = cd.road_norms(cd.close_loop(mc.build_model(), control.c2d(cd.skyhook(2000.0), 1e-3)),
+    ...                   mc.kmh(80), "C")
+    >>> s.nyquist_hz, s.rms_unlimited is None, round(s.rms("a_w") / n.rms("a_w"), 3)
+    (500.0, True, 0.997)
     """
     U = check_speed(speed)
     gd0 = standards.gd_n0(road_class)
     band = _check_band(band_hz)
-    if (isinstance(f_max_hz, bool) or not isinstance(f_max_hz, (int, float))
+    if f_max_hz is not None and (
+            isinstance(f_max_hz, bool) or not isinstance(f_max_hz, (int, float))
             or not math.isfinite(f_max_hz) or f_max_hz <= band[1]):
         raise ValueError(f"f_max_hz [Hz] must be a finite number above the band's top "
                          f"{band[1]:g} Hz, got {f_max_hz!r}")
+    if f_max_hz is None and band[1] >= _F_MAX:
+        raise ValueError(f"band_hz [Hz] must end below the default f_max_hz = {_F_MAX:g} Hz, "
+                         f"got {band_hz!r}: give f_max_hz above it")
     sys, params, name = _system(loop)
-    if sys.dt not in (0, None):
-        # the grid and the Lyapunov route below are those of a continuous-time system
-        raise ValueError(f"system {name!r} is discrete-time (dt = {sys.dt}): road_norms "
-                         f"takes continuous-time systems only")
+    dt = sample_time(sys)
+    if dt > 0 and not callable(getattr(loop, "ride_response", None)):
+        # a bare discrete system: no continuous plant to respond to the road between samples
+        raise ValueError(f"system {name!r} is discrete-time (dt = {dt:g} s) without an exact "
+                         f"sample-instant response: road_norms takes continuous-time systems "
+                         f"and sampled-data closed loops (close_loop with a discrete "
+                         f"controller)")
     have = list(sys.output_labels)
     for need in ("z_saddle_ddot", "defl_r", "defl_f"):
         if need not in have:
@@ -422,6 +549,9 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
     rows = [have.index("z_saddle_ddot" if o == "a_w" else o) for o in outs]
     units = tuple(SIGNALS["z_saddle_ddot" if o == "a_w" else o].unit for o in outs)
     weighted = np.array([o == "a_w" for o in outs])
+    if dt > 0:
+        return _sampled_band_norms(loop, sys, params, name, dt, U, road_class, gd0, band,
+                                   f_max_hz, tuple(outs), units, weighted)
     cols = [sys.input_labels.index(u) for u in ("zg_r", "zg_f")]
     A, B = np.asarray(sys.A), np.asarray(sys.B)[:, cols]
     C, D = np.asarray(sys.C)[rows], np.asarray(sys.D)[np.ix_(rows, cols)]
@@ -441,6 +571,8 @@ def road_norms(loop, speed: float, road_class: str = "C", *,
         G = W * (H[:, 1] + H[:, 0] * delay[None]) / (1j * w)[None]
         return G, W, H, w
 
+    if f_max_hz is None:
+        f_max_hz = _F_MAX
     # band and unlimited grids
     f_band = refined_grid(lam, band[0], band[1])
     Gb, _, _, _ = response(f_band)
