@@ -59,7 +59,9 @@ The modules (all their public names are here):
 * ``norms``: :func:`road_norms` (:class:`RoadNorms`), H2 and H-infinity
   norms from the road velocity (white for an ISO 8608 road) to the
   Wk-weighted saddle acceleration, travel, tire and actuator forces, with
-  the exact wheelbase delay on a grid and a Pade delay in state space.
+  the exact wheelbase delay on a grid and a Pade delay in state space (a
+  sampled-data loop: the band norms on its exact sample-instant response,
+  up to its Nyquist frequency).
 
 Designs that do not stabilize the loop raise :class:`ControlDesignError`;
 linear controllers in any LTI form are checked.

@@ -119,7 +119,12 @@ class RoadNorms:
         The RMS values they give, ``sqrt(phi0/2) ||G||_2`` [unit].
     tail : numpy.ndarray
         Share of ``rms_unlimited^2`` outside the grid (below 1e-3 Hz and
-        above ``f_max_hz``) [-].
+        above ``f_max_hz``) [-]. This and every other unlimited or Pade
+        figure below (``h2_unlimited``, ``rms_unlimited``,
+        ``hinf_unlimited``, ``hinf_unlimited_hz``, ``h2_pade``,
+        ``rms_pade``, ``rms_pade_bound``, ``hinf_pade``, ``pade_order``,
+        ``pade_sections``, ``pade_delay_error``) is None for a sampled-data
+        loop.
     hinf_band, hinf_unlimited : numpy.ndarray
         Grid peak ``max |G(j omega)|`` in the band and unlimited [unit/(m/s)].
     hinf_band_hz, hinf_unlimited_hz : numpy.ndarray
