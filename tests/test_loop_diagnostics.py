@@ -7,7 +7,9 @@ on loops built here independently (:func:`control.stability_margins`,
 (:func:`motocontrol.road_response`).
 """
 
+import dataclasses
 import math
+import re
 import types
 
 import control
@@ -90,6 +92,88 @@ def test_skyhook_margins_against_an_independent_loop(model, sky):
     df = d.to_pandas()
     assert df.loc[0, "disk_margin"] == d.disk_margin and "phase_margin_deg_u_f" in df
     assert "disk margin" in d.table()
+
+
+def _assert_all_finite(d):
+    """Every number a LoopDiagnostics carries is finite or None (never inf or NaN)."""
+    for obj in (d, *d.margins):
+        for f in dataclasses.fields(obj):
+            v = getattr(obj, f.name)
+            if isinstance(v, np.ndarray):
+                assert np.all(np.isfinite(v)), f.name
+            elif isinstance(v, float):
+                assert math.isfinite(v), f.name
+    for m in d.margins:
+        assert m.gain_margin_db is None or math.isfinite(m.gain_margin_db)
+    assert math.isfinite(d.compliance_ratio)
+    df = d.to_pandas()
+    num = df.select_dtypes("number").astype(float).to_numpy()
+    assert not np.isinf(num).any()  # missing values are <NA>, not inf
+    text = d.table()
+    assert "inf" not in text and "nan" not in text
+
+
+def test_passive_loop_has_unbounded_margins_and_finite_figures(model):
+    # A zero controller: L = -K P = 0, so S = I at every frequency. No gain or phase
+    # crossover (None); ||S - I/2|| = 1/2 gives the balanced disk margin alpha = 2
+    # exactly, whose disk holds the whole positive real axis (gain margin None) and
+    # meets the unit circle at +-2 atan(alpha/2) = +-90 deg (closed forms).
+    zero = control.ss([], [], [], np.zeros((2, 2)), inputs=["z_susp_r_dot", "z_susp_f_dot"],
+                      outputs=["u_r", "u_f"], name="zero")
+    for loop in (cd.close_loop(model, zero), cd.passive_loop(model)):
+        d = cd.loop_diagnostics(loop)
+        for m in d.margins:
+            assert m.gain_margin is None and m.gain_margin_db is None
+            assert m.phase_margin_deg is None
+            assert m.phase_crossover_hz is None and m.gain_crossover_hz is None
+            assert m.stability_margin == pytest.approx(1.0, abs=1e-12)  # |1 + 0|
+        assert d.disk_margin == pytest.approx(2.0, rel=1e-12)
+        assert d.disk_gain_margin_db is None
+        assert d.disk_phase_margin_deg == pytest.approx(90.0, abs=1e-9)
+        assert d.sensitivity_peak == pytest.approx(1.0, abs=1e-12)
+        assert d.complementary_peak == pytest.approx(0.0, abs=1e-12)
+        _assert_all_finite(d)
+        assert "none" in d.table()
+        df = d.to_pandas()
+        assert df["disk_gain_margin_db"].isna().all() and df["phase_margin_deg_u_r"].isna().all()
+    alpha, gain_db, phase_deg, _ = cd.disk_margin(cd.loop_transfer(cd.close_loop(model, zero)))
+    assert (alpha, gain_db) == (pytest.approx(2.0, rel=1e-12), None)
+    assert phase_deg == pytest.approx(90.0, abs=1e-9)
+
+
+def test_skyhook_disk_figures_against_python_control(model, sky):
+    d = cd.loop_diagnostics(sky)
+    _assert_all_finite(d)
+    # reference: a dense evaluation of the loop transfer built independently (as above).
+    # Its Nyquist curve meets the negative real axis only at the loop's zeros on the
+    # imaginary axis (undamped modes), where it passes through the origin: no finite gain
+    # takes it to -1, so there is no gain margin (None)
+    reads = ["z_susp_r_dot", "z_susp_f_dot"]
+    P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
+    L = control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
+    w = 2 * np.pi * np.logspace(-3, 4, 140001)  # 5e-3 % apart
+    for i, a in enumerate(("u_r", "u_f")):
+        other = np.diag([0.0, 1.0] if i == 0 else [1.0, 0.0])
+        Li = control.feedback(L, control.ss([], [], [], other))[i, i]
+        H = Li(1j * w)
+        k = np.where((np.diff(np.sign(H.imag)) != 0) & (H.real[:-1] < 0))[0]
+        z = Li.zeros()
+        on_axis = np.abs(z[np.abs(z.real) < 1e-9 * np.abs(z)].imag)
+        for wk in w[k]:  # each crossing within two grid steps of such a zero
+            assert np.min(np.abs(on_axis - wk)) < 2e-4 * wk
+        assert d.margin(a).gain_margin is None and d.margin(a).phase_crossover_hz is None
+    # measured values: phase margins 106.5 / 99.7 deg, disk margin 1.515
+    assert d.margin("u_r").phase_margin_deg == pytest.approx(106.5, abs=0.05)
+    assert d.margin("u_f").phase_margin_deg == pytest.approx(99.7, abs=0.05)
+    # control.disk_margins on a dense grid around the minimum (14.5 Hz, 5 mHz apart):
+    # alpha agrees to 1e-4 relative, so the disk gain margin to 20 log10 e * 4/(4 - alpha^2)
+    # * d alpha = 3e-3 dB and the phase margin to (180/pi)/(1 + alpha^2/4) * d alpha
+    # = 6e-3 deg
+    dm, dgm, dpm = control.disk_margins(L, 2 * np.pi * np.linspace(12.0, 17.0, 1001))
+    assert d.disk_margin == pytest.approx(dm, rel=1e-4)
+    assert d.disk_margin == pytest.approx(1.515, abs=5e-4)
+    assert d.disk_gain_margin_db == pytest.approx(dgm, abs=5e-3)
+    assert d.disk_phase_margin_deg == pytest.approx(dpm, abs=1e-2)
 
 
 def test_sampled_skyhook_loses_the_half_sample_of_the_hold(model, sky):
@@ -206,8 +290,10 @@ def test_plots_are_control_plots(model, sky):
     d = cd.loop_diagnostics(sky)
     cp = d.plot()
     assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (2, 1)
-    # the S curve drawn is the largest singular value on the grid
-    np.testing.assert_array_equal(cp.lines[0, 0][0].get_ydata(), d.sensitivity)
+    # the S curve drawn is the largest singular value on the grid's positive frequencies
+    # (the static point, first on the grid, has no place on the log axis)
+    assert d.frequencies_hz[0] == 0 and np.all(d.frequencies_hz[1:] > 0)
+    np.testing.assert_array_equal(cp.lines[0, 0][0].get_ydata(), d.sensitivity[1:])
     n = cd.road_norms(sky, mc.kmh(80), "C", outputs=["a_w", "F_tire_r", "F_tire_f"])
     cp = n.plot()
     assert cp.axes.shape == (1, 3)
@@ -220,8 +306,13 @@ def test_compare_shows_margins(model, sky):
     d = comp.diagnostics["skyhook"]
     assert d.disk_margin == pytest.approx(cd.loop_diagnostics(sky).disk_margin, rel=1e-12)
     assert "skyhook" in comp.margins_table() and "passive" in comp.margins_table()
+    # the passive loop has no crossover: its phase margins show as none, not inf
+    passive_row = [r for r in comp.margins_table().splitlines() if r.startswith("passive")][0]
+    assert "none/none" in passive_row and "inf" not in comp.margins_table()
     df = comp.margins_to_pandas()
     assert list(df["controller"]) == ["passive", "skyhook"]
+    assert df["phase_margin_deg_u_r"].isna().tolist() == [True, False]
+    assert not np.isinf(df.select_dtypes("number").astype(float).to_numpy()).any()
 
 
 def test_bad_inputs(model, sky):
@@ -251,3 +342,122 @@ def test_bad_inputs(model, sky):
     with pytest.raises(ValueError, match=r"\['defl_r', 'defl_f', 'u_r', 'u_f'\] respond"):
         cd.road_norms(loop, 20.0, "C")
     assert cd.road_norms(loop, 20.0, "C", outputs=["a_w", "F_tire_f"]).rms("a_w") > 0
+
+
+@pytest.fixture(scope="module")
+def hinf6_loop(model):
+    return cd.close_loop(model, cd.hinf_design(model, order=6).controller)
+
+
+def test_grid_reaches_dc_where_the_hinf_extremum_lies(model, hinf6_loop):
+    d = cd.loop_diagnostics(hinf6_loop)
+    _assert_all_finite(d)
+    assert d.frequencies_hz[0] == 0.0  # no integrator in the loop: the static point is on it
+    # reference: the loop transfer built here (-K P, python-control's series) evaluated
+    # independently on a dense grid, 1e-5 Hz to 1 kHz (400 points per decade), plus w = 0
+    K = hinf6_loop.controller
+    reads = list(K.input_labels)
+    L = -(K * model.ride_state_space(reads)[reads, ["u_r", "u_f"]])
+    f = np.concatenate([[0.0], np.logspace(-5, 3, 3201)])
+    dm = control.disk_margins(L, 2 * np.pi * f, skew=0.0, returnall=True)[0]
+    S = control.feedback(control.ss([], [], [], np.eye(2)), L)
+    sv = np.linalg.svd(np.moveaxis(S(2j * np.pi * f), -1, 0), compute_uv=False)[:, 0]
+    # both extrema are static; 0 Hz is on both grids, so they agree to the round-off of
+    # the two evaluations (1e-9), and the dense grid finds nothing lower / higher
+    assert f[np.argmin(dm)] == 0.0 and f[np.argmax(sv)] == 0.0
+    assert d.disk_margin_hz == 0.0 and d.sensitivity_peak_hz == 0.0
+    assert d.disk_margin == pytest.approx(dm.min(), rel=1e-9)
+    assert d.sensitivity_peak == pytest.approx(sv.max(), rel=1e-9)
+    # the old grid from 0.01 Hz put the minimum on its edge, 2e-4 relative too high
+    # ((0.01 Hz / 0.6 Hz)^2, the controller's slowest pole -3.9 rad/s)
+    old = cd.loop_diagnostics(hinf6_loop, frequencies_hz=np.logspace(-2, 3, 251))
+    assert old.disk_margin_hz == pytest.approx(0.01, rel=1e-12)
+    assert old.disk_margin / d.disk_margin - 1 == pytest.approx(2e-4, rel=0.1)
+    # the loop at u_r (u_f closed) is real negative at DC: a gain 1/|L_r(0)| moves a real
+    # closed-loop pole through the origin. Reference: the DC gain of the loop built here
+    Lr = control.feedback(L, control.ss([], [], [], np.diag([0.0, 1.0])))[0, 0]
+    L0 = complex(Lr(0))
+    assert L0.real < 0 and abs(L0.imag) < 1e-12
+    m = d.margin("u_r")
+    assert m.phase_crossover_hz == 0.0
+    assert m.gain_margin == pytest.approx(-1 / L0.real, rel=1e-9)
+    assert m.gain_margin_db == pytest.approx(4.7, abs=0.05)
+    assert m.stability_margin == pytest.approx(min(np.abs(1 + Lr(2j * np.pi * f))), rel=1e-9)
+
+
+def test_low_edge_below_the_slowest_pole():
+    from motocontrol.control._grid import LOW_FLOOR_HZ, low_edge
+
+    # two decades below a pole at 1e-3 Hz; none at the origin, so DC is kept
+    assert low_edge([-2 * np.pi * 1e-3, -2 * np.pi * 5.0], 1e-2) == (pytest.approx(1e-5), True)
+    # poles above 1 Hz leave the nominal edge; an integrator drops the static point
+    assert low_edge([-2 * np.pi * 3.0, 0.0], 1e-2) == (1e-2, False)
+    assert low_edge([], 1e-2) == (1e-2, True)
+    assert low_edge([-1e-12], 1e-2) == (1e-2, False)  # an integrator does not lower it
+    # a pole slower than the floor counts as one at the origin (no DC); a faster one
+    # sets the edge, not lower than the floor
+    assert low_edge([-2 * np.pi * 1e-7], 1e-2) == (1e-2, False)
+    assert low_edge([-2 * np.pi * 1e-5], 1e-2) == (LOW_FLOOR_HZ, True)
+
+
+def test_sampled_skyhook_band_norms_near_the_continuous_ones(model, sky):
+    U = mc.kmh(80)
+    cont = cd.road_norms(sky, U, "C")
+    T = 1e-3
+    loop = cd.close_loop(model, control.c2d(cd.skyhook(2000.0), T))
+    n = cd.road_norms(loop, U, "C")
+    assert n.sample_time == T and n.nyquist_hz == pytest.approx(500.0, rel=1e-12)
+    assert n.outputs == cont.outputs and n.band_hz == cont.band_hz
+    # reference: the continuous loop's band norms. The zero-order hold delays the force by
+    # about T/2, a phase error of 2 pi f T/2: 0.016 rad at the 5 Hz of the skyhook's
+    # crossovers, 0.05 rad at the 15 Hz of its disk-margin minimum, where the damper
+    # shapes the response and the band RMS accrues; the error is that phase times the
+    # controller's share of the response, so 1 % bounds it (measured up to 0.43 % for the
+    # RMS, 0.86 % for the peaks: F_tire_r's at the band's top, 80 Hz, where the phase
+    # error is 0.25 rad but the damper's share small)
+    np.testing.assert_allclose(n.rms_band, cont.rms_band, rtol=1e-2)
+    np.testing.assert_allclose(n.hinf_band, cont.hinf_band, rtol=1e-2)
+    np.testing.assert_allclose(n.h2_band, cont.h2_band, rtol=1e-2)
+    # the same sample-instant response through the package's other random-road path
+    # (road_response over the band as a wavenumber band): two trapezoidal rules, 1e-3
+    lo, hi = n.band_hz
+    ref = mc.road_response(loop, "C", U, ["z_saddle_ddot"], weighting="Wk",
+                           n_range=(lo / U, hi / U)).rms[0]
+    assert n.rms("a_w") == pytest.approx(ref, rel=1e-3)
+    # with a one-sample computation delay (1.5 samples in all) the a_w error grows
+    late = cd.road_norms(cd.close_loop(model, control.c2d(cd.skyhook(2000.0), T),
+                                       computation_delay=True), U, "C")
+    assert (abs(late.rms("a_w") / cont.rms("a_w") - 1)
+            > abs(n.rms("a_w") / cont.rms("a_w") - 1))
+    # band figures only: the others are None, refused by name, <NA> in the frame
+    for v in (n.rms_unlimited, n.h2_pade, n.tail, n.hinf_unlimited, n.f_max_hz):
+        assert v is None
+    with pytest.raises(ValueError, match="band norms only"):
+        n.rms("a_w", "unlimited")
+    with pytest.raises(ValueError, match="band norms only"):
+        n.tire_load_percent("pade")
+    assert all(math.isfinite(v) for v in n.tire_load_percent("band"))
+    df = n.to_pandas()
+    assert df["rms_unlimited"].isna().all() and not df["rms_band"].isna().any()
+    assert df.attrs["sample_time_s"] == T
+    assert "Nyquist 500 Hz" in n.table() and not re.search(r"\b(inf|nan)\b", n.table())
+
+
+def test_sampled_norms_refuse_what_needs_frequencies_above_nyquist(model):
+    U = mc.kmh(80)
+    slow = cd.close_loop(model, control.c2d(cd.skyhook(2000.0), 1e-2))  # Nyquist 50 Hz
+    with pytest.raises(ValueError, match=r"band_hz .* above the Nyquist frequency 50 Hz"):
+        cd.road_norms(slow, U, "C")  # the default band ends at 80 Hz
+    n = cd.road_norms(slow, U, "C", band_hz=(0.5, 50.0))
+    assert n.band_hz == (0.5, 50.0) and np.all(np.isfinite(n.rms_band))
+    with pytest.raises(ValueError, match="f_max_hz"):
+        cd.road_norms(slow, U, "C", band_hz=(0.5, 50.0), f_max_hz=1e3)
+
+
+@pytest.mark.usefixtures("no_show_and_close")
+def test_sampled_norms_plot_the_band_only(model):
+    n = cd.road_norms(cd.close_loop(model, control.c2d(cd.skyhook(2000.0), 1e-3)),
+                      mc.kmh(80), "C", outputs=["a_w", "F_tire_r"])
+    cp = n.plot()
+    bars = list(cp.lines[0, 0][0])
+    assert len(bars) == 1 and bars[0].get_height() == pytest.approx(n.rms("a_w"), rel=1e-12)

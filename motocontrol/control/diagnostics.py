@@ -30,7 +30,16 @@ plant from the actuator forces to the signals the controller reads
 * the controller's own poles and whether it is stable by itself.
 
 The frequency grid (:func:`loop_diagnostics`, ``frequencies_hz``):
-0.01 Hz to 1 kHz (or the Nyquist frequency of a discrete controller),
+0 Hz (the static point, left out when ``L`` has a pole at zero frequency:
+an integrator, slower than 1e-6 Hz), then from 0.01 Hz, or two decades
+below the slowest pole of ``S`` (the closed loop's poles and, its zeros,
+the loop's; at the least 1e-6 Hz) if that is lower, to 1 kHz (or the
+Nyquist frequency of a discrete controller): below its slowest pole a
+response moves as ``(f/f_p)^2``, monotonically, so an extremum under the
+grid's first positive frequency is at 0 Hz, which the grid holds (an
+H-infinity design's disk margin and ``|S|`` peak are static: at the old
+0.01 Hz edge they were 2e-4 off, and the loop-at-a-time gain margin, a
+real pole crossing the origin, was missed). On it,
 50 log-spaced points per decade, plus 21 evenly spaced points over +- 12
 half-power bandwidths around every lightly damped pole of the closed loop
 and 21 more tangent-spaced ones, densest at the resonance (0.15 bandwidth
@@ -58,7 +67,7 @@ from .._text import text_table
 from ..model import MotorcycleModel
 from ..signals import COORDINATES
 from ._checks import ControlDesignError, check_stable
-from ._grid import refined_grid
+from ._grid import low_edge, refined_grid
 
 __all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnostics",
            "disk_margin", "static_compliance", "check_disk_margin"]
@@ -66,6 +75,10 @@ __all__ = ["ActuatorMargins", "LoopDiagnostics", "loop_transfer", "loop_diagnost
 #: The plant inputs a controller may drive, in order.
 ACTUATORS = ("u_r", "u_f")
 _F_LO, _F_HI = 1e-2, 1e3
+#: |L| below this share of its peak on the grid is a zero of the loop, not a crossover.
+_ZERO_LOOP_RTOL = 1e-8
+#: Relative tolerance below 2 at which a balanced disk margin counts as 2 (unbounded gain).
+_DISK_TWO_RTOL = 1e-9
 
 
 def _parts(loop):
@@ -191,30 +204,34 @@ class ActuatorMargins:
     ----------
     actuator : str
         ``"u_r"`` or ``"u_f"``.
-    gain_margin : float
-        Gain margin [-] (factor; ``inf`` when the phase never crosses
-        -180 deg).
-    phase_margin_deg : float
-        Phase margin [deg] (``inf`` when the gain never crosses 1).
+    gain_margin : float or None
+        Gain margin [-] (factor). None: no phase crossover (the phase of
+        the loop never reaches -180 deg on the grid), the gain may grow
+        without bound.
+    phase_margin_deg : float or None
+        Phase margin [deg]. None: no gain crossover (``|L|`` never
+        crosses 1), the phase may change without bound.
     stability_margin : float
         Least distance of the loop's Nyquist curve to -1 [-].
     phase_crossover_hz : float or None
-        Frequency of the gain margin [Hz] (None without a crossing).
+        Frequency of the gain margin [Hz] (None without a crossing; 0
+        when the loop is real negative at DC: a real closed-loop pole
+        crosses the origin at that gain).
     gain_crossover_hz : float or None
         Frequency of the phase margin [Hz] (None without a crossing).
     """
 
     actuator: str
-    gain_margin: float
-    phase_margin_deg: float
+    gain_margin: float | None
+    phase_margin_deg: float | None
     stability_margin: float
     phase_crossover_hz: float | None
     gain_crossover_hz: float | None
 
     @property
-    def gain_margin_db(self) -> float:
-        """The gain margin in dB (``inf`` when it is infinite)."""
-        return 20 * math.log10(self.gain_margin) if math.isfinite(self.gain_margin) else math.inf
+    def gain_margin_db(self) -> float | None:
+        """The gain margin in dB (None: no phase crossover, the gain may grow without bound)."""
+        return None if self.gain_margin is None else 20 * math.log10(self.gain_margin)
 
 
 @dataclass(frozen=True)
@@ -230,13 +247,18 @@ class LoopDiagnostics:
     disk_margin : float
         MIMO balanced disk margin at the plant input [-] (alpha: the loop
         is stable for simultaneous gain and phase changes in the disk of
-        that size at every actuator; 2 is the most a loop can have).
-    disk_gain_margin_db : float
-        Its gain margin [dB].
+        that size at every actuator; 2 is the most a loop can have whose
+        return vanishes at some frequency, as a strictly proper one does).
+    disk_gain_margin_db : float or None
+        Its symmetric gain margin [dB], ``20 log10((2 + alpha)/(2 -
+        alpha))``. None: unbounded (a disk margin of 2 or more, e.g. the
+        passive loop ``L = 0``: the disk then holds the whole positive
+        real axis, any gain factor in (0, inf) is tolerated).
     disk_phase_margin_deg : float
-        Its phase margin [deg].
+        Its phase margin [deg], ``2 atan(alpha/2)``: finite for every
+        disk margin (90 at 2, below 180 above).
     disk_margin_hz : float
-        Frequency of the smallest disk margin [Hz].
+        Frequency of the smallest disk margin [Hz] (0: the static point).
     sensitivity_peak : float
         Peak of the largest singular value of ``S = (I + L)^-1`` [-].
     sensitivity_peak_hz : float
@@ -258,7 +280,8 @@ class LoopDiagnostics:
     controller_dt : float
         The controller's sample time [s] (0: continuous).
     frequencies_hz : numpy.ndarray
-        The evaluation grid [Hz].
+        The evaluation grid [Hz]: by default from 0 (the static point,
+        unless the loop has an integrator; module notes).
     sensitivity, complementary : numpy.ndarray
         Largest singular values of S and T on the grid [-].
     disk_margins : numpy.ndarray
@@ -268,7 +291,7 @@ class LoopDiagnostics:
     name: str
     margins: tuple
     disk_margin: float
-    disk_gain_margin_db: float
+    disk_gain_margin_db: float | None
     disk_phase_margin_deg: float
     disk_margin_hz: float
     sensitivity_peak: float
@@ -316,18 +339,20 @@ class LoopDiagnostics:
         -------
         str
             Loop-at-a-time gain [dB] and phase [deg] margins per actuator,
-            the disk margin, the S and T peaks, the compliance ratio.
+            the disk margin, the S and T peaks, the compliance ratio; an
+            unbounded margin (no crossover, or a disk margin of 2 or more)
+            shows as ``none``.
         """
         head = ("actuator", "GM [dB]", "PM [deg]", "at [Hz]", "min |1+L|")
-        rows = [(m.actuator, f"{m.gain_margin_db:.1f}", f"{m.phase_margin_deg:.1f}",
+        rows = [(m.actuator, _fmt(m.gain_margin_db, ".1f"), _fmt(m.phase_margin_deg, ".1f"),
                  "-" if m.gain_crossover_hz is None else f"{m.gain_crossover_hz:.2f}",
                  f"{m.stability_margin:.3f}") for m in self.margins]
         cp = self.controller_poles
         worst = ("-" if cp.size == 0 else
                  f"{(np.abs(cp).max() if self.controller_dt > 0 else cp.real.max()):.4g}")
         lines = [text_table(head, rows, right=(1, 2, 3, 4)), "",
-                 f"disk margin {self.disk_margin:.3f} (+-{self.disk_gain_margin_db:.1f} dB, "
-                 f"+-{self.disk_phase_margin_deg:.1f} deg) at {self.disk_margin_hz:.2f} Hz",
+                 f"disk margin {self.disk_margin:.3f} (+-{_fmt(self.disk_gain_margin_db, '.1f')}"
+                 f" dB, +-{self.disk_phase_margin_deg:.1f} deg) at {self.disk_margin_hz:.2f} Hz",
                  f"peak |S| {self.sensitivity_peak:.3f} at {self.sensitivity_peak_hz:.2f} Hz, "
                  f"peak |T| {self.complementary_peak:.3f} at {self.complementary_peak_hz:.2f} Hz",
                  f"static compliance {self.static_compliance:.4g} m/N, "
@@ -348,8 +373,11 @@ class LoopDiagnostics:
             ``static_compliance_m_per_n``, ``passive_compliance_m_per_n``,
             ``compliance_ratio``, ``controller_stable``, then per actuator
             ``gain_margin_db_<u>``, ``phase_margin_deg_<u>``,
-            ``gain_crossover_hz_<u>`` (NaN without a crossing),
-            ``stability_margin_<u>``.
+            ``gain_crossover_hz_<u>``, ``stability_margin_<u>``. The
+            columns that may lack a value (``disk_gain_margin_db``, the
+            per-actuator gain and phase margins and the crossover
+            frequency) have pandas' nullable ``Float64`` type, ``<NA>`` for
+            an unbounded margin or a missing crossing.
         """
         import pandas as pd
 
@@ -366,10 +394,13 @@ class LoopDiagnostics:
         for m in self.margins:
             row[f"gain_margin_db_{m.actuator}"] = m.gain_margin_db
             row[f"phase_margin_deg_{m.actuator}"] = m.phase_margin_deg
-            row[f"gain_crossover_hz_{m.actuator}"] = (np.nan if m.gain_crossover_hz is None
-                                                      else m.gain_crossover_hz)
+            row[f"gain_crossover_hz_{m.actuator}"] = m.gain_crossover_hz
             row[f"stability_margin_{m.actuator}"] = m.stability_margin
-        return pd.DataFrame([row])
+        df = pd.DataFrame([row])
+        optional = ["disk_gain_margin_db"] + [f"{c}_{m.actuator}" for m in self.margins
+                                              for c in ("gain_margin_db", "phase_margin_deg",
+                                                        "gain_crossover_hz")]
+        return df.astype({c: "Float64" for c in optional})
 
     def plot(self, *, fig=None) -> control.ControlPlot:
         """Largest singular values of S and T, and the disk margin, against frequency.
@@ -384,24 +415,28 @@ class LoopDiagnostics:
         control.ControlPlot
             Two axes in a column: ``sigma_max(S)`` and ``sigma_max(T)``
             [-] (log-log), and the disk margin [-] per frequency with its
-            minimum marked.
+            minimum marked; the grid's positive frequencies (a minimum at
+            the static point 0 Hz is marked at the lowest of them).
         """
         fig = new_figure(fig, (7.5, 6.0))
         axes = np.atleast_2d(fig.subplots(2, 1, sharex=True, squeeze=False))
         lines = np.empty(axes.shape, dtype=object)
-        f = self.frequencies_hz
+        pos = self.frequencies_hz > 0  # the static point (0 Hz) has no place on a log axis
+        f = self.frequencies_hz[pos]
         ax = axes[0, 0]
-        lines[0, 0] = (ax.loglog(f, self.sensitivity, label=f"S, peak {self.sensitivity_peak:.3g}")
-                       + ax.loglog(f, self.complementary,
+        lines[0, 0] = (ax.loglog(f, self.sensitivity[pos],
+                                 label=f"S, peak {self.sensitivity_peak:.3g}")
+                       + ax.loglog(f, self.complementary[pos],
                                    label=f"T, peak {self.complementary_peak:.3g}"))
         ax.set_ylabel("largest singular value [-]")
         ax.legend(fontsize="small")
         ax.grid(True, which="both", alpha=0.25)
         ax = axes[1, 0]
-        lines[1, 0] = (ax.semilogx(f, self.disk_margins, label="disk margin")
-                       + ax.semilogx([self.disk_margin_hz], [self.disk_margin], "o",
-                                     label=f"min {self.disk_margin:.3g} at "
-                                           f"{self.disk_margin_hz:.3g} Hz"))
+        at = "0 Hz (static, drawn at the lowest frequency)" if self.disk_margin_hz == 0 else \
+            f"{self.disk_margin_hz:.3g} Hz"
+        lines[1, 0] = (ax.semilogx(f, self.disk_margins[pos], label="disk margin")
+                       + ax.semilogx([max(self.disk_margin_hz, f[0])], [self.disk_margin], "o",
+                                     label=f"min {self.disk_margin:.3g} at {at}"))
         ax.set_ylabel("balanced disk margin [-]")
         ax.set_xlabel("frequency [Hz]")
         ax.set_ylim(0, min(2.5, max(1.2 * float(np.max(self.disk_margins)), 0.1)))
@@ -409,6 +444,11 @@ class LoopDiagnostics:
         ax.grid(True, which="both", alpha=0.25)
         fig.suptitle(f"{self.name}: loop at the plant input (u_r, u_f)")
         return control.ControlPlot(lines, axes, fig)
+
+
+def _fmt(value, spec: str) -> str:
+    """A margin for a table: ``none`` when it is unbounded (None)."""
+    return "none" if value is None else format(value, spec)
 
 
 def _grid(L, dt: float, frequencies_hz, dense: bool = False) -> np.ndarray:
@@ -427,14 +467,21 @@ def _grid(L, dt: float, frequencies_hz, dense: bool = False) -> np.ndarray:
     closed = control.ss([], [], [], np.eye(n), dt=L.dt).feedback(L)
     # S, T and the disk margin peak at the closed loop's resonances; the crossings
     # of the loop-at-a-time margins also need the loop's own
-    poles = np.zeros(0)
-    if L.nstates:
-        poles = np.concatenate([closed.poles(), L.poles()]) if dense else closed.poles()
+    closed_poles = closed.poles() if L.nstates else np.zeros(0)
+    loop_poles = L.poles() if L.nstates else np.zeros(0)
     if dt > 0:  # z-plane poles to s-plane
-        poles = np.log(poles[poles != 0].astype(complex)) / dt
+        closed_poles, loop_poles = (np.log(p[p != 0].astype(complex)) / dt
+                                    for p in (closed_poles, loop_poles))
+    # S = (I + L)^-1 has the closed loop's poles and, as zeros, the loop's: the grid
+    # reaches two decades below the slowest of them and includes DC unless L has
+    # an integrator (the extremum of a curve flat at low frequency is then at 0 Hz)
+    f_lo, static = low_edge(np.concatenate([closed_poles, loop_poles]), _F_LO)
+    poles = np.concatenate([closed_poles, loop_poles]) if dense else closed_poles
     if dense:
-        return refined_grid(poles, _F_LO, f_hi)
-    return refined_grid(poles, _F_LO, f_hi, per_decade=50, points=21, centre_points=21)
+        f = refined_grid(poles, f_lo, f_hi)
+    else:
+        f = refined_grid(poles, f_lo, f_hi, per_decade=50, points=21, centre_points=21)
+    return np.concatenate([[0.0], f]) if static else f
 
 
 def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargins:
@@ -480,35 +527,59 @@ def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargin
     if hi > lo:
         res = scipy.optimize.minimize_scalar(dist, bounds=(lo, hi), method="bounded")
         sm = min(sm, float(res.fun))
-    with np.errstate(divide="ignore"):
-        gm = 1.0 / np.abs(ev(w180)) if w180.size else np.zeros(0)
+    # a phase "crossing" where the curve passes through the origin (a zero of the loop on
+    # the imaginary axis or at DC, |L| at round-off, below 1e-8 of its peak on the grid)
+    # is no crossover: no finite gain takes that point to -1
+    mag180 = np.abs(ev(w180)) if w180.size else np.zeros(0)
+    keep = mag180 > _ZERO_LOOP_RTOL * float(np.abs(H).max())
+    gm, w180 = 1.0 / mag180[keep], w180[keep]
     pm = np.remainder(np.angle(ev(wc), deg=True), 360.0) - 180.0 if wc.size else np.zeros(0)
+    gain = phase = wpc = wgc = None  # None: no crossover, the margin is unbounded
     if gm.size:
         g = int(np.argmin(np.abs(np.log(gm))))
         gain, wpc = float(gm[g]), float(w180[g]) / (2 * np.pi)
-    else:
-        gain, wpc = math.inf, None
     if pm.size:
         p = int(np.argmin(np.abs(pm)))
         phase, wgc = float(pm[p]), float(wc[p]) / (2 * np.pi)
-    else:
-        phase, wgc = math.inf, None
     return ActuatorMargins(actuator, gain, phase, sm, wpc, wgc)
+
+
+def _disk_gain_phase(alpha: float) -> tuple:
+    """Symmetric gain margin [dB] (None if unbounded) and phase margin [deg] of a balanced disk.
+
+    The balanced disk of size ``alpha`` (skew 0) meets the real axis at
+    ``(2 - alpha)/(2 + alpha)`` and ``(2 + alpha)/(2 - alpha)`` and the unit
+    circle at the phases ``+- 2 atan(alpha/2)`` (Seiler, Packard and
+    Gahinet 2020; what :func:`control.disk_margins` gives for ``alpha < 2``).
+    From ``alpha = 2`` on, the disk holds the whole positive real axis: every
+    gain factor is tolerated (None); the phase margin stays finite, 90 deg at
+    2 and below 180 deg above.
+    """
+    phase = math.degrees(2 * math.atan(alpha / 2))
+    if alpha >= 2 * (1 - _DISK_TWO_RTOL):
+        return None, phase
+    return 20 * math.log10((2 + alpha) / (2 - alpha)), phase
 
 
 def _disk(L, f: np.ndarray, refine: bool = True):
     """Balanced disk margin on the grid, its minimum refined between grid neighbours."""
     w = 2 * np.pi * f
-    dm, dgm, dpm = control.disk_margins(L, w, skew=0.0, returnall=True)
+    dm = np.asarray(control.disk_margins(L, w, skew=0.0, returnall=True)[0], float)
     k = int(np.argmin(dm))
+    alpha, f_at = float(dm[k]), float(f[k])
     if refine and f.size > 2:
         lo, hi = f[max(k - 1, 0)], f[min(k + 1, f.size - 1)]
         fr = np.linspace(lo, hi, 41)
-        d2, g2, p2 = control.disk_margins(L, 2 * np.pi * fr, skew=0.0, returnall=True)
+        d2 = np.asarray(control.disk_margins(L, 2 * np.pi * fr, skew=0.0, returnall=True)[0])
         j = int(np.argmin(d2))
-        if d2[j] < dm[k]:
-            return float(d2[j]), float(g2[j]), float(p2[j]), float(fr[j]), dm
-    return float(dm[k]), float(dgm[k]), float(dpm[k]), float(f[k]), dm
+        if d2[j] < alpha:
+            alpha, f_at = float(d2[j]), float(fr[j])
+    if not math.isfinite(alpha):
+        # ||S - I/2|| = 0 at every grid frequency: a loop L = I, not a plant of the model
+        raise ValueError("the balanced disk margin of the loop is infinite on the grid "
+                         "(S = (I + L)^-1 equals I/2 at every frequency): no margin to report")
+    gain_db, phase_deg = _disk_gain_phase(alpha)
+    return alpha, gain_db, phase_deg, f_at, dm
 
 
 def disk_margin(L, *, frequencies_hz=None) -> tuple:
@@ -529,18 +600,22 @@ def disk_margin(L, *, frequencies_hz=None) -> tuple:
     Returns
     -------
     alpha : float
-        The disk margin [-] (0 to 2).
-    gain_margin_db : float
-        Its symmetric gain margin [dB].
+        The disk margin [-] (0 to 2 for a loop whose return vanishes at
+        some frequency, as a strictly proper one does).
+    gain_margin_db : float or None
+        Its symmetric gain margin [dB], ``20 log10((2 + alpha)/(2 -
+        alpha))``; None from ``alpha = 2`` on (every gain factor in (0,
+        inf) is tolerated).
     phase_margin_deg : float
-        Its phase margin [deg].
+        Its phase margin [deg], ``2 atan(alpha/2)`` (90 at ``alpha = 2``).
     frequency_hz : float
         Where it is smallest [Hz].
 
     Raises
     ------
     ValueError
-        If ``L`` is not square or the grid is bad.
+        If ``L`` is not square, the grid is bad, or the disk margin is
+        infinite (``(I + L)^-1 = I/2`` at every grid frequency).
 
     See Also
     --------
@@ -681,9 +756,11 @@ def loop_diagnostics(loop, *, frequencies_hz=None) -> LoopDiagnostics:
     loop : ClosedLoop
         A linear closed loop (:func:`~motocontrol.control.close_loop`).
     frequencies_hz : array_like, optional
-        Evaluation grid [Hz] (default the refined grid of the module notes:
-        0.01 Hz - 1 kHz, 50 points per decade, 42 points around every
-        lightly damped pole, the disk margin's minimum refined).
+        Evaluation grid [Hz], positive (default the refined grid of the
+        module notes: 0 Hz unless the loop has an integrator, then 0.01 Hz
+        or two decades below the slowest pole - 1 kHz, 50 points per
+        decade, 42 points around every lightly damped pole, the disk
+        margin's minimum refined).
 
     Returns
     -------
