@@ -172,25 +172,27 @@ def _stopped(args) -> int | None:
     return None
 
 
-def _install_signal_handlers() -> dict:
-    """Handle SIGINT, SIGTERM and SIGHUP; return the handlers replaced.
+def _install_signal_handlers(saved: dict) -> None:
+    """Handle SIGINT, SIGTERM and SIGHUP; record the handlers replaced in ``saved``.
 
     A signal that is ignored (``nohup``, a background job's SIGINT) stays
-    ignored. Outside the main thread nothing is installed.
+    ignored. Outside the main thread nothing is installed. Each handler is
+    recorded before it is replaced, so that a signal arriving while the
+    later ones are installed (the first handler raising) leaves ``saved``
+    complete for the restore.
     """
     global _stopping, _received
     _stopping, _received = False, None
-    saved = {}
     for signum in STOP_SIGNALS:
         try:
             old = signal.getsignal(signum)
             if old is signal.SIG_IGN:
                 continue
+            saved[signum] = old
             signal.signal(signum, _on_stop_signal)
         except (ValueError, OSError):  # not the main thread
+            saved.pop(signum, None)
             continue
-        saved[signum] = old
-    return saved
 
 
 def _restore_signal_handlers(saved: dict) -> None:
@@ -264,8 +266,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     build_parser : the parser, with every command's options.
     """
     args = None
-    saved = _install_signal_handlers()
+    saved: dict = {}
     try:
+        # inside the try: a stop signal arriving between two of the handlers
+        # (the first one installed raises) is reported like any other
+        _install_signal_handlers(saved)
         parser = build_parser()
         argv = list(sys.argv[1:] if argv is None else argv)
         args, extra = parser.parse_known_args(argv)
