@@ -36,6 +36,7 @@ _CORE = {
     **dict.fromkeys(("COORDINATES", "INPUTS", "GROUND_INPUTS", "FORCE_INPUTS", "ROAD_INPUT",
                      "SIGNALS", "SPRUNG_POINTS"), "signals"),
     **dict.fromkeys(("ModalTable", "Mode", "modal_table"), "modal"),
+    **dict.fromkeys(("ModelBatch", "BatchSteadyState"), "batch"),
     **dict.fromkeys(("ChannelPoleZero", "channel_pole_zero"), "polezero"),
     **dict.fromkeys(("Reduction", "reduce_system"), "reduction"),
     **dict.fromkeys(("kmh",), "units"),

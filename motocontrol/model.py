@@ -294,7 +294,8 @@ class OutputMap:
     Df: np.ndarray
 
 
-def output_map(params, susp: dict[str, np.ndarray]) -> OutputMap:
+def output_map(params, susp: dict[str, np.ndarray],
+               names: Sequence[str] | None = None) -> OutputMap:
     """Every named output in second-order form (:class:`OutputMap`).
 
     Parameters
@@ -306,6 +307,8 @@ def output_map(params, susp: dict[str, np.ndarray]) -> OutputMap:
     susp : dict of str to numpy.ndarray
         The suspension deflection coefficients
         (:func:`suspension_coefficients` of the same parameters).
+    names : sequence of str, optional
+        Only these outputs, in this order (default: every output).
 
     Returns
     -------
@@ -342,6 +345,9 @@ def output_map(params, susp: dict[str, np.ndarray]) -> OutputMap:
         a = _vec(**{f"z_t{s}": 1.0})
         g = _gvec(**{f"zg_{s}": 1.0, f"e_{s}": 1.0})
         rows.append((f"F_tire_{s}", -k * a, -c * a, Z, k * g, c * g))
+    if names is not None:
+        by_name = {r[0]: r for r in rows}
+        rows = [by_name[nm] for nm in names]
     names = tuple(r[0] for r in rows)
 
     def stack(j, width):
