@@ -47,6 +47,7 @@ import numpy as np
 from ._validate import check_speed
 from . import standards
 from .frequency import as_ride_system, frf_array, ride_system, sample_time, wheelbase_system
+from .batch import ModelBatch
 from .model import MotorcycleModel, check_model as _check_model
 from .signals import SPRUNG_POINTS, point_outputs
 from ._figures import new_figure
@@ -55,6 +56,8 @@ from .simulation import line_spectrum_rms, steady_state_sweep
 from .units import to_kmh
 
 __all__ = [
+    "batch_comfort",
+    "BatchComfort",
     "road_response",
     "RoadResponse",
     "random_road_comfort",
@@ -1036,3 +1039,206 @@ def comfort_map(model: MotorcycleModel, cases: Mapping[str, object], speeds, *,
     band = np.array([[np.nan if r.exposure.limiting_band_hz is None
                       else r.exposure.limiting_band_hz for r in row] for row in rows])
     return ComfortMap(tuple(cases), U, exp, rel, aw, band, kind, weighting, point, tuple(rows))
+
+
+@dataclass(frozen=True, eq=False)
+class BatchComfort:
+    """ISO 2631 comfort of periodic nonuniformities for every set of a batch at every speed.
+
+    Row ``i``, column ``j`` is :func:`nonuniformity_comfort` of the batch's
+    set ``i`` at ``speeds[j]``.
+
+    Attributes
+    ----------
+    speeds : numpy.ndarray
+        Forward speeds U [m/s], shape (S,).
+    point : str or float
+        Evaluation point (output name or x [m] forward of the CG).
+    kind : str
+        ISO 2631:1978 boundary of ``exposure_h``.
+    weighting : str
+        ISO 2631-1 weighting of ``a_w``.
+    exposure_h : numpy.ndarray
+        Longest exposure [h], shape (N, S), clipped to 1 min ... 24 h (see
+        ``relation``).
+    relation : numpy.ndarray
+        ``"="``, ``"<"`` (above the 1 min boundary) or ``">="`` (under the
+        24 h boundary), shape (N, S).
+    limiting_band_hz : numpy.ndarray
+        Nominal band [Hz] that limits the exposure (NaN without content),
+        shape (N, S).
+    a_w : numpy.ndarray
+        ISO 2631-1 weighted RMS [m/s^2], shape (N, S).
+    bands : OneThirdOctaveBands
+        The ISO 2631:1978 one-third-octave bands, 1-80 Hz.
+    band_rms : numpy.ndarray
+        RMS per band [m/s^2], shape (N, S, len(bands)).
+    """
+
+    speeds: np.ndarray
+    point: object
+    kind: str
+    weighting: str
+    exposure_h: np.ndarray
+    relation: np.ndarray
+    limiting_band_hz: np.ndarray
+    a_w: np.ndarray
+    bands: object
+    band_rms: np.ndarray
+
+    def below(self, exposure_h: float) -> np.ndarray:
+        """Where the allowed exposure is shorter than a time: (N, S) booleans.
+
+        Parameters
+        ----------
+        exposure_h : float
+            Exposure time [h], e.g. 8 for the 8 h reduced comfort boundary.
+
+        Returns
+        -------
+        numpy.ndarray
+            True where the rider falls below that boundary (a spectrum above
+            the 1 min boundary counts as below every time).
+        """
+        t = float(exposure_h)
+        if not math.isfinite(t) or t <= 0:
+            raise ValueError(f"exposure_h [h] must be positive and finite, got {exposure_h!r}")
+        return (self.exposure_h < t) & (self.relation != ">=") | (self.relation == "<")
+
+    def to_pandas(self):
+        """One row per set and speed.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``set``, ``speed_kmh``, ``exposure_h``, ``relation``,
+            ``limiting_band_hz``, ``a_w`` [m/s^2].
+        """
+        import pandas as pd
+
+        n, m = self.a_w.shape
+        return pd.DataFrame({
+            "set": np.repeat(np.arange(n), m),
+            "speed_kmh": np.tile(to_kmh(self.speeds), n),
+            "exposure_h": self.exposure_h.ravel(), "relation": self.relation.ravel(),
+            "limiting_band_hz": self.limiting_band_hz.ravel(), "a_w": self.a_w.ravel()})
+
+
+def batch_comfort(batch: ModelBatch, excitations, speeds, *, point="z_ddot",
+                  kind: str = "reduced_comfort", weighting: str = "Wk") -> BatchComfort:
+    """ISO 2631 comfort of periodic nonuniformities for every set of a batch, vectorized.
+
+    The exact steady states of :meth:`~motocontrol.ModelBatch.steady_state`,
+    then per set and speed what :func:`nonuniformity_comfort` does: the
+    lines in the ISO 2631:1978 one-third-octave bands (1-80 Hz), the
+    longest allowed exposure (:func:`~motocontrol.standards.iso2631_1978_exposures`)
+    and the ISO 2631-1 weighted RMS ``a_w``; a rear and a front line at one
+    frequency are added before squaring, constant parts are left out.
+
+    Parameters
+    ----------
+    batch : ModelBatch
+        The parameter sets.
+    excitations : Excitation or list of Excitation
+        Periodic ones, the same for every set.
+    speeds : array_like
+        Forward speeds U [m/s], shape (S,).
+    point : str or float
+        ``"z_ddot"`` (centre of gravity), ``"z_saddle_ddot"``,
+        ``"z_susp_r_ddot"``, ``"z_susp_f_ddot"``, or a position x [m]
+        forward of the CG, within every set's wheelbase.
+    kind : str
+        ISO 2631:1978 boundary (default ``"reduced_comfort"``).
+    weighting : {"Wk", "Wd"}
+        For ``a_w``.
+
+    Returns
+    -------
+    BatchComfort
+        Exposure [h], its relation and limiting band, ``a_w`` [m/s^2] and the
+        band RMS, shape (N, S) (and bands).
+
+    Raises
+    ------
+    TypeError
+        If ``batch`` is not a :class:`~motocontrol.ModelBatch`.
+    ValueError
+        On a bad point (or a position outside a set's wheelbase, naming the
+        row), kind or weighting, and as
+        :meth:`~motocontrol.ModelBatch.steady_state`.
+
+    See Also
+    --------
+    nonuniformity_comfort : one set at one speed.
+    motocontrol.batch.ModelBatch.steady_state : the steady states it evaluates.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import motocontrol as mc
+    >>> P = mc.MotorcycleParameters.paper()
+    >>> batch = mc.ModelBatch({"k_tvf": P.k_tvf * np.array([0.9, 1.1])}, base=P)
+    >>> c = mc.batch_comfort(batch, mc.MassImbalance(0.1, "front"), [mc.kmh(80)])
+    >>> c.exposure_h.shape, c.relation[0, 0]
+    ((2, 1), '=')
+    """
+    if not isinstance(batch, ModelBatch):
+        raise TypeError(f"batch must be a ModelBatch, got {type(batch).__name__}")
+    if kind not in standards.ISO2631_1978_KINDS:
+        raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
+    standards.check_weighting(weighting)
+    names, combo = point_outputs(point)
+    if combo is not None:
+        x = float(combo[1])
+        b, p = batch.column("b"), batch.column("p")
+        out = ~((-b <= x) & (x <= p - b))
+        if out.any():
+            i = int(np.argmax(out))
+            raise ValueError(f"parameter set {i}: point {point!r} [m] lies outside the "
+                             f"wheelbase, {-b[i]:.4g} to {p[i] - b[i]:.4g} m (rear to front "
+                             f"axle)")
+    res = batch.steady_state(excitations, speeds, names)
+    amp = res.amplitudes[..., 0, :] if combo is None else np.einsum(
+        "o,nsog->nsg", np.asarray(combo, float), res.amplitudes)
+    omega = np.array(res.omega)
+    groups = res.groups
+    # rear/front pairs at one frequency: one line, in the band of the lower one
+    pairs = []
+    for a, c in _coincident_groups(groups):
+        same = np.abs(omega[..., a] - omega[..., c]) <= 1e-12 * np.maximum(
+            np.maximum(omega[..., a], omega[..., c]), 1.0)
+        if same.any():
+            low = np.minimum(omega[..., a], omega[..., c])
+            omega[..., a] = np.where(same, low, omega[..., a])
+            omega[..., c] = np.where(same, low, omega[..., c])
+            pairs.append((a, c, same))
+    live = omega > 0  # constant parts are left out, as nonuniformity_comfort does
+    amp = np.where(live, amp, 0.0)
+    W = standards.weighting_response(weighting, omega)
+    wa = W * amp
+    power_w = 0.5 * (np.abs(wa) ** 2).sum(axis=-1)
+    bands = standards.third_octave_bands(*standards.ISO2631_1978_RANGE_HZ)
+    pos = bands.find(omega / (2 * np.pi))
+    pos = np.where(live, pos, -1)
+    n, m, g = amp.shape
+    band_power = np.zeros((n, m, len(bands) + 1))  # the last column: outside the bands
+    ii, jj = np.meshgrid(np.arange(n), np.arange(m), indexing="ij")
+    line_power = 0.5 * np.abs(amp) ** 2
+    for k in range(g):
+        band_power[ii, jj, pos[..., k]] += line_power[..., k]
+    for a, c, same in pairs:
+        cross = np.where(same, np.real(amp[..., a] * np.conj(amp[..., c])), 0.0)
+        band_power[ii, jj, pos[..., a]] += cross  # 2 Re(a c*) / 2
+        power_w = power_w + np.where(same, np.real(wa[..., a] * np.conj(wa[..., c])), 0.0)
+    band_rms = np.sqrt(band_power[..., :len(bands)])
+    exposure, relation, limiting = standards.iso2631_1978_exposures(band_rms, bands, kind)
+    a_w = np.sqrt(power_w)
+    return BatchComfort(res.speeds, point, kind, weighting, exposure, relation, limiting,
+                        a_w, bands, band_rms)
+
+
+def _coincident_groups(groups) -> list[tuple[int, int]]:
+    """Rear and front line groups (multiples >= 1) that may share a frequency."""
+    rear = [i for i, (w, k) in enumerate(groups) if w == "r" and k > 0]
+    front = [i for i, (w, k) in enumerate(groups) if w == "f" and k > 0]
+    return [(a, c) for a in rear for c in front]

@@ -183,3 +183,53 @@ def test_excitation_beyond_a_rows_bound_names_the_row():
                                "z_ddot")
     with pytest.raises(ValueError, match="z_dd"):
         batch.steady_state_rms(mc.Eccentricity(0.001, "rear"), SPEEDS, "z_dd")
+
+
+# ------------------------------------------------------------ comfort (ride layer)
+@pytest.mark.parametrize("point", ["z_ddot", "z_saddle_ddot", 0.3])
+def test_batch_comfort_equals_comfort_map(point):
+    # reference: comfort_map of each row's own model (ISO 2631:1978 bands and
+    # exposure, ISO 2631-1 Wk a_w on the exact steady state)
+    cols = _varied(5, 8)
+    batch = mc.ModelBatch(cols, base=P)
+    speeds = mc.kmh(np.linspace(20.0, 200.0, 10))
+    ex = [mc.MassImbalance(0.1, "front"), mc.Eccentricity(0.001, "rear"),
+          mc.OutOfRoundness(1.01 * P.R_f, P.R_f, "front")]
+    got = mc.batch_comfort(batch, ex, speeds, point=point)
+    for i in range(len(batch)):
+        ref = mc.comfort_map(batch.model(i), {"ex": ex}, speeds, point=point)
+        assert got.exposure_h[i] == pytest.approx(ref.exposure_h[0], rel=RTOL)
+        assert got.a_w[i] == pytest.approx(ref.a_w[0], rel=RTOL)
+        assert list(got.relation[i]) == list(ref.relation[0])
+        assert np.array_equal(got.limiting_band_hz[i], ref.limiting_band_hz[0], equal_nan=True)
+        for j, r in enumerate(ref.results[0]):
+            assert got.band_rms[i, j] == pytest.approx(r.spectrum.rms, rel=RTOL, abs=1e-15)
+
+
+def test_batch_comfort_adds_coincident_lines_and_reports_below():
+    # equal radii in row 1: the rear imbalance and the front run-out share a line
+    batch = mc.ModelBatch({"R_f": np.array([P.R_f, P.R_r])}, base=P)
+    ex = [mc.MassImbalance(0.2, "rear"), mc.Eccentricity(0.002, "front", angle=2.0)]
+    speeds = mc.kmh(np.array([40.0, 90.0, 150.0]))
+    got = mc.batch_comfort(batch, ex, speeds, point="z_saddle_ddot", weighting="Wd",
+                           kind="fatigue_decreased_proficiency")
+    for i in range(2):
+        ref = mc.comfort_map(batch.model(i), {"ex": ex}, speeds, point="z_saddle_ddot",
+                             weighting="Wd", kind="fatigue_decreased_proficiency")
+        assert got.a_w[i] == pytest.approx(ref.a_w[0], rel=RTOL)
+        assert got.exposure_h[i] == pytest.approx(ref.exposure_h[0], rel=RTOL)
+    below = got.below(8.0)
+    assert np.array_equal(below, (got.exposure_h < 8.0) | (got.relation == "<"))
+    frame = got.to_pandas()
+    assert len(frame) == 6 and list(frame.columns) == [
+        "set", "speed_kmh", "exposure_h", "relation", "limiting_band_hz", "a_w"]
+
+
+def test_batch_comfort_refuses_a_point_outside_a_rows_wheelbase():
+    batch = mc.ModelBatch({"b": np.array([P.b, 0.2])}, base=P)
+    with pytest.raises(ValueError, match=r"parameter set 1: point -0.5 \[m\] lies outside"):
+        mc.batch_comfort(batch, mc.MassImbalance(0.1, "front"), [20.0], point=-0.5)
+    with pytest.raises(ValueError, match="kind"):
+        mc.batch_comfort(batch, mc.MassImbalance(0.1, "front"), [20.0], kind="comfy")
+    with pytest.raises(TypeError, match="ModelBatch"):
+        mc.batch_comfort(mc.build_model(), mc.MassImbalance(0.1, "front"), [20.0])

@@ -575,3 +575,27 @@ def test_comfort_reaction_scale(a_w, labels):
 def test_comfort_reaction_bad_input(a_w):
     with pytest.raises(ValueError, match=r"a_w \[m/s\^2\]"):
         cf.comfort_reaction(a_w)
+
+
+def test_exposures_of_many_spectra_equal_the_one_spectrum_verdict():
+    # reference: iso2631_1978_exposure of each spectrum (the standard's
+    # table, log-log interpolation): random spectra, one exactly on the 4 h
+    # reduced comfort boundary at 6.3 Hz, one above 1 min, one empty
+    from motocontrol import standards
+
+    bands = standards.third_octave_bands(1, 80)
+    rng = np.random.default_rng(4)
+    rms = rng.uniform(0, 0.3, (40, len(bands))) * (rng.uniform(size=(40, len(bands))) < 0.2)
+    rms[0] = 0.0
+    rms[1, bands.find(6.3)] = 0.53 / 3.15
+    rms[2, 5] = 50.0
+    t, rel, band = standards.iso2631_1978_exposures(rms, bands, "reduced_comfort")
+    for k in range(40):
+        v = standards.iso2631_1978_exposure(standards.BandSpectrum(bands, rms[k], 0.0, "x"),
+                                            "reduced_comfort")
+        assert t[k] == pytest.approx(v.exposure_h, rel=1e-12) and rel[k] == v.relation
+        assert (np.isnan(band[k]) if v.limiting_band_hz is None
+                else band[k] == v.limiting_band_hz)
+    assert rel[0] == ">=" and t[1] == 4.0 and rel[2] == "<"
+    with pytest.raises(ValueError, match="shape"):
+        standards.iso2631_1978_exposures(rms[:, :3], bands, "reduced_comfort")

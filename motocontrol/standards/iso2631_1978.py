@@ -17,7 +17,7 @@ from .bands import BandSpectrum
 
 __all__ = ["ISO2631_1978_SOURCE", "ISO2631_1978_KINDS", "ISO2631_1978_EXPOSURES_H",
            "ISO2631_1978_RANGE_HZ", "iso2631_1978_boundary", "ExposureVerdict",
-           "iso2631_1978_exposure"]
+           "iso2631_1978_exposure", "iso2631_1978_exposures"]
 
 
 # ---------------------------------------------------------------------------
@@ -240,26 +240,108 @@ def iso2631_1978_exposure(spectrum, kind):
     text = _KIND_TEXT[kind]
     t = ISO2631_1978_EXPOSURES_H
     names = [_format_time(ti) for ti in t]
-    ratio = spectrum.rms / (factor * _frequency_shape_1978(nominal))
-    if not np.any(ratio > 0):
+    exposure, relation, band = _exposures(spectrum.rms, nominal, factor)
+    exposure, relation, band = float(exposure), str(relation), float(band)
+    if math.isnan(band):
         return ExposureVerdict(kind, t[-1], ">=", None,
                                f"below the {names[-1]} {text} boundary (no content in the bands)")
-    k = int(np.argmax(ratio))
-    q = float(ratio[k])
-    band = float(nominal[k])
-    p = np.array(_FDP_PLATEAU)
-    on = np.flatnonzero(np.isclose(q, p, rtol=1e-9, atol=0.0))
-    if on.size:
-        i = int(on[0])
-        return ExposureVerdict(kind, t[i], "=", band, f"on the {names[i]} {text} boundary")
-    if q > p[0]:
+    if relation == "<":
         return ExposureVerdict(kind, t[0], "<", band, f"above the {names[0]} {text} boundary")
-    if q < p[-1]:
+    if relation == ">=":
         return ExposureVerdict(kind, t[-1], ">=", band, f"below the {names[-1]} {text} boundary")
-    exposure = float(np.exp(np.interp(math.log(q), _LOG_P[::-1], _LOG_T[::-1])))
-    i = int(np.searchsorted(-p, -q))  # p[i - 1] > q > p[i]
+    on = [i for i, ti in enumerate(t) if exposure == ti]
+    if on:
+        return ExposureVerdict(kind, exposure, "=", band, f"on the {names[on[0]]} {text} boundary")
+    i = int(np.searchsorted(t, exposure))  # t[i - 1] < exposure < t[i]
     return ExposureVerdict(kind, exposure, "=", band,
                            f"between the {names[i - 1]} and {names[i]} {text} boundaries")
+
+
+def _exposures(band_rms, nominal, factor):
+    """Exposure [h], relation and limiting band [Hz] of band spectra (..., bands), vectorized.
+
+    The one definition behind :func:`iso2631_1978_exposure` and
+    :func:`iso2631_1978_exposures` (see the former for the rule).
+    """
+    rms = np.asarray(band_rms, dtype=float)
+    ratio = rms / (factor * _frequency_shape_1978(nominal))
+    k = np.argmax(ratio, axis=-1)
+    q = np.take_along_axis(ratio, k[..., None], axis=-1)[..., 0]
+    content = q > 0
+    band = np.where(content, np.asarray(nominal, dtype=float)[k], np.nan)
+    p = np.array(_FDP_PLATEAU)
+    t = np.array(ISO2631_1978_EXPOSURES_H)
+    with np.errstate(divide="ignore"):
+        logq = np.log(np.where(content, q, 1.0))
+    exposure = np.exp(np.interp(logq, _LOG_P[::-1], _LOG_T[::-1]))
+    # a ratio within 1e-9 (relative) of a tabulated level is on that boundary
+    on = np.isclose(q[..., None], p, rtol=1e-9, atol=0.0)
+    first = np.argmax(on, axis=-1)
+    exposure = np.where(on.any(axis=-1), t[first], exposure)
+    above = (q > p[0]) & ~on.any(axis=-1)
+    below = ((q < p[-1]) & ~on.any(axis=-1)) | ~content
+    exposure = np.where(above, t[0], np.where(below, t[-1], exposure))
+    relation = np.where(above, "<", np.where(below, ">=", "="))
+    return exposure, relation, band
+
+
+def iso2631_1978_exposures(band_rms, bands, kind):
+    """:func:`iso2631_1978_exposure` of many band spectra at once (arrays, no verdict text).
+
+    Parameters
+    ----------
+    band_rms : array_like
+        Band r.m.s. values [m/s^2], shape (..., len(bands)).
+    bands : OneThirdOctaveBands
+        Their bands, all within 1-80 Hz (nominal).
+    kind : {"fatigue_decreased_proficiency", "reduced_comfort", "exposure_limit"}
+        Which boundary.
+
+    Returns
+    -------
+    exposure_h : numpy.ndarray
+        Allowed exposure [h], shape (...), clipped to 1 min ... 24 h.
+    relation : numpy.ndarray
+        ``"="``, ``"<"`` (above the 1 min boundary) or ``">="`` (under the
+        24 h boundary, or no content), shape (...).
+    limiting_band_hz : numpy.ndarray
+        Nominal centre [Hz] of the limiting band, NaN where no band has
+        content, shape (...).
+
+    Raises
+    ------
+    ValueError
+        On an unknown kind, bands outside 1-80 Hz, a shape that does not
+        end in the number of bands, or non-finite or negative values.
+
+    See Also
+    --------
+    iso2631_1978_exposure : one spectrum, with its verdict.
+
+    Examples
+    --------
+    >>> from motocontrol.standards import third_octave_bands
+    >>> bands = third_octave_bands(1, 80)
+    >>> rms = np.zeros((2, len(bands)))
+    >>> rms[0, bands.find(6.3)] = 0.3 / np.sqrt(2)        # a 0.3 m/s^2 line at 6.3 Hz
+    >>> t, rel, band = iso2631_1978_exposures(rms, bands, "reduced_comfort")
+    >>> print(f"{t[0]:.3g} h at {band[0]:g} Hz; {rel[1]} {t[1]:g} h")
+    2.76 h at 6.3 Hz; >= 24 h
+    """
+    factor = _check_kind(kind)
+    nominal = np.asarray(bands.nominal, dtype=float)
+    lo, hi = ISO2631_1978_RANGE_HZ
+    if nominal[0] < lo or nominal[-1] > hi:
+        raise ValueError(
+            f"bands: nominal {nominal[0]:g}-{nominal[-1]:g} Hz go beyond the ISO 2631:1978 "
+            "range 1-80 Hz; use bands within 1-80 Hz")
+    rms = np.asarray(band_rms, dtype=float)
+    if rms.ndim == 0 or rms.shape[-1] != nominal.size:
+        raise ValueError(f"band_rms [m/s^2] must have shape (..., {nominal.size}) for these "
+                         f"bands, got {rms.shape}")
+    if not np.all(np.isfinite(rms)) or np.any(rms < 0):
+        raise ValueError("band_rms [m/s^2] must be finite and non-negative")
+    return _exposures(rms, nominal, factor)
 
 
 # ---------------------------------------------------------------------------
