@@ -53,7 +53,7 @@ _CORE = {
                      "road_response"), "ride"),
 }
 #: The subpackages above the core, reached as attributes (``mc.control``).
-_SUBPACKAGES = ("standards", "control", "plotting", "paper", "report")
+_SUBPACKAGES = ("standards", "control", "study", "plotting", "paper", "report")
 
 #: The core names. The subpackages are left out on purpose: ``from motocontrol
 #: import *`` must not replace a user's ``import control`` (python-control) with

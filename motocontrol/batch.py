@@ -568,6 +568,22 @@ class ModelBatch:
         """
         return np.sqrt(np.clip(self._w2, 0.0, None)) / (2 * np.pi)
 
+    def mode_shapes(self) -> np.ndarray:
+        """Undamped mode shapes of every set, shape (N, 10, 10), read-only.
+
+        Column ``j`` of row ``i`` is the shape of mode ``j`` (the order of
+        :meth:`modal_frequencies`) over :data:`~motocontrol.COORDINATES`,
+        normalised to unit modal mass, ``phi^T M phi = I``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The shapes [coordinate unit per sqrt(kg)].
+        """
+        phi = self._phi.view()
+        phi.setflags(write=False)
+        return phi
+
     def damping_ratios(self) -> np.ndarray:
         """Damping ratio [-] of each mode, shape (N, 10), in :meth:`modal_frequencies` order.
 

@@ -11,9 +11,10 @@ bottom up:
 2. ``standards``: IEC 61260 bands, ISO 2631:1978, ISO 2631-1:1997, ISO 8608;
 3. ``ride``: the comfort of the model and of any system of it;
 4. ``control``: suspension controllers and closed loops;
-5. ``paper``: the paper's reference data, cases, studies and figures;
-6. ``report``: the report of ``motocontrol paper``;
-7. ``cli``: the command line (and ``__main__``).
+5. ``study``: design studies over many motorcycles (sensitivities ...);
+6. ``paper``: the paper's reference data, cases, studies and figures;
+7. ``report``: the report of ``motocontrol paper``;
+8. ``cli``: the command line (and ``__main__``).
 
 The package's ``__init__`` is the facade above them all. The rules:
 
@@ -38,7 +39,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "motocontrol"
 
-LAYERS = ("core", "standards", "ride", "control", "paper", "report", "cli")
+LAYERS = ("core", "standards", "ride", "control", "study", "paper", "report", "cli")
 
 
 def _module_name(path: Path) -> str:
@@ -57,7 +58,7 @@ def _layer(module: str) -> str:
     if len(parts) == 1:
         return "facade"
     top = parts[1]
-    if top in ("standards", "ride", "control", "paper", "report", "cli"):
+    if top in ("standards", "ride", "control", "study", "paper", "report", "cli"):
         return top
     if top == "__main__":
         return "cli"

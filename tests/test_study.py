@@ -1,0 +1,104 @@
+"""Design studies: sensitivities.
+
+References: Euler's theorem on homogeneous functions (closed form), and
+central finite differences of the single-model path (modal_table,
+nonuniformity_comfort on models built at p (1 +- h)), an independent
+evaluation of the same derivatives.
+"""
+
+import matplotlib
+import numpy as np
+import pytest
+
+import motocontrol as mc
+from motocontrol import study
+
+matplotlib.use("Agg")
+P = mc.MotorcycleParameters.paper()
+EX = [mc.MassImbalance(0.1, "front"), mc.Eccentricity(0.001, "rear")]
+SPEEDS = mc.kmh(np.array([50.0, 80.0, 120.0]))
+
+
+@pytest.fixture(scope="module")
+def sens():
+    return study.sensitivity(mc.build_model(), excitations=EX, speeds=SPEEDS,
+                             point="z_saddle_ddot")
+
+
+def test_modal_elasticities_obey_euler_homogeneity(sens):
+    # M is linear in the masses and inertias, K in the stiffnesses, so
+    # w^2(lambda K, M) = lambda w^2 and w^2(K, lambda M) = w^2 / lambda:
+    # the elasticities of every frequency sum to +1/2 over the stiffnesses
+    # and to -1/2 over the masses and inertias (Euler), and the dampings do
+    # not enter the undamped frequencies at all.
+    names = sens.parameters
+    stiff = [k for k, p in enumerate(names) if p.startswith("k_")]
+    inert = [k for k, p in enumerate(names) if p[0] in "mI"]
+    damp = [k for k, p in enumerate(names) if p.startswith("c_")]
+    assert sens.modal[:, stiff].sum(axis=1) == pytest.approx(np.full(10, 0.5), abs=1e-9)
+    assert sens.modal[:, inert].sum(axis=1) == pytest.approx(np.full(10, -0.5), abs=1e-9)
+    assert np.abs(sens.modal[:, damp]).max() < 1e-12
+
+
+def test_modal_elasticities_equal_finite_differences_of_the_modal_table(sens):
+    # central differences of the single model's frequencies with h = 1e-4:
+    # truncation ~ h^2 (about 1e-8 here), round-off ~ the slow modes' own
+    # relative accuracy (eps times the spread of w^2, about 1e-12) over h
+    h = 1e-4
+    for name in ("k_tvf", "R_r", "b", "p", "m_tr", "k_r", "I"):
+        k = sens.parameters.index(name)
+        v = getattr(P, name)
+        up = mc.modal_table(mc.build_model(P.replace(**{name: v * (1 + h)}))).frequencies_hz
+        dn = mc.modal_table(mc.build_model(P.replace(**{name: v * (1 - h)}))).frequencies_hz
+        f0 = mc.modal_table(mc.build_model(P)).frequencies_hz
+        fd = (up - dn) / (2 * h * f0)
+        assert sens.modal[:, k] == pytest.approx(fd, abs=1e-6), name
+    # and the result's own check: exact against its central differences (h = 1e-4)
+    assert np.abs(sens.modal - sens.fd_modal).max() < 1e-6
+
+
+def test_comfort_elasticities_equal_single_model_differences(sens):
+    h = 1e-5
+    for name in ("m", "c_r", "R_r", "k_tvr"):
+        k = sens.parameters.index(name)
+        v = getattr(P, name)
+        aw = [np.array([mc.nonuniformity_comfort(mc.build_model(P.replace(**{name: v * s})),
+                                                 EX, u, point="z_saddle_ddot").a_w
+                        for u in SPEEDS]) for s in (1 + h, 1 - h, 1.0)]
+        fd = (aw[0] - aw[1]) / (2 * h * aw[2])
+        # two central differences (h = 1e-4 and 1e-5): truncation ~ h^2 * y'''/y
+        assert sens.a_w_elasticity[:, k] == pytest.approx(fd, rel=1e-5, abs=1e-7), name
+    assert sens.a_w == pytest.approx(
+        [mc.nonuniformity_comfort(mc.build_model(), EX, u, point="z_saddle_ddot").a_w
+         for u in SPEEDS], rel=1e-12)
+
+
+def test_exposure_elasticity_where_defined_and_the_table(sens):
+    # where the exposure is interpolated the elasticity is the central
+    # difference; the sprung mass lowers the bounce/pitch response, so more
+    # mass allows a longer exposure at 80 km/h
+    k = sens.parameters.index("m")
+    assert sens.exposure_defined[1, k] and sens.exposure_elasticity[1, k] > 0
+    frame = sens.to_pandas()
+    assert set(frame.columns) == {"measure", "parameter", "value", "elasticity"}
+    assert str(frame["elasticity"].dtype) == "Float64"
+    n_missing = int((~sens.exposure_defined).sum())
+    assert int(frame["elasticity"].isna().sum()) == n_missing
+    top = sens.ranking("a_w@80")
+    assert top[0][0] == "m" and abs(top[0][1]) >= abs(top[1][1])
+    cp = sens.tornado("f1", top=5)
+    assert len(cp.axes[0, 0].patches) == 5 and cp.figure is not None
+
+
+def test_bad_requests_are_refused():
+    model = mc.build_model()
+    with pytest.raises(ValueError, match=r"\['c_vr'\] are zero"):
+        study.sensitivity(model, ["k_r", "c_vr"])
+    with pytest.raises(ValueError, match="step"):
+        study.sensitivity(model, step=0.5)
+    with pytest.raises(ValueError, match="speeds"):
+        study.sensitivity(model, excitations=EX)
+    with pytest.raises(ValueError, match="k_rr"):
+        study.sensitivity(model, ["k_rr"])
+    with pytest.raises(ValueError, match="measure"):
+        study.sensitivity(model, ["k_r"]).ranking("f11")
