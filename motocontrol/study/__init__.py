@@ -1,6 +1,6 @@
-"""Design studies over many motorcycles: sensitivities (and, built on the batch, more to come).
+"""Design studies over many motorcycles, built on the batch of models.
 
-* ``sensitivity``: :func:`sensitivity`, the elasticities of the modal
+* ``sensitivities``: :func:`sensitivity`, the elasticities of the modal
   frequencies (exact eigenvalue derivatives) and of ride comfort (central
   differences on a :class:`~motocontrol.ModelBatch`) to every parameter,
   with a tornado chart.
@@ -10,6 +10,6 @@ evaluate many models at once through :class:`~motocontrol.ModelBatch` and
 :func:`~motocontrol.batch_comfort`.
 """
 
-from .sensitivity import Sensitivity, sensitivity
+from .sensitivities import Sensitivity, sensitivity
 
 __all__ = ["Sensitivity", "sensitivity"]
