@@ -47,7 +47,7 @@ _CORE = {
                      "wheelbase_system"), "frequency"),
     **dict.fromkeys(("SteadyStateResponse", "simulate", "steady_state", "steady_state_sweep"),
                     "simulation"),
-    **dict.fromkeys(("BatchComfort", "batch_comfort"), "ride"),
+    **dict.fromkeys(("BatchComfort", "batch_comfort", "steady_comfort"), "ride"),
     **dict.fromkeys(("ComfortMap", "NonuniformityComfort", "RandomRoadComfort", "RoadResponse",
                      "comfort_map", "nonuniformity_comfort", "random_road_comfort",
                      "road_response"), "ride"),

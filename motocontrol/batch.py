@@ -55,7 +55,7 @@ from .model import (build_model, energy_elements, output_map, suspension_coeffic
 from .parameters import PARAMETER_INFO, MotorcycleParameters
 from .signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS, INPUTS
 
-__all__ = ["ModelBatch", "BatchSteadyState"]
+__all__ = ["ModelBatch", "BatchSteadyState", "combine_steady_states"]
 
 _FIELDS = tuple(f.name for f in dataclasses.fields(MotorcycleParameters))
 _REQUIRED = tuple(f.name for f in dataclasses.fields(MotorcycleParameters)
@@ -198,6 +198,72 @@ class BatchSteadyState:
         """
         (name,) = check_names(output, "output", self.outputs)
         return self.rms[..., self.outputs.index(name)]
+
+
+    def scaled(self, weights) -> "BatchSteadyState":
+        """The steady state with every set's amplitudes multiplied by a complex weight.
+
+        For an excitation whose lines are linear in one complex amplitude
+        (a mass imbalance ``m e^{j theta}``, a run-out ``Z e^{-j alpha}``:
+        one line each), ``weights[i]`` = the set's amplitude over the one
+        this steady state was computed for gives the set's own steady state.
+
+        Parameters
+        ----------
+        weights : array_like
+            Complex factors [-], shape (N,).
+
+        Returns
+        -------
+        BatchSteadyState
+            The same lines, amplitudes times the weights.
+        """
+        w = np.asarray(weights)
+        n = self.amplitudes.shape[0]
+        if w.shape != (n,) or not np.all(np.isfinite(w)):
+            raise ValueError(f"weights must be {n} finite numbers (one per parameter set), got "
+                             f"shape {w.shape}")
+        return BatchSteadyState(self.speeds, self.outputs, np.array(self.omega),
+                                self.amplitudes * w[:, None, None, None], self.groups)
+
+
+def combine_steady_states(states: Sequence[BatchSteadyState]) -> BatchSteadyState:
+    """The steady state of several excitations together: their lines added by group.
+
+    Parameters
+    ----------
+    states : sequence of BatchSteadyState
+        Steady states of the same batch at the same speeds and outputs.
+
+    Returns
+    -------
+    BatchSteadyState
+        One line group per wheel and multiple of its spin, the amplitudes of
+        the states added (the response is linear in the excitations).
+
+    Raises
+    ------
+    ValueError
+        For no states, or states of different sets, speeds or outputs.
+    """
+    states = list(states)
+    if not states:
+        raise ValueError("combine_steady_states needs at least one steady state")
+    first = states[0]
+    for st in states[1:]:
+        if (st.outputs != first.outputs or st.amplitudes.shape[:2] != first.amplitudes.shape[:2]
+                or not np.array_equal(st.speeds, first.speeds)):
+            raise ValueError("the steady states differ in their sets, speeds or outputs")
+    keys = sorted({g for st in states for g in st.groups}, key=lambda kk: (kk[1], kk[0]))
+    n, m, o = first.amplitudes.shape[:3]
+    omega = np.zeros((n, m, len(keys)))
+    Y = np.zeros((n, m, o, len(keys)), complex)
+    for st in states:
+        for gi, key in enumerate(st.groups):
+            k = keys.index(key)
+            omega[..., k] = st.omega[..., gi]
+            Y[..., k] += st.amplitudes[..., gi]
+    return BatchSteadyState(first.speeds, first.outputs, omega, Y, tuple(keys))
 
 
 def _cross_pairs(groups) -> list[tuple[int, int]]:

@@ -47,7 +47,7 @@ import numpy as np
 from ._validate import check_speed
 from . import standards
 from .frequency import as_ride_system, frf_array, ride_system, sample_time, wheelbase_system
-from .batch import ModelBatch
+from .batch import BatchSteadyState, ModelBatch
 from .model import MotorcycleModel, check_model as _check_model
 from .signals import SPRUNG_POINTS, point_outputs
 from ._figures import new_figure
@@ -57,6 +57,7 @@ from .units import to_kmh
 
 __all__ = [
     "batch_comfort",
+    "steady_comfort",
     "BatchComfort",
     "road_response",
     "RoadResponse",
@@ -1197,9 +1198,57 @@ def batch_comfort(batch: ModelBatch, excitations, speeds, *, point="z_ddot",
             raise ValueError(f"parameter set {i}: point {point!r} [m] lies outside the "
                              f"wheelbase, {-b[i]:.4g} to {p[i] - b[i]:.4g} m (rear to front "
                              f"axle)")
-    res = batch.steady_state(excitations, speeds, names)
-    amp = res.amplitudes[..., 0, :] if combo is None else np.einsum(
-        "o,nsog->nsg", np.asarray(combo, float), res.amplitudes)
+    return steady_comfort(batch.steady_state(excitations, speeds, names), point=point,
+                          kind=kind, weighting=weighting)
+
+
+def steady_comfort(steady: BatchSteadyState, *, point="z_ddot", kind: str = "reduced_comfort",
+                   weighting: str = "Wk") -> BatchComfort:
+    """ISO 2631 comfort of a batch's steady states (:func:`batch_comfort` from the lines).
+
+    For steady states built, scaled or combined by the user
+    (:meth:`~motocontrol.batch.BatchSteadyState.scaled`,
+    :func:`~motocontrol.batch.combine_steady_states`): one set of
+    nonuniformities per parameter set.
+
+    Parameters
+    ----------
+    steady : BatchSteadyState
+        Steady states holding the point's outputs (the point's own output,
+        or ``z_ddot`` and ``mu_ddot`` for a position; the position is not
+        checked against the wheelbase here).
+    point : str or float
+        As :func:`batch_comfort`.
+    kind : str
+        ISO 2631:1978 boundary.
+    weighting : {"Wk", "Wd"}
+        For ``a_w``.
+
+    Returns
+    -------
+    BatchComfort
+        As :func:`batch_comfort`.
+
+    Raises
+    ------
+    ValueError
+        If ``steady`` lacks an output the point needs, on a bad kind or
+        weighting.
+    """
+    if not isinstance(steady, BatchSteadyState):
+        raise TypeError(f"steady must be a BatchSteadyState, got {type(steady).__name__}")
+    if kind not in standards.ISO2631_1978_KINDS:
+        raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
+    standards.check_weighting(weighting)
+    names, combo = point_outputs(point)
+    missing = [x for x in names if x not in steady.outputs]
+    if missing:
+        raise ValueError(f"the steady states lack the output(s) {missing} that point {point!r} "
+                         f"needs; they hold {list(steady.outputs)}")
+    res = steady
+    idx = [res.outputs.index(x) for x in names]
+    amp = res.amplitudes[..., idx[0], :] if combo is None else np.einsum(
+        "o,nsog->nsg", np.asarray(combo, float), res.amplitudes[..., idx, :])
     omega = np.array(res.omega)
     groups = res.groups
     # rear/front pairs at one frequency: one line, in the band of the lower one

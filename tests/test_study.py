@@ -102,3 +102,80 @@ def test_bad_requests_are_refused():
         study.sensitivity(model, ["k_rr"])
     with pytest.raises(ValueError, match="measure"):
         study.sensitivity(model, ["k_r"]).ranking("f11")
+
+
+# ---------------------------------------------------------------- Monte Carlo
+SPEC = dict(
+    parameters={"k_tvf": study.Normal(0.0, 0.05, relative=True),
+                "m": study.Uniform(-0.1, 0.1, relative=True)},
+    nonuniformities=[study.Nonuniformity("imbalance", "front", study.Uniform(0.0, 0.05)),
+                     study.Nonuniformity("runout", "front",
+                                         study.Normal(0.0005, 0.0003, low=0.0, high=0.002))],
+    point="z_saddle_ddot", seed=3)
+
+
+def test_monte_carlo_samples_equal_the_single_model_path():
+    # brute force: each sample's own model and excitations through comfort_map
+    speeds = mc.kmh(np.array([40.0, 80.0, 140.0]))
+    res = study.monte_carlo(10, speeds=speeds, **SPEC)
+    for i in range(10):
+        row = res.samples.iloc[i]
+        p = P.replace(k_tvf=float(row["k_tvf"]), m=float(row["m"]))
+        ex = [mc.MassImbalance(float(row["amplitude_0"]), "front", angle=float(row["angle_0"])),
+              mc.Eccentricity(float(row["amplitude_1"]), "front", angle=float(row["angle_1"]))]
+        ref = mc.comfort_map(mc.build_model(p), {"x": ex}, speeds, point="z_saddle_ddot")
+        assert res.a_w[i] == pytest.approx(ref.a_w[0], rel=1e-9)
+        assert res.exposure_h[i] == pytest.approx(ref.exposure_h[0], rel=1e-9)
+        assert list(res.relation[i]) == list(ref.relation[0])
+
+
+def test_monte_carlo_probabilities_intervals_and_determinism():
+    speeds = mc.kmh(np.array([60.0, 100.0]))
+    a = study.monte_carlo(300, speeds=speeds, chunk_size=64, **SPEC)
+    b = study.monte_carlo(300, speeds=speeds, chunk_size=300, **SPEC)
+    # the draws come first from one seed: the chunking changes nothing
+    assert np.array_equal(a.a_w, b.a_w) and np.array_equal(a.exposure_h, b.exposure_h)
+    k = a.boundaries_h.index(2.5)
+    hits = ((a.exposure_h < 2.5) & (a.relation != ">=")) | (a.relation == "<")
+    assert np.array_equal(a.probability_below[k], hits.mean(axis=0))
+    # Clopper-Pearson (scipy's exact binomial interval) brackets the estimate
+    assert np.all(a.ci_low <= a.probability_below) and np.all(a.probability_below <= a.ci_high)
+    ref = __import__("scipy").stats.binomtest(int(hits[:, 0].sum()), 300).proportion_ci(0.95)
+    assert (a.ci_low[k, 0], a.ci_high[k, 0]) == pytest.approx((ref.low, ref.high), rel=1e-12)
+    summary = a.summary()
+    assert list(summary["speed_kmh"]) == pytest.approx([60.0, 100.0])
+    assert "p_below_8h" in summary.columns and len(a.to_pandas()) == 600
+    assert study.monte_carlo(300, speeds=speeds, **{**SPEC, "seed": 4}).a_w[0, 0] != a.a_w[0, 0]
+    cp = a.plot()
+    assert cp.axes.shape == (2, 1)
+
+
+def test_sobol_and_distribution_checks():
+    u = study.uniform_draws(256, 3, seed=1, method="sobol")
+    # a scrambled Sobol sample of 2^8 points: every one of the 256 equal
+    # strata of each coordinate holds exactly one point
+    assert all(np.array_equal(np.sort(np.floor(u[:, d] * 256)), np.arange(256)) for d in range(3))
+    with pytest.raises(ValueError, match="power of two"):
+        study.uniform_draws(300, 2, seed=1, method="sobol")
+    d = study.Normal(1.0, 0.5, low=0.0, high=2.0)
+    x = d.ppf(np.linspace(0.001, 0.999, 999))
+    assert x.min() >= 0.0 and x.max() <= 2.0
+    # the truncated normal's median is its mean for symmetric bounds
+    assert float(d.ppf(0.5)) == pytest.approx(1.0, abs=1e-12)
+    with pytest.raises(ValueError, match="low <= high"):
+        study.Uniform(1.0, 0.0)
+    with pytest.raises(ValueError, match="sd > 0"):
+        study.Normal(0.0, 0.0)
+    with pytest.raises(ValueError, match="nominal="):
+        study.Nonuniformity("runout", "rear", study.Uniform(-0.1, 0.1, relative=True))
+
+
+def test_monte_carlo_refuses_amplitudes_beyond_a_samples_bound():
+    big = [study.Nonuniformity("runout", "rear", study.Uniform(0.0, 0.05))]  # R_r = 0.325 m
+    with pytest.raises(ValueError, match=r"sample \d+: run-out \[m\] above RUNOUT_FRACTION"):
+        study.monte_carlo(50, speeds=[20.0], nonuniformities=big, seed=1)
+    with pytest.raises(ValueError, match="at least one Nonuniformity"):
+        study.monte_carlo(5, speeds=[20.0])
+    with pytest.raises(ValueError, match="negative"):
+        study.monte_carlo(50, speeds=[20.0], nonuniformities=[
+            study.Nonuniformity("imbalance", "rear", study.Normal(0.0, 0.01))], seed=1)

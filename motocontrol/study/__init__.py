@@ -1,5 +1,12 @@
 """Design studies over many motorcycles, built on the batch of models.
 
+* ``distributions``: :class:`Uniform`, :class:`Normal` (truncated),
+  relative or absolute; :func:`sample_parameters` (seeded, independent or
+  Sobol draws) and :class:`Nonuniformity` (production imbalances and
+  run-outs with their mounting angles);
+* ``montecarlo``: :func:`monte_carlo`, the distributions of the allowed
+  exposure and of ``a_w`` over speed and the probability of falling below
+  the reduced comfort boundaries, with confidence intervals;
 * ``sensitivities``: :func:`sensitivity`, the elasticities of the modal
   frequencies (exact eigenvalue derivatives) and of ride comfort (central
   differences on a :class:`~motocontrol.ModelBatch`) to every parameter,
@@ -10,6 +17,11 @@ evaluate many models at once through :class:`~motocontrol.ModelBatch` and
 :func:`~motocontrol.batch_comfort`.
 """
 
+from .distributions import (SAMPLING_METHODS, Nonuniformity, Normal, Uniform, sample_parameters,
+                            uniform_draws)
+from .montecarlo import BOUNDARIES_H, MonteCarlo, monte_carlo
 from .sensitivities import Sensitivity, sensitivity
 
-__all__ = ["Sensitivity", "sensitivity"]
+__all__ = ["Sensitivity", "sensitivity", "Uniform", "Normal", "Nonuniformity",
+           "sample_parameters", "uniform_draws", "SAMPLING_METHODS", "MonteCarlo", "monte_carlo",
+           "BOUNDARIES_H"]

@@ -1,0 +1,354 @@
+"""Monte Carlo over production spreads: how likely is a rider to fall below a comfort boundary?
+
+:func:`monte_carlo` draws N motorcycles (parameter spreads around a base
+set, :func:`~motocontrol.study.sample_parameters`) each with its own
+production nonuniformities (imbalance masses, run-outs and their mounting
+angles, :class:`~motocontrol.study.Nonuniformity`), and evaluates for every
+sample at every speed the exact steady state and its ISO 2631 comfort:
+the ISO 2631:1978 allowed exposure and the ISO 2631-1 weighted RMS
+``a_w``. The result gives their distributions over speed and the
+probability of falling below the reduced comfort boundaries (8 h, 2.5 h,
+1 h by default) at each speed, with Clopper-Pearson confidence intervals.
+
+How
+---
+All draws come first, from one seed (:func:`~motocontrol.study.uniform_draws`;
+a column per distribution), so the samples do not depend on how the work
+is cut. The samples are evaluated in chunks of rows, each chunk one
+:class:`~motocontrol.ModelBatch`. The steady state is linear in each
+nonuniformity's complex amplitude (``m e^{j theta}`` for an imbalance,
+``Z e^{-j alpha}`` for a run-out, one line each), so each chunk computes
+every nonuniformity once at a reference amplitude and scales it per sample
+(:meth:`~motocontrol.batch.BatchSteadyState.scaled`) before the lines are
+added (:func:`~motocontrol.batch.combine_steady_states`) and judged
+(:func:`~motocontrol.steady_comfort`). Every drawn amplitude is checked
+against its sample's physical bound (``IMBALANCE_FRACTION`` of the
+tire-wheel mass, ``RUNOUT_FRACTION`` of the tire radius), naming the sample.
+
+The confidence intervals are those of independent draws (binomial); for a
+scrambled Sobol sample (``method="sobol"``), whose error is usually smaller,
+they are conservative in practice but not guaranteed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import scipy.stats
+
+from .._validate import count, real_array
+from ..batch import ModelBatch, combine_steady_states
+from ..excitation import Eccentricity, MassImbalance
+from ..limits import IMBALANCE_FRACTION, RUNOUT_FRACTION
+from ..parameters import MotorcycleParameters
+from ..ride import steady_comfort
+from ..signals import point_outputs
+from ..units import to_kmh
+from .distributions import Nonuniformity, sample_parameters, uniform_draws
+
+__all__ = ["MonteCarlo", "monte_carlo", "BOUNDARIES_H"]
+
+#: The reduced comfort exposure times [h] whose probabilities are reported by default.
+BOUNDARIES_H = (8.0, 2.5, 1.0)
+# The reference amplitudes the unit steady states are computed at: small
+# enough for every sample's physical bound [kg, m].
+_REFERENCE = {"imbalance": 1e-3, "runout": 1e-5}
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class MonteCarlo:
+    """A Monte Carlo study's samples and results.
+
+    Attributes
+    ----------
+    speeds : numpy.ndarray
+        Speeds U [m/s], (S,).
+    samples : pandas.DataFrame
+        One row per sample: the varied parameters and, per nonuniformity
+        ``k``, its ``amplitude_k`` [kg or m] and ``angle_k`` [rad].
+    a_w : numpy.ndarray
+        ISO 2631-1 weighted RMS [m/s^2], (N, S).
+    exposure_h : numpy.ndarray
+        Allowed exposure [h] under ``kind``, (N, S).
+    relation : numpy.ndarray
+        ``"="``, ``"<"`` or ``">="`` of each exposure, (N, S).
+    boundaries_h : tuple of float
+        The exposure times [h] of :attr:`probability_below`.
+    probability_below : numpy.ndarray
+        Share of samples below each boundary at each speed, (len(boundaries_h), S).
+    ci_low, ci_high : numpy.ndarray
+        Its Clopper-Pearson confidence interval at ``confidence``, same shape.
+    confidence : float
+        The confidence level of the intervals.
+    point, kind, weighting : str or float
+        The evaluation point, ISO 2631:1978 boundary and ISO 2631-1 weighting.
+    seed : int
+        The seed of the draws.
+    method : str
+        ``"random"`` or ``"sobol"``.
+    """
+
+    speeds: np.ndarray
+    samples: object
+    a_w: np.ndarray
+    exposure_h: np.ndarray
+    relation: np.ndarray
+    boundaries_h: tuple
+    probability_below: np.ndarray
+    ci_low: np.ndarray
+    ci_high: np.ndarray
+    confidence: float
+    point: object
+    kind: str
+    weighting: str
+    seed: int
+    method: str
+
+    def summary(self):
+        """Per speed: quantiles of a_w and of the exposure, and the probabilities.
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per speed: ``speed_kmh``, ``a_w_p5``, ``a_w_p50``,
+            ``a_w_p95`` [m/s^2], ``exposure_p5_h``, ``exposure_p50_h``,
+            ``exposure_p95_h`` and, per boundary T, ``p_below_<T>h`` with
+            ``ci_low_<T>h`` and ``ci_high_<T>h``.
+        """
+        import pandas as pd
+
+        q = np.percentile(self.a_w, [5, 50, 95], axis=0)
+        t = np.percentile(self.exposure_h, [5, 50, 95], axis=0)
+        data = {"speed_kmh": to_kmh(self.speeds), "a_w_p5": q[0], "a_w_p50": q[1],
+                "a_w_p95": q[2], "exposure_p5_h": t[0], "exposure_p50_h": t[1],
+                "exposure_p95_h": t[2]}
+        for k, T in enumerate(self.boundaries_h):
+            data[f"p_below_{T:g}h"] = self.probability_below[k]
+            data[f"ci_low_{T:g}h"] = self.ci_low[k]
+            data[f"ci_high_{T:g}h"] = self.ci_high[k]
+        return pd.DataFrame(data)
+
+    def to_pandas(self):
+        """One row per sample and speed: the sample's draws, a_w and the exposure.
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``sample``, ``speed_kmh``, ``a_w`` [m/s^2], ``exposure_h``,
+            ``relation`` and the sample's columns of :attr:`samples`.
+        """
+        import pandas as pd
+
+        n, m = self.a_w.shape
+        frame = pd.DataFrame({"sample": np.repeat(np.arange(n), m),
+                              "speed_kmh": np.tile(to_kmh(self.speeds), n),
+                              "a_w": self.a_w.ravel(), "exposure_h": self.exposure_h.ravel(),
+                              "relation": self.relation.ravel()})
+        draws = self.samples.loc[self.samples.index.repeat(m)].reset_index(drop=True)
+        return pd.concat([frame, draws], axis=1)
+
+    def plot(self, *, fig=None):
+        """Probability of falling below each boundary against speed, with its interval.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure, optional
+            An empty figure to draw in.
+
+        Returns
+        -------
+        control.ControlPlot
+            ``axes[0, 0]``: probability [-] per boundary against speed
+            [km/h], the confidence interval shaded; ``axes[1, 0]``: the 5,
+            50 and 95 % quantiles of a_w [m/s^2].
+        """
+        import control
+
+        from .._figures import new_figure
+
+        fig = new_figure(fig, (7.0, 6.0))
+        ax0, ax1 = fig.subplots(2, 1, sharex=True)
+        v = to_kmh(self.speeds)
+        lines = np.empty((2, 1), dtype=object)
+        lines[0, 0] = []
+        for k, T in enumerate(self.boundaries_h):
+            (ln,) = ax0.plot(v, self.probability_below[k], marker="o", label=f"below {T:g} h")
+            ax0.fill_between(v, self.ci_low[k], self.ci_high[k], alpha=0.2,
+                             color=ln.get_color())
+            lines[0, 0].append(ln)
+        ax0.set_ylabel("probability [-]")
+        ax0.set_ylim(-0.02, 1.02)
+        ax0.legend()
+        ax0.set_title(f"{len(self.a_w)} samples, ISO 2631:1978 {self.kind.replace('_', ' ')}")
+        q = np.percentile(self.a_w, [5, 50, 95], axis=0)
+        lines[1, 0] = [ax1.plot(v, q[i], ls=ls, color="k", label=lab)[0]
+                       for i, (ls, lab) in enumerate((("--", "5 %"), ("-", "median"),
+                                                      (":", "95 %")))]
+        ax1.set_ylabel(f"a_w ({self.weighting}) [m/s^2]")
+        ax1.set_xlabel("speed [km/h]")
+        ax1.legend()
+        return control.ControlPlot(lines, np.array([[ax0], [ax1]]), fig)
+
+
+def monte_carlo(n: int, *, speeds, base: MotorcycleParameters | None = None,
+                parameters: Mapping | None = None,
+                nonuniformities: Sequence[Nonuniformity] = (), point="z_ddot",
+                kind: str = "reduced_comfort", weighting: str = "Wk", seed: int = 0,
+                method: str = "random", boundaries_h: Sequence[float] = BOUNDARIES_H,
+                confidence: float = 0.95, chunk_size: int = 4096,
+                coupling: str = "paper") -> MonteCarlo:
+    """Monte Carlo of ride comfort over parameter and nonuniformity spreads.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples (a power of two for ``method="sobol"``).
+    speeds : array_like
+        Speeds U [m/s], (S,).
+    base : MotorcycleParameters, optional
+        The nominal motorcycle (default the paper's).
+    parameters : mapping of str to Uniform or Normal, optional
+        Parameter spreads (:func:`~motocontrol.study.sample_parameters`).
+    nonuniformities : sequence of Nonuniformity
+        The production nonuniformities every sample carries (at least one).
+    point : str or float
+        Evaluation point (:func:`~motocontrol.batch_comfort`).
+    kind : str
+        ISO 2631:1978 boundary.
+    weighting : {"Wk", "Wd"}
+        ISO 2631-1 weighting of ``a_w``.
+    seed : int
+        Seed of all the draws.
+    method : {"random", "sobol"}
+        Independent draws or a scrambled Sobol sequence.
+    boundaries_h : sequence of float
+        Exposure times [h] whose probabilities are reported.
+    confidence : float
+        Level of the confidence intervals, in (0, 1).
+    chunk_size : int
+        Samples per batch of models (memory, not results: the results do
+        not depend on it).
+    coupling : {"paper", "absolute"}
+        Form of Eq 10.
+
+    Returns
+    -------
+    MonteCarlo
+        Samples, a_w and exposure per sample and speed, the probabilities
+        with their intervals.
+
+    Raises
+    ------
+    ValueError
+        On bad arguments, a drawn parameter set the model refuses or a drawn
+        amplitude beyond its sample's physical bound (naming the sample).
+
+    See Also
+    --------
+    motocontrol.study.Nonuniformity : the production nonuniformities.
+    motocontrol.study.sample_parameters : the parameter sets.
+    motocontrol.batch_comfort : the comfort of one batch.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import motocontrol as mc
+    >>> from motocontrol import study
+    >>> mc_ = study.monte_carlo(
+    ...     512, speeds=mc.kmh(np.array([60.0, 100.0])),
+    ...     parameters={"k_tvf": study.Normal(0.0, 0.05, relative=True)},
+    ...     nonuniformities=[study.Nonuniformity("imbalance", "front", study.Uniform(0.0, 0.05)),
+    ...                      study.Nonuniformity("runout", "front", study.Uniform(0.0, 0.001))],
+    ...     point="z_saddle_ddot", seed=1)
+    >>> mc_.probability_below.shape, mc_.a_w.shape
+    ((3, 2), (512, 2))
+    """
+    n = count("n", n)
+    base = MotorcycleParameters.paper() if base is None else base
+    if not isinstance(base, MotorcycleParameters):
+        raise TypeError(f"base must be a MotorcycleParameters, got {type(base).__name__}")
+    U = np.atleast_1d(real_array(speeds, "speeds [m/s]").astype(float))
+    nonuni = list(nonuniformities)
+    if not nonuni:
+        raise ValueError("nonuniformities: give at least one Nonuniformity (a study without "
+                         "excitation has no comfort to judge)")
+    for k, x in enumerate(nonuni):
+        if not isinstance(x, Nonuniformity):
+            raise TypeError(f"nonuniformities[{k}] must be a Nonuniformity, got "
+                            f"{type(x).__name__}")
+    bounds = tuple(float(t) for t in boundaries_h)
+    if not bounds or any(not (math.isfinite(t) and t > 0) for t in bounds):
+        raise ValueError(f"boundaries_h [h] must be positive exposure times, got {boundaries_h!r}")
+    confidence = float(confidence)
+    if not 0.0 < confidence < 1.0:
+        raise ValueError(f"confidence must lie in (0, 1), got {confidence!r}")
+    chunk = count("chunk_size", chunk_size)
+    spread = dict(parameters or {})
+    dims_p = len(spread)
+    dims_n = [x.dims for x in nonuni]
+    u = uniform_draws(n, max(1, dims_p + sum(dims_n)), seed=seed, method=method)
+    import pandas as pd
+
+    table = (sample_parameters(spread, n, base=base, seed=seed, draws=u[:, :dims_p])
+             if spread else pd.DataFrame(index=range(n)))
+    col = dims_p
+    draws = []
+    for k, x in enumerate(nonuni):
+        amp, ang = x.draw(u[:, col:col + dims_n[k]])
+        col += dims_n[k]
+        draws.append((amp, ang))
+    samples = table.copy()
+    for k, (amp, ang) in enumerate(draws):
+        samples[f"amplitude_{k}"] = amp
+        samples[f"angle_{k}"] = ang
+    names, _ = point_outputs(point)
+    aw = np.empty((n, U.size))
+    exp = np.empty((n, U.size))
+    rel = np.empty((n, U.size), dtype="<U2")
+    for r0 in range(0, n, chunk):
+        rows = slice(r0, min(n, r0 + chunk))
+        part = table.iloc[rows]
+        batch = ModelBatch(part if spread else [base] * (rows.stop - rows.start),
+                           base=base, coupling=coupling)
+        states = []
+        for x, (amp, ang) in zip(nonuni, draws):
+            a, t = amp[rows], ang[rows]
+            _check_bounds(batch, x, a, r0)
+            ref = _REFERENCE[x.kind]
+            if x.kind == "imbalance":  # lines proportional to m e^{j theta}
+                template, w = MassImbalance(ref, x.wheel), (a / ref) * np.exp(1j * t)
+            else:  # lines proportional to Z e^{-j alpha}
+                template, w = Eccentricity(ref, x.wheel), (a / ref) * np.exp(-1j * t)
+            states.append(batch.steady_state(template, U, names).scaled(w))
+        comfort = steady_comfort(combine_steady_states(states), point=point, kind=kind,
+                                 weighting=weighting)
+        aw[rows], exp[rows], rel[rows] = comfort.a_w, comfort.exposure_h, comfort.relation
+    below = np.array([((exp < T) & (rel != ">=")) | (rel == "<") for T in bounds])
+    hits = below.sum(axis=1)  # (boundaries, S)
+    lo = np.empty(hits.shape)
+    hi = np.empty(hits.shape)
+    for idx in np.ndindex(hits.shape):
+        ci = scipy.stats.binomtest(int(hits[idx]), n).proportion_ci(confidence, method="exact")
+        lo[idx], hi[idx] = ci.low, ci.high
+    return MonteCarlo(U, samples, aw, exp, rel, bounds, hits / n, lo, hi, confidence, point,
+                      kind, weighting, int(seed), method)
+
+
+def _check_bounds(batch: ModelBatch, x: Nonuniformity, amp: np.ndarray, offset: int) -> None:
+    """Each drawn amplitude against its sample's physical bound, naming the sample."""
+    s = "r" if x.wheel == "rear" else "f"
+    if x.kind == "imbalance":
+        limit = IMBALANCE_FRACTION * (batch.column(f"m_w{s}") + batch.column(f"m_t{s}"))
+        what = (f"imbalance mass [kg] above IMBALANCE_FRACTION = {IMBALANCE_FRACTION:g} of the "
+                f"{x.wheel} tire-wheel mass m_w{s} + m_t{s}")
+    else:
+        limit = RUNOUT_FRACTION * batch.column(f"R_{s}")
+        what = (f"run-out [m] above RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the {x.wheel} "
+                f"tire radius R_{s}")
+    bad = amp > limit
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(f"sample {offset + i}: {what}: {amp[i]:g} > {limit[i]:g}")
