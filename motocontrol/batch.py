@@ -24,8 +24,10 @@ scipy take one system at a time, which is what a loop over
 :func:`~motocontrol.build_model` costs. The batch diagonalizes each
 uncoupled block of each set once (a stacked ``numpy.linalg.eig``) and sums
 the modal terms for all sets and frequencies in one array expression; where
-a modal sum would cancel (far above a block's fastest mode, where the sum
-of the terms' magnitudes exceeds ``_CANCELLATION_LIMIT`` times the result)
+a modal sum would cancel (where the sum of the terms' magnitudes exceeds
+``_CANCELLATION_LIMIT`` = 10 times the set's peak over the requested
+frequencies: far above a block's fastest mode, or a channel that passes
+through the chassis near a zero)
 or a block's eigenvectors are ill-conditioned, those entries are solved
 directly, as :func:`~motocontrol.frf_array` does.
 
@@ -63,10 +65,12 @@ _REQUIRED = tuple(f.name for f in dataclasses.fields(MotorcycleParameters)
 _DEFAULTS = {f.name: f.default for f in dataclasses.fields(MotorcycleParameters)
              if f.default is not dataclasses.MISSING}
 
-# A modal sum is accepted for an entry only if the sum of its terms'
-# magnitudes is at most this multiple of the sum's magnitude (about three of
-# the sixteen digits may cancel); other entries are solved directly.
-_CANCELLATION_LIMIT = 1e3
+# A modal sum is accepted at a frequency only if the sum of its terms'
+# magnitudes is at most this multiple of the sum's peak over the requested
+# frequencies (per set and output); with the modal error of about 3e4 eps
+# times that sum (frf_array's module notes), each accepted value is within
+# about 1e-10 of that peak; others are solved directly.
+_CANCELLATION_LIMIT = 10.0
 # Eigenvector matrices of a block with a larger condition number are not
 # used: that block is solved directly at every frequency.
 _COND_LIMIT = 1e8
@@ -729,7 +733,10 @@ class ModelBatch:
             for r0 in range(0, self._n, step):
                 rs = slice(r0, r0 + step)
                 part, bound = _modal_sum(s[rs], b.lam[rs], res, rs)
-                bad = (bound > _CANCELLATION_LIMIT * np.abs(part)).any(axis=-1)
+                # against each set's and output's peak over the frequencies of
+                # this call, as frf_array does per channel
+                peak = np.abs(part).max(axis=1, keepdims=True)
+                bad = (bound > _CANCELLATION_LIMIT * peak).any(axis=-1)
                 solve[rs] |= bad | ~b.modal[rs, None]
                 y[rs] += part
         if solve.any():

@@ -20,14 +20,17 @@
   so round-off of the residues (about ``eps |R_m|``) would dominate
   (z_ddot/zg_f was 1.6e-2 wrong at 100 kHz, 200 times at 1 MHz). Each
   modal sum is therefore checked: at the frequencies where the sum of the
-  terms' magnitudes ``|R| |1/(j omega - lambda)|`` exceeds 1e3 times the
+  terms' magnitudes ``|R| |1/(j omega - lambda)|`` exceeds 10 times the
   peak magnitude of the sum over the requested frequencies (for any
   coordinate and input of a block), that block is solved there directly,
   ``(M_b s^2 + C_b s + K_b) Q_b = ...``, which has no such cancellation
   (the direct solve is pointwise exact to round-off up to 1e14 Hz against
   a 50-digit reference). The modal error is measured at most about
-  ``3e4 eps |R| |G|``, so every response is within about 1e-10 of its
-  channel's peak over the requested frequencies (tests/
+  ``3e4 eps |R| |G|`` (eigenvector matrices of condition 1e2-1e3), so every
+  response is within about 1e-10 of its channel's peak over the requested
+  frequencies (a limit of 1e3 instead of 10 let a channel that passes
+  through the chassis, a rear ring acceleration under the front road, come
+  out 1.3e-9 of its peak off on a random parameter set; tests/
   test_frequency_hardening.py: 1e-9 required, against mpmath, 0.1 Hz to
   100 MHz, and each decade above 10 Hz alone). :func:`lti_frf` does the
   same on the outputs of any realization. Frequencies above
@@ -113,7 +116,7 @@ _COND_LIMIT = 1e8
 # the sum of the magnitudes of its terms is at most this multiple of the
 # sum's peak magnitude over the requested frequencies, for every coordinate
 # (or output) and input (module notes).
-_CANCELLATION_LIMIT = 1e3
+_CANCELLATION_LIMIT = 10.0  # error about 3e4 eps * 10 = 7e-11 of the peak (module notes)
 
 
 def check_omega(omega, *, allow_zero: bool = False) -> np.ndarray:

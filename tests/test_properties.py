@@ -49,7 +49,7 @@ import pytest
 hypothesis = pytest.importorskip("hypothesis")
 mpmath = pytest.importorskip("mpmath")
 
-from hypothesis import HealthCheck, Phase, given, settings  # noqa: E402
+from hypothesis import HealthCheck, Phase, example, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import motocontrol as mc  # noqa: E402
@@ -160,8 +160,26 @@ def _mp_frf(A, B, C, D, E, w, dps=40):
     return H
 
 
+# Found by this test: with the modal sums accepted up to 1e3 times the
+# channel peak, the rear ring acceleration under the front road (a channel
+# through the chassis) came out 1.3e-9 of its peak off at 95 Hz.
+_FOUND = dict(
+    m_wr=4.990190085807691, I_wr=0.2837519922631247, m_tr=3.7229368404087286,
+    I_tr=0.35579999999999995, R_r=0.47643335897372846, k_theta_r=6630.377646472429,
+    k_vr=69375.0, k_lr=89439.52185507288, k_tvr=779184.92534095, k_r=29661.23502993645,
+    c_r=747.147350582488, m_wf=9.484947231188483, I_wf=0.29469000000000006,
+    m_tf=3.3151430260705976, I_tf=0.5575284974553322, R_f=0.2940636615723414,
+    k_theta_f=13600.0, k_vf=66400.0, k_lf=79680.0, k_tvf=2250000.0, k_f=13227.738263966843,
+    c_f=400.0754257311278, p=1.624134224353536, b=0.5443674480415136, m=151.40087196872824,
+    I=87.42095321025644, c_theta_r=30.383292708392602, c_vr=3.33761078778267e-310,
+    c_lr=301.46728528267374, c_tvr=558.9132763710164, c_theta_f=25.426549753333433,
+    c_vf=259.90481274648107, c_lf=1487.0537388707698, c_tvf=0.015000000000000001,
+    x_saddle=0.28136478262995923)
+
+
 @settings(max_examples=6)
 @given(parameter_sets(), couplings)
+@example(mc.MotorcycleParameters(**_FOUND), "absolute")
 def test_frequency_response_equals_a_40_digit_solve(par, coupling):
     model = mc.build_model(par, coupling=coupling)
     names, A, B, C, D, E = model.realization(_OUTPUTS)
