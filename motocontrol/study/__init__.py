@@ -7,6 +7,9 @@
 * ``montecarlo``: :func:`monte_carlo`, the distributions of the allowed
   exposure and of ``a_w`` over speed and the probability of falling below
   the reduced comfort boundaries, with confidence intervals;
+* ``engine``: :func:`~motocontrol.study.engine.run_chunks`, a study's
+  chunks in this process (default), on a local Dask cluster of ``workers``
+  processes, or on an existing Dask scheduler;
 * ``sensitivities``: :func:`sensitivity`, the elasticities of the modal
   frequencies (exact eigenvalue derivatives) and of ride comfort (central
   differences on a :class:`~motocontrol.ModelBatch`) to every parameter,

@@ -48,8 +48,9 @@ from ..ride import steady_comfort
 from ..signals import point_outputs
 from ..units import to_kmh
 from .distributions import Nonuniformity, sample_parameters, uniform_draws
+from .engine import run_chunks
 
-__all__ = ["MonteCarlo", "monte_carlo", "BOUNDARIES_H"]
+__all__ = ["MonteCarlo", "monte_carlo", "evaluate_chunk", "BOUNDARIES_H"]
 
 #: The reduced comfort exposure times [h] whose probabilities are reported by default.
 BOUNDARIES_H = (8.0, 2.5, 1.0)
@@ -89,6 +90,9 @@ class MonteCarlo:
         The seed of the draws.
     method : str
         ``"random"`` or ``"sobol"``.
+    engine : str
+        Where the chunks ran: ``"in-process"``, ``"dask: N local workers"``
+        or ``"dask: <scheduler address>"``.
     """
 
     speeds: np.ndarray
@@ -106,6 +110,7 @@ class MonteCarlo:
     weighting: str
     seed: int
     method: str
+    engine: str = "in-process"
 
     def summary(self):
         """Per speed: quantiles of a_w and of the exposure, and the probabilities.
@@ -199,7 +204,8 @@ def monte_carlo(n: int, *, speeds, base: MotorcycleParameters | None = None,
                 kind: str = "reduced_comfort", weighting: str = "Wk", seed: int = 0,
                 method: str = "random", boundaries_h: Sequence[float] = BOUNDARIES_H,
                 confidence: float = 0.95, chunk_size: int = 4096,
-                coupling: str = "paper") -> MonteCarlo:
+                coupling: str = "paper", workers: int | None = None,
+                scheduler: str | None = None, progress=None) -> MonteCarlo:
     """Monte Carlo of ride comfort over parameter and nonuniformity spreads.
 
     Parameters
@@ -233,6 +239,14 @@ def monte_carlo(n: int, *, speeds, base: MotorcycleParameters | None = None,
         not depend on it).
     coupling : {"paper", "absolute"}
         Form of Eq 10.
+    workers : int, optional
+        Run the chunks on a local Dask cluster of this many processes, one
+        BLAS thread each (:func:`~motocontrol.study.engine.run_chunks`).
+    scheduler : str, optional
+        Run them on an existing Dask cluster (``"tcp://host:8786"``).
+    progress : bool or callable, optional
+        True: a progress bar on standard error; a callable gets ``(done,
+        total, label)`` per chunk.
 
     Returns
     -------
@@ -304,28 +318,19 @@ def monte_carlo(n: int, *, speeds, base: MotorcycleParameters | None = None,
     for k, (amp, ang) in enumerate(draws):
         samples[f"amplitude_{k}"] = amp
         samples[f"angle_{k}"] = ang
-    names, _ = point_outputs(point)
-    aw = np.empty((n, U.size))
-    exp = np.empty((n, U.size))
-    rel = np.empty((n, U.size), dtype="<U2")
+    point_outputs(point)  # a bad point fails before any work
+    spec = dict(base=base, coupling=coupling, speeds=U, nonuniformities=nonuni, point=point,
+                kind=kind, weighting=weighting)
+    tasks = []
     for r0 in range(0, n, chunk):
         rows = slice(r0, min(n, r0 + chunk))
-        part = table.iloc[rows]
-        batch = ModelBatch(part if spread else [base] * (rows.stop - rows.start),
-                           base=base, coupling=coupling)
-        states = []
-        for x, (amp, ang) in zip(nonuni, draws):
-            a, t = amp[rows], ang[rows]
-            _check_bounds(batch, x, a, r0)
-            ref = _REFERENCE[x.kind]
-            if x.kind == "imbalance":  # lines proportional to m e^{j theta}
-                template, w = MassImbalance(ref, x.wheel), (a / ref) * np.exp(1j * t)
-            else:  # lines proportional to Z e^{-j alpha}
-                template, w = Eccentricity(ref, x.wheel), (a / ref) * np.exp(-1j * t)
-            states.append(batch.steady_state(template, U, names).scaled(w))
-        comfort = steady_comfort(combine_steady_states(states), point=point, kind=kind,
-                                 weighting=weighting)
-        aw[rows], exp[rows], rel[rows] = comfort.a_w, comfort.exposure_h, comfort.relation
+        part = table.iloc[rows] if spread else rows.stop - rows.start
+        tasks.append((spec, part, [(a[rows], t[rows]) for a, t in draws], r0))
+    results = run_chunks(evaluate_chunk, tasks, workers=workers, scheduler=scheduler,
+                         progress=progress, label="monte_carlo")
+    aw = np.concatenate([r[0] for r in results])
+    exp = np.concatenate([r[1] for r in results])
+    rel = np.concatenate([r[2] for r in results])
     below = np.array([((exp < T) & (rel != ">=")) | (rel == "<") for T in bounds])
     hits = below.sum(axis=1)  # (boundaries, S)
     lo = np.empty(hits.shape)
@@ -333,8 +338,51 @@ def monte_carlo(n: int, *, speeds, base: MotorcycleParameters | None = None,
     for idx in np.ndindex(hits.shape):
         ci = scipy.stats.binomtest(int(hits[idx]), n).proportion_ci(confidence, method="exact")
         lo[idx], hi[idx] = ci.low, ci.high
+    engine = ("in-process" if workers is None and scheduler is None else
+              f"dask: {workers} local workers" if workers is not None else f"dask: {scheduler}")
     return MonteCarlo(U, samples, aw, exp, rel, bounds, hits / n, lo, hi, confidence, point,
-                      kind, weighting, int(seed), method)
+                      kind, weighting, int(seed), method, engine)
+
+
+def evaluate_chunk(spec: dict, part, draws: list, offset: int) -> tuple:
+    """One chunk of a Monte Carlo: a_w, exposure and relation of its samples (module notes).
+
+    Parameters
+    ----------
+    spec : dict
+        ``base``, ``coupling``, ``speeds``, ``nonuniformities``, ``point``,
+        ``kind``, ``weighting`` of the study.
+    part : pandas.DataFrame or int
+        The chunk's varied parameters (one row per sample), or its number of
+        samples when no parameter varies.
+    draws : list of (numpy.ndarray, numpy.ndarray)
+        Per nonuniformity, the chunk's amplitudes [kg or m] and angles [rad].
+    offset : int
+        The chunk's first sample number (for errors).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``a_w`` [m/s^2], ``exposure_h`` [h] and ``relation``, each (rows, S).
+    """
+    names, _ = point_outputs(spec["point"])
+    base = spec["base"]
+    if isinstance(part, int):
+        batch = ModelBatch([base] * part, coupling=spec["coupling"])
+    else:
+        batch = ModelBatch(part, base=base, coupling=spec["coupling"])
+    states = []
+    for x, (a, t) in zip(spec["nonuniformities"], draws):
+        _check_bounds(batch, x, a, offset)
+        ref = _REFERENCE[x.kind]
+        if x.kind == "imbalance":  # lines proportional to m e^{j theta}
+            template, w = MassImbalance(ref, x.wheel), (a / ref) * np.exp(1j * t)
+        else:  # lines proportional to Z e^{-j alpha}
+            template, w = Eccentricity(ref, x.wheel), (a / ref) * np.exp(-1j * t)
+        states.append(batch.steady_state(template, spec["speeds"], names).scaled(w))
+    comfort = steady_comfort(combine_steady_states(states), point=spec["point"],
+                             kind=spec["kind"], weighting=spec["weighting"])
+    return comfort.a_w, comfort.exposure_h, comfort.relation
 
 
 def _check_bounds(batch: ModelBatch, x: Nonuniformity, amp: np.ndarray, offset: int) -> None:

@@ -1,0 +1,67 @@
+"""Studies on a real Dask cluster: the same results as in this process.
+
+A LocalCluster of two worker processes (one thread and one BLAS thread
+each) is started here; the reference is the in-process run of the same
+study (the draws come from the seed before any chunk runs, so any engine
+must give identical numbers).
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+import motocontrol as mc
+from motocontrol import study
+from motocontrol.study.engine import BLAS_ONE_THREAD, run_chunks
+
+distributed = pytest.importorskip("distributed")
+
+SPEC = dict(
+    parameters={"k_tvr": study.Normal(0.0, 0.05, relative=True)},
+    nonuniformities=[study.Nonuniformity("imbalance", "rear", study.Uniform(0.0, 0.05)),
+                     study.Nonuniformity("runout", "rear", study.Uniform(0.0, 0.001))],
+    point="z_ddot", seed=11)
+SPEEDS = mc.kmh(np.array([50.0, 90.0]))
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0", env=dict(BLAS_ONE_THREAD)) as c:
+        yield c
+
+
+def _blas_env():
+    return os.environ.get("OPENBLAS_NUM_THREADS"), os.getpid()
+
+
+def test_monte_carlo_on_a_cluster_equals_the_in_process_run(cluster):
+    here = study.monte_carlo(256, speeds=SPEEDS, chunk_size=64, **SPEC)
+    seen = []
+    there = study.monte_carlo(256, speeds=SPEEDS, chunk_size=64,
+                              scheduler=cluster.scheduler_address,
+                              progress=lambda done, total, label: seen.append((done, total)),
+                              **SPEC)
+    assert np.array_equal(here.a_w, there.a_w)
+    assert np.array_equal(here.exposure_h, there.exposure_h)
+    assert np.array_equal(here.probability_below, there.probability_below)
+    assert seen[-1] == (4, 4) and there.engine.startswith("dask: tcp://")
+    # the chunks ran in the two worker processes, each with one BLAS thread
+    envs = run_chunks(_blas_env, [()] * 8, scheduler=cluster.scheduler_address)
+    assert {e[0] for e in envs} == {"1"} and os.getpid() not in {e[1] for e in envs}
+
+
+def test_local_workers_are_started_and_closed():
+    # workers=2: a LocalCluster of two processes, one BLAS thread each, closed after
+    envs = run_chunks(_blas_env, [()] * 6, workers=2)
+    assert {e[0] for e in envs} == {"1"} and len({e[1] for e in envs} - {os.getpid()}) >= 1
+
+
+def test_engine_errors():
+    with pytest.raises(ValueError, match="not both"):
+        run_chunks(_blas_env, [()], workers=2, scheduler="tcp://127.0.0.1:1")
+    with pytest.raises(OSError, match="could not reach the Dask scheduler"):
+        run_chunks(_blas_env, [()], scheduler="tcp://127.0.0.1:9", connect_timeout_s=0.5)
+    with pytest.raises(TypeError, match="progress"):
+        run_chunks(_blas_env, [()], progress="yes")
