@@ -21,8 +21,15 @@ tests (the fixtures wait for them), so the second core is not idle.
 
 from __future__ import annotations
 
-import concurrent.futures
 import os
+
+# One BLAS thread in this process too, set before numpy is first imported: the
+# background processes run beside it on a 2-core machine, and a threaded BLAS
+# on busy cores waits for its own threads (benchmarks/README.md).
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import concurrent.futures  # noqa: E402
 import shutil
 import signal
 import subprocess
@@ -197,6 +204,24 @@ class _Background:
 
 
 _BACKGROUND = _Background()
+
+
+#: Fixtures whose runs happen in the background processes: the tests that wait for them.
+_BACKGROUND_FIXTURES = ("docs_build", "examples_output")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Run the tests that wait for the background processes last.
+
+    The examples and the docs build start when collection ends and take
+    tens of seconds beside the other tests; the tests that read them, run
+    last (otherwise in file order), find them finished instead of waiting
+    idle. The relative order of the tests within each group is kept.
+    """
+    waits = [it for it in items if set(getattr(it, "fixturenames", ())) & set(_BACKGROUND_FIXTURES)]
+    if waits:
+        waiting = set(waits)
+        items[:] = [it for it in items if it not in waiting] + waits
 
 
 def pytest_collection_finish(session):

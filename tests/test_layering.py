@@ -32,6 +32,7 @@ The package's ``__init__`` is the facade above them all. The rules:
 """
 
 import ast
+import functools
 import sys
 from pathlib import Path
 
@@ -80,9 +81,15 @@ def _resolve(module: str, level: int, target: str | None) -> str:
     return ".".join(base + ([target] if target else []))
 
 
+@functools.lru_cache(maxsize=None)
+def _parsed(path: Path) -> ast.Module:
+    """The syntax tree of a source file, parsed once per session (the tests only read it)."""
+    return ast.parse(path.read_text(encoding="utf-8"))
+
+
 def _imports(module: str):
     """(imported module, imported name or None, line) for each import in ``module``."""
-    tree = ast.parse(MODULES[module].read_text(encoding="utf-8"))
+    tree = _parsed(MODULES[module])
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for a in node.names:
@@ -102,7 +109,7 @@ def _imports(module: str):
 
 def _module_aliases(module: str) -> dict[str, str]:
     """Local name -> motocontrol module, for every module bound by an import in ``module``."""
-    tree = ast.parse(MODULES[module].read_text(encoding="utf-8"))
+    tree = _parsed(MODULES[module])
     aliases = {}
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
@@ -116,7 +123,7 @@ def _module_aliases(module: str) -> dict[str, str]:
 
 
 def _tree(module: str):
-    return ast.parse(MODULES[module].read_text(encoding="utf-8"))
+    return _parsed(MODULES[module])
 
 
 def _edges():

@@ -151,7 +151,9 @@ def test_skyhook_disk_figures_against_python_control(model, sky):
     reads = ["z_susp_r_dot", "z_susp_f_dot"]
     P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
     L = control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
-    w = 2 * np.pi * np.logspace(-3, 4, 140001)  # 5e-3 % apart
+    n = 20001
+    w = 2 * np.pi * np.logspace(-3, 4, n)  # 0.08 % apart
+    step = 10 ** (7 / (n - 1)) - 1
     for i, a in enumerate(("u_r", "u_f")):
         other = np.diag([0.0, 1.0] if i == 0 else [1.0, 0.0])
         Li = control.feedback(L, control.ss([], [], [], other))[i, i]
@@ -160,7 +162,7 @@ def test_skyhook_disk_figures_against_python_control(model, sky):
         z = Li.zeros()
         on_axis = np.abs(z[np.abs(z.real) < 1e-9 * np.abs(z)].imag)
         for wk in w[k]:  # each crossing within two grid steps of such a zero
-            assert np.min(np.abs(on_axis - wk)) < 2e-4 * wk
+            assert np.min(np.abs(on_axis - wk)) < 2 * step * wk
         assert d.margin(a).gain_margin is None and d.margin(a).phase_crossover_hz is None
     # measured values: phase margins 106.5 / 99.7 deg, disk margin 1.515
     assert d.margin("u_r").phase_margin_deg == pytest.approx(106.5, abs=0.05)

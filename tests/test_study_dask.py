@@ -32,10 +32,6 @@ def cluster():
         yield c
 
 
-def _blas_env():
-    return os.environ.get("OPENBLAS_NUM_THREADS"), os.getpid()
-
-
 def test_monte_carlo_on_a_cluster_equals_the_in_process_run(cluster):
     here = study.monte_carlo(256, speeds=SPEEDS, chunk_size=64, **SPEC)
     seen = []
@@ -47,21 +43,23 @@ def test_monte_carlo_on_a_cluster_equals_the_in_process_run(cluster):
     assert np.array_equal(here.exposure_h, there.exposure_h)
     assert np.array_equal(here.probability_below, there.probability_below)
     assert seen[-1] == (4, 4) and there.engine.startswith("dask: tcp://")
-    # the chunks ran in the two worker processes, each with one BLAS thread
-    envs = run_chunks(_blas_env, [()] * 8, scheduler=cluster.scheduler_address)
-    assert {e[0] for e in envs} == {"1"} and os.getpid() not in {e[1] for e in envs}
+    # the chunks ran in the worker processes (functions of the os module: nothing
+    # of this test file is imported there)
+    pids = run_chunks(os.getpid, [()] * 8, scheduler=cluster.scheduler_address)
+    assert os.getpid() not in pids
 
 
-def test_local_workers_are_started_and_closed():
-    # workers=2: a LocalCluster of two processes, one BLAS thread each, closed after
-    envs = run_chunks(_blas_env, [()] * 6, workers=2)
-    assert {e[0] for e in envs} == {"1"} and len({e[1] for e in envs} - {os.getpid()}) >= 1
+def test_local_workers_have_one_blas_thread_each():
+    # workers=2: a LocalCluster of two processes started with one BLAS thread
+    # each (their environment), closed afterwards
+    envs = run_chunks(os.getenv, [(v,) for v in BLAS_ONE_THREAD] * 2, workers=2)
+    assert envs == ["1"] * 6
 
 
 def test_engine_errors():
     with pytest.raises(ValueError, match="not both"):
-        run_chunks(_blas_env, [()], workers=2, scheduler="tcp://127.0.0.1:1")
+        run_chunks(os.getpid, [()], workers=2, scheduler="tcp://127.0.0.1:1")
     with pytest.raises(OSError, match="could not reach the Dask scheduler"):
-        run_chunks(_blas_env, [()], scheduler="tcp://127.0.0.1:9", connect_timeout_s=0.5)
+        run_chunks(os.getpid, [()], scheduler="tcp://127.0.0.1:9", connect_timeout_s=0.5)
     with pytest.raises(TypeError, match="progress"):
-        run_chunks(_blas_env, [()], progress="yes")
+        run_chunks(os.getpid, [()], progress="yes")
