@@ -276,7 +276,6 @@ class Excitation(ABC):
             the rates [m/s] of the ground and run-out inputs it drives.
         """
 
-    @abstractmethod
     def harmonics(self, params: MotorcycleParameters, speed: float) -> list[Harmonic]:
         """Spectral lines at forward speed U [m/s].
 
@@ -299,6 +298,10 @@ class Excitation(ABC):
         ValueError
             If the excitation is not periodic (:class:`RoadProfile`).
         """
+        W = self.spin(params, speed)  # checks params, speed and the bound first
+        return [Harmonic(k * W, amps, source=type(self).__name__)
+                for k, amps in self.lines(params, W)]
+
 
     def lines(self, params, spin) -> list[tuple[int, dict]]:
         """The spectral lines as multiples of the spin rate, for given parameters.
@@ -469,26 +472,6 @@ class MassImbalance(Excitation):
             f"F_t{s}": -m * R * W**2 * np.cos(ph),  # Eq 22
         })
 
-    def harmonics(self, params, speed):
-        """The one spectral line of the imbalance, at the spin rate Omega [rad/s].
-
-        Parameters
-        ----------
-        params : MotorcycleParameters
-            The motorcycle (wheel radius R_i [m] and the tire data the
-            excitation needs).
-        speed : float
-            Forward speed U [m/s].
-
-        Returns
-        -------
-        list of Harmonic
-            One line at Omega [rad/s]: torque [N m] and force [N] amplitudes.
-        """
-        W = self.spin(params, speed)  # checks params, speed and the bound first
-        return [Harmonic(k * W, amps, source=type(self).__name__)
-                for k, amps in self.lines(params, W)]
-
     def lines(self, params, spin):
         """The one line of the imbalance (:meth:`Excitation.lines`), at the spin rate.
 
@@ -586,26 +569,6 @@ class Eccentricity(Excitation):
         name = f"e_{self.suffix}"
         return InputSignals(t, {name: self.amplitude * np.cos(ph)},  # Eq 23
                             {name: -self.amplitude * W * np.sin(ph)})
-
-    def harmonics(self, params, speed):
-        """The one spectral line of the eccentricity, at the spin rate Omega [rad/s].
-
-        Parameters
-        ----------
-        params : MotorcycleParameters
-            The motorcycle (wheel radius R_i [m] and the tire data the
-            excitation needs).
-        speed : float
-            Forward speed U [m/s].
-
-        Returns
-        -------
-        list of Harmonic
-            One line at Omega [rad/s]: run-out amplitude Z_e e^{-j alpha} [m].
-        """
-        W = self.spin(params, speed)
-        return [Harmonic(k * W, amps, source=type(self).__name__)
-                for k, amps in self.lines(params, W)]
 
     def lines(self, params, spin):
         """The one line of the eccentricity (:meth:`Excitation.lines`), at the spin rate.
@@ -777,27 +740,6 @@ class OutOfRoundness(Excitation):
             fresh copy.
         """
         return self._delta_r_lines.copy()
-
-    def harmonics(self, params, speed):
-        """Spectral lines of the ring force at 0, 2 Omega, 4 Omega, ... [rad/s].
-
-        Parameters
-        ----------
-        params : MotorcycleParameters
-            The motorcycle (wheel radius R_i [m] and the tire data the
-            excitation needs).
-        speed : float
-            Forward speed U [m/s].
-
-        Returns
-        -------
-        list of Harmonic
-            ``n_harmonics + 1`` lines (the constant part first), force amplitudes
-            [N] from :meth:`delta_r_harmonics`.
-        """
-        W = self.spin(params, speed)
-        return [Harmonic(k * W, amps, source=type(self).__name__)
-                for k, amps in self.lines(params, W)]
 
     def lines(self, params, spin):
         """The lines of the ring force (:meth:`Excitation.lines`), at 0, 2, 4, ... Omega.

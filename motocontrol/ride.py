@@ -1179,16 +1179,14 @@ def batch_comfort(batch: ModelBatch, excitations, speeds, *, point="z_ddot",
     >>> import motocontrol as mc
     >>> P = mc.MotorcycleParameters.paper()
     >>> batch = mc.ModelBatch({"k_tvf": P.k_tvf * np.array([0.9, 1.1])}, base=P)
-    >>> c = mc.batch_comfort(batch, mc.MassImbalance(0.1, "front"), [mc.kmh(80)])
-    >>> c.exposure_h.shape, c.relation[0, 0]
-    ((2, 1), '=')
+    >>> ex = [mc.MassImbalance(0.1, "front"), mc.Eccentricity(0.001, "front")]
+    >>> c = mc.batch_comfort(batch, ex, [mc.kmh(80)])
+    >>> print(c.exposure_h.round(2).ravel(), c.relation.ravel())   # h, per tread stiffness
+    [4.81 4.64] ['=' '=']
     """
     if not isinstance(batch, ModelBatch):
         raise TypeError(f"batch must be a ModelBatch, got {type(batch).__name__}")
-    if kind not in standards.ISO2631_1978_KINDS:
-        raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
-    standards.check_weighting(weighting)
-    names, combo = point_outputs(point)
+    names, combo = _comfort_options(point, kind, weighting)
     if combo is not None:
         x = float(combo[1])
         b, p = batch.column("b"), batch.column("p")
@@ -1237,10 +1235,7 @@ def steady_comfort(steady: BatchSteadyState, *, point="z_ddot", kind: str = "red
     """
     if not isinstance(steady, BatchSteadyState):
         raise TypeError(f"steady must be a BatchSteadyState, got {type(steady).__name__}")
-    if kind not in standards.ISO2631_1978_KINDS:
-        raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
-    standards.check_weighting(weighting)
-    names, combo = point_outputs(point)
+    names, combo = _comfort_options(point, kind, weighting)
     missing = [x for x in names if x not in steady.outputs]
     if missing:
         raise ValueError(f"the steady states lack the output(s) {missing} that point {point!r} "
@@ -1284,6 +1279,14 @@ def steady_comfort(steady: BatchSteadyState, *, point="z_ddot", kind: str = "red
     a_w = np.sqrt(power_w)
     return BatchComfort(res.speeds, point, kind, weighting, exposure, relation, limiting,
                         a_w, bands, band_rms)
+
+
+def _comfort_options(point, kind: str, weighting: str):
+    """The point's outputs and weights, with the boundary kind and weighting checked."""
+    if kind not in standards.ISO2631_1978_KINDS:
+        raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
+    standards.check_weighting(weighting)
+    return point_outputs(point)
 
 
 def _coincident_groups(groups) -> list[tuple[int, int]]:
