@@ -13,7 +13,9 @@ top-level function, and returns the results in the chunks' order:
 * on an existing Dask cluster (``scheduler="tcp://host:8786"``), whose
   workers should be started with those variables set to 1.
 
-The chunks carry everything they need (their draws come from the study's
+A script that starts local workers keeps its work under
+``if __name__ == "__main__":`` (the workers are new processes that import
+the main module). The chunks carry everything they need (their draws come from the study's
 seed beforehand), so the results are the same whatever runs them.
 Dask (``dask[distributed]``) is an optional dependency:
 ``pip install "motocontrol[dask]"``.
@@ -85,6 +87,9 @@ def run_chunks(fn: Callable, tasks: Sequence[tuple], *, workers: int | None = No
         If Dask is needed and not installed.
     OSError
         If the scheduler cannot be reached.
+    RuntimeError
+        If the local workers cannot start (a script without the
+        ``if __name__ == "__main__":`` guard).
     """
     show = _progress_function(progress)
     tasks = list(tasks)
@@ -113,8 +118,15 @@ def run_chunks(fn: Callable, tasks: Sequence[tuple], *, workers: int | None = No
         if workers is not None:
             # its HTTP server on a free port: a cluster already on the default one
             # would make distributed warn
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=":0", env=dict(BLAS_ONE_THREAD))
+            try:
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                       dashboard_address=":0", env=dict(BLAS_ONE_THREAD))
+            except RuntimeError as err:
+                raise RuntimeError(
+                    f"could not start {workers} local Dask worker processes ({err}); the "
+                    f"workers are new processes that import the main module: a script that "
+                    f"starts them must keep its work under 'if __name__ == \"__main__\":', "
+                    f"and code read from standard input cannot start them") from None
             client = Client(cluster)
         else:
             try:
