@@ -179,3 +179,36 @@ def test_monte_carlo_refuses_amplitudes_beyond_a_samples_bound():
     with pytest.raises(ValueError, match="negative"):
         study.monte_carlo(50, speeds=[20.0], nonuniformities=[
             study.Nonuniformity("imbalance", "rear", study.Normal(0.0, 0.01))], seed=1)
+
+
+# ------------------------------------------------------------- match mounting
+def test_match_mounting_equals_a_brute_force_angle_scan():
+    # reference: comfort_map of the model with the imbalance and the run-out at
+    # 24 angles (same_position_angles: heavy spot at psi, high spot at 0)
+    model = mc.build_model()
+    speeds = mc.kmh(np.linspace(60.0, 160.0, 6))
+    res = study.match_mounting(model, imbalance_kg=0.1, runout_m=0.001, wheel="front",
+                               speeds=speeds, n_angles=240)
+    brute = []
+    for k in range(0, 240, 10):
+        theta, _ = mc.same_position_angles(res.angles_rad[k])
+        _, alpha = mc.same_position_angles(0.0)
+        ex = [mc.MassImbalance(0.1, "front", angle=theta),
+              mc.Eccentricity(0.001, "front", angle=alpha)]
+        brute.append(mc.comfort_map(model, {"x": ex}, speeds).a_w[0].max())
+        assert res.worst[k] == pytest.approx(brute[-1], rel=1e-9)
+    # the optimum is at least as good as the best scanned angle, and the random
+    # mounting's mean lies between the best and the worst
+    assert res.best <= min(brute) * (1 + 1e-12)
+    assert res.best < res.random_mean < res.worst_value
+    assert 0.0 < res.gain_over_random < 1.0 and "best" in res.summary()
+    assert res.plot().axes.shape == (1, 1)
+    exposure = study.match_mounting(model, imbalance_kg=0.1, runout_m=0.001, wheel="front",
+                                    speeds=speeds, objective="exposure", n_angles=64)
+    assert exposure.best >= exposure.worst.max() * (1 - 1e-12)
+    with pytest.raises(ValueError, match="objective"):
+        study.match_mounting(model, imbalance_kg=0.1, runout_m=0.001, wheel="front",
+                             speeds=speeds, objective="comfort")
+    with pytest.raises(ValueError, match="eccentricity amplitude"):
+        study.match_mounting(model, imbalance_kg=0.1, runout_m=0.2, wheel="front",
+                             speeds=speeds)

@@ -10,6 +10,9 @@
 * ``engine``: :func:`~motocontrol.study.engine.run_chunks`, a study's
   chunks in this process (default), on a local Dask cluster of ``workers``
   processes, or on an existing Dask scheduler;
+* ``mounting``: :func:`match_mounting`, the tire-on-wheel mounting angle
+  (run-out high spot to heavy spot) that minimizes the worst discomfort
+  over a speed range, against random mounting;
 * ``sensitivities``: :func:`sensitivity`, the elasticities of the modal
   frequencies (exact eigenvalue derivatives) and of ride comfort (central
   differences on a :class:`~motocontrol.ModelBatch`) to every parameter,
@@ -23,8 +26,9 @@ evaluate many models at once through :class:`~motocontrol.ModelBatch` and
 from .distributions import (SAMPLING_METHODS, Nonuniformity, Normal, Uniform, sample_parameters,
                             uniform_draws)
 from .montecarlo import BOUNDARIES_H, MonteCarlo, monte_carlo
+from .mounting import Mounting, match_mounting
 from .sensitivities import Sensitivity, sensitivity
 
 __all__ = ["Sensitivity", "sensitivity", "Uniform", "Normal", "Nonuniformity",
            "sample_parameters", "uniform_draws", "SAMPLING_METHODS", "MonteCarlo", "monte_carlo",
-           "BOUNDARIES_H"]
+           "BOUNDARIES_H", "Mounting", "match_mounting"]
