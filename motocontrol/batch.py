@@ -179,13 +179,34 @@ class BatchSteadyState:
         Y = self.amplitudes
         w = np.array([1.0 if k == 0 else 0.5 for _, k in self.groups])
         power = np.einsum("g,nsog->nso", w, np.abs(Y) ** 2)
-        for a, b in _cross_pairs(self.groups):
-            oa, ob = self.omega[..., a], self.omega[..., b]
-            same = np.abs(oa - ob) <= _LINE_MERGE * np.maximum(np.maximum(oa, ob), 1.0)
-            if same.any():
-                cross = np.real(Y[..., a] * np.conj(Y[..., b]))  # (N, S, out)
-                power = power + np.where(same[..., None], cross, 0.0)  # 2 Re(a b*) / 2
+        for a, b, same in self.coincident_pairs():
+            cross = np.real(Y[..., a] * np.conj(Y[..., b]))  # (N, S, out)
+            power = power + np.where(same[..., None], cross, 0.0)  # 2 Re(a b*) / 2
         return np.sqrt(power)
+
+    def coincident_pairs(self) -> list[tuple[int, int, np.ndarray]]:
+        """The rear and front line groups that share a frequency in some set and speed.
+
+        A rear line ``k_r U/R_r`` and a front line ``k_f U/R_f`` are one line
+        where they lie within 1e-12 (relative) of each other, as
+        :func:`~motocontrol.excitation.collect_harmonics` merges them.
+
+        Returns
+        -------
+        list of (int, int, numpy.ndarray)
+            The two groups' indices and where they coincide, (N, S) booleans;
+            only pairs that coincide somewhere.
+        """
+        rear = [i for i, (w, k) in enumerate(self.groups) if w == "r" and k > 0]
+        front = [i for i, (w, k) in enumerate(self.groups) if w == "f" and k > 0]
+        out = []
+        for a in rear:
+            for b in front:
+                oa, ob = self.omega[..., a], self.omega[..., b]
+                same = np.abs(oa - ob) <= _LINE_MERGE * np.maximum(np.maximum(oa, ob), 1.0)
+                if same.any():
+                    out.append((a, b, same))
+        return out
 
     def rms_of(self, output: str) -> np.ndarray:
         """RMS of one output [its unit], shape (N, S).
@@ -268,13 +289,6 @@ def combine_steady_states(states: Sequence[BatchSteadyState]) -> BatchSteadyStat
             omega[..., k] = st.omega[..., gi]
             Y[..., k] += st.amplitudes[..., gi]
     return BatchSteadyState(first.speeds, first.outputs, omega, Y, tuple(keys))
-
-
-def _cross_pairs(groups) -> list[tuple[int, int]]:
-    """Index pairs of rear and front line groups (k >= 1) that may share a frequency."""
-    rear = [i for i, (w, k) in enumerate(groups) if w == "r" and k > 0]
-    front = [i for i, (w, k) in enumerate(groups) if w == "f" and k > 0]
-    return [(a, b) for a in rear for b in front]
 
 
 class ModelBatch:

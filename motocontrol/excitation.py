@@ -432,13 +432,29 @@ class MassImbalance(Excitation):
         """
         s = self.suffix
         wheel = getattr(params, f"m_w{s}") + getattr(params, f"m_t{s}")
-        limit = IMBALANCE_FRACTION * wheel
+        limit = self.limit(params)
         if self.mass > limit:
             raise ValueError(
                 f"imbalance mass [kg] = {self.mass:g} kg is above the bound of "
                 f"IMBALANCE_FRACTION = {IMBALANCE_FRACTION:g} of the {self.wheel} tire-wheel "
                 f"mass m_w{s} + m_t{s} = {wheel:g} kg, i.e. {limit:g} kg (real imbalances are "
                 f"10-200 g)")
+
+    def limit(self, params):
+        """The largest imbalance mass this wheel accepts, ``IMBALANCE_FRACTION (m_W + m_T)`` [kg].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters or object
+            The wheel disc and tire ring masses [kg] (floats or arrays).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            The bound [kg].
+        """
+        s = self.suffix
+        return IMBALANCE_FRACTION * (getattr(params, f"m_w{s}") + getattr(params, f"m_t{s}"))
 
     def _amp(self, params, speed):
         W = self.spin(params, speed)  # checks params, speed and the bound first
@@ -539,11 +555,26 @@ class Eccentricity(Excitation):
         """
         s = self.suffix
         R = getattr(params, f"R_{s}")
-        if self.amplitude > RUNOUT_FRACTION * R:
+        if self.amplitude > self.limit(params):
             raise ValueError(
                 f"eccentricity amplitude [m] = {self.amplitude:g} m is above the bound of "
                 f"RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the {self.wheel} tire radius "
                 f"R_{s} = {R:g} m, i.e. {RUNOUT_FRACTION * R:g} m (real run-out is 0.5-2 mm)")
+
+    def limit(self, params):
+        """The largest run-out this tire accepts, ``RUNOUT_FRACTION R`` [m].
+
+        Parameters
+        ----------
+        params : MotorcycleParameters or object
+            The tire radius ``R_r``/``R_f`` [m] (float or array).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            The bound [m].
+        """
+        return RUNOUT_FRACTION * getattr(params, f"R_{self.suffix}")
 
     def signals(self, params, speed, timepts):
         """Run-out z_e [m] (Eq 23) and its rate [m/s] on the time grid.

@@ -58,6 +58,7 @@ from .units import to_kmh
 __all__ = [
     "batch_comfort",
     "steady_comfort",
+    "exposure_below",
     "BatchComfort",
     "road_response",
     "RoadResponse",
@@ -1101,10 +1102,7 @@ class BatchComfort:
             True where the rider falls below that boundary (a spectrum above
             the 1 min boundary counts as below every time).
         """
-        t = float(exposure_h)
-        if not math.isfinite(t) or t <= 0:
-            raise ValueError(f"exposure_h [h] must be positive and finite, got {exposure_h!r}")
-        return (self.exposure_h < t) & (self.relation != ">=") | (self.relation == "<")
+        return exposure_below(self.exposure_h, self.relation, exposure_h)
 
     def to_pandas(self):
         """One row per set and speed.
@@ -1123,6 +1121,31 @@ class BatchComfort:
             "speed_kmh": np.tile(to_kmh(self.speeds), n),
             "exposure_h": self.exposure_h.ravel(), "relation": self.relation.ravel(),
             "limiting_band_hz": self.limiting_band_hz.ravel(), "a_w": self.a_w.ravel()})
+
+
+def exposure_below(exposure_h, relation, hours: float) -> np.ndarray:
+    """Where allowed exposures are shorter than a time (below that boundary).
+
+    Parameters
+    ----------
+    exposure_h : numpy.ndarray
+        Allowed exposures [h] (clipped to 1 min ... 24 h).
+    relation : numpy.ndarray
+        Their relations, ``"="``, ``"<"`` (above the 1 min boundary: below
+        every time) or ``">="`` (under the 24 h boundary: below none).
+    hours : float
+        The exposure time [h] of the boundary, positive.
+
+    Returns
+    -------
+    numpy.ndarray
+        Booleans, the shape of ``exposure_h``.
+    """
+    t = float(hours)
+    if not math.isfinite(t) or t <= 0:
+        raise ValueError(f"exposure time [h] must be positive and finite, got {hours!r}")
+    relation = np.asarray(relation)
+    return ((np.asarray(exposure_h) < t) & (relation != ">=")) | (relation == "<")
 
 
 def batch_comfort(batch: ModelBatch, excitations, speeds, *, point="z_ddot",
@@ -1245,17 +1268,12 @@ def steady_comfort(steady: BatchSteadyState, *, point="z_ddot", kind: str = "red
     amp = res.amplitudes[..., idx[0], :] if combo is None else np.einsum(
         "o,nsog->nsg", np.asarray(combo, float), res.amplitudes[..., idx, :])
     omega = np.array(res.omega)
-    groups = res.groups
     # rear/front pairs at one frequency: one line, in the band of the lower one
-    pairs = []
-    for a, c in _coincident_groups(groups):
-        same = np.abs(omega[..., a] - omega[..., c]) <= 1e-12 * np.maximum(
-            np.maximum(omega[..., a], omega[..., c]), 1.0)
-        if same.any():
-            low = np.minimum(omega[..., a], omega[..., c])
-            omega[..., a] = np.where(same, low, omega[..., a])
-            omega[..., c] = np.where(same, low, omega[..., c])
-            pairs.append((a, c, same))
+    pairs = res.coincident_pairs()
+    for a, c, same in pairs:
+        low = np.minimum(omega[..., a], omega[..., c])
+        omega[..., a] = np.where(same, low, omega[..., a])
+        omega[..., c] = np.where(same, low, omega[..., c])
     live = omega > 0  # constant parts are left out, as nonuniformity_comfort does
     amp = np.where(live, amp, 0.0)
     W = standards.weighting_response(weighting, omega)
@@ -1287,10 +1305,3 @@ def _comfort_options(point, kind: str, weighting: str):
         raise ValueError(f"kind must be one of {standards.ISO2631_1978_KINDS}, got {kind!r}")
     standards.check_weighting(weighting)
     return point_outputs(point)
-
-
-def _coincident_groups(groups) -> list[tuple[int, int]]:
-    """Rear and front line groups (multiples >= 1) that may share a frequency."""
-    rear = [i for i, (w, k) in enumerate(groups) if w == "r" and k > 0]
-    front = [i for i, (w, k) in enumerate(groups) if w == "f" and k > 0]
-    return [(a, c) for a in rear for c in front]

@@ -35,6 +35,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping, Sequence
+from types import SimpleNamespace
 
 import numpy as np
 import scipy.stats
@@ -44,7 +45,7 @@ from ..batch import ModelBatch, combine_steady_states
 from ..excitation import Eccentricity, MassImbalance
 from ..limits import IMBALANCE_FRACTION, RUNOUT_FRACTION
 from ..parameters import MotorcycleParameters
-from ..ride import steady_comfort
+from ..ride import exposure_below, steady_comfort
 from ..signals import point_outputs
 from ..units import to_kmh
 from .distributions import Nonuniformity, sample_parameters, uniform_draws
@@ -331,7 +332,7 @@ def monte_carlo(n: int, *, speeds, base: MotorcycleParameters | None = None,
     aw = np.concatenate([r[0] for r in results])
     exp = np.concatenate([r[1] for r in results])
     rel = np.concatenate([r[2] for r in results])
-    below = np.array([((exp < T) & (rel != ">=")) | (rel == "<") for T in bounds])
+    below = np.array([exposure_below(exp, rel, T) for T in bounds])
     hits = below.sum(axis=1)  # (boundaries, S)
     lo = np.empty(hits.shape)
     hi = np.empty(hits.shape)
@@ -373,27 +374,28 @@ def evaluate_chunk(spec: dict, part, draws: list, offset: int) -> tuple:
         batch = ModelBatch(part, base=base, coupling=spec["coupling"])
     states = []
     for x, (a, t) in zip(spec["nonuniformities"], draws):
-        _check_bounds(batch, x, a, offset)
         ref = _REFERENCE[x.kind]
         if x.kind == "imbalance":  # lines proportional to m e^{j theta}
             template, w = MassImbalance(ref, x.wheel), (a / ref) * np.exp(1j * t)
         else:  # lines proportional to Z e^{-j alpha}
             template, w = Eccentricity(ref, x.wheel), (a / ref) * np.exp(-1j * t)
+        _check_bounds(batch, x, template, a, offset)
         states.append(batch.steady_state(template, spec["speeds"], names).scaled(w))
     comfort = steady_comfort(combine_steady_states(states), point=spec["point"],
                              kind=spec["kind"], weighting=spec["weighting"])
     return comfort.a_w, comfort.exposure_h, comfort.relation
 
 
-def _check_bounds(batch: ModelBatch, x: Nonuniformity, amp: np.ndarray, offset: int) -> None:
+def _check_bounds(batch: ModelBatch, x: Nonuniformity, template, amp: np.ndarray,
+                  offset: int) -> None:
     """Each drawn amplitude against its sample's physical bound, naming the sample."""
     s = "r" if x.wheel == "rear" else "f"
+    columns = SimpleNamespace(**{f: batch.column(f) for f in (f"m_w{s}", f"m_t{s}", f"R_{s}")})
+    limit = template.limit(columns)  # the excitation's own bound (its check_fit)
     if x.kind == "imbalance":
-        limit = IMBALANCE_FRACTION * (batch.column(f"m_w{s}") + batch.column(f"m_t{s}"))
         what = (f"imbalance mass [kg] above IMBALANCE_FRACTION = {IMBALANCE_FRACTION:g} of the "
                 f"{x.wheel} tire-wheel mass m_w{s} + m_t{s}")
     else:
-        limit = RUNOUT_FRACTION * batch.column(f"R_{s}")
         what = (f"run-out [m] above RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the {x.wheel} "
                 f"tire radius R_{s}")
     bad = amp > limit
