@@ -29,7 +29,7 @@ from collections.abc import Mapping
 import numpy as np
 import scipy.stats
 
-from .._validate import check_names, count
+from .._validate import check_names, count, wheel_suffix
 from ..parameters import PARAMETER_INFO, MotorcycleParameters
 
 __all__ = ["Uniform", "Normal", "Nonuniformity", "sample_parameters", "uniform_draws",
@@ -274,8 +274,7 @@ class Nonuniformity:
     def __post_init__(self):
         if self.kind not in ("imbalance", "runout"):
             raise ValueError(f"kind must be 'imbalance' or 'runout', got {self.kind!r}")
-        if self.wheel not in ("rear", "front"):
-            raise ValueError(f"wheel must be 'rear' or 'front', got {self.wheel!r}")
+        wheel_suffix(self.wheel)  # "rear" or "front"
         for name in ("amplitude", "angle"):
             v = getattr(self, name)
             if isinstance(v, (Uniform, Normal)):

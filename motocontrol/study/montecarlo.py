@@ -40,7 +40,7 @@ from types import SimpleNamespace
 import numpy as np
 import scipy.stats
 
-from .._validate import count, real_array
+from .._validate import count, real_array, wheel_suffix
 from ..batch import ModelBatch, combine_steady_states
 from ..excitation import Eccentricity, MassImbalance
 from ..limits import IMBALANCE_FRACTION, RUNOUT_FRACTION
@@ -389,7 +389,7 @@ def evaluate_chunk(spec: dict, part, draws: list, offset: int) -> tuple:
 def _check_bounds(batch: ModelBatch, x: Nonuniformity, template, amp: np.ndarray,
                   offset: int) -> None:
     """Each drawn amplitude against its sample's physical bound, naming the sample."""
-    s = "r" if x.wheel == "rear" else "f"
+    s = wheel_suffix(x.wheel)
     columns = SimpleNamespace(**{f: batch.column(f) for f in (f"m_w{s}", f"m_t{s}", f"R_{s}")})
     limit = template.limit(columns)  # the excitation's own bound (its check_fit)
     if x.kind == "imbalance":

@@ -28,7 +28,7 @@ import math
 import numpy as np
 import scipy.optimize
 
-from .._validate import count, positive_finite, real_array
+from .._validate import count, positive_finite, real_array, wheel_suffix
 from ..batch import BatchSteadyState, ModelBatch, combine_steady_states
 from ..excitation import Eccentricity, MassImbalance
 from ..model import MotorcycleModel, check_model
@@ -206,8 +206,7 @@ def match_mounting(model: MotorcycleModel, *, imbalance_kg: float, runout_m: flo
     model = check_model(model)
     m = positive_finite(imbalance_kg, "imbalance_kg", "kg")
     z = positive_finite(runout_m, "runout_m", "m")
-    if wheel not in ("rear", "front"):
-        raise ValueError(f"wheel must be 'rear' or 'front', got {wheel!r}")
+    wheel_suffix(wheel)  # "rear" or "front"
     if objective not in ("a_w", "exposure"):
         raise ValueError(f"objective must be 'a_w' or 'exposure', got {objective!r}")
     k = count("n_angles", n_angles)
