@@ -67,6 +67,8 @@ __all__ = [
     "MassImbalance",
     "Eccentricity",
     "OutOfRoundness",
+    "out_of_roundness_delta_r",
+    "out_of_roundness_harmonics",
     "RoadProfile",
     "as_excitation_list",
     "input_signals",
@@ -670,12 +672,9 @@ class OutOfRoundness(Excitation):
     def delta_r(self, angle) -> np.ndarray:
         """Radius variation Delta R [m] at spin angle Omega t [rad] (Eq 26).
 
-        Evaluated in the algebraically equal form
-        ``b (a - b)(a + b) cos^2 / (sqrt(D) (a + sqrt(D)))``,
-        ``D = b^2 cos^2 + a^2 sin^2``, which avoids the cancellation of
-        ``a b/sqrt(D) - b`` (exactly 0 for a round tire); for axes whose
-        squares would over- or underflow (below 1e-150 or above 1e150 m)
-        with the axes scaled by ``a`` (finite for every accepted ``a``, ``b``).
+        Evaluated by :func:`out_of_roundness_delta_r` in a form free of
+        cancellation (exactly 0 for a round tire) and of over- or underflow
+        (finite for every accepted ``a``, ``b``).
 
         Parameters
         ----------
@@ -688,14 +687,7 @@ class OutOfRoundness(Excitation):
             Delta R [m], the shape of ``angle``: between 0 (radius b) and
             a - b (radius a).
         """
-        a, b = self.a, self.b
-        c, s = np.cos(angle), np.sin(angle)
-        if 1e-150 < b and a < 1e150:  # the squares neither under- nor overflow
-            root = np.sqrt(b * b * c * c + a * a * s * s)
-            return b * (a - b) * (a + b) * c * c / (root * (a + root))
-        r = b / a  # in [1/2, 1]: the constructor keeps a <= 2 b
-        root = np.sqrt(r * r * c * c + s * s)  # sqrt(D)/a, in [1/2, 1]
-        return a * (r * (1.0 - r) * (1.0 + r) * c * c / (root * (1.0 + root)))
+        return out_of_roundness_delta_r(self.a, self.b, angle)
 
     def check_fit(self, params):
         """Refuse semi-axes farther than ``RUNOUT_FRACTION R`` from the tire radius R.
@@ -749,11 +741,7 @@ class OutOfRoundness(Excitation):
 
     @functools.cached_property
     def _delta_r_lines(self) -> np.ndarray:
-        n = 64 * max(8, self.n_harmonics)
-        theta = np.pi * np.arange(n) / n  # one period of Delta R (pi in spin angle)
-        spec = np.fft.rfft(self.delta_r(theta)) / n
-        c = 2 * spec[: self.n_harmonics + 1]
-        c[0] = spec[0].real
+        c = out_of_roundness_harmonics(self.a, self.b, self.n_harmonics)
         c.setflags(write=False)
         return c
 
@@ -792,6 +780,83 @@ class OutOfRoundness(Excitation):
         s = self.suffix
         g = getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * spin**2  # Eq 28
         return [(2 * k, {f"F_t{s}": g * ck}) for k, ck in enumerate(self._delta_r_lines)]
+
+
+def out_of_roundness_delta_r(a, b, angle) -> np.ndarray:
+    """Radius variation Delta R [m] of elliptical tires at spin angles (Eq 26), vectorized.
+
+    ``Delta R = sqrt(a^2 b^2/(b^2 cos^2 + a^2 sin^2)) - b``, evaluated in
+    the algebraically equal form
+    ``b (a - b)(a + b) cos^2 / (sqrt(D) (a + sqrt(D)))``,
+    ``D = b^2 cos^2 + a^2 sin^2``, which avoids the cancellation of
+    ``a b/sqrt(D) - b`` (exactly 0 for a round tire); where the squares
+    would over- or underflow (axes below 1e-150 or above 1e150 m) with the
+    axes scaled by ``a``. :meth:`OutOfRoundness.delta_r` is this for one
+    tire; the arrays serve many tires at once (a production spread).
+
+    Parameters
+    ----------
+    a, b : float or array_like
+        Semimajor and semiminor axes [m], ``0 < b <= a <= 2 b`` (not
+        checked here: :class:`OutOfRoundness` checks one tire).
+    angle : float or array_like
+        Spin angle Omega t [rad] from the major axis, broadcasting with
+        ``a`` and ``b``.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Delta R [m], the broadcast shape: between 0 (radius b) and a - b
+        (radius a).
+    """
+    a, b, angle = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float),
+                                      np.asarray(angle, float))
+    c, s = np.cos(angle), np.sin(angle)
+    out = np.empty(a.shape)
+    ok = (b > 1e-150) & (a < 1e150)  # the squares neither under- nor overflow
+    ap, bp, cp, sp = a[ok], b[ok], c[ok], s[ok]
+    root = np.sqrt(bp * bp * cp * cp + ap * ap * sp * sp)
+    out[ok] = bp * (ap - bp) * (ap + bp) * cp * cp / (root * (ap + root))
+    far = ~ok
+    if far.any():
+        r = b[far] / a[far]  # in [1/2, 1] for an accepted tire (a <= 2 b)
+        cf, sf = c[far], s[far]
+        root = np.sqrt(r * r * cf * cf + sf * sf)  # sqrt(D)/a, in [1/2, 1]
+        out[far] = a[far] * (r * (1.0 - r) * (1.0 + r) * cf * cf / (root * (1.0 + root)))
+    return out[()] if out.ndim == 0 else out
+
+
+def out_of_roundness_harmonics(a, b, n_harmonics: int = 8) -> np.ndarray:
+    """Complex amplitudes c_0, c_1, ... of Delta R at 0, 2 Omega, 4 Omega, ... [m], vectorized.
+
+    ``Delta R = Re(sum_k c_k e^{j 2 k Omega t})`` (Eq 26); computed from the
+    exact waveform (:func:`out_of_roundness_delta_r`) sampled at
+    ``64 max(8, n_harmonics)`` points per half revolution by FFT, which for
+    this smooth periodic function converges to machine precision.
+    :meth:`OutOfRoundness.delta_r_harmonics` is this for one tire.
+
+    Parameters
+    ----------
+    a, b : float or array_like
+        Semimajor and semiminor axes [m] of each tire (same shape),
+        ``0 < b <= a <= 2 b``.
+    n_harmonics : int
+        Number of harmonics of 2 Omega kept.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``shape(a) + (n_harmonics + 1,)`` complex amplitudes [m], ``c_0``
+        real.
+    """
+    k = count("n_harmonics", n_harmonics)
+    a, b = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float))
+    n = 64 * max(8, k)
+    theta = np.pi * np.arange(n) / n  # one period of Delta R (pi in spin angle)
+    spec = np.fft.rfft(out_of_roundness_delta_r(a[..., None], b[..., None], theta), axis=-1) / n
+    c = 2 * spec[..., : k + 1]
+    c[..., 0] = spec[..., 0].real
+    return c
 
 
 @dataclass(frozen=True, eq=False)

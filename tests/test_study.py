@@ -181,6 +181,51 @@ def test_monte_carlo_refuses_amplitudes_beyond_a_samples_bound():
             study.Nonuniformity("imbalance", "rear", study.Normal(0.0, 0.01))], seed=1)
 
 
+def test_monte_carlo_out_of_roundness_equals_the_single_model_path():
+    # reference: nonuniformity_comfort of each sample's own model with
+    # OutOfRoundness(R + d, R) (the paper's Fig 8 form) and its imbalance;
+    # the major axis's position only matters for lines at one frequency
+    speeds = mc.kmh(np.array([50.0, 110.0, 170.0]))
+    res = study.monte_carlo(8, speeds=speeds, parameters={"k_tvf": study.Normal(0, 0.05,
+                                                                                relative=True)},
+                            nonuniformities=[
+                                study.Nonuniformity("out_of_roundness", "front",
+                                                    study.Uniform(0.0, 0.004)),
+                                study.Nonuniformity("imbalance", "rear", study.Uniform(0.0, 0.05))],
+                            seed=5)
+    for i in range(8):
+        row = res.samples.iloc[i]
+        p = P.replace(k_tvf=float(row["k_tvf"]))
+        ex = [mc.OutOfRoundness(p.R_f + float(row["amplitude_0"]), p.R_f, "front"),
+              mc.MassImbalance(float(row["amplitude_1"]), "rear", angle=float(row["angle_1"]))]
+        for j, u in enumerate(speeds):
+            ref = mc.nonuniformity_comfort(mc.build_model(p), ex, float(u))
+            assert res.a_w[i, j] == pytest.approx(ref.a_w, rel=1e-9)
+            assert res.exposure_h[i, j] == pytest.approx(ref.exposure.exposure_h, rel=1e-9)
+
+
+def test_out_of_roundness_orientation_rotates_its_lines():
+    # two equal ellipses on one wheel, major axes 90 degrees apart: Delta R(t)
+    # + Delta R(t - pi/(2 Omega)) keeps the 4, 8, ... Omega lines doubled and
+    # cancels the 2, 6, ... Omega ones; reference: the batch steady state of
+    # one OutOfRoundness with its lines edited so, judged by steady_comfort
+    speeds = mc.kmh(np.array([60.0, 140.0]))
+    d = 0.003
+    quarter = [study.Nonuniformity("out_of_roundness", "front", d, angle=phi)
+               for phi in (0.3, 0.3 + np.pi / 2)]
+    res = study.monte_carlo(1, speeds=speeds, nonuniformities=quarter)
+    one = mc.ModelBatch([P]).steady_state(mc.OutOfRoundness(P.R_f + d, P.R_f, "front"), speeds,
+                                          ["z_ddot"])
+    keep = np.array([0.0 if k % 4 == 2 else 2.0 for _, k in one.groups])
+    edited = type(one)(one.speeds, one.outputs, np.array(one.omega),
+                       one.amplitudes * keep, one.groups)
+    ref = mc.steady_comfort(edited)
+    assert res.a_w[0] == pytest.approx(ref.a_w[0], rel=1e-9)
+    with pytest.raises(ValueError, match=r"sample 0: out-of-roundness a - b \[m\] above"):
+        study.monte_carlo(1, speeds=speeds, nonuniformities=[
+            study.Nonuniformity("out_of_roundness", "front", 0.2 * P.R_f)])
+
+
 # ------------------------------------------------------------- match mounting
 def test_match_mounting_equals_a_brute_force_angle_scan():
     # reference: comfort_map of the model with the imbalance and the run-out at

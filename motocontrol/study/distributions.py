@@ -33,8 +33,10 @@ from .._validate import check_names, count, wheel_suffix
 from ..parameters import PARAMETER_INFO, MotorcycleParameters
 
 __all__ = ["Uniform", "Normal", "Nonuniformity", "sample_parameters", "uniform_draws",
-           "SAMPLING_METHODS"]
+           "SAMPLING_METHODS", "NONUNIFORMITY_KINDS"]
 
+#: Accepted ``kind`` values of :class:`Nonuniformity`.
+NONUNIFORMITY_KINDS = ("imbalance", "runout", "out_of_roundness")
 #: Accepted ``method`` values of the samplers.
 SAMPLING_METHODS = ("random", "sobol")
 _FIELDS = tuple(f.name for f in dataclasses.fields(MotorcycleParameters))
@@ -249,10 +251,13 @@ class Nonuniformity:
 
     Parameters
     ----------
-    kind : {"imbalance", "runout"}
-        A mass imbalance (amplitude: its mass [kg], angle theta) or a radial
+    kind : {"imbalance", "runout", "out_of_roundness"}
+        A mass imbalance (amplitude: its mass [kg], angle theta), a radial
         run-out, the eccentricity (amplitude: Z_e [m], angle alpha of its
-        high point).
+        high point), or an elliptical tire (amplitude: ``a - b`` [m], the
+        semimajor axis less the semiminor axis ``b = R``, the tire radius,
+        as the paper's Fig 8 cases; angle: the major axis's position phi
+        [rad], ``Delta R(Omega t - phi)``).
     wheel : {"rear", "front"}
         The wheel.
     amplitude : float, Uniform or Normal
@@ -272,8 +277,9 @@ class Nonuniformity:
     nominal: float | None = None
 
     def __post_init__(self):
-        if self.kind not in ("imbalance", "runout"):
-            raise ValueError(f"kind must be 'imbalance' or 'runout', got {self.kind!r}")
+        if self.kind not in NONUNIFORMITY_KINDS:
+            raise ValueError(f"kind must be one of {', '.join(map(repr, NONUNIFORMITY_KINDS))}, "
+                             f"got {self.kind!r}")
         wheel_suffix(self.wheel)  # "rear" or "front"
         for name in ("amplitude", "angle"):
             v = getattr(self, name)

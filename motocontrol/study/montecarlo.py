@@ -42,7 +42,7 @@ import scipy.stats
 
 from .._validate import count, real_array, wheel_suffix
 from ..batch import ModelBatch, combine_steady_states
-from ..excitation import Eccentricity, MassImbalance
+from ..excitation import Eccentricity, Excitation, MassImbalance, out_of_roundness_harmonics
 from ..limits import IMBALANCE_FRACTION, RUNOUT_FRACTION
 from ..parameters import MotorcycleParameters
 from ..ride import exposure_below, steady_comfort
@@ -374,6 +374,11 @@ def evaluate_chunk(spec: dict, part, draws: list, offset: int) -> tuple:
         batch = ModelBatch(part, base=base, coupling=spec["coupling"])
     states = []
     for x, (a, t) in zip(spec["nonuniformities"], draws):
+        if x.kind == "out_of_roundness":  # not linear in a - b: each sample's own lines
+            _check_bounds(batch, x, None, a, offset)
+            lines = _SampledOutOfRoundness(x.wheel, a, t, batch.column(f"R_{wheel_suffix(x.wheel)}"))
+            states.append(batch.steady_state(lines, spec["speeds"], names))
+            continue
         ref = _REFERENCE[x.kind]
         if x.kind == "imbalance":  # lines proportional to m e^{j theta}
             template, w = MassImbalance(ref, x.wheel), (a / ref) * np.exp(1j * t)
@@ -391,14 +396,48 @@ def _check_bounds(batch: ModelBatch, x: Nonuniformity, template, amp: np.ndarray
     """Each drawn amplitude against its sample's physical bound, naming the sample."""
     s = wheel_suffix(x.wheel)
     columns = SimpleNamespace(**{f: batch.column(f) for f in (f"m_w{s}", f"m_t{s}", f"R_{s}")})
-    limit = template.limit(columns)  # the excitation's own bound (its check_fit)
-    if x.kind == "imbalance":
+    if x.kind == "out_of_roundness":  # OutOfRoundness.check_fit with b = R: a within the band
+        limit = RUNOUT_FRACTION * getattr(columns, f"R_{s}")
+        what = (f"out-of-roundness a - b [m] above RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the "
+                f"{x.wheel} tire radius R_{s} (b = R_{s})")
+    elif x.kind == "imbalance":
+        limit = template.limit(columns)  # the excitation's own bound (its check_fit)
         what = (f"imbalance mass [kg] above IMBALANCE_FRACTION = {IMBALANCE_FRACTION:g} of the "
                 f"{x.wheel} tire-wheel mass m_w{s} + m_t{s}")
     else:
+        limit = template.limit(columns)
         what = (f"run-out [m] above RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the {x.wheel} "
                 f"tire radius R_{s}")
     bad = amp > limit
     if bad.any():
         i = int(np.argmax(bad))
         raise ValueError(f"sample {offset + i}: {what}: {amp[i]:g} > {limit[i]:g}")
+
+
+class _SampledOutOfRoundness(Excitation):
+    """Elliptical tires of a batch, one per set: the lines of Eq 28 with each set's own axes.
+
+    The harmonics of Delta R are not linear in ``a - b``, so a production
+    spread of out-of-roundness cannot be one reference steady state scaled
+    per sample, as the imbalance and the run-out are; instead each set of
+    the batch gets its own lines: ``(k_v + m_T Omega^2) c_k e^{-j 2 k phi}``
+    at ``2 k Omega`` (Eq 28, :func:`~motocontrol.out_of_roundness_harmonics`
+    of ``a = R + d``, ``b = R``; the major axis at ``phi``). It exists for
+    :meth:`~motocontrol.ModelBatch.steady_state` only; a time response of
+    one tire takes :class:`~motocontrol.OutOfRoundness`.
+    """
+
+    def __init__(self, wheel: str, d: np.ndarray, phi: np.ndarray, R: np.ndarray):
+        self.wheel = wheel
+        c = out_of_roundness_harmonics(R + d, R)  # (rows, harmonics)
+        k = np.arange(c.shape[1])
+        self._c = c * np.exp(-2j * k[None, :] * phi[:, None])
+
+    def signals(self, params, speed, timepts):
+        raise ValueError("a batch's per-set out-of-roundness has spectral lines only; the time "
+                         "response of one tire takes OutOfRoundness(a, b, wheel)")
+
+    def lines(self, params, spin):
+        s = self.suffix
+        g = getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * spin**2  # Eq 28
+        return [(2 * k, {f"F_t{s}": g * self._c[:, k:k + 1]}) for k in range(self._c.shape[1])]
