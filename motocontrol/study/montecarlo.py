@@ -421,7 +421,7 @@ class _SampledOutOfRoundness(Excitation):
     spread of out-of-roundness cannot be one reference steady state scaled
     per sample, as the imbalance and the run-out are; instead each set of
     the batch gets its own lines: ``(k_v + m_T Omega^2) c_k e^{-j 2 k phi}``
-    at ``2 k Omega`` (Eq 28, :func:`~motocontrol.out_of_roundness_harmonics`
+    at ``2 k Omega`` (Eq 28, :func:`~motocontrol.excitation.out_of_roundness_harmonics`
     of ``a = R + d``, ``b = R``; the major axis at ``phi``). It exists for
     :meth:`~motocontrol.ModelBatch.steady_state` only; a time response of
     one tire takes :class:`~motocontrol.OutOfRoundness`.
