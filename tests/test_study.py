@@ -1,9 +1,12 @@
-"""Design studies: sensitivities.
+"""Design studies: sensitivities, Monte Carlo, match mounting, tolerance specs.
 
 References: Euler's theorem on homogeneous functions (closed form), and
 central finite differences of the single-model path (modal_table,
 nonuniformity_comfort on models built at p (1 +- h)), an independent
-evaluation of the same derivatives.
+evaluation of the same derivatives; the single-model path per sample
+(Monte Carlo), a brute-force angle scan (mounting, worst mounting), and the
+closed form of a line linear in its amplitude against the ISO 2631:1978
+boundary table (tolerances).
 """
 
 import matplotlib
@@ -257,3 +260,90 @@ def test_match_mounting_equals_a_brute_force_angle_scan():
     with pytest.raises(ValueError, match="eccentricity amplitude"):
         study.match_mounting(model, imbalance_kg=0.1, runout_m=0.2, wheel="front",
                              speeds=speeds)
+
+
+# ----------------------------------------------------------- tolerance spec
+TOL_SPEEDS = mc.kmh(np.linspace(40.0, 180.0, 8))
+
+
+@pytest.fixture(scope="module")
+def tol():
+    return study.tolerance_spec(mc.build_model(), speeds=TOL_SPEEDS, exposure_h=8.0)
+
+
+def test_linear_tolerances_equal_the_closed_form(tol):
+    # reference: the steady-state line is linear in a run-out or an imbalance,
+    # so the largest amplitude is A min over speeds and bands of
+    # boundary(f_nominal, 8 h) / band_rms(A) (ISO 2631:1978: every band at or
+    # under the boundary), with the band spectra of nonuniformity_comfort
+    model = mc.build_model()
+    for (wheel, kind), alone in zip(tol.items, tol.alone):
+        if kind == "out_of_roundness":
+            continue
+        ref_amp = 1e-3 if kind == "imbalance" else 1e-5
+        ex = (mc.MassImbalance if kind == "imbalance" else mc.Eccentricity)(ref_amp, wheel)
+        ratio = np.inf
+        for u in TOL_SPEEDS:
+            spec = mc.nonuniformity_comfort(model, ex, float(u)).spectrum
+            bound = mc.standards.iso2631_1978_boundary(spec.bands.nominal, 8.0, "reduced_comfort")
+            with np.errstate(divide="ignore"):
+                ratio = min(ratio, float(np.min(bound / spec.rms)))
+        assert alone == pytest.approx(ref_amp * ratio, rel=1e-8)  # the bisection's 1e-9
+
+
+def test_out_of_roundness_tolerance_brackets_the_boundary(tol):
+    # reference: nonuniformity_comfort of OutOfRoundness(R + d, R) just under
+    # and just over the limit d (not linear in d: no closed form)
+    model = mc.build_model()
+    for (wheel, kind), d in zip(tol.items, tol.alone):
+        if kind != "out_of_roundness":
+            continue
+        R = getattr(P, "R_" + wheel[0])
+
+        def shortest(x):
+            return min(mc.nonuniformity_comfort(model, mc.OutOfRoundness(R + x, R, wheel),
+                                                float(u)).exposure.exposure_h for u in TOL_SPEEDS)
+        assert shortest(d * (1 - 1e-6)) >= 8.0 > shortest(d * (1 + 1e-6))
+
+
+def test_together_is_the_worst_mounting_of_a_brute_force_angle_scan():
+    # reference: comfort_map over a grid of mounting angles of a front run-out
+    # and imbalance at the together limits: never below 8 h, and at the worst
+    # angle on the boundary (to the grid's resolution)
+    model = mc.build_model()
+    spec = study.tolerance_spec(model, speeds=TOL_SPEEDS, nonuniformities=["runout", "imbalance"],
+                                wheels=["front"])
+    z, m = spec.together
+    assert spec.fraction < 1.0 and np.allclose(spec.together, spec.fraction * spec.alone)
+    cases = {k: [mc.Eccentricity(z, "front"), mc.MassImbalance(m, "front", angle=psi)]
+             for k, psi in enumerate(np.linspace(0.0, 2 * np.pi, 721)[:-1])}
+    shortest = mc.comfort_map(model, cases, TOL_SPEEDS).exposure_h.min(axis=1)
+    assert shortest.min() >= 8.0 * (1 - 1e-9)
+    assert shortest.min() == pytest.approx(8.0, rel=1e-4)  # 0.5 degree grid: 1 - cos ~ 4e-5
+
+
+def test_tolerance_table_chart_and_errors(tol):
+    table = tol.to_pandas()
+    assert list(table["wheel"]) == ["rear"] * 3 + ["front"] * 3
+    assert set(table["limited_by"]) <= {"comfort", "physical bound"}
+    assert (table["together"] <= table["alone"]).all()
+    text = tol.signable()
+    assert "at least 8 h" in text and text.count("| rear |") == 3 and " mm " in text
+    assert tol.plot().axes.shape == (1, 1)
+    model = mc.build_model()
+    with pytest.raises(ValueError, match=r"exposure_h \[h\].*outside"):
+        study.tolerance_spec(model, speeds=TOL_SPEEDS, exposure_h=30.0)
+    with pytest.raises(ValueError, match="'wobble' is not one of"):
+        study.tolerance_spec(model, speeds=TOL_SPEEDS, nonuniformities=["wobble"])
+    with pytest.raises(ValueError, match="wheel"):
+        study.tolerance_spec(model, speeds=TOL_SPEEDS, wheels=["middle"])
+    # at 20 km/h even the physical bound (10 % of R_r) keeps 1 min under the
+    # exposure limit (checked on the single model): the bound is the limit
+    lax = study.tolerance_spec(model, speeds=[mc.kmh(20.0)], exposure_h=1 / 60,
+                               kind="exposure_limit", nonuniformities=["out_of_roundness"],
+                               wheels=["rear"])
+    ref = mc.nonuniformity_comfort(model, mc.OutOfRoundness(1.1 * P.R_r, P.R_r, "rear"),
+                                   mc.kmh(20.0), kind="exposure_limit").exposure
+    assert ref.relation != "<" and ref.exposure_h >= 1 / 60
+    assert lax.alone[0] == pytest.approx(0.1 * P.R_r, rel=1e-15)
+    assert list(lax.to_pandas()["limited_by"]) == ["physical bound"]

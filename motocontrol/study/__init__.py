@@ -13,6 +13,9 @@
 * ``mounting``: :func:`match_mounting`, the tire-on-wheel mounting angle
   (run-out high spot to heavy spot) that minimizes the worst discomfort
   over a speed range, against random mounting;
+* ``tolerance``: :func:`tolerance_spec`, the largest run-out, imbalance and
+  out-of-roundness per wheel that keep an allowed exposure at every speed
+  of a range, alone and all together in the worst mounting;
 * ``sensitivities``: :func:`sensitivity`, the elasticities of the modal
   frequencies (exact eigenvalue derivatives) and of ride comfort (central
   differences on a :class:`~motocontrol.ModelBatch`) to every parameter,
@@ -23,12 +26,14 @@ evaluate many models at once through :class:`~motocontrol.ModelBatch` and
 :func:`~motocontrol.batch_comfort`.
 """
 
-from .distributions import (SAMPLING_METHODS, Nonuniformity, Normal, Uniform, sample_parameters,
+from .distributions import (NONUNIFORMITY_KINDS, SAMPLING_METHODS, Nonuniformity, Normal, Uniform, sample_parameters,
                             uniform_draws)
 from .montecarlo import BOUNDARIES_H, MonteCarlo, monte_carlo
 from .mounting import Mounting, match_mounting
 from .sensitivities import Sensitivity, sensitivity
+from .tolerance import TOLERANCE_KINDS, ToleranceSpec, tolerance_spec
 
 __all__ = ["Sensitivity", "sensitivity", "Uniform", "Normal", "Nonuniformity",
            "sample_parameters", "uniform_draws", "SAMPLING_METHODS", "MonteCarlo", "monte_carlo",
-           "BOUNDARIES_H", "Mounting", "match_mounting"]
+           "BOUNDARIES_H", "Mounting", "match_mounting", "ToleranceSpec", "tolerance_spec",
+           "TOLERANCE_KINDS", "NONUNIFORMITY_KINDS"]
