@@ -1276,11 +1276,17 @@ def steady_comfort(steady: BatchSteadyState, *, point="z_ddot", kind: str = "red
         omega[..., c] = np.where(same, low, omega[..., c])
     live = omega > 0  # constant parts are left out, as nonuniformity_comfort does
     amp = np.where(live, amp, 0.0)
-    W = standards.weighting_response(weighting, omega)
+    bands = standards.third_octave_bands(*standards.ISO2631_1978_RANGE_HZ)
+    if omega.shape[0] > 1 and np.array_equal(omega, np.broadcast_to(omega[:1], omega.shape)):
+        # every set has the same lines (the radii do not vary): weight and
+        # place one set's lines, the same numbers as set by set
+        W = np.broadcast_to(standards.weighting_response(weighting, omega[:1]), omega.shape)
+        pos = np.broadcast_to(bands.find(omega[:1] / (2 * np.pi)), omega.shape)
+    else:
+        W = standards.weighting_response(weighting, omega)
+        pos = bands.find(omega / (2 * np.pi))
     wa = W * amp
     power_w = 0.5 * (np.abs(wa) ** 2).sum(axis=-1)
-    bands = standards.third_octave_bands(*standards.ISO2631_1978_RANGE_HZ)
-    pos = bands.find(omega / (2 * np.pi))
     pos = np.where(live, pos, -1)
     n, m, g = amp.shape
     band_power = np.zeros((n, m, len(bands) + 1))  # the last column: outside the bands

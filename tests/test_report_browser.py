@@ -316,3 +316,50 @@ def test_a_broken_image_and_a_dangling_link_are_reported(paper_run, browser, tmp
     assert "link 'data/no_such_file.csv' is dangling" in "\n".join(problems), problems
     assert "link '../outside.html' points outside the report folder" in "\n".join(problems)
     assert len(problems) == 4, problems  # the intact images and links pass
+
+
+TINY_STUDY = """
+[speeds]
+kmh = [60.0, 100.0, 140.0]
+
+[monte_carlo]
+samples = 64
+
+[[monte_carlo.nonuniformity]]
+kind = "runout"
+wheel = "front"
+amplitude = { distribution = "uniform", low = 0.0, high = 0.001 }
+
+[sensitivity]
+parameters = ["m", "k_f"]
+
+[[sensitivity.nonuniformity]]
+kind = "imbalance"
+wheel = "front"
+amplitude = 0.05
+
+[tolerance]
+nonuniformities = ["runout"]
+
+[mounting]
+wheel = "front"
+imbalance_kg = 0.05
+runout_m = 0.0005
+n_angles = 16
+"""
+
+
+def test_study_report_html_images_decode_and_local_links_resolve(browser, tmp_path):
+    # the design-study summary: every figure decodes, every table and figure is linked
+    from motocontrol.report.study import write_study
+    from motocontrol.study.plan import parse_plan, run_plan
+
+    report = write_study(run_plan(parse_plan(TINY_STUDY)), tmp_path / "study")
+    page = report.out_dir / "report.html"
+    state = page_state(browser, page)
+    assert state["readyState"] == "complete"
+    assert len(state["images"]) == 5 and page_problems(state, page) == []
+    local = {Path(url2pathname(unquote(urlsplit(link["url"]).path))).resolve()
+             for link in state["links"] if link["url"].startswith("file:")}
+    for rel in report.files:
+        assert (report.out_dir / rel).resolve() in local, rel

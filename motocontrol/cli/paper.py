@@ -49,10 +49,13 @@ class Progress:
     ----------
     stream : file-like, optional
         Where to write (default ``sys.stderr``).
+    prefix : str
+        What starts each plain line (the command).
     """
 
-    def __init__(self, stream=None):
+    def __init__(self, stream=None, prefix: str = "motocontrol paper"):
         self.stream = sys.stderr if stream is None else stream
+        self.prefix = prefix
         isatty = getattr(self.stream, "isatty", None)
         self.tty = bool(isatty and isatty())
         self._open = False
@@ -70,7 +73,7 @@ class Progress:
             self.stream.write("\r" + line.ljust(max(width - 1, 10)))
             self._open = True
         else:
-            self.stream.write(f"motocontrol paper: [{step}/{total}] {message}\n")
+            self.stream.write(f"{self.prefix}: [{step}/{total}] {message}\n")
         self.stream.flush()
 
     def close(self) -> None:

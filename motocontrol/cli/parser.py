@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Sequence
 
 from .. import _staging
-from . import comfort, frf, modes, paper, params, simulate
+from . import comfort, frf, modes, paper, params, simulate, study
 from .common import Terminated, UsageError, one_line
 
 __all__ = ["build_parser", "main", "COMMANDS"]
@@ -26,7 +26,7 @@ __all__ = ["build_parser", "main", "COMMANDS"]
 #: The command modules, in the order ``--help`` lists them. Each has
 #: ``NAME``, ``HELP``, ``DESCRIPTION``, ``EPILOG``, ``add_arguments(parser)``
 #: and ``run(args) -> int``.
-COMMANDS = (modes, params, frf, simulate, comfort, paper)
+COMMANDS = (modes, params, frf, simulate, comfort, study, paper)
 
 _FORMATTER = argparse.RawDescriptionHelpFormatter
 

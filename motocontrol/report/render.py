@@ -20,7 +20,8 @@ __all__ = ["to_markdown", "to_html", "VERDICTS"]
 VERDICTS = ("agrees", "partly", "disagrees")
 
 # A file of the report written as `data/x.csv` in the text becomes a relative link.
-_FILE_REF = re.compile(r"`((?:data|figures)/[\w.-]+\.(?:csv|png|svg)|report\.(?:md|html))`")
+_FILE_REF = re.compile(r"`((?:data|figures)/[\w.-]+\.(?:csv|png|svg|parquet)"
+                       r"|report\.(?:md|html)|metadata\.json)`")
 
 _CSS = """
 body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; max-width: 1100px;

@@ -22,14 +22,12 @@ a report.
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 import os
 import shlex
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Callable
 
 from ..units import to_kmh
 import numpy as np
@@ -39,6 +37,7 @@ from ..paper.figures import paper_figure
 from ..paper.study import (FIG2_SPEED_KMH, RING_FROM_S, STEADY_FROM_S, STUDY_STAGES,
                            paper_study)
 from .document import FIGURE_STEMS, document_blocks
+from .files import FIGURE_DPI, ReportFiles, csv_number
 from .render import to_html, to_markdown
 
 __all__ = ["reproduce_paper", "write_report", "paper_command", "PaperReport", "FIGURE_STEMS",
@@ -46,7 +45,6 @@ __all__ = ["reproduce_paper", "write_report", "paper_command", "PaperReport", "F
 
 #: Title of the HTML page.
 REPORT_TITLE = "motocontrol: the paper reproduced"
-_DPI = 100
 _COUPLINGS = ("paper", "absolute")
 _WRITE_STAGES = ("Drawing and saving figures", "Writing data, report.md and report.html")
 
@@ -140,70 +138,11 @@ def paper_command(params_path=None, coupling="paper", out=None) -> str:
     return " ".join(parts)
 
 
-def _num(x, fmt: str | None = None) -> str:
-    """A number for a CSV cell: full precision (repr) unless a format is given."""
-    if x is None:
-        return ""
-    if isinstance(x, (bool, np.bool_)):
-        return "true" if x else "false"
-    if isinstance(x, (int, np.integer)):
-        return str(int(x))
-    if isinstance(x, (float, np.floating)):
-        x = float(x)
-        if math.isnan(x):
-            return "nan"
-        return repr(x) if fmt is None else format(x, fmt)
-    return str(x)
-
-
 def _exposure_text_h(h: float) -> str:
     return f"{h * 60:.3g} min" if h < 1 else f"{h:.3g} h"
 
 
-class _Writer:
-    """Collects files written under a root, with deterministic figure output."""
-
-    def __init__(self, root: Path):
-        self.root = root
-        self.files: list[str] = []
-        self.png: dict[str, bytes] = {}
-        for sub in ("figures", "data"):
-            (root / sub).mkdir()
-
-    def _path(self, rel: str) -> Path:
-        self.files.append(rel)
-        return self.root / rel
-
-    def csv(self, stem: str, header: Sequence[str], rows) -> str:
-        rel = f"data/{stem}.csv"
-        with open(self._path(rel), "w", newline="", encoding="utf-8") as fh:
-            w = csv.writer(fh, lineterminator="\n")
-            w.writerow(header)
-            for r in rows:
-                w.writerow([_num(v) if not isinstance(v, str) else v for v in r])
-        return rel
-
-    def figure(self, fig, stem: str) -> None:
-        # Lay out once (constrained layout is the slow part of saving), then
-        # freeze the positions so both formats share them.
-        engine = fig.get_layout_engine()
-        if engine is not None:
-            engine.execute(fig)
-            fig.set_layout_engine("none")
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=_DPI, metadata={"Software": None})
-        data = buf.getvalue()
-        self._path(f"figures/{stem}.png").write_bytes(data)
-        self.png[stem] = data
-        fig.savefig(self._path(f"figures/{stem}.svg"), format="svg",
-                    metadata={"Date": None, "Creator": "motocontrol"})
-
-    def text(self, rel: str, content: str) -> None:
-        with open(self._path(rel), "w", newline="\n", encoding="utf-8") as fh:
-            fh.write(content)
-
-
-def _write_data(w: _Writer, study) -> None:
+def _write_data(w: ReportFiles, study) -> None:
     from ..standards import ISO2631_1978_RANGE_HZ, ISO2631_1978_EXPOSURES_H, iso2631_1978_boundary
 
     w.csv("table1_modes", ["mode", "paper_hz", "ours_hz", "relative_difference",
@@ -218,8 +157,8 @@ def _write_data(w: _Writer, study) -> None:
     w.csv(FIGURE_STEMS["Fig 2"],
           ["frequency_hz", "with_filtering_abs_m_s2_per_m", "with_filtering_phase_deg",
            "front_only_abs_m_s2_per_m", "no_delay_abs_m_s2_per_m", "rear_only_abs_m_s2_per_m"],
-          [[_num(f, ".8g"), _num(abs(a), ".8g"), _num(np.degrees(np.angle(a)), ".6g"),
-            _num(abs(b), ".8g"), _num(abs(b + c), ".8g"), _num(abs(c), ".8g")]
+          [[csv_number(f, ".8g"), csv_number(abs(a), ".8g"), csv_number(np.degrees(np.angle(a)), ".6g"),
+            csv_number(abs(b), ".8g"), csv_number(abs(b + c), ".8g"), csv_number(abs(c), ".8g")]
            for f, a, b, c in zip(f2.frequency_hz, f2.with_filtering, f2.front, f2.rear)])
     resp = study.responses
     for fig_name in ("Fig 6", "Fig 7", "Fig 8"):
@@ -229,7 +168,7 @@ def _write_data(w: _Writer, study) -> None:
         t = rows[0].time
         ys = np.array([r.z_ddot for r in rows])
         w.csv(FIGURE_STEMS[fig_name], head,
-              [[_num(t[i], ".6g")] + [_num(v, ".8g") for v in ys[:, i]]
+              [[csv_number(t[i], ".6g")] + [csv_number(v, ".8g") for v in ys[:, i]]
                for i in range(t.size)])
     w.csv("figs6-8_amplitudes", ["figure", "case", "speed_kmh", "frequency_hz",
                                  "steady_amplitude_m_s2", "steady_rms_m_s2",
@@ -273,7 +212,7 @@ def _write_data(w: _Writer, study) -> None:
     w.csv("fig9_boundaries", ["frequency_hz"] + [
         f"reduced_comfort_{_exposure_text_h(T).replace(' ', '')}_m_s2"
         for T in ISO2631_1978_EXPOSURES_H],
-        [[_num(f, ".8g")] + [_num(iso2631_1978_boundary(f, T, "reduced_comfort"), ".8g")
+        [[csv_number(f, ".8g")] + [csv_number(iso2631_1978_boundary(f, T, "reduced_comfort"), ".8g")
                              for T in ISO2631_1978_EXPOSURES_H] for f in fgrid])
     w.csv(FIGURE_STEMS["Fig 11b"], ["case", "output", "frequency_hz", "amplitude_m_s2",
                                     "phase_deg", "rms_m_s2"],
@@ -311,10 +250,10 @@ def _write(study, root: Path, command: str, step) -> tuple[str, ...]:
     import matplotlib
 
     rc = {"svg.hashsalt": "motocontrol-paper", "svg.fonttype": "path",
-          "path.simplify": True, "figure.dpi": _DPI}
+          "path.simplify": True, "figure.dpi": FIGURE_DPI}
     with matplotlib.rc_context(rc):
         step(0)
-        w = _Writer(root)
+        w = ReportFiles(root)
         for name, stem in FIGURE_STEMS.items():
             w.figure(paper_figure(study, name).figure, stem)
         step(1)

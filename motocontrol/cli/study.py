@@ -1,0 +1,138 @@
+"""``motocontrol study``: run a design-study file and write its results.
+
+The file's format is :mod:`motocontrol.study.plan`'s; ``--template FILE``
+writes the example study shipped with the package. Results (tables as
+Parquet and CSV, ``metadata.json``, figures, ``report.html``) go into
+``--out`` as :func:`motocontrol.report.study.write_study` lays them out.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+from .common import OUT_HINT, UsageError, add_out_option
+
+__all__ = ["add_arguments", "run"]
+
+NAME = "study"
+HELP = "run a design study (Monte Carlo, sensitivities, tolerances, mounting) from a TOML file"
+DESCRIPTION = ("Run the studies of a design-study file over many motorcycles: a Monte Carlo "
+               "over parameter and nonuniformity spreads (the probability of falling below "
+               "the ISO 2631 comfort boundaries at each speed), sensitivities, a tolerance "
+               "specification and the best tire mounting. Results: Parquet and CSV tables, "
+               "metadata.json, figures and an HTML summary in --out.")
+EPILOG = ("examples:\n  motocontrol study --template my_study.toml   # the example study, "
+          "to edit\n  motocontrol study my_study.toml --out results\n"
+          "  motocontrol study my_study.toml --out results --workers 2\n"
+          "  motocontrol study my_study.toml --out results --scheduler tcp://host:8786\n\n"
+          "The file format is documented in the template's comments and in the docs "
+          "(Command line, 'motocontrol study').")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Add the options of ``motocontrol study``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    p.add_argument("file", metavar="STUDY.toml", nargs="?",
+                   help="the design-study file")
+    p.add_argument("--template", metavar="FILE",
+                   help="write the example study file to edit (never overwrites a file)")
+    add_out_option(p, "the tables, metadata.json, figures and report.html")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--workers", metavar="N", type=int,
+                   help="run the Monte Carlo on a local Dask cluster of N processes (one BLAS "
+                        "thread each; needs motocontrol[dask])")
+    g.add_argument("--scheduler", metavar="ADDR",
+                   help="run the Monte Carlo on an existing Dask cluster (tcp://host:8786)")
+    p.add_argument("--samples-csv", action="store_true",
+                   help="also write the per-sample table as CSV (large: 0.8 GB for 100 000 "
+                        "samples at 30 speeds; Parquet is always written)")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+
+
+def _template(path: Path) -> int:
+    from ..study.plan import example_plan_text
+
+    if path.exists():
+        raise UsageError(f"--template {path}: file exists; not overwriting it (choose another "
+                         f"name or delete it)")
+    if not path.absolute().parent.is_dir():
+        raise UsageError(f"--template {path}: folder {path.absolute().parent} does not exist")
+    try:
+        path.write_text(example_plan_text(), encoding="utf-8")
+    except OSError as exc:
+        raise UsageError(f"--template {path}: cannot write: {exc.strerror}") from None
+    print(f"wrote {path} (an example design study); edit it, then run "
+          f"'motocontrol study {path} --out results'")
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    """Read, check and run the study file; write the results into ``--out``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed options.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+
+    Raises
+    ------
+    UsageError
+        On a missing file or ``--out``, or options that do not go together.
+    ValueError, TypeError, OSError
+        From a bad study file (naming the file, the table and the key) or a
+        ``--out`` that is not new or empty (nothing is written).
+    """
+    if args.template is not None:
+        if args.file is not None or args.out is not None or args.workers is not None \
+                or args.scheduler is not None:
+            raise UsageError("--template writes the example study and takes no STUDY.toml, "
+                             "--out, --workers or --scheduler")
+        return _template(Path(args.template))
+    if args.file is None:
+        raise UsageError("give a STUDY.toml to run (or --template FILE for an example)")
+    if args.out is None:
+        raise UsageError("give --out DIR, the folder for the results")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers must be at least 1, got {args.workers}")
+    from .._staging import check_out_dir
+    from ..report.study import write_study
+    from ..study.plan import read_plan, run_plan
+    from .paper import Progress
+
+    check_out_dir(args.out, name="--out", hint=OUT_HINT)  # before the work: a full folder fails at once
+    plan = read_plan(args.file)
+    progress = None if args.quiet else Progress(prefix="motocontrol study")
+    try:
+        results = run_plan(plan, workers=args.workers, scheduler=args.scheduler,
+                           progress=None if progress is None else
+                           (lambda done, total, label: progress(done, total,
+                                                                f"{label} chunks")))
+    finally:
+        if progress is not None:
+            progress.close()
+    words = ["motocontrol", "study", args.file, "--out", args.out]
+    if args.workers is not None:
+        words += ["--workers", str(args.workers)]
+    if args.scheduler is not None:
+        words += ["--scheduler", args.scheduler]
+    report = write_study(results, args.out, command=shlex.join(words),
+                         samples_csv=args.samples_csv)
+    out = report.out_dir
+    ran = [name.replace("_", " ") for name in plan.studies]
+    print(f"study {plan.source}: {', '.join(ran)}; {len(report.files)} files in {out}")
+    html = out / "report.html"
+    print(f"report: {html}  (open {html.absolute().as_uri()} in a browser)", file=sys.stdout)
+    return 0

@@ -1,0 +1,303 @@
+"""The files of a design study: tables, metadata, figures and an HTML summary.
+
+:func:`write_study` writes the results of
+:func:`~motocontrol.study.plan.run_plan` into one folder::
+
+    metadata.json                         the study file verbatim, the parameters, the
+                                          distributions, the seed, the engine, versions
+    data/monte_carlo.parquet|csv          per speed: a_w and exposure quantiles, the
+                                          probabilities below each boundary, intervals
+    data/monte_carlo_samples.parquet      per sample and speed: the draws, a_w, the exposure
+                                          (and .csv with samples_csv=True)
+    data/sensitivity.parquet|csv          every elasticity
+    data/tolerance.parquet|csv            the tolerance specification (SI units)
+    data/mounting.parquet|csv             a_w and exposure per mounting angle and speed
+    figures/<stem>.png|svg                exposure probability over speed, tornado charts,
+                                          the tolerance chart, the mounting polar plot
+    report.md, report.html                the summary (HTML self-contained)
+
+Only the studies the plan holds are written. Everything is built in a
+temporary folder next to the destination and moved into place when
+complete (nothing partial is left), and two runs of one study file give the
+same files.
+
+The per-sample table is Parquet by default: as CSV, 100 000 samples at 30
+speeds are about 0.8 GB and take over a minute to write, against 63 MB and
+1 s as Parquet.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .._staging import StagedDir
+from ..units import to_kmh
+from .files import FIGURE_DPI, ReportFiles
+from .render import to_html, to_markdown
+
+__all__ = ["StudyReport", "write_study", "STUDY_REPORT_TITLE"]
+
+#: Title of the HTML page.
+STUDY_REPORT_TITLE = "motocontrol: design study"
+
+
+@dataclasses.dataclass(frozen=True)
+class StudyReport:
+    """What :func:`write_study` wrote.
+
+    Attributes
+    ----------
+    out_dir : pathlib.Path
+        The folder.
+    files : tuple of str
+        Every file, relative to it, sorted.
+    """
+
+    out_dir: Path
+    files: tuple
+
+
+def write_study(results, out_dir, *, command: str | None = None,
+                samples_csv: bool = False) -> StudyReport:
+    """Write a design study's results into a new or empty folder.
+
+    Parameters
+    ----------
+    results : motocontrol.study.plan.StudyResults
+        From :func:`~motocontrol.study.plan.run_plan`.
+    out_dir : str or os.PathLike
+        The folder; it must not exist or be empty.
+    command : str, optional
+        The command line quoted in the report.
+    samples_csv : bool
+        Also write the per-sample table as CSV (large: module notes).
+
+    Returns
+    -------
+    StudyReport
+
+    Raises
+    ------
+    ValueError
+        If ``out_dir`` exists and is not an empty folder (nothing is written).
+    """
+    from ..study.plan import StudyResults
+
+    if not isinstance(results, StudyResults):
+        raise TypeError(f"results must be a StudyResults, got {type(results).__name__}")
+    if command is not None and (not isinstance(command, str) or not command.strip()):
+        raise TypeError(f"command must be a non-empty string or None, got {command!r}")
+    stage = StagedDir(out_dir)
+    import matplotlib
+    import matplotlib.pyplot as plt
+
+    rc = {"svg.hashsalt": "motocontrol-study", "svg.fonttype": "path", "path.simplify": True,
+          "figure.dpi": FIGURE_DPI}
+    with stage, matplotlib.rc_context(rc):
+        w = ReportFiles(stage.path)
+        blocks = _write_studies(w, results, samples_csv, plt)
+        meta = _metadata(results)
+        files = sorted(w.files + ["metadata.json", "report.md", "report.html"])
+        meta["files"] = files
+        w.text("metadata.json", json.dumps(meta, indent=2, sort_keys=True) + "\n")
+        head = _head_blocks(results, files, command)
+        markdown = to_markdown(head + blocks)
+        w.text("report.md", markdown)
+        w.text("report.html", to_html(markdown, w.png, STUDY_REPORT_TITLE))
+    return StudyReport(stage.out, tuple(sorted(w.files)))
+
+
+def _figure(w: ReportFiles, plot, stem: str, plt) -> None:
+    fig = plot.figure
+    try:
+        w.figure(fig, stem)
+    finally:
+        plt.close(fig)
+
+
+def _write_studies(w: ReportFiles, r, samples_csv: bool, plt) -> list:
+    blocks = []
+    plan = r.plan
+    if r.monte_carlo is not None:
+        m = r.monte_carlo
+        summary = m.summary()
+        w.frame("monte_carlo", summary)
+        w.frame("monte_carlo_samples", m.to_pandas(), csv=samples_csv)
+        _figure(w, m.plot(), "monte_carlo", plt)
+        kw = plan.studies["monte_carlo"]
+        spread = [[name, _dist_text(d)] for name, d in kw["parameters"].items()]
+        for k, x in enumerate(kw["nonuniformities"]):
+            unit = "kg" if x.kind == "imbalance" else "m"
+            spread.append([f"{x.kind} {x.wheel} (amplitude_{k}) [{unit}]",
+                           _dist_text(x.amplitude)])
+            spread.append([f"{x.kind} {x.wheel} (angle_{k}) [rad]", _dist_text(x.angle)])
+        worst = int(np.argmax(m.probability_below[0]))
+        T = m.boundaries_h[0]
+        blocks += [
+            ("h", 2, "Monte Carlo over the production spread"),
+            ("p", f"{len(m.a_w)} motorcycles ({m.method} draws, seed {m.seed}), each with its "
+                  f"own parameters and nonuniformities, at {len(m.speeds)} speeds; ISO "
+                  f"2631:1978 {m.kind.replace('_', ' ')} and ISO 2631-1 a_w ({m.weighting}). "
+                  f"The largest share below {T:g} h is {100 * m.probability_below[0, worst]:.2f} "
+                  f"% at {to_kmh(float(m.speeds[worst])):g} km/h ({100 * m.ci_low[0, worst]:.2f}"
+                  f"-{100 * m.ci_high[0, worst]:.2f} % at {100 * m.confidence:g} % confidence, "
+                  f"Clopper-Pearson). Every sample at every speed: "
+                  f"`data/monte_carlo_samples.parquet`."),
+            ("table", ["quantity", "distribution"], spread),
+            ("fig", "monte_carlo", f"Probability of falling below each boundary against speed, "
+                                   f"with its {100 * m.confidence:g} % interval; a_w quantiles"),
+            ("table", ["speed [km/h]", "a_w median [m/s^2]", "a_w 95 % [m/s^2]"]
+             + [f"P(below {t:g} h)" for t in m.boundaries_h],
+             [[f"{v:g}", f"{a:.4g}", f"{b:.4g}"]
+              + [f"{100 * p:.2f} % ({100 * lo:.2f}-{100 * hi:.2f})" for p, lo, hi in
+                 zip(m.probability_below[:, j], m.ci_low[:, j], m.ci_high[:, j])]
+              for j, (v, a, b) in enumerate(zip(summary["speed_kmh"], summary["a_w_p50"],
+                                                summary["a_w_p95"]))]),
+        ]
+    if r.sensitivity is not None:
+        s = r.sensitivity
+        w.frame("sensitivity", s.to_pandas())
+        _figure(w, s.tornado("f1"), "sensitivity", plt)
+        blocks += [("h", 2, "Sensitivities"),
+                   ("p", "Elasticities (p/y) dy/dp of the natural frequencies (exact eigenvalue "
+                         "derivatives; the largest difference from central differences is "
+                         f"{float(np.max(np.abs(s.modal - s.fd_modal))):.1e}) and of the comfort "
+                         "measures (central differences); every one in "
+                         "`data/sensitivity.csv`."),
+                   ("fig", "sensitivity", "Elasticities of the first natural frequency f1")]
+        measures = ["f1"]
+        if s.speeds.size:
+            j = int(np.argmax(s.a_w))
+            measure = f"a_w@{to_kmh(float(s.speeds[j])):g}"
+            _figure(w, s.tornado(measure), "sensitivity_a_w", plt)
+            w.csv("sensitivity_a_w", ["parameter", "elasticity"], s.ranking(measure))
+            blocks.append(("fig", "sensitivity_a_w",
+                           f"Elasticities of a_w at {to_kmh(float(s.speeds[j])):g} km/h, the "
+                           f"speed of the largest a_w ({s.a_w[j]:.4g} m/s^2)"))
+            measures.append(measure)
+        for meas in measures:
+            blocks.append(("table", ["parameter", f"elasticity of {meas}"],
+                           [[p, f"{e:+.4f}"] for p, e in s.ranking(meas)[:8]]))
+    if r.tolerance is not None:
+        t = r.tolerance
+        w.frame("tolerance", t.to_pandas())
+        _figure(w, t.plot(), "tolerance", plt)
+        head, _, *rows = t.signable().split("\n")
+        table = [[c.strip() for c in row.strip("|").split("|")] for row in rows[2:]]
+        blocks += [("h", 2, "Tolerance specification"),
+                   ("p", head + " \"alone\": that nonuniformity only; \"together\": every one "
+                         f"of the table at once, each at {100 * t.fraction:.1f} % of its alone "
+                         "limit, in the worst mounting (the column to sign)."),
+                   ("table", ["wheel", "nonuniformity", "alone", "together, any mounting",
+                              "limited by"], table),
+                   ("fig", "tolerance", "Each limit as a share of its physical bound")]
+    if r.mounting is not None:
+        mt = r.mounting
+        w.frame("mounting", _mounting_frame(mt))
+        _figure(w, mt.plot(), "mounting", plt)
+        blocks += [("h", 2, "Match mounting"), ("pre", mt.summary()),
+                   ("fig", "mounting", "The worst case over the speeds against the mounting "
+                                       "angle from the run-out high spot to the heavy spot")]
+    return blocks
+
+
+def _mounting_frame(mt):
+    import pandas as pd
+
+    k, s = mt.a_w.shape
+    return pd.DataFrame({"angle_deg": np.repeat(np.degrees(mt.angles_rad), s),
+                         "speed_kmh": np.tile(to_kmh(mt.speeds), k),
+                         "a_w": mt.a_w.ravel(), "exposure_h": mt.exposure_h.ravel()})
+
+
+def _dist_text(d) -> str:
+    from ..study import Normal, Uniform
+
+    rel = " relative" if getattr(d, "relative", False) else ""
+    if isinstance(d, Uniform):
+        return f"uniform{rel} {d.low:g} ... {d.high:g}"
+    if isinstance(d, Normal):
+        cut = "" if math.isinf(d.low) and math.isinf(d.high) else f", within {d.low:g} ... {d.high:g}"
+        return f"normal{rel} mean {d.mean:g}, sd {d.sd:g}{cut}"
+    return f"{d:g} (fixed)"
+
+
+def _dist_doc(d):
+    from ..study import Normal, Uniform
+
+    if isinstance(d, (Uniform, Normal)):
+        out = {"distribution": "uniform" if isinstance(d, Uniform) else "normal"}
+        for f in dataclasses.fields(d):
+            v = getattr(d, f.name)
+            out[f.name] = v if not (isinstance(v, float) and math.isinf(v)) else str(v)
+        return out
+    return d
+
+
+def _metadata(r) -> dict:
+    import sys
+    from importlib import metadata
+
+    plan = r.plan
+    versions = {"python": sys.version.split()[0]}
+    for dist in ("motocontrol", "numpy", "scipy", "control", "pandas", "pyarrow", "matplotlib",
+                 "dask", "distributed"):
+        try:
+            versions[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            continue
+    studies = {}
+    for name, kw in plan.studies.items():
+        doc = {}
+        for k, v in kw.items():
+            if k == "parameters" and isinstance(v, dict):
+                doc[k] = {p: _dist_doc(d) for p, d in v.items()}
+            elif k == "nonuniformities" and v and not isinstance(v[0], str):
+                doc[k] = [{"kind": x.kind, "wheel": x.wheel, "amplitude": _dist_doc(x.amplitude),
+                           "angle": _dist_doc(x.angle), "nominal": x.nominal} for x in v]
+            elif k == "excitations":
+                doc[k] = [repr(e) for e in v]
+            else:
+                doc[k] = list(v) if isinstance(v, tuple) else v
+        studies[name] = doc
+    return {
+        "study_file": plan.source,
+        "study_file_sha256": hashlib.sha256(plan.text.encode("utf-8")).hexdigest(),
+        "study_text": plan.text,
+        "description": plan.description,
+        "parameters_source": plan.params_source,
+        "parameters": dataclasses.asdict(plan.params),
+        "coupling": plan.coupling,
+        "seed": plan.seed,
+        "speeds_kmh": [float(v) for v in to_kmh(plan.speeds)],
+        "point": plan.point, "kind": plan.kind, "weighting": plan.weighting,
+        "engine": r.engine,
+        "studies": studies,
+        "versions": versions,
+    }
+
+
+def _head_blocks(r, files, command) -> list:
+    plan = r.plan
+    v = to_kmh(plan.speeds)
+    point = plan.point if isinstance(plan.point, str) else f"x = {plan.point:g} m"
+    blocks = [("h", 1, "Design study"),
+              ("p", plan.description or "(no description)"),
+              ("ul", [f"study file: {plan.source}",
+                      f"motorcycle: {plan.params_source} parameters, coupling \"{plan.coupling}\"",
+                      f"speeds: {len(v)} from {v.min():g} to {v.max():g} km/h",
+                      f"comfort at {point}: ISO 2631:1978 {plan.kind.replace('_', ' ')}, "
+                      f"ISO 2631-1 a_w ({plan.weighting})",
+                      f"seed {plan.seed}; Monte Carlo ran {r.engine}",
+                      "everything needed to repeat it (the study file verbatim, the parameters, "
+                      "the versions) is in `metadata.json`"])]
+    if command:
+        blocks.append(("pre", command))
+    blocks.append(("p", "Files: " + ", ".join(f"`{f}`" for f in files)))
+    return blocks

@@ -1,0 +1,624 @@
+"""Design-study files: a whole study in one TOML file, read, checked and run.
+
+A design-study file names the motorcycle, the speeds and the comfort
+measure once, and then any of four studies, each a section; the command
+``motocontrol study STUDY.toml --out DIR`` runs it (:func:`read_plan`,
+:func:`run_plan`) and writes the results. An example ships with the
+package (:func:`example_plan_text`, ``motocontrol study --example``).
+
+Format
+------
+Every key is optional unless marked required; an unknown key, a missing
+required key, a wrong type or a value out of range is an error naming the
+file, the section and the key. Amounts are SI unless the key names its unit
+(``_kmh``, ``_h``, ``_kg``, ``_m``)::
+
+    description = "production spread of the paper's motorcycle"   # free text
+    parameters = "paper"      # "paper", "measured" (the paper's measured
+                              # Table form) or a parameter file, relative to
+                              # this file
+    coupling = "paper"        # Eq 10: "paper" or "absolute"
+    seed = 1                  # seed of every random draw (integer >= 0)
+    point = "z_ddot"          # evaluation point: a sprung-mass acceleration
+                              # name or a position x [m] forward of the CG
+    kind = "reduced_comfort"  # ISO 2631:1978 boundary
+    weighting = "Wk"          # ISO 2631-1 weighting of a_w: "Wk" or "Wd"
+
+    [speeds]                  # required: the speed range, either
+    from_kmh = 40.0           #   from_kmh, to_kmh and count (evenly spaced)
+    to_kmh = 200.0
+    count = 30
+    # kmh = [60.0, 80.0, 100.0]   or a list
+
+    [monte_carlo]             # study.monte_carlo
+    samples = 100000          # required, integer (a power of two for sobol)
+    method = "random"         # "random" or "sobol"
+    boundaries_h = [8.0, 2.5, 1.0]
+    confidence = 0.95
+    chunk_size = 4096
+
+    [monte_carlo.parameters]  # per-field spreads (names of the parameter file)
+    k_tvf = { distribution = "normal", mean = 0.0, sd = 0.05, relative = true }
+    m = { distribution = "uniform", low = -0.1, high = 0.1, relative = true }
+    # a normal may have low and high (truncation); relative = false (the
+    # default) gives absolute values in the field's unit
+
+    [[monte_carlo.nonuniformity]]   # required, one table per nonuniformity
+    kind = "imbalance"        # "imbalance" [kg], "runout" [m] or
+                              # "out_of_roundness" (a - b [m], b = R)
+    wheel = "front"           # "front" or "rear", required
+    amplitude = { distribution = "uniform", low = 0.0, high = 0.05 }  # or a number
+    # angle = 0.0             # [rad] or a distribution; default uniform over a turn
+    # nominal = 0.02          # the amplitude a relative distribution refers to
+
+    [sensitivity]             # study.sensitivity
+    parameters = ["m", "k_r", "k_f"]   # default: every non-zero field
+    step = 1e-4               # relative step of the comfort differences
+    # [[sensitivity.nonuniformity]] tables (kind, wheel, amplitude, angle;
+    # numbers) give the comfort measures; without them: the modes only
+
+    [tolerance]               # study.tolerance_spec
+    exposure_h = 8.0          # the allowed exposure to keep [h]
+    nonuniformities = ["runout", "imbalance", "out_of_roundness"]
+    wheels = ["rear", "front"]
+
+    [mounting]                # study.match_mounting
+    wheel = "front"           # required
+    imbalance_kg = 0.05       # required
+    runout_m = 0.0005         # required
+    objective = "a_w"         # or "exposure"
+    n_angles = 720
+
+At least one of the four study sections must be present.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import numbers
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from ..model import COUPLINGS, build_model
+from ..parameters import MotorcycleParameters, read_text_file
+from ..units import kmh
+from .distributions import NONUNIFORMITY_KINDS, SAMPLING_METHODS, Nonuniformity, Normal, Uniform
+from .montecarlo import BOUNDARIES_H, MonteCarlo, monte_carlo
+from .mounting import Mounting, match_mounting
+from .sensitivities import Sensitivity, sensitivity
+from .tolerance import TOLERANCE_KINDS, ToleranceSpec, tolerance_spec
+
+try:  # Python 3.11+
+    import tomllib
+except ModuleNotFoundError:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+__all__ = ["StudyPlan", "StudyResults", "read_plan", "parse_plan", "run_plan",
+           "example_plan_text", "PLAN_KEYS", "STUDY_SECTIONS"]
+
+#: The study sections of a design-study file, in the order they run.
+STUDY_SECTIONS = ("monte_carlo", "sensitivity", "tolerance", "mounting")
+#: The keys of each table of a design-study file ("" is the top level).
+PLAN_KEYS = {
+    "": ("description", "parameters", "coupling", "seed", "point", "kind", "weighting",
+         "speeds") + STUDY_SECTIONS,
+    "speeds": ("from_kmh", "to_kmh", "count", "kmh"),
+    "monte_carlo": ("samples", "method", "boundaries_h", "confidence", "chunk_size",
+                    "parameters", "nonuniformity"),
+    "sensitivity": ("parameters", "step", "nonuniformity"),
+    "tolerance": ("exposure_h", "nonuniformities", "wheels"),
+    "mounting": ("wheel", "imbalance_kg", "runout_m", "objective", "n_angles"),
+    "nonuniformity": ("kind", "wheel", "amplitude", "angle", "nominal"),
+    "uniform": ("distribution", "low", "high", "relative"),
+    "normal": ("distribution", "mean", "sd", "low", "high", "relative"),
+}
+_EXAMPLE = "example_study.toml"
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class StudyPlan:
+    """A checked design study, ready to run (:func:`read_plan`, :func:`parse_plan`).
+
+    Attributes
+    ----------
+    source : str
+        The file it came from (or ``"<text>"``).
+    text : str
+        The file's text, verbatim (for the results' metadata).
+    description : str
+        Free text.
+    params : MotorcycleParameters
+        The motorcycle.
+    params_source : str
+        ``"paper"``, ``"measured"`` or the parameter file's path.
+    coupling : str
+        The form of Eq 10.
+    seed : int
+        The seed of every random draw.
+    speeds : numpy.ndarray
+        Speeds U [m/s].
+    point, kind, weighting : str or float
+        The comfort measure.
+    studies : dict
+        Per study section present, the keyword arguments of its function.
+    """
+
+    source: str
+    text: str
+    description: str
+    params: MotorcycleParameters
+    params_source: str
+    coupling: str
+    seed: int
+    speeds: np.ndarray
+    point: object
+    kind: str
+    weighting: str
+    studies: dict
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class StudyResults:
+    """The results of a run design study (:func:`run_plan`); None where not asked for.
+
+    Attributes
+    ----------
+    plan : StudyPlan
+    monte_carlo : MonteCarlo or None
+    sensitivity : Sensitivity or None
+    tolerance : ToleranceSpec or None
+    mounting : Mounting or None
+    engine : str
+        Where the Monte Carlo ran.
+    """
+
+    plan: StudyPlan
+    monte_carlo: MonteCarlo | None
+    sensitivity: Sensitivity | None
+    tolerance: ToleranceSpec | None
+    mounting: Mounting | None
+    engine: str
+
+
+def example_plan_text() -> str:
+    """The text of the example design-study file shipped with the package.
+
+    Returns
+    -------
+    str
+        A complete study (every section), ready to copy and edit.
+    """
+    from importlib import resources
+
+    return resources.files("motocontrol").joinpath("data", _EXAMPLE).read_text("utf-8")
+
+
+def read_plan(path) -> StudyPlan:
+    """Read and check a design-study file (format in the module docstring).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The TOML file (a regular file of at most 1 MiB).
+
+    Returns
+    -------
+    StudyPlan
+
+    Raises
+    ------
+    FileNotFoundError, OSError
+        If it cannot be read, naming it.
+    ValueError, TypeError
+        For invalid TOML or a bad key or value, naming the file, the table
+        and the key.
+    """
+    path = Path(path)
+    text = read_text_file(path, "study file")
+    return parse_plan(text, source=str(path), base_dir=path.parent)
+
+
+def parse_plan(text: str, *, source: str = "<text>", base_dir=".") -> StudyPlan:
+    """Check the text of a design-study file.
+
+    Parameters
+    ----------
+    text : str
+        TOML text (format in the module docstring).
+    source : str
+        The name errors give for it.
+    base_dir : str or os.PathLike
+        The folder a relative parameter file is found in.
+
+    Returns
+    -------
+    StudyPlan
+
+    Raises
+    ------
+    ValueError, TypeError
+        For invalid TOML or a bad key or value, naming the source, the table
+        and the key.
+    """
+    where = f"study file {source!r}"
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{where} is not valid TOML: {exc}") from None
+    except ValueError as exc:  # e.g. an integer too long to convert
+        raise ValueError(f"{where}: {exc}") from None
+    _keys(doc, "", where)
+    description = doc.get("description", "")
+    if not isinstance(description, str):
+        raise TypeError(f"{where}: description must be a string")
+    params, params_source = _params(doc.get("parameters", "paper"), where, Path(base_dir))
+    coupling = doc.get("coupling", "paper")
+    if coupling not in COUPLINGS:
+        raise ValueError(f"{where}: coupling must be one of {', '.join(map(repr, COUPLINGS))}, "
+                         f"got {coupling!r}")
+    seed = _integer(doc.get("seed", 0), where, "seed", low=0)
+    point = doc.get("point", "z_ddot")
+    if isinstance(point, bool) or not isinstance(point, (str, numbers.Real)):
+        raise TypeError(f"{where}: point must be an output name or a position x [m], "
+                        f"got {point!r}")
+    kind = _string(doc.get("kind", "reduced_comfort"), where, "kind")
+    weighting = _string(doc.get("weighting", "Wk"), where, "weighting")
+    if "speeds" not in doc:
+        raise TypeError(f"{where}: missing table [speeds] (from_kmh, to_kmh, count or kmh)")
+    speeds = _speeds(doc["speeds"], f"{where}, [speeds]")
+    present = [s for s in STUDY_SECTIONS if s in doc]
+    if not present:
+        raise TypeError(f"{where}: no study to run; add at least one of the tables "
+                        f"{', '.join(f'[{s}]' for s in STUDY_SECTIONS)}")
+    studies = {}
+    for name in present:
+        at = f"{where}, [{name}]"
+        table = doc[name]
+        if not isinstance(table, dict):
+            raise TypeError(f"{at}: must be a table")
+        _keys(table, name, at)
+        studies[name] = _SECTIONS[name](table, at, params)
+    plan = StudyPlan(source, text, description, params, params_source, coupling, seed,
+                     speeds, point, kind, weighting, studies)
+    _check_measure(plan, where)
+    return plan
+
+
+def run_plan(plan: StudyPlan, *, workers: int | None = None, scheduler: str | None = None,
+             progress=None) -> StudyResults:
+    """Run every study of a plan.
+
+    Parameters
+    ----------
+    plan : StudyPlan
+        From :func:`read_plan` or :func:`parse_plan`.
+    workers : int, optional
+        Run the Monte Carlo on a local Dask cluster of this many processes.
+    scheduler : str, optional
+        Run it on an existing Dask scheduler (``"tcp://host:8786"``).
+    progress : bool or callable, optional
+        The Monte Carlo's progress (:func:`~motocontrol.study.monte_carlo`).
+
+    Returns
+    -------
+    StudyResults
+    """
+    if not isinstance(plan, StudyPlan):
+        raise TypeError(f"plan must be a StudyPlan, got {type(plan).__name__}")
+    if workers is not None and scheduler is not None:
+        raise ValueError("give workers or scheduler, not both")
+    measure = dict(point=plan.point, kind=plan.kind)
+    model = build_model(plan.params, coupling=plan.coupling)
+    s = plan.studies
+    done = {}
+    for name, kw in s.items():
+        try:
+            if name == "monte_carlo":
+                done[name] = monte_carlo(speeds=plan.speeds, base=plan.params,
+                                         coupling=plan.coupling, seed=plan.seed,
+                                         weighting=plan.weighting, workers=workers,
+                                         scheduler=scheduler, progress=progress, **measure, **kw)
+            elif name == "sensitivity":
+                kw = dict(kw)
+                ex = kw.pop("excitations")
+                done[name] = sensitivity(model, excitations=ex or None,
+                                         speeds=plan.speeds if ex else None,
+                                         weighting=plan.weighting, **measure, **kw)
+            elif name == "tolerance":
+                done[name] = tolerance_spec(model, speeds=plan.speeds, **measure, **kw)
+            else:
+                done[name] = match_mounting(model, speeds=plan.speeds, weighting=plan.weighting,
+                                            **measure, **kw)
+        except (ValueError, TypeError) as exc:
+            raise type(exc)(f"study file {plan.source!r}, [{name}]: {exc}") from None
+    mc_run = done.get("monte_carlo")
+    engine = mc_run.engine if mc_run is not None else "in-process"
+    return StudyResults(plan, mc_run, done.get("sensitivity"), done.get("tolerance"),
+                        done.get("mounting"), engine)
+
+
+# ------------------------------------------------------------------- checks
+def _keys(table: Mapping, name: str, where: str) -> None:
+    known = PLAN_KEYS[name]
+    unknown = [k for k in table if k not in known]
+    if unknown:
+        raise TypeError(f"{where}: unknown key(s) {', '.join(map(repr, unknown))}; known keys "
+                        f"are: {', '.join(known)}")
+
+
+def _string(value, where: str, key: str) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"{where}: {key} must be a string, got {value!r}")
+    return value
+
+
+def _number(value, where: str, key: str, unit: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{where}: {key} [{unit}] must be a number, got {value!r}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"{where}: {key} [{unit}] must be finite, got {value!r}")
+    return x
+
+
+def _integer(value, where: str, key: str, *, low: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"{where}: {key} must be an integer, got {value!r}")
+    if value < low:
+        raise ValueError(f"{where}: {key} must be at least {low}, got {value}")
+    return int(value)
+
+
+def _names(value, where: str, key: str) -> list[str]:
+    if not isinstance(value, list) or not value or not all(isinstance(v, str) for v in value):
+        raise TypeError(f"{where}: {key} must be a non-empty list of strings, got {value!r}")
+    return list(value)
+
+
+def _params(value, where: str, base_dir: Path):
+    if value == "paper":
+        return MotorcycleParameters.paper(), "paper"
+    if value == "measured":
+        return MotorcycleParameters.paper_measured(), "measured"
+    if not isinstance(value, str) or not value:
+        raise TypeError(f"{where}: parameters must be \"paper\", \"measured\" or a parameter "
+                        f"file, got {value!r}")
+    path = Path(value)
+    if not path.is_absolute():
+        path = base_dir / path
+    try:
+        return MotorcycleParameters.from_toml(path), str(path)
+    except (ValueError, TypeError, OSError) as exc:
+        raise type(exc)(f"{where}: parameters: {exc}") from None
+
+
+def _speeds(table, where: str) -> np.ndarray:
+    if not isinstance(table, dict):
+        raise TypeError(f"{where}: must be a table (from_kmh, to_kmh, count or kmh)")
+    _keys(table, "speeds", where)
+    if "kmh" in table:
+        if set(table) != {"kmh"}:
+            raise TypeError(f"{where}: give kmh or from_kmh, to_kmh and count, not both")
+        values = table["kmh"]
+        if not isinstance(values, list) or not values:
+            raise TypeError(f"{where}: kmh must be a non-empty list of speeds [km/h]")
+        v = np.array([_number(x, where, "kmh", "km/h") for x in values])
+    else:
+        missing = [k for k in ("from_kmh", "to_kmh", "count") if k not in table]
+        if missing:
+            raise TypeError(f"{where}: missing key(s) {', '.join(missing)} (or give kmh = [...])")
+        lo = _number(table["from_kmh"], where, "from_kmh", "km/h")
+        hi = _number(table["to_kmh"], where, "to_kmh", "km/h")
+        n = _integer(table["count"], where, "count", low=1)
+        if n > 10_000:
+            raise ValueError(f"{where}: count must be at most 10000, got {n}")
+        if hi < lo or (n > 1 and hi == lo):
+            raise ValueError(f"{where}: to_kmh must exceed from_kmh, got {lo:g} ... {hi:g}")
+        v = np.linspace(lo, hi, n)
+    if np.any(v <= 0):
+        raise ValueError(f"{where}: speeds [km/h] must be positive, got {v[v <= 0][0]:g}")
+    from ..limits import MAX_SPEED
+
+    top = MAX_SPEED * 3.6
+    if np.any(v > top):
+        raise ValueError(f"{where}: speeds [km/h] must be at most {top:g} km/h (MAX_SPEED), "
+                         f"got {v.max():g}")
+    return kmh(v)
+
+
+def _distribution(value, where: str, key: str):
+    if isinstance(value, dict):
+        name = value.get("distribution")
+        if name not in ("uniform", "normal"):
+            raise ValueError(f"{where}: {key}.distribution must be \"uniform\" or \"normal\", "
+                             f"got {name!r}")
+        _keys(value, name, f"{where}: {key}")
+        args = {k: v for k, v in value.items() if k != "distribution"}
+        for k, v in args.items():
+            if k == "relative":
+                if not isinstance(v, bool):
+                    raise TypeError(f"{where}: {key}.relative must be true or false, got {v!r}")
+            else:
+                _number(v, where, f"{key}.{k}", "-" if value.get("relative") else "its unit")
+        need = ("low", "high") if name == "uniform" else ("mean", "sd")
+        missing = [k for k in need if k not in args]
+        if missing:
+            raise TypeError(f"{where}: {key}: a {name} distribution needs "
+                            f"{' and '.join(missing)}")
+        try:
+            return (Uniform if name == "uniform" else Normal)(**args)
+        except (ValueError, TypeError) as exc:
+            raise type(exc)(f"{where}: {key}: {exc}") from None
+    return None
+
+
+def _nonuniformities(tables, where: str, *, fixed: bool) -> list:
+    if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
+        raise TypeError(f"{where}: nonuniformity must be an array of tables "
+                        f"([[...nonuniformity]])")
+    out = []
+    for i, t in enumerate(tables, start=1):
+        at = f"{where}, nonuniformity {i}"
+        _keys(t, "nonuniformity", at)
+        for k in ("kind", "wheel", "amplitude"):
+            if k not in t:
+                raise TypeError(f"{at}: missing key {k!r}")
+        if t["kind"] not in NONUNIFORMITY_KINDS:
+            raise ValueError(f"{at}: kind must be one of {', '.join(map(repr, NONUNIFORMITY_KINDS))}"
+                             f", got {t['kind']!r}")
+        unit = "kg" if t["kind"] == "imbalance" else "m"
+        kw = {}
+        for k, u in (("amplitude", unit), ("angle", "rad")):
+            if k not in t:
+                continue
+            d = _distribution(t[k], at, k)
+            if d is not None and fixed:
+                raise TypeError(f"{at}: {k} must be a number [{u}] here (one motorcycle), not "
+                                f"a distribution")
+            kw[k] = d if d is not None else _number(t[k], at, k, u)
+        if "nominal" in t:
+            kw["nominal"] = _number(t["nominal"], at, "nominal", unit)
+        if fixed and "angle" not in kw:
+            kw["angle"] = 0.0
+        try:
+            out.append(Nonuniformity(t["kind"], t["wheel"], **kw))
+        except (ValueError, TypeError) as exc:
+            raise type(exc)(f"{at}: {exc}") from None
+    return out
+
+
+def _monte_carlo(table, where: str, params) -> dict:
+    if "samples" not in table:
+        raise TypeError(f"{where}: missing key 'samples' (the number of motorcycles)")
+    kw = {"n": _integer(table["samples"], where, "samples", low=1)}
+    method = table.get("method", "random")
+    if method not in SAMPLING_METHODS:
+        raise ValueError(f"{where}: method must be one of {', '.join(map(repr, SAMPLING_METHODS))}"
+                         f", got {method!r}")
+    kw["method"] = method
+    if method == "sobol" and kw["n"] & (kw["n"] - 1):
+        raise ValueError(f"{where}: samples must be a power of two for method = \"sobol\", got "
+                         f"{kw['n']}")
+    if "boundaries_h" in table:
+        b = table["boundaries_h"]
+        if not isinstance(b, list) or not b:
+            raise TypeError(f"{where}: boundaries_h must be a non-empty list of times [h]")
+        kw["boundaries_h"] = tuple(_number(x, where, "boundaries_h", "h") for x in b)
+    else:
+        kw["boundaries_h"] = BOUNDARIES_H
+    if "confidence" in table:
+        kw["confidence"] = _number(table["confidence"], where, "confidence", "-")
+    if "chunk_size" in table:
+        kw["chunk_size"] = _integer(table["chunk_size"], where, "chunk_size", low=1)
+    spread = table.get("parameters", {})
+    if not isinstance(spread, dict):
+        raise TypeError(f"{where}: parameters must be a table of distributions")
+    fields = {f.name for f in dataclasses.fields(MotorcycleParameters)}
+    dists = {}
+    for name, value in spread.items():
+        if name not in fields:
+            import difflib
+
+            near = difflib.get_close_matches(name, sorted(fields), n=3)
+            hint = f"; did you mean {' or '.join(map(repr, near))}?" if near else ""
+            raise ValueError(f"{where}, parameters: {name!r} is not a parameter of the model"
+                             f"{hint}")
+        d = _distribution(value, f"{where}, parameters", name)
+        if d is None:
+            raise TypeError(f"{where}, parameters: {name} must be a distribution table "
+                            f"{{ distribution = \"uniform\", ... }}, got {value!r}")
+        dists[name] = d
+    kw["parameters"] = dists
+    if "nonuniformity" not in table:
+        raise TypeError(f"{where}: missing [[monte_carlo.nonuniformity]] tables (at least one)")
+    kw["nonuniformities"] = _nonuniformities(table["nonuniformity"], where, fixed=False)
+    if not kw["nonuniformities"]:
+        raise TypeError(f"{where}: give at least one [[monte_carlo.nonuniformity]]")
+    return kw
+
+
+def _sensitivity(table, where: str, params) -> dict:
+    kw = {}
+    if "parameters" in table:
+        kw["parameters"] = _names(table["parameters"], where, "parameters")
+    if "step" in table:
+        kw["step"] = _number(table["step"], where, "step", "-")
+    ex = []
+    for x in _nonuniformities(table.get("nonuniformity", []), where, fixed=True):
+        ex.append(_excitation(x, params))
+    kw["excitations"] = ex
+    return kw
+
+
+def _excitation(x: Nonuniformity, params):
+    from ..excitation import Eccentricity, MassImbalance, OutOfRoundness
+
+    if x.kind == "imbalance":
+        return MassImbalance(x.amplitude, x.wheel, angle=x.angle)
+    if x.kind == "runout":
+        return Eccentricity(x.amplitude, x.wheel, angle=x.angle)
+    R = getattr(params, "R_" + x.wheel[0])
+    return OutOfRoundness(R + x.amplitude, R, x.wheel)
+
+
+def _tolerance(table, where: str, params) -> dict:
+    kw = {}
+    if "exposure_h" in table:
+        kw["exposure_h"] = _number(table["exposure_h"], where, "exposure_h", "h")
+    if "nonuniformities" in table:
+        kw["nonuniformities"] = _names(table["nonuniformities"], where, "nonuniformities")
+        bad = [k for k in kw["nonuniformities"] if k not in TOLERANCE_KINDS]
+        if bad:
+            raise ValueError(f"{where}: nonuniformities: {bad[0]!r} is not one of "
+                             f"{', '.join(map(repr, TOLERANCE_KINDS))}")
+    if "wheels" in table:
+        kw["wheels"] = _names(table["wheels"], where, "wheels")
+    return kw
+
+
+def _mounting(table, where: str, params) -> dict:
+    for k in ("wheel", "imbalance_kg", "runout_m"):
+        if k not in table:
+            raise TypeError(f"{where}: missing key {k!r}")
+    kw = {"wheel": _string(table["wheel"], where, "wheel"),
+          "imbalance_kg": _number(table["imbalance_kg"], where, "imbalance_kg", "kg"),
+          "runout_m": _number(table["runout_m"], where, "runout_m", "m")}
+    if "objective" in table:
+        kw["objective"] = _string(table["objective"], where, "objective")
+    if "n_angles" in table:
+        kw["n_angles"] = _integer(table["n_angles"], where, "n_angles", low=8)
+    return kw
+
+
+_SECTIONS = {"monte_carlo": _monte_carlo, "sensitivity": _sensitivity,
+             "tolerance": _tolerance, "mounting": _mounting}
+
+
+def _check_measure(plan: StudyPlan, where: str) -> None:
+    """The comfort measure, and the Monte Carlo on one sample, before anything long runs.
+
+    A bad point, boundary kind or weighting, or a distribution the model
+    refuses at its first draw, fails at once naming the file; the studies
+    check the rest as they run (:func:`run_plan` names the table).
+    """
+    from ..batch import ModelBatch
+    from ..excitation import MassImbalance
+    from ..ride import batch_comfort
+
+    try:
+        batch_comfort(ModelBatch([plan.params], coupling=plan.coupling),
+                      MassImbalance(1e-6, "front"), plan.speeds[:1], point=plan.point,
+                      kind=plan.kind, weighting=plan.weighting)
+    except (ValueError, TypeError) as exc:
+        raise type(exc)(f"{where}: {exc}") from None
+    kw = plan.studies.get("monte_carlo")
+    if kw is not None:
+        try:
+            monte_carlo(speeds=plan.speeds[:1], base=plan.params, coupling=plan.coupling,
+                        seed=plan.seed, weighting=plan.weighting, point=plan.point,
+                        kind=plan.kind, **{**kw, "n": 1, "method": "random", "chunk_size": 1})
+        except (ValueError, TypeError) as exc:
+            raise type(exc)(f"{where}, [monte_carlo]: {exc}") from None
