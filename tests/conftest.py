@@ -10,11 +10,13 @@ The expensive runs happen once per test session:
 ``docs_build``
     the Sphinx build of ``docs/`` (warnings are errors), told through
     ``MOTOCONTROL_EXAMPLES_OUTPUT`` where the examples' output is.
+``doc_pages``
+    the doctests of the guide pages (``docs/*.rst``), in one process.
 ``paper_run``
     ``motocontrol.report.reproduce_paper`` on the defaults, for the tests that
     only read its output.
 
-The examples and the docs build are subprocesses: when the collected tests
+The examples, the guide pages and the docs build are subprocesses: when the collected tests
 need them they start as soon as collection ends and run beside the other
 tests (the fixtures wait for them), so the second core is not idle.
 """
@@ -30,6 +32,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import concurrent.futures  # noqa: E402
+import json
 import shutil
 import signal
 import subprocess
@@ -57,6 +60,11 @@ DOCS_TIMEOUT_S = 900
 EXAMPLES_OUTPUT_ENV = "MOTOCONTROL_EXAMPLES_OUTPUT"
 #: One BLAS/OpenMP thread per process: the processes run side by side.
 SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
+def guide_pages() -> list[Path]:
+    """Every guide page ``docs/*.rst``, whose examples are doctests."""
+    return sorted(DOCS.glob("*.rst"))
 
 
 def example_scripts() -> list[Path]:
@@ -115,6 +123,7 @@ class _Background:
         self._pools: list[concurrent.futures.ThreadPoolExecutor] = []
         self._examples: list[concurrent.futures.Future] | None = None
         self._docs: concurrent.futures.Future | None = None
+        self._pages: concurrent.futures.Future | None = None
         self._procs: set[subprocess.Popen] = set()
         self._closing = False
 
@@ -191,6 +200,28 @@ class _Background:
         self.start_docs()
         return self._docs.result()
 
+    def _run_pages(self) -> dict:
+        result = self._folder("doc_pages.json")
+        result.parent.mkdir(parents=True, exist_ok=True)
+        code, stdout, stderr = self._run(
+            [sys.executable, str(ROOT / "tests" / "_doc_pages.py"), str(result)]
+            + [str(p) for p in guide_pages()], DOCS_TIMEOUT_S, cwd=ROOT, env=_env())
+        if code != 0 or not result.is_file():
+            raise RuntimeError(f"the guide pages' doctests did not run (exit {code}):\n"
+                               f"{stderr}\n{stdout}")
+        return json.loads(result.read_text(encoding="utf-8"))
+
+    def start_pages(self) -> None:
+        with self._lock:
+            if self._pages is None:
+                pool = concurrent.futures.ThreadPoolExecutor(1)
+                self._pools.append(pool)
+                self._pages = pool.submit(self._run_pages)
+
+    def pages(self) -> dict:
+        self.start_pages()
+        return self._pages.result()
+
     def close(self) -> None:
         """Kill what still runs (an interrupted session) and remove the outputs."""
         with self._lock:
@@ -207,7 +238,7 @@ _BACKGROUND = _Background()
 
 
 #: Fixtures whose runs happen in the background processes: the tests that wait for them.
-_BACKGROUND_FIXTURES = ("docs_build", "examples_output")
+_BACKGROUND_FIXTURES = ("docs_build", "examples_output", "doc_pages")
 
 
 def pytest_collection_modifyitems(session, config, items):
@@ -231,6 +262,8 @@ def pytest_collection_finish(session):
     needs = set()
     for item in session.items:
         needs.update(getattr(item, "fixturenames", ()))
+    if "doc_pages" in needs:  # first: it needs nothing else
+        _BACKGROUND.start_pages()
     if "docs_build" in needs:
         _BACKGROUND.start_docs()
     elif "examples_output" in needs:
@@ -251,6 +284,16 @@ def examples_output() -> dict[str, ExampleRun]:
 def docs_build(examples_output) -> DocsBuild:
     """The Sphinx HTML build of docs/, reusing the session's example output, once."""
     return _BACKGROUND.docs()
+
+
+@pytest.fixture(scope="session")
+def doc_pages() -> dict:
+    """The doctests of every guide page (``docs/*.rst``), run once in the background.
+
+    Maps the page's file name to ``failed``, ``attempted``, ``report`` (the
+    doctest output) and ``seconds``.
+    """
+    return _BACKGROUND.pages()
 
 
 _PAPER_PROGRESS: list = []

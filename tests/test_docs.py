@@ -19,7 +19,6 @@
   frf_array and random_road_comfort.
 """
 
-import doctest
 import html
 import inspect
 import re
@@ -96,7 +95,8 @@ def test_api_reference_lists_every_public_name(site):
     for module in ("parameters", "model", "signals", "modal", "units", "excitation", "frequency",
                    "simulation", "standards", "standards.bands", "standards.iso2631_1978",
                    "standards.iso2631_1997", "standards.iso8608", "ride", "control", "plotting",
-                   "paper", "report", "cli", "cli.studyfile"):
+                   "paper", "report", "cli", "cli.studyfile", "study", "study.plan",
+                   "report.study", "report.files", "cli.study"):
         page = site / "api" / f"{module.replace('.', '_')}.html"
         assert page.is_file(), module
         mod = __import__(f"motocontrol.{module}", fromlist=["__all__"])
@@ -254,10 +254,8 @@ def test_readme_coupling_table_and_doubling_are_what_the_code_computes():
 
 
 @pytest.mark.parametrize("page", PAGES, ids=[p.stem for p in PAGES])
-def test_guide_page_examples_run(page, tmp_path, monkeypatch, capsys):
-    monkeypatch.chdir(tmp_path)  # pages may write files (e.g. a parameter file)
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-    result = doctest.testfile(str(page), module_relative=False,
-                              optionflags=doctest.ELLIPSIS, encoding="utf-8")
-    report = capsys.readouterr().out
-    assert result.failed == 0, report
+def test_guide_page_examples_run(page, doc_pages):
+    # doctest.testfile of the page in a fresh working directory (pages may
+    # write files), headless: run in the background (tests/_doc_pages.py)
+    result = doc_pages[page.name]
+    assert result["failed"] == 0, result["report"]

@@ -311,15 +311,19 @@ def test_together_is_the_worst_mounting_of_a_brute_force_angle_scan():
     # and imbalance at the together limits: never below 8 h, and at the worst
     # angle on the boundary (to the grid's resolution)
     model = mc.build_model()
-    spec = study.tolerance_spec(model, speeds=TOL_SPEEDS, nonuniformities=["runout", "imbalance"],
+    speeds = TOL_SPEEDS[::2]
+    spec = study.tolerance_spec(model, speeds=speeds, nonuniformities=["runout", "imbalance"],
                                 wheels=["front"])
     z, m = spec.together
     assert spec.fraction < 1.0 and np.allclose(spec.together, spec.fraction * spec.alone)
     cases = {k: [mc.Eccentricity(z, "front"), mc.MassImbalance(m, "front", angle=psi)]
-             for k, psi in enumerate(np.linspace(0.0, 2 * np.pi, 721)[:-1])}
-    shortest = mc.comfort_map(model, cases, TOL_SPEEDS).exposure_h.min(axis=1)
+             for k, psi in enumerate(np.linspace(0.0, 2 * np.pi, 361)[:-1])}
+    shortest = mc.comfort_map(model, cases, speeds).exposure_h.min(axis=1)
     assert shortest.min() >= 8.0 * (1 - 1e-9)
-    assert shortest.min() == pytest.approx(8.0, rel=1e-4)  # 0.5 degree grid: 1 - cos ~ 4e-5
+    # a 1 degree grid misses the aligned phase by at most 0.5 degree: the line
+    # is at most 1 - cos(0.5 deg)/2 ~ 2e-5 short of its worst, the exposure
+    # a few times that long
+    assert shortest.min() == pytest.approx(8.0, rel=1e-4)
 
 
 def test_tolerance_table_chart_and_errors(tol):

@@ -17,6 +17,10 @@ examples), one module each:
     and late RMS next to the exact steady-state RMS;
 ``comfort`` (:mod:`~motocontrol.cli.comfort`)
     ISO 2631 verdicts of nonuniformities at a speed or over a speed range;
+``study`` (:mod:`~motocontrol.cli.study`)
+    a design-study file (:mod:`motocontrol.study.plan`) run: Monte Carlo,
+    sensitivities, tolerance specification, mounting; Parquet and CSV,
+    metadata, figures and an HTML summary;
 ``paper`` (:mod:`~motocontrol.cli.paper`)
     the whole paper reproduced into a folder with a report.
 

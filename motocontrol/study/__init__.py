@@ -16,6 +16,10 @@
 * ``tolerance``: :func:`tolerance_spec`, the largest run-out, imbalance and
   out-of-roundness per wheel that keep an allowed exposure at every speed
   of a range, alone and all together in the worst mounting;
+* ``plan``: design-study files (TOML) read, checked and run
+  (:func:`~motocontrol.study.plan.read_plan`,
+  :func:`~motocontrol.study.plan.run_plan`), the format of
+  ``motocontrol study``;
 * ``sensitivities``: :func:`sensitivity`, the elasticities of the modal
   frequencies (exact eigenvalue derivatives) and of ride comfort (central
   differences on a :class:`~motocontrol.ModelBatch`) to every parameter,
