@@ -180,7 +180,8 @@ class _Background:
         before = _source_files()
         self.examples()  # the gallery embeds their figures
         code, stdout, stderr = self._run(
-            [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-j", "auto", "-q",
+            # one process: beside the tests, parallel reading costs more CPU than it saves
+            [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-j", "1", "-q",
              "-b", "html", str(DOCS), str(out)],
             DOCS_TIMEOUT_S, cwd=ROOT, env=_env(**{EXAMPLES_OUTPUT_ENV: str(self._folder(
                 "examples"))}))
@@ -200,9 +201,7 @@ class _Background:
         self.start_docs()
         return self._docs.result()
 
-    def _run_pages(self) -> dict:
-        result = self._folder("doc_pages.json")
-        result.parent.mkdir(parents=True, exist_ok=True)
+    def _run_pages(self, result: Path) -> dict:
         code, stdout, stderr = self._run(
             [sys.executable, str(ROOT / "tests" / "_doc_pages.py"), str(result)]
             + [str(p) for p in guide_pages()], DOCS_TIMEOUT_S, cwd=ROOT, env=_env())
@@ -214,9 +213,12 @@ class _Background:
     def start_pages(self) -> None:
         with self._lock:
             if self._pages is None:
+                # the folder now, in this thread: the threads must share one root
+                result = self._folder("doc_pages.json")
+                result.parent.mkdir(parents=True, exist_ok=True)
                 pool = concurrent.futures.ThreadPoolExecutor(1)
                 self._pools.append(pool)
-                self._pages = pool.submit(self._run_pages)
+                self._pages = pool.submit(self._run_pages, result)
 
     def pages(self) -> dict:
         self.start_pages()
