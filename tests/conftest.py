@@ -12,6 +12,9 @@ The expensive runs happen once per test session:
     ``MOTOCONTROL_EXAMPLES_OUTPUT`` where the examples' output is.
 ``doc_pages``
     the doctests of the guide pages (``docs/*.rst``), in one process.
+``shard_run``
+    in a whole-suite run, the test files of ``SHARD_FILES`` in a second
+    pytest process (tests/test_shard.py reports them file by file).
 ``paper_run``
     ``motocontrol.report.reproduce_paper`` on the defaults, for the tests that
     only read its output.
@@ -40,7 +43,7 @@ import sys
 import tempfile
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import matplotlib
@@ -95,6 +98,49 @@ class DocsBuild:
     new_source_files: frozenset
 
 
+#: Test files that a whole-suite run hands to a second pytest process, started
+#: first, beside this one: the machine has two cores, and after the examples and
+#: the docs build one of them would idle while this process runs the rest. They
+#: share no session fixture with the others (tests/test_shard.py reports them).
+SHARD_FILES = ("test_cli_hardening.py", "test_study_dask.py", "test_properties.py",
+               "test_frequency_hardening.py", "test_loop_diagnostics.py", "test_control.py")
+#: Set in the second process (which runs its files itself); longest it may run [s].
+SHARD_ENV = "MOTOCONTROL_TEST_SHARD"
+SHARD_TIMEOUT_S = 900
+
+
+@dataclass(frozen=True)
+class ShardRun:
+    """The second pytest process: its exit status, output and each test's outcome."""
+
+    returncode: int | None  # None: killed after SHARD_TIMEOUT_S
+    stdout: str = field(repr=False)
+    stderr: str = field(repr=False)
+    cases: tuple = field(repr=False)  # (file name, test name, outcome, message) per test
+    seconds: float = 0.0
+
+
+def _junit_cases(xml: Path) -> tuple:
+    """(file, test, "passed"|"failed"|"error"|"skipped", message) of a JUnit XML report."""
+    import xml.etree.ElementTree as ET
+
+    if not xml.is_file():
+        return ()
+    cases = []
+    for case in ET.parse(xml).getroot().iter("testcase"):
+        parts = case.get("classname", "").split(".")  # tests.test_x[.TestClass]
+        file = next((p + ".py" for p in parts if p + ".py" in SHARD_FILES), ".".join(parts))
+        outcome, message = "passed", ""
+        for tag in ("failure", "error", "skipped"):
+            node = case.find(tag)
+            if node is not None:
+                outcome = {"failure": "failed"}.get(tag, tag)
+                message = (node.get("message") or "") + "\n" + (node.text or "")
+                break
+        cases.append((file, case.get("name", ""), outcome, message.strip()))
+    return tuple(cases)
+
+
 def _env(**extra) -> dict:
     """The environment of a child: headless, one BLAS thread, this checkout's motocontrol."""
     path = os.pathsep.join([str(ROOT)] + [p for p in [os.environ.get("PYTHONPATH")] if p])
@@ -124,6 +170,7 @@ class _Background:
         self._examples: list[concurrent.futures.Future] | None = None
         self._docs: concurrent.futures.Future | None = None
         self._pages: concurrent.futures.Future | None = None
+        self._shard: concurrent.futures.Future | None = None
         self._procs: set[subprocess.Popen] = set()
         self._closing = False
 
@@ -224,6 +271,27 @@ class _Background:
         self.start_pages()
         return self._pages.result()
 
+    def _run_shard(self, xml: Path) -> "ShardRun":
+        start = time.monotonic()
+        code, stdout, stderr = self._run(
+            [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-o",
+             "addopts=", f"--junitxml={xml}"] + [str(ROOT / "tests" / f) for f in SHARD_FILES],
+            SHARD_TIMEOUT_S, cwd=ROOT, env=_env(**{SHARD_ENV: "1"}))
+        return ShardRun(code, stdout, stderr, _junit_cases(xml), time.monotonic() - start)
+
+    def start_shard(self) -> None:
+        with self._lock:
+            if self._shard is None:
+                xml = self._folder("shard.xml")
+                xml.parent.mkdir(parents=True, exist_ok=True)
+                pool = concurrent.futures.ThreadPoolExecutor(1)
+                self._pools.append(pool)
+                self._shard = pool.submit(self._run_shard, xml)
+
+    def shard(self) -> "ShardRun":
+        self.start_shard()
+        return self._shard.result()
+
     def close(self) -> None:
         """Kill what still runs (an interrupted session) and remove the outputs."""
         with self._lock:
@@ -240,17 +308,43 @@ _BACKGROUND = _Background()
 
 
 #: Fixtures whose runs happen in the background processes: the tests that wait for them.
-_BACKGROUND_FIXTURES = ("docs_build", "examples_output", "doc_pages")
+_BACKGROUND_FIXTURES = ("docs_build", "examples_output", "doc_pages", "shard_run")
+
+
+def _sharding(config) -> bool:
+    """Whether this run hands SHARD_FILES to a second process: the whole suite only."""
+    if os.environ.get(SHARD_ENV) or config.option.collectonly:
+        return False
+    if config.option.keyword or config.option.markexpr or getattr(config.option, "lf", False):
+        return False
+    here = Path(config.invocation_params.dir)
+    tests = (ROOT / "tests").resolve()
+    return any((here / a.split("::")[0]).resolve() in (ROOT.resolve(), tests)
+               for a in config.args)
 
 
 def pytest_collection_modifyitems(session, config, items):
     """Run the tests that wait for the background processes last.
+
+    In a whole-suite run the tests of SHARD_FILES are left to the second
+    process (deselected here; tests/test_shard.py reports each file's
+    outcome), otherwise tests/test_shard.py is the one left out.
 
     The examples and the docs build start when collection ends and take
     tens of seconds beside the other tests; the tests that read them, run
     last (otherwise in file order), find them finished instead of waiting
     idle. The relative order of the tests within each group is kept.
     """
+    sharding = _sharding(config)
+    if sharding or any(it.path.name in SHARD_FILES for it in items):
+        # either the second process runs those files, or this one does and the
+        # report of the second one is not needed
+        drop = [it for it in items if (it.path.name in SHARD_FILES) == sharding
+                and (sharding or it.path.name == "test_shard.py")]
+        if drop:
+            dropped = set(drop)
+            items[:] = [it for it in items if it not in dropped]
+            config.hook.pytest_deselected(items=drop)
     waits = [it for it in items if set(getattr(it, "fixturenames", ())) & set(_BACKGROUND_FIXTURES)]
     if waits:
         waiting = set(waits)
@@ -264,6 +358,8 @@ def pytest_collection_finish(session):
     needs = set()
     for item in session.items:
         needs.update(getattr(item, "fixturenames", ()))
+    if "shard_run" in needs:  # first: the longest, and it needs nothing else
+        _BACKGROUND.start_shard()
     if "doc_pages" in needs:  # first: it needs nothing else
         _BACKGROUND.start_pages()
     if "docs_build" in needs:
@@ -286,6 +382,12 @@ def examples_output() -> dict[str, ExampleRun]:
 def docs_build(examples_output) -> DocsBuild:
     """The Sphinx HTML build of docs/, reusing the session's example output, once."""
     return _BACKGROUND.docs()
+
+
+@pytest.fixture(scope="session")
+def shard_run() -> ShardRun:
+    """The second pytest process over SHARD_FILES (whole-suite runs), waited for."""
+    return _BACKGROUND.shard()
 
 
 @pytest.fixture(scope="session")
