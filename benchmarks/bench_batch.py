@@ -14,7 +14,8 @@ cases (``paper.nonuniformity_cases``) at 50 speeds from 20 to 200 km/h.
   case, timed on the first ``--loop-sets`` sets (the same process) and
   scaled to N.
 
-Both are timed ``--repeats`` times, interleaved; the medians are compared.
+Both are timed ``--repeats`` times, interleaved; the speed-up is the median
+of the rounds' ratios (each round times both back to back).
 The batch rows of the looped sets are checked against the loop's results
 (largest relative difference printed; target 1e-9). BLAS is pinned to one
 thread before numpy is imported; versions, load average and thread settings
@@ -108,7 +109,10 @@ def main(argv=None):
         lf, lr = run_loop(cols, cases, speeds, args.loop_sets)
         t_loop.append((time.perf_counter() - t0) / args.loop_sets)
     tb, tl = statistics.median(t_batch), statistics.median(t_loop)
-    speedup = tl * args.sets / tb
+    # the ratio of each round (batch and loop back to back), then their median:
+    # a change of the machine's speed between rounds cancels
+    ratios = sorted(l * args.sets / b for b, l in zip(t_batch, t_loop))
+    speedup = statistics.median(ratios)
     err_f = float(np.max(np.abs(freqs[:args.loop_sets] - lf) / lf))
     err_r = float(np.max(np.abs(rms[:args.loop_sets] - lr) / lr.max(axis=-1, keepdims=True)))
     n_case = len(cases)
@@ -118,7 +122,8 @@ def main(argv=None):
           f"{min(t_batch):.3f} s)")
     print(f"  loop   {tl * 1e3:8.3f} ms per set (first {args.loop_sets} sets), "
           f"{tl * args.sets:.1f} s for {args.sets}")
-    print(f"  speed-up {speedup:.1f}x (target {TARGET_SPEEDUP:g}x)")
+    print(f"  speed-up {speedup:.1f}x, the median of the rounds' ratios ({ratios[0]:.1f}x ... "
+          f"{ratios[-1]:.1f}x; target {TARGET_SPEEDUP:g}x)")
     print(f"  agreement on the looped sets: modal frequencies {err_f:.1e}, RMS {err_r:.1e} of "
           f"each case's peak over speed (target {TARGET_ERROR:g})")
     print(f"\nload average after: {_load()}")

@@ -955,9 +955,21 @@ def _modal_sum(s, lam, res, rs):
     returns two (rows, S, out) arrays. The intermediates are laid out
     (rows, modes, S), the frequencies innermost.
     """
-    G = s[:, None, :] - lam[:, :, None]  # (rows, modes, S)
-    np.reciprocal(G, out=G)
-    aG = np.abs(G)
+    if not s.real.any():  # s = j omega: 1/(s - lambda) in real arithmetic, |.| with it
+        # s - lambda = -a + j(omega - b); 1/(s - lambda) = (-a - j(omega - b))/|s - lambda|^2
+        a = lam.real[:, :, None]  # (rows, modes, 1)
+        nim = lam.imag[:, :, None] - s.imag[:, None, :]  # b - omega, (rows, modes, S)
+        inv2 = nim * nim
+        inv2 += a * a
+        np.reciprocal(inv2, out=inv2)  # 1/|s - lambda|^2
+        G = np.empty(inv2.shape, complex)
+        np.multiply(-a, inv2, out=G.real)
+        np.multiply(nim, inv2, out=G.imag)
+        aG = np.sqrt(inv2, out=inv2)
+    else:
+        G = s[:, None, :] - lam[:, :, None]  # (rows, modes, S)
+        np.reciprocal(G, out=G)
+        aG = np.abs(G)
     part, bound = 0.0, 0.0
     for p, r in res.items():
         term = r.R[rs] @ G  # (rows, out, S)
