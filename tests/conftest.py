@@ -257,15 +257,22 @@ class _Background:
                                f"{stderr}\n{stdout}")
         return json.loads(result.read_text(encoding="utf-8"))
 
-    def start_pages(self) -> None:
+    def _start_one(self, attr: str, run, file_name: str) -> None:
+        """Submit ``run(path)`` once, in a thread of its own, as ``self.<attr>``.
+
+        The result file's path is made now, in the calling thread: every
+        background run shares one temporary root.
+        """
         with self._lock:
-            if self._pages is None:
-                # the folder now, in this thread: the threads must share one root
-                result = self._folder("doc_pages.json")
-                result.parent.mkdir(parents=True, exist_ok=True)
+            if getattr(self, attr) is None:
+                path = self._folder(file_name)
+                path.parent.mkdir(parents=True, exist_ok=True)
                 pool = concurrent.futures.ThreadPoolExecutor(1)
                 self._pools.append(pool)
-                self._pages = pool.submit(self._run_pages, result)
+                setattr(self, attr, pool.submit(run, path))
+
+    def start_pages(self) -> None:
+        self._start_one("_pages", self._run_pages, "doc_pages.json")
 
     def pages(self) -> dict:
         self.start_pages()
@@ -280,13 +287,7 @@ class _Background:
         return ShardRun(code, stdout, stderr, _junit_cases(xml), time.monotonic() - start)
 
     def start_shard(self) -> None:
-        with self._lock:
-            if self._shard is None:
-                xml = self._folder("shard.xml")
-                xml.parent.mkdir(parents=True, exist_ok=True)
-                pool = concurrent.futures.ThreadPoolExecutor(1)
-                self._pools.append(pool)
-                self._shard = pool.submit(self._run_shard, xml)
+        self._start_one("_shard", self._run_shard, "shard.xml")
 
     def shard(self) -> "ShardRun":
         self.start_shard()
