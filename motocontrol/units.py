@@ -73,7 +73,11 @@ def to_kmh(v):
     Returns
     -------
     float or numpy.ndarray
-        Speed [km/h]: a float for a scalar, a float64 array for an array.
+        Speed [km/h]: a float for a scalar, a float64 array for an array,
+        rounded to 1e-9 km/h, so that a speed given in km/h to nine
+        decimals comes back as given (``to_kmh(kmh(60.0))`` is ``60.0``,
+        not ``60.00000000000001``: tables of results can be selected by
+        speed).
 
     Raises
     ------
@@ -86,7 +90,9 @@ def to_kmh(v):
     --------
     >>> to_kmh(20.0)
     72.0
+    >>> to_kmh(kmh(60.0))
+    60.0
     """
     what = "speed v [m/s]"
     arr = _speeds(v, what)
-    return arr * KMH_PER_M_S if arr.ndim else float(arr) * KMH_PER_M_S
+    return np.round(arr * KMH_PER_M_S, 9) if arr.ndim else round(float(arr) * KMH_PER_M_S, 9)

@@ -318,6 +318,8 @@ def _sharding(config) -> bool:
         return False
     if config.option.keyword or config.option.markexpr or getattr(config.option, "lf", False):
         return False
+    if any(config.getoption(o, None) for o in ("ignore", "ignore_glob", "deselect")):
+        return False  # a selection the second process would not honour
     here = Path(config.invocation_params.dir)
     tests = (ROOT / "tests").resolve()
     return any((here / a.split("::")[0]).resolve() in (ROOT.resolve(), tests)

@@ -17,6 +17,11 @@ from conftest import SHARD_FILES
 def test_shard_file_passed_in_the_second_process(name, shard_run):
     cases = [c for c in shard_run.cases if c[0] == name]
     assert shard_run.returncode is not None, f"the second process was killed:\n{shard_run.stderr}"
+    # pytest's exit status: 0 all passed, 1 some failed (reported below); any
+    # other is an error of the run itself (usage, internal, interrupted)
+    assert shard_run.returncode in (0, 1), (
+        f"the second process ended with status {shard_run.returncode}:\n"
+        f"{shard_run.stdout[-3000:]}\n{shard_run.stderr[-3000:]}")
     assert cases, (f"{name} ran no test in the second process (exit {shard_run.returncode}):\n"
                    f"{shard_run.stdout[-3000:]}\n{shard_run.stderr[-3000:]}")
     bad = [f"{test}: {outcome}\n{message}" for _, test, outcome, message in cases

@@ -171,6 +171,8 @@ def test_sobol_and_distribution_checks():
         study.Normal(0.0, 0.0)
     with pytest.raises(ValueError, match="nominal="):
         study.Nonuniformity("runout", "rear", study.Uniform(-0.1, 0.1, relative=True))
+    with pytest.raises(ValueError, match=r"imbalance amplitude \[kg\] must be >= 0"):
+        study.Nonuniformity("imbalance", "rear", -0.02)
 
 
 def test_monte_carlo_refuses_amplitudes_beyond_a_samples_bound():
@@ -326,11 +328,29 @@ def test_together_is_the_worst_mounting_of_a_brute_force_angle_scan():
     assert shortest.min() == pytest.approx(8.0, rel=1e-4)
 
 
+def test_together_on_both_wheels_holds_for_random_mountings(tol):
+    # reference: comfort_map of run-outs and imbalances on both wheels at the
+    # together limits (of a spec without out-of-roundness), at random angles
+    # of each: no mounting falls below 8 h
+    model = mc.build_model()
+    spec = study.tolerance_spec(model, speeds=TOL_SPEEDS, nonuniformities=["runout", "imbalance"])
+    (zr, mr, zf, mf) = spec.together
+    rng = np.random.default_rng(4)
+    cases = {}
+    for k in range(120):
+        a = rng.uniform(0.0, 2 * np.pi, 4)
+        cases[k] = [mc.Eccentricity(zr, "rear", angle=a[0]), mc.MassImbalance(mr, "rear", a[1]),
+                    mc.Eccentricity(zf, "front", angle=a[2]), mc.MassImbalance(mf, "front", a[3])]
+    shortest = mc.comfort_map(model, cases, TOL_SPEEDS).exposure_h.min(axis=1)
+    assert shortest.min() >= 8.0 * (1 - 1e-9)
+    assert spec.fraction < 1.0
+
+
 def test_tolerance_table_chart_and_errors(tol):
     table = tol.to_pandas()
     assert list(table["wheel"]) == ["rear"] * 3 + ["front"] * 3
-    assert set(table["limited_by"]) <= {"comfort", "physical bound"}
-    assert (table["together"] <= table["alone"]).all()
+    assert list(table["limited_by"]) == ["comfort"] * 6  # well inside the bounds (the chart)
+    assert table["alone"].to_numpy() == pytest.approx(tol.alone, rel=0)
     text = tol.signable()
     assert "at least 8 h" in text and text.count("| rear |") == 3 and " mm " in text
     assert tol.plot().axes.shape == (1, 1)
@@ -339,8 +359,12 @@ def test_tolerance_table_chart_and_errors(tol):
         study.tolerance_spec(model, speeds=TOL_SPEEDS, exposure_h=30.0)
     with pytest.raises(ValueError, match="'wobble' is not one of"):
         study.tolerance_spec(model, speeds=TOL_SPEEDS, nonuniformities=["wobble"])
-    with pytest.raises(ValueError, match="wheel"):
+    with pytest.raises(ValueError, match="wheels: 'middle'"):
         study.tolerance_spec(model, speeds=TOL_SPEEDS, wheels=["middle"])
+    with pytest.raises(TypeError, match="nonuniformities must be a sequence"):
+        study.tolerance_spec(model, speeds=TOL_SPEEDS, nonuniformities="runout")
+    with pytest.raises(ValueError, match="wheelbase"):
+        study.tolerance_spec(model, speeds=TOL_SPEEDS, point=5.0)
     # at 20 km/h even the physical bound (10 % of R_r) keeps 1 min under the
     # exposure limit (checked on the single model): the bound is the limit
     lax = study.tolerance_spec(model, speeds=[mc.kmh(20.0)], exposure_h=1 / 60,

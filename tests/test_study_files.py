@@ -8,6 +8,7 @@ command or the writer; the metadata with the file's own text.
 
 import json
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -156,8 +157,27 @@ BAD = [
     (_edit('k_tvf = { distribution', 'k_tvx = { distribution'), "k_tvf"),
     (_edit('high = 0.003', 'high = 0.3'), "above RUNOUT_FRACTION"),
     (_edit('point = "z_saddle_ddot"', 'point = "z_r"'), "point"),
-    (_edit('exposure_h = 4.0', 'exposure_h = 48.0'), "[tolerance]"),
-    (_edit("imbalance_kg = 0.05", "imbalance_kg = -0.05"), "imbalance_kg"),
+    (_edit('exposure_h = 4.0', 'exposure_h = 48.0'), "[tolerance]: exposure_h [h] = 48"),
+    (_edit('wheels = ["front"]', 'wheels = ["middle"]'), "wheels: 'middle'"),
+    (_edit("imbalance_kg = 0.05", "imbalance_kg = -0.05"), "imbalance_kg must be positive"),
+    (_edit("runout_m = 0.0005", "runout_m = 0.5"), "[mounting]: runout_m: eccentricity"),
+    (_edit('[mounting]\nwheel = "front"', '[mounting]\nwheel = "middle"'),
+     "[mounting]: wheel must be"),
+    (_edit('parameters = ["m", "k_r", "k_tvf"]', 'parameters = ["mass"]'),
+     "'mass' is not a parameter"),
+    (_edit('parameters = ["m", "k_r", "k_tvf"]', 'parameters = ["c_tvr"]'), "'c_tvr' is 0"),
+    (_edit("amplitude = 0.0005", "amplitude = -0.0005"),
+     "[sensitivity], nonuniformity 1: amplitude [m] must be >= 0"),
+    (_edit('kind = "runout"\nwheel = "front"\namplitude = 0.0005',
+           'kind = "out_of_roundness"\nwheel = "front"\namplitude = 0.5'),
+     "nonuniformity 1: amplitude [m] = 0.5 does not fit"),
+    (_edit('kind = "runout"\nwheel = "front"\namplitude = 0.0005',
+           'kind = "out_of_roundness"\nwheel = "front"\namplitude = 0.001\nangle = 1.0'),
+     "leave angle out"),
+    (_edit("count = 5", "count = 1"), "count = 1 is one speed"),
+    (_edit("samples = 200", "samples = 20000000"), "samples x speeds"),
+    (_edit("amplitude = { distribution = \"uniform\", low = 0.0, high = 0.05 }",
+           "amplitude = -0.02"), "[monte_carlo], nonuniformity 1: amplitude [kg] must be >= 0"),
     (_edit('[speeds]\nfrom_kmh = 60.0\nto_kmh = 140.0\ncount = 5\n', ''), "missing table [speeds]"),
     ("[speeds]\nkmh = [50.0]\n", "no study to run"),
     ("not toml = = 1", "not valid TOML"),
@@ -177,6 +197,21 @@ def test_bad_study_files_are_one_line_errors_and_write_nothing(tmp_path, capsys,
     assert err.startswith("motocontrol: error: study file") and fragment in err, err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
     assert not out.exists() and list(tmp_path.iterdir()) == [path]
+
+
+@pytest.mark.parametrize("text,fragment", [b for b in BAD if b[1] != "above RUNOUT_FRACTION"],
+                         ids=[f for _, f in BAD if f != "above RUNOUT_FRACTION"])
+def test_bad_study_files_fail_before_any_study_runs(text, fragment, monkeypatch):
+    # every check but a drawn sample's bound is the file's own: parse_plan
+    # refuses the file before the sensitivity, tolerance and mounting studies
+    # run (the Monte Carlo is tried on one sample only)
+    def forbidden(*args, **kwargs):
+        raise AssertionError("a study ran before the file was refused")
+
+    for name in ("sensitivity", "tolerance_spec", "match_mounting"):
+        monkeypatch.setattr(study_plan, name, forbidden)
+    with pytest.raises((ValueError, TypeError), match=re.escape(fragment)):
+        study_plan.parse_plan(text, source="bad.toml")
 
 
 @pytest.mark.parametrize("argv,fragment", [

@@ -22,8 +22,8 @@ complete (nothing partial is left), and two runs of one study file give the
 same files.
 
 The per-sample table is Parquet by default: as CSV, 100 000 samples at 30
-speeds are about 0.8 GB and take over a minute to write, against 63 MB and
-1 s as Parquet.
+speeds are about 0.8 GB and take over a minute to write, against about 50 MB
+and a second as Parquet.
 """
 
 from __future__ import annotations
@@ -139,16 +139,25 @@ def _write_studies(w: ReportFiles, r, samples_csv: bool, plt) -> list:
             spread.append([f"{x.kind} {x.wheel} (angle_{k}) [rad]", _dist_text(x.angle)])
         worst = int(np.argmax(m.probability_below[0]))
         T = m.boundaries_h[0]
+        who = ("each with its own parameters and nonuniformities" if kw["parameters"] else
+               "the base motorcycle, each with its own nonuniformities")
         blocks += [
             ("h", 2, "Monte Carlo over the production spread"),
-            ("p", f"{len(m.a_w)} motorcycles ({m.method} draws, seed {m.seed}), each with its "
-                  f"own parameters and nonuniformities, at {len(m.speeds)} speeds; ISO "
+            ("p", f"{len(m.a_w)} motorcycles ({m.method} draws, seed {m.seed}), {who}, at "
+                  f"{len(m.speeds)} speeds; ISO "
                   f"2631:1978 {m.kind.replace('_', ' ')} and ISO 2631-1 a_w ({m.weighting}). "
                   f"The largest share below {T:g} h is {100 * m.probability_below[0, worst]:.2f} "
                   f"% at {to_kmh(float(m.speeds[worst])):g} km/h ({100 * m.ci_low[0, worst]:.2f}"
                   f"-{100 * m.ci_high[0, worst]:.2f} % at {100 * m.confidence:g} % confidence, "
                   f"Clopper-Pearson). Every sample at every speed: "
-                  f"`data/monte_carlo_samples.parquet`."),
+                  f"`data/monte_carlo_samples.parquet` (the k-th nonuniformity's draws are "
+                  f"amplitude_k and angle_k)."),
+            ("p", "Reading the numbers: the allowed exposure is the standard's, clipped to 1 "
+                  "min ... 24 h (relation \">=\": at least 24 h, \"<\": under 1 min), so its "
+                  "upper quantiles often read 24 h. ISO 2631:1978 compares each one-third-"
+                  "octave band with the boundary at the band's nominal centre frequency: as "
+                  "a line crosses a band edge with speed, the boundary it meets steps, and "
+                  "the probabilities step with it while a_w changes smoothly."),
             ("table", ["quantity", "distribution"], spread),
             ("fig", "monte_carlo", f"Probability of falling below each boundary against speed, "
                                    f"with its {100 * m.confidence:g} % interval; a_w quantiles"),
@@ -164,19 +173,27 @@ def _write_studies(w: ReportFiles, r, samples_csv: bool, plt) -> list:
         s = r.sensitivity
         w.frame("sensitivity", s.to_pandas())
         _figure(w, s.tornado("f1"), "sensitivity", plt)
+        ex = plan.studies["sensitivity"]["excitations"]
+        under = ("under " + ", ".join(_excitation_text(e) for e in ex)) if ex else \
+            "(no nonuniformity given: the modes only)"
         blocks += [("h", 2, "Sensitivities"),
                    ("p", "Elasticities (p/y) dy/dp of the natural frequencies (exact eigenvalue "
                          "derivatives; the largest difference from central differences is "
                          f"{float(np.max(np.abs(s.modal - s.fd_modal))):.1e}) and of the comfort "
-                         "measures (central differences); every one in "
-                         "`data/sensitivity.csv`."),
+                         f"measures {under} (central differences); every one in "
+                         "`data/sensitivity.csv`. Exposure elasticities are missing where the "
+                         "exposure is clipped (24 h, 1 min) or its limiting band changes within "
+                         "the step."),
                    ("fig", "sensitivity", "Elasticities of the first natural frequency f1")]
         measures = ["f1"]
         if s.speeds.size:
             j = int(np.argmax(s.a_w))
             measure = f"a_w@{to_kmh(float(s.speeds[j])):g}"
             _figure(w, s.tornado(measure), "sensitivity_a_w", plt)
-            w.csv("sensitivity_a_w", ["parameter", "elasticity"], s.ranking(measure))
+            import pandas as pd
+
+            w.frame("sensitivity_a_w", pd.DataFrame(s.ranking(measure),
+                                                    columns=["parameter", "elasticity"]))
             blocks.append(("fig", "sensitivity_a_w",
                            f"Elasticities of a_w at {to_kmh(float(s.speeds[j])):g} km/h, the "
                            f"speed of the largest a_w ({s.a_w[j]:.4g} m/s^2)"))
@@ -205,6 +222,17 @@ def _write_studies(w: ReportFiles, r, samples_csv: bool, plt) -> list:
                    ("fig", "mounting", "The worst case over the speeds against the mounting "
                                        "angle from the run-out high spot to the heavy spot")]
     return blocks
+
+
+def _excitation_text(e) -> str:
+    """One excitation of the sensitivity study, in the supplier's units."""
+    from ..excitation import Eccentricity, MassImbalance
+
+    if isinstance(e, MassImbalance):
+        return f"a {e.wheel} imbalance of {1e3 * e.mass:g} g at {e.angle:g} rad"
+    if isinstance(e, Eccentricity):
+        return f"a {e.wheel} run-out of {1e3 * e.amplitude:g} mm at {e.angle:g} rad"
+    return f"a {e.wheel} out-of-roundness a - b = {1e3 * (e.a - e.b):g} mm"
 
 
 def _mounting_frame(mt):
@@ -294,7 +322,8 @@ def _head_blocks(r, files, command) -> list:
                       f"speeds: {len(v)} from {v.min():g} to {v.max():g} km/h",
                       f"comfort at {point}: ISO 2631:1978 {plan.kind.replace('_', ' ')}, "
                       f"ISO 2631-1 a_w ({plan.weighting})",
-                      f"seed {plan.seed}; Monte Carlo ran {r.engine}",
+                      f"seed {plan.seed}" + (f"; the Monte Carlo ran {r.engine}"
+                                             if r.monte_carlo is not None else ""),
                       "everything needed to repeat it (the study file verbatim, the parameters, "
                       "the versions) is in `metadata.json`"])]
     if command:

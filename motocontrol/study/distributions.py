@@ -286,6 +286,9 @@ class Nonuniformity:
             if isinstance(v, (Uniform, Normal)):
                 continue
             object.__setattr__(self, name, _real(f"{self.kind} {name}", v))
+        if not isinstance(self.amplitude, (Uniform, Normal)) and self.amplitude < 0:
+            raise ValueError(f"{self.kind} amplitude [{'kg' if self.kind == 'imbalance' else 'm'}]"
+                             f" must be >= 0, got {self.amplitude!r}")
         if getattr(self.amplitude, "relative", False) and self.nominal is None:
             raise ValueError(f"a relative {self.kind} amplitude needs nominal= (the amplitude "
                              f"it is relative to)")
@@ -327,6 +330,6 @@ class Nonuniformity:
                 out.append(np.full(n, v))
         if np.any(out[0] < 0):
             i = int(np.argmax(out[0] < 0))
-            raise ValueError(f"sample {i}: the {self.kind} amplitude drawn is negative "
-                             f"({out[0][i]:g}); bound its distribution at 0 (low=0)")
+            raise ValueError(f"sample {i}: the {self.wheel} {self.kind} amplitude drawn is "
+                             f"negative ({out[0][i]:g}); bound its distribution at 0 (low=0)")
         return out[0], out[1]

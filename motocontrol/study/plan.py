@@ -4,40 +4,44 @@ A design-study file names the motorcycle, the speeds and the comfort
 measure once, and then any of four studies, each a section; the command
 ``motocontrol study STUDY.toml --out DIR`` runs it (:func:`read_plan`,
 :func:`run_plan`) and writes the results. An example ships with the
-package (:func:`example_plan_text`, ``motocontrol study --example``).
+package (:func:`example_plan_text`; ``motocontrol study --template FILE``
+writes it).
 
 Format
 ------
-Every key is optional unless marked required; an unknown key, a missing
-required key, a wrong type or a value out of range is an error naming the
-file, the section and the key. Amounts are SI unless the key names its unit
-(``_kmh``, ``_h``, ``_kg``, ``_m``)::
+Every key is optional unless marked required, and the values shown are the
+defaults unless marked as an example; an unknown key, a missing required
+key, a wrong type or a value out of range is an error naming the file, the
+table and the key, found before any study runs. Amounts are SI unless the
+key names its unit (``_kmh``, ``_h``, ``_kg``, ``_m``)::
 
     description = "production spread of the paper's motorcycle"   # free text
     parameters = "paper"      # "paper", "measured" (the paper's measured
                               # Table form) or a parameter file, relative to
                               # this file
     coupling = "paper"        # Eq 10: "paper" or "absolute"
-    seed = 1                  # seed of every random draw (integer >= 0)
+    seed = 0                  # seed of every random draw (integer >= 0)
     point = "z_ddot"          # evaluation point: a sprung-mass acceleration
                               # name or a position x [m] forward of the CG
     kind = "reduced_comfort"  # ISO 2631:1978 boundary
     weighting = "Wk"          # ISO 2631-1 weighting of a_w: "Wk" or "Wd"
 
     [speeds]                  # required: the speed range, either
-    from_kmh = 40.0           #   from_kmh, to_kmh and count (evenly spaced)
-    to_kmh = 200.0
+    from_kmh = 40.0           #   from_kmh, to_kmh and count (evenly spaced;
+    to_kmh = 200.0            #   count = 1 needs from_kmh = to_kmh), example
     count = 30
-    # kmh = [60.0, 80.0, 100.0]   or a list
+    # kmh = [60.0, 80.0, 100.0]   or a list (example)
 
     [monte_carlo]             # study.monte_carlo
-    samples = 100000          # required, integer (a power of two for sobol)
+    samples = 100000          # required, integer (a power of two for sobol);
+                              # samples x speeds at most 5e7 (memory)
     method = "random"         # "random" or "sobol"
     boundaries_h = [8.0, 2.5, 1.0]
     confidence = 0.95
     chunk_size = 4096
 
-    [monte_carlo.parameters]  # per-field spreads (names of the parameter file)
+    [monte_carlo.parameters]  # per-field spreads (names of the parameter file),
+                              # example; default: none
     k_tvf = { distribution = "normal", mean = 0.0, sd = 0.05, relative = true }
     m = { distribution = "uniform", low = -0.1, high = 0.1, relative = true }
     # a normal may have low and high (truncation); relative = false (the
@@ -48,14 +52,18 @@ file, the section and the key. Amounts are SI unless the key names its unit
                               # "out_of_roundness" (a - b [m], b = R)
     wheel = "front"           # "front" or "rear", required
     amplitude = { distribution = "uniform", low = 0.0, high = 0.05 }  # or a number
+                              # (>= 0); required
     # angle = 0.0             # [rad] or a distribution; default uniform over a turn
     # nominal = 0.02          # the amplitude a relative distribution refers to
+    # The samples table names the k-th nonuniformity's draws amplitude_k and
+    # angle_k (k from 0, in the file's order); metadata.json lists them.
 
     [sensitivity]             # study.sensitivity
-    parameters = ["m", "k_r", "k_f"]   # default: every non-zero field
+    parameters = ["m", "k_r", "k_f"]   # example; default: every non-zero field
     step = 1e-4               # relative step of the comfort differences
-    # [[sensitivity.nonuniformity]] tables (kind, wheel, amplitude, angle;
-    # numbers) give the comfort measures; without them: the modes only
+    # [[sensitivity.nonuniformity]] tables (kind, wheel, amplitude and, but
+    # for an out-of-roundness, angle [rad], default 0; numbers) give the
+    # comfort measures; without them: the modes only
 
     [tolerance]               # study.tolerance_spec
     exposure_h = 8.0          # the allowed exposure to keep [h]
@@ -67,9 +75,10 @@ file, the section and the key. Amounts are SI unless the key names its unit
     imbalance_kg = 0.05       # required
     runout_m = 0.0005         # required
     objective = "a_w"         # or "exposure"
-    n_angles = 720
+    n_angles = 720            # points of the angle grid, at least 8
 
-At least one of the four study sections must be present.
+At least one of the four study sections must be present. The quick studies
+(sensitivity, tolerance, mounting) run before the Monte Carlo.
 """
 
 from __future__ import annotations
@@ -99,8 +108,8 @@ except ModuleNotFoundError:  # pragma: no cover - Python 3.10
 __all__ = ["StudyPlan", "StudyResults", "read_plan", "parse_plan", "run_plan",
            "example_plan_text", "PLAN_KEYS", "STUDY_SECTIONS"]
 
-#: The study sections of a design-study file, in the order they run.
-STUDY_SECTIONS = ("monte_carlo", "sensitivity", "tolerance", "mounting")
+#: The study sections of a design-study file, in the order they run (the quick ones first).
+STUDY_SECTIONS = ("sensitivity", "tolerance", "mounting", "monte_carlo")
 #: The keys of each table of a design-study file ("" is the top level).
 PLAN_KEYS = {
     "": ("description", "parameters", "coupling", "seed", "point", "kind", "weighting",
@@ -116,6 +125,12 @@ PLAN_KEYS = {
     "normal": ("distribution", "mean", "sd", "low", "high", "relative"),
 }
 _EXAMPLE = "example_study.toml"
+#: The most sample x speed results a study file may ask of a Monte Carlo (the
+#: per-sample table of 5e7 rows is about 8 GB in memory as it is written).
+_MAX_RESULTS = 50_000_000
+#: The most samples (with one speed).
+_MAX_SAMPLES = _MAX_RESULTS
+_FIELDS = tuple(f.name for f in dataclasses.fields(MotorcycleParameters))
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -269,7 +284,7 @@ def parse_plan(text: str, *, source: str = "<text>", base_dir=".") -> StudyPlan:
     if "speeds" not in doc:
         raise TypeError(f"{where}: missing table [speeds] (from_kmh, to_kmh, count or kmh)")
     speeds = _speeds(doc["speeds"], f"{where}, [speeds]")
-    present = [s for s in STUDY_SECTIONS if s in doc]
+    present = [s for s in STUDY_SECTIONS if s in doc]  # in the order they run
     if not present:
         raise TypeError(f"{where}: no study to run; add at least one of the tables "
                         f"{', '.join(f'[{s}]' for s in STUDY_SECTIONS)}")
@@ -281,6 +296,11 @@ def parse_plan(text: str, *, source: str = "<text>", base_dir=".") -> StudyPlan:
             raise TypeError(f"{at}: must be a table")
         _keys(table, name, at)
         studies[name] = _SECTIONS[name](table, at, params)
+    if "monte_carlo" in studies and studies["monte_carlo"]["n"] * speeds.size > _MAX_RESULTS:
+        raise ValueError(f"{where}, [monte_carlo]: samples x speeds = "
+                         f"{studies['monte_carlo']['n']} x {speeds.size} is more results than "
+                         f"this command holds in memory ({_MAX_RESULTS:.0e}); ask for fewer, or "
+                         f"split the study into seeds")
     plan = StudyPlan(source, text, description, params, params_source, coupling, seed,
                      speeds, point, kind, weighting, studies)
     _check_measure(plan, where)
@@ -395,6 +415,14 @@ def _params(value, where: str, base_dir: Path):
         raise type(exc)(f"{where}: parameters: {exc}") from None
 
 
+def _unknown_field(name: str) -> str:
+    import difflib
+
+    near = difflib.get_close_matches(name, _FIELDS, n=3)
+    hint = f"; did you mean {' or '.join(map(repr, near))}?" if near else ""
+    return f"{name!r} is not a parameter of the model{hint}"
+
+
 def _speeds(table, where: str) -> np.ndarray:
     if not isinstance(table, dict):
         raise TypeError(f"{where}: must be a table (from_kmh, to_kmh, count or kmh)")
@@ -417,6 +445,9 @@ def _speeds(table, where: str) -> np.ndarray:
             raise ValueError(f"{where}: count must be at most 10000, got {n}")
         if hi < lo or (n > 1 and hi == lo):
             raise ValueError(f"{where}: to_kmh must exceed from_kmh, got {lo:g} ... {hi:g}")
+        if n == 1 and hi != lo:
+            raise ValueError(f"{where}: count = 1 is one speed: give from_kmh = to_kmh (or "
+                             f"kmh = [...]), got {lo:g} ... {hi:g}")
         v = np.linspace(lo, hi, n)
     if np.any(v <= 0):
         raise ValueError(f"{where}: speeds [km/h] must be positive, got {v[v <= 0][0]:g}")
@@ -429,7 +460,7 @@ def _speeds(table, where: str) -> np.ndarray:
     return kmh(v)
 
 
-def _distribution(value, where: str, key: str):
+def _distribution(value, where: str, key: str, unit: str = "its unit"):
     if isinstance(value, dict):
         name = value.get("distribution")
         if name not in ("uniform", "normal"):
@@ -442,7 +473,7 @@ def _distribution(value, where: str, key: str):
                 if not isinstance(v, bool):
                     raise TypeError(f"{where}: {key}.relative must be true or false, got {v!r}")
             else:
-                _number(v, where, f"{key}.{k}", "-" if value.get("relative") else "its unit")
+                _number(v, where, f"{key}.{k}", "-" if value.get("relative") else unit)
         need = ("low", "high") if name == "uniform" else ("mean", "sd")
         missing = [k for k in need if k not in args]
         if missing:
@@ -471,10 +502,14 @@ def _nonuniformities(tables, where: str, *, fixed: bool) -> list:
                              f", got {t['kind']!r}")
         unit = "kg" if t["kind"] == "imbalance" else "m"
         kw = {}
+        if fixed and t["kind"] == "out_of_roundness" and "angle" in t:
+            raise TypeError(f"{at}: angle: one out-of-roundness alone has no phase to set "
+                            f"(its major axis's position matters only against another "
+                            f"elliptical tire); leave angle out")
         for k, u in (("amplitude", unit), ("angle", "rad")):
             if k not in t:
                 continue
-            d = _distribution(t[k], at, k)
+            d = _distribution(t[k], at, k, u)
             if d is not None and fixed:
                 raise TypeError(f"{at}: {k} must be a number [{u}] here (one motorcycle), not "
                                 f"a distribution")
@@ -483,6 +518,8 @@ def _nonuniformities(tables, where: str, *, fixed: bool) -> list:
             kw["nominal"] = _number(t["nominal"], at, "nominal", unit)
         if fixed and "angle" not in kw:
             kw["angle"] = 0.0
+        if not isinstance(kw["amplitude"], (Uniform, Normal)) and kw["amplitude"] < 0:
+            raise ValueError(f"{at}: amplitude [{unit}] must be >= 0, got {kw['amplitude']:g}")
         try:
             out.append(Nonuniformity(t["kind"], t["wheel"], **kw))
         except (ValueError, TypeError) as exc:
@@ -499,6 +536,10 @@ def _monte_carlo(table, where: str, params) -> dict:
         raise ValueError(f"{where}: method must be one of {', '.join(map(repr, SAMPLING_METHODS))}"
                          f", got {method!r}")
     kw["method"] = method
+    if kw["n"] > _MAX_SAMPLES:
+        raise ValueError(f"{where}: samples = {kw['n']} is more than this command holds in "
+                         f"memory ({_MAX_SAMPLES:.0e}); split the study into seeds, or run it "
+                         f"from Python with study.monte_carlo on a Dask cluster")
     if method == "sobol" and kw["n"] & (kw["n"] - 1):
         raise ValueError(f"{where}: samples must be a power of two for method = \"sobol\", got "
                          f"{kw['n']}")
@@ -520,12 +561,7 @@ def _monte_carlo(table, where: str, params) -> dict:
     dists = {}
     for name, value in spread.items():
         if name not in fields:
-            import difflib
-
-            near = difflib.get_close_matches(name, sorted(fields), n=3)
-            hint = f"; did you mean {' or '.join(map(repr, near))}?" if near else ""
-            raise ValueError(f"{where}, parameters: {name!r} is not a parameter of the model"
-                             f"{hint}")
+            raise ValueError(f"{where}, parameters: {_unknown_field(name)}")
         d = _distribution(value, f"{where}, parameters", name)
         if d is None:
             raise TypeError(f"{where}, parameters: {name} must be a distribution table "
@@ -546,9 +582,29 @@ def _sensitivity(table, where: str, params) -> dict:
         kw["parameters"] = _names(table["parameters"], where, "parameters")
     if "step" in table:
         kw["step"] = _number(table["step"], where, "step", "-")
+    names = kw.get("parameters")
+    if names is not None:
+        bad = [p for p in names if p not in _FIELDS]
+        if bad:
+            raise ValueError(f"{where}: parameters: {_unknown_field(bad[0])}")
+        zero = [p for p in names if getattr(params, p) == 0.0]
+        if zero:
+            raise ValueError(f"{where}: parameters: {zero[0]!r} is 0 in this motorcycle (an "
+                             f"elasticity at a zero value is zero by definition); leave it out")
+    if "step" in kw and not 1e-8 <= kw["step"] <= 1e-2:
+        raise ValueError(f"{where}: step [-] must lie within 1e-8 ... 1e-2 (a relative step), "
+                         f"got {kw['step']!r}")
     ex = []
-    for x in _nonuniformities(table.get("nonuniformity", []), where, fixed=True):
-        ex.append(_excitation(x, params))
+    tables = table.get("nonuniformity", [])
+    for i, x in enumerate(_nonuniformities(tables, where, fixed=True), start=1):
+        try:
+            e = _excitation(x, params)
+            e.check_fit(params)
+        except (ValueError, TypeError) as exc:
+            unit = "kg" if x.kind == "imbalance" else "m"
+            raise type(exc)(f"{where}, nonuniformity {i}: amplitude [{unit}] = {x.amplitude:g} "
+                            f"does not fit this motorcycle: {exc}") from None
+        ex.append(e)
     kw["excitations"] = ex
     return kw
 
@@ -576,6 +632,16 @@ def _tolerance(table, where: str, params) -> dict:
                              f"{', '.join(map(repr, TOLERANCE_KINDS))}")
     if "wheels" in table:
         kw["wheels"] = _names(table["wheels"], where, "wheels")
+        bad = [w for w in kw["wheels"] if w not in ("rear", "front")]
+        if bad:
+            raise ValueError(f"{where}: wheels: {bad[0]!r} is not 'rear' or 'front'")
+    if "exposure_h" in kw:
+        from ..standards import ISO2631_1978_EXPOSURES_H
+
+        lo, hi = ISO2631_1978_EXPOSURES_H[0], ISO2631_1978_EXPOSURES_H[-1]
+        if not lo <= kw["exposure_h"] <= hi:
+            raise ValueError(f"{where}: exposure_h [h] = {kw['exposure_h']:g} is outside the ISO "
+                             f"2631:1978 range 1 min ({lo:.6g} h) to 24 h")
     return kw
 
 
@@ -586,10 +652,26 @@ def _mounting(table, where: str, params) -> dict:
     kw = {"wheel": _string(table["wheel"], where, "wheel"),
           "imbalance_kg": _number(table["imbalance_kg"], where, "imbalance_kg", "kg"),
           "runout_m": _number(table["runout_m"], where, "runout_m", "m")}
+    if kw["wheel"] not in ("rear", "front"):
+        raise ValueError(f"{where}: wheel must be 'rear' or 'front', got {kw['wheel']!r}")
     if "objective" in table:
         kw["objective"] = _string(table["objective"], where, "objective")
+        if kw["objective"] not in ("a_w", "exposure"):
+            raise ValueError(f"{where}: objective must be 'a_w' or 'exposure', got "
+                             f"{kw['objective']!r}")
     if "n_angles" in table:
         kw["n_angles"] = _integer(table["n_angles"], where, "n_angles", low=8)
+        if kw["n_angles"] > 100_000:
+            raise ValueError(f"{where}: n_angles must be at most 100000, got {kw['n_angles']}")
+    from ..excitation import Eccentricity, MassImbalance
+
+    for key, cls in (("imbalance_kg", MassImbalance), ("runout_m", Eccentricity)):
+        if kw[key] <= 0:
+            raise ValueError(f"{where}: {key} must be positive, got {kw[key]:g}")
+        try:
+            cls(kw[key], kw["wheel"]).check_fit(params)
+        except ValueError as exc:
+            raise ValueError(f"{where}: {key}: {exc}") from None
     return kw
 
 

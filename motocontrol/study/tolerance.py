@@ -16,9 +16,16 @@ Two limits per nonuniformity
     contributions added in magnitude (every phase aligned). A rider can
     meet every nonuniformity of the table at once, so the together column
     is the one a supplier can sign: whatever the mounting angles, a
-    motorcycle within it keeps the exposure (the worst case over phases is
-    exact when no rear and front lines share a frequency, and an upper
-    bound otherwise).
+    motorcycle within it keeps the exposure.
+
+The worst mounting is taken speed by speed (the worst over the angles of
+the shortest exposure over the speeds is the shortest over the speeds of
+the worst at each speed) and line by line. For run-outs and imbalances it
+is exact: each has an angle of its own, so the contributions to any one
+line can all be aligned. An out-of-roundness has one angle for all its
+harmonics, so where one of its lines shares a frequency with a line of the
+other wheel the aligned case may not be reachable: there the together
+limit is conservative (an upper bound on the discomfort).
 
 How
 ---
@@ -252,6 +259,10 @@ def tolerance_spec(model: MotorcycleModel, *, speeds, exposure_h: float = 8.0,
     if not lo <= T <= hi:
         raise ValueError(f"exposure_h [h] = {T!r} is outside the ISO 2631:1978 range 1 min "
                          f"({lo:.6g} h) to 24 h")
+    for name, v in (("nonuniformities", nonuniformities), ("wheels", wheels)):
+        if isinstance(v, str):
+            raise TypeError(f"{name} must be a sequence of names, got the string {v!r} (write "
+                            f"[{v!r}])")
     kinds = list(dict.fromkeys(nonuniformities))
     for k in kinds:
         if k not in TOLERANCE_KINDS:
@@ -259,10 +270,11 @@ def tolerance_spec(model: MotorcycleModel, *, speeds, exposure_h: float = 8.0,
                              f"{', '.join(map(repr, TOLERANCE_KINDS))}")
     sides = list(dict.fromkeys(wheels))
     for w in sides:
-        wheel_suffix(w)
+        if w not in ("rear", "front"):
+            raise ValueError(f"wheels: {w!r} is not 'rear' or 'front'")
     if not kinds or not sides:
         raise ValueError("nonuniformities and wheels must each name at least one")
-    names, weights = point_outputs(point)
+    names, weights = point_outputs(point, model)  # a position within the wheelbase
     p = model.params
     batch = ModelBatch([p], coupling=model.coupling)
     steady_comfort(batch.steady_state(MassImbalance(1e-6, sides[0]), U[:1], names),
