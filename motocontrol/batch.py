@@ -82,6 +82,10 @@ _RESOLUTION = 1e-4
 _CHUNK_ENTRIES = 1 << 18
 # Lines closer than this (relative) are one line, as in collect_harmonics.
 _LINE_MERGE = 1e-12
+# Bytes of line responses a batch keeps for its later steady states (the
+# oldest go first): excitations of one kind, wheel and line at the same
+# speeds share their responses, whatever their amplitudes.
+_LINE_CACHE_BYTES = 1 << 28
 
 
 def _column(name: str, value, labels) -> np.ndarray:
@@ -480,6 +484,7 @@ class ModelBatch:
         self._susp = susp
         self._maps: dict = {}
         self._residues: dict = {}
+        self._line_cache: dict = {}  # (input, outputs, wheel, multiple, speeds) -> (N, S, out)
         self._diagonal_mass = not np.any(M - np.einsum("nii->ni", M)[:, :, None]
                                          * np.eye(nc)[None])
         self._output_names = output_map(SimpleNamespace(**{f: 0.0 for f in (
@@ -738,21 +743,29 @@ class ModelBatch:
         kin, cin, Dw, Dwd = self._input_columns(om, j)
         y = Dw[:, None, :] + s[..., None] * Dwd[:, None, :]  # (N, S, out)
         solve = np.zeros(s.shape, bool)
+        # frequencies that are 0 in every set (a constant line): where every
+        # term carries a power of s they add exactly 0 and are not summed
+        live = s.any(axis=0)
         for bi, b in enumerate(self._blocks):
             res = self._block_residues(bi, outputs, j, om, kin, cin)
             if not res:
                 continue  # the input does not reach this block, or no output sees it
+            cols = slice(None) if live.all() or min(res) == 0 else np.flatnonzero(live)
+            sb = s[:, cols]
+            if sb.shape[1] == 0:
+                continue
             # rows in chunks whose (rows, S, modes) intermediates stay in cache
-            step = max(1, _CHUNK_ENTRIES // (s.shape[1] * b.lam.shape[1]))
+            step = max(1, _CHUNK_ENTRIES // (sb.shape[1] * b.lam.shape[1]))
             for r0 in range(0, self._n, step):
                 rs = slice(r0, r0 + step)
-                part, bound = _modal_sum(s[rs], b.lam[rs], res, rs)
+                part, bound = _modal_sum(sb[rs], b.lam[rs], res, rs)
                 # against each set's and output's peak over the frequencies of
                 # this call, as frf_array does per channel
                 peak = np.abs(part).max(axis=1, keepdims=True)
                 bad = (bound > _CANCELLATION_LIMIT * peak).any(axis=-1)
-                solve[rs] |= bad | ~b.modal[rs, None]
-                y[rs] += part
+                solve[rs, cols] |= bad
+                solve[rs] |= ~b.modal[rs, None]
+                y[rs, cols] += part
         if solve.any():
             rows, cols = np.nonzero(solve)
             y[rows, cols] = self._solved(s[rows, cols], rows, om, kin, cin, Dw, Dwd)
@@ -903,15 +916,34 @@ class ModelBatch:
                 if np.any(a != 0):
                     by_input.setdefault(name, []).append((gi, a))
         for name, lines in by_input.items():
-            # every line group an input drives, in one evaluation (frequencies side by side)
-            gis = [gi for gi, _ in lines]
-            s = 1j * np.concatenate([omega[gi] for gi in gis], axis=1)  # (N, S * lines)
-            H = self._line(s, outs, INPUTS.index(name))
-            for c, (gi, a) in enumerate(lines):
-                Y[gi] += H[:, c * S:(c + 1) * S] * a[..., None]
+            for gi, a in lines:
+                H = self._line_response(name, outs, keys[gi], U, omega[gi])
+                Y[gi] += H * a[..., None]
         _check_finite(Y, "steady-state amplitudes")
         return BatchSteadyState(U, tuple(outs), np.moveaxis(omega, 0, -1),
                                 np.moveaxis(Y, 0, -1), tuple(keys))
+
+    def _line_response(self, name: str, outs: tuple, key: tuple, U: np.ndarray,
+                       omega: np.ndarray) -> np.ndarray:
+        """The outputs' response to input ``name`` at one line group, (N, S, out), kept.
+
+        A line group (wheel, multiple of its spin) at given speeds is at the
+        same frequencies whatever excites it, so its response is computed
+        once per batch (each group in a call of its own: the result does
+        not depend on which groups came before) and kept up to
+        ``_LINE_CACHE_BYTES``.
+        """
+        ck = (name, outs, key, U.tobytes())
+        H = self._line_cache.get(ck)
+        if H is None:
+            H = self._line(1j * omega, outs, INPUTS.index(name))
+            H.setflags(write=False)
+            cache = self._line_cache
+            cache[ck] = H
+            total = sum(h.nbytes for h in cache.values())
+            while total > _LINE_CACHE_BYTES and len(cache) > 1:
+                total -= cache.pop(next(iter(cache))).nbytes  # the oldest
+        return H
 
     def steady_state_rms(self, excitations, speeds, output: str) -> np.ndarray:
         """RMS of one output in the exact steady state, every set at every speed.
