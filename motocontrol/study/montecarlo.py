@@ -168,7 +168,8 @@ class MonteCarlo:
         -------
         control.ControlPlot
             ``axes[0, 0]``: probability [-] per boundary against speed
-            [km/h], the confidence interval shaded; ``axes[1, 0]``: the 5,
+            [km/h], the confidence interval shaded, the axis fitted to the
+            largest interval; ``axes[1, 0]``: the 5,
             50 and 95 % quantiles of a_w [m/s^2].
         """
         import control
@@ -186,7 +187,9 @@ class MonteCarlo:
                              color=ln.get_color())
             lines[0, 0].append(ln)
         ax0.set_ylabel("probability [-]")
-        ax0.set_ylim(-0.02, 1.02)
+        # the axis fits the intervals (small probabilities are not a flat line at 0)
+        top = min(1.0, max(0.01, float(np.max(self.ci_high))))
+        ax0.set_ylim(-0.02 * top, 1.08 * top)
         ax0.legend()
         ax0.set_title(f"{len(self.a_w)} samples, ISO 2631:1978 {self.kind.replace('_', ' ')}")
         q = np.percentile(self.a_w, [5, 50, 95], axis=0)
