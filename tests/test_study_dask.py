@@ -63,3 +63,36 @@ def test_engine_errors():
         run_chunks(os.getpid, [()], scheduler="tcp://127.0.0.1:9", connect_timeout_s=0.5)
     with pytest.raises(TypeError, match="progress"):
         run_chunks(os.getpid, [()], progress="yes")
+
+
+STUDY_FILE = """
+seed = 5
+[speeds]
+kmh = [50.0, 90.0]
+[monte_carlo]
+samples = 256
+chunk_size = 64
+[[monte_carlo.nonuniformity]]
+kind = "out_of_roundness"
+wheel = "rear"
+amplitude = { distribution = "uniform", low = 0.0, high = 0.003 }
+"""
+
+
+def test_study_command_on_a_scheduler_writes_the_in_process_results(cluster, tmp_path):
+    # motocontrol study --scheduler ADDR: the same per-sample table (bytes of
+    # the Parquet file's data, read back) as the run in this process
+    import pandas as pd
+
+    from motocontrol.cli import main
+
+    path = tmp_path / "s.toml"
+    path.write_text(STUDY_FILE, encoding="utf-8")
+    assert main(["study", str(path), "--out", str(tmp_path / "here"), "--quiet"]) == 0
+    assert main(["study", str(path), "--out", str(tmp_path / "there"), "--quiet",
+                 "--scheduler", cluster.scheduler_address]) == 0
+    here = pd.read_parquet(tmp_path / "here/data/monte_carlo_samples.parquet")
+    there = pd.read_parquet(tmp_path / "there/data/monte_carlo_samples.parquet")
+    pd.testing.assert_frame_equal(here, there, check_exact=True)
+    meta = (tmp_path / "there/metadata.json").read_text(encoding="utf-8")
+    assert cluster.scheduler_address in meta  # the engine is recorded
