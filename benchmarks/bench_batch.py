@@ -40,21 +40,16 @@ import control  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
+from _common import load_average, thread_settings  # noqa: E402
+
 import motocontrol as mc  # noqa: E402
 from motocontrol import paper  # noqa: E402
 
 TARGET_SPEEDUP = 100.0
 TARGET_ERROR = 1e-9
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 VARIED = ("k_tvr", "k_tvf", "k_vr", "k_vf", "k_lr", "k_lf", "k_theta_r", "k_theta_f",
           "m_wr", "m_wf", "m_tr", "m_tf", "I_wr", "I_wf", "I_tr", "I_tf", "m", "I")
 
-
-def _load() -> str:
-    try:
-        return "/".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:  # pragma: no cover - not on every platform
-        return "unknown"
 
 
 def table(n: int, seed: int = 1) -> dict:
@@ -92,8 +87,8 @@ def main(argv=None):
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy "
           f"{scipy.__version__}, control {control.__version__}, motocontrol {mc.__version__}")
-    print("threads: " + ", ".join(f"{v}={os.environ.get(v, 'unset')}" for v in THREAD_VARIABLES))
-    print(f"load average before: {_load()} ({os.cpu_count()} cores)")
+    print("threads: " + thread_settings())
+    print(f"load average before: {load_average()} ({os.cpu_count()} cores)")
 
     cases = paper.nonuniformity_cases(mc.MotorcycleParameters.paper())
     speeds = np.linspace(mc.kmh(20.0), mc.kmh(200.0), 50)
@@ -126,7 +121,7 @@ def main(argv=None):
           f"{ratios[-1]:.1f}x; target {TARGET_SPEEDUP:g}x)")
     print(f"  agreement on the looped sets: modal frequencies {err_f:.1e}, RMS {err_r:.1e} of "
           f"each case's peak over speed (target {TARGET_ERROR:g})")
-    print(f"\nload average after: {_load()}")
+    print(f"\nload average after: {load_average()}")
     ok = speedup >= TARGET_SPEEDUP and max(err_f, err_r) <= TARGET_ERROR
     print("targets met" if ok else "TARGET MISSED")
     return 0 if ok else 1

@@ -29,11 +29,12 @@ import time
 import control
 import numpy as np
 
+from _common import THREAD_VARIABLES, load_average
+
 import motocontrol as mc
 
 GROUND = ["zg_r", "zg_f"]
 TARGET = 10.0
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
 def interleaved_times(fns: dict, repeats: int) -> tuple[dict, dict]:
@@ -48,12 +49,6 @@ def interleaved_times(fns: dict, repeats: int) -> tuple[dict, dict]:
     return times, outs
 
 
-def _load() -> str:
-    try:
-        return "/".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:  # pragma: no cover - not on every platform
-        return "unknown"
-
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -66,7 +61,7 @@ def main(argv=None):
     cols = [sys.input_labels.index(n) for n in GROUND]
     sub = sys[:, cols]
     omega = 2 * np.pi * np.logspace(-1, 3, args.n_freq)
-    load_before = _load()
+    load_before = load_average()
 
     # Built once per model (cached), timed apart: the eigendecomposition, and
     # the first call (residues and output map of these outputs and inputs).
@@ -89,7 +84,7 @@ def main(argv=None):
     times, outs = interleaved_times(fns, args.repeats)
     med = {k: statistics.median(v) for k, v in times.items()}
     fast = {k: min(v) for k, v in times.items()}
-    load_after = _load()
+    load_after = load_average()
 
     H, out_names, _ = outs["mc.frf_array"]
     R = np.asarray(outs["control.frequency_response"].frdata)

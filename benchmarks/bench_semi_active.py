@@ -42,6 +42,8 @@ import control  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
+from _common import load_average, thread_settings  # noqa: E402
+
 import motocontrol as mc  # noqa: E402
 from motocontrol import control as cd  # noqa: E402
 from motocontrol import paper  # noqa: E402
@@ -49,14 +51,7 @@ from motocontrol import paper  # noqa: E402
 TARGET_SPEEDUP = 20.0
 TARGET_ERROR = 1e-6
 TIGHT = {"rtol": 1e-10, "atol": 1e-14}
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
-
-def _load() -> str:
-    try:
-        return "/".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:  # pragma: no cover - not on every platform
-        return "unknown"
 
 
 def rel_error(a, b) -> tuple[float, str]:
@@ -89,8 +84,8 @@ def main(argv=None):
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy "
           f"{scipy.__version__}, control {control.__version__}, motocontrol {mc.__version__}")
-    print("threads: " + ", ".join(f"{v}={os.environ.get(v, 'unset')}" for v in THREAD_VARIABLES))
-    print(f"load average before: {_load()} ({os.cpu_count()} cores)")
+    print("threads: " + thread_settings())
+    print(f"load average before: {load_average()} ({os.cpu_count()} cores)")
 
     model = mc.build_model()
     loop = cd.semi_active_skyhook(model)
@@ -134,7 +129,7 @@ def main(argv=None):
               f"({t_ref:.1f} s): {err:.2e} of the peak ({out}; target {TARGET_ERROR:g})")
         err, out = rel_error(results["2 s nonuniformity"]["nlsys"], ref)
         print(f"  nlsys at rtol 1e-4 vs the same: {err:.2e} of the peak ({out})")
-    print(f"\nload average after: {_load()}")
+    print(f"\nload average after: {load_average()}")
     print("targets met" if ok else "TARGET MISSED")
     return 0 if ok else 1
 

@@ -42,30 +42,24 @@ import control  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
+from _common import load_average, thread_settings  # noqa: E402
+
 import motocontrol as mc  # noqa: E402
 from motocontrol.excitation import input_signals  # noqa: E402
 
 TARGET = 5.0
 FS = 2000.0  # sampling rate [Hz]
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
 def _threads() -> str:
     try:
         from threadpoolctl import threadpool_info, threadpool_limits
     except ImportError:
-        return "threadpoolctl not installed; " + ", ".join(
-            f"{v}={os.environ.get(v, 'unset')}" for v in THREAD_VARIABLES)
+        return "threadpoolctl not installed; " + thread_settings()
     threadpool_limits(1)
     return "threadpoolctl: " + ", ".join(
         f"{i['internal_api']} {i['num_threads']} thread(s)" for i in threadpool_info())
 
-
-def _load() -> str:
-    try:
-        return "/".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:  # pragma: no cover - not on every platform
-        return "unknown"
 
 
 def _excitations(params):
@@ -129,7 +123,7 @@ def main(argv=None):
           f"{scipy.__version__}, control {control.__version__}, "
           f"{os.cpu_count()} CPU(s), {platform.machine()}")
     print(f"BLAS threads: {_threads()}")
-    print(f"load average (1/5/15 min) before: {_load()}")
+    print(f"load average (1/5/15 min) before: {load_average()}")
     model = mc.build_model()
     outputs = args.outputs or None
     n_out = len(model.output_names) if outputs is None else len(outputs)
@@ -151,7 +145,7 @@ def main(argv=None):
               f"{'met' if ratio >= TARGET else 'NOT met'}); memory "
               f"{'not above' if mem_ok else 'ABOVE'} forced_response's; "
               f"max output difference / output peak {r['err']:.2e}")
-    print(f"\nload average (1/5/15 min) after: {_load()}")
+    print(f"\nload average (1/5/15 min) after: {load_average()}")
     print("all targets met" if ok else "SOME TARGET NOT MET")
     return 0 if ok else 1
 

@@ -28,15 +28,10 @@ import tempfile
 import time
 from pathlib import Path
 
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+from _common import load_average, thread_settings
+
 TARGET_S = 60.0
 
-
-def _load() -> str:
-    try:
-        return "/".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:  # pragma: no cover - not on every platform
-        return "unknown"
 
 
 def main(argv=None):
@@ -51,9 +46,9 @@ def main(argv=None):
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, motocontrol "
           f"{mc.__version__}, {os.cpu_count()} cores")
-    print("threads: " + ", ".join(f"{v}={os.environ.get(v, 'unset')}" for v in THREAD_VARIABLES)
+    print("threads: " + thread_settings()
           + " (the command's own BLAS; --workers pins one thread per worker)")
-    print(f"load average before: {_load()}")
+    print(f"load average before: {load_average()}")
     times = []
     with tempfile.TemporaryDirectory(prefix="bench-study-") as tmp:
         study_file = Path(tmp) / "example_study.toml"
@@ -72,7 +67,7 @@ def main(argv=None):
           f"{args.repeats} {med:.1f} s (fastest {min(times):.1f} s), {size / 1e6:.0f} MB "
           f"written; {1e6 * med / 100_000:.0f} us per sample with every study")
     print(f"target under {TARGET_S:.0f} s: {'met' if med < TARGET_S else 'MISSED'}")
-    print(f"load average after: {_load()}")
+    print(f"load average after: {load_average()}")
     return 0
 
 

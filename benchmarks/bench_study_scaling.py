@@ -31,17 +31,12 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+from _common import load_average, thread_settings  # noqa: E402
+
 import motocontrol as mc  # noqa: E402
 from motocontrol import study  # noqa: E402
 
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
-
-def _load() -> str:
-    try:
-        return "/".join(f"{x:.2f}" for x in os.getloadavg())
-    except OSError:  # pragma: no cover - not on every platform
-        return "unknown"
 
 
 def run(n: int, **engine):
@@ -65,8 +60,8 @@ def main(argv=None):
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, dask {dask.__version__}, "
           f"distributed {distributed.__version__}, motocontrol {mc.__version__}")
-    print("threads: " + ", ".join(f"{v}={os.environ.get(v, 'unset')}" for v in THREAD_VARIABLES))
-    print(f"load average before: {_load()} ({os.cpu_count()} cores)")
+    print("threads: " + thread_settings())
+    print(f"load average before: {load_average()} ({os.cpu_count()} cores)")
     engines = {"in-process": {}, "1 worker": {"workers": 1}, "2 workers": {"workers": 2}}
     times = {k: [] for k in engines}
     ref = None
@@ -88,7 +83,7 @@ def main(argv=None):
               f"speed-up over in-process {base / med:.2f}x")
     w1, w2 = (statistics.median(times[k]) for k in ("1 worker", "2 workers"))
     print(f"  scaling 1 -> 2 workers: {w1 / w2:.2f}x; results identical on every engine")
-    print(f"\nload average after: {_load()}")
+    print(f"\nload average after: {load_average()}")
     return 0
 
 
