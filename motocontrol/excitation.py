@@ -69,6 +69,7 @@ __all__ = [
     "OutOfRoundness",
     "out_of_roundness_delta_r",
     "out_of_roundness_harmonics",
+    "out_of_roundness_lines",
     "RoadProfile",
     "as_excitation_list",
     "input_signals",
@@ -777,9 +778,7 @@ class OutOfRoundness(Excitation):
             ``n_harmonics + 1`` lines ``(2 k, {"F_t*": (k_v + m_T Omega^2) c_k})``
             [N] (Eq 28, :meth:`delta_r_harmonics`), the constant part first.
         """
-        s = self.suffix
-        g = getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * spin**2  # Eq 28
-        return [(2 * k, {f"F_t{s}": g * ck}) for k, ck in enumerate(self._delta_r_lines)]
+        return out_of_roundness_lines(params, self.suffix, spin, self._delta_r_lines)
 
 
 def out_of_roundness_delta_r(a, b, angle) -> np.ndarray:
@@ -824,6 +823,38 @@ def out_of_roundness_delta_r(a, b, angle) -> np.ndarray:
         root = np.sqrt(r * r * cf * cf + sf * sf)  # sqrt(D)/a, in [1/2, 1]
         out[far] = a[far] * (r * (1.0 - r) * (1.0 + r) * cf * cf / (root * (1.0 + root)))
     return out[()] if out.ndim == 0 else out
+
+
+def out_of_roundness_lines(params, suffix: str, spin, harmonics) -> list[tuple[int, dict]]:
+    """The ring-force lines of Eq 28 from the harmonics of Delta R, vectorized.
+
+    ``F = (k_v + m_T Omega^2) Delta R``: line ``k`` at ``2 k Omega`` has the
+    amplitude ``(k_v + m_T Omega^2) c_k`` [N] on ``F_t*``.
+    :meth:`OutOfRoundness.lines` is this for one tire; a batch of tires
+    passes one row of harmonics per set.
+
+    Parameters
+    ----------
+    params : MotorcycleParameters or object
+        The tire's ``k_vr``/``k_vf`` [N/m] and ``m_tr``/``m_tf`` [kg]
+        (floats or arrays broadcasting with ``spin``).
+    suffix : {"r", "f"}
+        The wheel.
+    spin : float or numpy.ndarray
+        Spin rate Omega [rad/s].
+    harmonics : array_like
+        ``c_0, c_1, ...`` [m] along the last axis
+        (:func:`out_of_roundness_harmonics`); the other axes broadcast with
+        ``spin``.
+
+    Returns
+    -------
+    list of (int, dict)
+        ``(2 k, {"F_t*": amplitude})`` per harmonic, the constant part first.
+    """
+    g = getattr(params, f"k_v{suffix}") + getattr(params, f"m_t{suffix}") * spin**2  # Eq 28
+    c = np.asarray(harmonics)
+    return [(2 * k, {f"F_t{suffix}": g * c[..., k]}) for k in range(c.shape[-1])]
 
 
 def out_of_roundness_harmonics(a, b, n_harmonics: int = 8) -> np.ndarray:

@@ -42,7 +42,8 @@ import scipy.stats
 
 from .._validate import count, real_array, wheel_suffix
 from ..batch import ModelBatch, combine_steady_states
-from ..excitation import Eccentricity, Excitation, MassImbalance, out_of_roundness_harmonics
+from ..excitation import (Eccentricity, Excitation, MassImbalance, out_of_roundness_harmonics,
+                          out_of_roundness_lines)
 from ..limits import IMBALANCE_FRACTION, RUNOUT_FRACTION
 from ..parameters import MotorcycleParameters
 from ..ride import exposure_below, steady_comfort
@@ -378,7 +379,7 @@ def evaluate_chunk(spec: dict, part, draws: list, offset: int) -> tuple:
     states = []
     for x, (a, t) in zip(spec["nonuniformities"], draws):
         if x.kind == "out_of_roundness":  # not linear in a - b: each sample's own lines
-            _check_bounds(batch, x, None, a, offset)
+            _check_bounds(batch, x, a, offset)
             lines = _SampledOutOfRoundness(x.wheel, a, t, batch.column(f"R_{wheel_suffix(x.wheel)}"))
             states.append(batch.steady_state(lines, spec["speeds"], names))
             continue
@@ -387,15 +388,14 @@ def evaluate_chunk(spec: dict, part, draws: list, offset: int) -> tuple:
             template, w = MassImbalance(ref, x.wheel), (a / ref) * np.exp(1j * t)
         else:  # lines proportional to Z e^{-j alpha}
             template, w = Eccentricity(ref, x.wheel), (a / ref) * np.exp(-1j * t)
-        _check_bounds(batch, x, template, a, offset)
+        _check_bounds(batch, x, a, offset)
         states.append(batch.steady_state(template, spec["speeds"], names).scaled(w))
     comfort = steady_comfort(combine_steady_states(states), point=spec["point"],
                              kind=spec["kind"], weighting=spec["weighting"])
     return comfort.a_w, comfort.exposure_h, comfort.relation
 
 
-def _check_bounds(batch: ModelBatch, x: Nonuniformity, template, amp: np.ndarray,
-                  offset: int) -> None:
+def _check_bounds(batch: ModelBatch, x: Nonuniformity, amp: np.ndarray, offset: int) -> None:
     """Each drawn amplitude against its sample's physical bound, naming the sample."""
     s = wheel_suffix(x.wheel)
     columns = SimpleNamespace(**{f: batch.column(f) for f in (f"m_w{s}", f"m_t{s}", f"R_{s}")})
@@ -404,11 +404,11 @@ def _check_bounds(batch: ModelBatch, x: Nonuniformity, template, amp: np.ndarray
         what = (f"out-of-roundness a - b [m] above RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the "
                 f"{x.wheel} tire radius R_{s} (b = R_{s})")
     elif x.kind == "imbalance":
-        limit = template.limit(columns)  # the excitation's own bound (its check_fit)
+        limit = MassImbalance(0.0, x.wheel).limit(columns)  # the bound its check_fit uses
         what = (f"imbalance mass [kg] above IMBALANCE_FRACTION = {IMBALANCE_FRACTION:g} of the "
                 f"{x.wheel} tire-wheel mass m_w{s} + m_t{s}")
     else:
-        limit = template.limit(columns)
+        limit = Eccentricity(0.0, x.wheel).limit(columns)
         what = (f"run-out [m] above RUNOUT_FRACTION = {RUNOUT_FRACTION:g} of the {x.wheel} "
                 f"tire radius R_{s}")
     bad = amp > limit
@@ -434,13 +434,12 @@ class _SampledOutOfRoundness(Excitation):
         self.wheel = wheel
         c = out_of_roundness_harmonics(R + d, R)  # (rows, harmonics)
         k = np.arange(c.shape[1])
-        self._c = c * np.exp(-2j * k[None, :] * phi[:, None])
+        # (rows, 1, harmonics): a row per set, broadcasting with the speeds
+        self._c = (c * np.exp(-2j * k[None, :] * phi[:, None]))[:, None, :]
 
     def signals(self, params, speed, timepts):
         raise ValueError("a batch's per-set out-of-roundness has spectral lines only; the time "
                          "response of one tire takes OutOfRoundness(a, b, wheel)")
 
     def lines(self, params, spin):
-        s = self.suffix
-        g = getattr(params, f"k_v{s}") + getattr(params, f"m_t{s}") * spin**2  # Eq 28
-        return [(2 * k, {f"F_t{s}": g * self._c[:, k:k + 1]}) for k in range(self._c.shape[1])]
+        return out_of_roundness_lines(params, self.suffix, spin, self._c)
