@@ -44,7 +44,6 @@ of the tire radius) keeps the exposure, that bound is the limit.
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -52,7 +51,7 @@ import numpy as np
 from .._validate import positive_finite, real_array, wheel_suffix
 from ..batch import BatchSteadyState, ModelBatch, combine_steady_states
 from ..excitation import Eccentricity, MassImbalance, OutOfRoundness
-from ..limits import IMBALANCE_FRACTION, RUNOUT_FRACTION
+from ..limits import RUNOUT_FRACTION
 from ..model import MotorcycleModel, check_model
 from ..ride import exposure_below, steady_comfort
 from ..signals import point_outputs
@@ -288,13 +287,10 @@ def tolerance_spec(model: MotorcycleModel, *, speeds, exposure_h: float = 8.0,
     for w in sides:
         s = wheel_suffix(w)
         for k in kinds:
-            if k == "imbalance":
-                bound = IMBALANCE_FRACTION * (getattr(p, f"m_w{s}") + getattr(p, f"m_t{s}"))
-                ref = batch.steady_state(MassImbalance(bound, w), U, names)
-                lines.append(lambda x, ref=ref, b=bound: ref.scaled(np.array([x / b])))
-            elif k == "runout":
-                bound = RUNOUT_FRACTION * getattr(p, f"R_{s}")
-                ref = batch.steady_state(Eccentricity(bound, w), U, names)
+            if k in ("imbalance", "runout"):  # one line, linear in the amplitude
+                cls = MassImbalance if k == "imbalance" else Eccentricity
+                bound = cls(0.0, w).limit(p)  # the bound its check_fit uses
+                ref = batch.steady_state(cls(bound, w), U, names)
                 lines.append(lambda x, ref=ref, b=bound: ref.scaled(np.array([x / b])))
             else:
                 R = getattr(p, f"R_{s}")
@@ -359,6 +355,4 @@ def _largest(ok, bound: float) -> float:
             good = mid
         else:
             bad = mid
-    if not math.isfinite(good):
-        raise ValueError("tolerance search did not converge")
     return good
