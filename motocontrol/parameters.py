@@ -135,6 +135,36 @@ def read_text_file(path: Path, what: str, limit: int = MAX_FILE_BYTES) -> str:
                          f"{exc.start} (line {line}) cannot be decoded") from None
 
 
+def parse_toml(text: str, where: str) -> dict:
+    """A TOML document, its errors naming where it came from.
+
+    Parameters
+    ----------
+    text : str
+        The TOML text (e.g. from :func:`read_text_file`).
+    where : str
+        What errors call it (``"study file 'x.toml'"``).
+
+    Returns
+    -------
+    dict
+        The document.
+
+    Raises
+    ------
+    ValueError
+        ``"<where> is not valid TOML: ..."`` for a syntax error;
+        ``"<where>: ..."`` for a value Python cannot hold (an integer of more
+        than 4300 digits).
+    """
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{where} is not valid TOML: {exc}") from None
+    except ValueError as exc:  # e.g. an integer too long to convert
+        raise ValueError(f"{where}: {exc}") from None
+
+
 @dataclass(frozen=True)
 class ParameterInfo:
     """Unit, description and validation rule of one parameter.

@@ -53,15 +53,9 @@ from __future__ import annotations
 
 import math
 import numbers
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised on Python 3.10 only
-    import tomli as tomllib
 
 __all__ = ["ExcitationSpec", "Study", "parse_option", "read_study", "build_excitation",
            "EXCITATION_TYPES", "STUDY_KEYS"]
@@ -294,17 +288,12 @@ def read_study(path: str | Path) -> Study:
     FileNotFoundError, ValueError, TypeError
         With the file name and the offending key.
     """
-    from ..parameters import read_text_file
+    from ..parameters import parse_toml, read_text_file
 
     path = Path(path)
     text = read_text_file(path, "study file")  # a small regular UTF-8 file, errors naming it
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"study file {str(path)!r} is not valid TOML: {exc}") from None
-    except ValueError as exc:  # e.g. an integer too long to convert
-        raise ValueError(f"study file {str(path)!r}: {exc}") from None
     where = f"study file {str(path)!r}"
+    doc = parse_toml(text, where)
     unknown = [k for k in doc if k not in STUDY_KEYS]
     if unknown:
         raise TypeError(f"{where}: unknown key(s) {unknown}; known keys are: "

@@ -92,18 +92,13 @@ from pathlib import Path
 import numpy as np
 
 from ..model import COUPLINGS, build_model
-from ..parameters import MotorcycleParameters, read_text_file
-from ..units import kmh
+from ..parameters import MotorcycleParameters, parse_toml, read_text_file
+from ..units import kmh, to_kmh
 from .distributions import NONUNIFORMITY_KINDS, SAMPLING_METHODS, Nonuniformity, Normal, Uniform
 from .montecarlo import BOUNDARIES_H, MonteCarlo, monte_carlo
 from .mounting import Mounting, match_mounting
 from .sensitivities import Sensitivity, sensitivity
 from .tolerance import TOLERANCE_KINDS, ToleranceSpec, tolerance_spec
-
-try:  # Python 3.11+
-    import tomllib
-except ModuleNotFoundError:  # pragma: no cover - Python 3.10
-    import tomli as tomllib
 
 __all__ = ["StudyPlan", "StudyResults", "read_plan", "parse_plan", "run_plan",
            "example_plan_text", "PLAN_KEYS", "STUDY_SECTIONS"]
@@ -128,8 +123,6 @@ _EXAMPLE = "example_study.toml"
 #: The most sample x speed results a study file may ask of a Monte Carlo (the
 #: per-sample table of 5e7 rows is about 8 GB in memory as it is written).
 _MAX_RESULTS = 50_000_000
-#: The most samples (with one speed).
-_MAX_SAMPLES = _MAX_RESULTS
 _FIELDS = tuple(f.name for f in dataclasses.fields(MotorcycleParameters))
 
 
@@ -259,12 +252,7 @@ def parse_plan(text: str, *, source: str = "<text>", base_dir=".") -> StudyPlan:
         and the key.
     """
     where = f"study file {source!r}"
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"{where} is not valid TOML: {exc}") from None
-    except ValueError as exc:  # e.g. an integer too long to convert
-        raise ValueError(f"{where}: {exc}") from None
+    doc = parse_toml(text, where)
     _keys(doc, "", where)
     description = doc.get("description", "")
     if not isinstance(description, str):
@@ -453,7 +441,7 @@ def _speeds(table, where: str) -> np.ndarray:
         raise ValueError(f"{where}: speeds [km/h] must be positive, got {v[v <= 0][0]:g}")
     from ..limits import MAX_SPEED
 
-    top = MAX_SPEED * 3.6
+    top = to_kmh(MAX_SPEED)
     if np.any(v > top):
         raise ValueError(f"{where}: speeds [km/h] must be at most {top:g} km/h (MAX_SPEED), "
                          f"got {v.max():g}")
@@ -536,10 +524,6 @@ def _monte_carlo(table, where: str, params) -> dict:
         raise ValueError(f"{where}: method must be one of {', '.join(map(repr, SAMPLING_METHODS))}"
                          f", got {method!r}")
     kw["method"] = method
-    if kw["n"] > _MAX_SAMPLES:
-        raise ValueError(f"{where}: samples = {kw['n']} is more than this command holds in "
-                         f"memory ({_MAX_SAMPLES:.0e}); split the study into seeds, or run it "
-                         f"from Python with study.monte_carlo on a Dask cluster")
     if method == "sobol" and kw["n"] & (kw["n"] - 1):
         raise ValueError(f"{where}: samples must be a power of two for method = \"sobol\", got "
                          f"{kw['n']}")
@@ -557,10 +541,9 @@ def _monte_carlo(table, where: str, params) -> dict:
     spread = table.get("parameters", {})
     if not isinstance(spread, dict):
         raise TypeError(f"{where}: parameters must be a table of distributions")
-    fields = {f.name for f in dataclasses.fields(MotorcycleParameters)}
     dists = {}
     for name, value in spread.items():
-        if name not in fields:
+        if name not in _FIELDS:
             raise ValueError(f"{where}, parameters: {_unknown_field(name)}")
         d = _distribution(value, f"{where}, parameters", name)
         if d is None:
@@ -680,11 +663,12 @@ _SECTIONS = {"monte_carlo": _monte_carlo, "sensitivity": _sensitivity,
 
 
 def _check_measure(plan: StudyPlan, where: str) -> None:
-    """The comfort measure, and the Monte Carlo on one sample, before anything long runs.
+    """The comfort measure, and the Monte Carlo on one sample, before anything runs.
 
-    A bad point, boundary kind or weighting, or a distribution the model
-    refuses at its first draw, fails at once naming the file; the studies
-    check the rest as they run (:func:`run_plan` names the table).
+    The sections' own values are checked as they are read; this checks what
+    needs the model: the point, boundary kind and weighting on a one-set
+    batch, and the Monte Carlo's distributions on its first draw (a sample
+    drawn later beyond its bound is reported by the run, naming the table).
     """
     from ..batch import ModelBatch
     from ..excitation import MassImbalance
