@@ -13,11 +13,12 @@ import difflib
 import json
 import math
 import re
+import shutil
 import sys
 from pathlib import Path
 from typing import Sequence
 
-__all__ = ["UsageError", "Terminated", "OUT_HINT", "SHIPPED_PARAMS", "load_params", "build_cli_model",
+__all__ = ["Progress", "UsageError", "Terminated", "OUT_HINT", "SHIPPED_PARAMS", "load_params", "build_cli_model",
            "add_model_options", "add_out_option", "add_excitation_options", "library_choice",
            "positive", "speed_ms", "status", "to_json", "write_csv",
            "check_names", "suggest", "out_stage", "written", "unit_suffix", "with_unit", "paren",
@@ -722,3 +723,49 @@ def build_excitations(specs, params, speed=None, duration=None):
     from .studyfile import build_excitation
 
     return [build_excitation(s, params, speed, duration) for s in specs]
+
+
+class Progress:
+    """Progress display on a stream: a one-line bar on a terminal, plain lines otherwise.
+
+    Call it as ``progress(step, total, message)`` (the ``progress`` callback
+    of :func:`motocontrol.report.reproduce_paper`, and of the Monte Carlo's
+    chunks in ``motocontrol study``); :meth:`close` ends the bar's line.
+
+    Parameters
+    ----------
+    stream : file-like, optional
+        Where to write (default ``sys.stderr``).
+    prefix : str
+        What starts each plain line (the command).
+    """
+
+    def __init__(self, stream=None, prefix: str = "motocontrol paper"):
+        self.stream = sys.stderr if stream is None else stream
+        self.prefix = prefix
+        isatty = getattr(self.stream, "isatty", None)
+        self.tty = bool(isatty and isatty())
+        self._open = False
+
+    def __call__(self, step: int, total: int, message: str) -> None:
+        total = max(int(total), 1)
+        step = min(max(int(step), 0), total)
+        message = " ".join(str(message).split())
+        if self.tty:
+            width = shutil.get_terminal_size((80, 20)).columns
+            bar_w = 24
+            done = round(bar_w * step / total)
+            line = f"[{'#' * done}{'-' * (bar_w - done)}] {step}/{total} {message}"
+            line = line[: max(width - 1, 10)]
+            self.stream.write("\r" + line.ljust(max(width - 1, 10)))
+            self._open = True
+        else:
+            self.stream.write(f"{self.prefix}: [{step}/{total}] {message}\n")
+        self.stream.flush()
+
+    def close(self) -> None:
+        """End the progress bar's line (nothing to do for plain lines)."""
+        if self._open:
+            self.stream.write("\n")
+            self.stream.flush()
+            self._open = False

@@ -4,13 +4,10 @@ from __future__ import annotations
 
 import argparse
 import os
-import shutil
-import sys
 
-from .common import OUT_HINT, add_model_options, load_params
+from .common import OUT_HINT, Progress, add_model_options, load_params
 
-__all__ = ["add_arguments", "run", "Progress",
-           "DEFAULT_OUT"]
+__all__ = ["add_arguments", "run", "DEFAULT_OUT"]
 
 NAME = "paper"
 HELP = "reproduce the paper: every table and figure, and a report"
@@ -36,52 +33,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", metavar="DIR", default=DEFAULT_OUT,
                    help=f"folder for the report (default ./{DEFAULT_OUT}; must not exist or "
                         f"be empty: to run again, delete it or pass another --out DIR)")
-
-
-class Progress:
-    """Progress display on a stream: a one-line bar on a terminal, plain lines otherwise.
-
-    Call it as ``progress(step, total, message)`` (the ``progress`` callback
-    of :func:`motocontrol.report.reproduce_paper`); :meth:`close` ends the
-    bar's line.
-
-    Parameters
-    ----------
-    stream : file-like, optional
-        Where to write (default ``sys.stderr``).
-    prefix : str
-        What starts each plain line (the command).
-    """
-
-    def __init__(self, stream=None, prefix: str = "motocontrol paper"):
-        self.stream = sys.stderr if stream is None else stream
-        self.prefix = prefix
-        isatty = getattr(self.stream, "isatty", None)
-        self.tty = bool(isatty and isatty())
-        self._open = False
-
-    def __call__(self, step: int, total: int, message: str) -> None:
-        total = max(int(total), 1)
-        step = min(max(int(step), 0), total)
-        message = " ".join(str(message).split())
-        if self.tty:
-            width = shutil.get_terminal_size((80, 20)).columns
-            bar_w = 24
-            done = round(bar_w * step / total)
-            line = f"[{'#' * done}{'-' * (bar_w - done)}] {step}/{total} {message}"
-            line = line[: max(width - 1, 10)]
-            self.stream.write("\r" + line.ljust(max(width - 1, 10)))
-            self._open = True
-        else:
-            self.stream.write(f"{self.prefix}: [{step}/{total}] {message}\n")
-        self.stream.flush()
-
-    def close(self) -> None:
-        """End the progress bar's line (nothing to do for plain lines)."""
-        if self._open:
-            self.stream.write("\n")
-            self.stream.flush()
-            self._open = False
 
 
 def _command(params_path, coupling):

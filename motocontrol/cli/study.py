@@ -13,7 +13,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from .common import OUT_HINT, UsageError, add_out_option
+from .common import OUT_HINT, Progress, UsageError, add_out_option
 
 __all__ = ["add_arguments", "run"]
 
@@ -110,7 +110,6 @@ def run(args: argparse.Namespace) -> int:
     from .._staging import check_out_dir
     from ..report.study import write_study
     from ..study.plan import read_plan, run_plan
-    from .paper import Progress
 
     check_out_dir(args.out, name="--out", hint=OUT_HINT)  # before the work: a full folder fails at once
     plan = read_plan(args.file)
