@@ -88,6 +88,12 @@ def _public_callables():
 CALLABLES = dict(_public_callables())
 
 
+@functools.lru_cache(maxsize=None)
+def _doc(func) -> FunctionDoc:
+    """The numpydoc reading of a docstring, once per function (the checks only read it)."""
+    return FunctionDoc(func)
+
+
 def _returns_a_value(func) -> bool:
     try:
         src = textwrap.dedent(inspect.getsource(func))
@@ -127,7 +133,7 @@ def test_there_are_callables_to_check():
 def test_every_parameter_and_the_return_are_documented(name):
     func = CALLABLES[name]
     assert func.__doc__, f"{name} has no docstring"
-    doc = FunctionDoc(func)
+    doc = _doc(func)
     params = [p for p in inspect.signature(func).parameters.values()
               if p.name not in ("self", "cls")]
     documented = _documented(doc)
@@ -160,7 +166,7 @@ def _owner(name):
 
 @pytest.mark.parametrize("name", ENTRY_POINTS)
 def test_entry_points_have_see_also(name):
-    assert FunctionDoc(CALLABLES[name])["See Also"], f"{name} has no See Also section"
+    assert _doc(CALLABLES[name])["See Also"], f"{name} has no See Also section"
 
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -200,7 +206,7 @@ def test_the_citation_check_finds_what_it_must():
 # ------------------------------------------------------------------ Raises
 def _documented_raises(func) -> list[str]:
     names = []
-    for r in FunctionDoc(func)["Raises"]:
+    for r in _doc(func)["Raises"]:
         names += [n.strip() for n in r.type.split(",") if n.strip()]
     return names
 
@@ -337,7 +343,7 @@ def _is_covered(name: str, possible: set, scope: dict) -> bool:
 
 
 @pytest.mark.parametrize("name", sorted(n for n, f in CALLABLES.items() if f.__doc__
-                                        and FunctionDoc(f)["Raises"]))
+                                        and _doc(f)["Raises"]))
 def test_every_documented_exception_can_be_raised(name):
     # what a Raises section names is raised by the function, or by what it calls
     # (their own Raises sections, followed through the package)
@@ -380,11 +386,11 @@ MODULE_DOCSTRING_LINES = 40
 def test_module_docstrings_are_short_and_cite_no_test_or_benchmark():
     long_, cited = [], []
     for path in sorted((ROOT / "motocontrol").rglob("*.py")):
-        text = path.read_text(encoding="utf-8")
-        doc = ast.get_docstring(ast.parse(text)) or ""
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        doc = ast.get_docstring(tree) or ""
         if doc.count("\n") + 1 > MODULE_DOCSTRING_LINES:
             long_.append(f"{path.relative_to(ROOT)}: {doc.count(chr(10)) + 1} lines")
-        for node in ast.walk(ast.parse(text)):
+        for node in ast.walk(tree):
             if isinstance(node, (ast.Module, ast.FunctionDef, ast.ClassDef,
                                  ast.AsyncFunctionDef)):
                 d = ast.get_docstring(node) or ""
