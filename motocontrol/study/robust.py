@@ -1384,16 +1384,19 @@ def _grid(A: np.ndarray, points: int) -> np.ndarray:
     return np.unique(np.asarray(out))
 
 
-def _grid_mu(ch: _MuChannel, grid: np.ndarray, first=None) -> tuple[float, float]:
+def _grid_mu(ch: _MuChannel, grid: np.ndarray, first=None,
+             floor: float = 0.0) -> tuple[float, float | None]:
     """The largest D-G mu bound over the grid and its frequency.
 
     A frequency whose scaled norm (an upper bound of its D-G bound) is below
     the largest bound found so far is skipped, as is one whose LMI is
     feasible at that level. ``first`` (a grid frequency, the likely peak) is
-    bounded first.
+    bounded first. Bounds below ``floor`` are not needed (the margin is
+    capped at ``1 / floor``): where every frequency is proven below it, the
+    result is ``(floor, None)`` without bisecting any.
     """
     sig = np.array([ch.scaled_norm(w) for w in grid])
-    best, where = 0.0, float(grid[0])
+    best, where = float(floor), None
     order = list(np.argsort(-sig))
     if first is not None:
         i = int(np.argmin(np.abs(grid - first)))
@@ -1851,9 +1854,12 @@ def robust_stability(params: MotorcycleParameters, controller, box: Mapping | Un
     if crossing is not None:  # where the witness's pole crosses: the peak of its direction
         grid = np.unique(np.append(grid, crossing))
     ch = _MuChannel(sym, grid)
-    gamma_grid, peak = _grid_mu(ch, grid, crossing) if ch.r else (0.0, 0.0)
+    # the margin is capped at beta_max: mu bounds below 1 / cap are not bisected
+    gamma_grid, peak = _grid_mu(ch, grid, crossing, 1.0 / cap) if ch.r else (0.0, None)
     beta_grid = min(cap, 1.0 / gamma_grid) if gamma_grid > 0 else cap
-    level = max(gamma_grid * (1 + _LEVEL_ROOM), 1.0 / cap)
+    at = (f"peak at {peak:.6g} rad/s" if peak is not None
+          else f"every grid bound below 1/beta_max = {1.0 / cap:.6g}")
+    level = max(gamma_grid * (1 + _LEVEL_ROOM), 1.0 / cap) if peak is not None else 1.0 / cap
     gamma, switches, why = _certify(ch, level, max_intervals) if ch.r else (level, (), None)
     symmetric = bool(np.all(up == down))
     where = "" if symmetric else (" (for the box symmetric about the nominal bike that contains "
@@ -1865,12 +1871,12 @@ def robust_stability(params: MotorcycleParameters, controller, box: Mapping | Un
                                f"upper bound {upper:.9g} (internal inconsistency)")
         method = (f"{len(names)} parameters: mixed-mu D-G certificates on the whole frequency "
                   f"axis{where}, {len(switches) + 1} certificate(s); grid bound "
-                  f"{beta_grid:.7g} (peak at {peak:.6g} rad/s); {evaluated} bikes sampled")
+                  f"{beta_grid:.7g} ({at}); {evaluated} bikes sampled")
         guaranteed, label = True, _LABEL_CERT
     else:
         lower, guaranteed, label = beta_grid, False, _LABEL_GRID
         method = (f"{len(names)} parameters: no proof of the lower bound ({why}); lower is the "
-                  f"grid's mu bound{where} (peak at {peak:.6g} rad/s); {evaluated} bikes sampled")
+                  f"grid's mu bound{where} ({at}); {evaluated} bikes sampled")
     if upper is None:
         method += f"; no unstable bike up to beta = {cap:.6g}"
     return RobustStability(tuple(names), box, float(lower), upper, witness, guaranteed, label,
