@@ -27,6 +27,10 @@ from numpydoc.docscrape import FunctionDoc
 
 import motocontrol
 
+# In parallel runs one worker runs these tests: they share one numpydoc reading and
+# one parse of each function (cached).
+pytestmark = pytest.mark.xdist_group("test_docstrings.py")
+
 ENTRY_POINTS = ["motocontrol.model.build_model", "motocontrol.modal.modal_table",
                 "motocontrol.frequency.frf", "motocontrol.reduction.reduce_system",
                 "motocontrol.wheelbase.wheelbase_frf",

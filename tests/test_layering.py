@@ -40,6 +40,9 @@ from pathlib import Path
 
 import pytest
 
+# In parallel runs the tests share one parse of every module (cached): one worker runs them.
+pytestmark = pytest.mark.xdist_group("test_layering.py")
+
 PACKAGE = Path(__file__).resolve().parent.parent / "motocontrol"
 
 LAYERS = ("core", "standards", "ride", "control", "study", "paper", "report", "cli")
