@@ -406,6 +406,8 @@ def test_comparison_plot_is_a_control_plot(model, loops):
     assert travel == [1e3 * max(comp.select("passive", f"ISO 8608 class {c}", 50.0)[0]
                                 .travel_rms) for c in "BC"]
     assert [t.get_text() for t in cp.legend.get_texts()] == ["passive", "skyhook", "lqr"]
+    # laid out by tight_layout, no engine left: savefig draws the figure once
+    assert cp.figure.get_layout_engine() is None
     with pytest.raises(ValueError, match="unknown quantity"):
         comp.plot("comfort")
     with pytest.raises(ValueError, match="nothing to draw"):

@@ -350,6 +350,7 @@ def test_lqr_tradeoff_buys_comfort_with_the_comfort_weight(model):
     cp = tr.plot()
     assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (1, 2)
     np.testing.assert_allclose(cp.lines[0, 0][0].get_ydata(), df.a_w_m_s2)
+    assert cp.figure.get_layout_engine() is None  # laid out once: savefig draws once
     import matplotlib.pyplot as plt
 
     plt.close(cp.figure)

@@ -401,6 +401,9 @@ class Comparison:
         if title:
             fig.suptitle(title)
         fig.tight_layout()
+        # Laid out: drop the engine tight_layout leaves (a placeholder), for which
+        # savefig would still run a layout draw of its own before drawing.
+        fig.set_layout_engine(None)
         return control.ControlPlot(lines, axes, fig, legend=legend)
 
 

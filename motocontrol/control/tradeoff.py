@@ -107,6 +107,9 @@ class LQRTradeoff:
         fig.suptitle(f"LQR comfort weight trade-off: ISO 8608 class {self.road_class}, "
                      f"{self.speed * 3.6:.0f} km/h")
         fig.tight_layout()
+        # Laid out: drop the engine tight_layout leaves (a placeholder), for which
+        # savefig would still run a layout draw of its own before drawing.
+        fig.set_layout_engine(None)
         return control.ControlPlot(lines, axs, fig, legend=legend)
 
 
