@@ -21,10 +21,11 @@ import control
 import numpy as np
 
 from .. import standards
+from .._grid import trapezoid
 from .._text import text_table
-from ..systems import as_ride_system
+from .._validate import check_finite_result
 from ..model import MotorcycleModel, check_model
-from ..ride import road_response
+from ..ride.road import road_spectra
 from ..simulation import line_spectrum_rms, line_spectrum_waveform
 from ..units import kmh
 from ._checks import gain
@@ -434,24 +435,6 @@ def _print_progress(step: int, total: int, message: str) -> None:
     print(f"[{step + 1}/{total}] {message}", file=sys.stderr, flush=True)
 
 
-def _road_mean_power(loop, rr, U) -> tuple:
-    """Mean ``u defl'`` (rear, front) [W] of a linear loop on a random road.
-
-    The integral of the one-sided cross-spectrum ``Re(H_u conj(H_v)) G`` on
-    the grid of the road response ``rr`` (the same exact wheelbase delay,
-    the rear tire seeing the front's road ``p / U`` later).
-    """
-    f = rr.frequencies_hz
-    w = 2 * np.pi * f
-    # per metre of road, whatever the loop's realization (position or
-    # velocity inputs) and time base (a sampled-data loop at its samples)
-    H = as_ride_system(loop).frf(w, ["u_r", "u_f", "defl_r_dot", "defl_f_dot"], ["zg_r", "zg_f"])
-    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * loop.model.params.p / U)[None, :]
-    G = standards.road_temporal_psd(f, rr.road_class, U)
-    cross = np.real(Hs[:2] * np.conj(Hs[2:])) * G[None, :]
-    return tuple(float(v) for v in 0.5 * ((cross[:, 1:] + cross[:, :-1]) * np.diff(f)).sum(axis=1))
-
-
 def _stroke_share(loop, defl, sd=None) -> tuple:
     """Share of the time beyond the loop's stroke limit (rear, front) [-].
 
@@ -539,14 +522,24 @@ def _row(loop, cond, v, a_w, travel, tire, force, method, lift, power, stroke,
 
 
 def _road_row(loop, cond, v, road_class, loads) -> ComparisonRow:
-    """A linear loop on a random road, in closed form."""
+    """A linear loop on a random road, in closed form, from one frequency response.
+
+    The integrals of :func:`~motocontrol.road_response` on its grid (the
+    exact wheelbase delay): the Wk-weighted saddle ``a_w``, the RMS of
+    the row outputs, and the mean ``u defl'`` (rear, front) [W], the
+    integral of the one-sided cross-spectrum ``Re(H_u conj(H_v)) G``.
+    """
     U = kmh(v)
-    a_w = road_response(loop, road_class, U, ["z_saddle_ddot"], weighting="Wk").rms[0]
-    rr = road_response(loop, road_class, U, _ROW_OUTPUTS)
-    r = rr.rms
+    f, Hs, G, _, _ = road_spectra(loop, road_class, U, ["z_saddle_ddot"] + _ROW_OUTPUTS)
+    wk = standards.weighting_response("Wk", 2 * np.pi * f)
+    a_w = np.sqrt(trapezoid(np.abs(Hs[0] * wk) ** 2 * G, f))
+    r = np.sqrt(trapezoid(np.abs(Hs[1:]) ** 2 * G[None, :], f))
+    power = trapezoid(np.real(Hs[5:7] * np.conj(Hs[7:9])) * G[None, :], f)
+    check_finite_result(np.concatenate([[a_w], r, power]), "road RMS",
+                        f"class {road_class} at U = {U:g} m/s")
     lift = [0.5 * erfc(n / (sqrt(2) * sd)) if sd > 0 else 0.0 for n, sd in zip(loads, r[2:4])]
     return _row(loop, cond, v, a_w, r[:2], r[2:4], r[4:6], "closed form", lift,
-                _road_mean_power(loop, rr, U), _stroke_share(loop, None, r[:2]), loads)
+                tuple(float(p) for p in power), _stroke_share(loop, None, r[:2]), loads)
 
 
 def _periodic_row(loop, label, v, excitation, loads) -> ComparisonRow:

@@ -213,6 +213,78 @@ def _eigenvalues(system, params=None) -> np.ndarray:
     return lam
 
 
+def road_spectra(model, road_class: str, speed: float, outputs: Sequence[str], *,
+                 n_range=standards.ISO8608_N_RANGE, frequencies_hz=None, params=None) -> tuple:
+    """The complex road-to-output responses and the road PSD of :func:`road_response`.
+
+    On :func:`road_response`'s integration grid: ``Hs = H_f + H_r exp(-j
+    omega p / U)`` of each output per metre of road height (the rear tire
+    seeing the front's road ``p / U`` later), unweighted, and the road's
+    one-sided temporal PSD ``G``. An output's mean square is the trapezoidal
+    integral of ``|Hs|^2 G`` over the grid; two outputs' cross-spectrum is
+    ``Hs_u conj(Hs_v) G``. For several figures of one system and road from
+    one frequency response (:func:`motocontrol.control.compare_controllers`).
+
+    Parameters
+    ----------
+    model : MotorcycleModel, ClosedLoop or control.LTI
+        As :func:`road_response`.
+    road_class : str
+        ISO 8608 class "A" ... "H".
+    speed : float
+        Forward speed U [m/s], positive.
+    outputs : str or sequence of str
+        Outputs.
+    n_range : (float, float) or None
+        Spatial frequency band of the road [cycles/m], as :func:`road_response`.
+    frequencies_hz : array_like, optional
+        Integration grid [Hz], as :func:`road_response`.
+    params : MotorcycleParameters, optional
+        The plant's parameters of a raw python-control system.
+
+    Returns
+    -------
+    f : numpy.ndarray
+        The grid [Hz].
+    Hs : numpy.ndarray
+        Complex responses, shape (outputs, len(f)) [output unit/m].
+    G : numpy.ndarray
+        Road temporal PSD on the grid [m^2/Hz].
+    names : tuple of str
+        The outputs, in order.
+    params : MotorcycleParameters
+        The plant's parameters.
+
+    Raises
+    ------
+    ValueError
+        On a bad road class, speed, band or grid, or an output the system lacks.
+    UnstableSystemError
+        If the system has no steady state (:mod:`motocontrol.stability`).
+    """
+    U = check_speed(speed)
+    n_range = _check_n_range(n_range)
+    standards.gd_n0(road_class)  # validates the class
+    if isinstance(outputs, str):
+        outputs = [outputs]
+    if frequencies_hz is None:
+        lo, hi = (1e-3, 1e3) if n_range is None else (n_range[0] * U, n_range[1] * U)
+        f = road_grid(_eigenvalues(model, params), lo, hi)
+    else:
+        f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
+        if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(
+                np.diff(f) <= 0):
+            raise ValueError("frequencies_hz [Hz] must be a 1-D, positive, finite, strictly "
+                             "increasing grid of at least 2 points")
+        if n_range is not None:
+            f = f[(f >= n_range[0] * U) & (f <= n_range[1] * U)]
+    w = 2 * np.pi * f
+    H, names, wheelbase, prm = _road_frf(model, w, list(outputs), params)
+    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * wheelbase / U)[None, :]
+    G = standards.road_temporal_psd(f, road_class, U)
+    return f, Hs, G, tuple(names), prm
+
+
 def road_response(model, road_class: str, speed: float,
                   outputs: Sequence[str] = (DEFAULT_POINT,), *, weighting: str | None = None,
                   n_range=standards.ISO8608_N_RANGE, frequencies_hz=None,
@@ -283,26 +355,10 @@ def road_response(model, road_class: str, speed: float,
     U = check_speed(speed)
     weighting = _check_weighting(weighting)
     n_range = _check_n_range(n_range)
-    standards.gd_n0(road_class)  # validates the class
-    if isinstance(outputs, str):
-        outputs = [outputs]
-    if frequencies_hz is None:
-        lo, hi = (1e-3, 1e3) if n_range is None else (n_range[0] * U, n_range[1] * U)
-        f = road_grid(_eigenvalues(model, params), lo, hi)
-    else:
-        f = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
-        if f.ndim != 1 or f.size < 2 or not np.all(np.isfinite(f)) or np.any(f <= 0) or np.any(
-                np.diff(f) <= 0):
-            raise ValueError("frequencies_hz [Hz] must be a 1-D, positive, finite, strictly "
-                             "increasing grid of at least 2 points")
-        if n_range is not None:
-            f = f[(f >= n_range[0] * U) & (f <= n_range[1] * U)]
-    w = 2 * np.pi * f
-    H, names, wheelbase, prm = _road_frf(model, w, list(outputs), params)
-    Hs = H[:, 1, :] + H[:, 0, :] * np.exp(-1j * w * wheelbase / U)[None, :]
+    f, Hs, G, names, prm = road_spectra(model, road_class, U, outputs, n_range=n_range,
+                                        frequencies_hz=frequencies_hz, params=params)
     if weighting is not None:
-        Hs = Hs * standards.weighting_response(weighting, w)[None, :]
-    G = standards.road_temporal_psd(f, road_class, U)
+        Hs = Hs * standards.weighting_response(weighting, 2 * np.pi * f)[None, :]
     psd = np.abs(Hs) ** 2 * G[None, :]
     rms = np.sqrt(trapezoid(psd, f))
     check_finite_result(rms, "road RMS", f"class {road_class} at U = {U:g} m/s")
