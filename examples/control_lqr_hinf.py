@@ -28,6 +28,19 @@ import motocontrol as mc
 from motocontrol import control as cd
 
 
+def save(fig, path: Path) -> None:
+    """Write ``fig`` to ``path`` as a PNG (100 dpi) and close it."""
+    # Lay the figure out once and drop its layout engine: with an engine set,
+    # savefig would run the layout in a draw of its own before drawing the file.
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+        fig.set_layout_engine(None)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parent / "output")
@@ -58,17 +71,11 @@ def main(argv=None):
                                freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
                                title="Saddle acceleration per unit front road "
                                      "displacement").figure
-    path = args.out / "control_lqr_hinf_bode.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print(f"wrote {path}")
+    save(fig, args.out / "control_lqr_hinf_bode.png")
     for loop in loops[1:]:
         fig = mc.channel_pole_zero(loop.system).plot(
             title=f"{loop.name} closed loop: poles").figure
-        path = args.out / f"control_{loop.name}_poles.png"
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        print(f"wrote {path}")
+        save(fig, args.out / f"control_{loop.name}_poles.png")
 
 
 if __name__ == "__main__":

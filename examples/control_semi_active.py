@@ -24,6 +24,19 @@ import motocontrol as mc
 from motocontrol import control as cd
 
 
+def save(fig, path: Path) -> None:
+    """Write ``fig`` to ``path`` as a PNG (100 dpi) and close it."""
+    # Lay the figure out once and drop its layout engine: with an engine set,
+    # savefig would run the layout in a draw of its own before drawing the file.
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+        fig.set_layout_engine(None)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parent / "output")
@@ -78,10 +91,7 @@ def main(argv=None):
     ax[2].grid(True, which="both", alpha=0.3)
     ax[2].legend()
     fig.tight_layout()
-    path = args.out / "control_semi_active.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print(f"wrote {path}")
+    save(fig, args.out / "control_semi_active.png")
 
 
 if __name__ == "__main__":

@@ -24,6 +24,19 @@ import motocontrol as mc
 from motocontrol import control as cd
 
 
+def save(fig, path: Path) -> None:
+    """Write ``fig`` to ``path`` as a PNG (100 dpi) and close it."""
+    # Lay the figure out once and drop its layout engine: with an engine set,
+    # savefig would run the layout in a draw of its own before drawing the file.
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+        fig.set_layout_engine(None)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(f"wrote {path}")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path(__file__).resolve().parent / "output")
@@ -59,16 +72,10 @@ def main(argv=None):
                                freq_range_hz=(0.5, 50.0), labels=[lp.name for lp in loops],
                                title="Saddle acceleration per unit front road "
                                      "displacement").figure
-    path = args.out / "control_hooks_bode.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print(f"wrote {path}")
+    save(fig, args.out / "control_hooks_bode.png")
     fig = mc.channel_pole_zero(loops[1].system, "z_saddle_ddot", "zg_f").plot(
         title="Skyhook closed loop: poles and zeros of z_saddle_ddot/zg_f").figure
-    path = args.out / "control_skyhook_pzmap.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print(f"wrote {path}")
+    save(fig, args.out / "control_skyhook_pzmap.png")
 
 
 if __name__ == "__main__":

@@ -48,9 +48,15 @@ def main(argv=None):
     written = []
 
     def save(cplt, name):
-        path = args.out / name
-        cplt.figure.savefig(path, dpi=100)
-        plt.close(cplt.figure)
+        path, fig = args.out / name, cplt.figure
+        # Lay the figure out once and drop its layout engine: with an engine set,
+        # savefig would run the layout in a draw of its own before drawing the file.
+        engine = fig.get_layout_engine()
+        if engine is not None:
+            engine.execute(fig)
+            fig.set_layout_engine(None)
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
         written.append(path)
 
     print("Steady-state RMS of z_ddot [m/s^2] (exact, no time stepping)")
