@@ -34,13 +34,7 @@ SPEEDS = (50.0, 80.0, 120.0)
 
 def save(fig, path: Path) -> None:
     """Write ``fig`` to ``path`` as a PNG (100 dpi) and close it."""
-    # Lay the figure out once and drop its layout engine: with an engine set,
-    # savefig would run the layout in a draw of its own before drawing the file.
-    engine = fig.get_layout_engine()
-    if engine is not None:
-        engine.execute(fig)
-        fig.set_layout_engine(None)
-    fig.savefig(path, dpi=100)
+    mc.plotting.save_figure(fig, path, dpi=100)  # laid out once, drawn once
     plt.close(fig)
     print(f"wrote {path}")
 

@@ -49,13 +49,7 @@ def main(argv=None):
 
     def save(cplt, name):
         path, fig = args.out / name, cplt.figure
-        # Lay the figure out once and drop its layout engine: with an engine set,
-        # savefig would run the layout in a draw of its own before drawing the file.
-        engine = fig.get_layout_engine()
-        if engine is not None:
-            engine.execute(fig)
-            fig.set_layout_engine(None)
-        fig.savefig(path, dpi=100)
+        mc.plotting.save_figure(fig, path, dpi=100)  # laid out once, drawn once
         plt.close(fig)
         written.append(path)
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from .signals import signal_unit
 
-__all__ = ["MAX_CHANNELS", "MARKERS", "unit_of", "ratio_unit",
+__all__ = ["MAX_CHANNELS", "MARKERS", "unit_of", "ratio_unit", "freeze_layout",
            "new_figure", "bare_figure", "signal_names", "frdata", "check_magnitude",
            "label_index", "as_list", "curve_labels", "control_plot"]
 
@@ -48,6 +48,31 @@ def unit_of(name: str, units: Mapping[str, str] | None = None) -> str:
         return signal_unit(name)
     except ValueError:
         return "?"
+
+
+def freeze_layout(fig):
+    """Lay a figure out once with its layout engine, then remove the engine.
+
+    ``savefig`` of a figure with any layout engine (even the placeholder
+    that ``tight_layout`` leaves) makes a layout draw of its own before
+    drawing the file; without one it draws once. matplotlib has no switch
+    for this, hence the helper.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``, laid out, with no layout engine.
+    """
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+        fig.set_layout_engine(None)
+    return fig
 
 
 def ratio_unit(out_unit: str, in_unit: str) -> str:

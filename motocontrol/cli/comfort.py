@@ -603,6 +603,7 @@ def _print_text(args, rows, road_rows, speeds, point, case_source, boundary_text
 def _comfort_map_png(cmap, road_rows, boundary_text, args, path) -> None:
     """The comfort map over speed, written as PNG."""
     from .._figures import bare_figure
+    from ..plotting import save_figure
 
     extra = ({f"ISO 8608 class {args.road} road": [r["a_w_m_s2"] for r in road_rows]}
              if road_rows else None)
@@ -611,7 +612,7 @@ def _comfort_map_png(cmap, road_rows, boundary_text, args, path) -> None:
                                  f"[{args.coupling} coupling], exact steady state\nexposure "
                                  f"under the ISO 2631:1978 {boundary_text} boundary, "
                                  f"{args.weighting}-weighted a_w").figure
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
 
 
 def _point_words(point) -> str:

@@ -239,10 +239,10 @@ def _bode_png(H, w, inputs, outputs, title, path) -> None:
     import control
 
     from .._figures import bare_figure
-    from ..plotting import frf_plot
+    from ..plotting import frf_plot, save_figure
 
     frd = control.FrequencyResponseData(H, w, inputs=list(inputs), outputs=list(outputs),
                                         name="motocontrol")
     fig = bare_figure((max(8.0, 4.6 * len(inputs) + 1.0), 5.2 * len(outputs) + 1.0))
     frf_plot(frd, title=title, fig=fig)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)

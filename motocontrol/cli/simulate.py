@@ -230,6 +230,7 @@ def _fastest_line_hz(excitations, params, speed) -> float:
 def _time_plot(t, y, outputs, descriptions, speed_kmh, coupling, path) -> None:
     """The time responses, one axis per output, written as PNG."""
     from .._figures import bare_figure
+    from ..plotting import save_figure
     from ..signals import signal_unit
 
     fig = bare_figure((9.0, 2.4 * len(outputs) + 1.2))
@@ -241,4 +242,4 @@ def _time_plot(t, y, outputs, descriptions, speed_kmh, coupling, path) -> None:
     axes[-1].set_xlabel("time [s]")
     fig.suptitle(f"Forced response at {speed_kmh:g} km/h from rest [{coupling} coupling]\n"
                  + "; ".join(descriptions), fontsize="medium")
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)

@@ -17,7 +17,9 @@ an empty figure of your own instead.
 * :func:`line_spectrum_plot`: amplitude lines of exact periodic steady
   states (module ``spectra``);
 * :func:`pole_zero_chart`: the poles and channel zeros of
-  :func:`motocontrol.polezero.channel_pole_zero` (module ``polezero``).
+  :func:`motocontrol.polezero.channel_pole_zero` (module ``polezero``);
+* :func:`save_figure`: a figure written to a file with one layout pass
+  (module ``saving``).
 
 Conventions
 -----------
@@ -39,8 +41,9 @@ Conventions
 
 from .frequency import DEFAULT_FREQ_RANGE_HZ, frf_plot
 from .polezero import pole_zero_chart
+from .saving import save_figure
 from .spectra import line_spectrum_plot
 from .timeplot import time_overlay_plot
 
 __all__ = ["frf_plot", "time_overlay_plot", "line_spectrum_plot", "pole_zero_chart",
-           "DEFAULT_FREQ_RANGE_HZ"]
+           "save_figure", "DEFAULT_FREQ_RANGE_HZ"]

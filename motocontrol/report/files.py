@@ -166,16 +166,14 @@ class ReportFiles:
         """Write the PNG and the SVG of a figure; the PNG's bytes."""
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
+        from .._figures import freeze_layout
+
         # The layout pass and the PNG then draw with one renderer, which keeps
         # the text extents measured for the layout.
         FigureCanvasAgg(fig)
-        # Lay out once (constrained layout is the slow part of saving), then
-        # remove the engine so both formats share the positions. Not "none":
-        # savefig still makes a layout pass before drawing for any engine set.
-        engine = fig.get_layout_engine()
-        if engine is not None:
-            engine.execute(fig)
-            fig.set_layout_engine(None)
+        # Lay out once (constrained layout is the slow part of saving): both
+        # formats share the positions, and each is drawn once.
+        freeze_layout(fig)
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=FIGURE_DPI, metadata={"Software": None})
         data = buf.getvalue()

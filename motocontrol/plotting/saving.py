@@ -1,0 +1,48 @@
+"""Saving a figure with one layout pass: :func:`save_figure`."""
+
+from __future__ import annotations
+
+from os import PathLike
+
+from .._figures import freeze_layout
+
+__all__ = ["save_figure"]
+
+
+def save_figure(fig, path: str | PathLike, *, dpi: float = 100, **savefig_kwargs) -> None:
+    """Write a figure to a file, laid out once.
+
+    matplotlib's :meth:`~matplotlib.figure.Figure.savefig` of a figure with a
+    layout engine (constrained layout, or the placeholder ``tight_layout``
+    leaves) first makes a draw of its own to lay the figure out, then draws
+    it again into the file: about twice the time. Here the engine lays the
+    figure out once and is then removed, so the file is drawn once; the
+    picture is the same. The figure's layout stays frozen afterwards (later
+    changes to it are not laid out again).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure, e.g. ``cplt.figure`` of a :class:`control.ControlPlot`.
+    path : str or path-like
+        The file; its suffix gives the format, as for ``savefig``.
+    dpi : float, default 100
+        Resolution [dots per inch].
+    **savefig_kwargs
+        Passed to :meth:`~matplotlib.figure.Figure.savefig`.
+
+    See Also
+    --------
+    matplotlib.figure.Figure.savefig
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> import motocontrol as mc
+    >>> cplt = mc.plotting.frf_plot(mc.build_model(), ["z_saddle_ddot"], ["zg_f"],
+    ...                             omega=2 * np.pi * np.geomspace(0.5, 50, 50))
+    >>> mc.plotting.save_figure(cplt.figure, "bode.png")
+    >>> plt.close(cplt.figure)
+    """
+    freeze_layout(fig).savefig(path, dpi=dpi, **savefig_kwargs)
