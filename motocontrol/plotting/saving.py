@@ -42,7 +42,9 @@ def save_figure(fig, path: str | PathLike, *, dpi: float = 100, **savefig_kwargs
     >>> import motocontrol as mc
     >>> cplt = mc.plotting.frf_plot(mc.build_model(), ["z_saddle_ddot"], ["zg_f"],
     ...                             omega=2 * np.pi * np.geomspace(0.5, 50, 50))
-    >>> mc.plotting.save_figure(cplt.figure, "bode.png")
+    >>> import pathlib, tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     mc.plotting.save_figure(cplt.figure, pathlib.Path(folder) / "bode.png")
     >>> plt.close(cplt.figure)
     """
     freeze_layout(fig).savefig(path, dpi=dpi, **savefig_kwargs)
