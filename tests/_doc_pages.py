@@ -10,12 +10,15 @@ Usage: python tests/_doc_pages.py RESULT.json PAGE.rst [PAGE.rst ...]
 
 import contextlib
 import doctest
+import gc
 import io
 import json
 import os
 import sys
 import tempfile
 import time
+
+gc.set_threshold(10_000, 50, 1_000)  # fewer collections, as in conftest.py
 
 
 def main(argv):

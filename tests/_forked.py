@@ -15,6 +15,7 @@ ended the child; ``null``: killed after the timeout), ``pid``, ``stdout`` and
 ``stderr``.
 """
 
+import gc
 import importlib
 import json
 import os
@@ -23,6 +24,9 @@ import sys
 import tempfile
 import time
 import traceback
+
+# fewer collections, as in conftest.py (the examples runner imports this module too)
+gc.set_threshold(10_000, 50, 1_000)
 
 
 def run_child(run, logs) -> None:
