@@ -173,14 +173,15 @@ def _case(item):
 
 
 @pytest.fixture(scope="module")
-def stopped(request, tmp_path_factory):
+def stopped(request, tmp_path_factory, paper_run):
     """Each real-process case of the collected tests: (its result, its folder).
 
     Every case is a child forked from one process that imported the command
     line and its libraries once (tests/_forked.py): a real process that gets
     a real signal, without an interpreter start and python-control import
     each. The paper cases write the session's paper study (pickled), not a
-    new one.
+    new one; using ``paper_run`` puts these tests in the worker that makes it
+    (conftest.py), so none waits for another's.
     """
     import json
     import pickle
@@ -195,7 +196,7 @@ def stopped(request, tmp_path_factory):
         if case[0] == "paper":
             if study is None:
                 study = root / "study.pickle"
-                study.write_bytes(pickle.dumps(request.getfixturevalue("paper_run").study))
+                study.write_bytes(pickle.dumps(paper_run.study))
             code = _PAPER_SIGNAL.format(moment=case[1], sig=case[2], study=str(study),
                                         out=str(folder / "X"))
         elif case[0] == "write":
