@@ -51,6 +51,9 @@ templates_path = []
 # types with units); members in source order.
 autodoc_typehints = "none"
 autodoc_member_order = "bysource"
+# No ``# type:`` comments in the library (and no type hints shown): autodoc
+# need not re-read and re-parse every function's source looking for them.
+autodoc_use_type_comments = False
 autodoc_default_options = {}
 autosummary_generate = False
 
