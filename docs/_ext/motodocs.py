@@ -597,7 +597,41 @@ def _numpydoc_one_template(app):
     nd.get_doc_object = get_doc_object
 
 
+def _pycode_definitions_on_demand():
+    """Let Sphinx's module analyzer find definition locations only when asked.
+
+    ``ModuleAnalyzer.analyze`` (run by autodoc for every module it documents,
+    about 90 per build) parses each module twice: once with :mod:`ast` for
+    the ``#:`` comments, annotations, overloads and the source order of
+    members (``autodoc_member_order = "bysource"``), and once with the
+    tokenizer for the line ranges of every ``def`` and ``class``
+    (``find_tags``), two thirds of its time. Only viewcode and linkcode, not
+    used here, read those line ranges; this defers that second parse to the
+    first ``find_tags`` call, with Sphinx's own parser, so the answer is the
+    same if an extension asks.
+    """
+    from sphinx import pycode
+    from sphinx.pycode.parser import Parser
+
+    class CommentsParser(Parser):
+        def parse(self):
+            self.parse_comments()  # the definitions: in find_tags below
+
+    def find_tags(self):
+        self.analyze()
+        if not getattr(self, "_definitions_parsed", False):
+            parser = Parser(self.code)
+            parser.parse_definition()
+            self.tags = parser.definitions
+            self._definitions_parsed = True
+        return self.tags
+
+    pycode.Parser = CommentsParser
+    pycode.ModuleAnalyzer.find_tags = find_tags
+
+
 def setup(app):
+    _pycode_definitions_on_demand()
     app.connect("builder-inited", _numpydoc_one_template)
     for name, cls in (("motocontrol-readme-setup", ReadmeSetup),
                       ("motocontrol-parameter-table", ParameterTable),
