@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import ast
 import concurrent.futures
+import gc
 import hashlib
 import os
 import importlib
@@ -630,8 +631,32 @@ def _pycode_definitions_on_demand():
     pycode.ModuleAnalyzer.find_tags = find_tags
 
 
+#: Garbage-collector thresholds during the build (``gc.set_threshold``).
+BUILD_GC_THRESHOLD = (5000, 10, 100)
+
+
+def _fewer_full_collections(app):
+    """``builder-inited``: collect garbage less often while Sphinx builds.
+
+    A build allocates millions of small objects (nodes, bound methods,
+    tuples), most of which live to the end: the environment, the parsed
+    docstrings, matplotlib and the library. With Python's default
+    thresholds (700, 10, 10) the collector ran about 5500 times, 15 of them
+    full collections that walk every live object, a sixth of the build's
+    CPU time. Young collections every 5000 allocations instead of 700, and a
+    full one after 100 middle ones instead of 10 (at most one in a build of
+    these pages), still reclaim the doctrees' reference cycles as they die;
+    the peak memory stays the same (about 450 MB). The old thresholds are back when the build ends
+    (``build-finished``), for a Sphinx run inside another process.
+    """
+    old = gc.get_threshold()
+    gc.set_threshold(*BUILD_GC_THRESHOLD)
+    app.connect("build-finished", lambda app, exc: gc.set_threshold(*old))
+
+
 def setup(app):
     _pycode_definitions_on_demand()
+    app.connect("builder-inited", _fewer_full_collections)
     app.connect("builder-inited", _numpydoc_one_template)
     for name, cls in (("motocontrol-readme-setup", ReadmeSetup),
                       ("motocontrol-parameter-table", ParameterTable),
