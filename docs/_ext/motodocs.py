@@ -631,6 +631,32 @@ def _pycode_definitions_on_demand():
     pycode.ModuleAnalyzer.find_tags = find_tags
 
 
+def _english_stemmed_once():
+    """The English search language of Sphinx, each word stemmed once per build.
+
+    The HTML search index stems every word of every page; Sphinx remembers
+    the stems within one page only, so the build stemmed about 34000 words
+    (a twentieth of its time) of which 6000 differ. Registered as the
+    ``"en"`` language (``app.add_search_language``) it keeps the stems for
+    the whole build: the same stemmer, so the same index.
+    """
+    from sphinx.search.en import SearchEnglish
+
+    class SearchEnglishStemmedOnce(SearchEnglish):
+        def __init__(self, options):
+            super().__init__(options)
+            self._stems = {}
+
+        def stem(self, word):
+            try:
+                return self._stems[word]
+            except KeyError:
+                stem = self._stems[word] = super().stem(word)
+                return stem
+
+    return SearchEnglishStemmedOnce
+
+
 #: Garbage-collector thresholds during the build (``gc.set_threshold``).
 BUILD_GC_THRESHOLD = (5000, 10, 100)
 
@@ -657,6 +683,7 @@ def _fewer_full_collections(app):
 def setup(app):
     _pycode_definitions_on_demand()
     app.connect("builder-inited", _fewer_full_collections)
+    app.add_search_language(_english_stemmed_once())
     app.connect("builder-inited", _numpydoc_one_template)
     for name, cls in (("motocontrol-readme-setup", ReadmeSetup),
                       ("motocontrol-parameter-table", ParameterTable),
