@@ -657,6 +657,52 @@ def _english_stemmed_once():
     return SearchEnglishStemmedOnce
 
 
+def _docutils_states_on_demand():
+    """Let a docutils state machine make each of its states when first used.
+
+    Every nested block of reStructuredText that docutils parses as a list (a
+    directive's options, a field list, a definition list, a bullet list, a
+    run of explicit markup: about 8000 in these pages, most in the API
+    pages' docstrings) gets a new state machine, which makes all 15 parser
+    states up front, each with its table of transitions (pattern, bound
+    method, next state), and then mostly uses one or two of them: about a
+    tenth of the build's time. Here ``StateMachine.add_states`` registers the
+    classes and ``StateMachine.states`` makes a state the first time it is
+    looked up, initialised as ``run()`` would have; the parse is the same.
+    """
+    from docutils import statemachine
+
+    class StatesOnDemand(dict):
+        def __init__(self, machine, state_classes):
+            super().__init__()
+            self.machine = machine
+            self.classes = {}
+            for cls in state_classes:
+                if cls.__name__ in self.classes:
+                    raise statemachine.DuplicateStateError(cls.__name__)
+                self.classes[cls.__name__] = cls
+
+        def __contains__(self, name):
+            return dict.__contains__(self, name) or name in self.classes
+
+        def __missing__(self, name):
+            state = self.classes.pop(name)(self.machine, self.machine.debug)  # KeyError: unknown
+            dict.__setitem__(self, name, state)
+            if self.machine.input_lines is not None:  # run() has initialised the others
+                state.runtime_init()
+            return state
+
+    add_states = statemachine.StateMachine.add_states
+
+    def add_states_on_demand(self, state_classes):
+        if type(self.states) is dict and not self.states:  # a new machine
+            self.states = StatesOnDemand(self, state_classes)
+        else:
+            add_states(self, state_classes)
+
+    statemachine.StateMachine.add_states = add_states_on_demand
+
+
 #: Garbage-collector thresholds during the build (``gc.set_threshold``).
 BUILD_GC_THRESHOLD = (5000, 10, 100)
 
@@ -682,6 +728,7 @@ def _fewer_full_collections(app):
 
 def setup(app):
     _pycode_definitions_on_demand()
+    _docutils_states_on_demand()
     app.connect("builder-inited", _fewer_full_collections)
     app.add_search_language(_english_stemmed_once())
     app.connect("builder-inited", _numpydoc_one_template)
