@@ -38,6 +38,13 @@ cannot drift from the code (one source of truth):
 A ``missing-reference`` handler resolves ``motocontrol.NAME`` (the
 re-exported name) to the module where ``NAME`` is documented, and the other
 way round, so both spellings used in docstrings link.
+
+``setup`` also makes the build cheaper without changing a byte of its
+output (the test suite builds the docs beside its other tests): numpydoc
+compiles its template once, Sphinx's module analyzer skips the definition
+parse nobody reads, docutils makes parser states on demand, the search index
+stems each word once, and the garbage collector runs less often while Sphinx
+builds (the functions' docstrings below say why and how much).
 """
 
 from __future__ import annotations
@@ -606,10 +613,11 @@ def _pycode_definitions_on_demand():
     the ``#:`` comments, annotations, overloads and the source order of
     members (``autodoc_member_order = "bysource"``), and once with the
     tokenizer for the line ranges of every ``def`` and ``class``
-    (``find_tags``), two thirds of its time. Only viewcode and linkcode, not
-    used here, read those line ranges; this defers that second parse to the
-    first ``find_tags`` call, with Sphinx's own parser, so the answer is the
-    same if an extension asks.
+    (``find_tags``), two thirds of its time. Only viewcode and the
+    ``:pyobject:`` option of ``literalinclude`` read those line ranges
+    (neither is used here); this defers that second parse to the first
+    ``find_tags`` call, with Sphinx's own parser, so the answer is the same
+    if one asks.
     """
     from sphinx import pycode
     from sphinx.pycode.parser import Parser
@@ -718,8 +726,9 @@ def _fewer_full_collections(app):
     CPU time. Young collections every 5000 allocations instead of 700, and a
     full one after 100 middle ones instead of 10 (at most one in a build of
     these pages), still reclaim the doctrees' reference cycles as they die;
-    the peak memory stays the same (about 450 MB). The old thresholds are back when the build ends
-    (``build-finished``), for a Sphinx run inside another process.
+    the peak memory stays the same (about 450 MB). The old thresholds are
+    back when the build ends (``build-finished``), for a Sphinx run inside
+    another process.
     """
     old = gc.get_threshold()
     gc.set_threshold(*BUILD_GC_THRESHOLD)
