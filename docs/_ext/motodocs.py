@@ -735,9 +735,22 @@ def _fewer_full_collections(app):
     app.connect("build-finished", lambda app, exc: gc.set_threshold(*old))
 
 
+#: The releases whose private internals the two build speed-ups below replace
+#: (checked there to give the same HTML, byte for byte): with any other
+#: release they are not applied and the build is only slower.
+VERIFIED_INTERNALS = {"sphinx": "9.0.", "docutils": "0.22."}
+
+
+def _verified(name: str) -> bool:
+    """Whether the installed ``name`` is a release the speed-ups were checked with."""
+    return importlib.import_module(name).__version__.startswith(VERIFIED_INTERNALS[name])
+
+
 def setup(app):
-    _pycode_definitions_on_demand()
-    _docutils_states_on_demand()
+    if _verified("sphinx"):
+        _pycode_definitions_on_demand()
+    if _verified("docutils"):
+        _docutils_states_on_demand()
     app.connect("builder-inited", _fewer_full_collections)
     app.add_search_language(_english_stemmed_once())
     app.connect("builder-inited", _numpydoc_one_template)
