@@ -44,7 +44,9 @@ output (the test suite builds the docs beside its other tests): numpydoc
 compiles its template once, Sphinx's module analyzer skips the definition
 parse nobody reads, docutils makes parser states on demand, the search index
 stems each word once, and the garbage collector runs less often while Sphinx
-builds (the functions' docstrings below say why and how much).
+builds (the functions' docstrings below say why and how much). The two that
+replace private internals of Sphinx and docutils apply only to the releases
+they were checked with (``VERIFIED_INTERNALS``).
 """
 
 from __future__ import annotations
