@@ -20,7 +20,6 @@ from typing import Sequence
 
 import control
 import numpy as np
-import scipy.linalg
 
 from ._validate import check_continuous
 from .limits import MODAL_CANCELLATION_LIMIT, MODAL_COND_LIMIT
@@ -596,8 +595,12 @@ class ModalForm:
             return
         self.poles, self._V = np.linalg.eig(self.A)
         self.modal = bool(np.linalg.cond(self._V) < MODAL_COND_LIMIT)
-        # V's LU factors, once: each response's W B = V^-1 B is then a back substitution
-        self._lu = scipy.linalg.lu_factor(self._V, check_finite=False) if self.modal else None
+        # V^-1, once: each response's W B = V^-1 B is then one small product. Not LU
+        # factors and a back substitution per response: with a threaded OpenBLAS
+        # (the default) that small triangular solve after the large products below
+        # waits about 1 ms for the BLAS threads, which made a population study
+        # three times slower than with one BLAS thread.
+        self._Vinv = np.linalg.inv(self._V) if self.modal else None
 
     def frf(self, B, C, D, w) -> np.ndarray:
         """``C (s I - A)^-1 B + D`` at ``s = j w`` (``z = exp(j w dt)``), shape (p, m, len(w)).
@@ -624,7 +627,7 @@ class ModalForm:
         lam, V = self.poles, self._V
         if self.modal:
             CV = C @ V
-            WB = scipy.linalg.lu_solve(self._lu, B.astype(complex), check_finite=False)
+            WB = self._Vinv @ B
             with np.errstate(divide="ignore", invalid="ignore"):
                 G = 1.0 / (s[None, :] - lam[:, None])  # (modes, w)
             R = np.einsum("om,mi->oim", CV, WB).reshape(-1, n)  # residues
