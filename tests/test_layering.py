@@ -99,9 +99,19 @@ def _parsed(path: Path) -> ast.Module:
     return ast.parse(path.read_text(encoding="utf-8"))
 
 
-def _imports(module: str):
+def _imports(module: str) -> tuple:
     """(imported module, imported name or None, line) for each import in ``module``."""
-    tree = _parsed(MODULES[module])
+    return _imports_of(module, MODULES[module], frozenset(MODULES))
+
+
+@functools.lru_cache(maxsize=None)
+def _imports_of(module: str, path: Path, modules: frozenset) -> tuple:
+    """:func:`_imports` of one package layout, read once (a planted package is another)."""
+    return tuple(_walk_imports(module, path, modules))
+
+
+def _walk_imports(module: str, path: Path, modules: frozenset):
+    tree = _parsed(path)
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for a in node.names:
@@ -113,7 +123,7 @@ def _imports(module: str):
                 continue
             for a in node.names:
                 sub = f"{target}.{a.name}"
-                if sub in MODULES:  # "from package import submodule"
+                if sub in modules:  # "from package import submodule"
                     yield sub, None, node.lineno
                 else:
                     yield target, a.name, node.lineno
@@ -121,7 +131,12 @@ def _imports(module: str):
 
 def _module_aliases(module: str) -> dict[str, str]:
     """Local name -> motocontrol module, for every module bound by an import in ``module``."""
-    tree = _parsed(MODULES[module])
+    return _aliases_of(module, MODULES[module], frozenset(MODULES))
+
+
+@functools.lru_cache(maxsize=None)
+def _aliases_of(module: str, path: Path, modules: frozenset) -> dict[str, str]:
+    tree = _parsed(path)
     aliases = {}
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
@@ -129,7 +144,7 @@ def _module_aliases(module: str) -> dict[str, str]:
             if target is None or target.split(".")[0] != "motocontrol":
                 continue
             for a in node.names:
-                if f"{target}.{a.name}" in MODULES:
+                if f"{target}.{a.name}" in modules:
                     aliases[a.asname or a.name] = f"{target}.{a.name}"
     return aliases
 
