@@ -50,9 +50,9 @@ def test_monte_carlo_on_a_cluster_equals_the_in_process_run(cluster):
 
 
 def test_local_workers_have_one_blas_thread_each():
-    # workers=2: a LocalCluster of two processes started with one BLAS thread
-    # each (their environment), closed afterwards
-    envs = run_chunks(os.getenv, [(v,) for v in BLAS_ONE_THREAD] * 2, workers=2)
+    # workers=N: a LocalCluster of N processes, each started with one BLAS thread (its
+    # environment), closed afterwards; one worker shows it (the module's cluster has two)
+    envs = run_chunks(os.getenv, [(v,) for v in BLAS_ONE_THREAD] * 2, workers=1)
     assert envs == ["1"] * 6
 
 
