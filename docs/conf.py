@@ -65,7 +65,8 @@ numpydoc_xref_param_type = False
 numpydoc_attributes_as_param_list = True
 
 # matplotlib's plot directive draws the few figures of the guide pages at
-# build time (each a fraction of a second); one PNG per figure, no links.
+# build time (about 4 s for the six; the getting-started page's frequency
+# response takes longest); one PNG per figure, no links.
 plot_include_source = True
 plot_html_show_source_link = False
 plot_html_show_formats = False
