@@ -348,6 +348,8 @@ class Comparison:
         """
         import matplotlib.pyplot as plt
 
+        from .._figures import freeze_layout
+
         qs = [quantities] if isinstance(quantities, str) else list(quantities)
         bad = [q for q in qs if q not in _PLOT_QUANTITIES]
         if bad or not qs:
@@ -402,9 +404,7 @@ class Comparison:
         if title:
             fig.suptitle(title)
         fig.tight_layout()
-        # Laid out: drop the engine tight_layout leaves (a placeholder), for which
-        # savefig would still run a layout draw of its own before drawing.
-        fig.set_layout_engine(None)
+        freeze_layout(fig)  # no placeholder engine left: savefig then draws once
         return control.ControlPlot(lines, axes, fig, legend=legend)
 
 
@@ -530,11 +530,13 @@ def _road_row(loop, cond, v, road_class, loads) -> ComparisonRow:
     integral of the one-sided cross-spectrum ``Re(H_u conj(H_v)) G``.
     """
     U = kmh(v)
-    f, Hs, G, _, _ = road_spectra(loop, road_class, U, ["z_saddle_ddot"] + _ROW_OUTPUTS)
+    f, Hs, G, names, _ = road_spectra(loop, road_class, U, ["z_saddle_ddot"] + _ROW_OUTPUTS)
+    H = dict(zip(names, Hs))
     wk = standards.weighting_response("Wk", 2 * np.pi * f)
-    a_w = np.sqrt(trapezoid(np.abs(Hs[0] * wk) ** 2 * G, f))
-    r = np.sqrt(trapezoid(np.abs(Hs[1:]) ** 2 * G[None, :], f))
-    power = trapezoid(np.real(Hs[5:7] * np.conj(Hs[7:9])) * G[None, :], f)
+    a_w = np.sqrt(trapezoid(np.abs(H["z_saddle_ddot"] * wk) ** 2 * G, f))
+    r = np.sqrt(trapezoid(np.abs(Hs[1:]) ** 2 * G[None, :], f))  # _ROW_OUTPUTS, in order
+    power = trapezoid(np.real(np.array([H["u_r"] * np.conj(H["defl_r_dot"]),
+                                        H["u_f"] * np.conj(H["defl_f_dot"])])) * G[None, :], f)
     check_finite_result(np.concatenate([[a_w], r, power]), "road RMS",
                         f"class {road_class} at U = {U:g} m/s")
     lift = [0.5 * erfc(n / (sqrt(2) * sd)) if sd > 0 else 0.0 for n, sd in zip(loads, r[2:4])]

@@ -83,6 +83,8 @@ class LQRTradeoff:
         """
         import matplotlib.pyplot as plt
 
+        from .._figures import freeze_layout
+
         df = self.frame
         fig, axs = plt.subplots(1, 2, figsize=figsize, sharey=True, squeeze=False)
         lines = np.empty(axs.shape, dtype=object)
@@ -107,9 +109,7 @@ class LQRTradeoff:
         fig.suptitle(f"LQR comfort weight trade-off: ISO 8608 class {self.road_class}, "
                      f"{self.speed * 3.6:.0f} km/h")
         fig.tight_layout()
-        # Laid out: drop the engine tight_layout leaves (a placeholder), for which
-        # savefig would still run a layout draw of its own before drawing.
-        fig.set_layout_engine(None)
+        freeze_layout(fig)  # no placeholder engine left: savefig then draws once
         return control.ControlPlot(lines, axs, fig, legend=legend)
 
 
