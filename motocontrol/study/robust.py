@@ -224,6 +224,14 @@ def _factor(N: np.ndarray, name: str):
     raise ValueError(f"the contribution of {_describe(name)} has no accurate low-rank factor")
 
 
+def _well_posed(Q: np.ndarray) -> np.ndarray:
+    """``Q = I - D11 Delta``, checked invertible (the LFT closes there), else ValueError."""
+    if Q.size and np.linalg.cond(Q) > 1e12:
+        raise ValueError("the loop is not well posed at these parameter values (I - D11 Delta "
+                         "is singular: a mass or inertia vanishes)")
+    return Q
+
+
 def _partial_close(mats, nw, shift, gain):
     """Close ``w = shift z + w'`` (shift diagonal) and scale the channel: ``z' = gain z``.
 
@@ -235,10 +243,7 @@ def _partial_close(mats, nw, shift, gain):
     C1, C2 = C[:nw], C[nw:]
     D11, D12, D21, D22 = D[:nw, :nw], D[:nw, nw:], D[nw:, :nw], D[nw:, nw:]
     Dm = np.diag(shift)
-    Q = np.eye(nw) - D11 @ Dm
-    if nw and np.linalg.cond(Q) > 1e12:
-        raise ValueError("the loop is not well posed at these parameter values (I - D11 Delta "
-                         "is singular: a mass or inertia vanishes)")
+    Q = _well_posed(np.eye(nw) - D11 @ Dm)
     W = np.linalg.solve(Q, np.eye(nw)) if nw else np.zeros((0, 0))
     T = Dm @ W
     Kg = np.diag(gain)
@@ -416,10 +421,7 @@ class ParametricLFT:
         A, B1, C1, D11 = self._channel
         if not d.size:
             return A.copy()
-        Q = np.eye(d.size) - D11 * d
-        if np.linalg.cond(Q) > 1e12:
-            raise ValueError("the loop is not well posed at these parameter values (I - D11 "
-                             "Delta is singular: a mass or inertia vanishes)")
+        Q = _well_posed(np.eye(d.size) - D11 * d)
         return A + (B1 * d) @ np.linalg.solve(Q, C1)
 
     def closed(self, delta) -> control.StateSpace:
