@@ -10,7 +10,6 @@ Usage: python tests/_doc_pages.py RESULT.json PAGE.rst [PAGE.rst ...]
 
 import contextlib
 import doctest
-import gc
 import io
 import json
 import os
@@ -18,7 +17,7 @@ import sys
 import tempfile
 import time
 
-gc.set_threshold(10_000, 50, 1_000)  # fewer collections, as in conftest.py
+import _forked  # noqa: E402,F401 - sets the garbage-collector thresholds of the test processes
 
 
 def main(argv):

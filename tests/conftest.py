@@ -47,13 +47,7 @@ import os
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-import gc  # noqa: E402
-
-# Young collections less often and full ones rarely: the suite allocates many
-# short-lived objects (figures, frames, models) and the default thresholds spend
-# about 6 % of its time collecting; memory is not the limit here.
-gc.set_threshold(10_000, 50, 1_000)
-
+import _forked  # noqa: E402,F401 - sets the test processes' garbage-collector thresholds
 import concurrent.futures  # noqa: E402
 import json
 import pickle
