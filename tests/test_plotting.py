@@ -468,3 +468,26 @@ def test_pole_zero_chart_options_and_errors(model):
     assert_labelled(cplt)
     with pytest.raises(TypeError, match="ChannelPoleZero"):
         mp.pole_zero_chart(sys)
+
+
+def test_save_figure_draws_the_same_file_once_and_refuses_bad_input(tmp_path, no_show_and_close):
+    # the reference: savefig of the same figure with its layout engine in place (the PNG of
+    # an identical second figure), drawn by matplotlib itself
+    def figure():
+        return mp.frf_plot(mc.build_model(), ["z_saddle_ddot"], ["zg_f"],
+                           omega=2 * np.pi * np.geomspace(0.5, 50, 40)).figure
+
+    plain = figure()
+    plain.savefig(tmp_path / "plain.png", dpi=60)
+    fig = figure()
+    draws = []
+    fig.canvas.mpl_connect("draw_event", lambda event: draws.append(event))
+    mp.save_figure(fig, tmp_path / "once.png", dpi=60)
+    assert len(draws) == 1 and fig.get_layout_engine() is None
+    assert (tmp_path / "once.png").read_bytes() == (tmp_path / "plain.png").read_bytes()
+    for bad in (0, -100, float("nan"), float("inf"), "100", True):
+        with pytest.raises(ValueError, match=r"dpi \[dots per inch\]"):
+            mp.save_figure(fig, tmp_path / "bad.png", dpi=bad)
+    with pytest.raises(TypeError, match="fig must be a matplotlib Figure"):
+        mp.save_figure(control.ss(-1, 1, 1, 0), tmp_path / "bad.png")
+    assert not (tmp_path / "bad.png").exists()

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from os import PathLike
+
+from matplotlib.figure import Figure
 
 from .._figures import freeze_layout
 
@@ -31,6 +34,13 @@ def save_figure(fig, path: str | PathLike, *, dpi: float = 100, **savefig_kwargs
     **savefig_kwargs
         Passed to :meth:`~matplotlib.figure.Figure.savefig`.
 
+    Raises
+    ------
+    TypeError
+        If ``fig`` is not a matplotlib Figure.
+    ValueError
+        If ``dpi`` is not a positive finite number; nothing is written.
+
     See Also
     --------
     matplotlib.figure.Figure.savefig
@@ -47,4 +57,17 @@ def save_figure(fig, path: str | PathLike, *, dpi: float = 100, **savefig_kwargs
     ...     mc.plotting.save_figure(cplt.figure, pathlib.Path(folder) / "bode.png")
     >>> plt.close(cplt.figure)
     """
-    freeze_layout(fig).savefig(path, dpi=dpi, **savefig_kwargs)
+    if not isinstance(fig, Figure):
+        raise TypeError(f"fig must be a matplotlib Figure (e.g. cplt.figure), got "
+                        f"{type(fig).__name__}")
+    if isinstance(dpi, bool) or not isinstance(dpi, (int, float)) or not (
+            math.isfinite(dpi) and dpi > 0):
+        raise ValueError(f"dpi [dots per inch] must be a positive finite number, got {dpi!r}")
+    # laid out at the file's resolution, as savefig itself would (text extents in pixels)
+    screen = fig.dpi
+    fig.dpi = dpi
+    try:
+        freeze_layout(fig)
+    finally:
+        fig.dpi = screen
+    fig.savefig(path, dpi=dpi, **savefig_kwargs)
