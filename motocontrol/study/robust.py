@@ -33,7 +33,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import warnings
 from collections.abc import Mapping
 
 import control
@@ -45,7 +44,9 @@ from ..control.loop import close_loop, feedback_by_names, loop_plant
 from ..model import build_model
 from ..parameters import PARAMETER_INFO, MotorcycleParameters
 from ..signals import COORDINATES, FORCE_INPUTS, GROUND_INPUTS
-from ..stability import STABILITY_EPS_FACTOR, boundary_tolerance, road_integrators
+from ..stability import boundary_tolerance, road_integrators
+from ._mu import (LEVEL_ROOM, MuChannel, certify, frequency_grid, grid_mu, hurwitz,
+                  import_cvxpy)
 from .uncertainty import Uncertainty
 
 __all__ = ["ParametricLFT", "parametric_lft", "StabilityInterval", "stability_interval",
@@ -266,21 +267,6 @@ def _resolvable(lam: np.ndarray) -> bool:
     """
     mag = np.abs(lam) ** 2
     return bool(mag.size == 0 or mag.max() <= _RESOLUTION / _EPS * mag.min())
-
-
-def _stability(A: np.ndarray) -> tuple[bool, float]:
-    """(asymptotically stable by the package's boundary rule, largest real part [1/s]).
-
-    The rule's tolerance (:func:`~motocontrol.stability.boundary_tolerance`)
-    is at most ``10 eps ||A||_1``; it is computed only when the largest real
-    part is that close to the axis.
-    """
-    lam = np.linalg.eigvals(A)
-    top = float(lam.real.max()) if lam.size else -np.inf
-    bound = STABILITY_EPS_FACTOR * _EPS * max(1.0, np.abs(A).sum(axis=0).max(initial=0.0))
-    if abs(top) > bound:
-        return top < 0, top
-    return top < -boundary_tolerance(A), top
 
 
 # ------------------------------------------------------------------ the LFT
@@ -793,7 +779,7 @@ def _exact_ends(lft: ParametricLFT) -> dict:
     is not resolved).
     """
     d0 = float(lft.delta_of({})[0])
-    stable0, _ = _stability(lft.state_matrix([d0]))
+    stable0, _ = hurwitz(lft.state_matrix([d0]))
     if not stable0:
         raise ValueError(f"the nominal loop is not asymptotically stable: {_describe(lft.names[0])}"
                          f" has no stability interval about its nominal value")
@@ -822,7 +808,7 @@ def _exact_ends(lft: ParametricLFT) -> dict:
             outside = None
             for j in range(4):
                 d = dc + side * step * 10.0 ** j
-                if not _stability(lft.state_matrix([d]))[0]:
+                if not hurwitz(lft.state_matrix([d]))[0]:
                     outside = d
                     break
             if outside is None and abs(lam[k].real) > 1e3 * boundary_tolerance(A):
@@ -831,7 +817,7 @@ def _exact_ends(lft: ParametricLFT) -> dict:
             for j in range(4):
                 d = dc - side * step * 10.0 ** j
                 Ai = lft.state_matrix([d])
-                ok, top = _stability(Ai)
+                ok, top = hurwitz(Ai)
                 if ok:
                     inside = d
                     break
@@ -852,7 +838,7 @@ def _exact_ends(lft: ParametricLFT) -> dict:
     for d in np.linspace(max(lo, d0 - 3.0), min(hi, d0 + 3.0), 43)[1:-1]:
         A = lft.state_matrix([d])
         lam = np.linalg.eigvals(A)
-        if _resolvable(lam) and not _stability(A)[0]:
+        if _resolvable(lam) and not hurwitz(A)[0]:
             raise RuntimeError(f"the loop is unstable at delta = {d:.6g} inside the computed "
                                f"stability interval of {lft.names[0]} (internal inconsistency)")
     return ends
@@ -1114,7 +1100,7 @@ def _sampled_upper(lft, params, box, samples, seed, cap, check_bike):
         return nom + t * np.where(u >= 0, u * up, u * down)
 
     def stable(p):
-        return _stability(lft.state_matrix((p - c) / h))[0]
+        return hurwitz(lft.state_matrix((p - c) / h))[0]
 
     evaluated, prev = 0, 0.0
     for beta in _levels(cap):
@@ -1162,367 +1148,17 @@ def _bike_is_stable(controller, coupling):
         loop = close_loop(build_model(bike, coupling=coupling), controller, check=False)
         sys = loop.system
         keep = np.setdiff1d(np.arange(sys.nstates), road_integrators(sys))
-        return _stability(np.asarray(sys.A)[np.ix_(keep, keep)])[0]
+        return hurwitz(np.asarray(sys.A)[np.ix_(keep, keep)])[0]
     return check
 
 
 # ------------------------------------------------ several parameters: mixed mu
-_NEEDS_CVXPY = ('the mixed-mu lower bound of several parameters needs cvxpy with the CLARABEL '
-                'solver: pip install "motocontrol[robust]"')
-#: The bound on the D-G scaling G, times the level gamma (D has trace r): keeps the
-#: certificates moderate, so that each holds over a wide band of frequencies.
-_G_BOUND = 10.0
-#: The certified level is this much above the grid's mu bound [-] (room for the peaks
-#: between grid points; each further peak raises the level to its own mu bound).
-_LEVEL_ROOM = 1e-3
-
-
-def _import_cvxpy():
-    try:
-        import cvxpy as cp
-    except ImportError as exc:
-        raise ImportError(_NEEDS_CVXPY) from exc
-    if "CLARABEL" not in cp.installed_solvers():
-        raise ImportError(_NEEDS_CVXPY)
-    return cp
-
-
-def _balance(gains: np.ndarray, sweeps: int) -> np.ndarray:
-    """Scalars ``s`` equalizing the off-diagonal row and column sums of ``s_i g_ij / s_j`` (Osborne)."""
-    s = np.ones(gains.shape[0])
-    for _ in range(sweeps):
-        for i in range(s.size):
-            row = sum(gains[i, j] * s[i] / s[j] for j in range(s.size) if j != i)
-            col = sum(gains[j, i] * s[j] / s[i] for j in range(s.size) if j != i)
-            if row > 0 and col > 0:
-                s[i] *= (col / row) ** 0.5
-    return s / np.exp(np.mean(np.log(s))) if s.size else s
-
-
-class _MuChannel:
-    """``M11(s)`` of an LFT, balanced by a constant block-scalar scaling, and its D-G LMI.
-
-    The LMI of Young, Newlin and Doyle (1995) for ``mu(M) < gamma``: ``D`` > 0 and ``G``
-    Hermitian, block diagonal in the structure of ``Delta`` (one block of
-    size ``r_i`` per parameter), with ``M^H D M + j (G M - M^H G) - gamma^2
-    D < 0``; in the Schur form ``[[-gamma^2 D + j (G M - M^H G), M^H D],
-    [D M, -D]] < 0``, affine in (D, G) with M a parameter, compiled once.
-    """
-
-    def __init__(self, lft: ParametricLFT, grid: np.ndarray):
-        A, B1, C1, D11 = lft.uncertainty_channel()
-        self.mult = [r for r in lft.multiplicity if r]
-        self.r = int(sum(self.mult))
-        self.A = A
-        idx = np.cumsum([0] + self.mult)
-        self.blocks = [slice(idx[i], idx[i + 1]) for i in range(len(self.mult))]
-        nz = np.repeat(np.array(lft.multiplicity) > 0, lft.multiplicity)
-        B1, C1, D11 = B1[:, nz], C1[nz], D11[np.ix_(nz, nz)]
-        # block-scalar balancing from the peak block gains over the grid
-        gains = np.zeros((len(self.mult), len(self.mult)))
-        for w in grid:
-            M = self._response(A, B1, C1, D11, w)
-            for i, si in enumerate(self.blocks):
-                for j, sj in enumerate(self.blocks):
-                    gains[i, j] = max(gains[i, j], np.linalg.norm(M[si, sj], 2))
-        S = np.repeat(_balance(gains, 200), self.mult)
-        self.B1, self.C1, self.D11 = B1 / S, C1 * S[:, None], D11 * S[:, None] / S
-        self._problems = {}
-
-    @staticmethod
-    def _response(A, B, C, D, w):
-        if np.isinf(w):
-            return D.astype(complex)
-        return C @ np.linalg.solve(1j * w * np.eye(A.shape[0]) - A, B) + D
-
-    def response(self, w: float) -> np.ndarray:
-        return self._response(self.A, self.B1, self.C1, self.D11, w)
-
-    def _compile(self, points: int):
-        """The LMI at ``points`` frequencies sharing one (D, G), as a DPP problem."""
-        cp = _import_cvxpy()
-        r = self.r
-        Mps = [cp.Parameter((r, r), complex=True) for _ in range(points)]
-        tau = cp.Parameter(nonneg=True)
-        gmax = cp.Parameter(nonneg=True)
-        s = cp.Variable()
-        if all(k == 1 for k in self.mult):  # scalar blocks: D, G real diagonal (faster)
-            dv, gv = cp.Variable(r), cp.Variable(r)
-            D, G = cp.diag(dv), cp.diag(gv)
-            cons = [cp.sum(dv) == r, dv >= 1e-6, gv <= gmax, gv >= -gmax]
-            Ds, Gs = [dv], [gv]
-        else:
-            Ds = [cp.Variable((k, k), hermitian=True) for k in self.mult]
-            Gs = [cp.Variable((k, k), hermitian=True) for k in self.mult]
-
-            def diag(blocks):
-                return cp.bmat([[blocks[i] if i == j else cp.Constant(np.zeros((a, b)))
-                                 for j, b in enumerate(self.mult)]
-                                for i, a in enumerate(self.mult)])
-
-            D, G = diag(Ds), diag(Gs)
-            cons = [sum(cp.real(cp.trace(d)) for d in Ds) == r]
-            for k, d, g in zip(self.mult, Ds, Gs):
-                cons += [d >> 1e-6 * np.eye(k), g << gmax * np.eye(k), g >> -gmax * np.eye(k)]
-        for Mp in Mps:
-            X = cp.bmat([[-tau * D + 1j * (G @ Mp - Mp.H @ G), Mp.H @ D], [D @ Mp, -D]])
-            cons.append((X + X.H) / 2 << s * np.eye(2 * r))
-        return cp, cp.Problem(cp.Minimize(s), cons), Mps, tau, gmax, Ds, Gs
-
-    @staticmethod
-    def phi(M, D, G, tau):
-        """``M^H D M + j (G M - M^H G) - tau D`` (Hermitian part) and its rounding margin."""
-        P = M.conj().T @ D @ M + 1j * (G @ M - M.conj().T @ G) - tau * D
-        P = (P + P.conj().T) / 2
-        nM = np.linalg.norm(M, 2)
-        size = np.linalg.norm(D, 2) * (nM ** 2 + tau) + 2 * np.linalg.norm(G, 2) * nM
-        return P, 1e-9 * size
-
-    def top(self, w, D, G, tau) -> float:
-        """The largest eigenvalue of the certificate's inequality at ``w`` [rad/s]."""
-        return float(np.linalg.eigvalsh(self.phi(self.response(w), D, G, tau)[0]).max())
-
-    def negative(self, w, D, G, tau) -> bool:
-        """Whether the certificate's inequality holds at ``w`` [rad/s] strictly, with a margin."""
-        P, m = self.phi(self.response(w), D, G, tau)
-        return bool(np.linalg.eigvalsh(P).max() < -m)
-
-    def solve(self, w, gamma: float):
-        """A (D, G) that proves ``mu(M(j w)) < gamma`` at each frequency of ``w``; None if none.
-
-        ``w`` [rad/s] is one frequency or several sharing the certificate;
-        the solution is verified in numpy at each.
-        """
-        ws = np.atleast_1d(np.asarray(w, dtype=float))
-        if ws.size not in self._problems:
-            self._problems[ws.size] = self._compile(ws.size)
-        cp, prob, Mps, tau, gmax, Ds, Gs = self._problems[ws.size]
-        for Mp, x in zip(Mps, ws):
-            Mp.value = self.response(x)
-        tau.value, gmax.value = gamma ** 2, _G_BOUND * gamma
-        try:
-            with warnings.catch_warnings():  # "inaccurate": every solution is checked below
-                warnings.simplefilter("ignore", UserWarning)
-                prob.solve(solver="CLARABEL")
-        except cp.error.SolverError:
-            return None
-        if any(d.value is None for d in Ds):
-            return None
-        if len(Ds) == 1 and Ds[0].ndim == 1:
-            D, G = np.diag(Ds[0].value).astype(complex), np.diag(Gs[0].value).astype(complex)
-        else:
-            D = scipy.linalg.block_diag(*[d.value for d in Ds]).astype(complex)
-            G = scipy.linalg.block_diag(*[g.value for g in Gs]).astype(complex)
-        D, G = (D + D.conj().T) / 2, (G + G.conj().T) / 2
-        if np.linalg.eigvalsh(D).min() <= 1e-12 * np.linalg.norm(D, 2):
-            return None
-        ok = all(self.negative(x, D, G, gamma ** 2) for x in ws)
-        return (D, G) if ok else None
-
-    def mu_bound(self, w: float, low: float = 0.0) -> float:
-        """The D-G upper bound of mu at ``w`` [rad/s], to 1e-4 relative (bisection)."""
-        hi = self.scaled_norm(w) * (1 + 1e-6) + 1e-300
-        for _ in range(20):  # a scaled D with G = 0 proves it; the solver should too
-            if self.solve(w, hi) is not None:
-                break
-            hi *= 2.0
-        else:
-            raise RuntimeError(f"no D-G certificate at {w:.6g} rad/s even at the scaled norm")
-        lo = max(low, 1e-6 * hi)
-        if lo >= hi or self.solve(w, lo) is not None:
-            return lo
-        while hi > lo * (1 + 1e-4):
-            mid = math.sqrt(lo * hi)
-            if self.solve(w, mid) is None:
-                lo = mid
-            else:
-                hi = mid
-        return hi
-
-    def scaled_norm(self, w: float) -> float:
-        """``sigma_max(S M S^-1)`` for a block-scalar ``S`` balancing ``|M(j w)|``: above the bound."""
-        M = self.response(w)
-        gains = np.array([[np.linalg.norm(M[a, b], 2) for b in self.blocks] for a in self.blocks])
-        S = np.repeat(_balance(gains, 30), self.mult)
-        return float(min(np.linalg.norm(M, 2), np.linalg.norm(M * S[:, None] / S, 2)))
-
-    def crossings(self, D, G, tau) -> np.ndarray:
-        """Frequencies [rad/s] >= 0 where the certificate's inequality may become singular.
-
-        The imaginary-axis eigenvalues of the Hamiltonian pencil of the
-        frequency-domain inequality ``[X; I]^H Theta [X; I] < 0``, ``X = (j w I
-        - A)^-1 B1``: ``Phi(w)`` is singular exactly where ``j w`` is a
-        generalized eigenvalue of ``[[A, 0, B], [-Q, -A^H, -S], [S^H, B^H,
-        R]]`` against ``diag(I, I, 0)`` (A having none on the axis). Taken
-        liberally (each is checked by evaluating Phi).
-        """
-        A, B, C, D11 = self.A, self.B1, self.C1, self.D11
-        n, r = A.shape[0], self.r
-        Pi = np.block([[D, -1j * G], [1j * G, -tau * D]])
-        T = np.block([[C, D11], [np.zeros((r, n)), np.eye(r)]])
-        Th = T.conj().T @ Pi @ T
-        Q, S, R = Th[:n, :n], Th[:n, n:], Th[n:, n:]
-        H = np.block([[A, np.zeros((n, n)), B],
-                      [-Q, -A.conj().T, -S],
-                      [S.conj().T, B.conj().T, R]])
-        E = scipy.linalg.block_diag(np.eye(2 * n), np.zeros((r, r)))
-        lam = scipy.linalg.eigvals(H, E)
-        lam = lam[np.isfinite(lam)]
-        rho = max(1.0, np.abs(np.linalg.eigvals(A)).max())
-        near = lam[np.abs(lam.real) <= 1e-2 * np.abs(lam) + 1e-6 * rho]
-        w = near.imag
-        return np.unique(np.maximum(w[w >= -1e-9 * rho], 0.0))
-
-
-def _grid(A: np.ndarray, points: int) -> np.ndarray:
-    """Frequencies [rad/s]: 0, a log grid over the loop's poles, and each pole's peak region."""
-    lam = np.linalg.eigvals(A)
-    mag = np.abs(lam[np.abs(lam) > 0])
-    lo, hi = (mag.min() / 10, mag.max() * 10) if mag.size else (0.1, 1e3)
-    out = [0.0] + list(np.geomspace(lo, hi, max(points, 2)))
-    for p in lam[lam.imag > 0]:
-        z = min(1.0, -p.real / abs(p)) if abs(p) else 1.0
-        out += [p.imag * (1 + z * k) for k in (-2, -1, -0.5, 0, 0.5, 1, 2) if 1 + z * k > 0]
-    return np.unique(np.asarray(out))
-
-
-def _grid_mu(ch: _MuChannel, grid: np.ndarray, first=None,
-             floor: float = 0.0) -> tuple[float, float | None]:
-    """The largest D-G mu bound over the grid and its frequency.
-
-    A frequency whose scaled norm (an upper bound of its D-G bound) is below
-    the largest bound found so far is skipped, as is one whose LMI is
-    feasible at that level. ``first`` (a grid frequency, the likely peak) is
-    bounded first. Bounds below ``floor`` are not needed (the margin is
-    capped at ``1 / floor``): where every frequency is proven below it, the
-    result is ``(floor, None)`` without bisecting any.
-    """
-    sig = np.array([ch.scaled_norm(w) for w in grid])
-    best, where = float(floor), None
-    order = list(np.argsort(-sig))
-    if first is not None:
-        i = int(np.argmin(np.abs(grid - first)))
-        order.remove(i)
-        order.insert(0, i)
-    for i in order:
-        if sig[i] <= best:
-            break
-        if best > 0 and ch.solve(grid[i], best * (1 + 1e-9)) is not None:
-            continue
-        best, where = ch.mu_bound(grid[i], best), float(grid[i])
-    return best, where
-
-
-def _walk(ch: _MuChannel, cert, tau, w0):
-    """From ``w0`` upwards: the last frequency the certificate proves and where it fails.
-
-    Returns ``(r, fail)``: the inequality holds on ``[w0, r]`` and fails at
-    ``fail`` just above (None: it holds up to infinity, ``R = Phi(inf) < 0``
-    included). Between two singular frequencies of the Hamiltonian pencil
-    the inequality keeps its sign; it is checked at each and between them.
-    A sign change is located by bisection; it must lie within 1e-6
-    (relative) of a singular frequency of the pencil, else _Missed is
-    raised (the pencil missed it: the test cannot be trusted).
-    """
-    D, G = cert
-    cands = ch.crossings(D, G, tau)
-
-    def neg(w):
-        return ch.negative(w, D, G, tau)
-
-    def change(a, b):
-        """``a`` proven, ``b`` not: where the proof ends; a true sign change must be the pencil's."""
-        lo, hi = a, b
-        for _ in range(200):
-            if hi - lo <= 1e-13 * hi:
-                break
-            m = 0.5 * (lo + hi)
-            lo, hi = (m, hi) if neg(m) else (lo, m)
-        # below the margin but still negative: no singular frequency need be near
-        if ch.top(hi, D, G, tau) >= 0 and not np.any(np.abs(cands - hi) <= 1e-6 * max(hi, 1.0)):
-            raise _Missed(hi)
-        return lo, hi
-
-    a = w0
-    for c in cands[cands > w0]:
-        mid = 0.5 * (a + c)
-        if not neg(mid):
-            return change(a, mid)
-        if not neg(c):
-            return change(mid, c)
-        a = c
-    last = a
-    for w in (2 * a + 1.0, 10 * (a + 1.0), 1e3 * (a + 1.0)):
-        if not neg(w):
-            return change(last, w)
-        last = w
-    if not neg(np.inf):
-        raise _Missed(np.inf)
-    return np.inf, None
-
-
-def _holds_on(ch: _MuChannel, cert, tau, a: float, b: float) -> bool:
-    """Whether the certificate's inequality holds on the whole of ``[a, b]``."""
-    D, G = cert
-    pts = [a] + [c for c in ch.crossings(D, G, tau) if a < c < b] + [b]
-    for x, y in zip(pts[:-1], pts[1:]):
-        if not (ch.negative(x, D, G, tau) and ch.negative(0.5 * (x + y), D, G, tau)):
-            return False
-    return ch.negative(b, D, G, tau)
-
-
-class _Missed(Exception):
-    """The Hamiltonian test missed a sign change of the inequality (at ``args[0]`` rad/s)."""
-
-
-def _certify(ch: _MuChannel, gamma0: float, max_intervals: int):
-    """Cover [0, inf] with D-G certificates at one level ``gamma`` >= ``gamma0``.
-
-    Each certificate is solved with room, at ``gamma / (1 + room/2)``, so
-    that it holds on a band about its frequency, not a sliver; where none
-    exists the level is raised to the mu bound there with room (and by the
-    climb since the last raise, in case the peak lies further on). The
-    certificates found before stay valid at a higher level (``Phi``
-    decreases as gamma grows).
-
-    Returns ``(gamma, switch frequencies, None)`` on success, ``(None, (),
-    reason)`` otherwise.
-    """
-    if not _stability(ch.A)[0]:
-        return None, (), "the LFT's nominal loop is not asymptotically stable"
-    gamma = gamma0
-    w, prev, switches = 0.0, None, []
-    lam = np.abs(np.linalg.eigvals(ch.A))
-    first = 0.1 * (lam[lam > 0].min() if np.any(lam > 0) else 1.0)
-    ahead = 0.5  # the second frequency of a certificate, w (1 + ahead) [-]
-    for _ in range(max_intervals):
-        inner = gamma / (1 + _LEVEL_ROOM / 2)
-        # one certificate for w and a frequency ahead (it then holds on a wider band)
-        cert = ch.solve([w, w * (1 + ahead) if w > 0 else first], inner)
-        ahead = 2 * ahead if cert is not None else max(ahead / 4, 1e-4)
-        if cert is None:
-            cert = ch.solve(w, inner)
-        if cert is None:  # a peak above the level between grid points: raise the level
-            mu = ch.mu_bound(w, inner)
-            gamma = max(gamma, mu * (1 + _LEVEL_ROOM) + max(0.0, mu - inner))
-            cert = ch.solve(w, gamma / (1 + _LEVEL_ROOM / 2))
-            if cert is None:
-                return None, (), f"no D-G certificate found at {w:.6g} rad/s"
-        tau = gamma ** 2
-        if prev is not None and not _holds_on(ch, cert, tau, prev, w):
-            return None, (), (f"the certificates found at {w:.6g} rad/s and below do not "
-                              f"overlap")
-        try:
-            r, fail = _walk(ch, cert, tau, w)
-        except _Missed as miss:
-            return None, (), (f"the Hamiltonian test missed a sign change of the D-G "
-                              f"inequality near {miss.args[0]:.6g} rad/s")
-        if fail is None:
-            return gamma, tuple(switches), None
-        switches.append(float(fail))
-        prev, w = r, fail
-    return None, (), (f"{max_intervals} certificates did not cover the frequency axis "
-                      f"(max_intervals)")
+def _mu_channel(lft: ParametricLFT, grid: np.ndarray) -> MuChannel:
+    """``M11(s)`` of an LFT as a mu channel of real repeated scalars (empty blocks left out)."""
+    A, B1, C1, D11 = lft.uncertainty_channel()
+    nz = np.repeat(np.array(lft.multiplicity) > 0, lft.multiplicity)
+    blocks = [(r, "real") for r in lft.multiplicity if r]
+    return MuChannel(A, B1[:, nz], C1[nz], D11[np.ix_(nz, nz)], blocks, grid)
 
 
 # ---------------------------------------------------------------- the margin
@@ -1840,29 +1476,29 @@ def robust_stability(params: MotorcycleParameters, controller, box: Mapping | Un
     lft = parametric_lft(params, controller, box, coupling=coupling)
     K = _linear_controller(controller)
     check = _bike_is_stable(K, coupling)
-    if not _stability(lft.state_matrix(lft.delta_of({})))[0]:
+    if not hurwitz(lft.state_matrix(lft.delta_of({})))[0]:
         raise ValueError(f"the nominal loop of controller {K.name!r} is not asymptotically "
                          f"stable: the box has no stability margin")
     cap = min(beta_max, 0.999 * _domain(params, box))
     if len(box) == 1:
         return _one_parameter(lft, params, box, check, cap)
-    _import_cvxpy()  # before the sampling: fail early without the optional dependency
+    import_cvxpy()  # before the sampling: fail early without the optional dependency
     upper, witness, evaluated, crossing = _sampled_upper(lft, params, box, samples, seed, cap,
                                                          check)
     names, nom, up, down = _extents(params, box)
     half = np.maximum(up, down)
     sym = lft.for_box({n: (v - s, v + s) for n, v, s in zip(names, nom, half)})
-    grid = _grid(sym.uncertainty_channel()[0], grid_points)
+    grid = frequency_grid(sym.uncertainty_channel()[0], grid_points)
     if crossing is not None:  # where the witness's pole crosses: the peak of its direction
         grid = np.unique(np.append(grid, crossing))
-    ch = _MuChannel(sym, grid)
+    ch = _mu_channel(sym, grid)
     # the margin is capped at beta_max: mu bounds below 1 / cap are not bisected
-    gamma_grid, peak = _grid_mu(ch, grid, crossing, 1.0 / cap) if ch.r else (0.0, None)
+    gamma_grid, peak = grid_mu(ch, grid, crossing, 1.0 / cap) if ch.r else (0.0, None)
     beta_grid = min(cap, 1.0 / gamma_grid) if gamma_grid > 0 else cap
     at = (f"peak at {peak:.6g} rad/s" if peak is not None
           else f"every grid bound below 1/beta_max = {1.0 / cap:.6g}")
-    level = max(gamma_grid * (1 + _LEVEL_ROOM), 1.0 / cap) if peak is not None else 1.0 / cap
-    gamma, switches, why = _certify(ch, level, max_intervals) if ch.r else (level, (), None)
+    level = max(gamma_grid * (1 + LEVEL_ROOM), 1.0 / cap) if peak is not None else 1.0 / cap
+    gamma, switches, why = certify(ch, level, max_intervals) if ch.r else (level, (), None)
     symmetric = bool(np.all(up == down))
     where = "" if symmetric else (" (for the box symmetric about the nominal bike that contains "
                                   "the given one)")
