@@ -569,16 +569,29 @@ def _siso_margins(actuator: str, Li, f: np.ndarray, dt: float) -> ActuatorMargin
     return ActuatorMargins(actuator, gain, phase, sm, wpc, wgc)
 
 
-def _disk_gain_phase(alpha: float) -> tuple:
+def disk_gain_phase(alpha: float) -> tuple:
     """Symmetric gain margin [dB] (None if unbounded) and phase margin [deg] of a balanced disk.
 
     The balanced disk of size ``alpha`` (skew 0) meets the real axis at
     ``(2 - alpha)/(2 + alpha)`` and ``(2 + alpha)/(2 - alpha)`` and the unit
-    circle at the phases ``+- 2 atan(alpha/2)`` (Seiler, Packard and
-    Gahinet 2020; what :func:`control.disk_margins` gives for ``alpha < 2``).
-    From ``alpha = 2`` on, the disk holds the whole positive real axis: every
-    gain factor is tolerated (None); the phase margin stays finite, 90 deg at
-    2 and below 180 deg above.
+    circle at the phases ``+- 2 atan(alpha/2)`` (P. Seiler, A. Packard and
+    P. Gahinet, "An introduction to disk margins", IEEE Control Systems
+    Magazine 40(5), 2020; what :func:`control.disk_margins` gives for
+    ``alpha < 2``). From ``alpha = 2`` on, the disk holds the whole positive
+    real axis: every gain factor is tolerated (None); the phase margin stays
+    finite, 90 deg at 2 and below 180 deg above.
+
+    Parameters
+    ----------
+    alpha : float
+        The disk margin [-], >= 0.
+
+    Returns
+    -------
+    gain_margin_db : float or None
+        ``20 log10((2 + alpha)/(2 - alpha))`` [dB]; None from ``alpha = 2`` on.
+    phase_margin_deg : float
+        ``2 atan(alpha/2)`` [deg].
     """
     phase = math.degrees(2 * math.atan(alpha / 2))
     if alpha >= 2 * (1 - _DISK_TWO_RTOL):
@@ -624,7 +637,7 @@ def _disk(L, f: np.ndarray, refine: bool = True):
         # ||S - I/2|| = 0 at every grid frequency: a loop L = I, not a plant of the model
         raise ValueError("the balanced disk margin of the loop is infinite on the grid "
                          "(S = (I + L)^-1 equals I/2 at every frequency): no margin to report")
-    gain_db, phase_deg = _disk_gain_phase(alpha)
+    gain_db, phase_deg = disk_gain_phase(alpha)
     return alpha, gain_db, phase_deg, f_at, dm
 
 

@@ -23,7 +23,9 @@ witness), ``tuning`` (:func:`tune_controller`, gains tuned over a
 training population and validated on a fresh one) and ``robust``
 (:func:`robust_stability`, how far a box of stiffnesses, dampings and
 masses may grow before a loop is unstable: a sampled upper bound with its
-witness and a guaranteed lower one, on the loop's parametric LFT).
+witness and a guaranteed lower one, on the loop's parametric LFT) and
+``diskmargin`` (:func:`robust_disk_margin`, the worst disk margin over a
+box: sampled from above, guaranteed from below by mixed mu).
 
 Rider studies: ``seat`` (:func:`seat_absorber`, the saddle cushion's
 stiffness and damping that minimise the biodynamic rider's ``a_w`` under a
@@ -42,6 +44,7 @@ from .montecarlo import BOUNDARIES_H, MonteCarlo, monte_carlo
 from .mounting import Mounting, match_mounting
 from .robust import (ParametricLFT, RobustStability, StabilityInterval, parametric_lft,
                      robust_stability, stability_interval)
+from .diskmargin import RobustDiskMargin, robust_disk_margin
 from .seat import SeatAbsorber, SeatCushion, seat_absorber
 from .sensitivities import Sensitivity, sensitivity
 from .loops import LoopBatch, balanced_disk_margin
@@ -60,4 +63,4 @@ __all__ = ["ModelBatch", "BatchSteadyState", "combine_steady_states", "BatchPlan
            "BOUNDARIES_H", "Mounting", "match_mounting", "ToleranceSpec", "tolerance_spec",
            "TOLERANCE_KINDS", "NONUNIFORMITY_KINDS", "Uncertainty", "ParametricLFT",
            "parametric_lft", "StabilityInterval", "stability_interval", "RobustStability",
-           "robust_stability", "SeatAbsorber", "SeatCushion", "seat_absorber"]
+           "robust_stability", "RobustDiskMargin", "robust_disk_margin", "SeatAbsorber", "SeatCushion", "seat_absorber"]

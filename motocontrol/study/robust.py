@@ -527,7 +527,7 @@ def _tread(params, box) -> bool:
 
 
 def parametric_lft(params: MotorcycleParameters, controller, box: Mapping | Uncertainty, *,
-                   coupling: str = "paper") -> ParametricLFT:
+                   coupling: str = "paper", actuator_inputs: bool = False) -> ParametricLFT:
     """The closed loop as an upper LFT in the normalized uncertain parameters.
 
     Parameters
@@ -543,6 +543,12 @@ def parametric_lft(params: MotorcycleParameters, controller, box: Mapping | Unce
         each interval containing the nominal value.
     coupling : {"paper", "absolute"}
         The model's Eq 10 form.
+    actuator_inputs : bool
+        Append an input ``d_<u>`` per controller output ``u``: a disturbance
+        added at the plant input (the plant is driven by ``u + d_u``, the
+        output ``u`` stays the controller's), so that the response from
+        ``d`` to the controller outputs is ``S - I`` with ``S = (I + L)^-1``
+        the input sensitivity (the disk margin's channel).
 
     Returns
     -------
@@ -681,22 +687,36 @@ def parametric_lft(params: MotorcycleParameters, controller, box: Mapping | Unce
                        outputs=zn + outputs, states=states, name=plant0.name)
     exo = [u for u in inputs if u not in K.output_labels]
     outs = outputs + list(K.output_labels)
-    sys = feedback_by_names(plant, K, wn + exo, zn + outs, nominal.name)
+    dn = []
+    if actuator_inputs:  # d_u: the actuator's columns again, driven from outside the loop
+        cols = [len(wn) + inputs.index(a) for a in K.output_labels]
+        dn = [f"d_{a}" for a in K.output_labels]
+        plant = control.ss(plant.A, np.hstack([plant.B, np.asarray(plant.B)[:, cols]]),
+                           plant.C, np.hstack([plant.D, np.asarray(plant.D)[:, cols]]),
+                           inputs=wn + inputs + dn, outputs=zn + outputs, states=states,
+                           name=plant0.name)
+    sys = feedback_by_names(plant, K, wn + exo + dn, zn + outs, nominal.name)
     lft = ParametricLFT(sys, tuple(names), tuple(mult), tuple(centre[n] for n in names),
                         tuple(half[n] for n in names), params, coupling)
-    _check_against(lft, nominal.system, tread)
+    _check_against(lft, nominal.system, tread, len(dn))
     return lft
 
 
-def _check_against(lft: ParametricLFT, ref: control.StateSpace, tread: bool) -> None:
-    """The LFT closed at the nominal values against the directly built loop."""
+def _check_against(lft: ParametricLFT, ref: control.StateSpace, tread: bool,
+                   extra: int = 0) -> None:
+    """The LFT closed at the nominal values against the directly built loop.
+
+    ``extra`` trailing inputs (the actuator disturbances) are not the loop's.
+    """
     got = lft.closed(lft.delta_of({}))
+    n_in = got.ninputs - extra
     keep = np.setdiff1d(np.arange(ref.nstates), road_integrators(ref))
     Ar = np.asarray(ref.A)[np.ix_(keep, keep)]
     pairs = [(got.A, Ar)]
     if not tread:
-        pairs += [(got.B, ref.B), (got.C, ref.C), (got.D, ref.D)]
-        if list(got.input_labels) != list(ref.input_labels) or \
+        pairs += [(np.asarray(got.B)[:, :n_in], ref.B), (got.C, ref.C),
+                  (np.asarray(got.D)[:, :n_in], ref.D)]
+        if list(got.input_labels)[:n_in] != list(ref.input_labels) or \
                 list(got.output_labels) != list(ref.output_labels):
             raise RuntimeError("the LFT's loop does not have the signals of close_loop's")
     for a, b in pairs:

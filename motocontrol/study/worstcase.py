@@ -35,6 +35,7 @@ from ..excitation import as_excitation_list
 from ..parameters import MotorcycleParameters
 from ..units import kmh
 from .batch import ModelBatch
+from .diskmargin import robust_disk_margin
 from .population import PopulationFigures, RoadSpec, bike_by_bike, population_figures
 from .uncertainty import Uncertainty
 
@@ -63,6 +64,14 @@ METRIC_UNITS = {"a_w": "m/s^2", "disk_margin": "-", "spectral_abscissa": "1/s",
 MAX_SEARCH_CORNERS = 10
 #: Step of the forward differences in the normalized coordinates [-].
 _FD_STEP = 1e-4
+#: Why a metric has no guaranteed bound (``bound=True``), by metric.
+_ROAD_TEXT = ("for the road's {metric!r} the exact wheelbase delay e^(-j w p/U) enters the "
+              "frequency response, so the frequency-domain inequality is not rational and no "
+              "Hamiltonian test covers the frequency axis")
+_NO_BOUND = {"a_w": _ROAD_TEXT, **{name: _ROAD_TEXT for name in NORM_METRICS},
+             "spectral_abscissa": ("the spectral abscissa has no mu bound here; "
+                                   "study.robust_stability bounds how far the box stays stable"),
+             None: "no mu bound of {metric!r} is implemented"}
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -94,6 +103,15 @@ class WorstCase:
         How it was found.
     samples : PopulationFigures
         The figures of the corners and the sample (for plots and tables).
+    bound : float or None
+        With ``bound=True`` (the disk margin): a lower bound on the worst
+        disk margin [-] of the box (:func:`~motocontrol.study.robust_disk_margin`);
+        None otherwise, or when there is none.
+    bound_guaranteed : bool
+        Whether :attr:`bound` is proven (mixed-mu certificates on the whole
+        frequency axis); False for a grid value or no bound.
+    bound_label : str
+        What :attr:`bound` is ("" without one).
     """
 
     metric: str
@@ -106,6 +124,9 @@ class WorstCase:
     evaluations: int
     method: str
     samples: PopulationFigures
+    bound: float | None = None
+    bound_guaranteed: bool = False
+    bound_label: str = ""
 
     def __str__(self) -> str:
         unit = METRIC_UNITS[self.metric]
@@ -115,7 +136,12 @@ class WorstCase:
         else:
             head = (f"worst {self.metric} = {self.value:.4g} {unit} (nominal {self.nominal:.4g}"
                     f"), sampled, not guaranteed")
-        return f"{head}\n{self.method}\nwitness (normalized): {np.round(self.witness_delta, 4)}"
+        text = f"{head}\n{self.method}\nwitness (normalized): {np.round(self.witness_delta, 4)}"
+        if self.bound is not None:
+            text += f"\nlower bound {self.bound:.4g} {unit}: {self.bound_label}"
+        elif self.bound_label:
+            text += f"\nno lower bound: {self.bound_label}"
+        return text
 
     def _abscissa(self) -> float:
         k = int(np.argmax(self.samples.spectral_abscissa))
@@ -164,7 +190,7 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
                samples: int = 256,
                seed: int = 0, starts: int = 3, refine: bool = True, scale: float = 1.0,
                coupling: str = "paper", workers: int | None = None,
-               scheduler: str | None = None, engine=None) -> WorstCase:
+               scheduler: str | None = None, engine=None, bound: bool = False) -> WorstCase:
     """The worst bike of an uncertainty box for one controller, by a metric (sampled).
 
     Parameters
@@ -217,6 +243,12 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
     workers, scheduler, engine
         The study engine for the corners and the sample
         (:func:`~motocontrol.study.engine.run_chunks`).
+    bound : bool
+        With ``metric="disk_margin"`` only: also bound the worst disk margin
+        from below (:func:`~motocontrol.study.robust_disk_margin`, mixed-mu
+        certificates on the box's parametric LFT; a continuous controller,
+        stiffnesses, dampings and masses; cvxpy needed), into
+        :attr:`WorstCase.bound`.
 
     Returns
     -------
@@ -229,8 +261,11 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         If ``params`` is not a MotorcycleParameters or ``uncertainty`` not
         an Uncertainty.
     ValueError
-        For an unknown metric, a bad road, count or box, or a controller
-        :func:`~motocontrol.study.close_loops` refuses.
+        For an unknown metric, a bad road, count or box, a controller
+        :func:`~motocontrol.study.close_loops` refuses, or ``bound=True``
+        with a metric other than the disk margin.
+    ImportError
+        With ``bound=True``, if cvxpy (with CLARABEL) is missing.
 
     Examples
     --------
@@ -249,6 +284,12 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
                         f"{type(uncertainty).__name__}")
     if metric not in METRICS:
         raise ValueError(f"metric must be one of {list(METRICS)}, got {metric!r}")
+    if not isinstance(bound, bool):
+        raise TypeError(f"bound must be True or False, got {type(bound).__name__} {bound!r}")
+    if bound and metric != "disk_margin":
+        raise ValueError(f"bound=True (a guaranteed lower bound) is for metric='disk_margin' "
+                         f"only, not metric {metric!r}: "
+                         + _NO_BOUND.get(metric, _NO_BOUND[None]).format(metric=metric))
     single = _bike_by_bike_box(params, uncertainty, controller)
     if single and (metric in NORM_METRICS or metric == "nonuniformity_a_w"):
         raise ValueError(f"metric {metric!r} takes a population of loops: a continuous-time "
@@ -314,6 +355,13 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         if sign * refine_out.value < sign * best_v:
             best_x, best_v = refine_out.x, refine_out.value
         notes.append(f"L-BFGS-B from the {len(order)} worst (forward-difference gradients)")
+    if bound:
+        rd = robust_disk_margin(params, controller, unc, samples=samples, seed=seed,
+                                coupling=coupling)
+        method = " + ".join(notes) + f": {evaluations} bikes, sampled; the lower bound: {rd.method}"
+        return WorstCase(metric, best_v, float(values[0]), unc.from_delta(best_x, params),
+                         best_x, False, False, evaluations, method, figs, rd.lower,
+                         rd.guaranteed, rd.lower_label if rd.lower is not None else rd.method)
     method = " + ".join(notes) + f": {evaluations} bikes, sampled (no proof bounds the true worst)"
     return WorstCase(metric, best_v, float(values[0]), unc.from_delta(best_x, params), best_x,
                      False, False, evaluations, method, figs)
