@@ -153,8 +153,9 @@ class RobustDiskMargin:
         lines.append(f"  gap    {show(self.gap):>12}")
         if self.lower is not None:
             g = self.gain_margin_db
-            gain = "every gain factor" if g is None else f"+-{g:.4g} dB"
-            lines.append(f"  lower as a disk: {gain}, +-{self.phase_margin_deg:.4g} deg together")
+            gain = "any gain" if g is None else f"+-{g:.4g} dB"
+            lines.append(f"  lower as a disk: gain alone {gain}, or phase alone "
+                         f"+-{self.phase_margin_deg:.4g} deg, in every loop at once")
         lines.append(f"  {self.method}")
         return "\n".join(lines)
 
