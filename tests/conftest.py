@@ -57,6 +57,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -77,6 +78,11 @@ DOCS_TIMEOUT_S = 900
 EXAMPLES_OUTPUT_ENV = "MOTOCONTROL_EXAMPLES_OUTPUT"
 #: One BLAS/OpenMP thread per process: the processes run side by side.
 SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+#: What the fork server imports before it forks the background runs (tests/_forkserver.py):
+#: what the examples, the guide pages and the docs build all import.
+SERVER_IMPORTS = ("numpy", "scipy.linalg", "pandas", "control", "motocontrol", "doctest",
+                  "sphinx.application", "sphinx.cmd.build", "sphinx.ext.autodoc",
+                  "sphinx.builders.html", "numpydoc", "matplotlib.sphinxext.plot_directive")
 #: The xdist group of the tests that use each session run, by the fixture every one of
 #: them goes through: ``_background`` (the examples, the docs build and the guide
 #: pages, which share the examples' output) and ``_paper`` (the paper run).
@@ -135,6 +141,14 @@ def _kill(proc: subprocess.Popen) -> None:
         proc.kill()
 
 
+def _kill_group(pid: int) -> None:
+    """Kill a child of the fork server and its process group (it leads one)."""
+    try:
+        os.killpg(pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
 def _is_worker(config) -> bool:
     """Whether this process is a pytest-xdist worker."""
     return hasattr(config, "workerinput")
@@ -190,6 +204,12 @@ class _Background:
         self._procs: set[subprocess.Popen] = set()
         self._closing = False
         self._starter = None
+        self._server: subprocess.Popen | None = None
+        self._server_gone = False
+        self._answers = threading.Condition()
+        self._replies: dict[int, dict] = {}
+        self._next_id = 0
+        self._pids: set[int] = set()
 
     def use_shared_folder(self, root: Path) -> None:
         """Run in (and share through) ``root``: an xdist worker's, before any job starts."""
@@ -202,10 +222,18 @@ class _Background:
             self._root, self._own_root = Path(tempfile.mkdtemp(prefix="motocontrol-tests-")), True
         return self._root / name
 
-    def _run(self, argv, timeout, **kwargs) -> tuple[int | None, str, str]:
+    def _run(self, argv, timeout, *, cwd, env) -> tuple[int | None, str, str]:
+        """Run ``python ARGV...`` in ``cwd`` with ``env``: ``(exit status, stdout, stderr)``.
+
+        Where ``os.fork`` exists, as a child of the fork server (below);
+        otherwise as a process of its own.
+        """
+        if hasattr(os, "fork"):
+            return self._run_forked(argv, timeout, cwd, env)
         # a process group of its own, so that a kill reaches Sphinx's worker processes too
-        with subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                              start_new_session=True, **kwargs) as proc:
+        with subprocess.Popen([sys.executable] + argv, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, start_new_session=True,
+                              cwd=cwd, env=env) as proc:
             with self._lock:
                 if self._closing:
                     _kill(proc)
@@ -221,6 +249,70 @@ class _Background:
                 with self._lock:
                     self._procs.discard(proc)
         return code, out, err
+
+    # ------------------------------------------------------- the fork server
+    # The examples' runner, the guide pages and the docs build each need numpy, scipy,
+    # python-control, matplotlib and motocontrol (the docs build Sphinx too): one
+    # process (tests/_forkserver.py) imports them once and forks a child per run.
+    def _server_process(self) -> subprocess.Popen:
+        with self._lock:
+            if self._server is None:
+                self._server = subprocess.Popen(
+                    [sys.executable, str(ROOT / "tests" / "_forkserver.py"), *SERVER_IMPORTS],
+                    stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1,
+                    start_new_session=True, cwd=ROOT, env=_env())
+                threading.Thread(target=self._read_server, args=(self._server,),
+                                 daemon=True).start()
+            return self._server
+
+    def _read_server(self, server: subprocess.Popen) -> None:
+        for line in server.stdout:
+            message = json.loads(line)
+            with self._answers:
+                self._replies.setdefault(message["id"], {}).update(message)
+                self._answers.notify_all()
+        with self._answers:  # the server ended: nothing more will come
+            self._server_gone = True
+            self._answers.notify_all()
+
+    def _reply(self, key: int, field: str, deadline: float | None):
+        with self._answers:
+            while field not in self._replies.get(key, {}):
+                left = None if deadline is None else deadline - time.monotonic()
+                if self._server_gone or (left is not None and left <= 0):
+                    return None
+                self._answers.wait(left)
+            return self._replies[key][field]
+
+    def _run_forked(self, argv, timeout, cwd, env) -> tuple[int | None, str, str]:
+        server = self._server_process()
+        with tempfile.TemporaryDirectory(prefix="motocontrol-run-") as logs:
+            out, err = Path(logs) / "stdout", Path(logs) / "stderr"
+            with self._lock:
+                self._next_id += 1
+                key = self._next_id
+                if self._closing:
+                    return None, "", "(the session was ending)"
+                server.stdin.write(json.dumps(dict(id=key, argv=argv, cwd=str(cwd), env=env,
+                                                   stdout=str(out), stderr=str(err))) + "\n")
+                server.stdin.flush()
+            pid = self._reply(key, "pid", None)
+            if pid is None:
+                return None, "", "the fork server ended before starting the run"
+            with self._lock:
+                self._pids.add(pid)
+            try:
+                code = self._reply(key, "returncode", time.monotonic() + timeout)
+                note = ""
+                if code is None:
+                    _kill_group(pid)
+                    self._reply(key, "returncode", None)
+                    note = f"\n(killed after {timeout} s)"
+            finally:
+                with self._lock:
+                    self._pids.discard(pid)
+            return (code, out.read_text(errors="replace"),
+                    err.read_text(errors="replace") + note)
 
     def _start(self, name: str, compute) -> concurrent.futures.Future:
         """Submit ``compute(folder)`` once as job ``name``, in a thread of its own."""
@@ -244,7 +336,7 @@ class _Background:
         result = root / "examples.json"
         scripts = example_scripts()
         code, stdout, stderr = self._run(
-            [sys.executable, str(ROOT / "tests" / "_examples.py"), str(result),
+            [str(ROOT / "tests" / "_examples.py"), str(result),
              str(EXAMPLE_WORKERS), str(EXAMPLE_TIMEOUT_S), str(root)] + [str(p) for p in scripts],
             EXAMPLE_TIMEOUT_S * len(scripts), cwd=ROOT, env=_env())
         if code != 0 or not result.is_file():
@@ -267,7 +359,7 @@ class _Background:
         given = self._folder("examples")
         code, stdout, stderr = self._run(
             # one process: beside the tests, parallel reading costs more CPU than it saves
-            [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-j", "1", "-q",
+            ["-m", "sphinx", "-W", "--keep-going", "-j", "1", "-q",
              "-b", "html", str(DOCS), str(out)],
             DOCS_TIMEOUT_S, cwd=ROOT, env=_env(**{EXAMPLES_OUTPUT_ENV: str(given)}))
         # files others add meanwhile are not ours: only new files under docs/ count
@@ -287,7 +379,7 @@ class _Background:
         folder.mkdir(parents=True, exist_ok=True)
         result = folder / "doc_pages.json"
         code, stdout, stderr = self._run(
-            [sys.executable, str(ROOT / "tests" / "_doc_pages.py"), str(result)]
+            [str(ROOT / "tests" / "_doc_pages.py"), str(result)]
             + [str(p) for p in guide_pages()], DOCS_TIMEOUT_S, cwd=ROOT, env=_env())
         if code != 0 or not result.is_file():
             raise RuntimeError(f"the guide pages' doctests did not run (exit {code}):\n"
@@ -342,6 +434,12 @@ class _Background:
                 self._shared.discard = True  # a killed run is not a result
             for proc in self._procs:
                 _kill(proc)
+            for pid in self._pids:
+                _kill_group(pid)
+            server = self._server
+        if server is not None:  # it ends once its children have
+            server.stdin.close()
+            server.wait()
         for pool in self._pools:
             pool.shutdown(wait=True, cancel_futures=True)
         if self._own_root:

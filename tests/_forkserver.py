@@ -1,0 +1,109 @@
+"""Start Python programs as children forked from one process that made their imports once.
+
+Run by tests/conftest.py for the session's background runs (the examples'
+runner, the guide pages' doctests, the docs build): each of them would
+otherwise start an interpreter of its own and import numpy, scipy,
+python-control, matplotlib, motocontrol (and Sphinx) again, seconds of CPU
+each. This process imports the modules named on its command line
+(``motocontrol`` with every submodule), then reads requests from standard
+input, one JSON object a line::
+
+    {"id": 1, "argv": ["SCRIPT.py" or "-m", ...], "cwd": DIR, "env": {...},
+     "stdout": PATH, "stderr": PATH}
+
+For each it forks a child that starts a session of its own (so that its
+process group can be killed), takes ``cwd``, ``env`` and ``argv``, sends its
+standard output and error to the two files and runs the script (or ``-m
+MODULE``) as ``__main__``, as ``python ARGV...`` would. This process answers
+``{"id": 1, "pid": PID}`` at once and ``{"id": 1, "returncode": CODE}``
+(negative: the signal that ended it) when the child ends; it ends when its
+standard input closes and its children have ended.
+
+Usage: python tests/_forkserver.py MODULE [MODULE ...]
+"""
+
+import importlib
+import json
+import os
+import pkgutil
+import runpy
+import select
+import sys
+
+from _forked import run_child
+
+
+def _preimport(names) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401
+
+    for name in names:
+        try:
+            module = importlib.import_module(name)
+        except ImportError:  # a run that needs it fails, and says so, by itself
+            continue
+        if name == "motocontrol":  # and every submodule, as the docs build imports them
+            for info in pkgutil.walk_packages(module.__path__, "motocontrol."):
+                if not info.name.endswith("__main__"):
+                    importlib.import_module(info.name)
+
+
+def _child(request) -> None:
+    """In the forked child: the request's session, folder, environment and program."""
+    os.setsid()
+    os.chdir(request["cwd"])
+    os.environ.clear()
+    os.environ.update(request["env"])
+    argv = list(request["argv"])
+    if argv[0] == "-m":
+        sys.argv = argv[1:]
+        sys.path[0] = request["cwd"]
+
+        def run():
+            runpy.run_module(argv[1], run_name="__main__", alter_sys=True)
+    else:
+        sys.argv = argv
+        sys.path[0] = os.path.dirname(os.path.abspath(argv[0]))
+
+        def run():
+            runpy.run_path(argv[0], run_name="__main__")
+    run_child(run, (request["stdout"], request["stderr"]))
+
+
+def _answer(message: dict) -> None:
+    sys.stdout.write(json.dumps(message) + "\n")
+    sys.stdout.flush()
+
+
+def main(argv) -> None:
+    _preimport(argv)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    running: dict[int, int] = {}  # pid -> request id
+    pending, stdin, open_ = b"", sys.stdin.fileno(), True
+    while open_ or running:
+        if open_ and select.select([stdin], [], [], 0.05)[0]:
+            data = os.read(stdin, 65536)
+            open_ = bool(data)
+            pending += data
+            while b"\n" in pending:
+                line, pending = pending.split(b"\n", 1)
+                request = json.loads(line)
+                pid = os.fork()
+                if pid == 0:
+                    _child(request)
+                running[pid] = request["id"]
+                _answer({"id": request["id"], "pid": pid})
+        elif not open_:
+            select.select([], [], [], 0.05)
+        while running:
+            pid, status = os.waitpid(-1, os.WNOHANG)
+            if pid == 0:
+                break
+            _answer({"id": running.pop(pid), "returncode": os.waitstatus_to_exitcode(status)})
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
