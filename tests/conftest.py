@@ -29,9 +29,10 @@ mode may spread a group over several workers). Likewise the tests of a file
 that use one of its module fixtures form a group of that file, so the
 fixture is made once.
 
-The examples, the guide pages and the docs build are subprocesses, started
-together in threads as soon as collection ends if a collected test needs
-them (under xdist by the first worker to get there), so they run beside the
+The examples, the guide pages and the docs build are child processes, each
+forked from one process that imported what they all need once
+(tests/_forkserver.py), started together in threads as soon as collection
+ends if a collected test needs them (under xdist by the first worker to get there), so they run beside the
 other tests; in a single process (``-n 0`` or ``-p no:xdist``) the tests that
 wait for them run last. A worker that started them waits for them at its
 end, since another worker may still need them.
