@@ -1,10 +1,13 @@
 """Mixed-mu upper bounds with D-G scalings, on a frequency grid and on the whole axis.
 
-The machinery of :func:`~motocontrol.study.robust_stability` and
-:func:`~motocontrol.study.robust_disk_margin`: :class:`MuChannel` (a
+The machinery of :func:`~motocontrol.study.robust_stability`,
+:func:`~motocontrol.study.robust_disk_margin` and
+:func:`~motocontrol.study.worst_gain_bound`: :class:`MuChannel` (a
 stable ``M(s)``, its block structure of real and complex scalars and the
-D-G LMI), :func:`grid_mu` (the bound on a grid) and :func:`certify` (fixed
-certificates followed along the axis by a Hamiltonian test).
+D-G LMI), :func:`grid_mu` (the bound on a grid), :func:`certify` (fixed
+certificates followed along the axis by a Hamiltonian test), and
+:class:`GainLMI` with :func:`gain_levels` (the worst gain over the blocks
+at one frequency: one SDP, and any certificate's level in closed form).
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from ..stability import STABILITY_EPS_FACTOR, boundary_tolerance
 
 __all__ = ["NEEDS_CVXPY", "G_BOUND", "LEVEL_ROOM", "BLOCK_KINDS", "import_cvxpy", "hurwitz",
            "balance", "MuChannel", "frequency_grid", "grid_mu", "walk", "holds_on", "Missed",
-           "certify"]
+           "certify", "GainLMI", "gain_levels"]
 
 _EPS = np.finfo(float).eps
 NEEDS_CVXPY = ('the mixed-mu bounds need cvxpy with the CLARABEL solver: pip install '
@@ -723,3 +726,192 @@ def certify(ch: MuChannel, gamma0: float, max_intervals: int, ceiling: float = m
         prev, w = r, fail
     return None, (), (f"{max_intervals} certificates did not cover the frequency axis "
                       f"(max_intervals)")
+
+
+#: The bound on the entries of D and G of a gain certificate (the performance channel's d is 1).
+GAIN_SCALING_BOUND = 1e6
+#: Strictness of the gain SDP's inequality [-] (the matrices are normalized to about 1).
+_GAIN_STRICT = 1e-8
+
+
+def _gain_margin(nM, D, G, tau):
+    """The rounding margin of :func:`gain_levels`' inequality, as :meth:`MuChannel.phi`'s."""
+    nD = max(np.linalg.norm(D, 2), 1.0)
+    return 1e-9 * (nD * (nM ** 2 + tau) + 2 * np.linalg.norm(G, 2) * nM)
+
+
+def _gain_form(Mw, D, G):
+    """``Mw^H D~ Mw + j (G~ Mw - Mw^H G~) - diag(D, 0)`` (Hermitian part), stacked over ``Mw``."""
+    r = D.shape[0]
+    Dt = scipy.linalg.block_diag(D, np.ones((1, 1))).astype(complex)
+    Gt = scipy.linalg.block_diag(G, np.zeros((1, 1))).astype(complex)
+    MH = np.conj(np.swapaxes(Mw, -1, -2))
+    P = MH @ Dt @ Mw + 1j * (Gt @ Mw - MH @ Gt)
+    P[..., :r, :r] -= D
+    return (P + np.conj(np.swapaxes(P, -1, -2))) / 2
+
+
+def gain_levels(Mw, D, G, norms=None) -> np.ndarray:
+    """The least verified ``gamma^2`` a fixed (D, G) proves for the worst gain, at each ``Mw``.
+
+    ``Mw = [[M11, m12], [m21, m22]]`` (``M11`` on the ``r`` uncertainty
+    channels, the last row and column the performance channel): for every
+    ``Delta`` of the structure with ``|delta_i| <= 1``, ``|F_u(Mw, Delta)| <
+    gamma`` follows (main loop theorem with the D-G bound) when ``Mw^H D~
+    Mw + j (G~ Mw - Mw^H G~) - diag(D, gamma^2) < 0``, ``D~ = diag(D, 1)``,
+    ``G~ = diag(G, 0)``. Writing the first terms ``P = [[P11, p12], [p21,
+    p22]]``, that holds iff ``P11 < 0`` and ``gamma^2 > p22 - p21 P11^-1
+    p12`` (Schur complement); the level returned is that value with a
+    rounding margin ``eps`` (``P - diag(0, gamma^2) < -eps I`` exactly, with
+    ``eps`` 1e-9 of the terms' size), re-checked by its eigenvalues.
+
+    Parameters
+    ----------
+    Mw : numpy.ndarray
+        ``(..., r + 1, r + 1)`` complex matrices.
+    D, G : numpy.ndarray
+        A certificate: ``D`` > 0 and ``G`` Hermitian, ``r x r``, block
+        diagonal in the structure.
+    norms : numpy.ndarray, optional
+        ``||Mw||_2`` per matrix (computed when not given).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``gamma^2`` per matrix (shape ``Mw.shape[:-2]``); ``inf`` where
+        the certificate proves no level (``P11`` not below the margin, or
+        the check fails).
+    """
+    Mw = np.asarray(Mw, dtype=complex)
+    shape = Mw.shape[:-2]
+    Mw = Mw.reshape((-1,) + Mw.shape[-2:])
+    nM = np.linalg.norm(Mw, 2, axis=(-2, -1)) if norms is None else \
+        np.asarray(norms, dtype=float).reshape(-1)
+    r = D.shape[0]
+    P = _gain_form(Mw, D, G)
+    P11, p12, p22 = P[..., :r, :r], P[..., :r, r:], P[..., r, r].real
+    # a first level, to size the margin, then the level with the margin eps
+    top = np.linalg.eigvalsh(P11)[..., -1]
+    s0 = np.full(p22.shape, np.inf)
+    ok = top < 0
+    if np.any(ok):
+        x = np.linalg.solve(P11[ok], p12[ok])
+        s0[ok] = p22[ok] - np.real(np.conj(np.swapaxes(p12[ok], -1, -2)) @ x)[..., 0, 0]
+    eps = _gain_margin(nM, D, G, 2 * np.maximum(np.where(ok, s0, 0.0), 0.0)) * 2
+    ok &= top < -eps
+    tau = np.full(p22.shape, np.inf)
+    if np.any(ok):
+        A11 = P11[ok] + eps[ok][:, None, None] * np.eye(r)
+        x = np.linalg.solve(A11, p12[ok])
+        t = p22[ok] + eps[ok] - np.real(np.conj(np.swapaxes(p12[ok], -1, -2)) @ x)[..., 0, 0]
+        tau[ok] = np.maximum(t * (1 + 1e-12), 0.0) + 1e-300
+    # the check: every eigenvalue below minus the margin at that level
+    fin = np.isfinite(tau)
+    if np.any(fin):
+        X = P[fin].copy()
+        X[..., r, r] -= tau[fin]
+        bad = np.linalg.eigvalsh(X)[..., -1] >= -_gain_margin(nM[fin], D, G, tau[fin])
+        tau[np.flatnonzero(fin)[bad]] = np.inf
+    return tau.reshape(shape)
+
+
+class GainLMI:
+    """The worst gain over a block structure at one frequency, as one SDP (compiled once).
+
+    For ``Mw`` as in :func:`gain_levels`: minimize ``t = gamma^2`` over
+    ``D`` > 0, ``G`` Hermitian (block diagonal, ``G`` zero on the complex
+    blocks), in the Schur form ``[[j (G~ Mw - Mw^H G~) - diag(D, t), Mw^H
+    D~], [D~ Mw, -D~]] < 0`` (linear in D, G, t, with ``Mw`` a parameter).
+
+    Parameters
+    ----------
+    blocks : sequence of (int, str)
+        ``(r_i, kind)`` per uncertainty block, as for :class:`MuChannel`.
+
+    Raises
+    ------
+    ValueError
+        For a block of size below 1 or an unknown kind.
+    """
+
+    def __init__(self, blocks):
+        blocks = [(int(k), str(kind)) for k, kind in blocks]
+        bad = [b for b in blocks if b[0] < 1 or b[1] not in BLOCK_KINDS]
+        if bad:
+            raise ValueError(f"every block must be (size >= 1, kind in {BLOCK_KINDS}), got "
+                             f"{bad}")
+        self.mult = [k for k, _ in blocks]
+        self.kinds = [kind for _, kind in blocks]
+        self.r = int(sum(self.mult))
+        self._problem = None
+
+    def _compile(self):
+        cp = import_cvxpy()
+        r, n = self.r, self.r + 1
+        Mp = cp.Parameter((n, n), complex=True)
+        t = cp.Variable(nonneg=True)
+        Ds = [cp.Variable((k, k), hermitian=True) for k in self.mult]
+        Gs = [cp.Variable((k, k), hermitian=True) if kind == "real" else None
+              for k, kind in zip(self.mult, self.kinds)]
+        bound = GAIN_SCALING_BOUND
+        cons = []
+        for k, d, g in zip(self.mult, Ds, Gs):
+            cons += [d >> 1e-6 * np.eye(k), d << bound * np.eye(k)]
+            if g is not None:
+                cons += [g << bound * np.eye(k), g >> -bound * np.eye(k)]
+
+        def diag(blocks, sizes):
+            return cp.bmat([[blocks[i] if i == j and blocks[i] is not None
+                             else cp.Constant(np.zeros((a, b)))
+                             for j, b in enumerate(sizes)] for i, a in enumerate(sizes)])
+
+        one = cp.Constant(np.ones((1, 1)))
+        Dt = diag(Ds + [one], self.mult + [1])
+        Gt = diag(Gs + [None], self.mult + [1])
+        Dr_t = diag(Ds + [cp.reshape(t, (1, 1), order="C")], self.mult + [1])
+        X = cp.bmat([[1j * (Gt @ Mp - Mp.H @ Gt) - Dr_t, Mp.H @ Dt], [Dt @ Mp, -Dt]])
+        cons.append((X + X.H) / 2 << -_GAIN_STRICT * np.eye(2 * n))
+        self._problem = cp, cp.Problem(cp.Minimize(t), cons), Mp, t, Ds, Gs
+
+    def solve(self, Mw):
+        """The SDP's (D, G) at one ``Mw``, with its verified level; None if the solver finds none.
+
+        Parameters
+        ----------
+        Mw : numpy.ndarray
+            The ``(r + 1) x (r + 1)`` complex matrix.
+
+        Returns
+        -------
+        tuple or None
+            ``(D, G, t, tau)``: the certificate, the solver's ``gamma^2``
+            and the verified one of :func:`gain_levels` (finite); None when
+            the solver fails or its certificate proves no level.
+
+        Raises
+        ------
+        ImportError
+            If cvxpy (with CLARABEL) is missing.
+        """
+        if self._problem is None:
+            self._compile()
+        cp, prob, Mp, t, Ds, Gs = self._problem
+        Mp.value = np.asarray(Mw, dtype=complex)
+        try:
+            with warnings.catch_warnings():  # "inaccurate": every solution is checked
+                warnings.simplefilter("ignore", UserWarning)
+                prob.solve(solver="CLARABEL")
+        except cp.error.SolverError:
+            return None
+        if t.value is None or any(d.value is None for d in Ds):
+            return None
+        D = scipy.linalg.block_diag(*[np.asarray(d.value) for d in Ds]).astype(complex)
+        G = scipy.linalg.block_diag(*[np.asarray(g.value) if g is not None else
+                                      np.zeros((k, k)) for k, g in zip(self.mult, Gs)])
+        D, G = (D + D.conj().T) / 2, (G.astype(complex) + G.conj().T) / 2
+        if np.linalg.eigvalsh(D).min() <= 1e-12 * np.linalg.norm(D, 2):
+            return None
+        tau = float(gain_levels(Mw, D, G))
+        if not math.isfinite(tau):
+            return None
+        return D, G, float(t.value), tau
