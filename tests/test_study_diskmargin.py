@@ -145,11 +145,11 @@ def test_worst_case_with_bound_fills_the_bound_fields(bounded, monkeypatch):
     assert len(calls) == 1
 
 
-@pytest.mark.parametrize("metric", ["a_w", "hinf_a_w", "spectral_abscissa"])
+@pytest.mark.parametrize("metric", ["nonuniformity_a_w", "spectral_abscissa"])
 def test_worst_case_bound_with_another_metric_is_refused(metric):
     unc = study.Uncertainty({"c_r": (-0.2, 0.2)})
     with pytest.raises(ValueError, match=f"not metric '{metric}'"):
         study.worst_case(PAR, NEG, unc, metric=metric, bound=True)
-    if metric != "spectral_abscissa":
-        with pytest.raises(ValueError, match="wheelbase delay"):
-            study.worst_case(PAR, NEG, unc, metric=metric, bound=True)
+    with pytest.raises(ValueError, match="no bound" if metric == "nonuniformity_a_w"
+                       else "no mu bound"):
+        study.worst_case(PAR, NEG, unc, metric=metric, bound=True)

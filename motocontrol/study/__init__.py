@@ -25,7 +25,9 @@ training population and validated on a fresh one) and ``robust``
 masses may grow before a loop is unstable: a sampled upper bound with its
 witness and a guaranteed lower one, on the loop's parametric LFT) and
 ``diskmargin`` (:func:`robust_disk_margin`, the worst disk margin over a
-box: sampled from above, guaranteed from below by mixed mu).
+box: sampled from above, guaranteed from below by mixed mu) and
+``gainbound`` (:func:`worst_gain_bound`, the worst ``a_w`` or road norm over
+a box bounded from above by mixed mu at each frequency of a grid).
 
 Rider studies: ``seat`` (:func:`seat_absorber`, the saddle cushion's
 stiffness and damping that minimise the biodynamic rider's ``a_w`` under a
@@ -45,6 +47,7 @@ from .mounting import Mounting, match_mounting
 from .robust import (ParametricLFT, RobustStability, StabilityInterval, parametric_lft,
                      robust_stability, stability_interval)
 from .diskmargin import RobustDiskMargin, robust_disk_margin
+from .gainbound import WorstGainBound, worst_gain_bound
 from .seat import SeatAbsorber, SeatCushion, seat_absorber
 from .sensitivities import Sensitivity, sensitivity
 from .loops import LoopBatch, balanced_disk_margin
@@ -63,4 +66,5 @@ __all__ = ["ModelBatch", "BatchSteadyState", "combine_steady_states", "BatchPlan
            "BOUNDARIES_H", "Mounting", "match_mounting", "ToleranceSpec", "tolerance_spec",
            "TOLERANCE_KINDS", "NONUNIFORMITY_KINDS", "Uncertainty", "ParametricLFT",
            "parametric_lft", "StabilityInterval", "stability_interval", "RobustStability",
-           "robust_stability", "RobustDiskMargin", "robust_disk_margin", "SeatAbsorber", "SeatCushion", "seat_absorber"]
+           "robust_stability", "RobustDiskMargin", "robust_disk_margin", "WorstGainBound",
+           "worst_gain_bound", "SeatAbsorber", "SeatCushion", "seat_absorber"]

@@ -731,7 +731,7 @@ def certify(ch: MuChannel, gamma0: float, max_intervals: int, ceiling: float = m
 #: The bound on the entries of D and G of a gain certificate (the performance channel's d is 1).
 GAIN_SCALING_BOUND = 1e6
 #: Strictness of the gain SDP's inequality [-] (the matrices are normalized to about 1).
-_GAIN_STRICT = 1e-8
+_GAIN_STRICT = 0.0
 
 
 def _gain_margin(nM, D, G, tau):

@@ -86,6 +86,11 @@ class WorstGainBound:
     sampled : float or None
         The largest metric of the sampled bikes on the same grid [unit]: a
         lower bound on the worst there.
+    envelope : float or None
+        The metric of :attr:`sampled_gain` [unit], the sampled bikes' largest
+        gain at each frequency (no one bike's): at most :attr:`value`; the
+        bound exceeds it by the mu bound's conservatism, :attr:`sampled` by
+        that and by different bikes being worst at different frequencies.
     nominal : float or None
         The nominal bike's metric on the same grid [unit].
     guaranteed : bool
@@ -113,6 +118,7 @@ class WorstGainBound:
     nominal_gain: np.ndarray
     sampled_gain: np.ndarray
     sampled: float | None
+    envelope: float | None
     nominal: float | None
     guaranteed: bool
     label: str
@@ -152,6 +158,8 @@ class WorstGainBound:
                        f"{self.label}",
                  f"  sampled {self.sampled:.6g} {self.unit} (the worst of the sampled bikes "
                  f"on the same grid; ratio {self.ratio:.4g})",
+                 f"  envelope {self.envelope:.6g} {self.unit} (their largest gain at each "
+                 f"frequency, integrated: no one bike's)",
                  f"  nominal {self.nominal:.6g} {self.unit}", f"  {self.method}"]
         return "\n".join(lines)
 
@@ -242,17 +250,17 @@ def _balanced(Mw, mult, sweeps=30):
 class _Certifier:
     """The per-frequency worst gain of one speed's ``Mw`` on a grid, by reused certificates."""
 
-    def __init__(self, lmi, Mw, mult):
+    def __init__(self, lmi, Mw, mult, low):
         self.lmi = lmi
         r = Mw.shape[-1] - 1
-        # exact rescalings per frequency: the performance row, then its column, to unit norm
-        # (the gain bound scales back by the same factors), then the block gains balanced
-        row = np.maximum(np.linalg.norm(Mw[:, r, :], axis=-1), 1e-300)
+        # exact rescalings per frequency: the performance row divided by a sampled bike's
+        # gain there (the bound is then about 1 and scales back by it; the row's norm where
+        # that gain is zero), then the block gains balanced (a similarity)
+        scale = np.where(low > 0, low, np.linalg.norm(Mw[:, r, :], axis=-1))
+        scale = np.where(scale > 0, scale, 1.0)
         Ms = Mw.copy()
-        Ms[:, r, :] /= row[:, None]
-        col = np.maximum(np.linalg.norm(Ms[:, :, r], axis=-1), 1e-300)
-        Ms[:, :, r] /= col[:, None]
-        self.Ms, self.factor = _balanced(Ms, mult), row * col
+        Ms[:, r, :] /= scale[:, None]
+        self.Ms, self.factor = _balanced(Ms, mult), scale
         self.norms = np.linalg.norm(self.Ms, 2, axis=(-2, -1))
         self.tau = np.full(Mw.shape[0], np.inf)  # the least verified gamma^2 (scaled)
         self.solved = {}  # grid index -> (solver's t, verified tau), scaled
@@ -482,7 +490,7 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
     def none(method):
         empty = np.zeros(0)
         return WorstGainBound(metric, unit, None, None, U, None, empty, empty, empty, empty,
-                              None, None, False, "", method, names, box, 0)
+                              None, None, None, False, "", method, names, box, 0)
 
     rs = robust_stability(params, controller, box, samples=0, coupling=coupling)
     if not (rs.guaranteed and rs.lower is not None and rs.lower > 1.0):
@@ -523,7 +531,7 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
             scale = scale / w
         sampled_k = _closed(Mw, expand) * scale  # (S, F)
         nominal_k = sampled_k[0]
-        cert = _Certifier(lmi, Mw, mult)
+        cert = _Certifier(lmi, Mw, mult, sampled_k.max(axis=0) / scale)
         lam = poles[(poles.imag > 0)]
         peaks = [int(np.argmin(np.abs(f - x))) for x in np.abs(lam) / (2 * np.pi)
                  if f[0] < x < f[-1]]
@@ -539,26 +547,28 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
         if np.any(gain < sampled_k.max(axis=0) * (1 - 1e-6)):
             raise RuntimeError("a per-frequency bound lies below a sampled bike's gain "
                                "(internal inconsistency)")
+        top = sampled_k.max(axis=0)
+        curves = (gain, nominal_k, top)
         if metric == "a_w":
             psd = standards.road_temporal_psd(f, road_class, u)
-            figure = [np.sqrt(trapezoid(g ** 2 * psd, f)) for g in (gain, nominal_k)]
+            figure = [np.sqrt(trapezoid(g ** 2 * psd, f)) for g in curves]
             sampled = float(np.sqrt(trapezoid(sampled_k ** 2 * psd, f)).max())
         elif NORM_METRICS[metric][1] == "hinf_band":
-            figure = [gain.max(), nominal_k.max()]
+            figure = [g.max() for g in curves]
             sampled = float(sampled_k.max())
         else:
             phi0 = 4 * np.pi ** 2 * standards.ISO8608_N0 ** 2 * standards.gd_n0(road_class) * u
-            figure = [np.sqrt(phi0 * trapezoid(g ** 2, f)) for g in (gain, nominal_k)]
+            figure = [np.sqrt(phi0 * trapezoid(g ** 2, f)) for g in curves]
             sampled = float(np.sqrt(phi0 * trapezoid(sampled_k ** 2, f)).max())
-        per_speed.append((float(figure[0]), float(figure[1]), sampled))
+        per_speed.append((float(figure[0]), float(figure[1]), sampled, float(figure[2])))
         if kept is None or figure[0] > kept[0]:
-            kept = (float(figure[0]), u, f, gain, nominal_k, sampled_k.max(axis=0))
-    values = np.array([v for v, _, _ in per_speed])
+            kept = (float(figure[0]), u, f, gain, nominal_k, top)
+    values = np.array([v[0] for v in per_speed])
     i = int(np.argmax(values))
     method = (f"{len(names)} parameter(s), every bike proven stable (robust_stability "
               f"margin {rs.lower:.6g}); {solved} SDP(s) over {len(U)} speed(s), each "
               f"certificate evaluated at every grid frequency ({kept[2].size} at the worst "
               f"speed); {len(deltas)} bikes sampled")
     return WorstGainBound(metric, unit, kept[0], values, U, kept[1], kept[2], kept[3], kept[4],
-                          kept[5], float(max(s for _, _, s in per_speed)),
-                          float(per_speed[i][1]), False, LABEL, method, names, box, solved)
+                          kept[5], float(max(v[2] for v in per_speed)), per_speed[i][3],
+                          per_speed[i][1], False, LABEL, method, names, box, solved)

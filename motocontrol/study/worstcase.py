@@ -36,23 +36,13 @@ from ..parameters import MotorcycleParameters
 from ..units import kmh
 from .batch import ModelBatch
 from .diskmargin import robust_disk_margin
+from .gainbound import NORM_METRICS, worst_gain_bound
 from .population import PopulationFigures, RoadSpec, bike_by_bike, population_figures
 from .uncertainty import Uncertainty
 
 __all__ = ["WorstCase", "worst_case", "METRICS", "METRIC_UNITS", "NORM_METRICS",
-           "MAX_SEARCH_CORNERS"]
+           "BOUND_METRICS", "MAX_SEARCH_CORNERS"]
 
-#: The road-norm metrics: the band figures of :func:`~motocontrol.control.road_norms`
-#: (0.5-80 Hz, the exact wheelbase delay) largest over the speeds: the RMS of the
-#: suspension travel, the dynamic tire loads and the actuator forces on the road, and
-#: the H-infinity norm from the road velocity to the Wk-weighted saddle acceleration.
-NORM_METRICS = {"rms_defl_r": ("defl_r", "rms_band", "m"),
-                "rms_defl_f": ("defl_f", "rms_band", "m"),
-                "rms_F_tire_r": ("F_tire_r", "rms_band", "N"),
-                "rms_F_tire_f": ("F_tire_f", "rms_band", "N"),
-                "rms_u_r": ("u_r", "rms_band", "N"),
-                "rms_u_f": ("u_f", "rms_band", "N"),
-                "hinf_a_w": ("a_w", "hinf_band", "(m/s^2)/(m/s)")}
 #: The metrics and whether larger is worse.
 METRICS = {"a_w": True, "disk_margin": False, "spectral_abscissa": True,
            "nonuniformity_a_w": True, **{name: True for name in NORM_METRICS}}
@@ -64,14 +54,21 @@ METRIC_UNITS = {"a_w": "m/s^2", "disk_margin": "-", "spectral_abscissa": "1/s",
 MAX_SEARCH_CORNERS = 10
 #: Step of the forward differences in the normalized coordinates [-].
 _FD_STEP = 1e-4
-#: Why a metric has no guaranteed bound (``bound=True``), by metric.
-_ROAD_TEXT = ("for the road's {metric!r} the exact wheelbase delay e^(-j w p/U) enters the "
-              "frequency response, so the frequency-domain inequality is not rational and no "
-              "Hamiltonian test covers the frequency axis")
-_NO_BOUND = {"a_w": _ROAD_TEXT, **{name: _ROAD_TEXT for name in NORM_METRICS},
+#: The metrics ``bound=True`` bounds: the disk margin from below (proven), ``a_w`` and the
+#: road norms from above (:func:`~motocontrol.study.worst_gain_bound`, at the grid frequencies).
+BOUND_METRICS = ("disk_margin", "a_w", *NORM_METRICS)
+#: Why a metric has no bound (``bound=True``), by metric.
+_NO_BOUND = {"nonuniformity_a_w": ("the nonuniformities' exact steady state has no bound "
+                                   "implemented (study.worst_gain_bound bounds the random "
+                                   "road's a_w and road norms)"),
              "spectral_abscissa": ("the spectral abscissa has no mu bound here; "
                                    "study.robust_stability bounds how far the box stays stable"),
-             None: "no mu bound of {metric!r} is implemented"}
+             None: "no bound of {metric!r} is implemented"}
+
+
+def _tread_box(params, uncertainty) -> bool:
+    """Whether a bike of the box has tread damping (the LFT then has no road inputs)."""
+    return any(getattr(params, n) > 0 or n in uncertainty.names for n in ("c_tvr", "c_tvf"))
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -104,14 +101,18 @@ class WorstCase:
     samples : PopulationFigures
         The figures of the corners and the sample (for plots and tables).
     bound : float or None
-        With ``bound=True`` (the disk margin): a lower bound on the worst
+        With ``bound=True``: for the disk margin, a lower bound on the worst
         disk margin [-] of the box (:func:`~motocontrol.study.robust_disk_margin`);
-        None otherwise, or when there is none.
+        for ``a_w`` and the road norms, an upper bound on the worst [the
+        metric's unit] at the frequencies of a grid
+        (:func:`~motocontrol.study.worst_gain_bound`). None otherwise, or
+        when there is none.
     bound_guaranteed : bool
-        Whether :attr:`bound` is proven (mixed-mu certificates on the whole
-        frequency axis); False for a grid value or no bound.
+        Whether :attr:`bound` is proven on the whole frequency axis (the
+        disk margin's certificates); False for a grid value (``a_w`` and the
+        road norms: proven at the grid frequencies only) or no bound.
     bound_label : str
-        What :attr:`bound` is ("" without one).
+        What :attr:`bound` is, or why there is none ("" without ``bound=True``).
     """
 
     metric: str
@@ -137,10 +138,12 @@ class WorstCase:
             head = (f"worst {self.metric} = {self.value:.4g} {unit} (nominal {self.nominal:.4g}"
                     f"), sampled, not guaranteed")
         text = f"{head}\n{self.method}\nwitness (normalized): {np.round(self.witness_delta, 4)}"
+        side = "upper" if METRICS[self.metric] else "lower"
         if self.bound is not None:
-            text += f"\nlower bound {self.bound:.4g} {unit}: {self.bound_label}"
+            proof = "proven" if self.bound_guaranteed else "not proven on the whole axis"
+            text += f"\n{side} bound {self.bound:.4g} {unit} ({proof}): {self.bound_label}"
         elif self.bound_label:
-            text += f"\nno lower bound: {self.bound_label}"
+            text += f"\nno {side} bound: {self.bound_label}"
         return text
 
     def _abscissa(self) -> float:
@@ -244,11 +247,14 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         The study engine for the corners and the sample
         (:func:`~motocontrol.study.engine.run_chunks`).
     bound : bool
-        With ``metric="disk_margin"`` only: also bound the worst disk margin
-        from below (:func:`~motocontrol.study.robust_disk_margin`, mixed-mu
-        certificates on the box's parametric LFT; a continuous controller,
-        stiffnesses, dampings and masses; cvxpy needed), into
-        :attr:`WorstCase.bound`.
+        Also bound the worst over the whole box, into :attr:`WorstCase.bound`
+        (the box's parametric LFT: a continuous controller, stiffnesses,
+        dampings and masses, no tread damping for the road metrics; cvxpy
+        needed): with ``metric="disk_margin"`` from below, proven
+        (:func:`~motocontrol.study.robust_disk_margin`); with ``"a_w"`` or a
+        road norm from above, by a mixed-mu bound at each frequency of a
+        grid integrated by its trapezoidal rule (proven at the grid
+        frequencies, not between them: :func:`~motocontrol.study.worst_gain_bound`).
 
     Returns
     -------
@@ -263,7 +269,8 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
     ValueError
         For an unknown metric, a bad road, count or box, a controller
         :func:`~motocontrol.study.close_loops` refuses, or ``bound=True``
-        with a metric other than the disk margin.
+        with ``"nonuniformity_a_w"`` or ``"spectral_abscissa"`` (no bound),
+        or with a road metric and tread damping in the box.
     ImportError
         With ``bound=True``, if cvxpy (with CLARABEL) is missing.
 
@@ -286,10 +293,14 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         raise ValueError(f"metric must be one of {list(METRICS)}, got {metric!r}")
     if not isinstance(bound, bool):
         raise TypeError(f"bound must be True or False, got {type(bound).__name__} {bound!r}")
-    if bound and metric != "disk_margin":
-        raise ValueError(f"bound=True (a guaranteed lower bound) is for metric='disk_margin' "
-                         f"only, not metric {metric!r}: "
+    if bound and metric not in BOUND_METRICS:
+        raise ValueError(f"bound=True is for the metrics {list(BOUND_METRICS)}, not metric "
+                         f"{metric!r}: "
                          + _NO_BOUND.get(metric, _NO_BOUND[None]).format(metric=metric))
+    if bound and metric != "disk_margin" and _tread_box(params, uncertainty):
+        raise ValueError(f"bound=True with metric {metric!r} needs the road inputs of the box's "
+                         f"parametric LFT, which it has not with tread damping (c_tvr, c_tvf in "
+                         f"the box or the nominal bike): leave tread damping out, or bound=False")
     single = _bike_by_bike_box(params, uncertainty, controller)
     if single and (metric in NORM_METRICS or metric == "nonuniformity_a_w"):
         raise ValueError(f"metric {metric!r} takes a population of loops: a continuous-time "
@@ -355,6 +366,15 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         if sign * refine_out.value < sign * best_v:
             best_x, best_v = refine_out.x, refine_out.value
         notes.append(f"L-BFGS-B from the {len(order)} worst (forward-difference gradients)")
+    if bound and metric != "disk_margin":
+        gb = worst_gain_bound(params, controller, unc, metric, road.road_class, road.speeds,
+                              point=point if metric == "a_w" else None, weighting=weighting,
+                              seed=seed, coupling=coupling)
+        method = (" + ".join(notes) + f": {evaluations} bikes, sampled (no proof bounds the "
+                  f"true worst); the upper bound: {gb.method}")
+        return WorstCase(metric, best_v, float(values[0]), unc.from_delta(best_x, params),
+                         best_x, False, False, evaluations, method, figs, gb.value, False,
+                         gb.label if gb.value is not None else gb.method)
     if bound:
         rd = robust_disk_margin(params, controller, unc, samples=samples, seed=seed,
                                 coupling=coupling)
