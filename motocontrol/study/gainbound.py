@@ -394,6 +394,9 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
         (:func:`~motocontrol.study.parametric_lft`).
     ImportError
         If cvxpy (with CLARABEL) is missing: ``pip install "motocontrol[robust]"``.
+    RuntimeError
+        If a per-frequency bound lies below a sampled bike's gain (an
+        internal inconsistency).
 
     See Also
     --------
