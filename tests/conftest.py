@@ -206,6 +206,7 @@ class _Background:
         self._closing = False
         self._starter = None
         self._server: subprocess.Popen | None = None
+        self._reader: threading.Thread | None = None
         self._server_gone = False
         self._answers = threading.Condition()
         self._replies: dict[int, dict] = {}
@@ -262,8 +263,9 @@ class _Background:
                     [sys.executable, str(ROOT / "tests" / "_forkserver.py"), *SERVER_IMPORTS],
                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1,
                     start_new_session=True, cwd=ROOT, env=_env())
-                threading.Thread(target=self._read_server, args=(self._server,),
-                                 daemon=True).start()
+                self._reader = threading.Thread(target=self._read_server,
+                                                args=(self._server,), daemon=True)
+                self._reader.start()
             return self._server
 
     def _read_server(self, server: subprocess.Popen) -> None:
@@ -441,6 +443,8 @@ class _Background:
         if server is not None:  # it ends once its children have
             server.stdin.close()
             server.wait()
+            self._reader.join()
+            server.stdout.close()
         for pool in self._pools:
             pool.shutdown(wait=True, cancel_futures=True)
         if self._own_root:
