@@ -154,8 +154,8 @@ def test_the_metadata_and_the_report_say_what_ran(example_run):
     assert meta["studies"]["robust"]["tune"]["family"] == "skyhook"
     assert meta["files"] == FILES
     md = (out / "report.md").read_text(encoding="utf-8")
-    assert "sampled (the worst bike found; nothing bounds how much worse a real bike can " \
-           "be)" in md
+    assert "Worst cases are sampled (the worst bike found)" in md
+    assert "Nothing bounds how much worse a real bike can be: no bound was asked for" in md
     assert "## Robust study" in md and "the robust study ran in-process" in md
 
 
@@ -217,6 +217,26 @@ def test_a_robust_only_plan_runs_on_the_engine_and_equals_the_search(monkeypatch
                            metric="spectral_abscissa", speeds=[mc.kmh(80.0)], samples=2, seed=5)
     assert wc.value == ref.value and results.robust.tuned is None
     assert results.robust.population is wc.samples
+
+
+def test_bound_true_bounds_the_metrics_that_have_a_bound(tmp_path):
+    # [robust] bound = true: worst_case(..., bound=True) for the disk margin (the metric
+    # with a bound here), none for the spectral abscissa; the reference is the bound
+    # function worst_case calls, with the file's samples and seed
+    text = _edit('worst_case = ["spectral_abscissa"]',
+                 'worst_case = ["disk_margin", "spectral_abscissa"]\nbound = true')
+    results = study_plan.run_plan(study_plan.parse_plan(text))
+    dm, sa = (results.robust.worst_cases[m] for m in ("disk_margin", "spectral_abscissa"))
+    ref = study.robust_disk_margin(P, SKY, study.Uncertainty({"c_r": (-0.3, 0.3)}), samples=2,
+                                   seed=5)
+    assert dm.bound == ref.lower and dm.bound_guaranteed and ref.guaranteed
+    assert dm.bound <= dm.value and dm.bound_label == ref.lower_label
+    assert sa.bound is None and sa.bound_label == ""
+    lines = results.robust.lines()
+    assert f">= {dm.bound:.4g} over the whole box (proven)" in lines[0]
+    assert "over the whole box" not in lines[1]
+    with pytest.raises(TypeError, match=r"\[robust\]: bound must be true or false"):
+        study_plan.parse_plan(text.replace("bound = true", 'bound = "yes"'))
 
 
 def test_a_state_space_controller_inline_or_from_a_file(tmp_path):

@@ -12,7 +12,7 @@
     data/sensitivity.parquet|csv          every elasticity
     data/tolerance.parquet|csv            the tolerance specification (SI units)
     data/mounting.parquet|csv             a_w and exposure per mounting angle and speed
-    data/robust_worst_case.parquet|csv    per metric: the worst case (sampled), its witness
+    data/robust_worst_case.parquet|csv    per metric: the worst case (sampled), bound, witness
     data/robust_population.parquet|csv    per searched bike: stability, margin, a_w
     data/robust_tuning.parquet|csv        per population: the tuning's objective, margins
     data/robust_tuned_validation.*        per validation bike: tuned and baseline figures
@@ -309,13 +309,13 @@ def _robust_blocks(w: ReportFiles, r, plt) -> list:
               f"ISO 2631-1 ({road.weighting}) at {road.point} on an ISO 8608 class "
               f"{road.road_class} road at {kmh} km/h, the largest over those speeds; the disk "
               f"margin is balanced, at the plant input."),
-        ("p", "Worst cases are sampled (the worst bike found; nothing bounds how much worse a "
-              "real bike can be): each witness is a real bike of the box that re-evaluates to "
-              "its value through the single-bike route, so the true worst case is at least as "
-              "bad. No guaranteed bound was computed. Each witness's parameters: "
-              "`data/robust_worst_case.csv`; every searched bike's figures: "
+        ("p", "Worst cases are sampled (the worst bike found): each witness is a real bike of "
+              "the box that re-evaluates to its value through the single-bike route, so the "
+              "true worst case is at least as bad. " + _bounds_text(rb) + " Each witness's "
+              "parameters: `data/robust_worst_case.csv`; every searched bike's figures: "
               "`data/robust_population.csv`."),
-        ("table", ["metric", "worst (sampled)", "nominal", "bikes evaluated", "witness"],
+        ("table", ["metric", "worst (sampled)", "bound (whole box)", "nominal",
+                   "bikes evaluated", "witness"],
          [_worst_case_row(m, wc, plan) for m, wc in rb.worst_cases.items()]),
     ]
     blocks += [("p", _unstable_text(m, wc)) for m, wc in rb.worst_cases.items() if wc.unstable]
@@ -382,7 +382,25 @@ def _worst_case_row(metric: str, wc, plan) -> list:
     names = plan.uncertainty.names
     witness = ", ".join(f"{n} = {getattr(wc.witness, n):.5g}" for n in names)
     value = "UNSTABLE bike found" if wc.unstable else f"{wc.value:.4g}{unit}"
-    return [metric, value, f"{wc.nominal:.4g}{unit}", str(wc.evaluations), witness]
+    if wc.bound is None:
+        bound = "none"
+    else:
+        side = ">=" if metric == "disk_margin" else "<="
+        bound = f"{side} {wc.bound:.4g}{unit}" + ("" if wc.bound_guaranteed else " (grid)")
+    return [metric, value, bound, f"{wc.nominal:.4g}{unit}", str(wc.evaluations), witness]
+
+
+def _bounds_text(rb) -> str:
+    """What the bounds column holds: none asked for, or which is proven how."""
+    bounded = {m: wc for m, wc in rb.worst_cases.items() if wc.bound is not None}
+    if not bounded:
+        return ("Nothing bounds how much worse a real bike can be: no bound was asked for "
+                "(`bound = true` in `[robust]`).")
+    parts = [f"{m}: " + ("proven on every frequency" if wc.bound_guaranteed else
+                         "proven at each frequency of the grid, not between grid points")
+             for m, wc in bounded.items()]
+    return ("The bounds hold for every bike of the box (mixed mu on the loop's parametric "
+            "LFT; " + "; ".join(parts) + "); a metric without one says none.")
 
 
 def _unstable_text(metric: str, wc) -> str:
@@ -403,13 +421,16 @@ def _worst_case_frame(rb, plan):
     for metric, wc in rb.worst_cases.items():
         row = {"metric": metric, "value": wc.value, "nominal": wc.nominal,
                "unstable": wc.unstable, "guaranteed": wc.guaranteed,
+               "bound": wc.bound, "bound_guaranteed": wc.bound_guaranteed,
+               "bound_label": wc.bound_label or "none",
                "evaluations": wc.evaluations, "method": wc.method}
         for name, d in zip(plan.uncertainty.names, wc.witness_delta):
             row[f"witness_{name}"] = float(getattr(wc.witness, name))
             row[f"witness_delta_{name}"] = float(d)
         rows.append(row)
     df = pd.DataFrame(rows)
-    df["value"] = pd.array([np.nan if v is None else v for v in df["value"]], dtype="Float64")
+    for c in ("value", "bound"):
+        df[c] = pd.array([np.nan if v is None else v for v in df[c]], dtype="Float64")
     return df
 
 

@@ -42,7 +42,7 @@ from .robust import RobustStability, parametric_lft, robust_stability
 from .seat import SeatAbsorber, check_seat_arguments, seat_absorber
 from .tuning import FAMILIES, TunedController, gains_text, tune_controller
 from .uncertainty import Uncertainty
-from .worstcase import METRIC_UNITS, METRICS, worst_case
+from .worstcase import BOUND_METRICS, METRIC_UNITS, METRICS, worst_case
 
 __all__ = ["StudyPlan", "StudyResults", "ControllerSpec", "RobustResults", "read_plan",
            "parse_plan", "run_plan", "example_plan_text", "PLAN_KEYS", "STUDY_SECTIONS",
@@ -72,7 +72,8 @@ PLAN_KEYS = {
     "controller": ("law", "c", "alpha", "A", "B", "C", "D", "inputs", "outputs", "file"),
     # a controller file (file = "K.toml"): the state-space keys of [controller]
     "controller.file": ("A", "B", "C", "D", "inputs", "outputs"),
-    "robust": ("road_class", "speeds_kmh", "samples", "worst_case", "stability", "tune"),
+    "robust": ("road_class", "speeds_kmh", "samples", "worst_case", "bound", "stability",
+               "tune"),
     "robust.tune": ("family", "bounds", "objective", "min_disk_margin", "training",
                     "validation", "grid", "maxiter"),
     "seat": ("point", "road_classes", "speeds_kmh", "wheel", "imbalance_kg", "runout_m",
@@ -172,6 +173,16 @@ class ControllerSpec:
                 f"{', '.join(s['inputs'])}, outputs {', '.join(s['outputs'])}")
 
 
+def _bound_text(metric: str, wc, unit: str) -> str:
+    """``"; <= 1.8 m/s^2 over the whole box (...)"``: the bound of a worst case, if it has one."""
+    if wc.bound is None:
+        return ""
+    side = ">=" if metric == "disk_margin" else "<="
+    proof = ("proven" if wc.bound_guaranteed else
+             "proven at the grid frequencies, not between them")
+    return f"; {side} {wc.bound:.4g}{unit} over the whole box ({proof})"
+
+
 @dataclasses.dataclass(frozen=True, eq=False)
 class RobustResults:
     """The robust study of a design-study file (``[robust]``), as :func:`run_plan` ran it.
@@ -184,8 +195,9 @@ class RobustResults:
         The road, speeds, point and weighting of ``a_w``.
     worst_cases : dict of str to WorstCase
         Per metric of ``worst_case``, in the file's order: the worst bike
-        found in the box, *sampled* (:mod:`motocontrol.study.worstcase`:
-        nothing bounds how much worse a real bike can be).
+        found in the box, *sampled* (:mod:`motocontrol.study.worstcase`),
+        with ``bound = true`` also a bound over the whole box where the
+        metric has one (:attr:`~motocontrol.study.WorstCase.bound`).
     tuned : TunedController or None
         The ``[robust.tune]`` controller, validated on fresh bikes beside
         ``controller``; None without that table.
@@ -229,7 +241,8 @@ class RobustResults:
                            f"(sampled; {wc.evaluations} bikes evaluated)")
             else:
                 out.append(f"worst {metric} = {wc.value:.4g}{unit} (nominal {wc.nominal:.4g}"
-                           f"{unit}), sampled: the worst of {wc.evaluations} bikes, not a bound")
+                           f"{unit}), sampled: the worst of {wc.evaluations} bikes, not a bound"
+                           + _bound_text(metric, wc, unit))
         s = self.stability
         if s is not None:
             lower = "no bound" if s.lower is None else f"{s.lower:.4g} times the box"
@@ -508,7 +521,8 @@ def _run_robust(plan, engine, kw) -> RobustResults:
                   weighting=road.weighting, seed=plan.seed, coupling=plan.coupling,
                   engine=engine)
     worst = {metric: worst_case(plan.params, K, plan.uncertainty, metric=metric,
-                                samples=kw["samples"], **common)
+                                samples=kw["samples"],
+                                bound=kw["bound"] and metric in BOUND_METRICS, **common)
              for metric in kw["worst_case"]}
     tuned = None
     if kw["tune"] is not None:
@@ -1046,9 +1060,10 @@ def _robust(table, where: str, params) -> dict:
     except ValueError as exc:
         raise ValueError(f"{where}: worst_case: {exc}") from None
     kw["worst_case"] = metrics
-    kw["stability"] = table.get("stability", False)
-    if not isinstance(kw["stability"], bool):
-        raise TypeError(f"{where}: stability must be true or false, got {kw['stability']!r}")
+    for key in ("bound", "stability"):
+        kw[key] = table.get(key, False)
+        if not isinstance(kw[key], bool):
+            raise TypeError(f"{where}: {key} must be true or false, got {kw[key]!r}")
     kw["tune"] = (_robust_tune(table["tune"], f"{where.removesuffix('[robust]')}[robust.tune]")
                   if "tune" in table else None)
     return kw
