@@ -22,6 +22,7 @@ standard input closes and its children have ended.
 Usage: python tests/_forkserver.py MODULE [MODULE ...]
 """
 
+import gc
 import importlib
 import json
 import os
@@ -79,6 +80,10 @@ def _answer(message: dict) -> None:
 
 def main(argv) -> None:
     _preimport(argv)
+    # the imported objects live as long as the children: out of their garbage collections
+    # (which would otherwise walk them again and again, and touch their pages)
+    gc.collect()
+    gc.freeze()
     sys.stdout.flush()
     sys.stderr.flush()
     running: dict[int, int] = {}  # pid -> request id
