@@ -253,8 +253,8 @@ def readonly(a, dtype=float):
     return a
 
 
-def count(name: str, value) -> int:
-    """A count: an integer >= 1 (TypeError for a non-integer type, ValueError below 1).
+def count(name: str, value, least: int = 1) -> int:
+    """A count: an integer >= ``least`` (TypeError for a non-integer type, ValueError below).
 
     Parameters
     ----------
@@ -262,6 +262,8 @@ def count(name: str, value) -> int:
         How errors name the argument.
     value : int
         The count [-].
+    least : int
+        The smallest value accepted (default 1).
 
     Returns
     -------
@@ -273,16 +275,14 @@ def count(name: str, value) -> int:
     TypeError
         If ``value`` is not an integer (booleans included).
     ValueError
-        If ``value`` is below 1.
+        If ``value`` is below ``least``.
     """
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} must be an integer >= 1 (a count), got {type(value).__name__} "
-                        f"{plain(value)}")
-    if value < 1:
-        raise ValueError(f"{name} must be an integer >= 1, got {int(value)}")
+        raise TypeError(f"{name} must be an integer >= {least} (a count), got "
+                        f"{type(value).__name__} {plain(value)}")
+    if value < least:
+        raise ValueError(f"{name} must be an integer >= {least}, got {int(value)}")
     return int(value)
-
-
 
 
 def number_text(value) -> str:

@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from ..control.diagnostics import disk_gain_phase
+from .._validate import count
 from ..parameters import MotorcycleParameters
 from ._mu import LEVEL_ROOM, MuChannel, certify, frequency_grid, hurwitz, import_cvxpy
 from .batch import ModelBatch
@@ -158,12 +159,6 @@ class RobustDiskMargin:
                          f"+-{self.phase_margin_deg:.4g} deg, in every loop at once")
         lines.append(f"  {self.method}")
         return "\n".join(lines)
-
-
-def _check_count(name, value, least) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-        raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
-    return int(value)
 
 
 def _directions(k: int, samples: int, seed) -> np.ndarray:
@@ -375,9 +370,9 @@ def robust_disk_margin(params: MotorcycleParameters, controller, box_or_uncertai
     """
     if not isinstance(params, MotorcycleParameters):
         raise TypeError(f"params must be a MotorcycleParameters, got {type(params).__name__}")
-    samples = _check_count("samples", samples, 0)
-    grid_points = _check_count("grid_points", grid_points, 2)
-    max_intervals = _check_count("max_intervals", max_intervals, 1)
+    samples = count("samples", samples, 0)
+    grid_points = count("grid_points", grid_points, 2)
+    max_intervals = count("max_intervals", max_intervals, 1)
     lft = parametric_lft(params, controller, box_or_uncertainty, coupling=coupling,
                          actuator_inputs=True)
     import_cvxpy()  # before the sampling: fail early without the optional dependency

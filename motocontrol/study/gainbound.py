@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import standards
 from .._grid import refined_grid, road_grid, trapezoid
-from .._validate import check_speed
+from .._validate import check_speed, count
 from ..parameters import MotorcycleParameters
 from ..signals import DEFAULT_POINT, SIGNALS
 from ..units import kmh
@@ -162,12 +162,6 @@ class WorstGainBound:
                  f"frequency, integrated: no one bike's)",
                  f"  nominal {self.nominal:.6g} {self.unit}", f"  {self.method}"]
         return "\n".join(lines)
-
-
-def _check_count(name, value, least) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-        raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
-    return int(value)
 
 
 def _output(lft, metric, point, weighting):
@@ -385,8 +379,8 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
     Raises
     ------
     TypeError
-        If ``params`` is not a MotorcycleParameters, or for a bad box or
-        controller type.
+        If ``params`` is not a MotorcycleParameters, for a bad box or
+        controller type, or a count that is not an integer.
     ValueError
         For an unknown metric, a bad road class, speed, point, weighting or
         count, a box with tread damping (the LFT then has no road inputs),
@@ -475,9 +469,9 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
     U = tuple(check_speed(u) for u in np.atleast_1d(np.asarray(speeds, dtype=float)))
     if not U:
         raise ValueError("speeds [m/s] must give at least one speed")
-    anchors = _check_count("anchors", anchors, 2)
-    refine = _check_count("refine", refine, 0)
-    samples = _check_count("samples", samples, 0)
+    anchors = count("anchors", anchors, 2)
+    refine = count("refine", refine, 0)
+    samples = count("samples", samples, 0)
     lft = parametric_lft(params, controller, box_or_uncertainty, coupling=coupling)
     ins = list(lft.system.input_labels)
     if "zg_r" not in ins or "zg_f" not in ins:

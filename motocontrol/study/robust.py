@@ -39,7 +39,7 @@ import control
 import numpy as np
 import scipy.linalg
 
-from .._validate import check_names
+from .._validate import check_names, count
 from ..control.loop import close_loop, feedback_by_names, loop_plant
 from ..model import build_model
 from ..parameters import PARAMETER_INFO, MotorcycleParameters
@@ -1297,12 +1297,6 @@ def _check_beta_max(beta_max) -> float:
     return float(beta_max)
 
 
-def _check_count(name, value, least) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-        raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
-    return int(value)
-
-
 def _one_parameter(lft, params, box, check, cap, evaluated=0) -> RobustStability:
     """The margin of one parameter from its exact stability interval."""
     (name,) = lft.names
@@ -1490,9 +1484,9 @@ def robust_stability(params: MotorcycleParameters, controller, box: Mapping | Un
     params = _check_params(params)
     box = _check_box(params, box)
     beta_max = _check_beta_max(beta_max)
-    samples = _check_count("samples", samples, 0)
-    grid_points = _check_count("grid_points", grid_points, 2)
-    max_intervals = _check_count("max_intervals", max_intervals, 1)
+    samples = count("samples", samples, 0)
+    grid_points = count("grid_points", grid_points, 2)
+    max_intervals = count("max_intervals", max_intervals, 1)
     lft = parametric_lft(params, controller, box, coupling=coupling)
     K = _linear_controller(controller)
     check = _bike_is_stable(K, coupling)
