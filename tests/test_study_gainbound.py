@@ -155,4 +155,11 @@ def test_bad_inputs_are_refused():
     with pytest.raises(ValueError, match="not metric 'spectral_abscissa'"):
         study.worst_case(PAR, SKY, study.Uncertainty({"c_r": (-0.1, 0.1)}),
                          metric="spectral_abscissa", bound=True)
+    # a discrete controller has no LFT (the sampled plant is not affine in the parameters):
+    # refused before the search, for either side's bound
+    Kd = control.ss([], [], [], [[-2000.0]], 0.002, inputs=["z_susp_r_dot"], outputs=["u_r"])
+    for metric in ("a_w", "disk_margin"):
+        with pytest.raises(ValueError, match="discrete-time"):
+            study.worst_case(PAR, Kd, study.Uncertainty({"c_r": (-0.1, 0.1)}), metric=metric,
+                             samples=4, bound=True)
     assert gainbound.GAIN_METRICS["a_w"] == "m/s^2"

@@ -38,6 +38,7 @@ from .batch import ModelBatch
 from .diskmargin import robust_disk_margin
 from .gainbound import NORM_METRICS, worst_gain_bound
 from .population import PopulationFigures, RoadSpec, bike_by_bike, population_figures
+from .robust import parametric_lft
 from .uncertainty import Uncertainty
 
 __all__ = ["WorstCase", "worst_case", "METRICS", "METRIC_UNITS", "NORM_METRICS",
@@ -270,7 +271,9 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         For an unknown metric, a bad road, count or box, a controller
         :func:`~motocontrol.study.close_loops` refuses, or ``bound=True``
         with ``"nonuniformity_a_w"`` or ``"spectral_abscissa"`` (no bound),
-        or with a road metric and tread damping in the box.
+        with a road metric and tread damping in the box, or with a
+        controller or parameter the box's LFT refuses (a discrete-time
+        controller, a parameter entering nonlinearly), before the search.
     ImportError
         With ``bound=True``, if cvxpy (with CLARABEL) is missing.
 
@@ -323,6 +326,10 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
             e.check_fit(params)
     n_starts = 0 if not refine or starts == 0 else count("starts", starts)
     unc = uncertainty.scaled(scale) if scale != 1.0 else uncertainty
+    if bound:  # what the bound needs (the box's LFT: a continuous controller, parameters
+        # that enter affinely), refused before the search rather than after it
+        parametric_lft(params, controller, unc.box(params), coupling=coupling,
+                       actuator_inputs=metric == "disk_margin")
     k = len(unc.names)
     tables = [unc.from_delta(unc.nominal_delta(params)[None, :], params)]
     notes = ["the nominal"]
