@@ -383,24 +383,32 @@ def _worst_case_row(metric: str, wc, plan) -> list:
     witness = ", ".join(f"{n} = {getattr(wc.witness, n):.5g}" for n in names)
     value = "UNSTABLE bike found" if wc.unstable else f"{wc.value:.4g}{unit}"
     if wc.bound is None:
-        bound = "none"
+        bound = "none" if not wc.bound_label else "none (see bound_label)"
+    elif metric == "disk_margin":
+        bound = f">= {wc.bound:.4g}{unit}" + ("" if wc.bound_guaranteed else
+                                              " (grid value, not proven)")
     else:
-        side = ">=" if metric == "disk_margin" else "<="
-        bound = f"{side} {wc.bound:.4g}{unit}" + ("" if wc.bound_guaranteed else " (grid)")
+        bound = f"<= {wc.bound:.4g}{unit} (at the grid frequencies)"
     return [metric, value, bound, f"{wc.nominal:.4g}{unit}", str(wc.evaluations), witness]
 
 
 def _bounds_text(rb) -> str:
     """What the bounds column holds: none asked for, or which is proven how."""
-    bounded = {m: wc for m, wc in rb.worst_cases.items() if wc.bound is not None}
-    if not bounded:
+    asked = {m: wc for m, wc in rb.worst_cases.items() if wc.bound_label}
+    bounded = {m: wc for m, wc in asked.items() if wc.bound is not None}
+    if not asked:
         return ("Nothing bounds how much worse a real bike can be: no bound was asked for "
                 "(`bound = true` in `[robust]`).")
+    missing = "".join(f" No bound of {m}: {wc.bound_label}." for m, wc in asked.items()
+                      if wc.bound is None)
+    if not bounded:
+        return "Bounds were asked for (`bound = true`), but none was found." + missing
     parts = [f"{m}: " + ("proven on every frequency" if wc.bound_guaranteed else
+                         "the grid's value, not proven" if m == "disk_margin" else
                          "proven at each frequency of the grid, not between grid points")
              for m, wc in bounded.items()]
     return ("The bounds hold for every bike of the box (mixed mu on the loop's parametric "
-            "LFT; " + "; ".join(parts) + "); a metric without one says none.")
+            "LFT; " + "; ".join(parts) + "); a metric without one says none." + missing)
 
 
 def _unstable_text(metric: str, wc) -> str:

@@ -13,10 +13,13 @@ import dataclasses
 import itertools
 import math
 
+import control
 import numpy as np
 
-from ..control.diagnostics import disk_gain_phase
+from ..control.diagnostics import disk_gain_phase, loop_transfer
+from ..control.loop import close_loop
 from .._validate import count
+from ..model import build_model
 from ..parameters import MotorcycleParameters
 from ._mu import LEVEL_ROOM, MuChannel, certify, frequency_grid, hurwitz, import_cvxpy
 from .batch import ModelBatch
@@ -190,17 +193,50 @@ def _sampled(lft, controller, samples, seed, coupling):
     return loops.disk_margins(), stable, abscissa, 2 * np.pi * loops.disk_margin_hz, bikes
 
 
-def _disk_channel(lft, grid):
-    """``N(s)`` from ``[w; d]`` to ``[z; e]``, ``e = u + d/2``, as a mu channel, and the actuator count."""
+def _actuators(lft, controller) -> int:
+    """How many disks: the controller's outputs, the LFT's last inputs and outputs (checked)."""
+    names = list(control.ss(controller).output_labels)
+    na = len(names)
+    s = lft.system
+    if list(s.input_labels[-na:]) != [f"d_{a}" for a in names] or \
+            list(s.output_labels[-na:]) != names:
+        raise RuntimeError("the LFT's last inputs and outputs are not the disturbances and the "
+                           "outputs of the controller (internal inconsistency)")
+    return na
+
+
+def _check_channel(lft, controller, na: int) -> None:
+    """The LFT's ``d -> u`` map at the box centre against ``S - I`` of the single-bike route.
+
+    ``S = (I + L)^-1`` with ``L`` the loop transfer at the plant input
+    (:func:`~motocontrol.control.loop_transfer` of the centre bike's
+    :func:`~motocontrol.control.close_loop`), at three frequencies: the
+    channel every certificate rests on is the library's disk margin's.
+    """
+    centre = lft.parameters(np.zeros(len(lft.names)))
+    L = loop_transfer(close_loop(build_model(centre, coupling=lft.coupling), controller,
+                                 check=False))
     A, B, C, D = (np.asarray(getattr(lft.system, m), dtype=float) for m in "ABCD")
-    na = len([u for u in lft.system.input_labels if u.startswith("d_")])
+    eye = np.eye(na)
+    for w in 2 * np.pi * np.array([0.7, 7.0, 70.0]):
+        M = C[-na:] @ np.linalg.solve(1j * w * np.eye(A.shape[0]) - A, B[:, -na:]) + D[-na:, -na:]
+        S = np.linalg.inv(eye + np.atleast_2d(L(1j * w)))
+        if np.abs(M - (S - eye)).max() > 1e-8 * max(1.0, np.abs(S).max()):
+            raise RuntimeError(f"the LFT's disturbance channel differs from the input "
+                               f"sensitivity of the box centre's loop at {w:.4g} rad/s "
+                               f"(internal inconsistency)")
+
+
+def _disk_channel(lft, grid, na: int):
+    """``N(s)`` from ``[w; d]`` to ``[z; e]``, ``e = u + d/2``, as a mu channel."""
+    A, B, C, D = (np.asarray(getattr(lft.system, m), dtype=float) for m in "ABCD")
     nz = np.repeat(np.array(lft.multiplicity) > 0, lft.multiplicity)
     cols = np.concatenate([np.flatnonzero(nz), np.arange(B.shape[1] - na, B.shape[1])])
     rows = np.concatenate([np.flatnonzero(nz), np.arange(C.shape[0] - na, C.shape[0])])
     Dn = D[np.ix_(rows, cols)].copy()
     Dn[-na:, -na:] += 0.5 * np.eye(na)  # e = u_K + d/2: S - I/2 at the box centre
     blocks = [(r, "real") for r in lft.multiplicity if r] + [(1, "complex")] * na
-    return MuChannel(A, B[:, cols], C[rows], Dn, blocks, grid), na
+    return MuChannel(A, B[:, cols], C[rows], Dn, blocks, grid)
 
 
 def _scale(ch: MuChannel, na: int, alpha: float) -> MuChannel:
@@ -299,8 +335,10 @@ def robust_disk_margin(params: MotorcycleParameters, controller, box_or_uncertai
     ImportError
         If cvxpy (with CLARABEL) is missing: ``pip install "motocontrol[robust]"``.
     RuntimeError
-        If the proven lower bound exceeds a sampled bike's disk margin (an
-        internal inconsistency).
+        If the LFT's disturbance channel at the box centre differs from the
+        input sensitivity of the single-bike route, or its loop there is
+        unstable while the sampled centre bike is stable (an internal
+        inconsistency).
 
     See Also
     --------
@@ -398,7 +436,9 @@ def robust_disk_margin(params: MotorcycleParameters, controller, box_or_uncertai
     grid = frequency_grid(np.asarray(lft.system.A, dtype=float), grid_points)
     if w_witness is not None and math.isfinite(w_witness):
         grid = np.unique(np.append(grid, w_witness))
-    ch, na = _disk_channel(lft, grid)
+    na = _actuators(lft, controller)
+    _check_channel(lft, controller, na)
+    ch = _disk_channel(lft, grid, na)
     if not hurwitz(ch.A)[0]:  # the centre is sampled: stable (internal)
         raise RuntimeError("the LFT's loop at the box centre is unstable although the sampled "
                            "centre bike is stable (internal inconsistency)")
@@ -418,9 +458,6 @@ def robust_disk_margin(params: MotorcycleParameters, controller, box_or_uncertai
         if "max_intervals" in why:
             break  # more room does not shorten the walk by much
     if why is None:
-        if alpha > upper * (1 + 1e-6):
-            raise RuntimeError(f"the certified lower bound {alpha:.9g} exceeds the sampled "
-                               f"disk margin {upper:.9g} (internal inconsistency)")
         method = (f"{len(names)} parameter(s), {na} disk(s): mixed-mu D-G certificates on the "
                   f"whole frequency axis at alpha = grid/(1 + {room:g}), {len(switches) + 1} "
                   f"certificate(s); grid value {alpha_grid:.7g}{at}; {evaluated} bikes sampled")

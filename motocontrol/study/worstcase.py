@@ -58,6 +58,8 @@ _FD_STEP = 1e-4
 #: The metrics ``bound=True`` bounds: the disk margin from below (proven), ``a_w`` and the
 #: road norms from above (:func:`~motocontrol.study.worst_gain_bound`, at the grid frequencies).
 BOUND_METRICS = ("disk_margin", "a_w", *NORM_METRICS)
+#: Why an unstable box has no bound (``bound=True``).
+_UNSTABLE_NO_BOUND = "a bike of the box is unstable: no bike's figure bounds the box's"
 #: Why a metric has no bound (``bound=True``), by metric.
 _NO_BOUND = {"nonuniformity_a_w": ("the nonuniformities' exact steady state has no bound "
                                    "implemented (study.worst_gain_bound bounds the random "
@@ -355,7 +357,8 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
         i = int(np.argmax(figs.spectral_abscissa))
         return WorstCase(metric, None, float(values[0]), unc.from_delta(deltas[i], params),
                          deltas[i], True, False, evaluations,
-                         " + ".join(notes) + ": an unstable bike found (sampled)", figs)
+                         " + ".join(notes) + ": an unstable bike found (sampled)", figs,
+                         bound_label=_UNSTABLE_NO_BOUND if bound else "")
     sign = -1.0 if larger_worse else 1.0  # minimize sign * value
     best_i = int(np.argmin(sign * values))
     best_x, best_v = deltas[best_i].copy(), float(values[best_i])
@@ -369,7 +372,7 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
             return WorstCase(metric, None, float(values[0]), unc.from_delta(x, params), x, True,
                              False, evaluations,
                              " + ".join(notes) + " + L-BFGS-B refinement: an unstable bike found "
-                             "(sampled)", figs)
+                             "(sampled)", figs, bound_label=_UNSTABLE_NO_BOUND if bound else "")
         if sign * refine_out.value < sign * best_v:
             best_x, best_v = refine_out.x, refine_out.value
         notes.append(f"L-BFGS-B from the {len(order)} worst (forward-difference gradients)")
