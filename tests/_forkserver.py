@@ -16,8 +16,9 @@ process group can be killed), takes ``cwd``, ``env`` and ``argv``, sends its
 standard output and error to the two files and runs the script (or ``-m
 MODULE``) as ``__main__``, as ``python ARGV...`` would. This process answers
 ``{"id": 1, "pid": PID}`` at once and ``{"id": 1, "returncode": CODE}``
-(negative: the signal that ended it) when the child ends; it ends when its
-standard input closes and its children have ended.
+(negative: the signal that ended it) when the child ends. When its
+standard input closes (the session ends) it kills the children still
+running, with their process groups, and ends once they have.
 
 Usage: python tests/_forkserver.py MODULE [MODULE ...]
 """
@@ -29,6 +30,7 @@ import os
 import pkgutil
 import runpy
 import select
+import signal
 import sys
 
 from _forked import run_child
@@ -48,12 +50,19 @@ def _preimport(names) -> None:
         if name == "motocontrol":  # and every submodule, as the docs build imports them
             for info in pkgutil.walk_packages(module.__path__, "motocontrol."):
                 if not info.name.endswith("__main__"):
-                    importlib.import_module(info.name)
+                    try:
+                        importlib.import_module(info.name)
+                    except ImportError:  # likewise
+                        pass
 
 
-def _child(request) -> None:
+def _child(request, answers: int) -> None:
     """In the forked child: the request's session, folder, environment and program."""
     os.setsid()
+    os.close(answers)  # the server's answers are not the child's to hold open
+    null = os.open(os.devnull, os.O_RDONLY)  # nor are the requests on standard input
+    os.dup2(null, 0)
+    os.close(null)
     os.chdir(request["cwd"])
     os.environ.clear()
     os.environ.update(request["env"])
@@ -73,12 +82,25 @@ def _child(request) -> None:
     run_child(run, (request["stdout"], request["stderr"]))
 
 
-def _answer(message: dict) -> None:
-    sys.stdout.write(json.dumps(message) + "\n")
-    sys.stdout.flush()
+def _kill(pid: int) -> None:
+    """Kill a child and its process group (the child may not lead one yet)."""
+    for kill in (os.killpg, os.kill):
+        try:
+            kill(pid, signal.SIGKILL)
+            return
+        except ProcessLookupError:
+            continue
 
 
 def main(argv) -> None:
+    # the answers go out on a descriptor of their own: whatever an import prints on
+    # standard output goes to standard error instead, never into the answers
+    answers = os.dup(1)
+    os.dup2(2, 1)
+
+    def answer(message: dict) -> None:
+        os.write(answers, (json.dumps(message) + "\n").encode())
+
     _preimport(argv)
     # the imported objects live as long as the children: out of their garbage collections
     # (which would otherwise walk them again and again, and touch their pages)
@@ -91,23 +113,26 @@ def main(argv) -> None:
     while open_ or running:
         if open_ and select.select([stdin], [], [], 0.05)[0]:
             data = os.read(stdin, 65536)
-            open_ = bool(data)
+            if not data:  # the session ends: what still runs is not needed any more
+                open_ = False
+                for pid in running:
+                    _kill(pid)
             pending += data
-            while b"\n" in pending:
+            while open_ and b"\n" in pending:
                 line, pending = pending.split(b"\n", 1)
                 request = json.loads(line)
                 pid = os.fork()
                 if pid == 0:
-                    _child(request)
+                    _child(request, answers)
                 running[pid] = request["id"]
-                _answer({"id": request["id"], "pid": pid})
+                answer({"id": request["id"], "pid": pid})
         elif not open_:
             select.select([], [], [], 0.05)
         while running:
             pid, status = os.waitpid(-1, os.WNOHANG)
             if pid == 0:
                 break
-            _answer({"id": running.pop(pid), "returncode": os.waitstatus_to_exitcode(status)})
+            answer({"id": running.pop(pid), "returncode": os.waitstatus_to_exitcode(status)})
 
 
 if __name__ == "__main__":

@@ -79,6 +79,11 @@ DOCS_TIMEOUT_S = 900
 EXAMPLES_OUTPUT_ENV = "MOTOCONTROL_EXAMPLES_OUTPUT"
 #: One BLAS/OpenMP thread per process: the processes run side by side.
 SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+#: Whether the background runs are children of the fork server (tests/_forkserver.py):
+#: on Linux, where forking a process that imported numpy, matplotlib and Sphinx is safe.
+FORK_SERVER = sys.platform.startswith("linux") and hasattr(os, "fork")
+#: Longest the fork server may take to start a run, or to end [s].
+SERVER_START_TIMEOUT_S = 120
 #: What the fork server imports before it forks the background runs (tests/_forkserver.py):
 #: what the examples, the guide pages and the docs build all import.
 SERVER_IMPORTS = ("numpy", "scipy.linalg", "pandas", "control", "motocontrol", "doctest",
@@ -143,11 +148,13 @@ def _kill(proc: subprocess.Popen) -> None:
 
 
 def _kill_group(pid: int) -> None:
-    """Kill a child of the fork server and its process group (it leads one)."""
-    try:
-        os.killpg(pid, signal.SIGKILL)
-    except (ProcessLookupError, PermissionError):
-        pass
+    """Kill a child of the fork server and its process group (once it leads one)."""
+    for kill in (os.killpg, os.kill):
+        try:
+            kill(pid, signal.SIGKILL)
+            return
+        except (ProcessLookupError, PermissionError):
+            continue
 
 
 def _is_worker(config) -> bool:
@@ -227,10 +234,11 @@ class _Background:
     def _run(self, argv, timeout, *, cwd, env) -> tuple[int | None, str, str]:
         """Run ``python ARGV...`` in ``cwd`` with ``env``: ``(exit status, stdout, stderr)``.
 
-        Where ``os.fork`` exists, as a child of the fork server (below);
-        otherwise as a process of its own.
+        On Linux as a child of the fork server (below); elsewhere as a
+        process of its own (forking after these imports is not safe on every
+        platform: macOS's system libraries).
         """
-        if hasattr(os, "fork"):
+        if FORK_SERVER:
             return self._run_forked(argv, timeout, cwd, env)
         # a process group of its own, so that a kill reaches Sphinx's worker processes too
         with subprocess.Popen([sys.executable] + argv, stdout=subprocess.PIPE,
@@ -269,14 +277,20 @@ class _Background:
             return self._server
 
     def _read_server(self, server: subprocess.Popen) -> None:
-        for line in server.stdout:
-            message = json.loads(line)
-            with self._answers:
-                self._replies.setdefault(message["id"], {}).update(message)
+        try:
+            for line in server.stdout:
+                try:
+                    message = json.loads(line)
+                    key = message["id"]
+                except (ValueError, TypeError, KeyError):  # not an answer: not ours to read
+                    continue
+                with self._answers:
+                    self._replies.setdefault(key, {}).update(message)
+                    self._answers.notify_all()
+        finally:
+            with self._answers:  # the server ended (or this thread did): nothing more comes
+                self._server_gone = True
                 self._answers.notify_all()
-        with self._answers:  # the server ended: nothing more will come
-            self._server_gone = True
-            self._answers.notify_all()
 
     def _reply(self, key: int, field: str, deadline: float | None):
         with self._answers:
@@ -299,9 +313,9 @@ class _Background:
                 server.stdin.write(json.dumps(dict(id=key, argv=argv, cwd=str(cwd), env=env,
                                                    stdout=str(out), stderr=str(err))) + "\n")
                 server.stdin.flush()
-            pid = self._reply(key, "pid", None)
+            pid = self._reply(key, "pid", time.monotonic() + SERVER_START_TIMEOUT_S)
             if pid is None:
-                return None, "", "the fork server ended before starting the run"
+                return None, "", "the fork server did not start the run"
             with self._lock:
                 self._pids.add(pid)
             try:
@@ -440,9 +454,13 @@ class _Background:
             for pid in self._pids:
                 _kill_group(pid)
             server = self._server
-        if server is not None:  # it ends once its children have
+        if server is not None:  # it kills what still runs and ends once its children have
             server.stdin.close()
-            server.wait()
+            try:
+                server.wait(timeout=SERVER_START_TIMEOUT_S)
+            except subprocess.TimeoutExpired:
+                _kill(server)
+                server.wait()
             self._reader.join()
             server.stdout.close()
         for pool in self._pools:
