@@ -130,10 +130,14 @@ if moment == "computing":                   # before anything is staged
         stop()
         return compute(*args, **kwargs)
     write.paper_study = paper_study
-else:                                       # the session's study, not computed again
-    with open({study!r}, "rb") as fh:
+else:                                       # the session's study, not computed again,
+    with open({study!r}, "rb") as fh:       # and blank figures: the moments are the files'
         study = pickle.load(fh)
     write.paper_study = lambda *args, **kwargs: study
+    import types
+    import matplotlib.pyplot as plt
+    write.paper_figure = lambda study, name: types.SimpleNamespace(
+        figure=plt.figure(figsize=(1.0, 1.0)))
     path, calls = files.ReportFiles._path, []
     def next_file(self, rel):               # staging: the folder made, no file in it yet;
         calls.append(rel)                   # writing: three files written
