@@ -10,7 +10,6 @@ parametric LFT with a complex disk per actuator loop.
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import math
 
 import control
@@ -26,6 +25,7 @@ from .batch import ModelBatch
 from .loops import balanced_disk_margin
 from .population import bike_by_bike, population_figures
 from .robust import parametric_lft
+from .uncertainty import unit_box_points
 
 __all__ = ["RobustDiskMargin", "robust_disk_margin"]
 
@@ -164,22 +164,10 @@ class RobustDiskMargin:
         return "\n".join(lines)
 
 
-def _directions(k: int, samples: int, seed) -> np.ndarray:
-    """Normalized points in [-1, 1]^k: the centre, the corners (up to MAX_CORNERS parameters), Sobol."""
-    from scipy.stats import qmc
-
-    rows = [np.zeros((1, k))]
-    if k <= MAX_CORNERS:
-        rows.append(np.array(list(itertools.product((-1.0, 1.0), repeat=k))))
-    if samples:
-        m = int(math.ceil(math.log2(samples)))
-        rows.append(2.0 * qmc.Sobol(k, scramble=True, seed=seed).random_base2(m) - 1.0)
-    return np.vstack(rows)
-
-
 def _sampled(lft, controller, samples, seed, coupling):
     """(margins masked where unstable, stable, spectral abscissa, frequency [rad/s], bikes)."""
-    X = _directions(len(lft.names), samples, seed)
+    k = len(lft.names)  # the centre, the corners (up to MAX_CORNERS parameters), Sobol
+    X = np.vstack([np.zeros((1, k)), unit_box_points(k, samples, seed, MAX_CORNERS)])
     bikes = [lft.parameters(x) for x in X]
     batch = ModelBatch(bikes, coupling=coupling)
     if bike_by_bike(batch, controller):  # tread damping: the single-bike route

@@ -10,7 +10,6 @@ are integrated by the grid's trapezoidal rule.
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import math
 
 import numpy as np
@@ -23,6 +22,7 @@ from ..signals import DEFAULT_POINT, SIGNALS
 from ..units import kmh
 from ._mu import GainLMI, gain_levels, import_cvxpy
 from .robust import parametric_lft, robust_stability
+from .uncertainty import unit_box_points
 
 __all__ = ["NORM_METRICS", "GAIN_METRICS", "WorstGainBound", "worst_gain_bound"]
 
@@ -201,19 +201,6 @@ def _closed(Mw, deltas):
         x = np.linalg.solve(np.eye(r) - M11 * d[None, None, :], m12)
         out[i] = np.abs(m22 + (m21 @ (d[:, None] * x))[:, 0, 0])
     return out
-
-
-def _sample_deltas(k, samples, seed, nominal):
-    """Normalized bikes: the nominal, the corners (up to MAX_CORNERS), scrambled Sobol points."""
-    from scipy.stats import qmc
-
-    rows = [nominal[None, :]]
-    if 2 ** k <= MAX_CORNERS:
-        rows.append(np.array(list(itertools.product((-1.0, 1.0), repeat=k))))
-    if samples:
-        m = int(math.ceil(math.log2(samples)))
-        rows.append(2.0 * qmc.Sobol(k, scramble=True, seed=seed).random_base2(m) - 1.0)
-    return np.vstack(rows)
 
 
 def _balanced(Mw, mult, sweeps=30):
@@ -507,7 +494,9 @@ def worst_gain_bound(params: MotorcycleParameters, controller, box_or_uncertaint
     r = zc.size
     lmi = GainLMI(blocks)
     nominal_d = lft.delta_of({})
-    deltas = _sample_deltas(len(names), samples, seed, nominal_d)
+    # the nominal, the corners (up to MAX_CORNERS of them), scrambled Sobol points
+    deltas = np.vstack([nominal_d[None, :], unit_box_points(
+        len(names), samples, seed, int(math.log2(MAX_CORNERS)))])
     expand = np.repeat(deltas[:, np.array(lft.multiplicity) > 0], mult, axis=1)
     poles = np.linalg.eigvals(lft.state_matrix(nominal_d))
     corner_poles = [np.linalg.eigvals(lft.state_matrix(x)) for x in deltas[1:1 + 2 ** len(names)]

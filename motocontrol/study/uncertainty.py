@@ -37,7 +37,7 @@ from ..limits import MAX_CORNER_PARAMETERS
 from ..parameters import PARAMETER_INFO, MotorcycleParameters
 from .distributions import Normal, Uniform, uniform_draws
 
-__all__ = ["Uncertainty"]
+__all__ = ["Uncertainty", "unit_box_points"]
 
 _FIELDS = tuple(f.name for f in dataclasses.fields(MotorcycleParameters))
 # The fields whose constraints couple them (0 < b < p, -b <= x_saddle <= p - b):
@@ -576,3 +576,33 @@ class Uncertainty:
             parts.append(f"{e.name}: {'relative' if e.relative else 'absolute'} {what}{unit}")
         scale = "" if self.scale == 1.0 else f", scale={self.scale:g}"
         return f"Uncertainty({'; '.join(parts)}{scale})"
+
+
+def unit_box_points(k: int, samples: int, seed, max_corner_parameters: int) -> np.ndarray:
+    """Points of the normalized box [-1, 1]^k: its corners, then scrambled Sobol points.
+
+    Parameters
+    ----------
+    k : int
+        Dimensions (uncertain parameters).
+    samples : int
+        Sobol points (rounded up to a power of two; 0 for none).
+    seed : int or numpy.random.Generator
+        Seed of the scrambled Sobol sequence.
+    max_corner_parameters : int
+        The corners (``2^k`` of them) are included up to this many dimensions.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (points, k): the corners (if included) first.
+    """
+    from scipy.stats import qmc
+
+    rows = [np.zeros((0, k))]
+    if k <= max_corner_parameters:
+        rows.append(np.array(list(itertools.product((-1.0, 1.0), repeat=k))).reshape(-1, k))
+    if samples:
+        m = int(math.ceil(math.log2(samples)))
+        rows.append(2.0 * qmc.Sobol(k, scramble=True, seed=seed).random_base2(m) - 1.0)
+    return np.vstack(rows)
