@@ -112,6 +112,13 @@ def balance(gains: np.ndarray, sweeps: int) -> np.ndarray:
     return s / np.exp(np.mean(np.log(s))) if s.size else s
 
 
+def _cp_block_diag(cp, blocks, sizes):
+    """The cvxpy block-diagonal matrix of ``blocks`` (None: a zero block) of ``sizes``."""
+    return cp.bmat([[blocks[i] if i == j and blocks[i] is not None
+                     else cp.Constant(np.zeros((a, b)))
+                     for j, b in enumerate(sizes)] for i, a in enumerate(sizes)])
+
+
 class MuChannel:
     """A stable ``M(s)``, balanced by a constant block-scalar scaling, and its D-G LMI.
 
@@ -256,13 +263,7 @@ class MuChannel:
             Ds = [cp.Variable((k, k), hermitian=True) for k in self.mult]
             Gs = [cp.Variable((k, k), hermitian=True) if re else cp.Constant(np.zeros((k, k)))
                   for k, re in zip(self.mult, real)]
-
-            def diag(blocks):
-                return cp.bmat([[blocks[i] if i == j else cp.Constant(np.zeros((a, b)))
-                                 for j, b in enumerate(self.mult)]
-                                for i, a in enumerate(self.mult)])
-
-            D, G = diag(Ds), diag(Gs)
+            D, G = _cp_block_diag(cp, Ds, self.mult), _cp_block_diag(cp, Gs, self.mult)
             cons = [sum(cp.real(cp.trace(d)) for d in Ds) == r]
             for k, d, g, re in zip(self.mult, Ds, Gs, real):
                 cons.append(d >> 1e-6 * np.eye(k))
@@ -847,7 +848,7 @@ class GainLMI:
 
     def _compile(self):
         cp = import_cvxpy()
-        r, n = self.r, self.r + 1
+        n = self.r + 1
         Mp = cp.Parameter((n, n), complex=True)
         t = cp.Variable(nonneg=True)
         Ds = [cp.Variable((k, k), hermitian=True) for k in self.mult]
@@ -859,16 +860,11 @@ class GainLMI:
             cons += [d >> 1e-6 * np.eye(k), d << bound * np.eye(k)]
             if g is not None:
                 cons += [g << bound * np.eye(k), g >> -bound * np.eye(k)]
-
-        def diag(blocks, sizes):
-            return cp.bmat([[blocks[i] if i == j and blocks[i] is not None
-                             else cp.Constant(np.zeros((a, b)))
-                             for j, b in enumerate(sizes)] for i, a in enumerate(sizes)])
-
         one = cp.Constant(np.ones((1, 1)))
-        Dt = diag(Ds + [one], self.mult + [1])
-        Gt = diag(Gs + [None], self.mult + [1])
-        Dr_t = diag(Ds + [cp.reshape(t, (1, 1), order="C")], self.mult + [1])
+        sizes = self.mult + [1]
+        Dt = _cp_block_diag(cp, Ds + [one], sizes)
+        Gt = _cp_block_diag(cp, Gs + [None], sizes)
+        Dr_t = _cp_block_diag(cp, Ds + [cp.reshape(t, (1, 1), order="C")], sizes)
         X = cp.bmat([[1j * (Gt @ Mp - Mp.H @ Gt) - Dr_t, Mp.H @ Dt], [Dt @ Mp, -Dt]])
         cons.append((X + X.H) / 2 << -_GAIN_STRICT * np.eye(2 * n))
         self._problem = cp, cp.Problem(cp.Minimize(t), cons), Mp, t, Ds, Gs
