@@ -382,6 +382,10 @@ def worst_case(params: MotorcycleParameters, controller, uncertainty, *,
                               seed=seed, coupling=coupling)
         method = (" + ".join(notes) + f": {evaluations} bikes, sampled (no proof bounds the "
                   f"true worst); the upper bound: {gb.method}")
+        if gb.value is not None and best_v > gb.value:  # each bike's own grid against the bound's
+            method += (f"; the sampled worst exceeds the bound by {best_v / gb.value - 1:.2g} "
+                       f"(relative): its a_w is integrated on its own grid, the bound on the "
+                       f"common one")
         return WorstCase(metric, best_v, float(values[0]), unc.from_delta(best_x, params),
                          best_x, False, False, evaluations, method, figs, gb.value, False,
                          gb.label if gb.value is not None else gb.method)
