@@ -34,6 +34,16 @@ GC_THRESHOLD = (10_000, 50, 1_000)
 gc.set_threshold(*GC_THRESHOLD)
 
 
+def kill_group(pid: int) -> None:
+    """Kill a child and its process group (SIGKILL); the child alone if it leads none yet."""
+    for kill in (os.killpg, os.kill):
+        try:
+            kill(pid, signal.SIGKILL)
+            return
+        except (ProcessLookupError, PermissionError):
+            continue
+
+
 def run_child(run, logs) -> None:
     """In a forked child: standard output and error into ``logs``, ``run()``, then exit
     with the status the interpreter would give (tests/_examples.py runs scripts so too)."""

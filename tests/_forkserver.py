@@ -30,10 +30,9 @@ import os
 import pkgutil
 import runpy
 import select
-import signal
 import sys
 
-from _forked import run_child
+from _forked import kill_group, run_child
 
 
 def _preimport(names) -> None:
@@ -82,16 +81,6 @@ def _child(request, answers: int) -> None:
     run_child(run, (request["stdout"], request["stderr"]))
 
 
-def _kill(pid: int) -> None:
-    """Kill a child and its process group (the child may not lead one yet)."""
-    for kill in (os.killpg, os.kill):
-        try:
-            kill(pid, signal.SIGKILL)
-            return
-        except ProcessLookupError:
-            continue
-
-
 def main(argv) -> None:
     # the answers go out on a descriptor of their own: whatever an import prints on
     # standard output goes to standard error instead, never into the answers
@@ -116,7 +105,7 @@ def main(argv) -> None:
             if not data:  # the session ends: what still runs is not needed any more
                 open_ = False
                 for pid in running:
-                    _kill(pid)
+                    kill_group(pid)
             pending += data
             while open_ and b"\n" in pending:
                 line, pending = pending.split(b"\n", 1)

@@ -48,7 +48,7 @@ import os
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-import _forked  # noqa: E402,F401 - sets the test processes' garbage-collector thresholds
+from _forked import kill_group  # noqa: E402 - importing it sets the GC thresholds too
 import concurrent.futures  # noqa: E402
 import json
 import pickle
@@ -145,16 +145,6 @@ def _kill(proc: subprocess.Popen) -> None:
         os.killpg(proc.pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):
         proc.kill()
-
-
-def _kill_group(pid: int) -> None:
-    """Kill a child of the fork server and its process group (once it leads one)."""
-    for kill in (os.killpg, os.kill):
-        try:
-            kill(pid, signal.SIGKILL)
-            return
-        except (ProcessLookupError, PermissionError):
-            continue
 
 
 def _is_worker(config) -> bool:
@@ -322,7 +312,7 @@ class _Background:
                 code = self._reply(key, "returncode", time.monotonic() + timeout)
                 note = ""
                 if code is None:
-                    _kill_group(pid)
+                    kill_group(pid)
                     self._reply(key, "returncode", None)
                     note = f"\n(killed after {timeout} s)"
             finally:
@@ -452,7 +442,7 @@ class _Background:
             for proc in self._procs:
                 _kill(proc)
             for pid in self._pids:
-                _kill_group(pid)
+                kill_group(pid)
             server = self._server
         if server is not None:  # it kills what still runs and ends once its children have
             server.stdin.close()
