@@ -228,14 +228,16 @@ def test_the_scheduler_is_reached_before_any_study_runs(tmp_path, monkeypatch, c
 def test_ctrl_c_with_local_workers_is_one_line(tmp_path):
     # a terminal's Ctrl-C reaches the whole process group, the worker process too (one
     # is enough to show it, and costs one interpreter less than two);
-    # the user sees one line, nothing is written and no process is left
+    # the user sees one line, nothing is written and no process is left.
+    # The signal comes as the study starts: the cluster is up by then (the engine is
+    # entered first) and its worker is busy, importing the library for its first chunk
     import signal
     import subprocess
     import sys
     import time
 
     path = tmp_path / "s.toml"
-    # 1024 small chunks: still running when the first one's progress line is read,
+    # 1024 small chunks: far from done when the study's first progress line is read,
     # without drawing and scattering tens of thousands of samples first
     path.write_text(STUDY_FILE.replace("samples = 256\nchunk_size = 64",
                                        "samples = 2048\nchunk_size = 2"), encoding="utf-8")
@@ -246,9 +248,9 @@ def test_ctrl_c_with_local_workers_is_one_line(tmp_path):
                             start_new_session=True, env=env)
     lines = []
     deadline = time.monotonic() + 90
-    for line in proc.stderr:  # the chunks' progress: the cluster is up and working
+    for line in proc.stderr:  # "[0/1] monte_carlo (study 1 of 1)": the cluster is up
         lines.append(line)
-        if "monte_carlo chunks" in line or time.monotonic() > deadline:
+        if "monte_carlo" in line or time.monotonic() > deadline:
             break
     os.killpg(proc.pid, signal.SIGINT)
     rest = proc.stderr.read()
