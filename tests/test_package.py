@@ -78,16 +78,26 @@ def test_the_core_api_is_small_and_subpackages_are_attributes():
     assert len(set(mc.__all__)) == len(mc.__all__)
 
 
-def test_import_is_lazy_and_star_import_keeps_python_control():
+def test_import_is_lazy():
+    # a fresh interpreter: importing the package loads neither python-control nor numpy
     code = ("import sys\nimport motocontrol\n"
-            "assert 'control' not in sys.modules and 'numpy' not in sys.modules, 'heavy import'\n"
-            "import control\n"
-            "from motocontrol import *\n"
-            "assert control.__name__ == 'control', control.__name__\n"
-            "assert build_model().state_space().nstates == 20\n")
+            "assert 'control' not in sys.modules and 'numpy' not in sys.modules, 'heavy import'\n")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=120)
     assert proc.returncode == 0, proc.stderr
+
+
+def test_star_import_keeps_python_control():
+    # "from motocontrol import *" after "import control" leaves the name control bound to
+    # python-control (the subpackage motocontrol.control is no star name), and gives the API;
+    # in a namespace of its own, as a user's script or notebook would have it
+    import control
+
+    namespace = {}
+    exec("import control\nfrom motocontrol import *\n", namespace)  # noqa: S102
+    assert namespace["control"] is control
+    assert namespace["build_model"]().state_space().nstates == 20
+    assert set(mc.__all__) <= set(namespace)
 
 
 def test_unknown_attribute_is_an_attribute_error():
