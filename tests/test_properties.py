@@ -131,7 +131,10 @@ def _mp_frf(A, B, C, D, E, w, dps=40):
     """C (j w I - A)^-1 B + D + j w E in ``dps``-digit arithmetic (mpmath LU).
 
     ``j w I - A`` is solved per diagonal block of A's own sparsity pattern
-    (exact: the off-block entries are zero), which keeps the 40-digit LU cheap.
+    (exact: the off-block entries are zero), which keeps the 40-digit LU cheap;
+    each block is factored once and the factors solve every input column (what
+    ``mpmath.lu_solve`` does per call, with its 10 guard bits, but it factors
+    a copy of the matrix on every call).
     """
     from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import connected_components
@@ -148,11 +151,17 @@ def _mp_frf(A, B, C, D, E, w, dps=40):
             for a, i in enumerate(idx):
                 for b, k in enumerate(idx):
                     M[a, b] = (jw if i == k else 0) - mpmath.mpf(float(A[i, k]))
+            factors = None
             for j in range(B.shape[1]):
                 if not np.any(B[idx, j]):
                     continue
-                x = mpmath.lu_solve(M, mpmath.matrix([mpmath.mpf(float(B[i, j])) for i in idx]))
-                for a, i in enumerate(idx):  # one LU per block (cached on M)
+                rhs = mpmath.matrix([mpmath.mpf(float(B[i, j])) for i in idx])
+                with mpmath.extraprec(10):  # the guard bits of mpmath.lu_solve
+                    if factors is None:
+                        factors = mpmath.mp.LU_decomp(M)  # one LU per block
+                    LU, piv = factors
+                    x = mpmath.mp.U_solve(LU, mpmath.mp.L_solve(LU, rhs, piv))
+                for a, i in enumerate(idx):
                     X[j][i] = x[a]
         for o in range(C.shape[0]):
             for j in range(B.shape[1]):
@@ -198,17 +207,30 @@ def test_frequency_response_equals_a_40_digit_solve(par, coupling):
 
 
 # --------------------------------------------------- steady state from Eqs 21-28
-def _eq26_line(a, b, k):
-    """c_k of Delta R = sqrt(a^2 b^2/(b^2 cos^2 + a^2 sin^2)) - b at 2 k Omega, by quadrature."""
-    with mpmath.workdps(30):
+def _eq26_lines(a, b, kmax):
+    """c_0 ... c_kmax of Delta R = sqrt(a^2 b^2/(b^2 cos^2 + a^2 sin^2)) - b, by quadrature.
+
+    20 digits: the lines are rounded to doubles (16 digits) and checked to
+    1e-12, and tanh-sinh quadrature of this analytic integrand converges to
+    the working precision (30 digits give the same doubles, up to 1e-23 of
+    a - b). Delta R is evaluated once per node for every k (the quadratures of
+    one interval at one precision use the same nodes).
+    """
+    with mpmath.workdps(20):
         a, b = mpmath.mpf(a), mpmath.mpf(b)
+        nodes = {}
 
         def dr(x):
-            return mpmath.sqrt(a * a * b * b / (b * b * mpmath.cos(x) ** 2
-                                                + a * a * mpmath.sin(x) ** 2)) - b
+            v = nodes.get(x)
+            if v is None:
+                v = nodes[x] = mpmath.sqrt(a * a * b * b / (b * b * mpmath.cos(x) ** 2
+                                                            + a * a * mpmath.sin(x) ** 2)) - b
+            return v
         # Delta R is even and pi-periodic: c_k = (2/pi) int_0^pi dR cos(2 k x) dx (k >= 1)
-        val = mpmath.quad(lambda x: dr(x) * mpmath.cos(2 * k * x), [0, mpmath.pi / 2, mpmath.pi])
-        return float(val / mpmath.pi * (1 if k == 0 else 2))
+        return {k: float(mpmath.quad(lambda x: dr(x) * mpmath.cos(2 * k * x),
+                                     [0, mpmath.pi / 2, mpmath.pi]) / mpmath.pi
+                         * (1 if k == 0 else 2))
+                for k in range(kmax + 1)}
 
 
 @settings(max_examples=25)
@@ -233,7 +255,7 @@ def test_steady_state_is_the_frequency_response_times_eqs_21_28(
     lines[1] = {f"T_t{s}": -1j * m_imb * R**2 * W**2 * np.exp(1j * theta),  # Eq 21
                 f"F_t{s}": -m_imb * R * W**2 * np.exp(1j * theta),  # Eq 22
                 f"e_{s}": Ze * np.exp(-1j * alpha)}  # Eq 23
-    force = {k: (kv + mt * W**2) * _eq26_line(a, b, k) for k in range(4)}  # Eqs 26-28
+    force = {k: (kv + mt * W**2) * c for k, c in _eq26_lines(a, b, 3).items()}  # Eqs 26-28
     expected_omega = np.array([0.0, W, 2 * W, 4 * W, 6 * W])
     amps = [{f"F_t{s}": force[0]}, lines[1], {f"F_t{s}": force[1]}, {f"F_t{s}": force[2]},
             {f"F_t{s}": force[3]}]
