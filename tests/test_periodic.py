@@ -176,7 +176,8 @@ def test_incommensurate_lines_need_a_duration_for_mtvv_and_peak():
         pr.line_mtvv(omega, amps, None)
     with pytest.raises(ValueError, match=r"no common period.*give duration \[s\]"):
         pr.line_crest_factor(omega, amps, None)
-    # over a record: a direct mpmath maximum of the running mean square
+    # over a record: a direct mpmath maximum of the running mean square, at the ends
+    # and at every maximum inside (each turn of its slope on a 300-point grid)
     T = 4.0
     y = _signal([1.0, math.sqrt(3)], amps)
 
@@ -186,21 +187,25 @@ def test_incommensurate_lines_need_a_duration_for_mtvv_and_peak():
     def dm(t0):
         return y(t0) ** 2 - y(t0 - 1) ** 2
 
-    ref = float(mp.sqrt(_mp_max(m, dm, mp.mpf(1), mp.mpf(T), n=90)))
+    ref = float(mp.sqrt(_mp_max_at_critical_points(m, dm, mp.mpf(1), mp.mpf(T), n=300)))
     assert pr.line_mtvv(omega, amps, None, duration=T) == pytest.approx(ref, rel=1e-8)
     assert pr.line_crest_factor(omega, amps, None, duration=T) <= 1.5 / pr.line_weighted_rms(
         omega, amps, None)
 
 
 def test_a_record_shorter_than_one_period_searches_only_the_record():
-    # 0.2 Hz: period 5 s; in a 1.5 s record the 1 s windows end in [1, 1.5] s
+    # 0.2 Hz: period 5 s; in a 1.5 s record the 1 s windows end in [1, 1.5] s; the
+    # reference is the running mean square's mpmath maximum over those ends only
     w = 2 * np.pi * 0.2
     y = _signal([0.2], [1.0])
 
     def m(t0):
         return mp.quad(lambda t: y(t) ** 2, [t0 - 1, t0])
 
-    ref = float(mp.sqrt(max(m(mp.mpf(1) + mp.mpf(k) / 200) for k in range(101))))
+    def dm(t0):
+        return y(t0) ** 2 - y(t0 - 1) ** 2
+
+    ref = float(mp.sqrt(_mp_max_at_critical_points(m, dm, mp.mpf(1), mp.mpf(1.5), n=100)))
     assert pr.line_mtvv([w], [1.0], None, duration=1.5) == pytest.approx(ref, rel=1e-6)
     assert pr.line_mtvv([w], [1.0], None, duration=1.5) < pr.line_mtvv([w], [1.0], None)
 
