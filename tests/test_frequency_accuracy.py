@@ -32,24 +32,39 @@ TOL = 1e-9  # the issue's requirement, relative to each channel's peak over the 
 
 
 def _mp_response(A, B, C, D, E, omega, dps=50):
-    """C (j w I - A)^-1 B + D + j w E with mpmath at ``dps`` digits, shape (p, m, nf)."""
+    """C (j w I - A)^-1 B + D + j w E with mpmath at ``dps`` digits, shape (p, m, nf).
+
+    ``s I - A`` is solved per diagonal block of A's own sparsity pattern (its
+    connected components: exact, the entries between blocks are zero), one LU
+    per block and frequency, then a solve per input column that reaches it.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    n, m = A.shape[0], B.shape[1]
+    ncomp, labels = connected_components(csr_matrix((A != 0) | (A.T != 0)), directed=False)
     with mpmath.workdps(dps):
-        Am = mpmath.matrix(A.tolist())
-        Bm, Cm = mpmath.matrix(B.tolist()), mpmath.matrix(C.tolist())
-        n = A.shape[0]
-        out = np.empty((C.shape[0], B.shape[1], len(omega)), complex)
+        blocks = []
+        for c in range(ncomp):
+            idx = np.flatnonzero(labels == c)
+            cols = [j for j in range(m) if np.any(B[idx, j])]
+            if cols:
+                Bb = mpmath.matrix(B[idx].tolist())
+                blocks.append((idx, mpmath.matrix(A[np.ix_(idx, idx)].tolist()), Bb, cols))
+        Cm = mpmath.matrix(C.tolist())
+        out = np.empty((C.shape[0], m, len(omega)), complex)
         for k, w in enumerate(omega):
             s = mpmath.mpc(0, float(w))
-            # (s I - A)^-1 B: one LU of s I - A, then a solve per input column
-            LU, perm = mpmath.mp.LU_decomp(s * mpmath.eye(n) - Am)
-            X = mpmath.matrix(n, B.shape[1])
-            for j in range(B.shape[1]):
-                x = mpmath.mp.U_solve(LU, mpmath.mp.L_solve(LU, Bm[:, j], perm))
-                for i in range(n):
-                    X[i, j] = x[i]
+            X = mpmath.matrix(n, m)
+            for idx, Ab, Bb, cols in blocks:
+                LU, perm = mpmath.mp.LU_decomp(s * mpmath.eye(len(idx)) - Ab)
+                for j in cols:
+                    x = mpmath.mp.U_solve(LU, mpmath.mp.L_solve(LU, Bb[:, j], perm))
+                    for a, i in enumerate(idx):
+                        X[int(i), j] = x[a]
             Y = Cm * X
             for i in range(C.shape[0]):
-                for j in range(B.shape[1]):
+                for j in range(m):
                     out[i, j, k] = complex(Y[i, j] + D[i, j] + s * E[i, j])
     return out
 
