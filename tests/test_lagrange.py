@@ -153,7 +153,9 @@ def _derive(coupling):
                               - B_f * sp.Matrix(ff)))
     mats = {"M": M, "C": C, "K": K, "K_w": K_w, "C_w": C_w, "B_f": B_f}
     args = [PAR[n] for n in PAR_NAMES]
-    numeric = {k: sp.lambdify(args, v, modules="numpy", dummify=True) for k, v in mats.items()}
+    # The parameter names are plain identifiers: lambdify uses them as they are (no
+    # dummies, whose unique naming searched every matrix once per argument).
+    numeric = {k: sp.lambdify(args, v, modules="numpy") for k, v in mats.items()}
     return {"eoms": eoms, "E": E, "momenta": momenta, "residual": residual,
             "mats": mats, "numeric": numeric}
 
