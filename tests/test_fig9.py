@@ -75,6 +75,12 @@ def study(model):
     return fig9_study(model, record_s=4.0)
 
 
+@pytest.fixture(scope="module")
+def closed_study(model):
+    """The study without records from rest (steady states only)."""
+    return fig9_study(model, record_s=None)
+
+
 def wheel_hz(model, speed_kmh):
     return mc.kmh(speed_kmh) / (2 * math.pi * model.params.R_f)
 
@@ -227,8 +233,8 @@ def test_explanations_follow_the_numbers(study):
     assert 'into the paper\'s range with coupling="absolute"' in e80.explanation
 
 
-def test_explanation_depends_on_the_point(model):
-    a = fig9_study(model, record_s=None)
+def test_explanation_depends_on_the_point(model, closed_study):
+    a = closed_study
     b = fig9_study(model, point="z_susp_f_ddot", record_s=None)
     for ca, cb in zip(a.comparisons, b.comparisons):
         assert ca.explanation != cb.explanation
@@ -340,7 +346,7 @@ def test_record_from_rest_converges_with_small_tire_damping():
     assert err[1] < 2e-3
 
 
-def test_study_records_span_whole_wheel_periods(model, study):
+def test_study_records_span_whole_wheel_periods(model, study, closed_study):
     for r in study.rows:
         assert r.record_used_s <= 4.0
         periods = r.record_used_s * wheel_hz(model, r.speed_kmh)
@@ -348,7 +354,7 @@ def test_study_records_span_whole_wheel_periods(model, study):
         assert r.exposure_transient.exposure_h == pytest.approx(
             rc_exposure_h(r.band_rms_transient, r.band_hz), rel=1e-9)
     assert study.record_s == 4.0
-    closed = fig9_study(model, record_s=None)
+    closed = closed_study
     assert all(r.band_rms_transient is None and r.record_used_s is None for r in closed.rows)
 
 
