@@ -71,16 +71,21 @@ def _exposure_users(model):
     }
 
 
+@pytest.fixture(scope="module")
+def exposure_users(model):
+    return _exposure_users(model)
+
+
 @settings(max_examples=20, deadline=None)
 @given(t=st.one_of(st.floats(min_value=24.0 * (1 + 1e-9), max_value=1e300),
                    st.floats(min_value=-1e300, max_value=(1 / 60) * (1 - 1e-9)),
                    st.sampled_from([math.nan, math.inf])))
-def test_an_exposure_time_outside_the_standard_is_refused_everywhere(model, t):
+def test_an_exposure_time_outside_the_standard_is_refused_everywhere(exposure_users, t):
     # the regression: boundaries_h = [1e9] reported P = 0 at every speed (each
     # exposure is clipped at 24 h) while exposure_h = 25 was refused
     import matplotlib.pyplot as plt
 
-    for name, f in _exposure_users(model).items():
+    for name, f in exposure_users.items():
         with pytest.raises(ValueError, match=r"outside the ISO 2631:1978 boundaries, 1 min"):
             f(t)
     plt.close("all")

@@ -163,12 +163,14 @@ class NonuniformityComfort:
             One axes: band RMS [m/s^2] at the nominal band centres [Hz] (log-log)
             and the boundary curves of the verdict's kind.
         """
+        # the exposure times checked before a figure is made (none is left on an error)
+        exposures = [standards.check_exposure_time(T) for T in (
+            standards.ISO2631_1978_EXPOSURES_H if exposures_h is None else exposures_h)]
         fig = new_figure(fig, (7.5, 5.0))
         ax = fig.subplots()
         lo, hi = standards.ISO2631_1978_RANGE_HZ
         f = np.logspace(math.log10(lo), math.log10(hi), 200)
         kind = self.exposure.kind
-        exposures = standards.ISO2631_1978_EXPOSURES_H if exposures_h is None else exposures_h
         curves = [ax.loglog(f, standards.iso2631_1978_boundary(f, T, kind), color="0.7",
                             lw=0.8)[0] for T in exposures]
         for T in exposures:  # each boundary named at its right end
