@@ -103,42 +103,47 @@ def test_zero_controller_equals_open_model(model, zero_loop, raw_zero, nonunifor
     dz = cd.passive_loop(model)
     dzero = cd.close_loop(model, control.ss([], [], [], np.zeros((2, 1)), 1e-3,
                                             inputs=["z_ddot"], outputs=["u_r", "u_f"]))
+    f = np.logspace(-0.5, 1.8, 300)  # one grid for both: only the response differs
+    t = np.arange(0.0, 0.25, 2e-3)
+    # the open model's values, once for the three systems compared with them
+    ref_frf = mc.frf(model, w, OUTS, ["zg_r", "zg_f", "e_f"]).frdata
+    ref_wheelbase = mc.wheelbase_frf(model, U, w, OUTS).frdata
+    ref_steady = mc.steady_state(model, nonuniform, U, OUTS).amplitudes
+    ref_sweep = mc.steady_state_sweep(model, nonuniform, [15.0, 30.0], OUTS).responses
+    ref_comfort = {point: mc.nonuniformity_comfort(model, nonuniform, U, point=point).a_w
+                   for point in ("z_saddle_ddot", 0.3)}
+    ref_map = mc.comfort_map(model, {"c": nonuniform}, [15.0, 30.0]).a_w
+    ref_road = mc.road_response(model, "C", U, ["z_saddle_ddot", "defl_f"], frequencies_hz=f)
     for sys, kw in ((zero_loop, {}), (raw_zero, {"params": model.params}), (dzero, {})):
-        ref = mc.frf(model, w, OUTS, ["zg_r", "zg_f", "e_f"]).frdata
-        assert _rel(mc.frf(sys, w, OUTS, ["zg_r", "zg_f", "e_f"], **kw).frdata, ref) < 1e-10
-        ref = mc.wheelbase_frf(model, U, w, OUTS).frdata
-        assert _rel(mc.wheelbase_frf(sys, U, w, OUTS, **kw).frdata, ref) < 1e-10
-        ref = mc.steady_state(model, nonuniform, U, OUTS).amplitudes
-        assert _rel(mc.steady_state(sys, nonuniform, U, OUTS, **kw).amplitudes, ref) < 1e-10
+        assert _rel(mc.frf(sys, w, OUTS, ["zg_r", "zg_f", "e_f"], **kw).frdata, ref_frf) < 1e-10
+        assert _rel(mc.wheelbase_frf(sys, U, w, OUTS, **kw).frdata, ref_wheelbase) < 1e-10
+        assert _rel(mc.steady_state(sys, nonuniform, U, OUTS, **kw).amplitudes,
+                    ref_steady) < 1e-10
         a = mc.steady_state_sweep(sys, nonuniform, [15.0, 30.0], OUTS, **kw).responses
-        b = mc.steady_state_sweep(model, nonuniform, [15.0, 30.0], OUTS).responses
-        assert all(_rel(x.amplitudes, y.amplitudes) < 1e-10 for x, y in zip(a, b))
-        for point in ("z_saddle_ddot", 0.3):
+        assert all(_rel(x.amplitudes, y.amplitudes) < 1e-10 for x, y in zip(a, ref_sweep))
+        for point, b in ref_comfort.items():
             a = mc.nonuniformity_comfort(sys, nonuniform, U, point=point, **kw).a_w
-            b = mc.nonuniformity_comfort(model, nonuniform, U, point=point).a_w
             assert abs(a - b) <= 1e-10 * b
         a = mc.comfort_map(sys, {"c": nonuniform}, [15.0, 30.0], **kw).a_w
-        b = mc.comfort_map(model, {"c": nonuniform}, [15.0, 30.0]).a_w
-        assert _rel(a, b) < 1e-10
-        f = np.logspace(-0.5, 1.8, 300)  # one grid for both: only the response differs
+        assert _rel(a, ref_map) < 1e-10
         a = mc.road_response(sys, "C", U, ["z_saddle_ddot", "defl_f"], frequencies_hz=f, **kw)
-        b = mc.road_response(model, "C", U, ["z_saddle_ddot", "defl_f"], frequencies_hz=f)
-        assert _rel(a.rms, b.rms) < 1e-10
+        assert _rel(a.rms, ref_road.rms) < 1e-10
+    ref_random = mc.random_road_comfort(model, "C", U)
+    ref_system = mc.wheelbase_system(model, U, outputs=["z_ddot"], minimal=True)
+    ref_sim = mc.simulate(model, nonuniform, U, t, OUTS).outputs
     for sys, kw in ((zero_loop, {}), (raw_zero, {"params": model.params})):
         # default grids are refined around each system's own modes (the model's
         # undamped torsional modes are not in a loop): quadrature differences of
         # about 1e-8; the H2 route has no grid.
         a = mc.random_road_comfort(sys, "C", U, **kw)
-        b = mc.random_road_comfort(model, "C", U)
+        b = ref_random
         assert abs(a.a_w - b.a_w) <= 1e-7 * b.a_w
         assert abs(a.a_w_h2 - b.a_w_h2) <= 1e-10 * b.a_w_h2
         a = mc.wheelbase_system(sys, U, outputs=["z_ddot"], minimal=True, **kw)
-        b = mc.wheelbase_system(model, U, outputs=["z_ddot"], minimal=True)
-        assert _rel(a.frequency_response(w).complex, b.frequency_response(w).complex) < 1e-9
-        t = np.arange(0.0, 0.25, 2e-3)
+        assert _rel(a.frequency_response(w).complex,
+                    ref_system.frequency_response(w).complex) < 1e-9
         a = mc.simulate(sys, nonuniform, U, t, OUTS, **kw).outputs
-        b = mc.simulate(model, nonuniform, U, t, OUTS).outputs
-        assert all(_rel(a[i], b[i]) < 1e-10 for i in range(len(OUTS)))
+        assert all(_rel(a[i], ref_sim[i]) < 1e-10 for i in range(len(OUTS)))
     assert dz.linear
 
 
