@@ -17,7 +17,7 @@ import pytest
 import motocontrol as mc
 from motocontrol.excitation import input_signals
 from motocontrol.signals import GROUND_INPUTS, INPUTS
-from motocontrol.simulation import _foh_states, _modal_step
+from motocontrol.simulation import _STEP_CHUNK, _foh_states, _modal_step
 
 PAPER = mc.MotorcycleParameters.paper()
 #: Tire damping on every tire element: the ring rates then feed the improper
@@ -216,11 +216,11 @@ def test_grid_not_starting_at_zero_and_coarse_step():
 
 
 def test_record_longer_than_a_step_chunk_equals_forced_response():
-    # 30 001 points span several of the exact path's time chunks (each mode's
-    # recursion is carried across them); reference: control.forced_response on
-    # the same grid, within 1e-9 of each output's peak.
+    # Two whole time chunks of the exact path and part of a third (each mode's
+    # recursion is carried across both boundaries); reference:
+    # control.forced_response on the same grid, within 1e-9 of each output's peak.
     model = MODELS[("damped", "paper")]
-    t = np.arange(30_001) * 5e-4
+    t = np.arange(2 * _STEP_CHUNK + 1001) * 5e-4
     ex = EXCITATIONS["all"]()
     names, ref, xref = _reference(model, ex, t)
     res = mc.simulate(model, ex, SPEED, t)
