@@ -23,6 +23,8 @@ from motocontrol.limits import MAX_FREQUENCY_HZ, MAX_OMEGA, PADE_BAND_HZ, PADE_T
 
 mpmath = pytest.importorskip("mpmath")
 
+from _mp_linear import mp_response  # noqa: E402 - tests/_mp_linear.py
+
 OUTPUTS = ["z_ddot", "mu_ddot", "z_saddle_ddot", "z_wr_ddot", "z", "mu", "z_tf", "F_tire_f",
            "F_tire_r", "defl_r", "defl_f_dot"]
 INPUTS = ["zg_f", "zg_r", "e_r", "F_tf", "u_r"]
@@ -32,41 +34,8 @@ TOL = 1e-9  # the issue's requirement, relative to each channel's peak over the 
 
 
 def _mp_response(A, B, C, D, E, omega, dps=50):
-    """C (j w I - A)^-1 B + D + j w E with mpmath at ``dps`` digits, shape (p, m, nf).
-
-    ``s I - A`` is solved per diagonal block of A's own sparsity pattern (its
-    connected components: exact, the entries between blocks are zero), one LU
-    per block and frequency, then a solve per input column that reaches it.
-    """
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    n, m = A.shape[0], B.shape[1]
-    ncomp, labels = connected_components(csr_matrix((A != 0) | (A.T != 0)), directed=False)
-    with mpmath.workdps(dps):
-        blocks = []
-        for c in range(ncomp):
-            idx = np.flatnonzero(labels == c)
-            cols = [j for j in range(m) if np.any(B[idx, j])]
-            if cols:
-                Bb = mpmath.matrix(B[idx].tolist())
-                blocks.append((idx, mpmath.matrix(A[np.ix_(idx, idx)].tolist()), Bb, cols))
-        Cm = mpmath.matrix(C.tolist())
-        out = np.empty((C.shape[0], m, len(omega)), complex)
-        for k, w in enumerate(omega):
-            s = mpmath.mpc(0, float(w))
-            X = mpmath.matrix(n, m)
-            for idx, Ab, Bb, cols in blocks:
-                LU, perm = mpmath.mp.LU_decomp(s * mpmath.eye(len(idx)) - Ab)
-                for j in cols:
-                    x = mpmath.mp.U_solve(LU, mpmath.mp.L_solve(LU, Bb[:, j], perm))
-                    for a, i in enumerate(idx):
-                        X[int(i), j] = x[a]
-            Y = Cm * X
-            for i in range(C.shape[0]):
-                for j in range(m):
-                    out[i, j, k] = complex(Y[i, j] + D[i, j] + s * E[i, j])
-    return out
+    """C (j w I - A)^-1 B + D + j w E with mpmath at ``dps`` digits, shape (p, m, nf)."""
+    return mp_response(A, B, C, D, E, omega, dps)  # tests/_mp_linear.py
 
 
 def _model_reference(model, omega, outputs, inputs):

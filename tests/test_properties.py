@@ -17,7 +17,7 @@ References
   dissipated); ``Re(lambda) <= 1e-9 max|lambda|`` (round-off of the
   eigen-solver, about eps ||A||, on the undamped torsional modes).
 * Frequency response: ``C (j w I - A)^-1 B + D + j w E`` solved independently
-  in 40-digit arithmetic (mpmath LU), at frequencies up to 1 kHz (this file
+  in 40-digit arithmetic (mpmath, tests/_mp_linear.py), at frequencies up to 1 kHz (this file
   keeps to <= 1 kHz; the accuracy at higher frequencies is the subject of
   tests/test_frequency_accuracy.py). Tolerance ``FRF_RTOL`` = 1e-8 of the
   channel's peak over the frequencies checked (see its comment).
@@ -56,6 +56,8 @@ import motocontrol as mc  # noqa: E402
 from motocontrol import PARAMETER_INFO, MotorcycleParameters  # noqa: E402
 from motocontrol.frequency import frf_array  # noqa: E402
 from motocontrol.signals import INPUTS  # noqa: E402
+
+from _mp_linear import mp_response  # noqa: E402 - tests/_mp_linear.py
 
 settings.register_profile(
     "motocontrol", derandomize=True, database=None, deadline=None, print_blob=True,
@@ -127,51 +129,6 @@ _FREQS_HZ = [0.3, 2.0, 17.0, 95.0, 1000.0]  # <= 1 kHz (module notes)
 FRF_RTOL = 1e-9
 
 
-def _mp_frf(A, B, C, D, E, w, dps=40):
-    """C (j w I - A)^-1 B + D + j w E in ``dps``-digit arithmetic (mpmath LU).
-
-    ``j w I - A`` is solved per diagonal block of A's own sparsity pattern
-    (exact: the off-block entries are zero), which keeps the 40-digit LU cheap;
-    each block is factored once and the factors solve every input column (what
-    ``mpmath.lu_solve`` does per call, with its 10 guard bits, but it factors
-    a copy of the matrix on every call).
-    """
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    n = A.shape[0]
-    ncomp, labels = connected_components(csr_matrix((A != 0) | (A.T != 0)), directed=False)
-    H = np.empty((C.shape[0], B.shape[1]), complex)
-    with mpmath.workdps(dps):
-        jw = mpmath.mpc(0, w)
-        X = [[mpmath.mpf(0)] * n for _ in range(B.shape[1])]  # X[j][k]
-        for c in range(ncomp):
-            idx = np.flatnonzero(labels == c)
-            M = mpmath.matrix(len(idx), len(idx))
-            for a, i in enumerate(idx):
-                for b, k in enumerate(idx):
-                    M[a, b] = (jw if i == k else 0) - mpmath.mpf(float(A[i, k]))
-            factors = None
-            for j in range(B.shape[1]):
-                if not np.any(B[idx, j]):
-                    continue
-                rhs = mpmath.matrix([mpmath.mpf(float(B[i, j])) for i in idx])
-                with mpmath.extraprec(10):  # the guard bits of mpmath.lu_solve
-                    if factors is None:
-                        factors = mpmath.mp.LU_decomp(M)  # one LU per block
-                    LU, piv = factors
-                    x = mpmath.mp.U_solve(LU, mpmath.mp.L_solve(LU, rhs, piv))
-                for a, i in enumerate(idx):
-                    X[j][i] = x[a]
-        for o in range(C.shape[0]):
-            for j in range(B.shape[1]):
-                acc = mpmath.mpf(float(D[o, j])) + jw * mpmath.mpf(float(E[o, j]))
-                for k in np.flatnonzero(C[o]):
-                    acc += mpmath.mpf(float(C[o, k])) * X[j][k]
-                H[o, j] = complex(acc)
-    return H
-
-
 # Found by this test: with the modal sums accepted up to 1e3 times the
 # channel peak, the rear ring acceleration under the front road (a channel
 # through the chassis) came out 1.3e-9 of its peak off at 95 Hz.
@@ -197,7 +154,7 @@ def test_frequency_response_equals_a_40_digit_solve(par, coupling):
     names, A, B, C, D, E = model.realization(_OUTPUTS)
     w = 2 * np.pi * np.array(_FREQS_HZ)
     H, _, _ = frf_array(model, w, list(names), list(INPUTS))
-    ref = np.stack([_mp_frf(A, B, C, D, E, wk) for wk in w], axis=-1)
+    ref = mp_response(A, B, C, D, E, w, dps=40)  # tests/_mp_linear.py
     peak = np.abs(ref).max(axis=-1, keepdims=True)  # per (output, input) channel
     err = np.abs(H - ref)
     bad = err > FRF_RTOL * peak + 1e-300
