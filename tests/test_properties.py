@@ -167,26 +167,37 @@ def test_frequency_response_equals_a_40_digit_solve(par, coupling):
 def _eq26_lines(a, b, kmax):
     """c_0 ... c_kmax of Delta R = sqrt(a^2 b^2/(b^2 cos^2 + a^2 sin^2)) - b, by quadrature.
 
-    20 digits: the lines are rounded to doubles (16 digits) and checked to
-    1e-12, and tanh-sinh quadrature of this analytic integrand converges to
-    the working precision (30 digits give the same doubles, up to 1e-23 of
-    a - b). Delta R is evaluated once per node for every k (the quadratures of
-    one interval at one precision use the same nodes).
+    mpmath's Gauss-Legendre quadrature (degree doubled until its error
+    estimate converges; about half the nodes tanh-sinh takes for this
+    analytic integrand) at 30 digits (at 20, tanh-sinh's error estimate was
+    seen 1e5 too small). Delta R is evaluated without cancellation, as the
+    same function written b c^2 (a - b)(a + b) / (D (a + D)) with
+    D = sqrt(b^2 c^2 + a^2 s^2), c, s = cos x, sin x (a - b of two doubles
+    is exact): exactly 0 for a round wheel, to the working precision for a
+    nearly round one. The integrands Delta R cos(2 k x) are evaluated once
+    per node for every k (the quadratures of one interval at one precision
+    use the same nodes), cos(2 k x) as the Chebyshev polynomial T_k(cos 2x).
     """
-    with mpmath.workdps(20):
+    with mpmath.workdps(30):
         a, b = mpmath.mpf(a), mpmath.mpf(b)
+        a2, b2, scale = a * a, b * b, b * (a - b) * (a + b)
         nodes = {}
 
-        def dr(x):
+        def integrands(x):
             v = nodes.get(x)
             if v is None:
-                v = nodes[x] = mpmath.sqrt(a * a * b * b / (b * b * mpmath.cos(x) ** 2
-                                                            + a * a * mpmath.sin(x) ** 2)) - b
+                c, s = mpmath.cos_sin(x)
+                D = mpmath.sqrt(b2 * c * c + a2 * s * s)
+                dr = scale * c * c / (D * (a + D))
+                c2 = c * c - s * s  # cos 2x
+                T = [mpmath.mpf(1), c2]
+                while len(T) <= kmax:
+                    T.append(2 * c2 * T[-1] - T[-2])
+                v = nodes[x] = [dr * t for t in T]
             return v
         # Delta R is even and pi-periodic: c_k = (2/pi) int_0^pi dR cos(2 k x) dx (k >= 1)
-        return {k: float(mpmath.quad(lambda x: dr(x) * mpmath.cos(2 * k * x),
-                                     [0, mpmath.pi / 2, mpmath.pi]) / mpmath.pi
-                         * (1 if k == 0 else 2))
+        return {k: float(mpmath.quad(lambda x: integrands(x)[k], [0, mpmath.pi / 2, mpmath.pi],
+                                     method="gauss-legendre") / mpmath.pi * (1 if k == 0 else 2))
                 for k in range(kmax + 1)}
 
 
