@@ -99,6 +99,20 @@ def _parsed(path: Path) -> ast.Module:
     return ast.parse(path.read_text(encoding="utf-8"))
 
 
+#: The node types the checks read: imports, attributes and calls.
+_READ = (ast.Import, ast.ImportFrom, ast.Attribute, ast.Call)
+
+
+@functools.lru_cache(maxsize=None)
+def _nodes(path: Path) -> tuple:
+    """The nodes of :data:`_READ` types in a source file, in ``ast.walk`` order.
+
+    One walk of the tree per session instead of one per check: each check
+    filters these as it filtered the whole walk.
+    """
+    return tuple(node for node in ast.walk(_parsed(path)) if isinstance(node, _READ))
+
+
 def _imports(module: str) -> tuple:
     """(imported module, imported name or None, line) for each import in ``module``."""
     return _imports_of(module, MODULES[module], frozenset(MODULES))
@@ -111,8 +125,7 @@ def _imports_of(module: str, path: Path, modules: frozenset) -> tuple:
 
 
 def _walk_imports(module: str, path: Path, modules: frozenset):
-    tree = _parsed(path)
-    for node in ast.walk(tree):
+    for node in _nodes(path):
         if isinstance(node, ast.Import):
             for a in node.names:
                 if a.name.split(".")[0] == "motocontrol":
@@ -136,9 +149,8 @@ def _module_aliases(module: str) -> dict[str, str]:
 
 @functools.lru_cache(maxsize=None)
 def _aliases_of(module: str, path: Path, modules: frozenset) -> dict[str, str]:
-    tree = _parsed(path)
     aliases = {}
-    for node in ast.walk(tree):
+    for node in _nodes(path):
         if isinstance(node, ast.ImportFrom):
             target = _resolve(module, node.level, node.module)
             if target is None or target.split(".")[0] != "motocontrol":
@@ -149,8 +161,9 @@ def _aliases_of(module: str, path: Path, modules: frozenset) -> dict[str, str]:
     return aliases
 
 
-def _tree(module: str):
-    return _parsed(MODULES[module])
+def _tree_nodes(module: str) -> tuple:
+    """The imports, attributes and calls of ``module`` (:func:`_nodes`)."""
+    return _nodes(MODULES[module])
 
 
 def _edges():
@@ -228,7 +241,7 @@ def test_no_private_attribute_of_another_module_is_used():
     bad = []
     for m in MODULES:
         aliases = _module_aliases(m)
-        for node in ast.walk(_tree(m)):
+        for node in _tree_nodes(m):
             if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
                     and node.value.id in aliases and node.attr.startswith("_")
                     and not _dunder(node.attr)):
@@ -260,7 +273,7 @@ def test_imports_are_relative_static_and_not_of_the_facade():
     for m in MODULES:
         if _layer(m) == "facade":
             continue
-        for node in ast.walk(_tree(m)):
+        for node in _tree_nodes(m):
             if isinstance(node, ast.Import):
                 bad += [f"{m}:{node.lineno} imports {a.name} absolutely (import it relatively)"
                         for a in node.names if a.name.split(".")[0] == "motocontrol"]
