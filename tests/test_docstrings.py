@@ -14,6 +14,7 @@ docs, examples, benchmarks) cites a file outside it or an issue number.
 """
 
 import ast
+import collections
 import functools
 import importlib
 import inspect
@@ -98,13 +99,66 @@ def _doc(func) -> FunctionDoc:
     return FunctionDoc(func)
 
 
+@functools.lru_cache(maxsize=None)
+def _file_tree(path: str) -> ast.Module:
+    """The syntax tree of a source file, parsed once (the checks only read it)."""
+    return ast.parse(pathlib.Path(path).read_text(encoding="utf-8"))
+
+
+def _statements(tree):
+    """The module, class and function nodes of a tree, in ``ast.walk`` order.
+
+    The walk goes through statements only: a definition is a statement, and no
+    statement lies inside an expression, so skipping the expressions skips no
+    definition (and keeps the breadth-first order of ``ast.walk``).
+    """
+    todo = collections.deque([tree])
+    while todo:
+        node = todo.popleft()
+        if isinstance(node, (ast.Module, ast.FunctionDef, ast.ClassDef, ast.AsyncFunctionDef)):
+            yield node
+        todo.extend(c for c in ast.iter_child_nodes(node)
+                    if isinstance(c, (ast.stmt, ast.excepthandler, ast.match_case)))
+
+
+@functools.lru_cache(maxsize=None)
+def _definitions(path: str) -> dict:
+    """(first line, name) -> the function definitions of a source file.
+
+    The first line is that of the first decorator, if any, as a code object's
+    ``co_firstlineno`` has it.
+    """
+    out = {}
+    for node in _statements(_file_tree(path)):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            first = node.decorator_list[0].lineno if node.decorator_list else node.lineno
+            out.setdefault((first, node.name), node)
+    return out
+
+
+def _function_tree(func):
+    """The definition of a function: ``ast.parse(dedent(inspect.getsource(func))).body[0]``.
+
+    Read from its file's tree, parsed once, instead of parsing the function's
+    source again for each function: the same tree but for the positions and
+    the indentation inside string literals (which ``dedent`` changes and no
+    check reads). What that lookup does not find (a lambda, code without a
+    file) is parsed from ``inspect.getsource`` as before, with its errors.
+    """
+    code = getattr(inspect.unwrap(func), "__code__", None)
+    path = pathlib.Path(code.co_filename).resolve() if code is not None else None
+    if path is not None and path.is_file():
+        node = _definitions(str(path)).get((code.co_firstlineno, code.co_name))
+        if node is not None:
+            return node
+    return ast.parse(textwrap.dedent(inspect.getsource(func))).body[0]
+
+
 def _returns_a_value(func) -> bool:
     try:
-        src = textwrap.dedent(inspect.getsource(func))
+        fn = _function_tree(func)
     except (OSError, TypeError):
         return False
-    tree = ast.parse(src)
-    fn = tree.body[0]
     for node in ast.walk(fn):
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)) \
                 and node is not fn:
@@ -179,6 +233,10 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 # (The pattern is spelled in pieces so that this file does not match it itself.)
 CITATION = re.compile(r"DESIGN\.md|design" r" notes|the" r" brief|\.\./shared|\bissue\s*#?\d+|\bgh-\d+"
                       r"|\bissues?/\d+", re.IGNORECASE)
+#: A word each match of CITATION holds (its alternatives' literal parts, the same flags):
+#: a line without one is not searched with the slower pattern (its leading \b keeps the
+#: regex engine from skipping ahead).
+MAY_CITE = re.compile(r"design|brief|\.\./shared|issue|gh-", re.IGNORECASE)
 
 
 def _repository_text_files():
@@ -194,7 +252,7 @@ def test_nothing_cites_a_file_outside_the_repository_or_an_issue():
     bad = []
     for path in _repository_text_files():
         for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-            if CITATION.search(line):
+            if MAY_CITE.search(line) and CITATION.search(line):
                 bad.append(f"{path.relative_to(ROOT)}:{k}: {line.strip()}")
     assert not bad, "\n".join(bad)
 
@@ -202,7 +260,7 @@ def test_nothing_cites_a_file_outside_the_repository_or_an_issue():
 def test_the_citation_check_finds_what_it_must():
     for text in ("see DESIGN" ".md", "as issue" " 10 asks", "(issue" " #12)", "gh" "-10",
                  "../" "shared/paper", "the" " brief says"):
-        assert CITATION.search(text), text
+        assert CITATION.search(text) and MAY_CITE.search(text), text
     for text in ("claim #15", "Eq 10 as printed", "ISO 2631-1:1997 Table 3"):
         assert not CITATION.search(text), text
 
@@ -222,10 +280,10 @@ for _key, _func in CALLABLES.items():
     _BY_NAME.setdefault(_key.rsplit(".", 1)[1], []).append(_func)
 
 
-def _function_imports(fn, module) -> dict:
-    """Names bound by ``from ... import`` inside a function body."""
+def _function_imports(nodes, module) -> dict:
+    """Names bound by ``from ... import`` inside a function body (``nodes``: its walk)."""
     local = {}
-    for node in ast.walk(fn):
+    for node in nodes:
         if isinstance(node, ast.ImportFrom) and module is not None:
             package = module.__name__ if hasattr(module, "__path__") else module.__package__
             try:
@@ -254,18 +312,19 @@ def _overrides(func) -> list:
 def _body(func):
     """(exception names the body raises, the package's callables it calls)."""
     try:
-        fn = ast.parse(textwrap.dedent(inspect.getsource(func))).body[0]
+        fn = _function_tree(func)
     except (OSError, TypeError, SyntaxError):
         return frozenset(), ()
+    nodes = list(ast.walk(fn))  # walked once for both readings
     g = func.__globals__
-    local = _function_imports(fn, inspect.getmodule(func))
+    local = _function_imports(nodes, inspect.getmodule(func))
     owner = g.get(func.__qualname__.split(".")[0]) if "." in func.__qualname__ else None
 
     def resolve(name):
         return local.get(name, g.get(name))
 
     raised, calls = set(), list(_overrides(func))
-    for node in ast.walk(fn):
+    for node in nodes:
         if isinstance(node, ast.Raise) and node.exc is not None:
             exprs = [node.exc]
             while any(isinstance(x, ast.IfExp) for x in exprs):  # raise a(...) if c else b(...)
@@ -390,11 +449,11 @@ MODULE_DOCSTRING_LINES = 40
 def test_module_docstrings_are_short_and_cite_no_test_or_benchmark():
     long_, cited = [], []
     for path in sorted((ROOT / "motocontrol").rglob("*.py")):
-        tree = ast.parse(path.read_text(encoding="utf-8"))
+        tree = _file_tree(str(path.resolve()))
         doc = ast.get_docstring(tree) or ""
         if doc.count("\n") + 1 > MODULE_DOCSTRING_LINES:
             long_.append(f"{path.relative_to(ROOT)}: {doc.count(chr(10)) + 1} lines")
-        for node in ast.walk(tree):
+        for node in _statements(tree):
             if isinstance(node, (ast.Module, ast.FunctionDef, ast.ClassDef,
                                  ast.AsyncFunctionDef)):
                 d = ast.get_docstring(node) or ""
