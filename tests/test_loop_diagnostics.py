@@ -30,6 +30,28 @@ def sky(model):
     return cd.close_loop(model, cd.skyhook(2000.0))
 
 
+@pytest.fixture(scope="module")
+def sky_diag(sky):
+    """``cd.loop_diagnostics(sky)``, computed once for the tests that read it (frozen)."""
+    return cd.loop_diagnostics(sky)
+
+
+@pytest.fixture(scope="module")
+def sky_L(model):
+    """The skyhook's loop transfer built independently: the plant by name, the law
+    u = -c z_susp_dot written here, L = K P with python-control's series."""
+    reads = ["z_susp_r_dot", "z_susp_f_dot"]
+    P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
+    return control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
+
+
+@pytest.fixture(scope="module")
+def sky_dense_disk(sky_L):
+    """control.disk_margins of ``sky_L`` on a dense grid around its minimum (14.5 Hz),
+    12-17 Hz 5 mHz apart: (disk margin, disk gain margin [dB], disk phase margin [deg])."""
+    return control.disk_margins(sky_L, 2 * np.pi * np.linspace(12.0, 17.0, 1001))
+
+
 def _lqg(model):
     """An LQG (LQR on the ride states + Kalman filter) from deflections and accelerations.
 
@@ -62,13 +84,11 @@ def test_disk_margin_closed_form_first_order_with_integrator():
     assert f_at == pytest.approx(math.sqrt(k) / (2 * math.pi), rel=2e-2)
 
 
-def test_skyhook_margins_against_an_independent_loop(model, sky):
-    d = cd.loop_diagnostics(sky)
+def test_skyhook_margins_against_an_independent_loop(sky_diag, sky_L, sky_dense_disk):
+    d = sky_diag
     # independent loop: plant by name, the skyhook law u = -c z_susp_dot written here,
     # L = -K P with python-control's series/feedback and its polynomial margins
-    reads = ["z_susp_r_dot", "z_susp_f_dot"]
-    P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
-    L = control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
+    L = sky_L
     for i, a in enumerate(("u_r", "u_f")):
         other = np.diag([0.0, 1.0] if i == 0 else [1.0, 0.0])
         Li = control.feedback(L, control.ss([], [], [], other))[i, i]
@@ -83,7 +103,7 @@ def test_skyhook_margins_against_an_independent_loop(model, sky):
     assert d.margin("u_r").phase_margin_deg == pytest.approx(106.5, abs=0.05)
     assert d.margin("u_f").phase_margin_deg == pytest.approx(99.7, abs=0.05)
     # python-control's disk margin on a dense grid around its minimum (14.5 Hz)
-    dense = control.disk_margins(L, 2 * np.pi * np.linspace(12.0, 17.0, 500))[0]
+    dense = sky_dense_disk[0]
     assert d.disk_margin == pytest.approx(dense, rel=1e-4)
     assert d.disk_margin == pytest.approx(1.515, abs=5e-4)
     # a static gain: stable by itself; reads only velocities: no static force
@@ -93,6 +113,21 @@ def test_skyhook_margins_against_an_independent_loop(model, sky):
     df = d.to_pandas()
     assert df.loc[0, "disk_margin"] == d.disk_margin and "phase_margin_deg_u_f" in df
     assert "disk margin" in d.table()
+
+
+def _siso_response(sys, s):
+    """A SISO state-space system at the points ``s``, by numpy's eigendecomposition of A.
+
+    H(s) = C V diag(1/(s - lambda)) V^-1 B + D: one product for the whole grid
+    (python-control evaluates point by point). Its round-off is that of V times
+    cond(V), bounded here; on the skyhook loops it agrees with python-control's
+    evaluation to 1e-11 of the peak.
+    """
+    A, B, C, D = (np.asarray(X, dtype=float) for X in (sys.A, sys.B, sys.C, sys.D))
+    lam, V = np.linalg.eig(A)
+    assert np.linalg.cond(V) < 1e8  # the modal sum then holds 8 digits or more
+    r = (C @ V)[0] * np.linalg.solve(V, B)[:, 0]
+    return r @ (1.0 / (s[None, :] - lam[:, None])) + D[0, 0]
 
 
 def _assert_all_finite(d):
@@ -142,23 +177,21 @@ def test_passive_loop_has_unbounded_margins_and_finite_figures(model):
     assert phase_deg == pytest.approx(90.0, abs=1e-9)
 
 
-def test_skyhook_disk_figures_against_python_control(model, sky):
-    d = cd.loop_diagnostics(sky)
+def test_skyhook_disk_figures_against_python_control(sky_diag, sky_L, sky_dense_disk):
+    d = sky_diag
     _assert_all_finite(d)
     # reference: a dense evaluation of the loop transfer built independently (as above).
     # Its Nyquist curve meets the negative real axis only at the loop's zeros on the
     # imaginary axis (undamped modes), where it passes through the origin: no finite gain
     # takes it to -1, so there is no gain margin (None)
-    reads = ["z_susp_r_dot", "z_susp_f_dot"]
-    P = model.ride_state_space(reads)[reads, ["u_r", "u_f"]]
-    L = control.series(P, control.ss([], [], [], 2000.0 * np.eye(2)))
+    L = sky_L
     n = 20001
     w = 2 * np.pi * np.logspace(-3, 4, n)  # 0.08 % apart
     step = 10 ** (7 / (n - 1)) - 1
     for i, a in enumerate(("u_r", "u_f")):
         other = np.diag([0.0, 1.0] if i == 0 else [1.0, 0.0])
         Li = control.feedback(L, control.ss([], [], [], other))[i, i]
-        H = Li(1j * w)
+        H = _siso_response(Li, 1j * w)
         k = np.where((np.diff(np.sign(H.imag)) != 0) & (H.real[:-1] < 0))[0]
         z = Li.zeros()
         on_axis = np.abs(z[np.abs(z.real) < 1e-9 * np.abs(z)].imag)
@@ -172,14 +205,14 @@ def test_skyhook_disk_figures_against_python_control(model, sky):
     # alpha agrees to 1e-4 relative, so the disk gain margin to 20 log10 e * 4/(4 - alpha^2)
     # * d alpha = 3e-3 dB and the phase margin to (180/pi)/(1 + alpha^2/4) * d alpha
     # = 6e-3 deg
-    dm, dgm, dpm = control.disk_margins(L, 2 * np.pi * np.linspace(12.0, 17.0, 1001))
+    dm, dgm, dpm = sky_dense_disk
     assert d.disk_margin == pytest.approx(dm, rel=1e-4)
     assert d.disk_margin == pytest.approx(1.515, abs=5e-4)
     assert d.disk_gain_margin_db == pytest.approx(dgm, abs=5e-3)
     assert d.disk_phase_margin_deg == pytest.approx(dpm, abs=1e-2)
 
 
-def test_sampled_skyhook_loses_the_half_sample_of_the_hold(model, sky):
+def test_sampled_skyhook_loses_the_half_sample_of_the_hold(model, sky_diag):
     # A 1 kHz static skyhook on the zero-order-hold plant: the hold acts as a delay of
     # T/2 (Franklin, Powell and Workman, Digital Control of Dynamic Systems, the ZOH
     # e^{-sT/2} approximation), so each phase margin drops by 360 f_c T/2 degrees.
@@ -189,7 +222,7 @@ def test_sampled_skyhook_loses_the_half_sample_of_the_hold(model, sky):
     Kd = control.ss([], [], [], K.D, dt=T, inputs=K.input_labels, outputs=K.output_labels,
                     name="sky_1khz")
     d = cd.loop_diagnostics(types.SimpleNamespace(model=model, controller=Kd, name="sky_1khz"))
-    c = cd.loop_diagnostics(sky)
+    c = sky_diag
     for a in ("u_r", "u_f"):
         mc_, md = c.margin(a), d.margin(a)
         assert md.phase_margin_deg == pytest.approx(
@@ -310,8 +343,8 @@ def test_model_norms_equal_the_passive_loop(model):
 
 
 @pytest.mark.usefixtures("no_show_and_close")
-def test_plots_are_control_plots(model, sky):
-    d = cd.loop_diagnostics(sky)
+def test_plots_are_control_plots(model, sky, sky_diag):
+    d = sky_diag
     cp = d.plot()
     assert isinstance(cp, control.ControlPlot) and cp.axes.shape == (2, 1)
     # the S curve drawn is the largest singular value on the grid's positive frequencies
@@ -325,10 +358,10 @@ def test_plots_are_control_plots(model, sky):
     assert heights[1] == pytest.approx(n.tire_load_percent("unlimited")[1], rel=1e-12)
 
 
-def test_compare_shows_margins(model, sky):
+def test_compare_shows_margins(model, sky, sky_diag):
     comp = cd.compare_controllers(model, [sky], road_classes=("C",), speeds_kmh=(80.0,))
     d = comp.diagnostics["skyhook"]
-    assert d.disk_margin == pytest.approx(cd.loop_diagnostics(sky).disk_margin, rel=1e-12)
+    assert d.disk_margin == pytest.approx(sky_diag.disk_margin, rel=1e-12)
     assert "skyhook" in comp.margins_table() and "passive" in comp.margins_table()
     # the passive loop has no crossover: its phase margins show as none, not inf
     passive_row = [r for r in comp.margins_table().splitlines() if r.startswith("passive")][0]
@@ -378,13 +411,20 @@ def test_grid_reaches_dc_where_the_hinf_extremum_lies(model, hinf6_loop):
     _assert_all_finite(d)
     assert d.frequencies_hz[0] == 0.0  # no integrator in the loop: the static point is on it
     # reference: the loop transfer built here (-K P, python-control's series) evaluated
-    # independently on a dense grid, 1e-5 Hz to 1 kHz (400 points per decade), plus w = 0
+    # independently on a dense grid, 1e-5 Hz to 1 kHz (100 points per decade), plus w = 0
     K = hinf6_loop.controller
     reads = list(K.input_labels)
     L = -(K * model.ride_state_space(reads)[reads, ["u_r", "u_f"]])
-    f = np.concatenate([[0.0], np.logspace(-5, 3, 3201)])
-    dm = control.disk_margins(L, 2 * np.pi * f, skew=0.0, returnall=True)[0]
+    f = np.concatenate([[0.0], np.logspace(-5, 3, 801)])
     S = control.feedback(control.ss([], [], [], np.eye(2)), L)
+    # the grid resolves every closed-loop resonance: its step, 2.3 %, is under half the
+    # smallest relative half-width zeta of the oscillatory poles (0.053, at 21 Hz); the
+    # disk margin's dynamic minima lie 2.7 times above its static value (1.05 at 55 Hz
+    # against 0.394), so a dip below it would span grid points
+    p = S.poles()
+    osc = p[np.abs(p.imag) > 1e-9 * np.abs(p)]
+    assert np.diff(np.log(f[1:])).max() < 0.5 * np.min(-osc.real / np.abs(osc))
+    dm = control.disk_margins(L, 2 * np.pi * f, skew=0.0, returnall=True)[0]
     sv = np.linalg.svd(np.moveaxis(S(2j * np.pi * f), -1, 0), compute_uv=False)[:, 0]
     # both extrema are static; 0 Hz is on both grids, so they agree to the round-off of
     # the two evaluations (1e-9), and the dense grid finds nothing lower / higher
