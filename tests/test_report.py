@@ -719,18 +719,21 @@ def test_report_states_every_threshold_as_a_rule(run):
 
 
 # ---------------------------------------------------------------- the rider
-def _road_a_w(model, point, road_class, U, n=20_001):
-    """a_w by hand: the model's FRF (mc.frf) from both road inputs, the Eq 19 delay, Wk and
-    the ISO 8608 spectrum on a uniform grid over the road band (0.011-2.83 cycles/m times U),
-    the trapezoidal rule; independent of the package's refined grids."""
+def _road_a_w(model, points, road_class, U, n=20_001):
+    """a_w by hand at each of ``points``: the model's FRF (mc.frf) from both road inputs, the
+    Eq 19 delay, Wk and the ISO 8608 spectrum on a uniform grid over the road band
+    (0.011-2.83 cycles/m times U), the trapezoidal rule; independent of the package's
+    refined grids. One FRF evaluation for all the points of a model."""
     import motocontrol.standards as st
 
     f = np.linspace(0.011 * U, 2.83 * U, n)
     w = 2 * np.pi * f
-    H = np.asarray(mc.frf(model, w, outputs=[point], inputs=["zg_r", "zg_f"]).complex)[0]
-    G = (H[1] + H[0] * np.exp(-1j * w * model.params.p / U)) * st.weighting_response("Wk", w)
-    return float(np.sqrt(np.trapezoid(np.abs(G) ** 2 * st.road_temporal_psd(f, road_class, U),
-                                      f)))
+    H = np.asarray(mc.frf(model, w, outputs=list(points), inputs=["zg_r", "zg_f"]).complex)
+    delay = np.exp(-1j * w * model.params.p / U)
+    wk = st.weighting_response("Wk", w)
+    psd = st.road_temporal_psd(f, road_class, U)
+    return [float(np.sqrt(np.trapezoid(np.abs((h[1] + h[0] * delay) * wk) ** 2 * psd, f)))
+            for h in H]
 
 
 def test_rider_section_is_the_single_routes(run):
@@ -747,10 +750,10 @@ def test_rider_section_is_the_single_routes(run):
     seated = mc.build_model(rider="biodynamic")
     for r, c in zip(rows[:3], rows[3:]):
         U = mc.kmh(float(r["speed_kmh"]))
-        for m, point, col in ((rigid, "z_saddle_ddot", "a_w_saddle_rigid_m_s2"),
-                              (seated, "z_seat_ddot", "a_w_seat_pan_m_s2"),
-                              (seated, "z_head_ddot", "a_w_head_m_s2")):
-            ref = _road_a_w(m, point, "B", U)
+        refs = (_road_a_w(rigid, ["z_saddle_ddot"], "B", U)
+                + _road_a_w(seated, ["z_seat_ddot", "z_head_ddot"], "B", U))
+        for ref, col in zip(refs, ("a_w_saddle_rigid_m_s2", "a_w_seat_pan_m_s2",
+                                   "a_w_head_m_s2")):
             assert float(r[col]) == pytest.approx(ref, rel=1e-4), (r, col)
             assert float(c[col]) == pytest.approx(2 * float(r[col]), rel=1e-12), (c, col)
     hands = read_csv(out / "data/rider_handlebar.csv")
