@@ -362,8 +362,10 @@ def test_comfort_position_point(capsys):
 
 
 def test_comfort_speed_range_writes_map(tmp_path, capsys):
+    # four speeds: rows[:4] are the first case's, in order, whatever the layout bug (a
+    # speed-major table would start 30, 30, ...); each speed costs a random-road H2 row
     out = tmp_path / "map"
-    assert main(["comfort", "--speeds", "30:150:7", "--road", "B", "--point", "z_saddle_ddot",
+    assert main(["comfort", "--speeds", "30:150:4", "--road", "B", "--point", "z_saddle_ddot",
                  "--out", str(out)]) == 0
     capsys.readouterr()
     assert sorted(p.name for p in out.iterdir()) == ["comfort.csv", "comfort_map.png",
@@ -371,10 +373,10 @@ def test_comfort_speed_range_writes_map(tmp_path, capsys):
     head, rows = _read_csv(out / "comfort.csv")
     assert head[:3] == ["case", "speed_kmh", "frequency_hz"]
     assert {"band_rms_m_s2", "rms_m_s2", "a_w_m_s2", "exposure_h", "band_hz"} <= set(head)
-    assert len(rows) == 6 * 7
-    assert [float(r[1]) for r in rows[:7]] == pytest.approx(np.linspace(30, 150, 7))
+    assert len(rows) == 6 * 4
+    assert [float(r[1]) for r in rows[:4]] == pytest.approx(np.linspace(30, 150, 4))
     road_head, road = _read_csv(out / "road.csv")
-    assert len(road) == 7
+    assert len(road) == 4
     assert {"a_w_m_s2", "a_w_h2_pade_m_s2", "a_w_all_frequencies_m_s2"} <= set(road_head)
     _no_leftovers(tmp_path)
 
