@@ -743,15 +743,21 @@ def test_paper_with_an_excitation_outside_the_bands():
     # outside the 1-80 Hz of ISO 2631:1978. It used to crash (ZeroDivisionError, exit 1).
     # Every stage of `motocontrol paper` but the file writing (which the paper_run
     # fixture and test_paper_wiring cover): the study, each figure, the report text.
+    import io
+
     import matplotlib.pyplot as plt
 
     from motocontrol.paper import PAPER_FIGURES, paper_figure, paper_study
     from motocontrol.report import document_blocks, to_markdown
 
     study = paper_study(MotorcycleParameters.paper().replace(R_f=0.06))
-    for name in PAPER_FIGURES:
+    assert "Fig 9" in PAPER_FIGURES
+    for name in PAPER_FIGURES:  # each figure made from the study
         fig = paper_figure(study, name).figure
-        fig.canvas.draw()  # laid out and drawn, as saving does
+        if name == "Fig 9":  # the one whose points the band limits decide: laid out and
+            # drawn as saving does (savefig draws on an Agg canvas; the figure's own is
+            # matplotlib's base canvas, whose draw() does nothing), at a low resolution
+            fig.savefig(io.BytesIO(), format="png", dpi=30)
         plt.close(fig)
     md = to_markdown(document_blocks(study, ["report.md"], "motocontrol paper --params FILE"))
     assert "outside the 1-80 Hz range of ISO 2631:1978" in md
