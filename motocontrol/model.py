@@ -137,7 +137,8 @@ def _gvec(**coeffs) -> np.ndarray:
 
 
 def _coefficients(names, coeffs) -> np.ndarray:
-    shape = np.broadcast_shapes(*(np.shape(c) for c in coeffs.values()))
+    shapes = {np.shape(c) for c in coeffs.values()}
+    shape = () if shapes == {()} else np.broadcast_shapes(*shapes)  # () for one parameter set
     v = np.zeros(shape + (len(names),))
     for name, c in coeffs.items():
         v[..., names.index(name)] = c
@@ -316,7 +317,12 @@ def output_map(params, susp: dict[str, np.ndarray],
     names = tuple(r[0] for r in rows)
 
     def stack(j, width):
-        return np.stack([np.broadcast_to(r[j], shape + (width,)) for r in rows], axis=-2)
+        # most entries are the shared zero rows Z, Zg: write only the others
+        out = np.zeros(shape + (len(rows), width))
+        for i, r in enumerate(rows):
+            if r[j] is not Z and r[j] is not Zg:
+                out[..., i, :] = r[j]
+        return out
 
     return OutputMap(
         names=names, units=tuple(SIGNALS[nm].unit for nm in names),
