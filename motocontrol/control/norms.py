@@ -11,6 +11,7 @@ with its error bound; its Notes give the method.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -707,12 +708,15 @@ def _grid_norms(A, B, C, D, lam, tau, weighted, outs, band, f_max_hz):
                            hinf_b=hinf_b, hinf_a=hinf_a)
 
 
-def _pade_norms(A, B, C, D, tau, weighted, grid, pade_band_hz, pade_tol, pade_order):
-    """The H2 and H-infinity norms of a Pade realization, and the bound of its H2 error."""
-    H0, f_all, Ga, Wa, Ha, wa, high = (grid.H0, grid.f_all, grid.Ga, grid.Wa, grid.Ha,
-                                       grid.wa, grid.high)
-    n_out = C.shape[0]
-    p_lo, p_hi = _check_band(pade_band_hz, "pade_band_hz")
+@functools.lru_cache(maxsize=256)
+def _pade_delay(tau: float, p_lo: float, p_hi: float, pade_tol: float, pade_order: int):
+    """The fewest Pade sections of the delay ``tau`` [s] meeting the rule, and their system.
+
+    Returns the rule's result (:func:`~motocontrol.wheelbase.pade_sections`),
+    one section's numerator and denominator, and the realization with
+    outputs ``P`` (the delay) and ``(P - 1)/s = Cp (sI - Ap)^-1 Ap^-1 Bp``;
+    made once per delay and rule (a population at one speed shares them).
+    """
     w_rule = 2 * np.pi * np.logspace(math.log10(p_lo), math.log10(p_hi), 400)
     perr = pade_sections(tau, w_rule, pade_tol, order=pade_order)
     num, den = control.pade(tau / perr.sections, perr.order)
@@ -724,10 +728,26 @@ def _pade_norms(A, B, C, D, tau, weighted, grid, pade_band_hz, pade_tol, pade_or
     # outputs P (the delay) and (P - 1)/s = Cp (sI - Ap)^-1 Ap^-1 Bp
     PP = control.ss(Ap, Bp, np.vstack([Cp, Cp @ np.linalg.inv(Ap)]),
                     np.vstack([Dp, np.zeros_like(Dp)]))
+    return perr, num, den, PP
+
+
+@functools.lru_cache(maxsize=None)
+def _weighting_system(name: str):
+    """A weighting's filter (:func:`~motocontrol.standards.weighting_filter`), realized once."""
+    return control.ss(standards.weighting_filter(name))
+
+
+def _pade_norms(A, B, C, D, tau, weighted, grid, pade_band_hz, pade_tol, pade_order):
+    """The H2 and H-infinity norms of a Pade realization, and the bound of its H2 error."""
+    H0, f_all, Ga, Wa, Ha, wa, high = (grid.H0, grid.f_all, grid.Ga, grid.Wa, grid.Ha,
+                                       grid.wa, grid.high)
+    n_out = C.shape[0]
+    p_lo, p_hi = _check_band(pade_band_hz, "pade_band_hz")
+    perr, num, den, PP = _pade_delay(tau, p_lo, p_hi, pade_tol, pade_order)
     AiB = np.linalg.solve(A, B)
     h2p = np.empty(n_out)
     hinfp = np.empty(n_out)
-    Wk = control.ss(standards.weighting_filter("Wk"))
+    Wk = _weighting_system("Wk")
     for i in range(n_out):
         c = C[i:i + 1]
         Hf = control.ss(A, AiB[:, 1:2], c, [[0.0]])
