@@ -24,7 +24,7 @@ from .._validate import check_speed, count
 from ..signals import DEFAULT_POINT
 from ..units import kmh
 from .batch import ModelBatch
-from .engine import run_chunks
+from .engine import Engine, run_chunks
 
 __all__ = ["PopulationFigures", "population_figures", "RoadSpec", "evaluate_loops",
            "bike_by_bike"]
@@ -134,8 +134,9 @@ def evaluate_loops(table: dict, packed_controller, road: RoadSpec, coupling: str
 
     Parameters
     ----------
-    table : dict of str to numpy.ndarray
-        Parameter columns of the chunk (every field).
+    table : dict of str to numpy.ndarray, or ModelBatch
+        Parameter columns of the chunk (every field), or the chunk's bikes
+        already built (a run in this process).
     packed_controller : object
         The controller packed by :func:`~motocontrol._pickling.pack`.
     road : RoadSpec
@@ -152,7 +153,7 @@ def evaluate_loops(table: dict, packed_controller, road: RoadSpec, coupling: str
         (masked entries as NaN with the ``stable`` flag).
     """
     controller = unpack(packed_controller)
-    batch = ModelBatch(table, coupling=coupling)
+    batch = table if isinstance(table, ModelBatch) else ModelBatch(table, coupling=coupling)
     if bike_by_bike(batch, controller):
         return _single_route_figures(batch, controller, road, margins)
     loops = batch.close_loop(controller)
@@ -223,6 +224,13 @@ def _single_route_figures(batch, controller, road: RoadSpec, margins: bool) -> d
     return {"stable": stable, "spectral_abscissa": sa, "disk_margin": dm, "a_w": aw}
 
 
+def _in_process(workers, scheduler, engine) -> bool:
+    """Whether the study engine of these options runs the chunks in this process."""
+    if engine is not None:
+        return isinstance(engine, Engine) and engine.workers is None and engine.scheduler is None
+    return workers is None and scheduler is None
+
+
 def population_figures(params, controller, road: RoadSpec | None = None, *,
                        coupling: str = "paper", margins: bool = True,
                        chunk_size: int = CHUNK_SIZE, workers: int | None = None,
@@ -280,8 +288,11 @@ def population_figures(params, controller, road: RoadSpec | None = None, *,
     frame = full.to_pandas().reset_index(drop=True)
     packed = pack(controller)
     cols = {c: frame[c].to_numpy() for c in frame.columns}
-    tasks = [({c: v[i:i + chunk] for c, v in cols.items()}, packed, road, coupling, margins)
-             for i in range(0, len(frame), chunk)]
+    if len(frame) <= chunk and _in_process(workers, scheduler, engine):
+        tasks = [(full, packed, road, coupling, margins)]  # one chunk here: the bikes built
+    else:
+        tasks = [({c: v[i:i + chunk] for c, v in cols.items()}, packed, road, coupling, margins)
+                 for i in range(0, len(frame), chunk)]
     parts = run_chunks(evaluate_loops, tasks, workers=workers, scheduler=scheduler,
                        progress=progress, label="population", engine=engine)
     stable = np.concatenate([p["stable"] for p in parts])
