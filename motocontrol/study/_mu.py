@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 import math
+import threading
 import warnings
 
 import numpy as np
@@ -112,6 +113,57 @@ def balance(gains: np.ndarray, sweeps: int) -> np.ndarray:
     return s / np.exp(np.mean(np.log(s))) if s.size else s
 
 
+#: The compiled LMIs, by kind, block structure and size, with a lock each: every channel
+#: (or gain SDP) of one structure solves the same problem, whose parameters are the
+#: response and the levels (compiling one is slow; solving it with new parameters is not).
+_COMPILED: dict = {}
+_COMPILED_LOCK = threading.Lock()
+
+
+def _solve_compiled(key: tuple, compile_, solvers: dict, assign, read):
+    """Solve the shared problem of ``key`` with CLARABEL as if its caller had compiled it.
+
+    Parameters
+    ----------
+    key : tuple
+        The problem's kind, block structure and size.
+    compile_ : callable
+        ``compile_()`` gives ``(cp, problem, ...)``, called once per key.
+    solvers : dict
+        The caller's own solver state by key: cvxpy keeps a problem's last
+        CLARABEL solver and may solve its next data with it (updated, not
+        built anew); each caller keeps its own, so that its results do not
+        depend on what the others solved.
+    assign : callable
+        ``assign(compiled)`` sets the parameters.
+    read : callable
+        ``read(compiled)`` gives the result from the variables.
+
+    Returns
+    -------
+    object or None
+        ``read``'s result; None if the solver fails.
+    """
+    with _COMPILED_LOCK:
+        entry = _COMPILED.get(key)
+        if entry is None:
+            entry = _COMPILED[key] = (compile_(), threading.Lock())
+    compiled, lock = entry
+    cp, prob = compiled[:2]
+    with lock:
+        assign(compiled)
+        prob._solver_cache = solvers.get(key, {})  # cvxpy's attribute for that state
+        try:
+            with warnings.catch_warnings():  # "inaccurate": every solution is checked
+                warnings.simplefilter("ignore", UserWarning)
+                prob.solve(solver="CLARABEL")
+        except cp.error.SolverError:
+            return None
+        finally:
+            solvers[key] = prob._solver_cache
+        return read(compiled)
+
+
 def _cp_block_diag(cp, blocks, sizes):
     """The cvxpy block-diagonal matrix of ``blocks`` (None: a zero block) of ``sizes``."""
     return cp.bmat([[blocks[i] if i == j and blocks[i] is not None
@@ -186,7 +238,7 @@ class MuChannel:
                     gains[i, j] = max(gains[i, j], np.linalg.norm(M[si, sj], 2))
         S = np.repeat(balance(gains, 200), self.mult)
         self.B1, self.C1, self.D11 = B / S, C * S[:, None], D * S[:, None] / S
-        self._problems = {}
+        self._solvers = {}
 
     def rows_scaled(self, scale) -> "MuChannel":
         """The same channel with its outputs scaled, ``diag(scale) M(s)``.
@@ -212,7 +264,7 @@ class MuChannel:
         s = np.asarray(scale, dtype=float).reshape(-1)
         if s.size != self.r or not np.all(np.isfinite(s)):
             raise ValueError(f"scale must be {self.r} finite factors, got {scale!r}")
-        out = copy.copy(self)  # shares _problems
+        out = copy.copy(self)  # shares _solvers
         out.C1, out.D11 = self.C1 * s[:, None], self.D11 * s[:, None]
         return out
 
@@ -370,21 +422,23 @@ class MuChannel:
             If cvxpy (with CLARABEL) is missing.
         """
         ws = np.atleast_1d(np.asarray(w, dtype=float))
-        if ws.size not in self._problems:
-            self._problems[ws.size] = self._compile(ws.size)
-        cp, prob, Mps, tau, gmax, Ds, Gs = self._problems[ws.size]
-        for Mp, x in zip(Mps, ws):
-            Mp.value = self.response(x)
-        tau.value, gmax.value = gamma ** 2, G_BOUND * gamma
-        try:
-            with warnings.catch_warnings():  # "inaccurate": every solution is checked below
-                warnings.simplefilter("ignore", UserWarning)
-                prob.solve(solver="CLARABEL")
-        except cp.error.SolverError:
+        responses = [self.response(x) for x in ws]
+
+        def assign(compiled):
+            _, _, Mps, tau, gmax, _, _ = compiled
+            for Mp, Mw in zip(Mps, responses):
+                Mp.value = Mw
+            tau.value, gmax.value = gamma ** 2, G_BOUND * gamma
+
+        def read(compiled):
+            Ds, Gs = compiled[5:]
+            return None if any(d.value is None for d in Ds) else self._solution(Ds, Gs)
+
+        sol = _solve_compiled(("mu", tuple(self.mult), tuple(self.kinds), ws.size),
+                              lambda: self._compile(ws.size), self._solvers, assign, read)
+        if sol is None:
             return None
-        if any(d.value is None for d in Ds):
-            return None
-        D, G = self._solution(Ds, Gs)
+        D, G = sol
         if np.linalg.eigvalsh(D).min() <= 1e-12 * np.linalg.norm(D, 2):
             return None
         ok = all(self.negative(x, D, G, gamma ** 2) for x in ws)
@@ -844,7 +898,7 @@ class GainLMI:
         self.mult = [k for k, _ in blocks]
         self.kinds = [kind for _, kind in blocks]
         self.r = int(sum(self.mult))
-        self._problem = None
+        self._solvers = {}
 
     def _compile(self):
         cp = import_cvxpy()
@@ -867,7 +921,7 @@ class GainLMI:
         Dr_t = _cp_block_diag(cp, Ds + [cp.reshape(t, (1, 1), order="C")], sizes)
         X = cp.bmat([[1j * (Gt @ Mp - Mp.H @ Gt) - Dr_t, Mp.H @ Dt], [Dt @ Mp, -Dt]])
         cons.append((X + X.H) / 2 << -_GAIN_STRICT * np.eye(2 * n))
-        self._problem = cp, cp.Problem(cp.Minimize(t), cons), Mp, t, Ds, Gs
+        return cp, cp.Problem(cp.Minimize(t), cons), Mp, t, Ds, Gs
 
     def solve(self, Mw):
         """The SDP's (D, G) at one ``Mw``, with its verified level; None if the solver finds none.
@@ -889,25 +943,27 @@ class GainLMI:
         ImportError
             If cvxpy (with CLARABEL) is missing.
         """
-        if self._problem is None:
-            self._compile()
-        cp, prob, Mp, t, Ds, Gs = self._problem
-        Mp.value = np.asarray(Mw, dtype=complex)
-        try:
-            with warnings.catch_warnings():  # "inaccurate": every solution is checked
-                warnings.simplefilter("ignore", UserWarning)
-                prob.solve(solver="CLARABEL")
-        except cp.error.SolverError:
+        def assign(compiled):
+            compiled[2].value = np.asarray(Mw, dtype=complex)
+
+        def read(compiled):
+            _, _, _, t, Ds, Gs = compiled
+            if t.value is None or any(d.value is None for d in Ds):
+                return None
+            D = scipy.linalg.block_diag(*[np.asarray(d.value) for d in Ds]).astype(complex)
+            G = scipy.linalg.block_diag(*[np.asarray(g.value) if g is not None else
+                                          np.zeros((k, k)) for k, g in zip(self.mult, Gs)])
+            return D, G, float(t.value)
+
+        sol = _solve_compiled(("gain", tuple(self.mult), tuple(self.kinds)), self._compile,
+                              self._solvers, assign, read)
+        if sol is None:
             return None
-        if t.value is None or any(d.value is None for d in Ds):
-            return None
-        D = scipy.linalg.block_diag(*[np.asarray(d.value) for d in Ds]).astype(complex)
-        G = scipy.linalg.block_diag(*[np.asarray(g.value) if g is not None else
-                                      np.zeros((k, k)) for k, g in zip(self.mult, Gs)])
+        D, G, t_value = sol
         D, G = (D + D.conj().T) / 2, (G.astype(complex) + G.conj().T) / 2
         if np.linalg.eigvalsh(D).min() <= 1e-12 * np.linalg.norm(D, 2):
             return None
         tau = float(gain_levels(Mw, D, G))
         if not math.isfinite(tau):
             return None
-        return D, G, float(t.value), tau
+        return D, G, t_value, tau
