@@ -318,14 +318,26 @@ def test_together_is_the_worst_mounting_of_a_brute_force_angle_scan():
                                 wheels=["front"])
     z, m = spec.together
     assert spec.fraction < 1.0 and np.allclose(spec.together, spec.fraction * spec.alone)
-    cases = {k: [mc.Eccentricity(z, "front"), mc.MassImbalance(m, "front", angle=psi)]
-             for k, psi in enumerate(np.linspace(0.0, 2 * np.pi, 361)[:-1])}
-    shortest = mc.comfort_map(model, cases, speeds).exposure_h.min(axis=1)
-    assert shortest.min() >= 8.0 * (1 - 1e-9)
-    # a 1 degree grid misses the aligned phase by at most 0.5 degree: the line
-    # is at most 1 - cos(0.5 deg)/2 ~ 2e-5 short of its worst, the exposure
+
+    def shortest(angles):
+        cases = {k: [mc.Eccentricity(z, "front"), mc.MassImbalance(m, "front", angle=psi)]
+                 for k, psi in enumerate(angles)}
+        return mc.comfort_map(model, cases, speeds).exposure_h.min(axis=1)
+
+    # every 10 degrees, then every 0.5 degree within 10 degrees of each local minimum
+    # of that scan (the worst mounting lies in one of their basins; flat stretches,
+    # where the exposure is at the table's longest, are none)
+    coarse = np.radians(np.arange(0.0, 360.0, 10.0))
+    short = shortest(coarse)
+    near = [(short[k - 1], short[(k + 1) % coarse.size]) for k in range(coarse.size)]
+    low = [k for k, nb in enumerate(near) if min(nb) >= short[k] < max(nb)]
+    fine = np.concatenate([coarse[k] + np.radians(np.arange(-10.0, 10.25, 0.5)) for k in low])
+    short = np.concatenate([short, shortest(fine)])
+    assert short.min() >= 8.0 * (1 - 1e-9)
+    # a 0.5 degree grid misses the aligned phase by at most 0.25 degree: the line
+    # is at most 1 - cos(0.25 deg)/2 ~ 5e-6 short of its worst, the exposure
     # a few times that long
-    assert shortest.min() == pytest.approx(8.0, rel=1e-4)
+    assert short.min() == pytest.approx(8.0, rel=1e-4)
 
 
 def test_together_on_both_wheels_holds_for_random_mountings(tol):
