@@ -240,9 +240,11 @@ def population_figures(params, controller, road: RoadSpec | None = None, *,
 
     Parameters
     ----------
-    params : pandas.DataFrame
+    params : pandas.DataFrame or ModelBatch
         The bikes, one column per :class:`~motocontrol.MotorcycleParameters`
-        field (e.g. :meth:`~motocontrol.study.Uncertainty.sample`).
+        field (e.g. :meth:`~motocontrol.study.Uncertainty.sample`), or their
+        :class:`~motocontrol.ModelBatch` already built with ``coupling`` (a
+        population judged with several controllers builds it once).
     controller : control.LTI
         A linear controller joined by signal names (as for
         :func:`~motocontrol.control.close_loop`): a continuous-time one on a
@@ -269,8 +271,8 @@ def population_figures(params, controller, road: RoadSpec | None = None, *,
     Raises
     ------
     ValueError
-        For a bad table, controller or road (the first bad row named), or
-        a bad engine option.
+        For a bad table, controller or road (the first bad row named), a
+        batch of another coupling, or a bad engine option.
     """
     import pandas as pd
 
@@ -278,7 +280,13 @@ def population_figures(params, controller, road: RoadSpec | None = None, *,
     if not isinstance(road, RoadSpec):
         raise TypeError(f"road must be a RoadSpec, got {type(road).__name__}")
     chunk = count("chunk_size", chunk_size)
-    full = ModelBatch(params, coupling=coupling)  # every row checked before any work
+    if isinstance(params, ModelBatch):
+        if params.coupling != coupling:
+            raise ValueError(f"params is a ModelBatch of coupling {params.coupling!r}, not "
+                             f"coupling={coupling!r}")
+        full = params
+    else:
+        full = ModelBatch(params, coupling=coupling)  # every row checked before any work
     if bike_by_bike(full, controller):  # the single route's checks, on the first bike
         from ..control import close_loop
 

@@ -38,6 +38,7 @@ from .._validate import count
 from ..control.hooks import groundhook, hybrid_hook, skyhook
 from ..parameters import MotorcycleParameters
 from ..units import kmh
+from .batch import ModelBatch
 from .population import PopulationFigures, RoadSpec, population_figures
 from .uncertainty import Uncertainty
 
@@ -332,6 +333,8 @@ def tune_controller(family, bounds, params: MotorcycleParameters, uncertainty: U
                        uncertainty.sample(training, params, method="sobol", seed=seed)],
                       ignore_index=True)
     valid = uncertainty.sample(validation, params, method="sobol", seed=seed + 1)
+    # each population's bikes built once, for every gain and controller judged on them
+    train, valid = (ModelBatch(t, coupling=coupling) for t in (train, valid))
     margins = min_disk_margin is not None
     options = dict(coupling=coupling, workers=workers, scheduler=scheduler, engine=engine,
                    chunk_size=max(1, math.ceil(len(train) / max(1, workers or 1))))
