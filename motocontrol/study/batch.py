@@ -42,6 +42,7 @@ and, for a DataFrame, its index label), and nothing is returned.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import numbers
 from collections.abc import Mapping, Sequence
 from types import SimpleNamespace
@@ -82,6 +83,13 @@ _CHUNK_ENTRIES = 1 << 18
 # oldest go first): excitations of one kind, wheel and line at the same
 # speeds share their responses, whatever their amplitudes.
 _LINE_CACHE_BYTES = 1 << 28
+
+
+@functools.lru_cache(maxsize=None)
+def _output_names(coupling: str) -> tuple[str, ...]:
+    """Every output name of the model, in :func:`~motocontrol.model.output_map` order."""
+    return output_map(SimpleNamespace(**{f: 0.0 for f in OUTPUT_FIELDS}),
+                      suspension_coefficients(SimpleNamespace(b=0.5, p=1.0), coupling)).names
 
 
 def _column(name: str, value, labels) -> np.ndarray:
@@ -252,7 +260,7 @@ class ModelBatch:
             pd = None
         if pd is not None and isinstance(params, pd.DataFrame):
             labels = list(params.index)
-            return {str(k): params[k].to_numpy() for k in params.columns}, labels
+            return {str(k): v.to_numpy() for k, v in params.items()}, labels
         if isinstance(params, Mapping):
             if not params:
                 raise ValueError("the batch is empty: a mapping of parameter columns needs at "
@@ -312,21 +320,20 @@ class ModelBatch:
         with np.errstate(over="ignore", invalid="ignore"):
             for e in elements:
                 # an element touches one to four coordinates: update only those
-                a = np.broadcast_to(e.a, (n, nc))
-                nz = np.flatnonzero(np.any(a != 0, axis=0))
-                an = a[:, nz]
+                nz = np.flatnonzero(np.any(np.reshape(e.a, (-1, nc)) != 0, axis=0))
+                an = np.broadcast_to(e.a[..., nz], (n, nz.size))
                 v = np.broadcast_to(e.value, (n,))[:, None, None]
                 outer = v * an[:, :, None] * an[:, None, :]
                 sq = (slice(None), nz[:, None], nz[None, :])
                 if e.kind == "inertia":
                     M[sq] += outer
                     continue
-                gz = np.flatnonzero(np.any(np.broadcast_to(e.g, (n, ng)) != 0, axis=0))
-                cross = v * an[:, :, None] * np.broadcast_to(e.g, (n, ng))[:, None, gz]
+                gz = np.flatnonzero(np.any(np.reshape(e.g, (-1, ng)) != 0, axis=0))
                 target, target_w = (K, K_w) if e.kind == "spring" else (C, C_w)
                 target[sq] += outer
                 if gz.size:
-                    target_w[:, nz[:, None], gz[None, :]] += cross
+                    g = np.broadcast_to(e.g[..., gz], (n, gz.size))
+                    target_w[:, nz[:, None], gz[None, :]] += v * an[:, :, None] * g[:, None, :]
         susp = {s: np.broadcast_to(a, (n, nc)) for s, a in
                 suspension_coefficients(P, coupling).items()}
         B_f = np.zeros((n, nc, len(FORCE_INPUTS)))
@@ -350,8 +357,7 @@ class ModelBatch:
         self._line_cache: dict = {}  # (input, outputs, wheel, multiple, speeds) -> (N, S, out)
         self._diagonal_mass = not np.any(M - np.einsum("nii->ni", M)[:, :, None]
                                          * np.eye(nc)[None])
-        self._output_names = output_map(SimpleNamespace(**{f: 0.0 for f in OUTPUT_FIELDS}),
-            suspension_coefficients(SimpleNamespace(b=0.5, p=1.0), coupling)).names
+        self._output_names = _output_names(coupling)
         self._blocks = self._diagonalize()
         self._undamped()
         self._check_resolvable()
