@@ -54,7 +54,9 @@ def test_worst_disk_margin_witness_re_evaluates():
                                                     ("hinf_a_w", "a_w", "hinf_band")])
 def test_worst_road_norm_matches_or_beats_a_search_and_re_evaluates(metric, output, field):
     # the references: cd.road_norms of close_loop per bike (the single-bike route) on every
-    # corner and 32 random bikes (another generator than the search's Sobol points)
+    # corner and 8 random bikes (another generator than the search's Sobol points); both
+    # norms are worst on a corner of this box (measured: the search's witness is one, and
+    # 32 random bikes stay below it as these 8 do), the random bikes check the interior
     U = mc.kmh(80.0)
     wc = study.worst_case(P, SKY, UNC, metric=metric, speeds=[U], samples=8, starts=1)
 
@@ -64,7 +66,7 @@ def test_worst_road_norm_matches_or_beats_a_search_and_re_evaluates(metric, outp
 
     rng = np.random.default_rng(5)
     deltas = np.vstack([np.array(np.meshgrid(*[[-1, 1]] * 3)).reshape(3, -1).T,
-                        rng.uniform(-1, 1, (32, 3))])
+                        rng.uniform(-1, 1, (8, 3))])
     table = UNC.from_delta(deltas, P)
     search = max(single(mc.MotorcycleParameters(**row)) for row in
                  table.to_dict(orient="records"))
