@@ -110,7 +110,11 @@ def test_a_discrete_controller_is_searched_bike_by_bike_through_its_sampled_data
                                                     rel=1e-12)
         assert figs.a_w[i, 0] == pytest.approx(
             mc.random_road_comfort(loop, "C", U, h2=False).a_w, rel=1e-12)
-    wc = study.worst_case(P, Kd, UNC, metric="a_w", speeds=[U], samples=2, refine=False)
+    # the search over one uncertain parameter: the nominal, two corners and two Sobol
+    # bikes, each a sampled-data loop
+    wc = study.worst_case(P, Kd, study.Uncertainty({"c_r": (-0.4, 0.4)}), metric="a_w",
+                          speeds=[U], samples=2, refine=False)
+    assert wc.evaluations == 5
     loop = cd.close_loop(mc.build_model(wc.witness), Kd)
     assert mc.random_road_comfort(loop, "C", U, h2=False).a_w == pytest.approx(wc.value,
                                                                              rel=1e-12)
