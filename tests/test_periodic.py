@@ -21,9 +21,30 @@ mp.mp.dps = 30
 
 
 def _signal(freqs_hz, amps):
-    """y(t) = Re(sum Y_k exp(j 2 pi f_k t)) as an mpmath function."""
-    lines = [(2 * mp.pi * mp.mpf(f), mp.mpc(complex(a))) for f, a in zip(freqs_hz, amps)]
-    return lambda t: mp.re(sum(a * mp.expj(w * t) for w, a in lines))
+    """y(t) = Re(sum Y_k exp(j 2 pi f_k t)) as an mpmath function.
+
+    Written out in real arithmetic, sum Re(Y_k) cos(w_k t) - Im(Y_k) sin(w_k t).
+    """
+    lines = [(2 * mp.pi * mp.mpf(f), mp.mpf(complex(a).real), mp.mpf(complex(a).imag))
+             for f, a in zip(freqs_hz, amps)]
+
+    def y(t):
+        acc = mp.mpf(0)
+        for w, a_re, a_im in lines:
+            c, s = mp.cos_sin(w * t)
+            acc += a_re * c - a_im * s
+        return acc
+    return y
+
+
+def _quad(f, points):
+    """The integral of f over the intervals between ``points`` (mpmath, 30 digits).
+
+    Gauss-Legendre: the integrands here (powers of trigonometric sums) are
+    entire, and the rule reaches 30 digits with about half the nodes of
+    tanh-sinh (both agree to the 30 digits on these cases).
+    """
+    return mp.quad(f, points, method="gauss-legendre")
 
 
 def _weighted(name, freqs_hz, amps):
@@ -80,7 +101,7 @@ CASES = [
 def test_vdv_of_several_tones_against_an_mpmath_integral(freqs, amps):
     period = pr.line_period(2 * np.pi * np.array(freqs))
     y = _signal(freqs, _weighted("Wk", freqs, amps))
-    one_period = mp.quad(lambda t: y(t) ** 4, mp.linspace(0, period, 9))
+    one_period = _quad(lambda t: y(t) ** 4, mp.linspace(0, period, 9))
     T = 3 * period
     ref = float((3 * one_period) ** 0.25)
     vdv = pr.line_vibration_dose_value(2 * np.pi * np.array(freqs), amps, "Wk", duration=T)
@@ -92,7 +113,7 @@ def test_rms_and_msdv_of_several_tones_against_an_mpmath_integral(freqs, amps):
     omega = 2 * np.pi * np.array(freqs)
     period = pr.line_period(omega)
     y = _signal(freqs, _weighted("Wf", freqs, amps))
-    square = mp.quad(lambda t: y(t) ** 2, mp.linspace(0, period, 9))
+    square = _quad(lambda t: y(t) ** 2, mp.linspace(0, period, 9))
     assert pr.line_weighted_rms(omega, amps, "Wf") == pytest.approx(
         float(mp.sqrt(square / period)), rel=1e-12)
     msdv = pr.line_motion_sickness_dose_value(omega, amps, duration=5 * period)
@@ -132,7 +153,7 @@ def test_mtvv_of_several_tones_against_mpmath(freqs, amps):
     y = _signal(freqs, _weighted("Wk", freqs, amps))
 
     def m(t0):  # running mean square, a direct integral of the signal
-        return mp.quad(lambda t: y(t) ** 2, [t0 - tau, t0]) / tau
+        return _quad(lambda t: y(t) ** 2, [t0 - tau, t0]) / tau
 
     def dm(t0):
         return (y(t0) ** 2 - y(t0 - tau) ** 2) / tau
@@ -166,7 +187,7 @@ def test_fourth_power_mean_of_incommensurate_tones_is_the_long_time_average():
     # quadruples w1 + w1 = w2 (+ 0): <y^4> gains 3/2 A^2 B^2 cos(2 phi - p) terms
     vdv2 = pr.line_vibration_dose_value([1.0, 2.0], [A, B], None, duration=T)
     y = _signal([1 / (2 * math.pi), 2 / (2 * math.pi)], [A, B])
-    ref = mp.quad(lambda t: y(t) ** 4, mp.linspace(0, 2 * mp.pi, 9)) / (2 * mp.pi)
+    ref = _quad(lambda t: y(t) ** 4, mp.linspace(0, 2 * mp.pi, 9)) / (2 * mp.pi)
     assert vdv2 == pytest.approx(float((T * ref) ** 0.25), rel=1e-12)
 
 
@@ -182,7 +203,7 @@ def test_incommensurate_lines_need_a_duration_for_mtvv_and_peak():
     y = _signal([1.0, math.sqrt(3)], amps)
 
     def m(t0):
-        return mp.quad(lambda t: y(t) ** 2, [t0 - 1, t0])
+        return _quad(lambda t: y(t) ** 2, [t0 - 1, t0])
 
     def dm(t0):
         return y(t0) ** 2 - y(t0 - 1) ** 2
@@ -200,7 +221,7 @@ def test_a_record_shorter_than_one_period_searches_only_the_record():
     y = _signal([0.2], [1.0])
 
     def m(t0):
-        return mp.quad(lambda t: y(t) ** 2, [t0 - 1, t0])
+        return _quad(lambda t: y(t) ** 2, [t0 - 1, t0])
 
     def dm(t0):
         return y(t0) ** 2 - y(t0 - 1) ** 2
