@@ -39,3 +39,21 @@ def pytest_xdist_auto_num_workers(config):
     if paths and not any((here / p).is_dir() for p in paths):
         return 0
     return None
+
+
+PACKAGE = Path(__file__).resolve().parent / "motocontrol"
+
+
+def pytest_ignore_collect(collection_path, config):
+    """A module of the package without an example (no ``>>>``) has no doctest to collect.
+
+    ``--doctest-modules`` would import it and search every object's docstring
+    for none; tests/test_docstrings.py imports every module anyway.
+    """
+    path = Path(collection_path)
+    if path.suffix == ".py" and path.resolve().is_relative_to(PACKAGE):
+        try:
+            return ">>>" not in path.read_text(encoding="utf-8") or None
+        except OSError:
+            return None
+    return None
