@@ -173,6 +173,8 @@ def _case(item):
         return ("write", " ".join(params["argv"]), params["signame"])
     if item.name.startswith("test_sigkill_leftover"):
         return ("sigkill",)
+    if item.name.startswith("test_output_into_a_closed_pipe"):
+        return ("pipe",)
     return None
 
 
@@ -206,6 +208,8 @@ def stopped(request, tmp_path_factory, paper_run):
         elif case[0] == "write":
             argv = case[1].split() + ["--out", str(folder / "sub" / "out")]
             code = _SELF_SIGNAL.format(sig=case[2], argv=argv)
+        elif case[0] == "pipe":
+            code = _CLOSED_PIPE
         else:
             code = _SELF_SIGNAL.format(sig="SIGKILL", argv=SIGKILL_ARGV + [
                 "--out", str(folder / "X")])
@@ -278,14 +282,17 @@ def test_sigkill_leftover_is_removed_by_the_next_run(stopped, capsys):
     assert sorted(p.name for p in folder.iterdir()) == ["Y"]
 
 
+_CLOSED_PIPE = """
+import os, sys
+r, w = os.pipe(); os.close(r); os.dup2(w, 1)
+from motocontrol.cli import main
+sys.exit(main(["modes"]))
+"""
+
+
 @POSIX
-def test_output_into_a_closed_pipe_ends_quietly_with_141():
+def test_output_into_a_closed_pipe_ends_quietly_with_141(stopped):
     # 'motocontrol modes | head -1' when head has gone: the command's stdout is a pipe
     # whose reading end is closed (EPIPE on the first write), in a child process
-    code = ("import os, sys\n"
-            "r, w = os.pipe(); os.close(r); os.dup2(w, 1)\n"
-            "from motocontrol.cli import main\n"
-            "sys.exit(main(['modes']))\n")
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         timeout=120, env=_env())
-    assert res.returncode == 128 + signal.SIGPIPE and res.stderr == "", res.stderr
+    res, _ = stopped["pipe",]
+    assert res["returncode"] == 128 + signal.SIGPIPE and res["stderr"] == "", res["stderr"]
