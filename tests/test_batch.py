@@ -170,6 +170,10 @@ def test_bad_row_of_a_frame_names_its_index_and_missing_fields_are_named():
         mc.ModelBatch({"m": [1.0]})
     with pytest.raises(ValueError, match="empty"):
         mc.ModelBatch([])
+    # a column twice would keep one of the two silently: refused, named
+    twice = pd.DataFrame([[2e4, 5e4], [3e4, 6e4]], columns=["k_tvr", "k_tvr"])
+    with pytest.raises(ValueError, match=r"params: .*'k_tvr' more than once"):
+        mc.ModelBatch(twice, base=P)
 
 
 def test_excitation_beyond_a_rows_bound_names_the_row():

@@ -389,6 +389,13 @@ def test_bad_inputs(model, sky):
         cd.road_norms(sky, 20.0, "C", band_hz=(80.0, 0.5))
     with pytest.raises(TypeError, match="pade_band_hz"):
         cd.road_norms(sky, 20.0, "C", pade_band_hz=3.0)
+    # the Pade rule is checked on every call, also once a call with order 3 has been made
+    cd.road_norms(sky, 20.0, "C", outputs=["a_w"], pade_order=3)
+    for bad, words in ((dict(pade_order=3.0), "Pade order must be an integer"),
+                       (dict(pade_order=np.array(3)), "Pade order must be an integer"),
+                       (dict(pade_tol=np.array(0.01)), r"tol \(largest delay error \[-\]\)")):
+        with pytest.raises(TypeError, match=words):
+            cd.road_norms(sky, 20.0, "C", outputs=["a_w"], **bad)
     with pytest.raises(ValueError, match="nonlinear"):
         cd.loop_diagnostics(cd.semi_active_skyhook(model))
     # a force on the absolute height: a static road height (which lifts the bike) gets a

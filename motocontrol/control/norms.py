@@ -708,15 +708,24 @@ def _grid_norms(A, B, C, D, lam, tau, weighted, outs, band, f_max_hz):
                            hinf_b=hinf_b, hinf_a=hinf_a)
 
 
-@functools.lru_cache(maxsize=256)
-def _pade_delay(tau: float, p_lo: float, p_hi: float, pade_tol: float, pade_order: int):
+def _pade_delay(tau: float, p_lo: float, p_hi: float, pade_tol, pade_order):
     """The fewest Pade sections of the delay ``tau`` [s] meeting the rule, and their system.
 
     Returns the rule's result (:func:`~motocontrol.wheelbase.pade_sections`),
     one section's numerator and denominator, and the realization with
     outputs ``P`` (the delay) and ``(P - 1)/s = Cp (sI - Ap)^-1 Ap^-1 Bp``;
     made once per delay and rule (a population at one speed shares them).
+    Only a rule of a Python float tolerance and int order is kept: any other
+    value goes to :func:`~motocontrol.wheelbase.pade_sections` each time, which
+    checks it (an array is no cache key, and ``3.0`` would find the entry of ``3``).
     """
+    if all(type(x) is float for x in (tau, p_lo, p_hi, pade_tol)) and type(pade_order) is int:
+        return _pade_delay_kept(tau, p_lo, p_hi, pade_tol, pade_order)
+    return _pade_delay_made(tau, p_lo, p_hi, pade_tol, pade_order)
+
+
+def _pade_delay_made(tau, p_lo, p_hi, pade_tol, pade_order):
+    """:func:`_pade_delay`, made now."""
     w_rule = 2 * np.pi * np.logspace(math.log10(p_lo), math.log10(p_hi), 400)
     perr = pade_sections(tau, w_rule, pade_tol, order=pade_order)
     num, den = control.pade(tau / perr.sections, perr.order)
@@ -729,6 +738,9 @@ def _pade_delay(tau: float, p_lo: float, p_hi: float, pade_tol: float, pade_orde
     PP = control.ss(Ap, Bp, np.vstack([Cp, Cp @ np.linalg.inv(Ap)]),
                     np.vstack([Dp, np.zeros_like(Dp)]))
     return perr, num, den, PP
+
+
+_pade_delay_kept = functools.lru_cache(maxsize=256)(_pade_delay_made)
 
 
 @functools.lru_cache(maxsize=None)

@@ -12,6 +12,7 @@ at one frequency: one SDP, and any certificate's level in closed form).
 
 from __future__ import annotations
 
+import collections
 import copy
 import math
 import threading
@@ -116,8 +117,10 @@ def balance(gains: np.ndarray, sweeps: int) -> np.ndarray:
 #: The compiled LMIs, by kind, block structure and size, with a lock each: every channel
 #: (or gain SDP) of one structure solves the same problem, whose parameters are the
 #: response and the levels (compiling one is slow; solving it with new parameters is not).
-_COMPILED: dict = {}
+#: The least recently used beyond ``COMPILED_KEPT`` are dropped (each holds some 17 MB).
+_COMPILED: collections.OrderedDict = collections.OrderedDict()
 _COMPILED_LOCK = threading.Lock()
+COMPILED_KEPT = 8
 
 
 def _solve_compiled(key: tuple, compile_, solvers: dict, assign, read):
@@ -148,19 +151,27 @@ def _solve_compiled(key: tuple, compile_, solvers: dict, assign, read):
         entry = _COMPILED.get(key)
         if entry is None:
             entry = _COMPILED[key] = (compile_(), threading.Lock())
+            while len(_COMPILED) > COMPILED_KEPT:  # a solve under way keeps its own entry
+                _COMPILED.popitem(last=False)
+        _COMPILED.move_to_end(key)
     compiled, lock = entry
     cp, prob = compiled[:2]
+    # cvxpy keeps a problem's last solver in the attribute _solver_cache (cvxpy 1.5 - 1.9);
+    # without it, each solve builds its solver anew (no state shared between callers)
+    swap = hasattr(prob, "_solver_cache")
     with lock:
         assign(compiled)
-        prob._solver_cache = solvers.get(key, {})  # cvxpy's attribute for that state
+        if swap:
+            prob._solver_cache = solvers.get(key, {})
         try:
             with warnings.catch_warnings():  # "inaccurate": every solution is checked
                 warnings.simplefilter("ignore", UserWarning)
-                prob.solve(solver="CLARABEL")
+                prob.solve(solver="CLARABEL", **({} if swap else {"warm_start": False}))
         except cp.error.SolverError:
             return None
         finally:
-            solvers[key] = prob._solver_cache
+            if swap:
+                solvers[key] = prob._solver_cache
         return read(compiled)
 
 

@@ -259,6 +259,11 @@ class ModelBatch:
         except ImportError:  # pragma: no cover - pandas is a dependency
             pd = None
         if pd is not None and isinstance(params, pd.DataFrame):
+            names = [str(k) for k in params.columns]
+            repeated = sorted({k for k in names if names.count(k) > 1})
+            if repeated:
+                raise ValueError(f"params: each parameter must be one column, got "
+                                 f"{', '.join(map(repr, repeated))} more than once")
             labels = list(params.index)
             return {str(k): v.to_numpy() for k, v in params.items()}, labels
         if isinstance(params, Mapping):
