@@ -371,6 +371,11 @@ class Engine:
         self._quiet = None
 
     @property
+    def in_process(self) -> bool:
+        """Whether the tasks run in this process (neither workers nor a scheduler given)."""
+        return self.workers is None and self.scheduler is None
+
+    @property
     def description(self) -> str:
         """``"in-process"``, ``"dask: N local workers"`` or ``"dask: <address>"``."""
         if self.workers is not None:
@@ -380,7 +385,7 @@ class Engine:
         return "in-process"
 
     def __enter__(self) -> "Engine":
-        if self.workers is None and self.scheduler is None:
+        if self.in_process:
             return self
         try:
             from distributed import Client, LocalCluster
@@ -469,7 +474,7 @@ class Engine:
         show = progress_function(progress)
         tasks = list(tasks)
         total = len(tasks)
-        if self.workers is None and self.scheduler is None:
+        if self.in_process:
             out = []
             for k, task in enumerate(tasks):
                 out.append(fn(*task))

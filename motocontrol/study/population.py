@@ -224,13 +224,6 @@ def _single_route_figures(batch, controller, road: RoadSpec, margins: bool) -> d
     return {"stable": stable, "spectral_abscissa": sa, "disk_margin": dm, "a_w": aw}
 
 
-def _in_process(workers, scheduler, engine) -> bool:
-    """Whether the study engine of these options runs the chunks in this process."""
-    if engine is not None:
-        return isinstance(engine, Engine) and engine.workers is None and engine.scheduler is None
-    return workers is None and scheduler is None
-
-
 def population_figures(params, controller, road: RoadSpec | None = None, *,
                        coupling: str = "paper", margins: bool = True,
                        chunk_size: int = CHUNK_SIZE, workers: int | None = None,
@@ -296,7 +289,9 @@ def population_figures(params, controller, road: RoadSpec | None = None, *,
     frame = full.to_pandas().reset_index(drop=True)
     packed = pack(controller)
     cols = {c: frame[c].to_numpy() for c in frame.columns}
-    if len(frame) <= chunk and _in_process(workers, scheduler, engine):
+    here = engine.in_process if isinstance(engine, Engine) else (
+        engine is None and workers is None and scheduler is None)
+    if len(frame) <= chunk and here:
         tasks = [(full, packed, road, coupling, margins)]  # one chunk here: the bikes built
     else:
         tasks = [({c: v[i:i + chunk] for c, v in cols.items()}, packed, road, coupling, margins)
