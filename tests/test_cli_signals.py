@@ -106,6 +106,53 @@ def test_a_stop_signal_turned_into_an_error_by_other_code_is_still_the_stop(monk
     capsys.readouterr()
 
 
+@POSIX
+@pytest.mark.parametrize("moment", ["computing", "writing"])
+def test_a_stop_whose_exception_python_dropped_still_stops(monkeypatch, tmp_path, capsys, moment):
+    # A signal handler runs wherever the program is; in a garbage-collector callback
+    # (Dask's GC diagnosis has one) Python prints "Exception ignored in ..." and drops the
+    # handler's exception. The command must still stop: 128 + 15, one line, nothing written.
+    import gc
+
+    from motocontrol.cli import frf as frf_cmd
+    from motocontrol.cli import parser as cli_parser
+
+    def in_a_gc_callback(phase, info):
+        gc.callbacks.remove(in_a_gc_callback)
+        cli_parser._on_stop_signal(signal.SIGTERM, None)
+
+    dropped = []  # what Python dropped (sys.unraisablehook): the stop's exception
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: dropped.append(u.exc_type))
+
+    def drop_a_stop():
+        gc.callbacks.append(in_a_gc_callback)
+        gc.collect()  # the callback's Terminated is dropped here ("Exception ignored")
+
+    if moment == "computing":
+        compute = frf_cmd._responses
+
+        def responses(*args, **kwargs):
+            drop_a_stop()  # before anything is staged
+            return compute(*args, **kwargs)
+        monkeypatch.setattr(frf_cmd, "_responses", responses)
+    else:
+        write = frf_cmd.write_csv
+
+        def write_csv(*args, **kwargs):
+            write(*args, **kwargs)  # a file in the staged folder, then the dropped stop
+            drop_a_stop()
+        monkeypatch.setattr(frf_cmd, "write_csv", write_csv)
+    out = tmp_path / "X"
+    assert main(["frf", "--points", "5", "--out", str(out)]) == 128 + signal.SIGTERM
+    err = capsys.readouterr().err
+    assert f"motocontrol: terminated by SIGTERM; nothing was written to --out {out}" in err
+    assert list(tmp_path.iterdir()) == []
+    assert dropped == [Terminated]
+    monkeypatch.undo()
+    assert main(["frf", "--points", "3", "--out", str(out)]) == 0  # the next command is free
+    capsys.readouterr()
+
+
 # ------------------------------------------------------------ real processes
 def _tmp_folders(parent: Path):
     try:

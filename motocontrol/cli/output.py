@@ -14,6 +14,8 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
+from ..report.staging import raise_lost_interrupt
+
 __all__ = ["OUT_HINT", "status", "to_json", "out_stage", "written", "write_csv", "paren",
            "unit_suffix", "with_unit", "Progress"]
 
@@ -209,6 +211,7 @@ class Progress:
         self._open = False
 
     def __call__(self, step: int, total: int, message: str) -> None:
+        raise_lost_interrupt()  # a stop signal whose exception was dropped: stop at this step
         total = max(int(total), 1)
         step = min(max(int(step), 0), total)
         message = " ".join(str(message).split())

@@ -160,7 +160,7 @@ def _on_stop_signal(signum, frame) -> None:
         return  # already unwinding: a second Ctrl-C must not cut the cleanup short
     _stopping = True
     _received = KeyboardInterrupt() if signum == signal.SIGINT else Terminated(signum)
-    _staging.interrupt(_received)
+    _staging.interrupt(_received, keep=True)  # raised again if dropped on its way
 
 
 def _stopped(args) -> int | None:
@@ -291,7 +291,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             # numpy's floating-point warnings (an overflow, 0/0) mean a value out of
             # range: an error in one line, not a warning and a wrong number
             warnings.filterwarnings("error", category=RuntimeWarning, message=_FP_WARNINGS)
-            return args.func(args)
+            status = args.func(args)
+        # a stop signal whose exception was dropped on its way (Python ignores one raised
+        # in a garbage-collector callback or __del__): the command still reports the stop
+        stopped = _stopped(args)
+        return status if stopped is None else stopped
     except BrokenPipeError:  # e.g. piped into 'head': stop quietly, as SIGPIPE would
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
@@ -319,3 +323,4 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     finally:
         _restore_signal_handlers(saved)
+        _staging.forget_interrupt()

@@ -49,9 +49,10 @@ def _host_tag() -> str:
 # ------------------------------------------------------------- signals
 _depth = 0        # nesting of critical()
 _pending = None   # the exception a signal raised inside critical(), raised at its end
+_kept = None      # interrupt(keep=True): the exception, until forget_interrupt()
 
 
-def interrupt(exc: BaseException) -> None:
+def interrupt(exc: BaseException, *, keep: bool = False) -> None:
     """Raise ``exc`` now, or at the end of the current :func:`critical` step.
 
     Signal handlers call this (e.g. the command line's, with
@@ -59,18 +60,48 @@ def interrupt(exc: BaseException) -> None:
     like an error, and every :class:`StagedDir` removes its temporary folder,
     but never in the middle of creating, moving or removing one.
 
+    Python drops an exception raised where it cannot propagate (a garbage
+    collector callback, ``__del__``, a weak reference's callback: "Exception
+    ignored in ..."), and a signal handler runs wherever the program is. With
+    ``keep=True`` the exception is kept until :func:`forget_interrupt`, and
+    :func:`raise_lost_interrupt` (called before a :class:`StagedDir` moves
+    its folder into place) raises it again, so a dropped stop still stops
+    the program before it writes anything.
+
     Parameters
     ----------
     exc : BaseException
         The exception to raise. Inside :func:`critical` only the first one is
         kept.
+    keep : bool
+        Keep ``exc`` for :func:`raise_lost_interrupt` (the command line's
+        handler, for the rest of its command).
     """
-    global _pending
+    global _pending, _kept
+    if keep:
+        _kept = exc
     if _depth:
         if _pending is None:
             _pending = exc
         return
     raise exc
+
+
+def raise_lost_interrupt() -> None:
+    """Raise the exception kept by ``interrupt(keep=True)`` again, if there is one.
+
+    Called where the program goes on normally; the exception (the command
+    line's ``KeyboardInterrupt`` or ``Terminated``), had it propagated,
+    would have ended it before: it was dropped on its way.
+    """
+    if _kept is not None:
+        raise _kept
+
+
+def forget_interrupt() -> None:
+    """Forget the exception kept by ``interrupt(keep=True)`` (its program has seen it)."""
+    global _kept
+    _kept = None
 
 
 @contextlib.contextmanager
@@ -277,6 +308,7 @@ class StagedDir:
     def __exit__(self, exc_type, exc, tb) -> bool:
         try:
             if exc_type is None:
+                raise_lost_interrupt()  # a stop signal whose exception was dropped
                 with critical():
                     self._commit()
         except BaseException:
