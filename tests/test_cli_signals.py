@@ -126,7 +126,7 @@ def test_a_stop_whose_exception_python_dropped_still_stops(monkeypatch, tmp_path
 
     def drop_a_stop():
         gc.callbacks.append(in_a_gc_callback)
-        gc.collect()  # the callback's Terminated is dropped here ("Exception ignored")
+        gc.collect(0)  # the callback's Terminated is dropped here ("Exception ignored")
 
     if moment == "computing":
         compute = frf_cmd._responses
@@ -148,9 +148,7 @@ def test_a_stop_whose_exception_python_dropped_still_stops(monkeypatch, tmp_path
     assert f"motocontrol: terminated by SIGTERM; nothing was written to --out {out}" in err
     assert list(tmp_path.iterdir()) == []
     assert dropped == [Terminated]
-    monkeypatch.undo()
-    assert main(["frf", "--points", "3", "--out", str(out)]) == 0  # the next command is free
-    capsys.readouterr()
+    _staging.raise_lost_interrupt()  # forgotten with its command: the next one starts free
 
 
 # ------------------------------------------------------------ real processes
